@@ -1,0 +1,93 @@
+#include "gazectl_args.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "net_address.h"
+
+namespace gazectl {
+namespace {
+
+template <typename T>
+T ParseNumber(const std::string& flag, const std::string& text, T min, T max) {
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !(value >= min) ||
+      !(value <= max)) {
+    throw UsageError(flag + ": '" + text + "' is not a number in [" + std::to_string(min) +
+                     ", " + std::to_string(max) + "]");
+  }
+  return value;
+}
+
+}  // namespace
+
+Args ParseArgs(const std::vector<std::string>& argv) {
+  Args args;
+  size_t i = 0;
+  for (; i < argv.size() && argv[i].starts_with("-"); ++i) {
+    const std::string& flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      args.verb = "help";
+      return args;
+    }
+    if (i + 1 >= argv.size()) throw UsageError(flag + " needs a value");
+    const std::string& value = argv[++i];
+    if (flag == "--address") {
+      std::string why;
+      if (!gazed::ParseHostPort(value, nullptr, nullptr, &why)) {
+        throw UsageError("--address: '" + value + "' is not " + why);
+      }
+      args.address = value;
+    } else if (flag == "--domain") {
+      args.domain = ParseNumber<int>(flag, value, 0, 232);
+    } else if (flag == "--timeout") {
+      args.timeout_s = ParseNumber<double>(flag, value, 0.001, 3600.0);
+    } else {
+      throw UsageError("unknown option '" + flag + "'");
+    }
+  }
+  if (i == argv.size()) throw UsageError("no verb given");
+  args.verb = argv[i];
+  args.rest.assign(argv.begin() + static_cast<long>(i) + 1, argv.end());
+  return args;
+}
+
+WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
+  if (rest.empty() || rest[0] != "frames") {
+    throw UsageError("watch needs a stream: 'watch frames [--count N] [--camera NAME]'");
+  }
+  WatchFramesArgs watch;
+  for (size_t i = 1; i < rest.size(); ++i) {
+    const std::string& flag = rest[i];
+    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
+    const std::string& value = rest[++i];
+    if (flag == "--count") {
+      watch.count = ParseNumber<long>(flag, value, 1, 1'000'000'000);
+    } else if (flag == "--camera") {
+      watch.camera = value;
+    } else {
+      throw UsageError("unknown option '" + flag + "' for watch frames");
+    }
+  }
+  return watch;
+}
+
+std::string Usage() {
+  return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S] VERB\n"
+         "\n"
+         "  --address HOST:PORT  gazed's gRPC address (127.0.0.1:50051)\n"
+         "  --domain N           DDS domain of gazed's streams (0)\n"
+         "  --timeout S          seconds to wait for a reply or the next frame (5)\n"
+         "\n"
+         "verbs:\n"
+         "  status                                  version, uptime, frame rate, modules\n"
+         "  health                                  gRPC health of gazed (SERVING or not)\n"
+         "  watch frames [--count N] [--camera NAME]\n"
+         "                                          receive frames over DDS, print rate,\n"
+         "                                          latency and drops; exit 0 after N\n"
+         "\n"
+         "exit codes: 0 ok, 1 gazed unreachable or failing, 2 bad command line\n";
+}
+
+}  // namespace gazectl

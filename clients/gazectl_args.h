@@ -1,0 +1,38 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gazectl {
+
+/// A command-line mistake; the message says what to type instead.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// `gazectl [--address HOST:PORT] [--domain N] [--timeout S] VERB [ARGS]`.
+struct Args {
+  std::string address = "127.0.0.1:50051";
+  int domain = 0;
+  double timeout_s = 5.0;         ///< for a reply, or for the next frame
+  std::string verb;               ///< "status", "health", "watch"
+  std::vector<std::string> rest;  ///< the verb's own arguments
+};
+
+/// @throws UsageError.
+Args ParseArgs(const std::vector<std::string>& argv);
+
+/// Options of `watch frames [--count N] [--camera NAME]`.
+struct WatchFramesArgs {
+  long count = 0;                 ///< 0: until interrupted
+  std::string camera = "camera";
+};
+
+/// Parses the arguments after "watch". @throws UsageError.
+WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest);
+
+std::string Usage();
+
+}  // namespace gazectl

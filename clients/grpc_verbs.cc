@@ -1,0 +1,82 @@
+// The verbs that ask gazed over gRPC.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include <google/protobuf/util/time_util.h>
+#include <grpcpp/grpcpp.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "verbs.h"
+
+namespace gazectl {
+namespace {
+
+std::shared_ptr<grpc::Channel> Connect(const Args& args) {
+  return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
+}
+
+void SetDeadline(const Args& args, grpc::ClientContext* context) {
+  context->set_deadline(std::chrono::system_clock::now() +
+                        std::chrono::microseconds(static_cast<int64_t>(args.timeout_s * 1e6)));
+}
+
+int ReportFailure(const Args& args, const grpc::Status& status) {
+  if (status.error_code() == grpc::StatusCode::UNAVAILABLE ||
+      status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
+    std::fprintf(stderr,
+                 "gazectl: cannot reach gazed at %s within %g s (%s): is it running? "
+                 "(--address sets where to look)\n",
+                 args.address.c_str(), args.timeout_s, status.error_message().c_str());
+  } else {
+    std::fprintf(stderr, "gazectl: gazed at %s answered %d: %s\n", args.address.c_str(),
+                 static_cast<int>(status.error_code()), status.error_message().c_str());
+  }
+  return 1;
+}
+
+}  // namespace
+
+int RunStatus(const Args& args) {
+  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  grpc::ClientContext context;
+  SetDeadline(args, &context);
+  gaze::v1::Status status;
+  const grpc::Status result = stub->GetStatus(&context, gaze::v1::GetStatusRequest(), &status);
+  if (!result.ok()) return ReportFailure(args, result);
+
+  using google::protobuf::util::TimeUtil;
+  const auto& camera = status.camera();
+  std::printf("gazed %s at %s\n", status.version().c_str(), args.address.c_str());
+  std::printf("  started     %s (up %.1f s)\n", TimeUtil::ToString(status.start_time()).c_str(),
+              static_cast<double>(TimeUtil::DurationToMilliseconds(status.uptime())) / 1000.0);
+  std::printf("  camera      %s %ux%u, %.1f Hz measured / %.1f Hz target, %llu frames\n",
+              camera.source().c_str(), camera.width(), camera.height(), status.frame_rate_hz(),
+              camera.target_rate_hz(), static_cast<unsigned long long>(status.frames_processed()));
+  std::printf("  frames on   %s (DDS domain %u, frame %s)\n", camera.topic().c_str(),
+              status.dds_domain(), camera.frame_id().c_str());
+  std::printf("  robot       %s\n", status.robot_source().c_str());
+  std::printf("  modules\n");
+  for (const auto& module : status.modules()) {
+    std::printf("    %-10s %-9s %s\n", module.name().c_str(),
+                gaze::v1::ModuleStatus::State_Name(module.state()).c_str(),
+                module.detail().c_str());
+  }
+  return 0;
+}
+
+int RunHealth(const Args& args) {
+  auto stub = grpc::health::v1::Health::NewStub(Connect(args));
+  grpc::ClientContext context;
+  SetDeadline(args, &context);
+  grpc::health::v1::HealthCheckResponse response;
+  const grpc::Status result =
+      stub->Check(&context, grpc::health::v1::HealthCheckRequest(), &response);
+  if (!result.ok()) return ReportFailure(args, result);
+  std::printf("%s\n",
+              grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status()).c_str());
+  return response.status() == grpc::health::v1::HealthCheckResponse::SERVING ? 0 : 1;
+}
+
+}  // namespace gazectl

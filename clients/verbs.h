@@ -1,0 +1,17 @@
+#pragma once
+
+#include "gazectl_args.h"
+
+namespace gazectl {
+
+/// Each verb prints its result to stdout, errors to stderr, and returns the exit code:
+/// 0 ok, 1 gazed unreachable or failing.
+
+/// `status`: GetStatus over gRPC.
+int RunStatus(const Args& args);
+/// `health`: grpc.health.v1 Check of the whole server.
+int RunHealth(const Args& args);
+/// `watch frames`: subscribes to a camera topic over DDS. @throws UsageError.
+int RunWatchFrames(const Args& args);
+
+}  // namespace gazectl

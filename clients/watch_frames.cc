@@ -1,0 +1,91 @@
+// `gazectl watch frames`: a second DDS participant reading a camera topic.
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dds_endpoint.h"
+#include "dds_messages.h"
+#include "latency_stats.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "topics.h"
+#include "verbs.h"
+#include "wall_clock.h"
+
+namespace gazectl {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+
+void OnInterrupt(int) { g_interrupted = 1; }
+
+/// Counts frames, drops (gaps in the writer's sequence numbers) and latency per interval.
+struct FrameTally {
+  long frames = 0;
+  long dropped = 0;
+  std::vector<double> latency_ms;
+
+  void Print(const char* label, double seconds) const {
+    std::printf("%s %ld frames, %.1f Hz, dropped %ld, latency %s\n", label, frames,
+                seconds > 0 ? static_cast<double>(frames) / seconds : 0.0, dropped,
+                ToString(Summarise(latency_ms)).c_str());
+    std::fflush(stdout);
+  }
+};
+
+}  // namespace
+
+int RunWatchFrames(const Args& args) {
+  const WatchFramesArgs watch = ParseWatchFramesArgs(args.rest);
+  const std::string topic = gazed::ImageTopic(watch.camera);
+  gazed::DdsOptions options;
+  options.domain = args.domain;
+  options.name = "gazectl";
+  gazed::DdsParticipant dds(options);
+  gazed::TypedReader<sensor_msgs::msg::ImagePubSubType> reader(dds, topic,
+                                                               gazed::FrameReaderQos());
+  std::signal(SIGINT, OnInterrupt);
+  std::printf("watching %s on DDS domain %d\n", topic.c_str(), args.domain);
+  std::fflush(stdout);
+
+  FrameTally total, interval;
+  int64_t last_sequence = -1;
+  const int64_t start_ns = gazed::WallClockNs();
+  int64_t interval_start_ns = start_ns, last_frame_ns = start_ns;
+  sensor_msgs::msg::Image image;
+  while (!g_interrupted && (watch.count == 0 || total.frames < watch.count)) {
+    int64_t sequence = 0;
+    if (!reader.Take(0.2, &image, &sequence)) {
+      if (gazed::WallClockNs() - last_frame_ns > static_cast<int64_t>(args.timeout_s * 1e9)) {
+        std::fprintf(stderr,
+                     "gazectl: no frame on %s in DDS domain %d for %g s: is gazed running on "
+                     "this domain? (--domain sets it)\n",
+                     topic.c_str(), args.domain, args.timeout_s);
+        return 1;
+      }
+      continue;
+    }
+    last_frame_ns = gazed::WallClockNs();
+    const double latency_ms = static_cast<double>(last_frame_ns - gazed::FromStamp(image.header().stamp())) * 1e-6;
+    const long dropped = last_sequence < 0 ? 0 : static_cast<long>(sequence - last_sequence - 1);
+    last_sequence = sequence;
+    if (total.frames == 0) {
+      std::printf("first frame: %ux%u %s, frame %s\n", image.width(), image.height(),
+                  image.encoding().c_str(), image.header().frame_id().c_str());
+    }
+    for (FrameTally* tally : {&total, &interval}) {
+      ++tally->frames;
+      tally->dropped += dropped;
+      tally->latency_ms.push_back(latency_ms);
+    }
+    if (last_frame_ns - interval_start_ns >= 1'000'000'000) {
+      interval.Print("  last second:", static_cast<double>(last_frame_ns - interval_start_ns) * 1e-9);
+      interval = FrameTally();
+      interval_start_ns = last_frame_ns;
+    }
+  }
+  total.Print("total:", static_cast<double>(last_frame_ns - start_ns) * 1e-9);
+  return 0;
+}
+
+}  // namespace gazectl

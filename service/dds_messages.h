@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "builtin_interfaces/msg/Time.h"
+#include "frame.h"
+#include "gaze_msgs/msg/Status.h"
+#include "sensor_msgs/msg/Image.h"
+#include "status_board.h"
+
+namespace gazed {
+
+/// ns since the epoch <-> builtin_interfaces/Time (sec may be negative before 1970).
+builtin_interfaces::msg::Time ToStamp(int64_t ns);
+int64_t FromStamp(const builtin_interfaces::msg::Time& stamp);
+
+/// Fills `image` (rgb8, header stamp = frame capture time) from `frame`, reusing its
+/// buffers. @pre frame.rgb is CV_8UC3.
+void ToImageMessage(const Frame& frame, const std::string& frame_id,
+                    sensor_msgs::msg::Image* image);
+
+/// The heartbeat for `snapshot`, stamped `now_ns`.
+gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t now_ns);
+
+}  // namespace gazed

@@ -1,0 +1,43 @@
+#include "frame_loop.h"
+
+#include <utility>
+
+#include "log.h"
+
+namespace gazed {
+
+FrameLoop::FrameLoop(std::unique_ptr<FrameSource> source, StatusBoard& board,
+                     std::vector<Sink> sinks)
+    : source_(std::move(source)), board_(board), sinks_(std::move(sinks)) {
+  board_.SetModule("camera", ModuleState::kStarting, source_->description());
+}
+
+FrameLoop::~FrameLoop() { Stop(); }
+
+void FrameLoop::Start() {
+  thread_ = std::jthread([this](std::stop_token stop) { Run(stop); });
+}
+
+void FrameLoop::Stop() {
+  if (!thread_.joinable()) return;
+  thread_.request_stop();
+  thread_.join();
+  board_.SetModule("camera", ModuleState::kStopped, source_->description());
+}
+
+void FrameLoop::Run(const std::stop_token& stop) {
+  const cv::Size size = source_->size();
+  board_.SetModule("camera", ModuleState::kRunning,
+                   source_->description() + " " + std::to_string(size.width) + "x" +
+                       std::to_string(size.height));
+  while (auto frame = source_->Next(stop)) {
+    for (const auto& sink : sinks_) sink(*frame);
+    board_.RecordFrame();
+  }
+  if (!stop.stop_requested()) {
+    GAZED_LOG(Info) << "camera: end of stream from " << source_->description();
+    board_.SetModule("camera", ModuleState::kStopped, source_->description() + ": end of stream");
+  }
+}
+
+}  // namespace gazed

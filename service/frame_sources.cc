@@ -1,0 +1,88 @@
+// The frame sources that need no robot: the generated test scene and a video file.
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "frame_source.h"
+#include "pacer.h"
+#include "test_scene.h"
+
+namespace gazed {
+namespace {
+
+class TestSceneSource final : public FrameSource {
+ public:
+  TestSceneSource(cv::Size size, double rate_hz) : scene_(size), pacer_(rate_hz) {}
+
+  std::optional<Frame> Next(const std::stop_token& stop) override {
+    const auto stamp = pacer_.WaitNextTick(stop);
+    if (!stamp) return std::nullopt;
+    if (sequence_ == 0) start_ns_ = *stamp;
+    return Frame{scene_.Render(static_cast<double>(*stamp - start_ns_) * 1e-9), *stamp,
+                 sequence_++};
+  }
+
+  std::string description() const override { return "test_scene"; }
+  cv::Size size() const override { return scene_.size(); }
+
+ private:
+  TestScene scene_;
+  Pacer pacer_;
+  uint64_t sequence_ = 0;
+  int64_t start_ns_ = 0;
+};
+
+class VideoFileSource final : public FrameSource {
+ public:
+  VideoFileSource(const std::string& path, bool loop, double rate_hz)
+      : path_(path), loop_(loop), pacer_(rate_hz) {
+    if (!capture_.open(path) || !capture_.read(first_) || first_.empty()) {
+      throw ConfigError("camera.video_path: cannot open video '" + path +
+                        "' (missing, unreadable, or not a format OpenCV can decode)");
+    }
+    size_ = first_.size();
+  }
+
+  std::optional<Frame> Next(const std::stop_token& stop) override {
+    const auto stamp = pacer_.WaitNextTick(stop);
+    if (!stamp) return std::nullopt;
+    cv::Mat bgr;
+    if (!first_.empty()) {
+      bgr = first_;
+      first_.release();
+    } else if (!capture_.read(bgr) || bgr.empty()) {
+      if (!loop_ || !capture_.set(cv::CAP_PROP_POS_FRAMES, 0) || !capture_.read(bgr) ||
+          bgr.empty()) {
+        return std::nullopt;
+      }
+    }
+    if (bgr.size() != size_) cv::resize(bgr, bgr, size_);  // keep every frame one size
+    Frame frame{cv::Mat(), *stamp, sequence_++};
+    cv::cvtColor(bgr, frame.rgb, cv::COLOR_BGR2RGB);
+    return frame;
+  }
+
+  std::string description() const override { return "video:" + path_; }
+  cv::Size size() const override { return size_; }
+
+ private:
+  std::string path_;
+  bool loop_;
+  Pacer pacer_;
+  cv::VideoCapture capture_;
+  cv::Mat first_;  // read at open to learn the size; delivered as frame 0
+  cv::Size size_;
+  uint64_t sequence_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> CreateFrameSource(const Config& config) {
+  if (config.camera_source == "video") {
+    return std::make_unique<VideoFileSource>(config.camera_video_path, config.camera_loop,
+                                             config.camera_rate_hz);
+  }
+  return std::make_unique<TestSceneSource>(cv::Size(config.camera_width, config.camera_height),
+                                           config.camera_rate_hz);
+}
+
+}  // namespace gazed

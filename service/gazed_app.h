@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+
+#include "config.h"
+#include "dds_participant.h"
+#include "frame_loop.h"
+#include "gaze_service.h"
+#include "grpc_server.h"
+#include "publishers.h"
+#include "status_board.h"
+
+namespace gazed {
+
+/// The whole service wired together from a Config: frame source and loop, DDS participant
+/// and publishers, gRPC server. Construction starts everything; Shutdown() or the
+/// destructor stops it in reverse order.
+class GazedApp {
+ public:
+  /// @throws ConfigError for a source that cannot start (e.g. unreadable video) and
+  ///         std::runtime_error for a port or DDS failure; nothing is left running.
+  explicit GazedApp(const Config& config);
+  ~GazedApp();
+  GazedApp(const GazedApp&) = delete;
+  GazedApp& operator=(const GazedApp&) = delete;
+
+  /// Stops accepting calls, drains the frame loop and leaves the DDS domain. Idempotent.
+  void Shutdown();
+
+  const StatusBoard& board() const { return *board_; }
+
+ private:
+  std::unique_ptr<StatusBoard> board_;
+  std::unique_ptr<DdsParticipant> dds_;
+  std::unique_ptr<FramePublisher> frame_publisher_;
+  std::unique_ptr<HeartbeatPublisher> heartbeat_;
+  std::unique_ptr<FrameLoop> frame_loop_;
+  std::unique_ptr<GazeService> gaze_service_;
+  std::unique_ptr<GrpcServer> grpc_server_;
+};
+
+}  // namespace gazed

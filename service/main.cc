@@ -1,0 +1,60 @@
+// gazed: the active-vision service. See `gazed --help`.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "command_line.h"
+#include "gazed_app.h"
+#include "log.h"
+#include "version.h"
+
+namespace {
+
+// Blocks SIGINT and SIGTERM in every thread (threads inherit the mask), so main alone
+// receives them with sigwait and shuts down in order.
+sigset_t BlockShutdownSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const sigset_t signals = BlockShutdownSignals();
+  gazed::GazedCommand command;
+  try {
+    command = gazed::ParseGazedCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const gazed::ConfigError& error) {
+    std::fprintf(stderr, "gazed: %s\n", error.what());
+    return 2;
+  }
+  switch (command.action) {
+    case gazed::GazedCommand::Action::kHelp: std::cout << gazed::GazedUsage(); return 0;
+    case gazed::GazedCommand::Action::kVersion: std::cout << "gazed " << gazed::kVersion << "\n"; return 0;
+    case gazed::GazedCommand::Action::kPrintConfig: std::cout << gazed::FormatConfig(command.config); return 0;
+    case gazed::GazedCommand::Action::kRun: break;
+  }
+  gazed::SetLogLevel(command.config.log_level);
+  GAZED_LOG(Info) << "gazed " << gazed::kVersion << " starting";
+  try {
+    gazed::GazedApp app(command.config);
+    GAZED_LOG(Info) << "gazed ready";
+    int signal_number = 0;
+    sigwait(&signals, &signal_number);
+    GAZED_LOG(Info) << "received " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
+                    << ", shutting down";
+    app.Shutdown();
+  } catch (const gazed::ConfigError& error) {
+    std::fprintf(stderr, "gazed: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "gazed: %s\n", error.what());
+    return 1;
+  }
+  GAZED_LOG(Info) << "gazed stopped";
+  return 0;
+}

@@ -1,0 +1,38 @@
+#include "publishers.h"
+
+#include "dds_messages.h"
+#include "log.h"
+#include "pacer.h"
+#include "topics.h"
+
+namespace gazed {
+
+FramePublisher::FramePublisher(DdsParticipant& dds, const std::string& camera_name)
+    : writer_(dds, ImageTopic(camera_name), FrameWriterQos()),
+      frame_id_(OpticalFrameId(camera_name)) {}
+
+void FramePublisher::Publish(const Frame& frame) {
+  ToImageMessage(frame, frame_id_, &message_);
+  if (!writer_.Write(message_) && failed_writes_++ == 0) {
+    GAZED_LOG(Warn) << "DDS refused frame " << frame.sequence << " (later failures are counted)";
+  }
+}
+
+HeartbeatPublisher::HeartbeatPublisher(DdsParticipant& dds, const StatusBoard& board,
+                                       double rate_hz)
+    : writer_(dds, kStatusTopic, StatusWriterQos()) {
+  thread_ = std::jthread([this, &board, rate_hz](std::stop_token stop) {
+    Pacer pacer(rate_hz);
+    while (const auto now_ns = pacer.WaitNextTick(stop)) {
+      gaze_msgs::msg::Status status = ToStatusMessage(board.Snapshot(), *now_ns);
+      writer_.Write(status);
+    }
+  });
+}
+
+HeartbeatPublisher::~HeartbeatPublisher() {
+  thread_.request_stop();
+  thread_.join();
+}
+
+}  // namespace gazed

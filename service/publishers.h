@@ -1,0 +1,47 @@
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <thread>
+
+#include "dds_endpoint.h"
+#include "frame.h"
+#include "gaze_msgs/msg/StatusPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "status_board.h"
+
+namespace gazed {
+
+/// Publishes camera frames as sensor_msgs/Image on rt/gazed/<camera>/image_raw.
+/// Publish() is called from the frame loop thread only.
+class FramePublisher {
+ public:
+  /// @throws std::runtime_error if the DDS writer cannot be created.
+  FramePublisher(DdsParticipant& dds, const std::string& camera_name);
+
+  void Publish(const Frame& frame);
+
+  /// Frames Fast DDS refused, since start.
+  uint64_t failed_writes() const { return failed_writes_; }
+
+ private:
+  TypedWriter<sensor_msgs::msg::ImagePubSubType> writer_;
+  std::string frame_id_;
+  sensor_msgs::msg::Image message_;  // reused: no per-frame allocation of the pixel buffer
+  std::atomic<uint64_t> failed_writes_{0};
+};
+
+/// Publishes the heartbeat (gaze_msgs/Status on rt/gazed/status) from `board` at a fixed
+/// rate on its own thread, from construction until destruction.
+class HeartbeatPublisher {
+ public:
+  /// @pre rate_hz > 0. @throws std::runtime_error if the DDS writer cannot be created.
+  HeartbeatPublisher(DdsParticipant& dds, const StatusBoard& board, double rate_hz);
+  ~HeartbeatPublisher();
+
+ private:
+  TypedWriter<gaze_msgs::msg::StatusPubSubType> writer_;
+  std::jthread thread_;
+};
+
+}  // namespace gazed

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace gazed {
+
+/// DDS topic names and QoS, laid out as ROS 2 does (the "rt/" prefix, sensor_msgs types),
+/// so `ros2 topic echo /gazed/camera/image_raw` on the same domain reads gazed's streams.
+
+/// Camera frames, sensor_msgs/msg/Image: "rt/gazed/<camera>/image_raw".
+std::string ImageTopic(const std::string& camera_name);
+/// Optical frame of a camera's images: "<camera>_optical_frame".
+std::string OpticalFrameId(const std::string& camera_name);
+/// Heartbeat, gaze_msgs/msg/Status.
+inline constexpr const char* kStatusTopic = "rt/gazed/status";
+
+/// Frames: reliable keep-last-4, volatile. Reliable writers match both reliable readers
+/// (ROS 2's default) and best-effort ones (its sensor-data profile); keep-last means a slow
+/// reader loses old frames rather than stalling the camera.
+eprosima::fastdds::dds::DataWriterQos FrameWriterQos();
+/// Readers of frames: reliable keep-last-4, so none are lost on a healthy link.
+eprosima::fastdds::dds::DataReaderQos FrameReaderQos();
+
+/// Heartbeat: reliable, transient-local keep-last-1, so a late joiner gets the latest.
+eprosima::fastdds::dds::DataWriterQos StatusWriterQos();
+eprosima::fastdds::dds::DataReaderQos StatusReaderQos();
+
+}  // namespace gazed

@@ -1,0 +1,1 @@
+# Unit tests per library, service-level integration tests, benchmarks.
