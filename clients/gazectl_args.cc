@@ -1,7 +1,7 @@
 #include "gazectl_args.h"
 
 #include <charconv>
-#include <cmath>
+#include <sstream>
 
 #include "net_address.h"
 
@@ -14,8 +14,9 @@ T ParseNumber(const std::string& flag, const std::string& text, T min, T max) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || end != text.data() + text.size() || !(value >= min) ||
       !(value <= max)) {
-    throw UsageError(flag + ": '" + text + "' is not a number in [" + std::to_string(min) +
-                     ", " + std::to_string(max) + "]");
+    std::ostringstream message;
+    message << flag << ": '" << text << "' is not a number in [" << min << ", " << max << "]";
+    throw UsageError(message.str());
   }
   return value;
 }

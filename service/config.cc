@@ -101,14 +101,15 @@ const std::vector<KeySpec>& Keys() {
        [](const Config& c) { return c.dds_interface; }},
       {"dds.peers", "comma-separated IPv4 addresses of other hosts, discovered by unicast",
        [](Config& c, std::string_view v) {
-         c.dds_peers.clear();
+         std::vector<std::string> peers;
          std::string_view rest = v;
          while (!rest.empty()) {
            const auto comma = rest.find(',');
            const std::string_view item = Trim(rest.substr(0, comma));
-           if (!item.empty()) c.dds_peers.push_back(ParseIpv4("dds.peers", item));
+           if (!item.empty()) peers.push_back(ParseIpv4("dds.peers", item));
            rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
          }
+         c.dds_peers = std::move(peers);
        },
        [](const Config& c) { return Join(c.dds_peers); }},
       {"dds.shared_memory", "use shared memory between processes on this host: true|false",

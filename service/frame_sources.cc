@@ -1,4 +1,6 @@
 // The frame sources that need no robot: the generated test scene and a video file.
+#include <unistd.h>
+
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -35,7 +37,10 @@ class VideoFileSource final : public FrameSource {
  public:
   VideoFileSource(const std::string& path, bool loop, double rate_hz)
       : path_(path), loop_(loop), pacer_(rate_hz) {
-    if (!capture_.open(path) || !capture_.read(first_) || first_.empty()) {
+    // FFmpeg only: OpenCV's other backends would take the path for a GStreamer pipeline or
+    // an image-sequence pattern and fill the log with their complaints.
+    if (access(path.c_str(), R_OK) != 0 || !capture_.open(path, cv::CAP_FFMPEG) ||
+        !capture_.read(first_) || first_.empty()) {
       throw ConfigError("camera.video_path: cannot open video '" + path +
                         "' (missing, unreadable, or not a format OpenCV can decode)");
     }

@@ -1,1 +1,47 @@
-# Unit tests per library, service-level integration tests, benchmarks.
+# Unit tests per library, service-level integration tests, and benchmarks.
+include(GoogleTest)
+
+# gazed_test(name LIBS... SOURCES...): one gtest executable, each test a ctest entry.
+function(gazed_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LOCK" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  gazed_warnings(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GAZED_BINARY="$<TARGET_FILE:gazed>" GAZECTL_BINARY="$<TARGET_FILE:gazectl>"
+    GAZED_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/service/gazed.conf.example")
+  set(properties)
+  if(ARG_LOCK)
+    set(properties PROPERTIES RESOURCE_LOCK ${ARG_LOCK})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 ${properties})
+endfunction()
+
+gazed_test(toolchain_test SOURCES toolchain_test.cc
+  LIBS gazed_tracking gazed_headpose)
+gazed_test(simbody_toolchain_test SOURCES simbody_toolchain_test.cc LIBS gazed_robot_sim)
+set_target_properties(simbody_toolchain_test PROPERTIES CXX_STANDARD 17)
+
+gazed_test(service_unit_test
+  SOURCES service/config_test.cc service/command_line_test.cc service/rate_meter_test.cc
+          service/frame_source_test.cc service/dds_messages_test.cc
+  LIBS gazed_service opencv_videoio)
+
+gazed_test(clients_unit_test
+  SOURCES clients/gazectl_args_test.cc clients/latency_stats_test.cc
+  LIBS gazectl_lib)
+
+add_library(gazed_test_support STATIC support/subprocess.cc integration/gazed_fixture.cc)
+gazed_warnings(gazed_test_support)
+target_include_directories(gazed_test_support PUBLIC support integration)
+target_link_libraries(gazed_test_support PUBLIC gazed_service GTest::gtest)
+target_compile_definitions(gazed_test_support PRIVATE GAZED_BINARY="$<TARGET_FILE:gazed>")
+
+# Service-level tests start the real binaries; they hold the "dds" lock so two never
+# share a DDS domain.
+gazed_test(service_test SOURCES integration/service_test.cc
+  LIBS gazed_test_support opencv_videoio LOCK dds)
+gazed_test(command_line_errors_test SOURCES integration/command_line_errors_test.cc
+  LIBS gazed_test_support LOCK dds)
+add_dependencies(service_test gazed)
+add_dependencies(command_line_errors_test gazed gazectl)

@@ -1,0 +1,44 @@
+#include "gazectl_args.h"
+
+#include <gtest/gtest.h>
+
+namespace gazectl {
+namespace {
+
+std::string ErrorOf(const std::vector<std::string>& argv) {
+  try {
+    ParseArgs(argv);
+  } catch (const UsageError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(GazectlArgsTest, GlobalFlagsThenVerb) {
+  const Args args = ParseArgs({"--address", "127.0.0.1:6000", "--domain", "12", "--timeout",
+                               "0.5", "watch", "frames", "--count", "3"});
+  EXPECT_EQ(args.address, "127.0.0.1:6000");
+  EXPECT_EQ(args.domain, 12);
+  EXPECT_DOUBLE_EQ(args.timeout_s, 0.5);
+  EXPECT_EQ(args.verb, "watch");
+  const WatchFramesArgs watch = ParseWatchFramesArgs(args.rest);
+  EXPECT_EQ(watch.count, 3);
+  EXPECT_EQ(watch.camera, "camera");
+}
+
+TEST(GazectlArgsTest, Errors) {
+  EXPECT_EQ(ErrorOf({}), "no verb given");
+  EXPECT_EQ(ErrorOf({"--domain", "233", "status"}), "--domain: '233' is not a number in [0, 232]");
+  EXPECT_EQ(ErrorOf({"--timeout", "nan", "status"}),
+            "--timeout: 'nan' is not a number in [0.001, 3600]");
+  EXPECT_EQ(ErrorOf({"--address", "x", "status"}),
+            "--address: 'x' is not a HOST:PORT address with a port in [1, 65535], e.g. "
+            "127.0.0.1:50051");
+  EXPECT_EQ(ErrorOf({"--verbose", "status"}), "unknown option '--verbose'");
+  EXPECT_EQ(ErrorOf({"--domain"}), "--domain needs a value");
+  EXPECT_THROW(ParseWatchFramesArgs({"frames", "--count", "0"}), UsageError);
+  EXPECT_THROW(ParseWatchFramesArgs({"frames", "--fps", "3"}), UsageError);
+}
+
+}  // namespace
+}  // namespace gazectl

@@ -1,0 +1,29 @@
+#include "gazed_fixture.h"
+
+#include <chrono>
+#include <thread>
+
+#include "grpc/health/v1/health.grpc.pb.h"
+
+namespace gazed::testing {
+
+GazedProcess::GazedProcess(std::vector<std::string> extra_args)
+    : address_("127.0.0.1:" + std::to_string(FreePort())), domain_(PrivateDomain()) {
+  std::vector<std::string> argv = {GAZED_BINARY, "--grpc-address", address_, "--dds-domain",
+                                   std::to_string(domain_)};
+  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  process_ = std::make_unique<Subprocess>(argv);
+  channel_ = grpc::CreateChannel(address_, grpc::InsecureChannelCredentials());
+  auto health = grpc::health::v1::Health::NewStub(channel_);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!serving_ && std::chrono::steady_clock::now() < give_up && !process_->Wait({})) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(500));
+    grpc::health::v1::HealthCheckResponse response;
+    serving_ = health->Check(&context, {}, &response).ok() &&
+               response.status() == grpc::health::v1::HealthCheckResponse::SERVING;
+    if (!serving_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+}  // namespace gazed::testing

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <grpcpp/grpcpp.h>
+
+#include "subprocess.h"
+
+namespace gazed::testing {
+
+/// The real gazed binary on a free port and a private DDS domain, started as a user
+/// would, and waited for until its health service says SERVING.
+class GazedProcess {
+ public:
+  /// `extra_args` are appended to the command line (e.g. {"--set", "camera.width=640"}).
+  explicit GazedProcess(std::vector<std::string> extra_args = {});
+
+  const std::string& address() const { return address_; }
+  int domain() const { return domain_; }
+  Subprocess& process() { return *process_; }
+  std::shared_ptr<grpc::Channel> channel() const { return channel_; }
+
+  /// True once the health service answered SERVING (within 20 s of start).
+  bool serving() const { return serving_; }
+
+ private:
+  std::string address_;
+  int domain_;
+  std::unique_ptr<Subprocess> process_;
+  std::shared_ptr<grpc::Channel> channel_;
+  bool serving_ = false;
+};
+
+}  // namespace gazed::testing

@@ -1,0 +1,57 @@
+#include "dds_messages.h"
+
+#include <opencv2/core.hpp>
+
+#include <gtest/gtest.h>
+
+#include "version.h"
+
+namespace gazed {
+namespace {
+
+TEST(DdsMessagesTest, StampsRoundTripIncludingBeforeTheEpoch) {
+  for (int64_t ns : {int64_t{0}, int64_t{1'765'000'000'123'456'789}, int64_t{-1},
+                     int64_t{-1'500'000'000}}) {
+    const auto stamp = ToStamp(ns);
+    EXPECT_LT(stamp.nanosec(), 1'000'000'000u);
+    EXPECT_EQ(FromStamp(stamp), ns);
+  }
+  EXPECT_EQ(ToStamp(-1).sec(), -1);
+  EXPECT_EQ(ToStamp(-1).nanosec(), 999'999'999u);
+}
+
+TEST(DdsMessagesTest, ImageIsRos2Rgb8WithTightRows) {
+  Frame frame;
+  cv::Mat wide(4, 10, CV_8UC3);
+  cv::randu(wide, 0, 255);
+  frame.rgb = wide.colRange(2, 7);  // not continuous: rows must be packed
+  frame.stamp_ns = 42'000'000'007;
+  sensor_msgs::msg::Image image;
+  ToImageMessage(frame, "left_eye_optical_frame", &image);
+  EXPECT_EQ(image.encoding(), "rgb8");
+  EXPECT_EQ(image.width(), 5u);
+  EXPECT_EQ(image.height(), 4u);
+  EXPECT_EQ(image.step(), 15u);
+  EXPECT_EQ(image.is_bigendian(), 0);
+  EXPECT_EQ(image.header().frame_id(), "left_eye_optical_frame");
+  EXPECT_EQ(FromStamp(image.header().stamp()), frame.stamp_ns);
+  ASSERT_EQ(image.data().size(), 60u);
+  const cv::Mat view(4, 5, CV_8UC3, image.data().data(), 15);
+  EXPECT_EQ(cv::norm(view, frame.rgb, cv::NORM_L1), 0);
+}
+
+TEST(DdsMessagesTest, HeartbeatListsOnlyRunningModules) {
+  StatusSnapshot snapshot;
+  snapshot.frames_processed = 12;
+  snapshot.modules = {{"camera", ModuleState::kRunning, ""}, {"dds", ModuleState::kFailed, "x"}};
+  snapshot.camera.source = "test_scene";
+  const auto status = ToStatusMessage(snapshot, 5);
+  EXPECT_EQ(status.version(), kVersion);
+  EXPECT_EQ(status.frames_processed(), 12u);
+  EXPECT_EQ(status.modules(), std::vector<std::string>{"camera"});
+  EXPECT_EQ(status.camera_source(), "test_scene");
+  EXPECT_EQ(FromStamp(status.header().stamp()), 5);
+}
+
+}  // namespace
+}  // namespace gazed
