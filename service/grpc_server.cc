@@ -17,11 +17,10 @@ GrpcServer::GrpcServer(const std::string& address,
   // gRPC sets SO_REUSEPORT by default, which lets a second gazed bind a port in use and
   // steal half its calls: turn it off so a busy port is an error.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
-  int bound_port = 0;
-  builder.AddListeningPort(address, grpc::InsecureServerCredentials(), &bound_port);
+  builder.AddListeningPort(address, grpc::InsecureServerCredentials(), &port_);
   for (const auto& served : services) builder.RegisterService(served.service);
   server_ = builder.BuildAndStart();
-  if (server_ == nullptr || bound_port == 0) {
+  if (server_ == nullptr || port_ == 0) {
     if (server_ != nullptr) server_->Shutdown();
     throw std::runtime_error("cannot listen on " + address +
                              ": the port is in use or the address is not on this host "

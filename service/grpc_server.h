@@ -29,11 +29,15 @@ class GrpcServer {
   GrpcServer(const std::string& address, const std::vector<ServedService>& services);
   ~GrpcServer();
 
+  /// The bound port (the one gRPC chose if `address` asked for port 0).
+  int port() const { return port_; }
+
   /// Marks every service NOT_SERVING, then stops, letting calls in flight finish until
   /// `deadline`. Idempotent.
   void Shutdown(std::chrono::system_clock::time_point deadline);
 
  private:
+  int port_ = 0;
   std::unique_ptr<grpc::Server> server_;
 };
 

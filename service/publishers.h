@@ -21,6 +21,9 @@ class FramePublisher {
 
   void Publish(const Frame& frame);
 
+  /// Readers of the frame topic currently matched.
+  int matched_readers() const { return writer_.matched_readers(); }
+
   /// Frames Fast DDS refused, since start.
   uint64_t failed_writes() const { return failed_writes_; }
 

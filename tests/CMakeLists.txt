@@ -45,3 +45,11 @@ gazed_test(command_line_errors_test SOURCES integration/command_line_errors_test
   LIBS gazed_test_support LOCK dds)
 add_dependencies(service_test gazed)
 add_dependencies(command_line_errors_test gazed gazectl)
+
+# Benchmarks: run by hand (see README); they report figures and never run in ctest.
+foreach(bench grpc_status_bench dds_frame_bench)
+  add_executable(${bench} bench/${bench}.cc)
+  gazed_warnings(${bench})
+  target_link_libraries(${bench} PRIVATE gazectl_lib)
+  set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+endforeach()
