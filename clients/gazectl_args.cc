@@ -3,6 +3,7 @@
 #include <charconv>
 #include <sstream>
 
+#include "config.h"
 #include "net_address.h"
 
 namespace gazectl {
@@ -19,6 +20,20 @@ T ParseNumber(const std::string& flag, const std::string& text, T min, T max) {
     throw UsageError(message.str());
   }
   return value;
+}
+
+// The DDS flags take gazed's own config syntax, checked by gazed's own parser.
+void SetDdsOption(const std::string& flag, const std::string& value, Args* args) {
+  gazed::Config config;
+  config.dds_interface = args->dds_interface;
+  config.dds_peers = args->dds_peers;
+  try {
+    gazed::SetConfigValue(&config, flag == "--dds-interface" ? "dds.interface" : "dds.peers", value);
+  } catch (const gazed::ConfigError& error) {
+    throw UsageError(flag + ": " + error.what());
+  }
+  args->dds_interface = config.dds_interface;
+  args->dds_peers = config.dds_peers;
 }
 
 }  // namespace
@@ -44,6 +59,8 @@ Args ParseArgs(const std::vector<std::string>& argv) {
       args.domain = ParseNumber<int>(flag, value, 0, 232);
     } else if (flag == "--timeout") {
       args.timeout_s = ParseNumber<double>(flag, value, 0.001, 3600.0);
+    } else if (flag == "--dds-interface" || flag == "--dds-peers") {
+      SetDdsOption(flag, value, &args);
     } else {
       throw UsageError("unknown option '" + flag + "'");
     }
@@ -75,11 +92,14 @@ WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
 }
 
 std::string Usage() {
-  return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S] VERB\n"
+  return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
+         "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
          "\n"
          "  --address HOST:PORT  gazed's gRPC address (127.0.0.1:50051)\n"
          "  --domain N           DDS domain of gazed's streams (0)\n"
          "  --timeout S          seconds to wait for a reply or the next frame (5)\n"
+         "  --dds-interface IP   interface for DDS, as gazed's dds.interface (127.0.0.1)\n"
+         "  --dds-peers IP,IP    other hosts to discover, as gazed's dds.peers (none)\n"
          "\n"
          "verbs:\n"
          "  status                                  version, uptime, frame rate, modules\n"

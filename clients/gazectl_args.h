@@ -12,11 +12,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// `gazectl [--address HOST:PORT] [--domain N] [--timeout S] VERB [ARGS]`.
+/// `gazectl [--address HOST:PORT] [--domain N] [--timeout S] [--dds-interface IP]
+/// [--dds-peers IP,IP] VERB [ARGS]`.
 struct Args {
   std::string address = "127.0.0.1:50051";
   int domain = 0;
   double timeout_s = 5.0;         ///< for a reply, or for the next frame
+  std::string dds_interface = "127.0.0.1";  ///< as gazed's dds.interface
+  std::vector<std::string> dds_peers;       ///< as gazed's dds.peers
   std::string verb;               ///< "status", "health", "watch"
   std::vector<std::string> rest;  ///< the verb's own arguments
 };

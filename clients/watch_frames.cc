@@ -40,6 +40,8 @@ int RunWatchFrames(const Args& args) {
   const std::string topic = gazed::ImageTopic(watch.camera);
   gazed::DdsOptions options;
   options.domain = args.domain;
+  options.interface = args.dds_interface;
+  options.peers = args.dds_peers;
   options.name = "gazectl";
   gazed::DdsParticipant dds(options);
   gazed::TypedReader<sensor_msgs::msg::ImagePubSubType> reader(dds, topic,

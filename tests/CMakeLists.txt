@@ -31,7 +31,8 @@ gazed_test(clients_unit_test
   SOURCES clients/gazectl_args_test.cc clients/latency_stats_test.cc
   LIBS gazectl_lib)
 
-add_library(gazed_test_support STATIC support/subprocess.cc integration/gazed_fixture.cc)
+add_library(gazed_test_support STATIC
+  support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)
 target_include_directories(gazed_test_support PUBLIC support integration)
 target_link_libraries(gazed_test_support PUBLIC gazed_service GTest::gtest)

@@ -21,6 +21,11 @@ TEST(GazectlArgsTest, GlobalFlagsThenVerb) {
   EXPECT_EQ(args.domain, 12);
   EXPECT_DOUBLE_EQ(args.timeout_s, 0.5);
   EXPECT_EQ(args.verb, "watch");
+  EXPECT_EQ(args.dds_interface, "127.0.0.1");
+  const Args remote = ParseArgs({"--dds-interface", "10.0.0.1", "--dds-peers", "10.0.0.2,10.0.0.3",
+                                 "status"});
+  EXPECT_EQ(remote.dds_interface, "10.0.0.1");
+  EXPECT_EQ(remote.dds_peers, (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
   const WatchFramesArgs watch = ParseWatchFramesArgs(args.rest);
   EXPECT_EQ(watch.count, 3);
   EXPECT_EQ(watch.camera, "camera");
@@ -34,6 +39,8 @@ TEST(GazectlArgsTest, Errors) {
   EXPECT_EQ(ErrorOf({"--address", "x", "status"}),
             "--address: 'x' is not a HOST:PORT address with a port in [1, 65535], e.g. "
             "127.0.0.1:50051");
+  EXPECT_EQ(ErrorOf({"--dds-peers", "robot", "status"}),
+            "--dds-peers: dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20");
   EXPECT_EQ(ErrorOf({"--verbose", "status"}), "unknown option '--verbose'");
   EXPECT_EQ(ErrorOf({"--domain"}), "--domain needs a value");
   EXPECT_THROW(ParseWatchFramesArgs({"frames", "--count", "0"}), UsageError);

@@ -13,10 +13,12 @@ GazedProcess::GazedProcess(std::vector<std::string> extra_args)
                                    std::to_string(domain_)};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   process_ = std::make_unique<Subprocess>(argv);
-  channel_ = grpc::CreateChannel(address_, grpc::InsecureChannelCredentials());
-  auto health = grpc::health::v1::Health::NewStub(channel_);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (!serving_ && std::chrono::steady_clock::now() < give_up && !process_->Wait({})) {
+    // A new channel per probe, as a starting client would: a channel refused while gazed
+    // was still starting waits out gRPC's reconnect backoff before it tries again.
+    channel_ = grpc::CreateChannel(address_, grpc::InsecureChannelCredentials());
+    auto health = grpc::health::v1::Health::NewStub(channel_);
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(500));
     grpc::health::v1::HealthCheckResponse response;

@@ -11,6 +11,7 @@
 #include "gazed_fixture.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "socket_addresses.h"
 #include "topics.h"
 #include "version.h"
 #include "wall_clock.h"
@@ -116,6 +117,22 @@ TEST(ServiceTest, HealthStatusFramesHeartbeatAndCleanShutdown) {
   EXPECT_EQ(modules["grpc"], gaze::v1::ModuleStatus::RUNNING);
 
   ExpectCleanExitOn(SIGTERM, gazed);
+}
+
+TEST(ServiceTest, EverySocketStaysOnLoopbackByDefault) {
+  GazedProcess gazed;
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  const std::vector<SocketAddress> sockets = SocketsOf(gazed.process().pid());
+  int udp = 0, listeners = 0;
+  for (const auto& socket : sockets) {
+    udp += socket.protocol == "udp";
+    listeners += socket.listening;
+    // 239.255.0.1 is DDS's discovery multicast group, joined on loopback only.
+    EXPECT_TRUE(socket.address == "127.0.0.1" || socket.address == "239.255.0.1")
+        << socket.protocol << " socket on " << socket.address << ":" << socket.port;
+  }
+  EXPECT_GE(udp, 2) << "DDS discovery and data sockets";
+  EXPECT_EQ(listeners, 1) << "the gRPC listener";
 }
 
 TEST(ServiceTest, VgaFramesArriveWithoutDrops) {
