@@ -54,3 +54,12 @@ foreach(bench grpc_status_bench dds_frame_bench)
   target_link_libraries(${bench} PRIVATE gazectl_lib)
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endforeach()
+
+# Two hosts in network namespaces: needs root with CAP_NET_ADMIN, so it is opt-in
+# (cmake -DGAZED_NETNS_TESTS=ON).
+option(GAZED_NETNS_TESTS "Run the two-host test in network namespaces (needs root)" OFF)
+if(GAZED_NETNS_TESTS)
+  add_test(NAME TwoHostsTest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/two_hosts_test.sh
+    $<TARGET_FILE:gazed> $<TARGET_FILE:gazectl>)
+  set_tests_properties(TwoHostsTest PROPERTIES RESOURCE_LOCK dds)
+endif()

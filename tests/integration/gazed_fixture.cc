@@ -1,5 +1,7 @@
 #include "gazed_fixture.h"
 
+#include <signal.h>
+
 #include <chrono>
 #include <thread>
 
@@ -26,6 +28,11 @@ GazedProcess::GazedProcess(std::vector<std::string> extra_args)
                response.status() == grpc::health::v1::HealthCheckResponse::SERVING;
     if (!serving_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+}
+
+GazedProcess::~GazedProcess() {
+  process_->Signal(SIGTERM);
+  process_->Wait(std::chrono::seconds(10));
 }
 
 }  // namespace gazed::testing

@@ -16,6 +16,8 @@ class GazedProcess {
  public:
   /// `extra_args` are appended to the command line (e.g. {"--set", "camera.width=640"}).
   explicit GazedProcess(std::vector<std::string> extra_args = {});
+  /// Stops gazed with SIGTERM, as an operator would, so it leaves no shared memory behind.
+  ~GazedProcess();
 
   const std::string& address() const { return address_; }
   int domain() const { return domain_; }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "gaze_msgs/msg/StatusPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "topics.h"
 #include "version.h"
 
 namespace gazed {
@@ -38,6 +41,14 @@ TEST(DdsMessagesTest, ImageIsRos2Rgb8WithTightRows) {
   ASSERT_EQ(image.data().size(), 60u);
   const cv::Mat view(4, 5, CV_8UC3, image.data().data(), 15);
   EXPECT_EQ(cv::norm(view, frame.rgb, cv::NORM_L1), 0);
+}
+
+TEST(DdsMessagesTest, TypeAndTopicNamesAreWhatRos2Expects) {
+  // rmw_fastrtps maps sensor_msgs/msg/Image to this DDS type name and /x to topic rt/x.
+  EXPECT_STREQ(sensor_msgs::msg::ImagePubSubType().getName(), "sensor_msgs::msg::dds_::Image_");
+  EXPECT_STREQ(gaze_msgs::msg::StatusPubSubType().getName(), "gaze_msgs::msg::dds_::Status_");
+  EXPECT_EQ(ImageTopic("left_eye"), "rt/gazed/left_eye/image_raw");
+  EXPECT_EQ(OpticalFrameId("left_eye"), "left_eye_optical_frame");
 }
 
 TEST(DdsMessagesTest, HeartbeatListsOnlyRunningModules) {
