@@ -4,7 +4,19 @@ namespace gazed {
 namespace dds = eprosima::fastdds::dds;
 
 namespace {
+
 constexpr int kFrameDepth = 4;
+
+// Writer and reader QoS share these policies, and must agree on them to match.
+template <typename Qos>
+Qos Reliable(Qos qos, dds::DurabilityQosPolicyKind durability, int depth) {
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = durability;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  return qos;
+}
+
 }  // namespace
 
 std::string ImageTopic(const std::string& camera_name) {
@@ -16,11 +28,7 @@ std::string OpticalFrameId(const std::string& camera_name) {
 }
 
 dds::DataWriterQos FrameWriterQos() {
-  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kFrameDepth;
+  auto qos = Reliable(dds::DATAWRITER_QOS_DEFAULT, dds::VOLATILE_DURABILITY_QOS, kFrameDepth);
   // Frames are larger than a UDP datagram: fragments go out from Fast DDS's own thread.
   qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
   qos.endpoint().history_memory_policy =
@@ -29,32 +37,18 @@ dds::DataWriterQos FrameWriterQos() {
 }
 
 dds::DataReaderQos FrameReaderQos() {
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kFrameDepth;
+  auto qos = Reliable(dds::DATAREADER_QOS_DEFAULT, dds::VOLATILE_DURABILITY_QOS, kFrameDepth);
   qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
 
 dds::DataWriterQos StatusWriterQos() {
-  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  return qos;
+  return Reliable(dds::DATAWRITER_QOS_DEFAULT, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1);
 }
 
 dds::DataReaderQos StatusReaderQos() {
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  return qos;
+  return Reliable(dds::DATAREADER_QOS_DEFAULT, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1);
 }
 
 }  // namespace gazed
