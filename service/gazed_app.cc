@@ -42,15 +42,18 @@ GazedApp::GazedApp(const Config& config) {
 GazedApp::~GazedApp() { Shutdown(); }
 
 void GazedApp::Shutdown() {
-  if (grpc_server_ != nullptr) {
-    grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(500));
-    grpc_server_.reset();
-  }
-  if (frame_loop_ != nullptr) frame_loop_->Stop();
+  if (grpc_server_ == nullptr) return;  // already shut down
+  // Calls in flight get this long to finish; an idle client connection also holds the
+  // server until the deadline, so it bounds every shutdown.
+  grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
+  grpc_server_.reset();
+  GAZED_LOG(Debug) << "gRPC stopped";
   frame_loop_.reset();
+  GAZED_LOG(Debug) << "frame loop stopped";
   heartbeat_.reset();
   frame_publisher_.reset();
   dds_.reset();
+  GAZED_LOG(Debug) << "left the DDS domain";
 }
 
 }  // namespace gazed
