@@ -1,8 +1,25 @@
-# gazed_robot_sim: Simbody world, controllers, off-screen cameras, ground truth (thesis ch. 2).
-# No sources yet: an interface target that carries the module's dependencies, so code
-# and tests link against it from the start. It becomes a static library with its first .cc.
-add_library(gazed_robot_sim INTERFACE)
-target_link_libraries(gazed_robot_sim INTERFACE ${Simbody_LIBRARIES} Eigen3::Eigen)
-target_include_directories(gazed_robot_sim INTERFACE ${Simbody_INCLUDE_DIR})
+# gazed_robot_sim: the simulated robot (thesis ch. 2): Simbody world with the head, two
+# series-elastic arms, the table and its objects, plus scene files.
 # Simbody 3.7 headers do not compile as C++20 (ambiguous reversed operator== on its index
-# types): robot_sim's sources build as C++17 and keep Simbody out of their public headers.
+# types): these sources build as C++17, and the public headers keep Simbody out.
+add_library(gazed_robot_sim STATIC
+  arm_reach.cc
+  joint_servo.cc
+  robot_model.cc
+  scene.cc
+  scripted_poke.cc
+  sea_joint.cc
+  sim_bodies.cc
+  sim_world.cc)
+set_target_properties(gazed_robot_sim PROPERTIES CXX_STANDARD 17)
+gazed_warnings(gazed_robot_sim)
+# Simbody's own headers trip -Wextra and friends: include them as system headers.
+target_include_directories(gazed_robot_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_include_directories(gazed_robot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gazed_robot_sim PUBLIC Eigen3::Eigen PRIVATE ${Simbody_LIBRARIES} nlohmann_json::nlohmann_json)
+target_compile_definitions(gazed_robot_sim PUBLIC
+  GAZED_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()

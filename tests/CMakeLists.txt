@@ -19,8 +19,9 @@ endfunction()
 
 gazed_test(toolchain_test SOURCES toolchain_test.cc
   LIBS gazed_tracking gazed_headpose)
-gazed_test(simbody_toolchain_test SOURCES simbody_toolchain_test.cc LIBS gazed_robot_sim)
+gazed_test(simbody_toolchain_test SOURCES simbody_toolchain_test.cc LIBS ${Simbody_LIBRARIES})
 set_target_properties(simbody_toolchain_test PROPERTIES CXX_STANDARD 17)
+target_include_directories(simbody_toolchain_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 
 gazed_test(service_unit_test
   SOURCES service/config_test.cc service/command_line_test.cc service/rate_meter_test.cc
@@ -63,3 +64,11 @@ if(GAZED_NETNS_TESTS)
     $<TARGET_FILE:gazed> $<TARGET_FILE:gazectl>)
   set_tests_properties(TwoHostsTest PROPERTIES RESOURCE_LOCK dds)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim/CMakeLists.txt)
+  add_subdirectory(robot_sim)
+endif()
+
+gazed_test(robot_sim_test
+  SOURCES robot_sim/sim_world_test.cc
+  LIBS gazed_robot_sim)

@@ -1,0 +1,73 @@
+#include "robot_model.h"
+
+#include <cmath>
+
+namespace gazed::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+// PD gains come from each joint's inertia for the bandwidth it should have.
+JointServo::Params Servo(double limit_deg, double velocity_deg_s, double torque_nm, double inertia,
+                         double bandwidth_hz) {
+  const double omega = 2 * M_PI * bandwidth_hz;
+  return {-limit_deg * kDeg, limit_deg * kDeg, velocity_deg_s * kDeg, torque_nm,
+          inertia * omega * omega, 2 * 0.9 * inertia * omega};
+}
+
+SeaJoint::Params Sea(double min_deg, double max_deg, double stiffness, double torque_nm, double kp,
+                     double kd) {
+  SeaJoint::Params params;
+  params.min_rad = min_deg * kDeg;
+  params.max_rad = max_deg * kDeg;
+  params.spring_nm_per_rad = stiffness;
+  params.max_torque_nm = torque_nm;
+  params.kp = kp;
+  params.kd = kd;
+  return params;
+}
+
+}  // namespace
+
+const char* HeadJointName(HeadJoint joint) {
+  static constexpr const char* kNames[] = {"neck_pan", "neck_tilt", "head_tilt", "head_roll",
+                                           "eye_tilt", "left_eye_pan", "right_eye_pan"};
+  return kNames[static_cast<int>(joint)];
+}
+
+const char* ArmJointName(ArmJoint joint) {
+  static constexpr const char* kNames[] = {"shoulder_pitch", "shoulder_roll", "elbow_yaw",
+                                           "elbow_pitch", "wrist_yaw", "wrist_pitch"};
+  return kNames[static_cast<int>(joint)];
+}
+
+const char* ArmName(Arm arm) { return arm == Arm::kLeft ? "left" : "right"; }
+
+const JointServo::Params& HeadJointParams(HeadJoint joint) {
+  // limit, speed, torque, inertia about the axis (kg m^2, from the bodies it moves), bandwidth
+  static const JointServo::Params kParams[] = {
+      Servo(90, 120, 12, 0.045, 4),     // neck pan: the whole head
+      Servo(40, 100, 15, 0.060, 4),     // neck tilt
+      Servo(30, 150, 8, 0.030, 6),      // head tilt
+      Servo(25, 150, 8, 0.020, 6),      // head roll
+      Servo(40, 600, 0.5, 6e-5, 18),    // eye tilt: both eyes
+      Servo(45, 900, 0.3, 2.5e-5, 20),  // left eye pan
+      Servo(45, 900, 0.3, 2.5e-5, 20),  // right eye pan
+  };
+  return kParams[static_cast<int>(joint)];
+}
+
+const SeaJoint::Params& ArmJointParams(ArmJoint joint) {
+  // min, max, spring stiffness, torque limit, outer-loop kp, kd
+  static const SeaJoint::Params kParams[] = {
+      Sea(-60, 150, 80, 20, 60, 6),   // shoulder pitch: positive raises the arm forward
+      Sea(-30, 90, 80, 20, 60, 6),    // shoulder roll: positive swings it out sideways
+      Sea(-90, 90, 40, 8, 25, 2),     // elbow yaw: twist of the upper arm
+      Sea(-5, 140, 50, 12, 35, 3),    // elbow pitch: positive bends forward
+      Sea(-90, 90, 20, 4, 10, 0.8),   // wrist yaw: twist of the forearm
+      Sea(-90, 90, 20, 4, 10, 0.8),   // wrist pitch: the flipper
+  };
+  return kParams[static_cast<int>(joint)];
+}
+
+}  // namespace gazed::sim

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace gazed::sim {
+
+/// A scene description error, naming the file and the field to fix.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The four object kinds of thesis figure 7-1, by how they roll.
+enum class ObjectKind {
+  kCube,    ///< does not roll: slides
+  kCar,     ///< rolls along its long axis (x of the object frame) on four wheels
+  kBottle,  ///< lies on its side (axis = x of the object frame), rolls across that axis
+  kBall,    ///< rolls any way
+};
+
+/// One object on the table. World frame: z up, x forward from the robot, metres.
+struct ObjectSpec {
+  std::string id;                          ///< unique, e.g. "car"; names it in ground truth
+  ObjectKind kind = ObjectKind::kCube;
+  Eigen::Vector3d size{0.06, 0.06, 0.06};  ///< cube: edges; car: length, width, height;
+                                           ///< bottle: length, diameter, -; ball: diameter
+  double mass_kg = 0.2;
+  Eigen::Vector2d position_xy{0.5, 0.0};   ///< on the table top, world x, y
+  double yaw_rad = 0;                      ///< rotation about world z
+  Eigen::Vector3f rgb{0.8f, 0.2f, 0.2f};   ///< colour, 0..1 each
+  std::string texture;                     ///< optional image file, relative to the scene
+};
+
+/// The table the robot sits at. Its top is a plane of contact; its extent is for drawing.
+struct TableSpec {
+  double height_m = 0.75;                  ///< top above the floor
+  Eigen::Vector2d x_range{0.25, 1.05};     ///< world x of the near and far edges
+  double half_width_m = 0.6;               ///< world y extent either side of 0
+  Eigen::Vector3f rgb{0.55f, 0.40f, 0.25f};
+  std::string texture;
+};
+
+/// Everything a scene file holds.
+struct SceneSpec {
+  TableSpec table;
+  std::vector<ObjectSpec> objects;
+  double friction = 0.5;                   ///< table-object friction coefficient
+  std::string directory;                   ///< where relative texture paths are resolved
+};
+
+/// Parses a scene from JSON text (format: robot_sim/scenes/README.md).
+/// `origin` names the text in errors. @throws SceneError.
+SceneSpec ParseScene(const std::string& json_text, const std::string& origin);
+
+/// Reads and parses a scene file. @throws SceneError if unreadable or invalid.
+SceneSpec LoadScene(const std::string& path);
+
+const char* ObjectKindName(ObjectKind kind);
+
+}  // namespace gazed::sim

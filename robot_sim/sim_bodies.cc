@@ -1,0 +1,191 @@
+// Building the Simbody world: table, objects, head and arms.
+#include <cmath>
+
+#include "sim_world_impl.h"
+
+namespace gazed::sim {
+namespace {
+
+using SimTK::MassProperties;
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::UnitVec3;
+using SimTK::Vec3;
+
+// Compliant contact: plane-strain modulus (Pa) and Hunt-Crossley dissipation (s/m).
+SimTK::ContactMaterial Material(double friction) {
+  return SimTK::ContactMaterial(2e6, 0.5, friction, 0.8 * friction, 0.0);
+}
+
+// A revolute mobilizer whose axis is `axis` (in the parent frame) at `location`.
+SimTK::MobilizedBody::Pin Revolute(SimTK::MobilizedBody& parent, const Vec3& location,
+                                   const Vec3& axis, const SimTK::Body& body) {
+  const Rotation R_ParentJoint(UnitVec3(axis), SimTK::ZAxis);
+  return SimTK::MobilizedBody::Pin(parent, Transform(R_ParentJoint, location), body,
+                                   Transform(R_ParentJoint, Vec3(0)));
+}
+
+SimTK::Body::Rigid BoxBody(double mass, const Vec3& half) {
+  return SimTK::Body::Rigid(MassProperties(mass, Vec3(0), mass * SimTK::UnitInertia::brick(half)));
+}
+
+// Mass properties of a body whose mass centre is at `com` (body frame), with `central`
+// the unit inertia about the mass centre.
+MassProperties OffsetMass(double mass, const Vec3& com, const SimTK::UnitInertia& central) {
+  return MassProperties(mass, com, (mass * central).shiftFromMassCenter(-com, mass));
+}
+
+}  // namespace
+
+void SimWorld::Impl::AddTable() {
+  // The table top is a contact plane (Simbody's half-space is x > 0: turn x down).
+  const Transform X_GroundTop(Rotation(M_PI / 2, SimTK::YAxis), Vec3(0, 0, scene.table.height_m));
+  // The plane is infinite, so the arms, which hang below it beside the table, share a
+  // clique with it: they strike objects but pass through the table.
+  SimTK::ContactSurface top(SimTK::ContactGeometry::HalfSpace(), Material(scene.friction));
+  for (SimTK::ContactCliqueId clique : arm_cliques) top.joinClique(clique);
+  matter.Ground().updBody().addContactSurface(X_GroundTop, top);
+}
+
+void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
+  const double table = scene.table.height_m, mass = spec.mass_kg;
+  const Vec3 size(spec.size.x(), spec.size.y(), spec.size.z());
+  const SimTK::ContactCliqueId clique = SimTK::ContactSurface::createNewContactClique();
+  auto surface = [&](const SimTK::ContactGeometry& geometry) {
+    // Meshes touch through an elastic foundation layer of this thickness, m.
+    const double thickness = SimTK::ContactGeometry::TriangleMesh::isInstance(geometry) ? 0.005 : 1;
+    SimTK::ContactSurface contact_surface(geometry, Material(scene.friction), thickness);
+    contact_surface.joinClique(clique);  // an object's own parts never collide
+    return contact_surface;
+  };
+  double rest_height = size[2] / 2;
+  SimTK::Body::Rigid body;
+  switch (spec.kind) {
+    case ObjectKind::kCube: {
+      body = BoxBody(mass, size / 2);
+      body.addContactSurface(Transform(), surface(SimTK::ContactGeometry::TriangleMesh(
+                                             SimTK::PolygonalMesh::createBrickMesh(size / 2, 1))));
+      break;
+    }
+    case ObjectKind::kBall: {
+      const double radius = size[0] / 2;
+      body = SimTK::Body::Rigid(MassProperties(mass, Vec3(0), mass * SimTK::UnitInertia::sphere(radius)));
+      body.addContactSurface(Transform(), surface(SimTK::ContactGeometry::Sphere(radius)));
+      rest_height = radius;
+      break;
+    }
+    case ObjectKind::kBottle: {
+      // A row of spheres along x rolls like a cylinder across its axis and cannot roll along it.
+      const double radius = size[1] / 2, half_length = size[0] / 2 - radius;
+      body = SimTK::Body::Rigid(MassProperties(
+          mass, Vec3(0), mass * SimTK::UnitInertia::cylinderAlongX(radius, size[0] / 2)));
+      const int count = std::max(2, static_cast<int>(std::ceil(2 * half_length / radius)) + 1);
+      for (int i = 0; i < count; ++i) {
+        const double x = -half_length + 2 * half_length * i / (count - 1);
+        body.addContactSurface(Transform(Vec3(x, 0, 0)), surface(SimTK::ContactGeometry::Sphere(radius)));
+      }
+      rest_height = radius;
+      break;
+    }
+    case ObjectKind::kCar: {
+      // Chassis from wheel-centre height to the roof; four wheels on axles along y.
+      const double wheel = 0.3 * size[2], chassis_mass = 0.8 * mass;
+      const Vec3 half(size[0] / 2, size[1] / 2, (size[2] - wheel) / 2);
+      const Vec3 chassis_centre(0, 0, wheel + half[2] - size[2] / 2);
+      body = SimTK::Body::Rigid(OffsetMass(chassis_mass, chassis_centre, SimTK::UnitInertia::brick(half)));
+      body.addContactSurface(Transform(chassis_centre),
+                             surface(SimTK::ContactGeometry::TriangleMesh(
+                                 SimTK::PolygonalMesh::createBrickMesh(half, 1))));
+      const SimTK::Transform X_GroundCar(Rotation(spec.yaw_rad, SimTK::ZAxis),
+                                         Vec3(spec.position_xy.x(), spec.position_xy.y(), table + size[2] / 2));
+      SimTK::MobilizedBody::Free chassis(matter.Ground(), X_GroundCar, body, Transform());
+      const double wheel_mass = 0.05 * mass;
+      for (double x : {-0.32 * size[0], 0.32 * size[0]}) {
+        for (double y : {-(half[1] - wheel / 2), half[1] - wheel / 2}) {
+          SimTK::Body::Rigid wheel_body(MassProperties(wheel_mass, Vec3(0), wheel_mass * SimTK::UnitInertia::sphere(wheel)));
+          // Rubber tyres: they grip sideways, so the car rolls rather than skids.
+          SimTK::ContactSurface tyre(SimTK::ContactGeometry::Sphere(wheel), Material(1.2));
+          tyre.joinClique(clique);
+          wheel_body.addContactSurface(Transform(), tyre);
+          SimTK::MobilizedBody axle = Revolute(chassis, Vec3(x, y, wheel - size[2] / 2), Vec3(0, 1, 0), wheel_body);
+          SimTK::Force::MobilityLinearDamper(forces, axle, SimTK::MobilizerUIndex(0), 1e-4);
+        }
+      }
+      objects.push_back({spec, chassis});
+      return;
+    }
+  }
+  const Transform X_GroundObject(Rotation(spec.yaw_rad, SimTK::ZAxis),
+                                 Vec3(spec.position_xy.x(), spec.position_xy.y(), table + rest_height));
+  SimTK::MobilizedBody::Free free_body(matter.Ground(), X_GroundObject, body, Transform());
+  // Rolling resistance: a little damping on the object's spin.
+  for (int u = 0; u < 3; ++u) {
+    SimTK::Force::MobilityLinearDamper(forces, free_body, SimTK::MobilizerUIndex(u), 1e-3);
+  }
+  objects.push_back({spec, free_body});
+}
+
+void SimWorld::Impl::AddHead() {
+  using G = RobotGeometry;
+  const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
+  auto add = [&](SimTK::MobilizedBody& parent, const Vec3& at, const Vec3& axis, double mass,
+                 const Vec3& half, HeadJoint joint) {
+    SimTK::MobilizedBody::Pin pin = Revolute(parent, at, axis, BoxBody(mass, half));
+    const JointServo::Params& params = HeadJointParams(joint);
+    // Hard stops just past the servo limits, where a real head has its end stops.
+    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 200 * params.kp,
+                                     0.5, params.min_rad - 0.02, params.max_rad + 0.02);
+    head.push_back({pin, JointServo(params)});
+    return pin;
+  };
+  SimTK::MobilizedBody ground = matter.Ground();
+  // Neck tilt positive looks down: about +y in a z-up, x-forward frame.
+  SimTK::MobilizedBody neck_pan = add(ground, Vec3(0, 0, G::kNeckBaseHeight), kZ, 1.5, Vec3(0.05, 0.05, 0.03), HeadJoint::kNeckPan);
+  SimTK::MobilizedBody neck_tilt = add(neck_pan, Vec3(0, 0, 0.04), kY, 1.5, Vec3(0.04, 0.05, 0.05), HeadJoint::kNeckTilt);
+  SimTK::MobilizedBody head_tilt = add(neck_tilt, Vec3(0, 0, 0.10), kY, 1.0, Vec3(0.05, 0.06, 0.03), HeadJoint::kHeadTilt);
+  head_body = add(head_tilt, Vec3(0, 0, 0.03), kX, 2.0, Vec3(0.08, 0.09, 0.07), HeadJoint::kHeadRoll);
+  SimTK::MobilizedBody eye_tilt = add(head_body, Vec3(0.09, 0, 0.04), kY, 0.04, Vec3(0.01, 0.05, 0.01), HeadJoint::kEyeTilt);
+  for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+    const double y = (eye == Eye::kLeft ? 0.5 : -0.5) * G::kEyeSeparation;
+    eyes[static_cast<int>(eye)] = add(eye_tilt, Vec3(0.01, y, 0), kZ, 0.05, Vec3(0.02, 0.015, 0.015),
+                                      eye == Eye::kLeft ? HeadJoint::kLeftEyePan : HeadJoint::kRightEyePan);
+  }
+}
+
+void SimWorld::Impl::AddArm(Arm arm) {
+  using G = RobotGeometry;
+  const double side = arm == Arm::kLeft ? 1 : -1;
+  const Vec3 kY(0, -1, 0), kZ(0, 0, 1);  // pitch about -y: positive swings forward
+  const SimTK::ContactCliqueId clique = arm_cliques[static_cast<int>(arm)];
+  std::vector<ArmActuator>& joints = arms[static_cast<int>(arm)];
+  SimTK::MobilizedBody parent = matter.Ground();
+  struct Link { Vec3 at; Vec3 axis; double mass, length; int spheres; double radius; };
+  const Link links[] = {
+      {Vec3(0, side * G::kShoulderOffset, G::kShoulderHeight), kY, 0.5, 0.0, 0, 0},
+      {Vec3(0), Vec3(side, 0, 0), 1.2, G::kUpperArm, 0, 0},
+      {Vec3(0, 0, -G::kUpperArm), kZ, 0.3, 0.0, 0, 0},
+      {Vec3(0), kY, 0.8, G::kForearm, 3, 0.03},
+      {Vec3(0, 0, -G::kForearm), kZ, 0.2, 0.0, 0, 0},
+      {Vec3(0), kY, 0.3, G::kFlipper, 4, 0.025},
+  };
+  for (int j = 0; j < kArmJointCount; ++j) {
+    const Link& link = links[j];
+    const double length = std::max(link.length, 0.04);
+    SimTK::Body::Rigid body(OffsetMass(link.mass, Vec3(0, 0, -length / 2),
+                                       SimTK::UnitInertia::cylinderAlongZ(0.03, length / 2)));
+    for (int s = 0; s < link.spheres; ++s) {
+      SimTK::ContactSurface sphere(SimTK::ContactGeometry::Sphere(link.radius), Material(0.6));
+      sphere.joinClique(clique);  // links of one arm never collide with each other
+      body.addContactSurface(Transform(Vec3(0, 0, -link.length * (s + 1) / link.spheres)), sphere);
+    }
+    const SeaJoint::Params& params = ArmJointParams(static_cast<ArmJoint>(j));
+    SimTK::MobilizedBody::Pin pin = Revolute(parent, link.at, link.axis, body);
+    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 50 * params.kp, 0.5,
+                                     params.min_rad - 0.02, params.max_rad + 0.02);
+    joints.push_back({pin, SeaJoint(params)});
+    parent = pin;
+  }
+  flippers[static_cast<int>(arm)] = parent;
+}
+
+}  // namespace gazed::sim

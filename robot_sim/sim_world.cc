@@ -1,0 +1,176 @@
+#include <cmath>
+#include <sstream>
+
+#include "sim_world_impl.h"
+
+namespace gazed::sim {
+namespace {
+
+constexpr double kInitialNeckTilt = 0.5;  // rad, looking down at the table
+
+Eigen::Isometry3d ToEigen(const SimTK::Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = X.R().asMat33()(r, c);
+    out.translation()[r] = X.p()[r];
+  }
+  return out;
+}
+
+Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// Checks a command value against [min, max]; the message names the joint, value and range.
+void CheckCommand(const std::string& what, double value, double min, double max, const char* unit) {
+  if (std::isfinite(value) && value >= min && value <= max) return;
+  std::ostringstream message;
+  message << what << ": " << value << " " << unit << " is outside [" << min << ", " << max << "] "
+          << unit << "; nothing was changed";
+  throw RobotCommandError(message.str());
+}
+
+}  // namespace
+
+SimWorld::Impl::Impl(const SceneSpec& scene_spec, const SimOptions& sim_options)
+    : scene(scene_spec), options(sim_options) {
+  contact.setTransitionVelocity(1e-3);
+  AddTable();
+  for (const ObjectSpec& object : scene.objects) AddObject(object);
+  AddHead();
+  AddArm(Arm::kLeft);
+  AddArm(Arm::kRight);
+  initial_state = system.realizeTopology();
+  head[static_cast<int>(HeadJoint::kNeckTilt)].body.setOneQ(initial_state, 0, kInitialNeckTilt);
+  system.realizeModel(initial_state);
+  system.realize(initial_state, SimTK::Stage::Position);
+  integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  integrator->setAccuracy(options.accuracy);
+  integrator->setAllowInterpolation(false);
+}
+
+void SimWorld::Impl::Control(SimTK::State& s) {
+  system.realize(s, SimTK::Stage::Velocity);
+  SimTK::Vector gravity_forces;
+  matter.multiplyBySystemJacobianTranspose(s, gravity.getBodyForces(s), gravity_forces);
+  const double dt = options.physics_step_s;
+  for (HeadActuator& joint : head) {
+    const double g = gravity_forces[joint.body.getFirstUIndex(s)];
+    joint.torque = joint.servo.Step(dt, joint.body.getOneQ(s, 0), joint.body.getOneU(s, 0), g);
+    actuation.setOneMobilityForce(s, joint.body, SimTK::MobilizerUIndex(0), joint.torque);
+  }
+  for (auto& arm : arms) {
+    for (ArmActuator& joint : arm) {
+      const double g = gravity_forces[joint.body.getFirstUIndex(s)];
+      joint.torque = joint.sea.Step(dt, joint.body.getOneQ(s, 0), joint.body.getOneU(s, 0), g);
+      actuation.setOneMobilityForce(s, joint.body, SimTK::MobilizerUIndex(0), joint.torque);
+    }
+  }
+}
+
+SimWorld::SimWorld(const SceneSpec& scene, const SimOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {
+  Reset();
+}
+
+SimWorld::~SimWorld() = default;
+
+void SimWorld::Reset() {
+  impl_->integrator->initialize(impl_->initial_state);
+  const SimTK::State& s = impl_->state();
+  for (HeadActuator& joint : impl_->head) joint.servo.Reset(joint.body.getOneQ(s, 0));
+  for (auto& arm : impl_->arms) {
+    for (ArmActuator& joint : arm) joint.sea.Reset(joint.body.getOneQ(s, 0));
+  }
+}
+
+void SimWorld::Step(int steps) {
+  SimTK::Integrator& integrator = *impl_->integrator;
+  for (int i = 0; i < steps; ++i) {
+    impl_->Control(integrator.updAdvancedState());
+    integrator.reinitialize(SimTK::Stage::Dynamics, false);  // torques changed
+    const double until = integrator.getTime() + impl_->options.physics_step_s;
+    while (integrator.getTime() < until - 1e-12) integrator.stepTo(until);
+  }
+}
+
+double SimWorld::time_s() const { return impl_->state().getTime(); }
+
+void SimWorld::SetHeadPosition(HeadJoint joint, double q_rad) {
+  HeadActuator& actuator = impl_->head[static_cast<int>(joint)];
+  const auto& p = actuator.servo.params();
+  CheckCommand(std::string("head ") + HeadJointName(joint) + " position", q_rad, p.min_rad, p.max_rad, "rad");
+  actuator.servo.SetPositionTarget(q_rad);
+}
+
+void SimWorld::SetHeadVelocity(HeadJoint joint, double v_rad_s) {
+  HeadActuator& actuator = impl_->head[static_cast<int>(joint)];
+  const double limit = actuator.servo.params().max_velocity_rad_s;
+  CheckCommand(std::string("head ") + HeadJointName(joint) + " velocity", v_rad_s, -limit, limit, "rad/s");
+  actuator.servo.SetVelocityTarget(v_rad_s);
+}
+
+HeadJointState SimWorld::head_joint(HeadJoint joint) const {
+  const HeadActuator& actuator = impl_->head[static_cast<int>(joint)];
+  const SimTK::State& s = impl_->state();
+  return {actuator.body.getOneQ(s, 0), actuator.body.getOneU(s, 0), actuator.torque,
+          actuator.servo.setpoint()};
+}
+
+Eigen::Vector3d SimWorld::gyro_rad_s() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system.realize(s, SimTK::Stage::Velocity);
+  const SimTK::MobilizedBody& head = impl_->head_body;
+  return ToEigen(~head.getBodyRotation(s) * head.getBodyAngularVelocity(s));
+}
+
+void SimWorld::SetArmPosition(Arm arm, ArmJoint joint, double q_rad) {
+  ArmActuator& actuator = impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)];
+  const auto& p = actuator.sea.params();
+  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " position", q_rad,
+               p.min_rad, p.max_rad, "rad");
+  actuator.sea.SetPositionTarget(q_rad);
+}
+
+void SimWorld::SetArmTorque(Arm arm, ArmJoint joint, double torque_nm) {
+  ArmActuator& actuator = impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)];
+  const double limit = actuator.sea.params().max_torque_nm;
+  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " torque", torque_nm,
+               -limit, limit, "N m");
+  actuator.sea.SetTorqueTarget(torque_nm);
+}
+
+ArmJointState SimWorld::arm_joint(Arm arm, ArmJoint joint) const {
+  const ArmActuator& actuator = impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)];
+  const SimTK::State& s = impl_->state();
+  return {actuator.body.getOneQ(s, 0), actuator.body.getOneU(s, 0), actuator.sea.motor_angle(),
+          actuator.sea.deflection(), actuator.torque, actuator.sea.desired_torque()};
+}
+
+Eigen::Vector3d SimWorld::hand_position(Arm arm) const {
+  const SimTK::State& s = impl_->state();
+  impl_->system.realize(s, SimTK::Stage::Position);
+  return ToEigen(impl_->flippers[static_cast<int>(arm)].findStationLocationInGround(s, kFlipperTip));
+}
+
+Eigen::Isometry3d SimWorld::X_WorldEye(Eye eye) const {
+  const SimTK::State& s = impl_->state();
+  impl_->system.realize(s, SimTK::Stage::Position);
+  // Eye body: x along the gaze, y left, z up. Optical frame: z along the gaze, x right, y down.
+  const SimTK::Rotation R_EyeOptical(SimTK::Mat33(0, 0, 1, -1, 0, 0, 0, -1, 0), true);
+  return ToEigen(impl_->eyes[static_cast<int>(eye)].getBodyTransform(s) *
+                 SimTK::Transform(R_EyeOptical, SimTK::Vec3(0)));
+}
+
+std::vector<ObjectTruth> SimWorld::objects() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system.realize(s, SimTK::Stage::Velocity);
+  std::vector<ObjectTruth> truth;
+  for (const ObjectBody& object : impl_->objects) {
+    truth.push_back({object.spec.id, object.spec.kind, ToEigen(object.body.getBodyTransform(s)),
+                     ToEigen(object.body.getBodyOriginVelocity(s))});
+  }
+  return truth;
+}
+
+const SceneSpec& SimWorld::scene() const { return impl_->scene; }
+
+}  // namespace gazed::sim

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robot_model.h"
+#include "scene.h"
+
+namespace gazed::sim {
+
+/// A command the robot refuses (NaN, out of range, unknown id), with the value, the range
+/// and the joint it concerned. Nothing was changed.
+class RobotCommandError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// How the world is stepped.
+struct SimOptions {
+  double physics_step_s = 0.001;  ///< control and stepping period (1 kHz)
+  double accuracy = 1e-3;         ///< integrator relative accuracy
+};
+
+/// Measured state of a head joint.
+struct HeadJointState {
+  double q_rad = 0, qdot_rad_s = 0, torque_nm = 0, setpoint_rad = 0;
+};
+
+/// Measured state of an arm joint's series-elastic actuator.
+struct ArmJointState {
+  double q_rad = 0, qdot_rad_s = 0;
+  double motor_rad = 0, deflection_rad = 0;  ///< the spring: motor minus joint angle
+  double torque_nm = 0;                      ///< applied through the spring
+  double desired_torque_nm = 0;              ///< asked of the inner loop
+};
+
+/// Where an object really is. Simulator truth: for tests and scoring only, never for
+/// perception.
+struct ObjectTruth {
+  std::string id;
+  ObjectKind kind;
+  Eigen::Isometry3d X_WorldObject;  ///< object frame: x = long axis (car, bottle)
+  Eigen::Vector3d velocity_W;       ///< m/s of the object origin
+};
+
+/// The simulated robot at its table: a Simbody world with the 7-joint head, two 6-joint
+/// series-elastic arms, the table and the scene's objects in compliant contact. Time only
+/// moves in Step(); the world is deterministic for a given scene and command sequence.
+/// Not thread-safe: one thread owns it.
+class SimWorld {
+ public:
+  /// @throws SceneError if the scene cannot be built.
+  SimWorld(const SceneSpec& scene, const SimOptions& options = {});
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  /// Advances `steps` physics steps of options.physics_step_s (controllers run each step).
+  void Step(int steps = 1);
+  /// Simulation time, s since the start or the last Reset().
+  double time_s() const;
+  /// Back to the scene's initial state at t = 0, controllers holding the start pose.
+  void Reset();
+
+  /// Head: position or velocity control. @throws RobotCommandError for NaN or a value
+  /// outside the joint's limits.
+  void SetHeadPosition(HeadJoint joint, double q_rad);
+  void SetHeadVelocity(HeadJoint joint, double v_rad_s);
+  HeadJointState head_joint(HeadJoint joint) const;
+  /// The 3-axis gyro on the head: angular velocity of the head in its own frame, rad/s.
+  Eigen::Vector3d gyro_rad_s() const;
+
+  /// Arms: joint angle (outer loop) or joint torque (inner loop only).
+  /// @throws RobotCommandError for NaN or a value outside the limits.
+  void SetArmPosition(Arm arm, ArmJoint joint, double q_rad);
+  void SetArmTorque(Arm arm, ArmJoint joint, double torque_nm);
+  ArmJointState arm_joint(Arm arm, ArmJoint joint) const;
+  /// Tip of the flipper in the world frame, from the arm's own kinematics.
+  Eigen::Vector3d hand_position(Arm arm) const;
+  /// Arm angles that put the flipper tip at `target_W` (damped least squares from the
+  /// current angles, within the limits); the best reachable if it is out of reach.
+  std::array<double, kArmJointCount> SolveArmReach(Arm arm, const Eigen::Vector3d& target_W) const;
+
+  /// Camera optical frame of an eye in the world (x right, y down, z along the gaze).
+  Eigen::Isometry3d X_WorldEye(Eye eye) const;
+
+  /// Simulator truth about every object, in scene order.
+  std::vector<ObjectTruth> objects() const;
+
+  const SceneSpec& scene() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gazed::sim

@@ -1,0 +1,71 @@
+#pragma once
+// Private to robot_sim (includes Simbody, so C++17 only): the state behind SimWorld.
+
+#include <Simbody.h>
+
+#include <array>
+#include <vector>
+
+#include "sim_world.h"
+
+namespace gazed::sim {
+
+/// A head joint: its mobilizer and servo.
+struct HeadActuator {
+  SimTK::MobilizedBody body;
+  JointServo servo;
+  double torque = 0;
+};
+
+/// An arm joint: its mobilizer and series-elastic actuator.
+struct ArmActuator {
+  SimTK::MobilizedBody body;
+  SeaJoint sea;
+  double torque = 0;
+};
+
+struct ObjectBody {
+  ObjectSpec spec;
+  SimTK::MobilizedBody body;
+};
+
+struct SimWorld::Impl {
+  SceneSpec scene;
+  SimOptions options;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::ContactTrackerSubsystem tracker{system};
+  SimTK::CompliantContactSubsystem contact{system, tracker};
+  SimTK::Force::Gravity gravity{forces, matter, -SimTK::ZAxis, 9.81};
+  SimTK::Force::DiscreteForces actuation{forces, matter};
+
+  std::vector<HeadActuator> head;                     // indexed by HeadJoint
+  std::array<std::vector<ArmActuator>, 2> arms;       // indexed by Arm, then ArmJoint
+  std::array<SimTK::MobilizedBody, 2> eyes;           // camera bodies, by Eye
+  std::array<SimTK::MobilizedBody, 2> flippers;       // last arm link, by Arm
+  SimTK::MobilizedBody head_body;                     // carries the gyro
+  std::vector<ObjectBody> objects;
+  std::array<SimTK::ContactCliqueId, 2> arm_cliques{SimTK::ContactSurface::createNewContactClique(),
+                                                    SimTK::ContactSurface::createNewContactClique()};
+
+  SimTK::State initial_state;
+  std::unique_ptr<SimTK::Integrator> integrator;
+
+  Impl(const SceneSpec& scene_spec, const SimOptions& sim_options);
+
+  /// Builders (sim_bodies.cc).
+  void AddTable();
+  void AddObject(const ObjectSpec& spec);
+  void AddHead();
+  void AddArm(Arm arm);
+
+  /// Runs every controller for one period on `state` and stores the torques in it.
+  void Control(SimTK::State& state);
+  const SimTK::State& state() const { return integrator->getState(); }
+};
+
+/// Flipper tip in the flipper's body frame.
+inline const SimTK::Vec3 kFlipperTip(0, 0, -RobotGeometry::kFlipper);
+
+}  // namespace gazed::sim

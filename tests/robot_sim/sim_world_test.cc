@@ -1,0 +1,80 @@
+#include "robot_sim/sim_world.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "robot_sim/scene.h"
+#include "robot_sim/scripted_poke.h"
+
+namespace gazed::sim {
+namespace {
+
+SceneSpec FourObjects() { return LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"); }
+
+const ObjectTruth& Find(const std::vector<ObjectTruth>& objects, const std::string& id) {
+  for (const auto& object : objects) {
+    if (object.id == id) return object;
+  }
+  throw std::runtime_error("no object " + id);
+}
+
+TEST(SimWorldTest, ObjectsRestOnTheTable) {
+  SimWorld world(FourObjects());
+  world.Step(500);
+  EXPECT_NEAR(world.time_s(), 0.5, 1e-9);
+  const auto objects = world.objects();
+  for (const ObjectSpec& spec : world.scene().objects) {
+    const ObjectTruth& object = Find(objects, spec.id);
+    EXPECT_NEAR(object.X_WorldObject.translation().x(), spec.position_xy.x(), 0.005) << object.id;
+    EXPECT_NEAR(object.X_WorldObject.translation().y(), spec.position_xy.y(), 0.005) << object.id;
+    EXPECT_LT(object.velocity_W.norm(), 0.01) << object.id;
+    EXPECT_GT(object.X_WorldObject.translation().z(), world.scene().table.height_m) << object.id;
+  }
+}
+
+}  // namespace
+}  // namespace gazed::sim
+
+namespace gazed::sim {
+namespace {
+
+SceneSpec OneObject(const std::string& kind, double yaw_deg) {
+  return ParseScene(R"({"objects": [{"id": "it", "kind": ")" + kind +
+                        R"(", "position": [0.45, 0.15], "yaw_deg": )" + std::to_string(yaw_deg) + "}]}",
+                    "test scene");
+}
+
+// A side-tap at 30 degrees to the object's long axis, so how it moves says how it rolls:
+// the car must turn the push into rolling along its axis, the bottle across its own.
+PokeOutcome PokeAtAnAngle(const std::string& kind) {
+  SimWorld world(OneObject(kind, 0));
+  world.Step(200);
+  return ScriptedPoke(world, Arm::kLeft, "it", -M_PI / 6);
+}
+
+TEST(SimWorldPokeTest, CubeStruckByTheArmMoves) {
+  const PokeOutcome poke = PokeAtAnAngle("cube");
+  EXPECT_GT(poke.displacement_W.norm(), 0.01) << poke.displacement_W.transpose();
+}
+
+TEST(SimWorldPokeTest, CarRollsAlongItsAxis) {
+  const PokeOutcome poke = PokeAtAnAngle("car");
+  EXPECT_GT(poke.path_along_m, 2 * poke.path_across_m) << poke.path_along_m << " " << poke.path_across_m;
+  EXPECT_GT(poke.path_along_m, 0.02);
+}
+
+TEST(SimWorldPokeTest, BottleRollsAcrossItsAxis) {
+  const PokeOutcome poke = PokeAtAnAngle("bottle");
+  EXPECT_GT(poke.path_across_m, 2 * poke.path_along_m) << poke.path_along_m << " " << poke.path_across_m;
+  EXPECT_GT(poke.path_across_m, 0.02);
+}
+
+TEST(SimWorldPokeTest, BallRollsBothWays) {
+  const PokeOutcome poke = PokeAtAnAngle("ball");
+  EXPECT_GT(poke.path_along_m, 0.02) << poke.path_along_m << " " << poke.path_across_m;
+  EXPECT_GT(poke.path_across_m, 0.02) << poke.path_along_m << " " << poke.path_across_m;
+}
+
+}  // namespace
+}  // namespace gazed::sim
