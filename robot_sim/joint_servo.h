@@ -3,14 +3,16 @@
 namespace gazed::sim {
 
 /// Position and velocity control of one head joint (thesis 2.1.2: the head's motors allow
-/// both). A setpoint moves toward the target no faster than the velocity limit and never
-/// leaves the joint limits; a PD law with a torque limit drives the joint to the setpoint.
+/// both). A setpoint moves toward the target on a trapezoidal profile (velocity and
+/// acceleration limits, so it stops without overshoot) and never leaves the joint limits;
+/// a PD law with a torque limit and gravity feed-forward drives the joint to the setpoint.
 /// Pure computation: the caller measures the joint and applies the torque.
 class JointServo {
  public:
   struct Params {
     double min_rad = -1, max_rad = 1;  ///< joint limits
     double max_velocity_rad_s = 1;     ///< setpoint speed limit, > 0
+    double max_acceleration_rad_s2 = 8;  ///< setpoint acceleration limit, > 0
     double max_torque_nm = 1;          ///< |torque| never exceeds this, > 0
     double kp = 1, kd = 0.1;           ///< N m / rad, N m s / rad
   };
@@ -36,7 +38,7 @@ class JointServo {
  private:
   Params params_;
   bool velocity_mode_ = false;
-  double target_ = 0, velocity_ = 0, setpoint_ = 0;
+  double target_ = 0, velocity_ = 0, setpoint_ = 0, setpoint_velocity_ = 0;
 };
 
 }  // namespace gazed::sim

@@ -11,8 +11,11 @@ constexpr double kDeg = M_PI / 180;
 JointServo::Params Servo(double limit_deg, double velocity_deg_s, double torque_nm, double inertia,
                          double bandwidth_hz) {
   const double omega = 2 * M_PI * bandwidth_hz;
-  return {-limit_deg * kDeg, limit_deg * kDeg, velocity_deg_s * kDeg, torque_nm,
-          inertia * omega * omega, 2 * 0.9 * inertia * omega};
+  // Full speed after two thirds of a bandwidth period (eyes ~35 ms, neck ~170 ms), so
+  // the PD loop can follow the profile without overshoot.
+  return {-limit_deg * kDeg, limit_deg * kDeg, velocity_deg_s * kDeg,
+          velocity_deg_s * kDeg * bandwidth_hz * 1.5, torque_nm, inertia * omega * omega,
+          2 * 0.9 * inertia * omega};
 }
 
 SeaJoint::Params Sea(double min_deg, double max_deg, double stiffness, double torque_nm, double kp,

@@ -70,5 +70,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim/CMakeLists.txt)
 endif()
 
 gazed_test(robot_sim_test
-  SOURCES robot_sim/sim_world_test.cc
+  SOURCES robot_sim/sim_world_test.cc robot_sim/robot_control_test.cc robot_sim/scene_test.cc
   LIBS gazed_robot_sim)
