@@ -35,7 +35,21 @@ MassProperties OffsetMass(double mass, const Vec3& com, const SimTK::UnitInertia
   return MassProperties(mass, com, (mass * central).shiftFromMassCenter(-com, mass));
 }
 
+Visual Shape(Visual::Shape shape, const Vec3& size, const Eigen::Vector3f& rgb, uint16_t id,
+             const std::string& texture = "") {
+  return Visual{shape, Eigen::Vector3d(size[0], size[1], size[2]), rgb, texture, id};
+}
+
+// Turns a visual's z (a cylinder's axis) onto the body's x or y.
+const Rotation kZToX(M_PI / 2, SimTK::YAxis), kZToY(-M_PI / 2, SimTK::XAxis);
+
 }  // namespace
+
+void SimWorld::Impl::AddVisual(const SimTK::MobilizedBody& body, const Transform& X_BodyVisual,
+                               const Visual& visual) {
+  visuals.push_back(visual);
+  visual_frames.emplace_back(body, X_BodyVisual);
+}
 
 void SimWorld::Impl::AddTable() {
   // The table top is a contact plane (Simbody's half-space is x > 0: turn x down).
@@ -45,6 +59,13 @@ void SimWorld::Impl::AddTable() {
   SimTK::ContactSurface top(SimTK::ContactGeometry::HalfSpace(), Material(scene.friction));
   for (SimTK::ContactCliqueId clique : arm_cliques) top.joinClique(clique);
   matter.Ground().updBody().addContactSurface(X_GroundTop, top);
+  const TableSpec& t = scene.table;
+  const double thickness = 0.04;
+  const std::string texture = t.texture.empty() ? "" : scene.directory + "/" + t.texture;
+  AddVisual(matter.Ground(),
+            Transform(Vec3((t.x_range[0] + t.x_range[1]) / 2, 0, t.height_m - thickness / 2)),
+            Shape(Visual::Shape::kBox, Vec3(t.x_range[1] - t.x_range[0], 2 * t.half_width_m, thickness),
+                  t.rgb, kTableTruthId, texture));
 }
 
 void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
@@ -59,6 +80,10 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
     return contact_surface;
   };
   double rest_height = size[2] / 2;
+  const uint16_t truth_id = static_cast<uint16_t>(objects.size() + 1);
+  const std::string texture = spec.texture.empty() ? "" : scene.directory + "/" + spec.texture;
+  Visual visual = Shape(Visual::Shape::kBox, size, spec.rgb, truth_id, texture);
+  Transform X_BodyVisual;
   SimTK::Body::Rigid body;
   switch (spec.kind) {
     case ObjectKind::kCube: {
@@ -72,6 +97,7 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
       body = SimTK::Body::Rigid(MassProperties(mass, Vec3(0), mass * SimTK::UnitInertia::sphere(radius)));
       body.addContactSurface(Transform(), surface(SimTK::ContactGeometry::Sphere(radius)));
       rest_height = radius;
+      visual = Shape(Visual::Shape::kSphere, size, spec.rgb, truth_id, texture);
       break;
     }
     case ObjectKind::kBottle: {
@@ -85,6 +111,8 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
         body.addContactSurface(Transform(Vec3(x, 0, 0)), surface(SimTK::ContactGeometry::Sphere(radius)));
       }
       rest_height = radius;
+      visual = Shape(Visual::Shape::kCylinder, Vec3(size[1], size[1], size[0]), spec.rgb, truth_id, texture);
+      X_BodyVisual = Transform(kZToX);
       break;
     }
     case ObjectKind::kCar: {
@@ -99,6 +127,7 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
       const SimTK::Transform X_GroundCar(Rotation(spec.yaw_rad, SimTK::ZAxis),
                                          Vec3(spec.position_xy.x(), spec.position_xy.y(), table + size[2] / 2));
       SimTK::MobilizedBody::Free chassis(matter.Ground(), X_GroundCar, body, Transform());
+      AddVisual(chassis, Transform(chassis_centre), Shape(Visual::Shape::kBox, 2 * half, spec.rgb, truth_id, texture));
       const double wheel_mass = 0.05 * mass;
       for (double x : {-0.32 * size[0], 0.32 * size[0]}) {
         for (double y : {-(half[1] - wheel / 2), half[1] - wheel / 2}) {
@@ -109,6 +138,8 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
           wheel_body.addContactSurface(Transform(), tyre);
           SimTK::MobilizedBody axle = Revolute(chassis, Vec3(x, y, wheel - size[2] / 2), Vec3(0, 1, 0), wheel_body);
           SimTK::Force::MobilityLinearDamper(forces, axle, SimTK::MobilizerUIndex(0), 1e-4);
+          AddVisual(axle, Transform(kZToY), Shape(Visual::Shape::kCylinder, Vec3(2 * wheel, 2 * wheel, wheel),
+                                                  Eigen::Vector3f(0.1f, 0.1f, 0.1f), truth_id));
         }
       }
       objects.push_back({spec, chassis});
@@ -118,6 +149,7 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
   const Transform X_GroundObject(Rotation(spec.yaw_rad, SimTK::ZAxis),
                                  Vec3(spec.position_xy.x(), spec.position_xy.y(), table + rest_height));
   SimTK::MobilizedBody::Free free_body(matter.Ground(), X_GroundObject, body, Transform());
+  AddVisual(free_body, X_BodyVisual, visual);
   // Rolling resistance: a little damping on the object's spin.
   for (int u = 0; u < 3; ++u) {
     SimTK::Force::MobilityLinearDamper(forces, free_body, SimTK::MobilizerUIndex(u), 1e-3);
@@ -183,6 +215,13 @@ void SimWorld::Impl::AddArm(Arm arm) {
     SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 50 * params.kp, 0.5,
                                      params.min_rad - 0.02, params.max_rad + 0.02);
     joints.push_back({pin, SeaJoint(params)});
+    if (link.length > 0) {
+      const uint16_t id = arm == Arm::kLeft ? kLeftArmTruthId : kRightArmTruthId;
+      const Eigen::Vector3f grey(0.6f, 0.6f, 0.65f);
+      AddVisual(pin, Transform(Vec3(0, 0, -link.length / 2)),
+                link.spheres == 4 ? Shape(Visual::Shape::kBox, Vec3(0.05, 0.012, link.length), grey, id)
+                                  : Shape(Visual::Shape::kCylinder, Vec3(0.06, 0.06, link.length), grey, id));
+    }
     parent = pin;
   }
   flippers[static_cast<int>(arm)] = parent;

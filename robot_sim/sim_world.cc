@@ -6,7 +6,8 @@
 namespace gazed::sim {
 namespace {
 
-constexpr double kInitialNeckTilt = 0.5;  // rad, looking down at the table
+// Start looking down at the middle of the table, rad.
+constexpr double kInitialNeckTilt = 0.6, kInitialHeadTilt = 0.45;
 
 Eigen::Isometry3d ToEigen(const SimTK::Transform& X) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
@@ -40,6 +41,7 @@ SimWorld::Impl::Impl(const SceneSpec& scene_spec, const SimOptions& sim_options)
   AddArm(Arm::kRight);
   initial_state = system.realizeTopology();
   head[static_cast<int>(HeadJoint::kNeckTilt)].body.setOneQ(initial_state, 0, kInitialNeckTilt);
+  head[static_cast<int>(HeadJoint::kHeadTilt)].body.setOneQ(initial_state, 0, kInitialHeadTilt);
   system.realizeModel(initial_state);
   system.realize(initial_state, SimTK::Stage::Position);
   integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
@@ -169,6 +171,18 @@ std::vector<ObjectTruth> SimWorld::objects() const {
                      ToEigen(object.body.getBodyOriginVelocity(s))});
   }
   return truth;
+}
+
+const std::vector<Visual>& SimWorld::visuals() const { return impl_->visuals; }
+
+std::vector<Eigen::Isometry3d> SimWorld::visual_poses() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system.realize(s, SimTK::Stage::Position);
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& [body, X_BodyVisual] : impl_->visual_frames) {
+    poses.push_back(ToEigen(body.getBodyTransform(s) * X_BodyVisual));
+  }
+  return poses;
 }
 
 const SceneSpec& SimWorld::scene() const { return impl_->scene; }

@@ -47,6 +47,20 @@ struct ObjectTruth {
   Eigen::Vector3d velocity_W;       ///< m/s of the object origin
 };
 
+/// Something the cameras draw: a simple shape fixed to a body of the world.
+struct Visual {
+  enum class Shape { kBox, kSphere, kCylinder };
+  Shape shape = Shape::kBox;
+  /// Box: edge lengths; sphere: diameter in x; cylinder: diameter in x, length in z.
+  Eigen::Vector3d size{0.1, 0.1, 0.1};
+  Eigen::Vector3f rgb{0.8f, 0.8f, 0.8f};
+  std::string texture;   ///< image file, or empty
+  uint16_t truth_id = 0; ///< its value in ground-truth id images, see kTableTruthId
+};
+
+/// Ground-truth ids: the scene's object i is i + 1; these mark the rest.
+inline constexpr uint16_t kLeftArmTruthId = 101, kRightArmTruthId = 102, kTableTruthId = 200;
+
 /// The simulated robot at its table: a Simbody world with the 7-joint head, two 6-joint
 /// series-elastic arms, the table and the scene's objects in compliant contact. Time only
 /// moves in Step(); the world is deterministic for a given scene and command sequence.
@@ -87,6 +101,12 @@ class SimWorld {
 
   /// Camera optical frame of an eye in the world (x right, y down, z along the gaze).
   Eigen::Isometry3d X_WorldEye(Eye eye) const;
+
+  /// Everything the cameras can see (table, objects, arms), fixed for the world's life.
+  const std::vector<Visual>& visuals() const;
+  /// Pose of each visual now, in visuals() order: shape centred at the origin, a
+  /// cylinder's axis along z.
+  std::vector<Eigen::Isometry3d> visual_poses() const;
 
   /// Simulator truth about every object, in scene order.
   std::vector<ObjectTruth> objects() const;

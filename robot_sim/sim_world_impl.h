@@ -49,6 +49,9 @@ struct SimWorld::Impl {
   std::array<SimTK::ContactCliqueId, 2> arm_cliques{SimTK::ContactSurface::createNewContactClique(),
                                                     SimTK::ContactSurface::createNewContactClique()};
 
+  std::vector<Visual> visuals;
+  std::vector<std::pair<SimTK::MobilizedBody, SimTK::Transform>> visual_frames;  // X_BodyVisual
+
   SimTK::State initial_state;
   std::unique_ptr<SimTK::Integrator> integrator;
 
@@ -59,6 +62,7 @@ struct SimWorld::Impl {
   void AddObject(const ObjectSpec& spec);
   void AddHead();
   void AddArm(Arm arm);
+  void AddVisual(const SimTK::MobilizedBody& body, const SimTK::Transform& X_BodyVisual, const Visual& visual);
 
   /// Runs every controller for one period on `state` and stores the torques in it.
   void Control(SimTK::State& state);

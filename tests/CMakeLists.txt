@@ -65,10 +65,4 @@ if(GAZED_NETNS_TESTS)
   set_tests_properties(TwoHostsTest PROPERTIES RESOURCE_LOCK dds)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim/CMakeLists.txt)
-  add_subdirectory(robot_sim)
-endif()
-
-gazed_test(robot_sim_test
-  SOURCES robot_sim/sim_world_test.cc robot_sim/robot_control_test.cc robot_sim/scene_test.cc
-  LIBS gazed_robot_sim)
+add_subdirectory(robot_sim)

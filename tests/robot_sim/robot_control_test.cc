@@ -53,7 +53,10 @@ TEST(HeadControlTest, VelocityControlStopsAtTheLimitAndTheGyroSeesIt) {
   SimWorld world(EmptyTable());
   world.SetHeadVelocity(HeadJoint::kNeckPan, 1.0);
   world.Step(300);
-  EXPECT_NEAR(world.gyro_rad_s().z(), 1.0, 0.15) << "the head turns about its own z";
+  // The head is tilted down, so the pan shows on the gyro's x and z axes, not y.
+  const Eigen::Vector3d gyro = world.gyro_rad_s();
+  EXPECT_NEAR(gyro.norm(), 1.0, 0.15);
+  EXPECT_NEAR(gyro.y(), 0, 0.05);
   world.Step(3000);
   const double q = world.head_joint(HeadJoint::kNeckPan).q_rad;
   EXPECT_NEAR(q, HeadJointParams(HeadJoint::kNeckPan).max_rad, 0.02);
@@ -104,7 +107,7 @@ TEST(RobotCommandTest, BadCommandsAreRefusedAndChangeNothing) {
   EXPECT_EQ(message([&] { world.SetArmPosition(Arm::kLeft, ArmJoint::kWristYaw, -INFINITY); }),
             "left arm wrist_yaw position: -inf rad is outside [-1.5708, 1.5708] rad; nothing was changed");
   world.Step(500);
-  EXPECT_NEAR(world.head_joint(HeadJoint::kNeckTilt).setpoint_rad, 0.5, 1e-9) << "still holding";
+  EXPECT_NEAR(world.head_joint(HeadJoint::kNeckTilt).setpoint_rad, 0.6, 1e-9) << "still holding";
 }
 
 TEST(RobotCommandTest, TorqueAndJointLimitsHoldWhateverIsCommanded) {

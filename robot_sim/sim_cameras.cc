@@ -1,0 +1,59 @@
+#include "sim_cameras.h"
+
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "render/mesh.h"
+
+namespace gazed::sim {
+namespace {
+
+render::Mesh MeshOf(const Visual& visual) {
+  const Eigen::Vector3f size = visual.size.cast<float>();
+  switch (visual.shape) {
+    case Visual::Shape::kBox: return render::MakeBox(size / 2);
+    case Visual::Shape::kSphere: return render::MakeSphere(size.x() / 2);
+    case Visual::Shape::kCylinder: return render::MakeCylinder(size.x() / 2, size.z());
+  }
+  throw std::logic_error("unknown shape");
+}
+
+render::Material MaterialOf(const Visual& visual) {
+  render::Material material;
+  material.rgb = visual.rgb;
+  if (!visual.texture.empty()) {
+    const cv::Mat bgr = cv::imread(visual.texture, cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error("cannot read texture '" + visual.texture + "'");
+    cv::cvtColor(bgr, material.texture, cv::COLOR_BGR2RGB);
+  }
+  return material;
+}
+
+}  // namespace
+
+SimCameras::SimCameras(const SimWorld& world, const Options& options)
+    : world_(world), options_(options), renderer_(render::Renderer::Create()) {
+  for (const Visual& visual : world.visuals()) {
+    render::Instance instance;
+    instance.mesh = renderer_->AddMesh(MeshOf(visual), MaterialOf(visual));
+    instance.id = visual.truth_id;
+    instances_.push_back(instance);
+  }
+}
+
+SimCameras::~SimCameras() = default;
+
+EyeImage SimCameras::Render(Eye eye) {
+  const std::vector<Eigen::Isometry3d> poses = world_.visual_poses();
+  for (size_t i = 0; i < instances_.size(); ++i) instances_[i].X_WorldObject = poses[i];
+  EyeImage image;
+  image.X_WorldCamera = world_.X_WorldEye(eye);
+  image.sim_time_s = world_.time_s();
+  renderer_->Render(options_.camera, image.X_WorldCamera, instances_, options_.light, &image.rgb,
+                    &image.truth_ids);
+  return image;
+}
+
+}  // namespace gazed::sim

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "render/camera_model.h"
+#include "render/renderer.h"
+#include "sim_world.h"
+
+namespace gazed::sim {
+
+/// One rendered eye image with what the simulator knows about it.
+struct EyeImage {
+  cv::Mat rgb;                      ///< CV_8UC3, RGB: what perception may see
+  cv::Mat truth_ids;                ///< CV_16UC1 ground-truth ids (Visual::truth_id): tests only
+  Eigen::Isometry3d X_WorldCamera;  ///< optical frame of the eye when it was taken
+  double sim_time_s = 0;
+};
+
+/// The camera in each eye of a SimWorld (thesis 2.1.2), rendered off-screen with the
+/// project's one renderer. Not thread-safe; the world must outlive it and must not step
+/// during Render().
+class SimCameras {
+ public:
+  struct Options {
+    render::CameraModel camera;  ///< both eyes; default 320x240, 60 deg horizontal
+    render::Light light;
+  };
+
+  /// Uploads the world's visuals. @throws std::runtime_error if no GL context can be made
+  /// or a texture cannot be read.
+  SimCameras(const SimWorld& world, const Options& options);
+  ~SimCameras();
+
+  EyeImage Render(Eye eye);
+  const render::CameraModel& camera() const { return options_.camera; }
+
+ private:
+  const SimWorld& world_;
+  Options options_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::vector<render::Instance> instances_;  // one per visual, poses updated per frame
+};
+
+}  // namespace gazed::sim

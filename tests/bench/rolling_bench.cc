@@ -1,0 +1,68 @@
+// Thesis figure 7-3 in numbers: scripted pokes of each object from random directions, at
+// random object orientations, and the direction each moved relative to its principal axis
+// (0 deg = along it, 90 deg = across). Also the simulator's real-time factor.
+//
+//   rolling_bench [--pokes N] [--seed S]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "robot_sim/scene.h"
+#include "robot_sim/scripted_poke.h"
+
+namespace {
+
+using gazed::sim::Arm;
+
+double RealTimeFactor() {
+  gazed::sim::SimWorld world(
+      gazed::sim::LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  const auto start = std::chrono::steady_clock::now();
+  world.Step(3000);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return world.time_s() / wall;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int pokes = 50;
+  unsigned seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::string(argv[i]) == "--pokes") pokes = std::stoi(argv[i + 1]);
+    if (std::string(argv[i]) == "--seed") seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
+  }
+  std::printf("real-time factor, four objects resting, both arms and head servoing: %.2f\n",
+              RealTimeFactor());
+  std::printf("\n%d pokes per object; share of motion by angle from the principal axis\n", pokes);
+  std::printf("%-7s %7s %7s %7s %7s %7s %7s   moved(mean m)  wall s/poke\n", "object", "0-15",
+              "15-30", "30-45", "45-60", "60-75", "75-90");
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> yaw(0, 180), direction(-120, 0);
+  for (const char* kind : {"cube", "car", "bottle", "ball"}) {
+    int bins[6] = {};
+    double moved = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < pokes; ++i) {
+      gazed::sim::SimWorld world(gazed::sim::ParseScene(
+          std::string(R"({"objects": [{"id": "it", "kind": ")") + kind +
+              R"(", "position": [0.45, 0.15], "yaw_deg": )" + std::to_string(yaw(random)) + "}]}",
+          "bench"));
+      world.Step(200);
+      const auto poke = gazed::sim::ScriptedPoke(world, Arm::kLeft, "it", direction(random) * M_PI / 180);
+      const double angle = std::atan2(poke.path_across_m, poke.path_along_m) * 180 / M_PI;
+      ++bins[std::min(5, static_cast<int>(angle / 15))];
+      moved += poke.displacement_W.norm();
+      std::fprintf(stderr, "\r%s %d/%d", kind, i + 1, pokes);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r");
+    std::printf("%-7s", kind);
+    for (int bin : bins) std::printf(" %6.0f%%", 100.0 * bin / pokes);
+    std::printf("   %.3f          %.1f\n", moved / pokes, wall / pokes);
+    std::fflush(stdout);
+  }
+  return 0;
+}

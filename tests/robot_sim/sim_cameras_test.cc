@@ -1,0 +1,73 @@
+// The eye cameras of the simulated robot: lit images where the camera model says, with a
+// matching ground-truth id image.
+#include "robot_sim/sim_cameras.h"
+
+#include <cstdlib>
+
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+namespace gazed::sim {
+namespace {
+
+class SimCamerasTest : public ::testing::Test {
+ protected:
+  void SetUp() override { setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0); }
+};
+
+TEST_F(SimCamerasTest, ObjectPixelsFallWhereTheCameraModelProjectsTheirCentres) {
+  SimWorld world(LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  world.Step(300);
+  SimCameras cameras(world, {});
+  // Look at each object in turn with the left eye: aim the neck so it is in view.
+  const std::vector<ObjectTruth> objects = world.objects();
+  int checked = 0;
+  for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+    const EyeImage image = cameras.Render(eye);
+    ASSERT_EQ(image.rgb.type(), CV_8UC3);
+    ASSERT_EQ(image.truth_ids.type(), CV_16UC1);
+    for (size_t i = 0; i < objects.size(); ++i) {
+      if (objects[i].kind != ObjectKind::kBall) continue;  // a ball's centre is its silhouette's
+      const cv::Mat mask = image.truth_ids == static_cast<uint16_t>(i + 1);
+      ASSERT_GT(cv::countNonZero(mask), 30) << objects[i].id << " not in view of eye " << static_cast<int>(eye);
+      const cv::Moments m = cv::moments(mask, true);
+      const Eigen::Vector3d p_C = image.X_WorldCamera.inverse() * objects[i].X_WorldObject.translation();
+      const Eigen::Vector2d uv = cameras.camera().Project(p_C);
+      // The silhouette of a sphere is an ellipse whose centre lies slightly outward of the
+      // projected centre; at this size and angle that is well under a pixel.
+      EXPECT_NEAR(m.m10 / m.m00, uv.x(), 1.0) << objects[i].id;
+      EXPECT_NEAR(m.m01 / m.m00, uv.y(), 1.0) << objects[i].id;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+TEST_F(SimCamerasTest, EveryObjectIsVisibleAndLitAndTheEyesSeeDifferently) {
+  SimWorld world(LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  world.Step(300);
+  SimCameras cameras(world, {});
+  const EyeImage left = cameras.Render(Eye::kLeft), right = cameras.Render(Eye::kRight);
+  for (size_t i = 0; i < world.objects().size(); ++i) {
+    const cv::Mat mask = left.truth_ids == static_cast<uint16_t>(i + 1);
+    EXPECT_GT(cv::countNonZero(mask), 30) << world.objects()[i].id;
+    const cv::Scalar mean = cv::mean(left.rgb, mask);
+    const Eigen::Vector3f rgb = world.scene().objects[i].rgb;
+    const int brightest = rgb.x() > rgb.y() ? (rgb.x() > rgb.z() ? 0 : 2) : (rgb.y() > rgb.z() ? 1 : 2);
+    for (int c = 0; c < 3; ++c) {
+      if (c != brightest) {
+        EXPECT_GE(mean[brightest], mean[c]) << world.objects()[i].id << " colour";
+      }
+    }
+  }
+  EXPECT_GT(cv::countNonZero(left.truth_ids == kTableTruthId), 5000) << "the table fills the view";
+  cv::Mat difference;
+  cv::absdiff(left.rgb, right.rgb, difference);
+  EXPECT_GT(cv::norm(difference, cv::NORM_L1), 1000) << "the eyes are 7 cm apart";
+  EXPECT_NEAR((left.X_WorldCamera.translation() - right.X_WorldCamera.translation()).norm(),
+              RobotGeometry::kEyeSeparation, 1e-6);
+}
+
+}  // namespace
+}  // namespace gazed::sim
