@@ -104,6 +104,7 @@ std::string Usage() {
          "verbs:\n"
          "  status                                  version, uptime, frame rate, modules\n"
          "  health                                  gRPC health of gazed (SERVING or not)\n"
+         "  sim pause|resume|step N|time|reset      the simulated robot's clock (lock-step)\n"
          "  watch frames [--count N] [--camera NAME]\n"
          "                                          receive frames over DDS, print rate,\n"
          "                                          latency and drops; exit 0 after N\n"

@@ -30,7 +30,7 @@ Args ParseArgs(const std::vector<std::string>& argv);
 /// Options of `watch frames [--count N] [--camera NAME]`.
 struct WatchFramesArgs {
   long count = 0;                 ///< 0: until interrupted
-  std::string camera = "camera";
+  std::string camera = "left_eye";  ///< the simulated robot's left eye by default
 };
 
 /// Parses the arguments after "watch". @throws UsageError.

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     }
     if (args.verb == "status") return gazectl::RunStatus(args);
     if (args.verb == "health") return gazectl::RunHealth(args);
+    if (args.verb == "sim") return gazectl::RunSim(args);
     if (args.verb == "watch") return gazectl::RunWatchFrames(args);
     throw gazectl::UsageError("unknown verb '" + args.verb + "'");
   } catch (const gazectl::UsageError& error) {

@@ -9,6 +9,8 @@ namespace gazectl {
 
 /// `status`: GetStatus over gRPC.
 int RunStatus(const Args& args);
+/// `sim pause|resume|step N|time|reset`: the simulation clock. @throws UsageError.
+int RunSim(const Args& args);
 /// `health`: grpc.health.v1 Check of the whole server.
 int RunHealth(const Args& args);
 /// `watch frames`: subscribes to a camera topic over DDS. @throws UsageError.

@@ -1,4 +1,5 @@
 // `gazectl watch frames`: a second DDS participant reading a camera topic.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -26,9 +27,10 @@ struct FrameTally {
   std::vector<double> latency_ms;
 
   void Print(const char* label, double seconds) const {
+    // Sim-time stamps cannot be compared with the wall clock: no latency for them.
+    const std::string latency = latency_ms.empty() ? "n/a (stamps are sim time)" : ToString(Summarise(latency_ms));
     std::printf("%s %ld frames, %.1f Hz, dropped %ld, latency %s\n", label, frames,
-                seconds > 0 ? static_cast<double>(frames) / seconds : 0.0, dropped,
-                ToString(Summarise(latency_ms)).c_str());
+                seconds > 0 ? static_cast<double>(frames) / seconds : 0.0, dropped, latency.c_str());
     std::fflush(stdout);
   }
 };
@@ -75,10 +77,11 @@ int RunWatchFrames(const Args& args) {
       std::printf("first frame: %ux%u %s, frame %s\n", image.width(), image.height(),
                   image.encoding().c_str(), image.header().frame_id().c_str());
     }
+    const bool wall_clock_stamp = std::abs(latency_ms) < 3.6e6;  // within an hour of now
     for (FrameTally* tally : {&total, &interval}) {
       ++tally->frames;
       tally->dropped += dropped;
-      tally->latency_ms.push_back(latency_ms);
+      if (wall_clock_stamp) tally->latency_ms.push_back(latency_ms);
     }
     if (last_frame_ns - interval_start_ns >= 1'000'000'000) {
       interval.Print("  last second:", static_cast<double>(last_frame_ns - interval_start_ns) * 1e-9);

@@ -38,11 +38,12 @@ int ParseInt(std::string_view key, std::string_view value, int min, int max) {
   return result;
 }
 
-double ParseRate(std::string_view key, std::string_view value, double max) {
+// A finite number in (0, max]; `what` names it in errors ("a rate in Hz").
+double ParsePositive(std::string_view key, std::string_view value, double max, const char* what) {
   double result = 0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), result);
   std::ostringstream expected;
-  expected << "a rate in Hz in (0, " << max << "]";
+  expected << what << " in (0, " << max << "]";
   if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(result) ||
       result <= 0 || result > max) {
     BadValue(key, value, expected.str());
@@ -122,12 +123,29 @@ const std::vector<KeySpec>& Keys() {
          c.dds_shm_segment_mib = ParseInt("dds.shm_segment_mib", v, 1, 256);
        },
        [](const Config& c) { return std::to_string(c.dds_shm_segment_mib); }},
-      {"camera.source", "frame source: test_scene | video",
+      {"camera.source", "frame source: sim (the robot's eyes) | test_scene | video",
        [](Config& c, std::string_view v) {
-         if (v != "test_scene" && v != "video") BadValue("camera.source", v, "test_scene or video");
+         if (v != "sim" && v != "test_scene" && v != "video") {
+           BadValue("camera.source", v, "sim, test_scene or video");
+         }
          c.camera_source = v;
        },
        [](const Config& c) { return c.camera_source; }},
+      {"robot.scene", "scene file of the simulated robot's world",
+       [](Config& c, std::string_view v) {
+         if (v.empty()) BadValue("robot.scene", v, "a scene file path");
+         c.robot_scene = v;
+       },
+       [](const Config& c) { return c.robot_scene; }},
+      {"sim.mode", "simulation clock: realtime | fast | paused (lock-step)",
+       [](Config& c, std::string_view v) {
+         if (v != "realtime" && v != "fast" && v != "paused") BadValue("sim.mode", v, "realtime, fast or paused");
+         c.sim_mode = v;
+       },
+       [](const Config& c) { return c.sim_mode; }},
+      {"camera.fov_deg", "horizontal field of view of the simulated eyes, degrees, (0, 170]",
+       [](Config& c, std::string_view v) { c.camera_fov_deg = ParsePositive("camera.fov_deg", v, 170, "an angle in degrees"); },
+       [](const Config& c) { return FormatDouble(c.camera_fov_deg); }},
       {"camera.video_path", "video file for camera.source = video",
        [](Config& c, std::string_view v) { c.camera_video_path = v; },
        [](const Config& c) { return c.camera_video_path; }},
@@ -143,7 +161,7 @@ const std::vector<KeySpec>& Keys() {
        },
        [](const Config& c) { return std::to_string(c.camera_height); }},
       {"camera.rate_hz", "frame rate, Hz, (0, 1000]",
-       [](Config& c, std::string_view v) { c.camera_rate_hz = ParseRate("camera.rate_hz", v, 1000); },
+       [](Config& c, std::string_view v) { c.camera_rate_hz = ParsePositive("camera.rate_hz", v, 1000, "a rate in Hz"); },
        [](const Config& c) { return FormatDouble(c.camera_rate_hz); }},
       {"camera.name", "camera name: topic rt/gazed/<name>/image_raw, frame <name>_optical_frame",
        [](Config& c, std::string_view v) {
@@ -155,7 +173,7 @@ const std::vector<KeySpec>& Keys() {
        },
        [](const Config& c) { return c.camera_name; }},
       {"status.rate_hz", "heartbeat rate on rt/gazed/status, Hz, (0, 100]",
-       [](Config& c, std::string_view v) { c.status_rate_hz = ParseRate("status.rate_hz", v, 100); },
+       [](Config& c, std::string_view v) { c.status_rate_hz = ParsePositive("status.rate_hz", v, 100, "a rate in Hz"); },
        [](const Config& c) { return FormatDouble(c.status_rate_hz); }},
       {"log.level", "lowest log level written: debug | info | warn | error",
        [](Config& c, std::string_view v) {

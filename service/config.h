@@ -27,13 +27,21 @@ struct Config {
   bool dds_shared_memory = true;
   /// Shared-memory segment per participant, MiB; must hold a few whole frames.
   int dds_shm_segment_mib = 8;
-  /// "test_scene" (generated, moving shapes) or "video" (camera.video_path).
-  std::string camera_source = "test_scene";
+  /// "sim" (the simulated robot's eye cameras), "test_scene" (generated, moving shapes)
+  /// or "video" (camera.video_path).
+  std::string camera_source = "sim";
+  /// Scene file of the simulated robot's world (robot_sim/scenes/README.md).
+  std::string robot_scene = GAZED_SCENE_DIR "/four_objects.json";
+  /// Simulation clock: "realtime", "fast" (as fast as it goes) or "paused" (lock-step:
+  /// moves only when a client steps it).
+  std::string sim_mode = "realtime";
+  /// Horizontal field of view of the simulated eye cameras, degrees, (0, 170].
+  double camera_fov_deg = 60;
   /// Video file read by the "video" source (any format OpenCV decodes, e.g. .avi).
   std::string camera_video_path;
   /// Whether a video source starts again at the end instead of stopping.
   bool camera_loop = true;
-  /// Size of generated frames, pixels (video frames keep their own size).
+  /// Size of generated and simulated frames, pixels (video frames keep their own size).
   int camera_width = 320;
   int camera_height = 240;
   /// Frame rate, Hz, 0 < rate <= 1000.

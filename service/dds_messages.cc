@@ -51,7 +51,7 @@ gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t n
   status.uptime_s(std::chrono::duration<double>(snapshot.uptime).count());
   status.frame_rate_hz(snapshot.frame_rate_hz);
   status.frames_processed(snapshot.frames_processed);
-  status.camera_source(snapshot.camera.source);
+  status.camera_source(snapshot.cameras.empty() ? "" : snapshot.cameras[0].source);
   status.robot_source(snapshot.robot_source);
   for (const auto& module : snapshot.modules) {
     if (module.state == ModuleState::kRunning) status.modules().push_back(module.name);

@@ -17,8 +17,10 @@ class FrameLoop {
   /// Called on the loop thread for every frame; must not block for long.
   using Sink = std::function<void(const Frame&)>;
 
-  /// Reports itself on `board` as module "camera". `board` must outlive the loop.
-  FrameLoop(std::unique_ptr<FrameSource> source, StatusBoard& board, std::vector<Sink> sinks);
+  /// Reports itself on `board` as module `name` ("camera", "left_eye"), counting frames
+  /// for camera `camera_index`. `board` must outlive the loop.
+  FrameLoop(std::string name, size_t camera_index, std::unique_ptr<FrameSource> source,
+            StatusBoard& board, std::vector<Sink> sinks);
   ~FrameLoop();  // stops and joins
 
   /// Starts the loop thread. Call once.
@@ -29,6 +31,8 @@ class FrameLoop {
  private:
   void Run(const std::stop_token& stop);
 
+  std::string name_;
+  size_t camera_index_;
   std::unique_ptr<FrameSource> source_;
   StatusBoard& board_;
   std::vector<Sink> sinks_;

@@ -37,13 +37,17 @@ void ToStatusProto(const StatusSnapshot& snapshot, gaze::v1::Status* status) {
     out->set_detail(module.detail);
   }
   status->set_robot_source(snapshot.robot_source);
-  auto* camera = status->mutable_camera();
-  camera->set_source(snapshot.camera.source);
-  camera->set_width(static_cast<uint32_t>(snapshot.camera.width));
-  camera->set_height(static_cast<uint32_t>(snapshot.camera.height));
-  camera->set_target_rate_hz(snapshot.camera.target_rate_hz);
-  camera->set_topic(snapshot.camera.topic);
-  camera->set_frame_id(snapshot.camera.frame_id);
+  for (const CameraReport& report : snapshot.cameras) {
+    auto* camera = status->add_cameras();
+    camera->set_source(report.source);
+    camera->set_width(static_cast<uint32_t>(report.width));
+    camera->set_height(static_cast<uint32_t>(report.height));
+    camera->set_target_rate_hz(report.target_rate_hz);
+    camera->set_topic(report.topic);
+    camera->set_frame_id(report.frame_id);
+    camera->set_frame_rate_hz(report.frame_rate_hz);
+    camera->set_frames(report.frames);
+  }
   status->set_dds_domain(static_cast<uint32_t>(snapshot.dds_domain));
 }
 
@@ -52,6 +56,55 @@ grpc::Status GazeService::GetStatus(grpc::ServerContext* /*context*/,
                                     gaze::v1::Status* response) {
   ToStatusProto(board_.Snapshot(), response);
   return grpc::Status::OK;
+}
+
+grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimRunner&)>& action,
+                                  gaze::v1::SimClock* response) {
+  if (sim_ == nullptr) {
+    return {grpc::StatusCode::FAILED_PRECONDITION,
+            "the robot is not simulated: start gazed with camera.source = sim for a sim clock"};
+  }
+  try {
+    const SimClockReport clock = action(*sim_);
+    response->set_sim_time_s(clock.sim_time_s);
+    response->set_physics_steps(clock.physics_steps);
+    response->set_step_size_s(clock.physics_step_s);
+    response->set_paused(clock.paused);
+    response->set_mode(clock.mode);
+    response->set_real_time_factor(clock.real_time_factor);
+    return grpc::Status::OK;
+  } catch (const SimStateError& error) {
+    return {grpc::StatusCode::FAILED_PRECONDITION, error.what()};
+  } catch (const std::invalid_argument& error) {
+    return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+  } catch (const std::exception& error) {
+    return {grpc::StatusCode::INTERNAL, error.what()};
+  }
+}
+
+grpc::Status GazeService::GetSimClock(grpc::ServerContext*, const gaze::v1::GetSimClockRequest*,
+                                      gaze::v1::SimClock* response) {
+  return WithSim([](SimRunner& sim) { return sim.Clock(); }, response);
+}
+
+grpc::Status GazeService::PauseSim(grpc::ServerContext*, const gaze::v1::PauseSimRequest*,
+                                   gaze::v1::SimClock* response) {
+  return WithSim([](SimRunner& sim) { return sim.Pause(); }, response);
+}
+
+grpc::Status GazeService::ResumeSim(grpc::ServerContext*, const gaze::v1::ResumeSimRequest*,
+                                    gaze::v1::SimClock* response) {
+  return WithSim([](SimRunner& sim) { return sim.Resume(); }, response);
+}
+
+grpc::Status GazeService::StepSim(grpc::ServerContext*, const gaze::v1::StepSimRequest* request,
+                                  gaze::v1::SimClock* response) {
+  return WithSim([request](SimRunner& sim) { return sim.Step(request->steps()); }, response);
+}
+
+grpc::Status GazeService::ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*,
+                                   gaze::v1::SimClock* response) {
+  return WithSim([](SimRunner& sim) { return sim.Reset(); }, response);
 }
 
 }  // namespace gazed

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "sim_runner.h"
 #include "status_board.h"
 
 namespace gazed {
@@ -9,14 +10,29 @@ namespace gazed {
 /// result; they never touch vision state directly. Thread-safe (sync server pool).
 class GazeService final : public gaze::v1::Gaze::Service {
  public:
-  /// `board` must outlive the service.
-  explicit GazeService(const StatusBoard& board) : board_(board) {}
+  /// `board` and `sim` (null when the robot is not simulated) must outlive the service.
+  GazeService(const StatusBoard& board, SimRunner* sim) : board_(board), sim_(sim) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
+  grpc::Status GetSimClock(grpc::ServerContext* context, const gaze::v1::GetSimClockRequest* request,
+                           gaze::v1::SimClock* response) override;
+  grpc::Status PauseSim(grpc::ServerContext* context, const gaze::v1::PauseSimRequest* request,
+                        gaze::v1::SimClock* response) override;
+  grpc::Status ResumeSim(grpc::ServerContext* context, const gaze::v1::ResumeSimRequest* request,
+                         gaze::v1::SimClock* response) override;
+  grpc::Status StepSim(grpc::ServerContext* context, const gaze::v1::StepSimRequest* request,
+                       gaze::v1::SimClock* response) override;
+  grpc::Status ResetSim(grpc::ServerContext* context, const gaze::v1::ResetSimRequest* request,
+                        gaze::v1::SimClock* response) override;
 
  private:
+  /// Runs `action` on the sim and maps its errors to status codes.
+  grpc::Status WithSim(const std::function<SimClockReport(SimRunner&)>& action,
+                       gaze::v1::SimClock* response);
+
   const StatusBoard& board_;
+  SimRunner* sim_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -7,13 +7,30 @@
 
 namespace gazed {
 
+std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
+  std::vector<Camera> cameras;
+  if (config.camera_source == "sim") {
+    sim_ = std::make_unique<SimRunner>(SimRunner::Options{config.robot_scene, config.sim_mode,
+                                                          config.camera_rate_hz, config.camera_width,
+                                                          config.camera_height, config.camera_fov_deg});
+    cameras.push_back({"left_eye", sim_->EyeSource(sim::Eye::kLeft)});
+    cameras.push_back({"right_eye", sim_->EyeSource(sim::Eye::kRight)});
+  } else {
+    cameras.push_back({config.camera_name, CreateFrameSource(config)});
+  }
+  return cameras;
+}
+
 GazedApp::GazedApp(const Config& config) {
-  std::unique_ptr<FrameSource> source = CreateFrameSource(config);
-  const cv::Size size = source->size();
-  board_ = std::make_unique<StatusBoard>(
-      CameraReport{source->description(), size.width, size.height, config.camera_rate_hz,
-                   ImageTopic(config.camera_name), OpticalFrameId(config.camera_name)},
-      config.dds_domain);
+  std::vector<Camera> cameras = MakeCameras(config);
+  std::vector<CameraReport> reports;
+  for (const Camera& camera : cameras) {
+    const cv::Size size = camera.source->size();
+    reports.push_back({camera.source->description(), size.width, size.height, config.camera_rate_hz,
+                       ImageTopic(camera.name), OpticalFrameId(camera.name)});
+  }
+  board_ = std::make_unique<StatusBoard>(reports, config.dds_domain,
+                                         sim_ != nullptr ? sim_->description() : "none");
 
   dds_ = std::make_unique<DdsParticipant>(
       DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
@@ -21,22 +38,27 @@ GazedApp::GazedApp(const Config& config) {
   board_->SetModule("dds", ModuleState::kRunning, dds_->transport_summary());
   GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
 
-  frame_publisher_ = std::make_unique<FramePublisher>(*dds_, config.camera_name);
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
-  frame_loop_ = std::make_unique<FrameLoop>(
-      std::move(source), *board_,
-      std::vector<FrameLoop::Sink>{[this](const Frame& frame) { frame_publisher_->Publish(frame); }});
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    auto publisher = std::make_unique<FramePublisher>(*dds_, cameras[i].name);
+    FramePublisher* sink = publisher.get();
+    frame_publishers_.push_back(std::move(publisher));
+    frame_loops_.push_back(std::make_unique<FrameLoop>(
+        cameras[i].name, i, std::move(cameras[i].source), *board_,
+        std::vector<FrameLoop::Sink>{[sink](const Frame& frame) { sink->Publish(frame); }}));
+  }
 
-  gaze_service_ = std::make_unique<GazeService>(*board_);
+  gaze_service_ = std::make_unique<GazeService>(*board_, sim_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
   GAZED_LOG(Info) << "gRPC: gaze.v1.Gaze, health and reflection on " << config.grpc_address;
 
-  frame_loop_->Start();
-  GAZED_LOG(Info) << "camera: " << board_->Snapshot().camera.source << " " << size.width << "x"
-                  << size.height << " at " << config.camera_rate_hz << " Hz on "
-                  << ImageTopic(config.camera_name);
+  for (auto& loop : frame_loops_) loop->Start();
+  for (const CameraReport& report : reports) {
+    GAZED_LOG(Info) << "camera: " << report.source << " " << report.width << "x" << report.height
+                    << " at " << config.camera_rate_hz << " Hz on " << report.topic;
+  }
 }
 
 GazedApp::~GazedApp() { Shutdown(); }
@@ -48,10 +70,11 @@ void GazedApp::Shutdown() {
   grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
   grpc_server_.reset();
   GAZED_LOG(Debug) << "gRPC stopped";
-  frame_loop_.reset();
-  GAZED_LOG(Debug) << "frame loop stopped";
+  frame_loops_.clear();
+  GAZED_LOG(Debug) << "frame loops stopped";
   heartbeat_.reset();
-  frame_publisher_.reset();
+  frame_publishers_.clear();
+  sim_.reset();
   dds_.reset();
   GAZED_LOG(Debug) << "left the DDS domain";
 }

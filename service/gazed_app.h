@@ -8,6 +8,7 @@
 #include "gaze_service.h"
 #include "grpc_server.h"
 #include "publishers.h"
+#include "sim_runner.h"
 #include "status_board.h"
 
 namespace gazed {
@@ -30,11 +31,19 @@ class GazedApp {
   const StatusBoard& board() const { return *board_; }
 
  private:
+  /// A camera: its name (topic rt/gazed/<name>/image_raw) and where its frames come from.
+  struct Camera {
+    std::string name;
+    std::unique_ptr<FrameSource> source;
+  };
+  std::vector<Camera> MakeCameras(const Config& config);
+
+  std::unique_ptr<SimRunner> sim_;  // the simulated robot, if camera.source = sim
   std::unique_ptr<StatusBoard> board_;
   std::unique_ptr<DdsParticipant> dds_;
-  std::unique_ptr<FramePublisher> frame_publisher_;
+  std::vector<std::unique_ptr<FramePublisher>> frame_publishers_;
   std::unique_ptr<HeartbeatPublisher> heartbeat_;
-  std::unique_ptr<FrameLoop> frame_loop_;
+  std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

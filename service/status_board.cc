@@ -1,5 +1,6 @@
 #include "status_board.h"
 
+#include <cassert>
 #include <utility>
 
 namespace gazed {
@@ -13,11 +14,15 @@ int64_t SteadyNowNs() {
 
 }  // namespace
 
-StatusBoard::StatusBoard(CameraReport camera, int dds_domain)
+StatusBoard::StatusBoard(std::vector<CameraReport> cameras, int dds_domain, std::string robot_source)
     : start_time_(std::chrono::system_clock::now()),
       start_steady_(std::chrono::steady_clock::now()),
-      camera_(std::move(camera)),
-      dds_domain_(dds_domain) {}
+      dds_domain_(dds_domain),
+      robot_source_(std::move(robot_source)),
+      cameras_(std::move(cameras)),
+      frame_rates_(cameras_.size()) {
+  assert(!cameras_.empty());
+}
 
 void StatusBoard::SetModule(const std::string& name, ModuleState state,
                             const std::string& detail) {
@@ -25,10 +30,10 @@ void StatusBoard::SetModule(const std::string& name, ModuleState state,
   modules_[name] = ModuleReport{name, state, detail};
 }
 
-void StatusBoard::RecordFrame() {
+void StatusBoard::RecordFrame(size_t camera) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ++frames_processed_;
-  frame_rate_.Record(SteadyNowNs());
+  ++cameras_.at(camera).frames;
+  frame_rates_.at(camera).Record(SteadyNowNs());
 }
 
 StatusSnapshot StatusBoard::Snapshot() const {
@@ -36,10 +41,14 @@ StatusSnapshot StatusBoard::Snapshot() const {
   StatusSnapshot snapshot;
   snapshot.start_time = start_time_;
   snapshot.uptime = std::chrono::steady_clock::now() - start_steady_;
-  snapshot.frame_rate_hz = frame_rate_.RateHz(SteadyNowNs());
-  snapshot.frames_processed = frames_processed_;
+  snapshot.cameras = cameras_;
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    snapshot.cameras[i].frame_rate_hz = frame_rates_[i].RateHz(SteadyNowNs());
+  }
+  snapshot.frame_rate_hz = snapshot.cameras[0].frame_rate_hz;
+  snapshot.frames_processed = snapshot.cameras[0].frames;
   for (const auto& [name, report] : modules_) snapshot.modules.push_back(report);
-  snapshot.camera = camera_;
+  snapshot.robot_source = robot_source_;
   snapshot.dds_domain = dds_domain_;
   return snapshot;
 }

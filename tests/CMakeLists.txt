@@ -45,7 +45,10 @@ gazed_test(service_test SOURCES integration/service_test.cc
   LIBS gazed_test_support opencv_videoio LOCK dds)
 gazed_test(command_line_errors_test SOURCES integration/command_line_errors_test.cc
   LIBS gazed_test_support LOCK dds)
+gazed_test(sim_service_test SOURCES integration/sim_service_test.cc
+  LIBS gazed_test_support LOCK dds)
 add_dependencies(service_test gazed)
+add_dependencies(sim_service_test gazed)
 add_dependencies(command_line_errors_test gazed gazectl)
 
 # Benchmarks: run by hand (see README); they report figures and never run in ctest.

@@ -50,10 +50,12 @@ int main(int argc, char** argv) {
   std::unique_ptr<gazed::GazeService> service;
   std::unique_ptr<gazed::GrpcServer> server;
   if (address.empty()) {
-    board = std::make_unique<gazed::StatusBoard>(gazed::CameraReport{"test_scene", 320, 240, 30,
-                                                 "rt/gazed/camera/image_raw", "camera_optical_frame"}, 0);
+    board = std::make_unique<gazed::StatusBoard>(
+        std::vector<gazed::CameraReport>{{"test_scene", 320, 240, 30, "rt/gazed/camera/image_raw",
+                                          "camera_optical_frame"}},
+        0, "none");
     board->SetModule("camera", gazed::ModuleState::kRunning, "test_scene 320x240");
-    service = std::make_unique<gazed::GazeService>(*board);
+    service = std::make_unique<gazed::GazeService>(*board, nullptr);
     server = std::make_unique<gazed::GrpcServer>(
         "127.0.0.1:0", std::vector<gazed::ServedService>{{"gaze.v1.Gaze", service.get()}});
     address = "127.0.0.1:" + std::to_string(server->port());

@@ -28,7 +28,7 @@ TEST(GazectlArgsTest, GlobalFlagsThenVerb) {
   EXPECT_EQ(remote.dds_peers, (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
   const WatchFramesArgs watch = ParseWatchFramesArgs(args.rest);
   EXPECT_EQ(watch.count, 3);
-  EXPECT_EQ(watch.camera, "camera");
+  EXPECT_EQ(watch.camera, "left_eye");
 }
 
 TEST(GazectlArgsTest, Errors) {

@@ -106,7 +106,7 @@ TEST(GazectlTest, UnreachableServiceFailsWithinTheTimeout) {
   const Completed watch = Gazectl({"--domain", std::to_string(PrivateDomain()), "--timeout", "1",
                                    "watch", "frames", "--count", "3"});
   EXPECT_EQ(watch.exit_code, 1);
-  EXPECT_NE(watch.err.find("gazectl: no frame on rt/gazed/camera/image_raw in DDS domain " +
+  EXPECT_NE(watch.err.find("gazectl: no frame on rt/gazed/left_eye/image_raw in DDS domain " +
                            std::to_string(PrivateDomain()) + " for 1 s"),
             std::string::npos)
       << watch.err;
@@ -136,7 +136,7 @@ TEST(GazectlTest, StatusAndWatchAgainstARunningService) {
   EXPECT_EQ(health.exit_code, 0);
   EXPECT_EQ(health.out, "SERVING\n");
   const Completed watch = Gazectl({"--domain", std::to_string(gazed.domain()), "--timeout", "10",
-                                   "watch", "frames", "--count", "20"});
+                                   "watch", "frames", "--count", "20", "--camera", "camera"});
   EXPECT_EQ(watch.exit_code, 0) << watch.err;
   EXPECT_NE(watch.out.find("first frame: 320x240 rgb8, frame camera_optical_frame"),
             std::string::npos) << watch.out;

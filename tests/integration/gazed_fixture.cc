@@ -11,8 +11,9 @@ namespace gazed::testing {
 
 GazedProcess::GazedProcess(std::vector<std::string> extra_args)
     : address_("127.0.0.1:" + std::to_string(FreePort())), domain_(PrivateDomain()) {
+  // The generated test scene unless the test asks for the simulated robot.
   std::vector<std::string> argv = {GAZED_BINARY, "--grpc-address", address_, "--dds-domain",
-                                   std::to_string(domain_)};
+                                   std::to_string(domain_), "--set", "camera.source=test_scene"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   process_ = std::make_unique<Subprocess>(argv);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);

@@ -14,7 +14,8 @@ namespace gazed::testing {
 /// would, and waited for until its health service says SERVING.
 class GazedProcess {
  public:
-  /// `extra_args` are appended to the command line (e.g. {"--set", "camera.width=640"}).
+  /// Runs the generated test scene; `extra_args` are appended to the command line and
+  /// override that (e.g. {"--set", "camera.source=sim"}).
   explicit GazedProcess(std::vector<std::string> extra_args = {});
   /// Stops gazed with SIGTERM, as an operator would, so it leaves no shared memory behind.
   ~GazedProcess();

@@ -107,9 +107,11 @@ TEST(ServiceTest, HealthStatusFramesHeartbeatAndCleanShutdown) {
   EXPECT_GT(status.uptime().seconds() * 1'000'000'000 + status.uptime().nanos(), 0);
   EXPECT_EQ(status.robot_source(), "none");
   EXPECT_EQ(status.dds_domain(), static_cast<uint32_t>(gazed.domain()));
-  EXPECT_EQ(status.camera().source(), "test_scene");
-  EXPECT_EQ(status.camera().topic(), "rt/gazed/camera/image_raw");
-  EXPECT_DOUBLE_EQ(status.camera().target_rate_hz(), 30);
+  ASSERT_EQ(status.cameras_size(), 1);
+  EXPECT_EQ(status.cameras(0).source(), "test_scene");
+  EXPECT_EQ(status.cameras(0).topic(), "rt/gazed/camera/image_raw");
+  EXPECT_DOUBLE_EQ(status.cameras(0).target_rate_hz(), 30);
+  EXPECT_GE(status.cameras(0).frames(), 10u);
   std::map<std::string, gaze::v1::ModuleStatus::State> modules;
   for (const auto& module : status.modules()) modules[module.name()] = module.state();
   EXPECT_EQ(modules["camera"], gaze::v1::ModuleStatus::RUNNING);
@@ -168,7 +170,7 @@ TEST(ServiceTest, VideoFileSourceStreamsItsFrames) {
   ASSERT_TRUE(frames.Take(10.0, &image));
   EXPECT_EQ(image.width(), 64u);
   EXPECT_EQ(image.height(), 48u);
-  EXPECT_EQ(GetStatus(gazed).camera().source(), "video:" + video);
+  EXPECT_EQ(GetStatus(gazed).cameras(0).source(), "video:" + video);
   ExpectCleanExitOn(SIGTERM, gazed);
 }
 

@@ -55,7 +55,7 @@ TEST(DdsMessagesTest, HeartbeatListsOnlyRunningModules) {
   StatusSnapshot snapshot;
   snapshot.frames_processed = 12;
   snapshot.modules = {{"camera", ModuleState::kRunning, ""}, {"dds", ModuleState::kFailed, "x"}};
-  snapshot.camera.source = "test_scene";
+  snapshot.cameras = {CameraReport{"test_scene", 320, 240, 30, "t", "f"}};
   const auto status = ToStatusMessage(snapshot, 5);
   EXPECT_EQ(status.version(), kVersion);
   EXPECT_EQ(status.frames_processed(), 12u);

@@ -1,0 +1,201 @@
+#include "sim_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <optional>
+
+#include "log.h"
+#include "rate_meter.h"
+#include "robot_sim/scene.h"
+#include "robot_sim/sim_cameras.h"
+#include "robot_sim/sim_world.h"
+
+namespace gazed {
+namespace {
+
+constexpr uint32_t kMaxSteps = 100000;
+// Frames queued per eye. In realtime mode a slow consumer loses the oldest, as with a
+// camera; in fast and paused mode the simulation waits for it, so lock-step loses none.
+constexpr size_t kQueuedFrames = 2;
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+struct SimRunner::State {
+  mutable std::mutex mutex;
+  std::condition_variable_any changed;
+  std::unique_ptr<sim::SimWorld> world;
+  bool paused = false;
+  uint64_t pending_steps = 0, steps = 0;
+  bool reset_requested = false;
+  double real_time_factor = 0;
+  std::deque<Frame> eye_frames[2];
+  uint64_t eye_sequence[2] = {0, 0};
+
+  SimClockReport Report(const std::string& mode) const {
+    return {world->time_s(), steps, 0.001, paused, mode, real_time_factor};
+  }
+};
+
+namespace {
+
+class EyeSource final : public FrameSource {
+ public:
+  EyeSource(std::shared_ptr<SimRunner::State> state, sim::Eye eye, std::string description, cv::Size size)
+      : state_(std::move(state)), eye_(static_cast<int>(eye)), description_(std::move(description)), size_(size) {}
+
+  std::optional<Frame> Next(const std::stop_token& stop) override {
+    std::unique_lock<std::mutex> lock(state_->mutex);
+    state_->changed.wait(lock, stop, [&] { return !state_->eye_frames[eye_].empty(); });
+    if (stop.stop_requested()) return std::nullopt;
+    Frame frame = std::move(state_->eye_frames[eye_].front());
+    state_->eye_frames[eye_].pop_front();
+    state_->changed.notify_all();  // room for the next frame
+    return frame;
+  }
+  std::string description() const override { return description_; }
+  cv::Size size() const override { return size_; }
+
+ private:
+  std::shared_ptr<SimRunner::State> state_;
+  int eye_;
+  std::string description_;
+  cv::Size size_;
+};
+
+}  // namespace
+
+SimRunner::SimRunner(const Options& options) : options_(options), state_(std::make_shared<State>()) {
+  if (options.mode != "realtime" && options.mode != "fast" && options.mode != "paused") {
+    throw ConfigError("sim.mode: '" + options.mode + "' is not realtime, fast or paused");
+  }
+  try {
+    state_->world = std::make_unique<sim::SimWorld>(sim::LoadScene(options.scene_path));
+  } catch (const sim::SceneError& error) {
+    throw ConfigError(std::string("robot.scene: ") + error.what());
+  }
+  state_->paused = options.mode == "paused";
+  std::promise<void> started;
+  auto ready = started.get_future();
+  thread_ = std::jthread([this, &started](std::stop_token stop) {
+    std::optional<sim::SimCameras> cameras;
+    try {
+      sim::SimCameras::Options camera_options;
+      camera_options.camera = render::CameraModel::FromFieldOfView(
+          options_.width, options_.height, options_.horizontal_fov_deg * M_PI / 180);
+      cameras.emplace(*state_->world, camera_options);
+      started.set_value();
+    } catch (...) {
+      started.set_exception(std::current_exception());
+      return;
+    }
+    const int steps_per_frame = std::max(1, static_cast<int>(std::lround(1000 / options_.camera_rate_hz)));
+    auto wall_start = Clock::now();
+    double sim_start = 0;
+    RateMeter rate(1'000'000'000);
+    std::unique_lock<std::mutex> lock(state_->mutex);
+    while (!stop.stop_requested()) {
+      if (state_->reset_requested) {
+        state_->world->Reset();
+        state_->steps = 0;
+        state_->reset_requested = false;
+        wall_start = Clock::now();
+        sim_start = 0;
+        state_->changed.notify_all();
+      }
+      if (state_->paused && state_->pending_steps == 0) {
+        state_->changed.wait(lock, stop, [&] { return !state_->paused || state_->pending_steps > 0 || state_->reset_requested; });
+        wall_start = Clock::now();
+        sim_start = state_->world->time_s();
+        continue;
+      }
+      if (options_.mode == "realtime" && !state_->paused) {
+        const auto due = wall_start + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(state_->world->time_s() - sim_start));
+        if (due > Clock::now()) {
+          state_->changed.wait_until(lock, stop, due, [&] { return state_->paused || state_->reset_requested; });
+          continue;
+        }
+      }
+      state_->world->Step(1);
+      ++state_->steps;
+      if (state_->pending_steps > 0 && --state_->pending_steps == 0) state_->changed.notify_all();
+      const int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+      rate.Record(now_ns);
+      state_->real_time_factor = rate.RateHz(now_ns) * 0.001;  // steps per second * 1 ms
+      if (state_->steps % steps_per_frame == 0) {
+        for (sim::Eye eye : {sim::Eye::kLeft, sim::Eye::kRight}) {
+          sim::EyeImage image = cameras->Render(eye);
+          const int e = static_cast<int>(eye);
+          auto& queue = state_->eye_frames[e];
+          if (options_.mode != "realtime") {
+            state_->changed.wait(lock, stop, [&] { return queue.size() < kQueuedFrames; });
+          }
+          if (queue.size() >= kQueuedFrames) queue.pop_front();
+          queue.push_back(Frame{std::move(image.rgb), static_cast<int64_t>(std::llround(image.sim_time_s * 1e9)),
+                                state_->eye_sequence[e]++});
+        }
+        state_->changed.notify_all();
+      }
+    }
+  });
+  ready.get();  // rethrows a rendering failure
+  GAZED_LOG(Info) << "sim: " << options.scene_path << ", " << options.mode << ", eyes "
+                  << options.width << "x" << options.height << " at " << options.camera_rate_hz << " Hz of sim time";
+}
+
+SimRunner::~SimRunner() {
+  thread_.request_stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::unique_ptr<FrameSource> SimRunner::EyeSource(sim::Eye eye) {
+  return std::make_unique<gazed::EyeSource>(
+      state_, eye, description() + (eye == sim::Eye::kLeft ? " left eye" : " right eye"),
+      cv::Size(options_.width, options_.height));
+}
+
+SimClockReport SimRunner::Clock() const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return state_->Report(options_.mode);
+}
+
+SimClockReport SimRunner::Pause() {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->paused = true;
+  state_->changed.notify_all();
+  return state_->Report(options_.mode);
+}
+
+SimClockReport SimRunner::Resume() {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->paused = false;
+  state_->pending_steps = 0;
+  state_->changed.notify_all();
+  return state_->Report(options_.mode);
+}
+
+SimClockReport SimRunner::Step(uint32_t steps) {
+  if (steps < 1 || steps > kMaxSteps) {
+    throw std::invalid_argument("steps: " + std::to_string(steps) + " is outside [1, " +
+                                std::to_string(kMaxSteps) + "]");
+  }
+  std::unique_lock<std::mutex> lock(state_->mutex);
+  if (!state_->paused) throw SimStateError("the simulation is running: pause it before stepping");
+  state_->pending_steps += steps;
+  state_->changed.notify_all();
+  state_->changed.wait(lock, [&] { return state_->pending_steps == 0 || !state_->paused; });
+  return state_->Report(options_.mode);
+}
+
+SimClockReport SimRunner::Reset() {
+  std::unique_lock<std::mutex> lock(state_->mutex);
+  state_->reset_requested = true;
+  state_->changed.notify_all();
+  state_->changed.wait(lock, [&] { return !state_->reset_requested; });
+  return state_->Report(options_.mode);
+}
+
+}  // namespace gazed
