@@ -11,3 +11,7 @@ target_link_libraries(gazectl_lib PUBLIC gazed_service)
 add_executable(gazectl gazectl_main.cc)
 gazed_warnings(gazectl)
 target_link_libraries(gazectl PRIVATE gazectl_lib)
+
+add_executable(sim-snapshot sim_snapshot.cc)
+gazed_warnings(sim-snapshot)
+target_link_libraries(sim-snapshot PRIVATE gazed_robot_sim opencv_imgcodecs opencv_imgproc)

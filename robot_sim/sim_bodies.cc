@@ -191,14 +191,16 @@ void SimWorld::Impl::AddArm(Arm arm) {
   const SimTK::ContactCliqueId clique = arm_cliques[static_cast<int>(arm)];
   std::vector<ArmActuator>& joints = arms[static_cast<int>(arm)];
   SimTK::MobilizedBody parent = matter.Ground();
-  struct Link { Vec3 at; Vec3 axis; double mass, length; int spheres; double radius; };
+  // Each joint's link: where its axis is on the parent, the axis, mass, length, and the
+  // contact spheres along it. The flipper is a paddle; the others are drawn as cylinders.
+  struct Link { Vec3 at; Vec3 axis; double mass, length; int spheres; double radius; bool paddle; };
   const Link links[] = {
-      {Vec3(0, side * G::kShoulderOffset, G::kShoulderHeight), kY, 0.5, 0.0, 0, 0},
-      {Vec3(0), Vec3(side, 0, 0), 1.2, G::kUpperArm, 0, 0},
-      {Vec3(0, 0, -G::kUpperArm), kZ, 0.3, 0.0, 0, 0},
-      {Vec3(0), kY, 0.8, G::kForearm, 3, 0.03},
-      {Vec3(0, 0, -G::kForearm), kZ, 0.2, 0.0, 0, 0},
-      {Vec3(0), kY, 0.3, G::kFlipper, 4, 0.025},
+      {Vec3(0, side * G::kShoulderOffset, G::kShoulderHeight), kY, 0.5, 0.0, 0, 0, false},
+      {Vec3(0), Vec3(side, 0, 0), 1.2, G::kUpperArm, 0, 0, false},
+      {Vec3(0, 0, -G::kUpperArm), kZ, 0.3, 0.0, 0, 0, false},
+      {Vec3(0), kY, 0.8, G::kForearm, 3, 0.03, false},
+      {Vec3(0, 0, -G::kForearm), kZ, 0.2, 0.0, 0, 0, false},
+      {Vec3(0), kY, 0.3, G::kFlipper, 4, 0.025, true},
   };
   for (int j = 0; j < kArmJointCount; ++j) {
     const Link& link = links[j];
@@ -219,7 +221,7 @@ void SimWorld::Impl::AddArm(Arm arm) {
       const uint16_t id = arm == Arm::kLeft ? kLeftArmTruthId : kRightArmTruthId;
       const Eigen::Vector3f grey(0.6f, 0.6f, 0.65f);
       AddVisual(pin, Transform(Vec3(0, 0, -link.length / 2)),
-                link.spheres == 4 ? Shape(Visual::Shape::kBox, Vec3(0.05, 0.012, link.length), grey, id)
+                link.paddle ? Shape(Visual::Shape::kBox, Vec3(0.05, 0.012, link.length), grey, id)
                                   : Shape(Visual::Shape::kCylinder, Vec3(0.06, 0.06, link.length), grey, id));
     }
     parent = pin;

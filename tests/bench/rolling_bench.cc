@@ -6,22 +6,40 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "robot_sim/scene.h"
 #include "robot_sim/scripted_poke.h"
+#include "robot_sim/sim_cameras.h"
 
 namespace {
 
 using gazed::sim::Arm;
 
-double RealTimeFactor() {
+// Sim seconds per wall second over 3 s of sim time, one thread; with `cameras`, both eyes
+// render every 33 ms of sim time, as in gazed. Also returns the mean render time per image.
+double RealTimeFactor(bool cameras, double* render_ms) {
   gazed::sim::SimWorld world(
       gazed::sim::LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  std::optional<gazed::sim::SimCameras> eyes;
+  if (cameras) eyes.emplace(world, gazed::sim::SimCameras::Options{});
+  double rendering = 0;
+  int images = 0;
   const auto start = std::chrono::steady_clock::now();
-  world.Step(3000);
+  for (int step = 1; step <= 3000; ++step) {
+    world.Step(1);
+    if (eyes && step % 33 == 0) {
+      const auto render_start = std::chrono::steady_clock::now();
+      for (auto eye : {gazed::sim::Eye::kLeft, gazed::sim::Eye::kRight}) eyes->Render(eye);
+      rendering += std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count();
+      images += 2;
+    }
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (render_ms != nullptr) *render_ms = images > 0 ? 1000 * rendering / images : 0;
   return world.time_s() / wall;
 }
 
@@ -34,8 +52,13 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--pokes") pokes = std::stoi(argv[i + 1]);
     if (std::string(argv[i]) == "--seed") seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
   }
-  std::printf("real-time factor, four objects resting, both arms and head servoing: %.2f\n",
-              RealTimeFactor());
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  double render_ms = 0;
+  const double physics_only = RealTimeFactor(false, nullptr);
+  const double with_cameras = RealTimeFactor(true, &render_ms);
+  std::printf("real-time factor (sim s per wall s, one thread), four objects, arms and head servoing:\n"
+              "  physics only %.2f; with both eyes rendering at 30 Hz %.2f (%.2f ms per 320x240 image)\n",
+              physics_only, with_cameras, render_ms);
   std::printf("\n%d pokes per object; share of motion by angle from the principal axis\n", pokes);
   std::printf("%-7s %7s %7s %7s %7s %7s %7s   moved(mean m)  wall s/poke\n", "object", "0-15",
               "15-30", "30-45", "45-60", "60-75", "75-90");
