@@ -7,6 +7,7 @@ add_subdirectory(render)
 add_library(gazed_robot_sim STATIC
   arm_reach.cc
   joint_servo.cc
+  person.cc
   robot_model.cc
   scene.cc
   scripted_poke.cc

@@ -122,6 +122,20 @@ SceneSpec ParseScene(const std::string& json_text, const std::string& origin) {
     scene.table.texture = reader.String(table, "texture", "table", "");
   }
   scene.friction = reader.Positive(root, "friction", "scene", scene.friction);
+  if (root.contains("person")) {
+    const json& node = root.at("person");
+    PersonSpec& person = scene.person;
+    person.present = true;
+    person.head_position = reader.Vector<3>(node, "head_position", "person", person.head_position);
+    person.head_radii = reader.Vector<3>(node, "head_radii", "person", person.head_radii);
+    if ((person.head_radii.array() <= 0).any()) reader.Fail("person.head_radii", "must be positive");
+    person.face_texture = reader.String(node, "face_texture", "person", "");
+    person.rotation_amplitude_deg =
+        reader.Vector<3>(node, "rotation_amplitude_deg", "person", person.rotation_amplitude_deg);
+    person.translation_amplitude_m =
+        reader.Vector<3>(node, "translation_amplitude_m", "person", person.translation_amplitude_m);
+    person.period_s = reader.Positive(node, "period_s", "person", person.period_s);
+  }
   std::set<std::string> ids;
   const json objects = root.value("objects", json::array());
   if (!objects.is_array()) reader.Fail("objects", "must be an array");

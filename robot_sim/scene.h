@@ -44,10 +44,26 @@ struct TableSpec {
   std::string texture;
 };
 
+/// A person across the table from the robot (thesis 8.7): a head with a face texture on
+/// a torso. The head follows a scripted 6-DOF trajectory: sinusoids about a rest pose.
+struct PersonSpec {
+  bool present = false;
+  Eigen::Vector3d head_position{1.35, 0.0, 1.25};  ///< rest position of the head centre, world
+  Eigen::Vector3d head_radii{0.09, 0.075, 0.115};  ///< semi-axes: through the face, ear to ear, up
+  Eigen::Vector3f skin_rgb{0.85f, 0.68f, 0.58f};
+  Eigen::Vector3f shirt_rgb{0.2f, 0.3f, 0.6f};
+  std::string face_texture;  ///< image file: a frontal photo across the middle half
+  /// Amplitudes of the scripted motion: yaw, pitch, roll in degrees; x, y, z in metres.
+  Eigen::Vector3d rotation_amplitude_deg{30, 15, 10};
+  Eigen::Vector3d translation_amplitude_m{0.05, 0.08, 0.03};
+  double period_s = 12;  ///< of the slowest component; the others are faster by 1.3, 1.7...
+};
+
 /// Everything a scene file holds.
 struct SceneSpec {
   TableSpec table;
   std::vector<ObjectSpec> objects;
+  PersonSpec person;
   double friction = 0.5;                   ///< table-object friction coefficient
   std::string directory;                   ///< where relative texture paths are resolved
 };

@@ -184,6 +184,18 @@ void SimWorld::Impl::AddHead() {
   }
 }
 
+void SimWorld::Impl::AddPerson() {
+  const PersonSpec& person = scene.person;
+  const std::string texture = person.face_texture.empty() ? "" : scene.directory + "/" + person.face_texture;
+  person_head_visual = static_cast<int>(visuals.size());
+  AddVisual(matter.Ground(), Transform(),
+            Shape(Visual::Shape::kEllipsoid, 2 * Vec3(person.head_radii[0], person.head_radii[1], person.head_radii[2]),
+                  texture.empty() ? person.skin_rgb : Eigen::Vector3f(1, 1, 1), kPersonHeadTruthId, texture));
+  person_torso_visual = static_cast<int>(visuals.size());
+  AddVisual(matter.Ground(), Transform(),
+            Shape(Visual::Shape::kBox, Vec3(0.22, 0.40, 0.50), person.shirt_rgb, kPersonTorsoTruthId));
+}
+
 void SimWorld::Impl::AddArm(Arm arm) {
   using G = RobotGeometry;
   const double side = arm == Arm::kLeft ? 1 : -1;

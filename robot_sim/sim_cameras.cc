@@ -16,6 +16,7 @@ render::Mesh MeshOf(const Visual& visual) {
     case Visual::Shape::kBox: return render::MakeBox(size / 2);
     case Visual::Shape::kSphere: return render::MakeSphere(size.x() / 2);
     case Visual::Shape::kCylinder: return render::MakeCylinder(size.x() / 2, size.z());
+    case Visual::Shape::kEllipsoid: return render::MakeEllipsoid(size / 2);
   }
   throw std::logic_error("unknown shape");
 }

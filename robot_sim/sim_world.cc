@@ -1,6 +1,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "person.h"
 #include "sim_world_impl.h"
 
 namespace gazed::sim {
@@ -39,6 +40,7 @@ SimWorld::Impl::Impl(const SceneSpec& scene_spec, const SimOptions& sim_options)
   AddHead();
   AddArm(Arm::kLeft);
   AddArm(Arm::kRight);
+  if (scene.person.present) AddPerson();
   initial_state = system.realizeTopology();
   head[static_cast<int>(HeadJoint::kNeckTilt)].body.setOneQ(initial_state, 0, kInitialNeckTilt);
   head[static_cast<int>(HeadJoint::kHeadTilt)].body.setOneQ(initial_state, 0, kInitialHeadTilt);
@@ -182,7 +184,21 @@ std::vector<Eigen::Isometry3d> SimWorld::visual_poses() const {
   for (const auto& [body, X_BodyVisual] : impl_->visual_frames) {
     poses.push_back(ToEigen(body.getBodyTransform(s) * X_BodyVisual));
   }
+  if (impl_->person_head_visual >= 0) {
+    const Eigen::Isometry3d X_WorldHead = X_WorldPersonHead();
+    poses[impl_->person_head_visual] = X_WorldHead;
+    // The torso stays upright below where the head rests.
+    const PersonSpec& person = impl_->scene.person;
+    Eigen::Isometry3d X_WorldTorso = Eigen::Isometry3d::Identity();
+    X_WorldTorso.translation() = person.head_position - Eigen::Vector3d(0, 0, person.head_radii.z() + 0.24);  // shoulders under the chin
+    poses[impl_->person_torso_visual] = X_WorldTorso;
+  }
   return poses;
+}
+
+Eigen::Isometry3d SimWorld::X_WorldPersonHead() const {
+  if (!impl_->scene.person.present) return Eigen::Isometry3d::Identity();
+  return PersonHeadPose(impl_->scene.person, time_s());
 }
 
 const SceneSpec& SimWorld::scene() const { return impl_->scene; }

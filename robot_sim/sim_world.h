@@ -49,9 +49,10 @@ struct ObjectTruth {
 
 /// Something the cameras draw: a simple shape fixed to a body of the world.
 struct Visual {
-  enum class Shape { kBox, kSphere, kCylinder };
+  enum class Shape { kBox, kSphere, kCylinder, kEllipsoid };
   Shape shape = Shape::kBox;
-  /// Box: edge lengths; sphere: diameter in x; cylinder: diameter in x, length in z.
+  /// Box: edge lengths; sphere: diameter in x; cylinder: diameter in x, length in z;
+  /// ellipsoid: its three diameters (textured with a face photo on +x).
   Eigen::Vector3d size{0.1, 0.1, 0.1};
   Eigen::Vector3f rgb{0.8f, 0.8f, 0.8f};
   std::string texture;   ///< image file, or empty
@@ -59,7 +60,8 @@ struct Visual {
 };
 
 /// Ground-truth ids: the scene's object i is i + 1; these mark the rest.
-inline constexpr uint16_t kLeftArmTruthId = 101, kRightArmTruthId = 102, kTableTruthId = 200;
+inline constexpr uint16_t kLeftArmTruthId = 101, kRightArmTruthId = 102,
+                          kPersonHeadTruthId = 150, kPersonTorsoTruthId = 151, kTableTruthId = 200;
 
 /// The simulated robot at its table: a Simbody world with the 7-joint head, two 6-joint
 /// series-elastic arms, the table and the scene's objects in compliant contact. Time only
@@ -107,6 +109,10 @@ class SimWorld {
   /// Pose of each visual now, in visuals() order: shape centred at the origin, a
   /// cylinder's axis along z.
   std::vector<Eigen::Isometry3d> visual_poses() const;
+
+  /// Simulator truth: the person's head frame (x through the face, z up) in the world now;
+  /// identity if the scene has no person.
+  Eigen::Isometry3d X_WorldPersonHead() const;
 
   /// Simulator truth about every object, in scene order.
   std::vector<ObjectTruth> objects() const;

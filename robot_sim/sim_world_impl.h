@@ -51,6 +51,7 @@ struct SimWorld::Impl {
 
   std::vector<Visual> visuals;
   std::vector<std::pair<SimTK::MobilizedBody, SimTK::Transform>> visual_frames;  // X_BodyVisual
+  int person_head_visual = -1, person_torso_visual = -1;  // posed by the script, not Simbody
 
   SimTK::State initial_state;
   std::unique_ptr<SimTK::Integrator> integrator;
@@ -62,6 +63,7 @@ struct SimWorld::Impl {
   void AddObject(const ObjectSpec& spec);
   void AddHead();
   void AddArm(Arm arm);
+  void AddPerson();
   void AddVisual(const SimTK::MobilizedBody& body, const SimTK::Transform& X_BodyVisual, const Visual& visual);
 
   /// Runs every controller for one period on `state` and stores the torques in it.

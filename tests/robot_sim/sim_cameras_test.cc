@@ -2,6 +2,8 @@
 // matching ground-truth id image.
 #include "robot_sim/sim_cameras.h"
 
+#include "robot_sim/person.h"
+
 #include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
@@ -67,6 +69,38 @@ TEST_F(SimCamerasTest, EveryObjectIsVisibleAndLitAndTheEyesSeeDifferently) {
   EXPECT_GT(cv::norm(difference, cv::NORM_L1), 1000) << "the eyes are 7 cm apart";
   EXPECT_NEAR((left.X_WorldCamera.translation() - right.X_WorldCamera.translation()).norm(),
               RobotGeometry::kEyeSeparation, 1e-6);
+}
+
+}  // namespace
+}  // namespace gazed::sim
+
+namespace gazed::sim {
+namespace {
+
+TEST_F(SimCamerasTest, ThePersonsHeadMovesOnItsScriptAndIsSeenWhereItIs) {
+  SimWorld world(LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  ASSERT_TRUE(world.scene().person.present);
+  // Look up across the table at the person.
+  world.SetHeadPosition(HeadJoint::kNeckTilt, 0.0);
+  world.SetHeadPosition(HeadJoint::kHeadTilt, 0.1);
+  world.Step(1500);
+  SimCameras cameras(world, {});
+  const EyeImage image = cameras.Render(Eye::kLeft);
+  const Eigen::Isometry3d X_WorldHead = world.X_WorldPersonHead();
+  EXPECT_TRUE(X_WorldHead.isApprox(PersonHeadPose(world.scene().person, world.time_s())));
+  const cv::Mat mask = image.truth_ids == kPersonHeadTruthId;
+  ASSERT_GT(cv::countNonZero(mask), 200) << "the head is in view";
+  const cv::Moments m = cv::moments(mask, true);
+  const Eigen::Vector2d uv =
+      cameras.camera().Project(image.X_WorldCamera.inverse() * X_WorldHead.translation());
+  // An ellipsoid's silhouette centre is within a pixel or two of its projected centre here.
+  EXPECT_NEAR(m.m10 / m.m00, uv.x(), 2.0);
+  EXPECT_NEAR(m.m01 / m.m00, uv.y(), 2.0);
+  // Its face (+x of the head frame) looks at the robot, give or take the scripted motion.
+  EXPECT_LT(X_WorldHead.linear().col(0).x(), -0.7);
+  world.Step(2000);
+  EXPECT_GT((world.X_WorldPersonHead().translation() - X_WorldHead.translation()).norm(), 0.01)
+      << "the head moves";
 }
 
 }  // namespace
