@@ -17,7 +17,7 @@ add_library(gazed_service STATIC
   pacer.cc
   publishers.cc
   rate_meter.cc
-  sim_runner.cc
+  sim_robot.cc
   status_board.cc
   test_scene.cc
   topics.cc)

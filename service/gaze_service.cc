@@ -58,7 +58,7 @@ grpc::Status GazeService::GetStatus(grpc::ServerContext* /*context*/,
   return grpc::Status::OK;
 }
 
-grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimRunner&)>& action,
+grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimClock&)>& action,
                                   gaze::v1::SimClock* response) {
   if (sim_ == nullptr) {
     return {grpc::StatusCode::FAILED_PRECONDITION,
@@ -84,27 +84,27 @@ grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimRunner&)
 
 grpc::Status GazeService::GetSimClock(grpc::ServerContext*, const gaze::v1::GetSimClockRequest*,
                                       gaze::v1::SimClock* response) {
-  return WithSim([](SimRunner& sim) { return sim.Clock(); }, response);
+  return WithSim([](SimClock& sim) { return sim.Clock(); }, response);
 }
 
 grpc::Status GazeService::PauseSim(grpc::ServerContext*, const gaze::v1::PauseSimRequest*,
                                    gaze::v1::SimClock* response) {
-  return WithSim([](SimRunner& sim) { return sim.Pause(); }, response);
+  return WithSim([](SimClock& sim) { return sim.Pause(); }, response);
 }
 
 grpc::Status GazeService::ResumeSim(grpc::ServerContext*, const gaze::v1::ResumeSimRequest*,
                                     gaze::v1::SimClock* response) {
-  return WithSim([](SimRunner& sim) { return sim.Resume(); }, response);
+  return WithSim([](SimClock& sim) { return sim.Resume(); }, response);
 }
 
 grpc::Status GazeService::StepSim(grpc::ServerContext*, const gaze::v1::StepSimRequest* request,
                                   gaze::v1::SimClock* response) {
-  return WithSim([request](SimRunner& sim) { return sim.Step(request->steps()); }, response);
+  return WithSim([request](SimClock& sim) { return sim.Step(request->steps()); }, response);
 }
 
 grpc::Status GazeService::ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*,
                                    gaze::v1::SimClock* response) {
-  return WithSim([](SimRunner& sim) { return sim.Reset(); }, response);
+  return WithSim([](SimClock& sim) { return sim.Reset(); }, response);
 }
 
 }  // namespace gazed

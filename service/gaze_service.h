@@ -1,7 +1,7 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "sim_runner.h"
+#include "robot.h"
 #include "status_board.h"
 
 namespace gazed {
@@ -11,7 +11,7 @@ namespace gazed {
 class GazeService final : public gaze::v1::Gaze::Service {
  public:
   /// `board` and `sim` (null when the robot is not simulated) must outlive the service.
-  GazeService(const StatusBoard& board, SimRunner* sim) : board_(board), sim_(sim) {}
+  GazeService(const StatusBoard& board, SimClock* sim) : board_(board), sim_(sim) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -28,11 +28,11 @@ class GazeService final : public gaze::v1::Gaze::Service {
 
  private:
   /// Runs `action` on the sim and maps its errors to status codes.
-  grpc::Status WithSim(const std::function<SimClockReport(SimRunner&)>& action,
+  grpc::Status WithSim(const std::function<SimClockReport(SimClock&)>& action,
                        gaze::v1::SimClock* response);
 
   const StatusBoard& board_;
-  SimRunner* sim_;
+  SimClock* sim_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

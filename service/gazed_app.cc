@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "log.h"
+#include "sim_robot.h"
 #include "topics.h"
 
 namespace gazed {
@@ -10,11 +11,11 @@ namespace gazed {
 std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
   std::vector<Camera> cameras;
   if (config.camera_source == "sim") {
-    sim_ = std::make_unique<SimRunner>(SimRunner::Options{config.robot_scene, config.sim_mode,
+    robot_ = std::make_unique<SimRobot>(SimRobot::Options{config.robot_scene, config.sim_mode,
                                                           config.camera_rate_hz, config.camera_width,
                                                           config.camera_height, config.camera_fov_deg});
-    cameras.push_back({"left_eye", sim_->EyeSource(sim::Eye::kLeft)});
-    cameras.push_back({"right_eye", sim_->EyeSource(sim::Eye::kRight)});
+    cameras.push_back({"left_eye", robot_->EyeSource(sim::Eye::kLeft)});
+    cameras.push_back({"right_eye", robot_->EyeSource(sim::Eye::kRight)});
   } else {
     cameras.push_back({config.camera_name, CreateFrameSource(config)});
   }
@@ -30,7 +31,7 @@ GazedApp::GazedApp(const Config& config) {
                        ImageTopic(camera.name), OpticalFrameId(camera.name)});
   }
   board_ = std::make_unique<StatusBoard>(reports, config.dds_domain,
-                                         sim_ != nullptr ? sim_->description() : "none");
+                                         robot_ != nullptr ? robot_->description() : "none");
 
   dds_ = std::make_unique<DdsParticipant>(
       DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
@@ -48,7 +49,7 @@ GazedApp::GazedApp(const Config& config) {
         std::vector<FrameLoop::Sink>{[sink](const Frame& frame) { sink->Publish(frame); }}));
   }
 
-  gaze_service_ = std::make_unique<GazeService>(*board_, sim_.get());
+  gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr);
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -74,7 +75,7 @@ void GazedApp::Shutdown() {
   GAZED_LOG(Debug) << "frame loops stopped";
   heartbeat_.reset();
   frame_publishers_.clear();
-  sim_.reset();
+  robot_.reset();
   dds_.reset();
   GAZED_LOG(Debug) << "left the DDS domain";
 }

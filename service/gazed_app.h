@@ -8,7 +8,7 @@
 #include "gaze_service.h"
 #include "grpc_server.h"
 #include "publishers.h"
-#include "sim_runner.h"
+#include "robot.h"
 #include "status_board.h"
 
 namespace gazed {
@@ -38,7 +38,7 @@ class GazedApp {
   };
   std::vector<Camera> MakeCameras(const Config& config);
 
-  std::unique_ptr<SimRunner> sim_;  // the simulated robot, if camera.source = sim
+  std::unique_ptr<Robot> robot_;  // the simulated robot, if camera.source = sim
   std::unique_ptr<StatusBoard> board_;
   std::unique_ptr<DdsParticipant> dds_;
   std::vector<std::unique_ptr<FramePublisher>> frame_publishers_;

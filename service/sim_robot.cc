@@ -1,4 +1,4 @@
-#include "sim_runner.h"
+#include "sim_robot.h"
 
 #include <chrono>
 #include <cmath>
@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
-struct SimRunner::State {
+struct SimRobot::Shared {
   mutable std::mutex mutex;
   std::condition_variable_any changed;
   std::unique_ptr<sim::SimWorld> world;
@@ -43,7 +43,7 @@ namespace {
 
 class EyeSource final : public FrameSource {
  public:
-  EyeSource(std::shared_ptr<SimRunner::State> state, sim::Eye eye, std::string description, cv::Size size)
+  EyeSource(std::shared_ptr<SimRobot::Shared> state, sim::Eye eye, std::string description, cv::Size size)
       : state_(std::move(state)), eye_(static_cast<int>(eye)), description_(std::move(description)), size_(size) {}
 
   std::optional<Frame> Next(const std::stop_token& stop) override {
@@ -59,7 +59,7 @@ class EyeSource final : public FrameSource {
   cv::Size size() const override { return size_; }
 
  private:
-  std::shared_ptr<SimRunner::State> state_;
+  std::shared_ptr<SimRobot::Shared> state_;
   int eye_;
   std::string description_;
   cv::Size size_;
@@ -67,7 +67,7 @@ class EyeSource final : public FrameSource {
 
 }  // namespace
 
-SimRunner::SimRunner(const Options& options) : options_(options), state_(std::make_shared<State>()) {
+SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make_shared<Shared>()) {
   if (options.mode != "realtime" && options.mode != "fast" && options.mode != "paused") {
     throw ConfigError("sim.mode: '" + options.mode + "' is not realtime, fast or paused");
   }
@@ -146,30 +146,65 @@ SimRunner::SimRunner(const Options& options) : options_(options), state_(std::ma
                   << options.width << "x" << options.height << " at " << options.camera_rate_hz << " Hz of sim time";
 }
 
-SimRunner::~SimRunner() {
+SimRobot::~SimRobot() {
   thread_.request_stop();
   if (thread_.joinable()) thread_.join();
 }
 
-std::unique_ptr<FrameSource> SimRunner::EyeSource(sim::Eye eye) {
+void SimRobot::SetHeadPosition(sim::HeadJoint joint, double q_rad) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->world->SetHeadPosition(joint, q_rad);
+}
+
+void SimRobot::SetHeadVelocity(sim::HeadJoint joint, double v_rad_s) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->world->SetHeadVelocity(joint, v_rad_s);
+}
+
+void SimRobot::SetArmPosition(sim::Arm arm, sim::ArmJoint joint, double q_rad) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->world->SetArmPosition(arm, joint, q_rad);
+}
+
+void SimRobot::SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->world->SetArmTorque(arm, joint, torque_nm);
+}
+
+RobotState SimRobot::State() const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  const sim::SimWorld& world = *state_->world;
+  RobotState robot;
+  robot.time_s = world.time_s();
+  for (int j = 0; j < sim::kHeadJointCount; ++j) robot.head[j] = world.head_joint(static_cast<sim::HeadJoint>(j));
+  for (sim::Arm arm : {sim::Arm::kLeft, sim::Arm::kRight}) {
+    for (int j = 0; j < sim::kArmJointCount; ++j) {
+      robot.arms[static_cast<int>(arm)][j] = world.arm_joint(arm, static_cast<sim::ArmJoint>(j));
+    }
+  }
+  robot.gyro_rad_s = world.gyro_rad_s();
+  return robot;
+}
+
+std::unique_ptr<FrameSource> SimRobot::EyeSource(sim::Eye eye) {
   return std::make_unique<gazed::EyeSource>(
       state_, eye, description() + (eye == sim::Eye::kLeft ? " left eye" : " right eye"),
       cv::Size(options_.width, options_.height));
 }
 
-SimClockReport SimRunner::Clock() const {
+SimClockReport SimRobot::Clock() const {
   std::lock_guard<std::mutex> lock(state_->mutex);
   return state_->Report(options_.mode);
 }
 
-SimClockReport SimRunner::Pause() {
+SimClockReport SimRobot::Pause() {
   std::lock_guard<std::mutex> lock(state_->mutex);
   state_->paused = true;
   state_->changed.notify_all();
   return state_->Report(options_.mode);
 }
 
-SimClockReport SimRunner::Resume() {
+SimClockReport SimRobot::Resume() {
   std::lock_guard<std::mutex> lock(state_->mutex);
   state_->paused = false;
   state_->pending_steps = 0;
@@ -177,7 +212,7 @@ SimClockReport SimRunner::Resume() {
   return state_->Report(options_.mode);
 }
 
-SimClockReport SimRunner::Step(uint32_t steps) {
+SimClockReport SimRobot::Step(uint32_t steps) {
   if (steps < 1 || steps > kMaxSteps) {
     throw std::invalid_argument("steps: " + std::to_string(steps) + " is outside [1, " +
                                 std::to_string(kMaxSteps) + "]");
@@ -190,7 +225,7 @@ SimClockReport SimRunner::Step(uint32_t steps) {
   return state_->Report(options_.mode);
 }
 
-SimClockReport SimRunner::Reset() {
+SimClockReport SimRobot::Reset() {
   std::unique_lock<std::mutex> lock(state_->mutex);
   state_->reset_requested = true;
   state_->changed.notify_all();
