@@ -6,7 +6,9 @@ set(idls
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
   sensor_msgs/msg/Image.idl
-  gaze_msgs/msg/Status.idl)
+  gaze_msgs/msg/Status.idl
+  gaze_msgs/msg/RobotState.idl
+  gaze_msgs/msg/JointCommand.idl)
 
 add_library(gazed_proto STATIC)
 target_sources(gazed_proto PRIVATE ${protos})

@@ -1,6 +1,7 @@
 #include "robot_model.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace gazed::sim {
 namespace {
@@ -30,7 +31,37 @@ SeaJoint::Params Sea(double min_deg, double max_deg, double stiffness, double to
   return params;
 }
 
+void CheckCommand(const std::string& what, double value, double min, double max, const char* unit) {
+  if (std::isfinite(value) && value >= min && value <= max) return;
+  std::ostringstream message;
+  message << what << ": " << value << " " << unit << " is outside [" << min << ", " << max << "] "
+          << unit << "; nothing was changed";
+  throw RobotCommandError(message.str());
+}
+
 }  // namespace
+
+void CheckHeadPosition(HeadJoint joint, double q_rad) {
+  const auto& p = HeadJointParams(joint);
+  CheckCommand(std::string("head ") + HeadJointName(joint) + " position", q_rad, p.min_rad, p.max_rad, "rad");
+}
+
+void CheckHeadVelocity(HeadJoint joint, double v_rad_s) {
+  const double limit = HeadJointParams(joint).max_velocity_rad_s;
+  CheckCommand(std::string("head ") + HeadJointName(joint) + " velocity", v_rad_s, -limit, limit, "rad/s");
+}
+
+void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad) {
+  const auto& p = ArmJointParams(joint);
+  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " position", q_rad,
+               p.min_rad, p.max_rad, "rad");
+}
+
+void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm) {
+  const double limit = ArmJointParams(joint).max_torque_nm;
+  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " torque", torque_nm,
+               -limit, limit, "N m");
+}
 
 const char* HeadJointName(HeadJoint joint) {
   static constexpr const char* kNames[] = {"neck_pan", "neck_tilt", "head_tilt", "head_roll",

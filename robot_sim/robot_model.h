@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
 #include <string>
 
 #include "joint_servo.h"
@@ -30,6 +31,20 @@ const char* ArmName(Arm arm);
 const JointServo::Params& HeadJointParams(HeadJoint joint);
 /// Series-elastic actuator parameters and limits of each arm joint (same for both arms).
 const SeaJoint::Params& ArmJointParams(ArmJoint joint);
+
+/// A command the robot refuses (NaN, out of range, unknown joint), with the value, the
+/// range and the joint it concerned. Nothing was changed.
+class RobotCommandError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Checks a command against the joint's limits. @throws RobotCommandError naming the
+/// joint, the value and the range ("head neck_tilt position: 2 rad is outside ...").
+void CheckHeadPosition(HeadJoint joint, double q_rad);
+void CheckHeadVelocity(HeadJoint joint, double v_rad_s);
+void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad);
+void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm);
 
 /// Dimensions of the robot, metres, in the world frame (z up, x forward, torso at origin).
 struct RobotGeometry {

@@ -1,5 +1,4 @@
 #include <cmath>
-#include <sstream>
 
 #include "person.h"
 #include "sim_world_impl.h"
@@ -20,15 +19,6 @@ Eigen::Isometry3d ToEigen(const SimTK::Transform& X) {
 }
 
 Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-
-// Checks a command value against [min, max]; the message names the joint, value and range.
-void CheckCommand(const std::string& what, double value, double min, double max, const char* unit) {
-  if (std::isfinite(value) && value >= min && value <= max) return;
-  std::ostringstream message;
-  message << what << ": " << value << " " << unit << " is outside [" << min << ", " << max << "] "
-          << unit << "; nothing was changed";
-  throw RobotCommandError(message.str());
-}
 
 }  // namespace
 
@@ -99,17 +89,13 @@ void SimWorld::Step(int steps) {
 double SimWorld::time_s() const { return impl_->state().getTime(); }
 
 void SimWorld::SetHeadPosition(HeadJoint joint, double q_rad) {
-  HeadActuator& actuator = impl_->head[static_cast<int>(joint)];
-  const auto& p = actuator.servo.params();
-  CheckCommand(std::string("head ") + HeadJointName(joint) + " position", q_rad, p.min_rad, p.max_rad, "rad");
-  actuator.servo.SetPositionTarget(q_rad);
+  CheckHeadPosition(joint, q_rad);
+  impl_->head[static_cast<int>(joint)].servo.SetPositionTarget(q_rad);
 }
 
 void SimWorld::SetHeadVelocity(HeadJoint joint, double v_rad_s) {
-  HeadActuator& actuator = impl_->head[static_cast<int>(joint)];
-  const double limit = actuator.servo.params().max_velocity_rad_s;
-  CheckCommand(std::string("head ") + HeadJointName(joint) + " velocity", v_rad_s, -limit, limit, "rad/s");
-  actuator.servo.SetVelocityTarget(v_rad_s);
+  CheckHeadVelocity(joint, v_rad_s);
+  impl_->head[static_cast<int>(joint)].servo.SetVelocityTarget(v_rad_s);
 }
 
 HeadJointState SimWorld::head_joint(HeadJoint joint) const {
@@ -127,19 +113,13 @@ Eigen::Vector3d SimWorld::gyro_rad_s() const {
 }
 
 void SimWorld::SetArmPosition(Arm arm, ArmJoint joint, double q_rad) {
-  ArmActuator& actuator = impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)];
-  const auto& p = actuator.sea.params();
-  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " position", q_rad,
-               p.min_rad, p.max_rad, "rad");
-  actuator.sea.SetPositionTarget(q_rad);
+  CheckArmPosition(arm, joint, q_rad);
+  impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)].sea.SetPositionTarget(q_rad);
 }
 
 void SimWorld::SetArmTorque(Arm arm, ArmJoint joint, double torque_nm) {
-  ArmActuator& actuator = impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)];
-  const double limit = actuator.sea.params().max_torque_nm;
-  CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " torque", torque_nm,
-               -limit, limit, "N m");
-  actuator.sea.SetTorqueTarget(torque_nm);
+  CheckArmTorque(arm, joint, torque_nm);
+  impl_->arms[static_cast<int>(arm)][static_cast<int>(joint)].sea.SetTorqueTarget(torque_nm);
 }
 
 ArmJointState SimWorld::arm_joint(Arm arm, ArmJoint joint) const {

@@ -12,13 +12,6 @@
 
 namespace gazed::sim {
 
-/// A command the robot refuses (NaN, out of range, unknown id), with the value, the range
-/// and the joint it concerned. Nothing was changed.
-class RobotCommandError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 /// How the world is stepped.
 struct SimOptions {
   double physics_step_s = 0.001;  ///< control and stepping period (1 kHz)

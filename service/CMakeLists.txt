@@ -7,6 +7,7 @@ add_library(gazed_service STATIC
   config.cc
   dds_messages.cc
   dds_participant.cc
+  dds_robot.cc
   frame_loop.cc
   frame_sources.cc
   gaze_service.cc
@@ -17,6 +18,7 @@ add_library(gazed_service STATIC
   pacer.cc
   publishers.cc
   rate_meter.cc
+  robot_messages.cc
   sim_robot.cc
   status_board.cc
   test_scene.cc
@@ -34,3 +36,7 @@ target_link_libraries(gazed_service PUBLIC
 add_executable(gazed main.cc)
 gazed_warnings(gazed)
 target_link_libraries(gazed PRIVATE gazed_service)
+
+add_executable(robot-sim robot_sim_main.cc)
+gazed_warnings(robot-sim)
+target_link_libraries(robot-sim PRIVATE gazed_service)

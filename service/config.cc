@@ -123,10 +123,12 @@ const std::vector<KeySpec>& Keys() {
          c.dds_shm_segment_mib = ParseInt("dds.shm_segment_mib", v, 1, 256);
        },
        [](const Config& c) { return std::to_string(c.dds_shm_segment_mib); }},
-      {"camera.source", "frame source: sim (the robot's eyes) | test_scene | video",
+      {"camera.source",
+       "frame source: sim (the simulated robot's eyes) | remote (the eyes of a robot served "
+       "over DDS, e.g. by robot-sim) | test_scene | video",
        [](Config& c, std::string_view v) {
-         if (v != "sim" && v != "test_scene" && v != "video") {
-           BadValue("camera.source", v, "sim, test_scene or video");
+         if (v != "sim" && v != "remote" && v != "test_scene" && v != "video") {
+           BadValue("camera.source", v, "sim, remote, test_scene or video");
          }
          c.camera_source = v;
        },

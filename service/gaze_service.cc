@@ -62,7 +62,7 @@ grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimClock&)>
                                   gaze::v1::SimClock* response) {
   if (sim_ == nullptr) {
     return {grpc::StatusCode::FAILED_PRECONDITION,
-            "the robot is not simulated: start gazed with camera.source = sim for a sim clock"};
+            "no sim clock: the robot is not simulated in this process (camera.source = sim has one)"};
   }
   try {
     const SimClockReport clock = action(*sim_);

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "log.h"
+#include "dds_robot.h"
 #include "sim_robot.h"
 #include "topics.h"
 
@@ -14,15 +15,22 @@ std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
     robot_ = std::make_unique<SimRobot>(SimRobot::Options{config.robot_scene, config.sim_mode,
                                                           config.camera_rate_hz, config.camera_width,
                                                           config.camera_height, config.camera_fov_deg});
-    cameras.push_back({"left_eye", robot_->EyeSource(sim::Eye::kLeft)});
-    cameras.push_back({"right_eye", robot_->EyeSource(sim::Eye::kRight)});
+  } else if (config.camera_source == "remote") {
+    robot_ = std::make_unique<DdsRobot>(*dds_, 10.0);
   } else {
     cameras.push_back({config.camera_name, CreateFrameSource(config)});
+    return cameras;
   }
+  cameras.push_back({"left_eye", robot_->EyeSource(sim::Eye::kLeft)});
+  cameras.push_back({"right_eye", robot_->EyeSource(sim::Eye::kRight)});
   return cameras;
 }
 
 GazedApp::GazedApp(const Config& config) {
+  dds_ = std::make_unique<DdsParticipant>(
+      DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
+                 config.dds_shared_memory, config.dds_shm_segment_mib, "gazed"});
+  GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
   std::vector<Camera> cameras = MakeCameras(config);
   std::vector<CameraReport> reports;
   for (const Camera& camera : cameras) {
@@ -32,16 +40,12 @@ GazedApp::GazedApp(const Config& config) {
   }
   board_ = std::make_unique<StatusBoard>(reports, config.dds_domain,
                                          robot_ != nullptr ? robot_->description() : "none");
-
-  dds_ = std::make_unique<DdsParticipant>(
-      DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
-                 config.dds_shared_memory, config.dds_shm_segment_mib, "gazed"});
   board_->SetModule("dds", ModuleState::kRunning, dds_->transport_summary());
-  GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
 
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
   for (size_t i = 0; i < cameras.size(); ++i) {
-    auto publisher = std::make_unique<FramePublisher>(*dds_, cameras[i].name);
+    auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
+                                                      OpticalFrameId(cameras[i].name));
     FramePublisher* sink = publisher.get();
     frame_publishers_.push_back(std::move(publisher));
     frame_loops_.push_back(std::make_unique<FrameLoop>(

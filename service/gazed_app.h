@@ -38,9 +38,9 @@ class GazedApp {
   };
   std::vector<Camera> MakeCameras(const Config& config);
 
-  std::unique_ptr<Robot> robot_;  // the simulated robot, if camera.source = sim
-  std::unique_ptr<StatusBoard> board_;
   std::unique_ptr<DdsParticipant> dds_;
+  std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
+  std::unique_ptr<StatusBoard> board_;
   std::vector<std::unique_ptr<FramePublisher>> frame_publishers_;
   std::unique_ptr<HeartbeatPublisher> heartbeat_;
   std::vector<std::unique_ptr<FrameLoop>> frame_loops_;

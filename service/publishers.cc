@@ -7,9 +7,8 @@
 
 namespace gazed {
 
-FramePublisher::FramePublisher(DdsParticipant& dds, const std::string& camera_name)
-    : writer_(dds, ImageTopic(camera_name), FrameWriterQos()),
-      frame_id_(OpticalFrameId(camera_name)) {}
+FramePublisher::FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id)
+    : writer_(dds, topic, FrameWriterQos()), frame_id_(frame_id) {}
 
 void FramePublisher::Publish(const Frame& frame) {
   ToImageMessage(frame, frame_id_, &message_);

@@ -12,12 +12,12 @@
 
 namespace gazed {
 
-/// Publishes camera frames as sensor_msgs/Image on rt/gazed/<camera>/image_raw.
-/// Publish() is called from the frame loop thread only.
+/// Publishes camera frames as sensor_msgs/Image on `topic` (rt/gazed/<camera>/image_raw
+/// for gazed), stamped in optical frame `frame_id`. Publish() is called from one thread.
 class FramePublisher {
  public:
   /// @throws std::runtime_error if the DDS writer cannot be created.
-  FramePublisher(DdsParticipant& dds, const std::string& camera_name);
+  FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id);
 
   void Publish(const Frame& frame);
 

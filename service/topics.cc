@@ -23,6 +23,20 @@ std::string ImageTopic(const std::string& camera_name) {
   return "rt/gazed/" + camera_name + "/image_raw";
 }
 
+std::string RobotImageTopic(const std::string& eye_name) { return "rt/robot/" + eye_name + "/image_raw"; }
+
+dds::DataWriterQos CommandWriterQos() {
+  auto qos = Reliable(dds::DATAWRITER_QOS_DEFAULT, dds::VOLATILE_DURABILITY_QOS, 1);
+  qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+  return qos;
+}
+
+dds::DataReaderQos CommandReaderQos() {
+  auto qos = Reliable(dds::DATAREADER_QOS_DEFAULT, dds::VOLATILE_DURABILITY_QOS, 1);
+  qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+  return qos;
+}
+
 std::string OpticalFrameId(const std::string& camera_name) {
   return camera_name + "_optical_frame";
 }

@@ -17,6 +17,13 @@ std::string OpticalFrameId(const std::string& camera_name);
 /// Heartbeat, gaze_msgs/msg/Status.
 inline constexpr const char* kStatusTopic = "rt/gazed/status";
 
+/// A robot served over DDS (robot-sim, or a real robot): its eyes' frames,
+/// "rt/robot/<eye>/image_raw" (eye: left_eye, right_eye), its state (gaze_msgs/RobotState)
+/// and the joint commands it takes (gaze_msgs/JointCommand).
+std::string RobotImageTopic(const std::string& eye_name);
+inline constexpr const char* kRobotStateTopic = "rt/robot/state";
+inline constexpr const char* kJointCommandTopic = "rt/robot/joint_command";
+
 /// Frames: reliable keep-last-4, volatile. Reliable writers match both reliable readers
 /// (ROS 2's default) and best-effort ones (its sensor-data profile); keep-last means a slow
 /// reader loses old frames rather than stalling the camera.
@@ -24,7 +31,12 @@ eprosima::fastdds::dds::DataWriterQos FrameWriterQos();
 /// Readers of frames: reliable keep-last-4, so none are lost on a healthy link.
 eprosima::fastdds::dds::DataReaderQos FrameReaderQos();
 
-/// Heartbeat: reliable, transient-local keep-last-1, so a late joiner gets the latest.
+/// Joint commands: reliable keep-all, so none is lost.
+eprosima::fastdds::dds::DataWriterQos CommandWriterQos();
+eprosima::fastdds::dds::DataReaderQos CommandReaderQos();
+
+/// Heartbeat and robot state: reliable, transient-local keep-last-1, so a late joiner
+/// gets the latest.
 eprosima::fastdds::dds::DataWriterQos StatusWriterQos();
 eprosima::fastdds::dds::DataReaderQos StatusReaderQos();
 

@@ -49,6 +49,10 @@ gazed_test(command_line_errors_test SOURCES integration/command_line_errors_test
   LIBS gazed_test_support LOCK dds)
 gazed_test(sim_service_test SOURCES integration/sim_service_test.cc
   LIBS gazed_test_support LOCK dds)
+gazed_test(remote_robot_test SOURCES integration/remote_robot_test.cc
+  LIBS gazed_test_support LOCK dds)
+target_compile_definitions(remote_robot_test PRIVATE ROBOT_SIM_BINARY="$<TARGET_FILE:robot-sim>")
+add_dependencies(remote_robot_test gazed robot-sim)
 add_dependencies(service_test gazed)
 add_dependencies(sim_service_test gazed)
 add_dependencies(command_line_errors_test gazed gazectl)

@@ -39,7 +39,7 @@ gazed::DdsParticipant Join(int domain, const char* name) {
 
 int Publish(const Options& options) {
   gazed::DdsParticipant dds = Join(options.domain, "bench_publisher");
-  gazed::FramePublisher publisher(dds, "bench");
+  gazed::FramePublisher publisher(dds, gazed::ImageTopic("bench"), gazed::OpticalFrameId("bench"));
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (publisher.matched_readers() == 0 && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

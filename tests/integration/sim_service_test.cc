@@ -94,7 +94,7 @@ TEST_F(SimServiceTest, NoSimClockWithoutASimulatedRobot) {
       Clock(gazed, &gaze::v1::Gaze::Stub::PauseSim, gaze::v1::PauseSimRequest(), &clock);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_EQ(status.error_message(),
-            "the robot is not simulated: start gazed with camera.source = sim for a sim clock");
+            "no sim clock: the robot is not simulated in this process (camera.source = sim has one)");
 }
 
 }  // namespace

@@ -1,0 +1,98 @@
+#include "dds_robot.h"
+
+#include <stdexcept>
+
+#include "dds_messages.h"
+#include "robot_messages.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "topics.h"
+
+namespace gazed {
+namespace {
+
+const char* EyeName(sim::Eye eye) { return eye == sim::Eye::kLeft ? "left_eye" : "right_eye"; }
+
+// One eye's frames from the robot's image topic.
+class DdsEyeSource final : public FrameSource {
+ public:
+  DdsEyeSource(DdsParticipant& dds, const std::string& topic, cv::Size size)
+      : topic_(topic), size_(size), reader_(dds, topic, FrameReaderQos()) {}
+
+  std::optional<Frame> Next(const std::stop_token& stop) override {
+    sensor_msgs::msg::Image image;
+    int64_t sequence = 0;
+    while (!stop.stop_requested()) {
+      if (!reader_.Take(0.1, &image, &sequence)) continue;
+      if (image.encoding() != "rgb8" || image.data().size() < static_cast<size_t>(image.step()) * image.height()) {
+        continue;  // not a frame this service can use
+      }
+      Frame frame;
+      frame.rgb = cv::Mat(static_cast<int>(image.height()), static_cast<int>(image.width()), CV_8UC3,
+                          image.data().data(), image.step())
+                      .clone();
+      frame.stamp_ns = FromStamp(image.header().stamp());
+      frame.sequence = static_cast<uint64_t>(sequence);
+      return frame;
+    }
+    return std::nullopt;
+  }
+  std::string description() const override { return "dds:" + topic_; }
+  cv::Size size() const override { return size_; }
+
+ private:
+  std::string topic_;
+  cv::Size size_;
+  TypedReader<sensor_msgs::msg::ImagePubSubType> reader_;
+};
+
+}  // namespace
+
+DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s)
+    : dds_(dds),
+      description_("dds:" + dds.transport_summary()),
+      state_reader_(dds, kRobotStateTopic, StatusReaderQos()),
+      command_writer_(dds, kJointCommandTopic, CommandWriterQos()) {
+  gaze_msgs::msg::RobotState message;
+  if (!state_reader_.Take(wait_s, &message)) {
+    throw std::runtime_error("no robot on " + std::string(kRobotStateTopic) + " (" + dds.transport_summary() +
+                             ") within " + std::to_string(static_cast<int>(wait_s)) +
+                             " s: start robot-sim on the same DDS domain");
+  }
+  latest_ = FromRobotStateMessage(message);
+}
+
+std::unique_ptr<FrameSource> DdsRobot::EyeSource(sim::Eye eye) {
+  // The robot's frames are the sim's default size; a real robot's would be announced.
+  return std::make_unique<DdsEyeSource>(dds_, RobotImageTopic(EyeName(eye)), cv::Size(320, 240));
+}
+
+void DdsRobot::Send(const std::string& joint, CommandMode mode, double value) {
+  gaze_msgs::msg::JointCommand command = MakeJointCommand(joint, mode, value);
+  CheckJointCommand(command);
+  if (!command_writer_.Write(command)) throw std::runtime_error("DDS refused the joint command for " + joint);
+}
+
+void DdsRobot::SetHeadPosition(sim::HeadJoint joint, double q_rad) {
+  Send(std::string("head/") + sim::HeadJointName(joint), CommandMode::kPosition, q_rad);
+}
+
+void DdsRobot::SetHeadVelocity(sim::HeadJoint joint, double v_rad_s) {
+  Send(std::string("head/") + sim::HeadJointName(joint), CommandMode::kVelocity, v_rad_s);
+}
+
+void DdsRobot::SetArmPosition(sim::Arm arm, sim::ArmJoint joint, double q_rad) {
+  Send(std::string(sim::ArmName(arm)) + "_arm/" + sim::ArmJointName(joint), CommandMode::kPosition, q_rad);
+}
+
+void DdsRobot::SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) {
+  Send(std::string(sim::ArmName(arm)) + "_arm/" + sim::ArmJointName(joint), CommandMode::kTorque, torque_nm);
+}
+
+RobotState DdsRobot::State() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  gaze_msgs::msg::RobotState message;
+  while (state_reader_.Take(0, &message)) latest_ = FromRobotStateMessage(message);
+  return latest_;
+}
+
+}  // namespace gazed

@@ -1,0 +1,116 @@
+// robot-sim: the simulated robot as its own process, serving the Robot interface over DDS
+// (rt/robot/<eye>/image_raw, rt/robot/state; commands on rt/robot/joint_command), so gazed
+// with camera.source = remote drives it from another process or host. Takes gazed's
+// flags and keys (robot.scene, sim.mode, camera.*, dds.*). Runs until SIGINT/SIGTERM.
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include "command_line.h"
+#include "dds_participant.h"
+#include "dds_endpoint.h"
+#include "frame_loop.h"
+#include "gaze_msgs/msg/JointCommandPubSubTypes.h"
+#include "gaze_msgs/msg/RobotStatePubSubTypes.h"
+#include "log.h"
+#include "pacer.h"
+#include "publishers.h"
+#include "robot_messages.h"
+#include "sim_robot.h"
+#include "topics.h"
+
+namespace {
+
+constexpr double kStateRateHz = 100;
+
+sigset_t BlockShutdownSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+// Serves `robot` on `dds` until destroyed: eye frames, state at 100 Hz, joint commands.
+class RobotServer {
+ public:
+  RobotServer(gazed::SimRobot& robot, gazed::DdsParticipant& dds, double camera_rate_hz)
+      : robot_(robot),
+        board_({{robot.description(), 320, 240, camera_rate_hz, gazed::RobotImageTopic("left_eye"), "left_eye_optical_frame"},
+                {robot.description(), 320, 240, camera_rate_hz, gazed::RobotImageTopic("right_eye"), "right_eye_optical_frame"}},
+               0, robot.description()),
+        state_writer_(dds, gazed::kRobotStateTopic, gazed::StatusWriterQos()),
+        command_reader_(dds, gazed::kJointCommandTopic, gazed::CommandReaderQos()) {
+    for (const char* eye : {"left_eye", "right_eye"}) {
+      publishers_.push_back(std::make_unique<gazed::FramePublisher>(dds, gazed::RobotImageTopic(eye),
+                                                                    std::string(eye) + "_optical_frame"));
+    }
+    for (int e = 0; e < 2; ++e) {
+      gazed::FramePublisher* publisher = publishers_[e].get();
+      loops_.push_back(std::make_unique<gazed::FrameLoop>(
+          e == 0 ? "left_eye" : "right_eye", e, robot.EyeSource(static_cast<gazed::sim::Eye>(e)), board_,
+          std::vector<gazed::FrameLoop::Sink>{[publisher](const gazed::Frame& f) { publisher->Publish(f); }}));
+      loops_.back()->Start();
+    }
+    state_thread_ = std::jthread([this](std::stop_token stop) {
+      gazed::Pacer pacer(kStateRateHz);
+      while (pacer.WaitNextTick(stop)) {
+        auto message = gazed::ToRobotStateMessage(robot_.State());
+        state_writer_.Write(message);
+      }
+    });
+    command_thread_ = std::jthread([this](std::stop_token stop) {
+      gaze_msgs::msg::JointCommand command;
+      while (!stop.stop_requested()) {
+        if (!command_reader_.Take(0.1, &command)) continue;
+        try {
+          gazed::ApplyJointCommand(command, robot_);
+        } catch (const std::exception& error) {
+          GAZED_LOG(Warn) << "joint command refused: " << error.what();
+        }
+      }
+    });
+  }
+
+ private:
+  gazed::SimRobot& robot_;
+  gazed::StatusBoard board_;
+  gazed::TypedWriter<gaze_msgs::msg::RobotStatePubSubType> state_writer_;
+  gazed::TypedReader<gaze_msgs::msg::JointCommandPubSubType> command_reader_;
+  std::vector<std::unique_ptr<gazed::FramePublisher>> publishers_;
+  std::vector<std::unique_ptr<gazed::FrameLoop>> loops_;
+  std::jthread state_thread_, command_thread_;  // joined first, on destruction
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const sigset_t signals = BlockShutdownSignals();
+  try {
+    const gazed::GazedCommand command =
+        gazed::ParseGazedCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    if (command.action == gazed::GazedCommand::Action::kHelp) {
+      std::printf("usage: robot-sim [gazed's flags]: serves the simulated robot over DDS\n\n%s",
+                  gazed::GazedUsage().c_str());
+      return 0;
+    }
+    const gazed::Config& config = command.config;
+    gazed::SetLogLevel(config.log_level);
+    gazed::SimRobot robot({config.robot_scene, config.sim_mode, config.camera_rate_hz, 320, 240, config.camera_fov_deg});
+    gazed::DdsParticipant dds({config.dds_domain, config.dds_interface, config.dds_peers,
+                               config.dds_shared_memory, config.dds_shm_segment_mib, "robot-sim"});
+    RobotServer server(robot, dds, config.camera_rate_hz);
+    GAZED_LOG(Info) << "robot-sim serving " << robot.description() << " on " << dds.transport_summary();
+    int signal_number = 0;
+    sigwait(&signals, &signal_number);
+    GAZED_LOG(Info) << "robot-sim stopping";
+  } catch (const gazed::ConfigError& error) {
+    std::fprintf(stderr, "robot-sim: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "robot-sim: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
