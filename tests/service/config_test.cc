@@ -1,5 +1,6 @@
 #include "config.h"
 
+#include <cctype>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -86,7 +87,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValueCase{"camera.rate_hz", "0", "camera.rate_hz: '0' is not a rate in Hz in (0, 1000]"},
         BadValueCase{"camera.rate_hz", "inf", "camera.rate_hz: 'inf' is not a rate in Hz in (0, 1000]"},
         BadValueCase{"camera.width", "8", "camera.width: '8' is not an integer in [16, 4096]"},
-        BadValueCase{"camera.source", "v4l2", "camera.source: 'v4l2' is not sim, test_scene or video"},
+        BadValueCase{"camera.source", "v4l2", "camera.source: 'v4l2' is not sim, remote, test_scene or video"},
         BadValueCase{"camera.loop", "yes", "camera.loop: 'yes' is not true or false"},
         BadValueCase{"camera.name", "Left Eye", "camera.name: 'Left Eye' is not a name of lower-case letters, digits and _"},
         BadValueCase{"grpc.address", "localhost", "grpc.address: 'localhost' is not a HOST:PORT address with a port in [1, 65535], e.g. 127.0.0.1:50051"},
@@ -95,7 +96,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadValueCase{"dds.peers", "10.0.0.2,robot", "dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20"},
         BadValueCase{"sim.mode", "slow", "sim.mode: 'slow' is not realtime, fast or paused"},
         BadValueCase{"camera.fov_deg", "180", "camera.fov_deg: '180' is not an angle in degrees in (0, 170]"},
-        BadValueCase{"log.level", "verbose", "log.level: 'verbose' is not debug, info, warn or error"}));
+        BadValueCase{"log.level", "verbose", "log.level: 'verbose' is not debug, info, warn or error"}),
+    [](const ::testing::TestParamInfo<BadValueCase>& param_info) {
+      std::string name = std::string(param_info.param.key) + "_" + std::to_string(param_info.index);
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(ConfigTest, VideoSourceNeedsAPath) {
   Config config;
