@@ -19,6 +19,7 @@ add_library(gazed_service STATIC
   publishers.cc
   rate_meter.cc
   robot_messages.cc
+  shutdown_signals.cc
   sim_robot.cc
   status_board.cc
   test_scene.cc

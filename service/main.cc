@@ -1,30 +1,15 @@
 // gazed: the active-vision service. See `gazed --help`.
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "command_line.h"
 #include "gazed_app.h"
 #include "log.h"
+#include "shutdown_signals.h"
 #include "version.h"
 
-namespace {
-
-// Blocks SIGINT and SIGTERM in every thread (threads inherit the mask), so main alone
-// receives them with sigwait and shuts down in order.
-sigset_t BlockShutdownSignals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  return signals;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  const sigset_t signals = BlockShutdownSignals();
+  const sigset_t signals = gazed::BlockShutdownSignals();
   gazed::GazedCommand command;
   try {
     command = gazed::ParseGazedCommandLine(std::vector<std::string>(argv + 1, argv + argc));
@@ -43,10 +28,7 @@ int main(int argc, char** argv) {
   try {
     gazed::GazedApp app(command.config);
     GAZED_LOG(Info) << "gazed ready";
-    int signal_number = 0;
-    sigwait(&signals, &signal_number);
-    GAZED_LOG(Info) << "received " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
-                    << ", shutting down";
+    GAZED_LOG(Info) << "received " << gazed::WaitForShutdownSignal(signals) << ", shutting down";
     app.Shutdown();
   } catch (const gazed::ConfigError& error) {
     std::fprintf(stderr, "gazed: %s\n", error.what());

@@ -2,7 +2,6 @@
 // (rt/robot/<eye>/image_raw, rt/robot/state; commands on rt/robot/joint_command), so gazed
 // with camera.source = remote drives it from another process or host. Takes gazed's
 // flags and keys (robot.scene, sim.mode, camera.*, dds.*). Runs until SIGINT/SIGTERM.
-#include <csignal>
 #include <cstdio>
 #include <thread>
 
@@ -16,21 +15,13 @@
 #include "pacer.h"
 #include "publishers.h"
 #include "robot_messages.h"
+#include "shutdown_signals.h"
 #include "sim_robot.h"
 #include "topics.h"
 
 namespace {
 
 constexpr double kStateRateHz = 100;
-
-sigset_t BlockShutdownSignals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  return signals;
-}
 
 // Serves `robot` on `dds` until destroyed: eye frames, state at 100 Hz, joint commands.
 class RobotServer {
@@ -86,7 +77,7 @@ class RobotServer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const sigset_t signals = BlockShutdownSignals();
+  const sigset_t signals = gazed::BlockShutdownSignals();
   try {
     const gazed::GazedCommand command =
         gazed::ParseGazedCommandLine(std::vector<std::string>(argv + 1, argv + argc));
@@ -102,9 +93,7 @@ int main(int argc, char** argv) {
                                config.dds_shared_memory, config.dds_shm_segment_mib, "robot-sim"});
     RobotServer server(robot, dds, config.camera_rate_hz);
     GAZED_LOG(Info) << "robot-sim serving " << robot.description() << " on " << dds.transport_summary();
-    int signal_number = 0;
-    sigwait(&signals, &signal_number);
-    GAZED_LOG(Info) << "robot-sim stopping";
+    GAZED_LOG(Info) << "robot-sim stopping on " << gazed::WaitForShutdownSignal(signals);
   } catch (const gazed::ConfigError& error) {
     std::fprintf(stderr, "robot-sim: %s\n", error.what());
     return 2;
