@@ -1,9 +1,9 @@
 add_subdirectory(render)
 
 # gazed_robot_sim: the simulated robot (thesis ch. 2): Simbody world with the head, two
-# series-elastic arms, the table and its objects, plus scene files.
+# series-elastic arms, the table, its objects and a person; eye cameras; scene files.
 # Simbody 3.7 headers do not compile as C++20 (ambiguous reversed operator== on its index
-# types): these sources build as C++17, and the public headers keep Simbody out.
+# types): the files that include them build as C++17, and no public header includes them.
 add_library(gazed_robot_sim STATIC
   arm_reach.cc
   joint_servo.cc

@@ -78,3 +78,23 @@ TEST(SimWorldPokeTest, BallRollsBothWays) {
 
 }  // namespace
 }  // namespace gazed::sim
+
+namespace gazed::sim {
+namespace {
+
+TEST(SimWorldTest, SameSceneAndCommandsGiveTheSameWorld) {
+  auto run = [] {
+    SimWorld world(OneObject("cube", 20));
+    world.SetHeadPosition(HeadJoint::kNeckPan, 0.2);
+    ScriptedPoke(world, Arm::kLeft, "it", -M_PI / 3);
+    return world.objects();
+  };
+  const auto first = run(), second = run();
+  ASSERT_EQ(first.size(), second.size());
+  for (size_t i = 0; i < first.size(); ++i) {
+    EXPECT_TRUE(first[i].X_WorldObject.isApprox(second[i].X_WorldObject, 0)) << first[i].id;
+  }
+}
+
+}  // namespace
+}  // namespace gazed::sim
