@@ -6,6 +6,10 @@ set(idls
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
   sensor_msgs/msg/Image.idl
+  geometry_msgs/msg/Point.idl
+  geometry_msgs/msg/Quaternion.idl
+  geometry_msgs/msg/Pose.idl
+  geometry_msgs/msg/PoseStamped.idl
   gaze_msgs/msg/Status.idl
   gaze_msgs/msg/RobotState.idl
   gaze_msgs/msg/JointCommand.idl)

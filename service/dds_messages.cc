@@ -43,6 +43,32 @@ void ToImageMessage(const Frame& frame, const std::string& frame_id,
   }
 }
 
+geometry_msgs::msg::PoseStamped ToPoseMessage(const Eigen::Isometry3d& X, int64_t stamp_ns,
+                                              const std::string& parent) {
+  geometry_msgs::msg::PoseStamped message;
+  message.header().stamp(ToStamp(stamp_ns));
+  message.header().frame_id(parent);
+  const Eigen::Quaterniond q(X.linear());
+  message.pose().position().x(X.translation().x());
+  message.pose().position().y(X.translation().y());
+  message.pose().position().z(X.translation().z());
+  message.pose().orientation().x(q.x());
+  message.pose().orientation().y(q.y());
+  message.pose().orientation().z(q.z());
+  message.pose().orientation().w(q.w());
+  return message;
+}
+
+Eigen::Isometry3d FromPoseMessage(const geometry_msgs::msg::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pose.position().x(), pose.position().y(), pose.position().z());
+  X.linear() = Eigen::Quaterniond(pose.orientation().w(), pose.orientation().x(), pose.orientation().y(),
+                                  pose.orientation().z())
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
 gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t now_ns) {
   gaze_msgs::msg::Status status;
   status.header().stamp(ToStamp(now_ns));

@@ -6,6 +6,7 @@
 #include "builtin_interfaces/msg/Time.h"
 #include "frame.h"
 #include "gaze_msgs/msg/Status.h"
+#include "geometry_msgs/msg/PoseStamped.h"
 #include "sensor_msgs/msg/Image.h"
 #include "status_board.h"
 
@@ -19,6 +20,11 @@ int64_t FromStamp(const builtin_interfaces::msg::Time& stamp);
 /// buffers. @pre frame.rgb is CV_8UC3.
 void ToImageMessage(const Frame& frame, const std::string& frame_id,
                     sensor_msgs::msg::Image* image);
+
+/// A pose (X_ParentChild) stamped `stamp_ns` in frame `parent`.
+geometry_msgs::msg::PoseStamped ToPoseMessage(const Eigen::Isometry3d& X, int64_t stamp_ns,
+                                              const std::string& parent);
+Eigen::Isometry3d FromPoseMessage(const geometry_msgs::msg::Pose& pose);
 
 /// The heartbeat for `snapshot`, stamped `now_ns`.
 gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t now_ns);

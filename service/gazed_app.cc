@@ -45,7 +45,8 @@ GazedApp::GazedApp(const Config& config) {
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
   for (size_t i = 0; i < cameras.size(); ++i) {
     auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
-                                                      OpticalFrameId(cameras[i].name));
+                                                      OpticalFrameId(cameras[i].name),
+                                                      PoseTopic(cameras[i].name));
     FramePublisher* sink = publisher.get();
     frame_publishers_.push_back(std::move(publisher));
     frame_loops_.push_back(std::make_unique<FrameLoop>(

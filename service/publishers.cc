@@ -7,10 +7,20 @@
 
 namespace gazed {
 
-FramePublisher::FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id)
-    : writer_(dds, topic, FrameWriterQos()), frame_id_(frame_id) {}
+FramePublisher::FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id,
+                               const std::string& pose_topic)
+    : writer_(dds, topic, FrameWriterQos()), frame_id_(frame_id) {
+  if (!pose_topic.empty()) {
+    pose_writer_ = std::make_unique<TypedWriter<geometry_msgs::msg::PoseStampedPubSubType>>(dds, pose_topic,
+                                                                                             FrameWriterQos());
+  }
+}
 
 void FramePublisher::Publish(const Frame& frame) {
+  if (pose_writer_ != nullptr && frame.X_WorldCamera) {
+    geometry_msgs::msg::PoseStamped pose = ToPoseMessage(*frame.X_WorldCamera, frame.stamp_ns, "world");
+    pose_writer_->Write(pose);
+  }
   ToImageMessage(frame, frame_id_, &message_);
   if (!writer_.Write(message_) && failed_writes_++ == 0) {
     GAZED_LOG(Warn) << "DDS refused frame " << frame.sequence << " (later failures are counted)";

@@ -1,23 +1,28 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "dds_endpoint.h"
 #include "frame.h"
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "status_board.h"
 
 namespace gazed {
 
 /// Publishes camera frames as sensor_msgs/Image on `topic` (rt/gazed/<camera>/image_raw
-/// for gazed), stamped in optical frame `frame_id`. Publish() is called from one thread.
+/// for gazed), stamped in optical frame `frame_id`, and, when a frame knows its camera
+/// pose and `pose_topic` is not empty, that pose as geometry_msgs/PoseStamped with the
+/// same stamp. Publish() is called from one thread.
 class FramePublisher {
  public:
-  /// @throws std::runtime_error if the DDS writer cannot be created.
-  FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id);
+  /// @throws std::runtime_error if a DDS writer cannot be created.
+  FramePublisher(DdsParticipant& dds, const std::string& topic, const std::string& frame_id,
+                 const std::string& pose_topic = "");
 
   void Publish(const Frame& frame);
 
@@ -29,6 +34,7 @@ class FramePublisher {
 
  private:
   TypedWriter<sensor_msgs::msg::ImagePubSubType> writer_;
+  std::unique_ptr<TypedWriter<geometry_msgs::msg::PoseStampedPubSubType>> pose_writer_;
   std::string frame_id_;
   sensor_msgs::msg::Image message_;  // reused: no per-frame allocation of the pixel buffer
   std::atomic<uint64_t> failed_writes_{0};

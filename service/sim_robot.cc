@@ -135,7 +135,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
           }
           if (queue.size() >= kQueuedFrames) queue.pop_front();
           queue.push_back(Frame{std::move(image.rgb), static_cast<int64_t>(std::llround(image.sim_time_s * 1e9)),
-                                state_->eye_sequence[e]++});
+                                state_->eye_sequence[e]++, image.X_WorldCamera});
         }
         state_->changed.notify_all();
       }

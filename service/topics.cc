@@ -23,6 +23,8 @@ std::string ImageTopic(const std::string& camera_name) {
   return "rt/gazed/" + camera_name + "/image_raw";
 }
 
+std::string PoseTopic(const std::string& camera_name) { return "rt/gazed/" + camera_name + "/pose"; }
+
 std::string RobotImageTopic(const std::string& eye_name) { return "rt/robot/" + eye_name + "/image_raw"; }
 
 dds::DataWriterQos CommandWriterQos() {

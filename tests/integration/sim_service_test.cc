@@ -6,6 +6,7 @@
 #include "dds_messages.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gazed_fixture.h"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "topics.h"
 
@@ -43,8 +44,9 @@ TEST_F(SimServiceTest, LockStepClockAndBothEyesOverDds) {
   DdsParticipant dds(options);
   TypedReader<sensor_msgs::msg::ImagePubSubType> left(dds, ImageTopic("left_eye"), FrameReaderQos());
   TypedReader<sensor_msgs::msg::ImagePubSubType> right(dds, ImageTopic("right_eye"), FrameReaderQos());
+  TypedReader<geometry_msgs::msg::PoseStampedPubSubType> left_pose(dds, PoseTopic("left_eye"), FrameReaderQos());
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while ((left.matched_writers() == 0 || right.matched_writers() == 0) &&
+  while ((left.matched_writers() == 0 || right.matched_writers() == 0 || left_pose.matched_writers() == 0) &&
          std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -67,6 +69,17 @@ TEST_F(SimServiceTest, LockStepClockAndBothEyesOverDds) {
     EXPECT_EQ(image.encoding(), "rgb8");
   }
   EXPECT_EQ(image.header().frame_id(), "right_eye_optical_frame");
+  // Each frame's camera pose, with the frame's stamp: the left eye, ~1.3 m up, looking down.
+  geometry_msgs::msg::PoseStamped pose;
+  for (int64_t stamp : {33'000'000, 66'000'000, 99'000'000}) {
+    ASSERT_TRUE(left_pose.Take(5.0, &pose));
+    EXPECT_EQ(FromStamp(pose.header().stamp()), stamp);
+    EXPECT_EQ(pose.header().frame_id(), "world");
+    const Eigen::Isometry3d X_WorldCamera = FromPoseMessage(pose.pose());
+    EXPECT_NEAR(X_WorldCamera.translation().z(), 1.27, 0.1);
+    EXPECT_GT(X_WorldCamera.translation().y(), 0) << "the left eye is on the robot's left";
+    EXPECT_LT(X_WorldCamera.linear().col(2).z(), -0.5) << "its optical axis points down at the table";
+  }
 
   step.set_steps(0);
   grpc::Status status = Clock(gazed, &gaze::v1::Gaze::Stub::StepSim, step, &clock);

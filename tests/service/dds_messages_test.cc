@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "topics.h"
 #include "version.h"
@@ -43,12 +44,24 @@ TEST(DdsMessagesTest, ImageIsRos2Rgb8WithTightRows) {
   EXPECT_EQ(cv::norm(view, frame.rgb, cv::NORM_L1), 0);
 }
 
+TEST(DdsMessagesTest, PosesRoundTrip) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translate(Eigen::Vector3d(0.1, -0.2, 1.3));
+  X.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const auto message = ToPoseMessage(X, 42, "world");
+  EXPECT_EQ(FromStamp(message.header().stamp()), 42);
+  EXPECT_EQ(message.header().frame_id(), "world");
+  EXPECT_TRUE(FromPoseMessage(message.pose()).isApprox(X, 1e-12));
+}
+
 TEST(DdsMessagesTest, TypeAndTopicNamesAreWhatRos2Expects) {
   // rmw_fastrtps maps sensor_msgs/msg/Image to this DDS type name and /x to topic rt/x.
   EXPECT_STREQ(sensor_msgs::msg::ImagePubSubType().getName(), "sensor_msgs::msg::dds_::Image_");
   EXPECT_STREQ(gaze_msgs::msg::StatusPubSubType().getName(), "gaze_msgs::msg::dds_::Status_");
   EXPECT_EQ(ImageTopic("left_eye"), "rt/gazed/left_eye/image_raw");
   EXPECT_EQ(OpticalFrameId("left_eye"), "left_eye_optical_frame");
+  EXPECT_STREQ(geometry_msgs::msg::PoseStampedPubSubType().getName(), "geometry_msgs::msg::dds_::PoseStamped_");
+  EXPECT_EQ(PoseTopic("left_eye"), "rt/gazed/left_eye/pose");
 }
 
 TEST(DdsMessagesTest, HeartbeatListsOnlyRunningModules) {
