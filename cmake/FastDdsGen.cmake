@@ -1,5 +1,6 @@
 # fastddsgen_generate(OUT_SOURCES_VAR IDL_ROOT idl...)
-# Runs fastddsgen on each .idl (path relative to IDL_ROOT) at build time, keeping the
+# Runs fastddsgen on each .idl (path relative to IDL_ROOT) at build time, case sensitive
+# as ROS 2 IDL is (a field "pose" of type "Pose"), keeping the
 # module folders, and returns the generated .cxx files in OUT_SOURCES_VAR.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
@@ -15,7 +16,7 @@ function(fastddsgen_generate out_var idl_root)
     add_custom_command(
       OUTPUT ${generated}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
-      COMMAND ${FASTDDSGEN} -replace -typeros2 -I ${idl_root} -d ${out_dir}
+      COMMAND ${FASTDDSGEN} -replace -typeros2 -cs -I ${idl_root} -d ${out_dir}
               ${idl_root}/${idl}
       DEPENDS ${idl_root}/${idl}
       COMMENT "fastddsgen ${idl}"
