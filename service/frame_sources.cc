@@ -20,7 +20,7 @@ class TestSceneSource final : public FrameSource {
     if (!stamp) return std::nullopt;
     if (sequence_ == 0) start_ns_ = *stamp;
     return Frame{scene_.Render(static_cast<double>(*stamp - start_ns_) * 1e-9), *stamp,
-                 sequence_++};
+                 sequence_++, std::nullopt};
   }
 
   std::string description() const override { return "test_scene"; }
@@ -61,7 +61,7 @@ class VideoFileSource final : public FrameSource {
       }
     }
     if (bgr.size() != size_) cv::resize(bgr, bgr, size_);  // keep every frame one size
-    Frame frame{cv::Mat(), *stamp, sequence_++};
+    Frame frame{cv::Mat(), *stamp, sequence_++, std::nullopt};
     cv::cvtColor(bgr, frame.rgb, cv::COLOR_BGR2RGB);
     return frame;
   }

@@ -51,7 +51,7 @@ int Publish(const Options& options) {
   for (long i = 0; i < options.frames; ++i) {
     pacer.WaitNextTick(never.get_token());
     gazed::Frame frame{scene.Render(static_cast<double>(i) / options.rate_hz), 0,
-                       static_cast<uint64_t>(i)};
+                       static_cast<uint64_t>(i), std::nullopt};
     frame.stamp_ns = gazed::WallClockNs();  // after rendering: measure transport only
     publisher.Publish(frame);
   }
