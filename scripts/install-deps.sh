@@ -2,6 +2,7 @@
 # Installs the Debian 12 packages gazed needs to build, run and test. Idempotent.
 set -euo pipefail
 
+# Grouped by what the build finds with them (find_package in CMakeLists.txt).
 packages=(
   build-essential cmake pkg-config git
   libopencv-dev opencv-data
@@ -12,8 +13,8 @@ packages=(
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev
-  nlohmann-json3-dev
-  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
+  nlohmann-json3-dev                                           # nlohmann_json: scene files
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri            # OpenGL (EGL): off-screen cameras
 )
 
 missing=()
