@@ -100,6 +100,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
       if (state_->reset_requested) {
         state_->world->Reset();
         state_->steps = 0;
+        for (auto& queue : state_->eye_frames) queue.clear();  // frames from before the reset
         state_->reset_requested = false;
         wall_start = Clock::now();
         sim_start = 0;
@@ -131,7 +132,9 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
           const int e = static_cast<int>(eye);
           auto& queue = state_->eye_frames[e];
           if (options_.mode != "realtime") {
-            state_->changed.wait(lock, stop, [&] { return queue.size() < kQueuedFrames; });
+            // A reset wins over waiting: with nobody taking frames it would wait forever.
+            state_->changed.wait(lock, stop, [&] { return queue.size() < kQueuedFrames || state_->reset_requested; });
+            if (state_->reset_requested) break;
           }
           if (queue.size() >= kQueuedFrames) queue.pop_front();
           queue.push_back(Frame{std::move(image.rgb), static_cast<int64_t>(std::llround(image.sim_time_s * 1e9)),
