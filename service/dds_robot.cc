@@ -47,9 +47,10 @@ class DdsEyeSource final : public FrameSource {
 
 }  // namespace
 
-DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s)
+DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s, cv::Size eye_size)
     : dds_(dds),
       description_("dds:" + dds.transport_summary()),
+      eye_size_(eye_size),
       state_reader_(dds, kRobotStateTopic, StatusReaderQos()),
       command_writer_(dds, kJointCommandTopic, CommandWriterQos()) {
   gaze_msgs::msg::RobotState message;
@@ -62,8 +63,7 @@ DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s)
 }
 
 std::unique_ptr<FrameSource> DdsRobot::EyeSource(sim::Eye eye) {
-  // The robot's frames are the sim's default size; a real robot's would be announced.
-  return std::make_unique<DdsEyeSource>(dds_, RobotImageTopic(EyeName(eye)), cv::Size(320, 240));
+  return std::make_unique<DdsEyeSource>(dds_, RobotImageTopic(EyeName(eye)), eye_size_);
 }
 
 void DdsRobot::Send(const std::string& joint, CommandMode mode, double value) {

@@ -19,7 +19,8 @@ class DdsRobot final : public Robot {
  public:
   /// Joins the robot on `dds` (which must outlive this) and waits up to `wait_s` for its
   /// first state. @throws std::runtime_error if none arrives, saying what to start.
-  DdsRobot(DdsParticipant& dds, double wait_s);
+  /// `eye_size` is what the robot's eyes produce (camera.width x camera.height on both sides).
+  DdsRobot(DdsParticipant& dds, double wait_s, cv::Size eye_size);
 
   std::string description() const override { return description_; }
   std::unique_ptr<FrameSource> EyeSource(sim::Eye eye) override;
@@ -37,6 +38,7 @@ class DdsRobot final : public Robot {
 
   DdsParticipant& dds_;
   std::string description_;
+  cv::Size eye_size_;
   mutable std::mutex mutex_;
   mutable TypedReader<gaze_msgs::msg::RobotStatePubSubType> state_reader_;
   TypedWriter<gaze_msgs::msg::JointCommandPubSubType> command_writer_;

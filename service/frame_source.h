@@ -12,8 +12,8 @@
 
 namespace gazed {
 
-/// Where camera frames come from: a generated scene, a video file, and (robot_sim) the
-/// simulated eye cameras. Next() is called from one thread only, the frame loop's.
+/// Where camera frames come from: a generated scene, a video file, or a robot's eyes
+/// (Robot::EyeSource). Next() is called from one thread only, the frame loop's.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;

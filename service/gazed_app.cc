@@ -16,7 +16,7 @@ std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
                                                           config.camera_rate_hz, config.camera_width,
                                                           config.camera_height, config.camera_fov_deg});
   } else if (config.camera_source == "remote") {
-    robot_ = std::make_unique<DdsRobot>(*dds_, 10.0);
+    robot_ = std::make_unique<DdsRobot>(*dds_, 10.0, cv::Size(config.camera_width, config.camera_height));
   } else {
     cameras.push_back({config.camera_name, CreateFrameSource(config)});
     return cameras;

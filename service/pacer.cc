@@ -1,10 +1,10 @@
 #include "pacer.h"
 
-#include "wall_clock.h"
-
 #include <cassert>
 #include <condition_variable>
 #include <mutex>
+
+#include "wall_clock.h"
 
 namespace gazed {
 

@@ -26,11 +26,13 @@ constexpr double kStateRateHz = 100;
 // Serves `robot` on `dds` until destroyed: eye frames, state at 100 Hz, joint commands.
 class RobotServer {
  public:
-  RobotServer(gazed::SimRobot& robot, gazed::DdsParticipant& dds, double camera_rate_hz)
+  RobotServer(gazed::SimRobot& robot, gazed::DdsParticipant& dds, const gazed::Config& config)
       : robot_(robot),
-        board_({{robot.description(), 320, 240, camera_rate_hz, gazed::RobotImageTopic("left_eye"), "left_eye_optical_frame"},
-                {robot.description(), 320, 240, camera_rate_hz, gazed::RobotImageTopic("right_eye"), "right_eye_optical_frame"}},
-               0, robot.description()),
+        board_({{robot.description(), config.camera_width, config.camera_height, config.camera_rate_hz,
+                 gazed::RobotImageTopic("left_eye"), "left_eye_optical_frame"},
+                {robot.description(), config.camera_width, config.camera_height, config.camera_rate_hz,
+                 gazed::RobotImageTopic("right_eye"), "right_eye_optical_frame"}},
+               config.dds_domain, robot.description()),
         state_writer_(dds, gazed::kRobotStateTopic, gazed::StatusWriterQos()),
         command_reader_(dds, gazed::kJointCommandTopic, gazed::CommandReaderQos()) {
     for (const char* eye : {"left_eye", "right_eye"}) {
@@ -88,10 +90,11 @@ int main(int argc, char** argv) {
     }
     const gazed::Config& config = command.config;
     gazed::SetLogLevel(config.log_level);
-    gazed::SimRobot robot({config.robot_scene, config.sim_mode, config.camera_rate_hz, 320, 240, config.camera_fov_deg});
+    gazed::SimRobot robot({config.robot_scene, config.sim_mode, config.camera_rate_hz, config.camera_width,
+                           config.camera_height, config.camera_fov_deg});
     gazed::DdsParticipant dds({config.dds_domain, config.dds_interface, config.dds_peers,
                                config.dds_shared_memory, config.dds_shm_segment_mib, "robot-sim"});
-    RobotServer server(robot, dds, config.camera_rate_hz);
+    RobotServer server(robot, dds, config);
     GAZED_LOG(Info) << "robot-sim serving " << robot.description() << " on " << dds.transport_summary();
     GAZED_LOG(Info) << "robot-sim stopping on " << gazed::WaitForShutdownSignal(signals);
   } catch (const gazed::ConfigError& error) {

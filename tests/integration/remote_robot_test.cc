@@ -29,7 +29,7 @@ TEST(RemoteRobotTest, GazedStreamsTheEyesOfARobotInAnotherProcess) {
   EXPECT_EQ(image.header().frame_id(), "left_eye_optical_frame");
 
   // Commands from this process reach the robot in robot-sim; its state comes back.
-  DdsRobot robot(dds, 10.0);
+  DdsRobot robot(dds, 10.0, cv::Size(320, 240));
   robot.SetHeadPosition(sim::HeadJoint::kNeckPan, 0.3);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   double q = 0;
