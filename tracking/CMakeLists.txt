@@ -1,5 +1,18 @@
 # gazed_tracking: attention, tracker, gaze controller, kinematics, egomap (thesis 8.1-8.6).
-# No sources yet: an interface target that carries the module's dependencies, so code
-# and tests link against it from the start. It becomes a static library with its first .cc.
-add_library(gazed_tracking INTERFACE)
-target_link_libraries(gazed_tracking INTERFACE opencv_core opencv_imgproc opencv_video opencv_objdetect Eigen3::Eigen SQLite::SQLite3)
+# Depends on OpenCV, Eigen and SQLite only: no service, middleware or simulator headers.
+add_library(gazed_tracking STATIC
+  attention.cc
+  colour_histogram.cc
+  egomap.cc
+  feature_maps.cc
+  gaze_controller.cc
+  gaze_geometry.cc
+  gaze_loop.cc
+  habituation.cc
+  head_geometry.cc
+  minimum_jerk.cc
+  tracker.cc)
+gazed_warnings(gazed_tracking)
+target_include_directories(gazed_tracking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gazed_tracking
+  PUBLIC opencv_core opencv_imgproc opencv_video opencv_objdetect Eigen3::Eigen SQLite::SQLite3)

@@ -1,0 +1,59 @@
+#include "tracking/attention.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::tracking {
+
+Attention::Attention(const Options& options) : options_(options), habituation_(options.habituation) {}
+
+AttentionResult Attention::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
+                                  const Eigen::Isometry3d& X_TorsoEye, double dt_s) {
+  const Pinhole& camera = options_.camera;
+  cv::Mat map = weights_.colour * ColourMap(rgb);
+  const cv::Mat motion = motion_.Update(rgb, predicted_shift_px);
+  if (weights_.motion > 0) map += weights_.motion * motion;
+  if (weights_.skin > 0) map += weights_.skin * SkinToneMap(rgb);
+  if (weights_.face > 0) map += weights_.face * faces_.Map(rgb);
+  const int k = options_.blur_px | 1;
+  cv::GaussianBlur(map, map, cv::Size(k, k), 0);
+  habituation_.Update(dt_s, PixelToDirection(camera, X_TorsoEye, camera.centre()));
+  if (weights_.habituation > 0) map -= weights_.habituation * habituation_.Map(camera, X_TorsoEye);
+  map = cv::max(map, 0);
+
+  AttentionResult result;
+  double peak_value;
+  cv::Point peak;
+  cv::minMaxLoc(map, nullptr, &peak_value, nullptr, &peak);
+  result.peak = peak;
+  result.peak_salience = static_cast<float>(peak_value);
+
+  // The locus moves with the image shift, then to its blob's local maximum.
+  const cv::Point2d moved = locus_ + predicted_shift_px;
+  const cv::Rect bounds(0, 0, map.cols, map.rows);
+  if (has_locus_ && bounds.contains(moved)) {
+    const int r = static_cast<int>(options_.follow_radius_px);
+    const cv::Rect window = cv::Rect(static_cast<int>(moved.x) - r, static_cast<int>(moved.y) - r, 2 * r + 1, 2 * r + 1) & bounds;
+    double local_value;
+    cv::Point local;
+    cv::minMaxLoc(map(window), nullptr, &local_value, nullptr, &local);
+    locus_ = cv::Point2d(local + window.tl());
+    result.locus_salience = static_cast<float>(local_value);
+    if (peak_value > (1 + options_.persistence) * local_value) {
+      locus_ = result.peak;
+      result.locus_salience = result.peak_salience;
+      result.switched = true;
+    }
+  } else {
+    locus_ = result.peak;
+    result.locus_salience = result.peak_salience;
+    result.switched = true;
+    has_locus_ = true;
+  }
+  result.locus = locus_;
+  result.map = map;
+  return result;
+}
+
+}  // namespace gazed::tracking

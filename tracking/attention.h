@@ -1,0 +1,76 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "tracking/feature_maps.h"
+#include "tracking/gaze_geometry.h"
+#include "tracking/habituation.h"
+
+namespace gazed::tracking {
+
+/// Weights of the feature maps in the attention map (thesis 8.4: behavioural modulation
+/// changes them at run time). Each >= 0; 0 switches a feature off (a face weight of 0
+/// also skips the detector).
+struct AttentionWeights {
+  float colour = 1, motion = 1, skin = 0.3f, face = 1;
+  float habituation = 1;  ///< how much habituation subtracts
+};
+
+/// One frame's attention (figure 8-7, bottom row).
+struct AttentionResult {
+  cv::Mat map;           ///< CV_32FC1 salience, >= 0
+  cv::Point2d peak;      ///< most salient pixel
+  float peak_salience = 0;
+  cv::Point2d locus;     ///< where attention rests after persistence: the target to look at
+  float locus_salience = 0;
+  bool switched = false; ///< the locus moved to a new place this frame
+};
+
+/// Options of Attention.
+struct AttentionOptions {
+  Pinhole camera;
+  /// In [0, inf): a rival must be (1 + persistence) times as salient as the locus to
+  /// take attention. 0 follows every fluctuation; large values hold gaze.
+  double persistence = 0.5;
+  int blur_px = 15;               ///< smoothing so regions, not pixels, compete
+  double follow_radius_px = 12;   ///< the locus follows its blob this far per frame
+  Habituation::Options habituation;
+};
+
+/// The attention system: feature maps combined by a weighted sum, habituation
+/// subtracted, and a locus of attention that only moves to a rival that beats it by the
+/// persistence margin (thesis 8.1). Not thread-safe.
+class Attention {
+ public:
+  using Options = AttentionOptions;
+
+  /// @throws std::runtime_error if the face cascade cannot be loaded.
+  explicit Attention(const Options& options);
+
+  void set_weights(const AttentionWeights& weights) { weights_ = weights; }
+  const AttentionWeights& weights() const { return weights_; }
+  void set_persistence(double persistence) { options_.persistence = persistence; }
+  double persistence() const { return options_.persistence; }
+
+  /// One frame, `dt_s` after the last, seen by the eye at `X_TorsoEye`;
+  /// `predicted_shift_px` is the image shift the eye's own motion caused since the last
+  /// frame (see PredictPixel). @pre rgb is CV_8UC3 of the camera's size.
+  AttentionResult Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
+                         const Eigen::Isometry3d& X_TorsoEye, double dt_s);
+
+  Habituation& habituation() { return habituation_; }
+
+ private:
+  Options options_;
+  AttentionWeights weights_;
+  MotionMap motion_;
+  FaceDetector faces_;
+  Habituation habituation_;
+  bool has_locus_ = false;
+  cv::Point2d locus_;
+};
+
+}  // namespace gazed::tracking

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tracking/colour_histogram.h"
+#include "tracking/gaze_geometry.h"
+
+struct sqlite3;
+
+namespace gazed::tracking {
+
+/// The egomap file cannot be opened, read or written; the message names the file, what
+/// failed and what to do about it.
+class EgomapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One target in the egomap: where and when it was last seen.
+struct EgomapEntry {
+  std::string target;              ///< the target's id, e.g. "target-3" (recognition adds names)
+  GazeDirection direction;         ///< from the egomap origin, torso frame
+  double distance_m = 0;           ///< from the origin
+  int azimuth_bin = 0, elevation_bin = 0;
+  double seen_s = 0;               ///< time of the last sighting (or of the absence check)
+  bool present = true;             ///< false once a look found it gone
+  ColourHistogram histogram;
+
+  /// The sighting as a torso-frame point, given the map's origin.
+  Eigen::Vector3d Point(const Eigen::Vector3d& origin_Torso) const;
+};
+
+/// Options of Egomap.
+struct EgomapOptions {
+  double bin_rad = 5 * M_PI / 180;               ///< bin size in azimuth and elevation
+  Eigen::Vector3d origin_Torso{0, 0, 1.20};      ///< the point directions are taken from
+};
+
+/// The egocentric map of thesis 8.6 (figures 8-10, 8-11): bins of azimuth and elevation
+/// in the torso frame that hold which target was seen where and when, with its colour
+/// histogram. Stored in SQLite: every change is one transaction, so a killed process
+/// loses nothing committed. Not thread-safe.
+class Egomap {
+ public:
+  using Options = EgomapOptions;
+
+  /// Opens or creates the map at `path` (":memory:" for none).
+  /// @throws EgomapError if it cannot be opened or created, is not a SQLite database or
+  /// is corrupt, or cannot be written.
+  explicit Egomap(const std::string& path, const Options& options = {});
+  ~Egomap();
+  Egomap(const Egomap&) = delete;
+  Egomap& operator=(const Egomap&) = delete;
+
+  /// Records a sighting of `target` at `p_Torso` at `time_s` (present again).
+  /// @throws EgomapError if the write fails.
+  void Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
+              const ColourHistogram& histogram);
+  /// Marks `target` absent: a look where it was found something else.
+  /// @throws EgomapError if it is not in the map or the write fails.
+  void MarkAbsent(const std::string& target, double time_s);
+
+  std::optional<EgomapEntry> Find(const std::string& target) const;
+  /// Entries whose bin is (azimuth_bin, elevation_bin).
+  std::vector<EgomapEntry> InBin(int azimuth_bin, int elevation_bin) const;
+  std::vector<EgomapEntry> entries() const;
+
+  /// Bin indices of a direction: floor(angle / bin_rad).
+  std::pair<int, int> BinOf(const GazeDirection& direction) const;
+  const Options& options() const { return options_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::vector<EgomapEntry> Query(const std::string& where, const std::vector<std::string>& text,
+                                 const std::vector<int>& numbers) const;
+  void Execute(const std::string& sql) const;
+  [[noreturn]] void Fail(const std::string& what) const;
+
+  std::string path_;
+  Options options_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace gazed::tracking

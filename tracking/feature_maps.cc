@@ -1,0 +1,76 @@
+#include "tracking/feature_maps.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::tracking {
+
+cv::Mat ColourMap(const cv::Mat& rgb) {
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::Mat channels[3];
+  cv::split(hsv, channels);
+  cv::Mat saturation, value, map;
+  channels[1].convertTo(saturation, CV_32F, 1.0 / 255);
+  channels[2].convertTo(value, CV_32F, 1.0 / 255);
+  cv::multiply(saturation, value, map);
+  return map;
+}
+
+cv::Mat SkinToneMap(const cv::Mat& rgb) {
+  cv::Mat map(rgb.size(), CV_32F);
+  for (int r = 0; r < rgb.rows; ++r) {
+    const cv::Vec3b* in = rgb.ptr<cv::Vec3b>(r);
+    float* out = map.ptr<float>(r);
+    for (int c = 0; c < rgb.cols; ++c) {
+      const int R = in[c][0], G = in[c][1], B = in[c][2];
+      const int spread = std::max({R, G, B}) - std::min({R, G, B});
+      out[c] = R > 95 && G > 40 && B > 20 && spread > 15 && R - G > 15 && G > B ? 1.f : 0.f;
+    }
+  }
+  return map;
+}
+
+cv::Mat MotionMap::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px) {
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  cv::Mat map = cv::Mat::zeros(rgb.size(), CV_32F);
+  if (!previous_grey_.empty() && previous_grey_.size() == grey.size()) {
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, predicted_shift_px.x, 0, 1, predicted_shift_px.y);
+    cv::Mat moved, valid, difference;
+    cv::warpAffine(previous_grey_, moved, shift, grey.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    // Pixels shifted in from outside the previous frame say nothing about motion.
+    cv::warpAffine(cv::Mat(grey.size(), CV_8U, 255), valid, shift, grey.size(), cv::INTER_NEAREST);
+    cv::absdiff(grey, moved, difference);
+    cv::Mat moving = (difference > threshold_) & (valid == 255);
+    moving.convertTo(map, CV_32F, 1.0 / 255);
+  }
+  previous_grey_ = grey;
+  return map;
+}
+
+FaceDetector::FaceDetector(const std::string& cascade_path) {
+  if (!cascade_.load(cascade_path)) {
+    throw std::runtime_error("cannot load the face cascade '" + cascade_path +
+                             "' (Debian: apt-get install opencv-data)");
+  }
+}
+
+std::vector<cv::Rect> FaceDetector::Detect(const cv::Mat& rgb) {
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  cv::equalizeHist(grey, grey);
+  std::vector<cv::Rect> faces;
+  cascade_.detectMultiScale(grey, faces, 1.2, 3, 0, cv::Size(20, 20));
+  return faces;
+}
+
+cv::Mat FaceDetector::Map(const cv::Mat& rgb) {
+  cv::Mat map = cv::Mat::zeros(rgb.size(), CV_32F);
+  for (const cv::Rect& face : Detect(rgb)) map(face & cv::Rect(0, 0, map.cols, map.rows)).setTo(1);
+  return map;
+}
+
+}  // namespace gazed::tracking

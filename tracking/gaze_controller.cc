@@ -1,0 +1,200 @@
+#include "tracking/gaze_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "tracking/minimum_jerk.h"
+
+namespace gazed::tracking {
+namespace {
+
+constexpr double kSettleAfterNeckS = 0.5;  // a saccade hands over to fixation at the latest then
+
+}  // namespace
+
+const char* GazeModeName(GazeMode mode) {
+  switch (mode) {
+    case GazeMode::kHold: return "hold";
+    case GazeMode::kSaccade: return "saccade";
+    case GazeMode::kFixate: return "fixate";
+  }
+  return "?";
+}
+
+bool GazeControllerOptions::IsValid(std::string* error) const {
+  std::ostringstream out;
+  if (!(eye_trajectory_s > 0)) out << "eye_trajectory_s " << eye_trajectory_s << " must be > 0; ";
+  if (!(neck_trajectory_s >= eye_trajectory_s)) {
+    out << "neck_trajectory_s " << neck_trajectory_s << " must be >= eye_trajectory_s " << eye_trajectory_s << "; ";
+  }
+  if (!(vor_gain >= 0 && vor_gain <= 1.5)) out << "vor_gain " << vor_gain << " must be in [0, 1.5]; ";
+  if (!(okr_gain >= 0 && okr_gain <= 1)) out << "okr_gain " << okr_gain << " must be in [0, 1]; ";
+  if (!(default_distance_m > 0)) out << "default_distance_m " << default_distance_m << " must be > 0; ";
+  if (error != nullptr) *error = out.str();
+  return out.str().empty();
+}
+
+GazeController::GazeController(const Options& options, const HeadState& start) : options_(options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument("gaze controller options: " + error);
+  neck_ref_[0] = At(start.q, Joint::kNeckPan);
+  neck_ref_[1] = At(start.q, Joint::kNeckTilt);
+  head_tilt_ = At(start.q, Joint::kHeadTilt);
+  head_roll_ = At(start.q, Joint::kHeadRoll);
+  eyes_ref_ = goal_ = EyesOf(start.q);
+  Start(GazeMode::kHold, start);
+  last_position_ = Command(start, 0).position;
+}
+
+void GazeController::SetTrajectoryTimes(double eye_s, double neck_s) {
+  Options changed = options_;
+  changed.eye_trajectory_s = eye_s;
+  changed.neck_trajectory_s = neck_s;
+  std::string error;
+  if (!changed.IsValid(&error)) throw std::invalid_argument("trajectory times: " + error);
+  options_ = changed;
+}
+
+void GazeController::SetVorGain(double gain) {
+  Options changed = options_;
+  changed.vor_gain = gain;
+  std::string error;
+  if (!changed.IsValid(&error)) throw std::invalid_argument("VOR gain: " + error);
+  options_ = changed;
+}
+
+GazeController::Eyes GazeController::EyesOf(const JointAngles& q) {
+  return {At(q, Joint::kEyeTilt), At(q, Joint::kLeftEyePan), At(q, Joint::kLeftEyePan) - At(q, Joint::kRightEyePan)};
+}
+
+GazeController::Eyes GazeController::EyesOf(const EyeAngles& angles) {
+  return {angles.tilt, angles.left_pan, angles.left_pan - angles.right_pan};
+}
+
+void GazeController::Start(GazeMode mode, const HeadState& state) {
+  mode_ = mode;
+  start_time_s_ = last_time_s_ = state.time_s;
+  eyes_start_ = eyes_ref_;
+  neck_start_[0] = neck_ref_[0];
+  neck_start_[1] = neck_ref_[1];
+  target_rate_.setZero();
+  okr_rate_.setZero();
+}
+
+void GazeController::Saccade(const HeadState& state, const Eigen::Vector3d& p_Torso) {
+  Start(GazeMode::kSaccade, state);
+  point_ = p_Torso;
+  const std::array<double, 2> neck = OrientNeck(options_.geometry, state.q, p_Torso);
+  neck_goal_[0] = options_.drive_neck ? std::clamp(neck[0], -options_.neck_pan_limit_rad, options_.neck_pan_limit_rad) : neck_ref_[0];
+  neck_goal_[1] = options_.drive_neck ? std::clamp(neck[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad) : neck_ref_[1];
+  eyes_done_ = neck_done_ = false;
+}
+
+void GazeController::Fixate(const HeadState& state) {
+  Start(GazeMode::kFixate, state);
+  goal_ = eyes_ref_;
+}
+
+void GazeController::Hold(const HeadState& state) { Start(GazeMode::kHold, state); }
+
+Eigen::Vector2d GazeController::VorRate(const HeadState& state) const {
+  // The gyro is on the head link; the eye pan axes are tilted with the eyes.
+  const Eigen::Vector3d w = Eigen::AngleAxisd(-eyes_ref_.tilt, Eigen::Vector3d::UnitY()) * state.gyro_rad_s;
+  return -options_.vor_gain * Eigen::Vector2d(w.y(), w.z());
+}
+
+void GazeController::OnFrame(const VisualFeedback& frame) {
+  const Pinhole& camera = options_.camera;
+  if (mode_ == GazeMode::kHold) {
+    // Opto-kinetic response: follow the slip of the whole image to cancel VOR drift.
+    okr_rate_ = options_.okr_gain / frame.dt_s *
+                Eigen::Vector2d(std::atan(frame.slip_px.y() / camera.fy), -std::atan(frame.slip_px.x() / camera.fx));
+    return;
+  }
+  if (mode_ != GazeMode::kFixate || !frame.target_px) return;
+  const Eyes at_frame = EyesOf(frame.q);
+  const Eigen::Vector2d& uv = *frame.target_px;
+  const Eigen::Vector2d measured(at_frame.tilt + std::atan((uv.y() - camera.cy) / camera.fy),
+                                 at_frame.pan - std::atan((uv.x() - camera.cx) / camera.fx));
+  const Eigen::Vector2d residual = measured - Eigen::Vector2d(goal_.tilt, goal_.pan);
+  goal_.tilt += options_.pursuit_alpha * residual.x();
+  goal_.pan += options_.pursuit_alpha * residual.y();
+  target_rate_ += options_.pursuit_beta / frame.dt_s * residual;
+  Eigen::Vector3d p = X_TorsoEye(options_.geometry, frame.q, Side::kLeft) *
+                      (options_.default_distance_m * camera.Ray(uv));
+  if (frame.target_Torso) p = *frame.target_Torso;
+  goal_.vergence = EyesOf(FixateEyes(options_.geometry, frame.q, p)).vergence;
+}
+
+HeadCommand GazeController::Update(const HeadState& state) {
+  const double dt = std::max(0.0, state.time_s - last_time_s_);
+  last_time_s_ = state.time_s;
+  const double since = state.time_s - start_time_s_;
+  const Eigen::Vector2d vor = VorRate(state);
+  if (mode_ == GazeMode::kSaccade) {
+    const double s_neck = MinimumJerk(since, options_.neck_trajectory_s);
+    for (int i = 0; i < 2; ++i) neck_ref_[i] = neck_start_[i] + s_neck * (neck_goal_[i] - neck_start_[i]);
+    // Eyes go to where the point is from the head as it now is: once there they
+    // counter-rotate exactly as the neck catches up.
+    const Eyes target = EyesOf(FixateEyes(options_.geometry, state.q, point_));
+    const double s_eyes = MinimumJerk(since, options_.eye_trajectory_s);
+    eyes_ref_.tilt = eyes_start_.tilt + s_eyes * (target.tilt - eyes_start_.tilt);
+    eyes_ref_.pan = eyes_start_.pan + s_eyes * (target.pan - eyes_start_.pan);
+    eyes_ref_.vergence = eyes_start_.vergence + s_eyes * (target.vergence - eyes_start_.vergence);
+    const Eyes measured = EyesOf(state.q);
+    const double eye_error = std::max({std::abs(measured.tilt - target.tilt), std::abs(measured.pan - target.pan),
+                                       std::abs((measured.pan - measured.vergence) - (target.pan - target.vergence))});
+    eyes_done_ = eyes_done_ || (since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad);
+    const double neck_error = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_goal_[0]),
+                                       std::abs(At(state.q, Joint::kNeckTilt) - neck_goal_[1]));
+    neck_done_ = neck_done_ || !options_.drive_neck ||
+                 (since >= options_.neck_trajectory_s && neck_error < options_.neck_done_rad);
+    if ((eyes_done_ && neck_done_) || since > options_.neck_trajectory_s + kSettleAfterNeckS) {
+      Start(GazeMode::kFixate, state);
+      goal_ = eyes_ref_ = target;
+    }
+  } else if (mode_ == GazeMode::kFixate) {
+    goal_.tilt += (target_rate_.x() + vor.x()) * dt;
+    goal_.pan += (target_rate_.y() + vor.y()) * dt;
+    const double k = options_.fixation_rate_per_s * dt;
+    eyes_ref_.tilt += (target_rate_.x() + vor.x()) * dt + k * (goal_.tilt - eyes_ref_.tilt);
+    eyes_ref_.pan += (target_rate_.y() + vor.y()) * dt + k * (goal_.pan - eyes_ref_.pan);
+    eyes_ref_.vergence += options_.vergence_rate_per_s * dt * (goal_.vergence - eyes_ref_.vergence);
+    if (options_.drive_neck) {
+      // The neck turns the head towards where the eyes look; the VOR keeps the eyes on it.
+      const double rate = 3 / options_.neck_trajectory_s * dt;
+      neck_ref_[0] += rate * (eyes_ref_.pan - 0.5 * eyes_ref_.vergence);
+      neck_ref_[1] += rate * eyes_ref_.tilt;
+    }
+  } else {
+    eyes_ref_.tilt += (vor.x() + okr_rate_.x()) * dt;
+    eyes_ref_.pan += (vor.y() + okr_rate_.y()) * dt;
+  }
+  return Command(state, dt);
+}
+
+HeadCommand GazeController::Command(const HeadState& state, double dt_s) {
+  if (!options_.drive_neck) {
+    neck_ref_[0] = At(state.q, Joint::kNeckPan);
+    neck_ref_[1] = At(state.q, Joint::kNeckTilt);
+  }
+  const double eye_limit = options_.eye_limit_rad;
+  HeadCommand command;
+  JointAngles& q = command.position;
+  At(q, Joint::kNeckPan) = std::clamp(neck_ref_[0], -options_.neck_pan_limit_rad, options_.neck_pan_limit_rad);
+  At(q, Joint::kNeckTilt) = std::clamp(neck_ref_[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad);
+  At(q, Joint::kHeadTilt) = head_tilt_;
+  At(q, Joint::kHeadRoll) = head_roll_;
+  At(q, Joint::kEyeTilt) = std::clamp(eyes_ref_.tilt, -eye_limit, eye_limit);
+  At(q, Joint::kLeftEyePan) = std::clamp(eyes_ref_.pan, -eye_limit, eye_limit);
+  At(q, Joint::kRightEyePan) = std::clamp(eyes_ref_.pan - eyes_ref_.vergence, -eye_limit, eye_limit);
+  for (int i = 0; i < kJointCount; ++i) {
+    command.velocity[i] = dt_s > 0 ? (q[i] - last_position_[i]) / dt_s : 0;
+  }
+  last_position_ = q;
+  return command;
+}
+
+}  // namespace gazed::tracking

@@ -1,0 +1,123 @@
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "tracking/gaze_geometry.h"
+#include "tracking/head_geometry.h"
+
+namespace gazed::tracking {
+
+/// The head as measured at one control tick.
+struct HeadState {
+  double time_s = 0;
+  JointAngles q{};                       ///< rad
+  Eigen::Vector3d gyro_rad_s{0, 0, 0};   ///< head angular velocity in the head frame
+};
+
+/// Joint commands for the head: a position reference and its velocity, per joint.
+struct HeadCommand {
+  JointAngles position{};  ///< rad
+  JointAngles velocity{};  ///< rad/s
+};
+
+/// What vision reports each frame (left eye dominant).
+struct VisualFeedback {
+  double dt_s = 1.0 / 30;               ///< since the previous frame
+  JointAngles q{};                      ///< joint angles when the frame was taken
+  std::optional<Eigen::Vector2d> target_px;      ///< the tracked target in the left image
+  std::optional<Eigen::Vector3d> target_Torso;   ///< the target triangulated from both eyes
+  Eigen::Vector2d slip_px{0, 0};        ///< whole-image shift since the previous frame
+};
+
+enum class GazeMode {
+  kHold,     ///< keep the gaze still: vestibulo-ocular and opto-kinetic reflexes
+  kSaccade,  ///< ballistic: eyes fast, then the neck catches up as the eyes counter-rotate
+  kFixate,   ///< on a visual target: smooth pursuit, VOR, vergence, neck catching up
+};
+
+const char* GazeModeName(GazeMode mode);
+
+/// Options of GazeController.
+struct GazeControllerOptions {
+  HeadGeometry geometry;
+  Pinhole camera;
+  double eye_trajectory_s = 0.25;   ///< saccade duration of the eyes, > 0
+  double neck_trajectory_s = 0.75;  ///< of the neck, >= eye_trajectory_s
+  double vor_gain = 1.0;            ///< eye counter-rotation per head rotation, [0, 1.5]
+  double okr_gain = 0.5;            ///< fraction of the measured slip velocity corrected, [0, 1]
+  double pursuit_alpha = 0.5, pursuit_beta = 0.2;  ///< alpha-beta filter of the target
+  double fixation_rate_per_s = 25;  ///< how fast the eyes close on the filtered target
+  double vergence_rate_per_s = 10;
+  double eyes_done_rad = 0.1 * M_PI / 180, neck_done_rad = 0.5 * M_PI / 180;
+  double default_distance_m = 0.8;  ///< assumed depth when stereo has none
+  bool drive_neck = true;           ///< false: the caller moves the neck (VOR tests)
+  double eye_limit_rad = 40 * M_PI / 180, neck_pan_limit_rad = 85 * M_PI / 180,
+         neck_tilt_limit_rad = 35 * M_PI / 180;
+
+  /// True if every field is in range; else false with the offending values in `error`.
+  bool IsValid(std::string* error) const;
+};
+
+/// The eye movements of thesis 8.2 (figure 8-2) as one controller that turns targets and
+/// vision into head joint commands; run it at the control rate (e.g. 1 kHz) and feed it
+/// every frame. Channels add, as on Cog: conjunctive (saccade, pursuit, VOR, OKR) and
+/// disjunctive (vergence). Not thread-safe.
+class GazeController {
+ public:
+  using Options = GazeControllerOptions;
+
+  /// Holds the pose `start`. @throws std::invalid_argument if !options.IsValid().
+  GazeController(const Options& options, const HeadState& start);
+
+  /// Run-time settings (iCub's gaze controller allows the same).
+  /// @throws std::invalid_argument naming the value if out of range.
+  void SetTrajectoryTimes(double eye_s, double neck_s);
+  void SetVorGain(double gain);
+  const Options& options() const { return options_; }
+
+  /// A saccade to a point in the torso frame, starting at `state`.
+  void Saccade(const HeadState& state, const Eigen::Vector3d& p_Torso);
+  /// Fixate and pursue the visual target from now on (feed target_px every frame).
+  void Fixate(const HeadState& state);
+  /// Keep the gaze where it is.
+  void Hold(const HeadState& state);
+
+  void OnFrame(const VisualFeedback& frame);
+  HeadCommand Update(const HeadState& state);
+
+  GazeMode mode() const { return mode_; }
+  /// Of the last saccade: the eyes reached their target within eyes_done_rad; the neck
+  /// within neck_done_rad. Both true outside saccades once reached.
+  bool eyes_done() const { return eyes_done_; }
+  bool neck_done() const { return neck_done_; }
+  /// Where the saccade goes, or the last one went (torso frame).
+  const Eigen::Vector3d& fixation_point() const { return point_; }
+
+ private:
+  struct Eyes {
+    double tilt = 0, pan = 0, vergence = 0;  ///< pan of the left eye; vergence = left - right
+  };
+  static Eyes EyesOf(const JointAngles& q);
+  static Eyes EyesOf(const EyeAngles& angles);
+  Eigen::Vector2d VorRate(const HeadState& state) const;  // (tilt, pan) rad/s
+  void Start(GazeMode mode, const HeadState& state);
+  HeadCommand Command(const HeadState& state, double dt_s);
+
+  Options options_;
+  GazeMode mode_ = GazeMode::kHold;
+  double last_time_s_ = 0, start_time_s_ = 0;
+  Eyes eyes_ref_, eyes_start_, goal_;
+  Eigen::Vector2d target_rate_{0, 0};  // (tilt, pan) rad/s of the target, head-relative
+  Eigen::Vector2d okr_rate_{0, 0};
+  double neck_ref_[2] = {0, 0}, neck_start_[2] = {0, 0}, neck_goal_[2] = {0, 0};
+  double head_tilt_ = 0, head_roll_ = 0;
+  Eigen::Vector3d point_{0, 0, 0};
+  bool eyes_done_ = true, neck_done_ = true;
+  JointAngles last_position_{};
+};
+
+}  // namespace gazed::tracking

@@ -1,0 +1,170 @@
+#include "tracking/gaze_loop.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::tracking {
+namespace {
+
+constexpr double kStereoCorrelation = 0.8;  // a right-eye match below this gives no depth
+constexpr double kNearestM = 0.15, kFarthestM = 4.0;
+
+}  // namespace
+
+GazeLoop::GazeLoop(const Options& options, const HeadState& start, Egomap* egomap)
+    : options_(options), attention_(options.attention), tracker_(options.tracker),
+      controller_(options.controller, start), egomap_(egomap), now_(start) {}
+
+HeadCommand GazeLoop::Control(const HeadState& state) {
+  now_ = state;
+  return controller_.Update(state);
+}
+
+void GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id) {
+  tracker_.Commit(last_.left_rgb, uv, source);
+  target_ = id.empty() ? "target-" + std::to_string(next_target_++) : id;
+  recorded_ = false;
+}
+
+Eigen::Vector3d GazeLoop::PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
+                                  const std::optional<Eigen::Vector3d>& stereo) const {
+  if (stereo) return *stereo;
+  const GazeController::Options& c = options_.controller;
+  return X_TorsoEye(c.geometry, q, Side::kLeft) * (c.default_distance_m * c.camera.Ray(uv));
+}
+
+std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const {
+  const GazeController::Options& c = options_.controller;
+  const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
+  const Eigen::Isometry3d X_R = X_TorsoEye(c.geometry, frame.head.q, Side::kRight);
+  const Eigen::Vector2d uv(left_uv.x, left_uv.y);
+  // Search along the epipolar band around where a point at the default depth would be.
+  const Eigen::Vector2d guess = PointToPixel(c.camera, X_R, PointAt(frame.head.q, uv, std::nullopt)).value_or(uv);
+  const cv::Mat& templ = tracker_.target_template();
+  const int half = templ.cols / 2, along = 48, across = 6;
+  const cv::Rect window(static_cast<int>(guess.x()) - along - half, static_cast<int>(guess.y()) - across - half,
+                        2 * (along + half) + 1, 2 * (across + half) + 1);
+  double correlation;
+  const cv::Point2d right = Tracker::Match(frame.right_rgb, templ, window, &correlation);
+  if (correlation < kStereoCorrelation) return std::nullopt;
+  const std::optional<Eigen::Vector3d> p = Triangulate(c.camera, X_L, uv, X_R, Eigen::Vector2d(right.x, right.y));
+  if (!p) return std::nullopt;
+  const double distance = (*p - X_L.translation()).norm();
+  if (distance < kNearestM || distance > kFarthestM) return std::nullopt;
+  return p;
+}
+
+void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
+  refixating_.reset();
+  CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
+  controller_.Saccade(now_, PointAt(last_.head.q, uv, Stereo(last_, cv::Point2d(uv.x(), uv.y()))));
+}
+
+void GazeLoop::LookAtDirection(const GazeDirection& direction) {
+  refixating_.reset();
+  tracker_.Release();
+  target_.clear();
+  const GazeController::Options& c = options_.controller;
+  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
+  controller_.Saccade(now_, eye + c.default_distance_m * UnitVector(direction));
+}
+
+void GazeLoop::Refixate(const EgomapEntry& entry) {
+  tracker_.Release();
+  refixating_ = entry;
+  target_ = entry.target;
+  const Eigen::Vector3d origin = egomap_ ? egomap_->options().origin_Torso : Egomap::Options().origin_Torso;
+  controller_.Saccade(now_, entry.Point(origin));
+}
+
+void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
+  const GazeController::Options& c = options_.controller;
+  const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
+  const Eigen::Vector2d expected = PointToPixel(c.camera, X_L, controller_.fixation_point()).value_or(c.camera.centre());
+  const int r = options_.search_radius_px;
+  const cv::Rect window(static_cast<int>(expected.x()) - r, static_cast<int>(expected.y()) - r, 2 * r + 1, 2 * r + 1);
+  const std::optional<HistogramMatch> match =
+      FindByHistogram(frame.left_rgb, refixating_->histogram, window, options_.tracker.template_px);
+  if (match && match->similarity >= options_.present_similarity) {
+    CommitTarget(match->pixel, TargetSource::kEgomap, refixating_->target);
+    const Eigen::Vector2d uv(match->pixel.x, match->pixel.y);
+    controller_.Saccade(now_, PointAt(frame.head.q, uv, Stereo(frame, match->pixel)));
+    result->refixation = Refixation::kFound;
+  } else {
+    if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
+    tracker_.Release();
+    target_.clear();
+    controller_.Hold(now_);
+    result->refixation = Refixation::kAbsent;
+  }
+  refixating_.reset();
+}
+
+LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
+  const GazeController::Options& c = options_.controller;
+  const bool first = last_.left_rgb.empty();
+  const Eigen::Isometry3d X_now = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
+  const Eigen::Isometry3d X_before = first ? X_now : X_TorsoEye(c.geometry, last_.head.q, Side::kLeft);
+  const double dt = first ? 1.0 / 30 : std::max(1e-3, frame.head.time_s - last_.head.time_s);
+  const Eigen::Vector2d centre = c.camera.centre();
+  const Eigen::Vector2d shift = PredictPixel(c.camera, X_before, X_now, centre, c.default_distance_m) - centre;
+  const cv::Point2d predicted_shift(shift.x(), shift.y());
+  last_ = {frame.left_rgb.clone(), frame.right_rgb.clone(), frame.head};
+
+  LoopResult result;
+  result.attention = attention_.Update(frame.left_rgb, predicted_shift, X_now, dt);
+  // Slip: the raw motion of the whole image, at half size (what the opto-kinetic response sees).
+  cv::Mat grey;
+  cv::cvtColor(frame.left_rgb, grey, cv::COLOR_RGB2GRAY);
+  cv::resize(grey, grey, grey.size() / 2, 0, 0, cv::INTER_AREA);
+  grey.convertTo(grey, CV_32F);
+  if (!last_grey_.empty()) {
+    const cv::Point2d slip = cv::phaseCorrelate(last_grey_, grey);
+    result.slip_px = 2 * Eigen::Vector2d(slip.x, slip.y);
+  }
+  last_grey_ = grey;
+
+  const bool attention_may_steer = options_.follow_attention && !refixating_ &&
+                                   (tracker_.state() == TrackerState::kIdle || tracker_.source() == TargetSource::kAttention);
+  result.track = tracker_.Update(frame.left_rgb, predicted_shift,
+                                 options_.follow_attention && !refixating_ ? &result.attention.locus : nullptr);
+  if (result.track.reacquired) target_ = "target-" + std::to_string(next_target_++);
+  if (refixating_ && controller_.mode() != GazeMode::kSaccade) SearchLocally(frame, &result);
+  if (attention_may_steer && !result.track.reacquired && result.attention.switched) {
+    CommitTarget(result.attention.locus, TargetSource::kAttention, "");
+    result.track = tracker_.Update(frame.left_rgb, cv::Point2d(0, 0));
+  }
+
+  VisualFeedback feedback;
+  feedback.dt_s = dt;
+  feedback.q = frame.head.q;
+  feedback.slip_px = result.slip_px;
+  const bool on_target = tracker_.state() == TrackerState::kTracking || tracker_.state() == TrackerState::kSlipping;
+  if (on_target) {
+    const Eigen::Vector2d uv(tracker_.pixel().x, tracker_.pixel().y);
+    result.target_Torso = Stereo(frame, tracker_.pixel());
+    feedback.target_px = uv;
+    feedback.target_Torso = result.target_Torso;
+    const double off_axis = std::atan((uv - centre).norm() / c.camera.fx);
+    const bool new_target = result.track.reacquired || (result.attention.switched && attention_may_steer);
+    if (controller_.mode() != GazeMode::kSaccade && (new_target || off_axis > options_.catch_up_saccade_rad)) {
+      controller_.Saccade(now_, PointAt(frame.head.q, uv, result.target_Torso));
+      result.saccade_started = true;
+    } else if (controller_.mode() == GazeMode::kHold) {
+      controller_.Fixate(now_);
+    }
+    if (egomap_ != nullptr && !recorded_ && controller_.mode() == GazeMode::kFixate && controller_.eyes_done()) {
+      const int s = options_.tracker.template_px;
+      const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
+      egomap_->Record(target_, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
+                      ColourHistogram::Of(frame.left_rgb, box));
+      recorded_ = true;
+    }
+  } else if (!refixating_ && controller_.mode() == GazeMode::kFixate) {
+    controller_.Hold(now_);
+  }
+  controller_.OnFrame(feedback);
+  result.target = target_;
+  return result;
+}
+
+}  // namespace gazed::tracking

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "tracking/attention.h"
+#include "tracking/egomap.h"
+#include "tracking/gaze_controller.h"
+#include "tracking/tracker.h"
+
+namespace gazed::tracking {
+
+/// Both eye images of one instant with the joint angles they were taken at.
+struct StereoFrame {
+  cv::Mat left_rgb, right_rgb;  ///< CV_8UC3 RGB, the camera's size
+  HeadState head;               ///< when the frames were taken
+};
+
+/// How a refixation through the egomap ended.
+enum class Refixation { kNone, kSearching, kFound, kAbsent };
+
+/// What one frame of the loop did.
+struct LoopResult {
+  AttentionResult attention;
+  TrackResult track;
+  std::optional<Eigen::Vector3d> target_Torso;  ///< triangulated from both eyes
+  Eigen::Vector2d slip_px{0, 0};                ///< whole-image shift since the last frame
+  bool saccade_started = false;
+  Refixation refixation = Refixation::kNone;
+  std::string target;                           ///< id of the tracked target, "" if none
+};
+
+/// Options of GazeLoop.
+struct GazeLoopOptions {
+  GazeController::Options controller;
+  Attention::Options attention;
+  Tracker::Options tracker;
+  bool follow_attention = true;               ///< saccade to the attention locus when it switches
+  double catch_up_saccade_rad = 4 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade
+  double present_similarity = 0.5;            ///< histogram match that counts as "still there"
+  int search_radius_px = 60;                  ///< local search after a refixation saccade
+};
+
+/// The perception loop of figure 8-1 at frame rate: attention, then the tracker (which
+/// every gaze influence goes through), stereo for depth and vergence, then the gaze
+/// controller; sightings go into the egomap. Run Control() at the control rate between
+/// frames. Not thread-safe.
+class GazeLoop {
+ public:
+  using Options = GazeLoopOptions;
+
+  /// `egomap` may be null (no spatial memory); it must outlive the loop.
+  GazeLoop(const Options& options, const HeadState& start, Egomap* egomap);
+
+  /// One frame: returns what attention, the tracker and the controller did with it.
+  LoopResult OnFrame(const StereoFrame& frame);
+  /// One control tick: the head joint commands.
+  HeadCommand Control(const HeadState& state);
+
+  /// Requests (the one entry point with attention: all go through the tracker).
+  /// Requests start from the head state of the last Control() tick.
+  /// Look at pixel `uv` of the last left frame. @pre a frame has been seen.
+  void LookAtPixel(const Eigen::Vector2d& uv);
+  /// Look along a torso-frame direction (a point at the default distance from the eyes).
+  void LookAtDirection(const GazeDirection& direction);
+  /// Refixate an egomap entry: turn to where it was last seen, then search locally for its
+  /// colours; found -> tracked and re-recorded, not found -> marked absent.
+  void Refixate(const EgomapEntry& entry);
+
+  Attention& attention() { return attention_; }
+  Tracker& tracker() { return tracker_; }
+  GazeController& controller() { return controller_; }
+  const std::string& target() const { return target_; }
+
+ private:
+  void CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id);
+  std::optional<Eigen::Vector3d> Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const;
+  Eigen::Vector3d PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
+                          const std::optional<Eigen::Vector3d>& stereo) const;
+  void SearchLocally(const StereoFrame& frame, LoopResult* result);
+
+  Options options_;
+  Attention attention_;
+  Tracker tracker_;
+  GazeController controller_;
+  Egomap* egomap_;
+  StereoFrame last_;
+  HeadState now_;
+  cv::Mat last_grey_;
+  bool recorded_ = false;          // the current target's sighting is in the egomap
+  int next_target_ = 1;
+  std::string target_;
+  std::optional<EgomapEntry> refixating_;
+};
+
+}  // namespace gazed::tracking

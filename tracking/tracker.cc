@@ -1,0 +1,92 @@
+#include "tracking/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::tracking {
+
+const char* TrackerStateName(TrackerState state) {
+  switch (state) {
+    case TrackerState::kIdle: return "idle";
+    case TrackerState::kTracking: return "tracking";
+    case TrackerState::kSlipping: return "slipping";
+    case TrackerState::kLost: return "lost";
+  }
+  return "?";
+}
+
+void Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
+  const int half = options_.template_px / 2;
+  const double u = std::clamp(pixel.x, static_cast<double>(half), static_cast<double>(rgb.cols - 1 - half));
+  const double v = std::clamp(pixel.y, static_cast<double>(half), static_cast<double>(rgb.rows - 1 - half));
+  pixel_ = cv::Point2d(u, v);
+  const cv::Rect box(static_cast<int>(std::lround(u)) - half, static_cast<int>(std::lround(v)) - half,
+                     options_.template_px, options_.template_px);
+  rgb(box).copyTo(template_);
+  source_ = source;
+  state_ = TrackerState::kTracking;
+  slipping_frames_ = 0;
+}
+
+cv::Point2d Tracker::Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation) {
+  window &= cv::Rect(0, 0, rgb.cols, rgb.rows);
+  if (window.width < templ.cols || window.height < templ.rows) {
+    *correlation = -1;
+    return {window.x + window.width / 2.0, window.y + window.height / 2.0};
+  }
+  cv::Mat scores;
+  cv::matchTemplate(rgb(window), templ, scores, cv::TM_CCOEFF_NORMED);
+  double best;
+  cv::Point at;
+  cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
+  // Sub-pixel peak by a parabola through the neighbours in each direction.
+  auto refine = [&](int i, int n, auto score) {
+    if (i <= 0 || i >= n - 1) return 0.0;
+    const double a = score(i - 1), b = score(i), c = score(i + 1);
+    const double d = a - 2 * b + c;
+    return d < 0 ? 0.5 * (a - c) / d : 0.0;
+  };
+  const double du = refine(at.x, scores.cols, [&](int x) { return scores.at<float>(at.y, x); });
+  const double dv = refine(at.y, scores.rows, [&](int y) { return scores.at<float>(y, at.x); });
+  *correlation = best;
+  return {window.x + at.x + du + templ.cols / 2, window.y + at.y + dv + templ.rows / 2};
+}
+
+TrackResult Tracker::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
+                            const cv::Point2d* attention_locus) {
+  TrackResult result;
+  if (state_ == TrackerState::kLost && attention_locus != nullptr) {
+    Commit(rgb, *attention_locus, TargetSource::kAttention);
+    result.reacquired = true;
+  } else if (state_ == TrackerState::kTracking || state_ == TrackerState::kSlipping) {
+    const cv::Point2d predicted = pixel_ + predicted_shift_px;
+    const int reach = options_.search_radius_px + options_.template_px / 2;
+    const cv::Rect window(static_cast<int>(predicted.x) - reach, static_cast<int>(predicted.y) - reach,
+                          2 * reach + 1, 2 * reach + 1);
+    double correlation;
+    const cv::Point2d found = Match(rgb, template_, window, &correlation);
+    result.correlation = correlation;
+    if (correlation >= options_.slip_correlation) {
+      pixel_ = found;
+      slipping_frames_ = 0;
+      state_ = TrackerState::kTracking;
+      const int half = options_.template_px / 2;
+      const cv::Rect box(static_cast<int>(std::lround(found.x)) - half, static_cast<int>(std::lround(found.y)) - half,
+                         options_.template_px, options_.template_px);
+      if ((box & cv::Rect(0, 0, rgb.cols, rgb.rows)) == box) {
+        cv::addWeighted(template_, 1 - options_.template_update, rgb(box), options_.template_update, 0, template_);
+      }
+    } else {
+      pixel_ = predicted;  // coast on the prediction while slipping
+      state_ = ++slipping_frames_ >= options_.frames_to_lose ? TrackerState::kLost : TrackerState::kSlipping;
+    }
+  }
+  result.state = state_;
+  result.pixel = pixel_;
+  result.source = source_;
+  return result;
+}
+
+}  // namespace gazed::tracking

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace gazed::tracking {
+
+/// Who asked for a target: every influence on gaze goes through the tracker (figure 8-1).
+enum class TargetSource { kAttention, kEgomap, kRequest, kRecognition };
+
+enum class TrackerState {
+  kIdle,      ///< no target
+  kTracking,  ///< following the target
+  kSlipping,  ///< correlation dropped below the slip threshold: one more miss and it is lost
+  kLost,      ///< gave up; waiting for a new target (Reacquire)
+};
+
+const char* TrackerStateName(TrackerState state);
+
+/// What the tracker knows after a frame.
+struct TrackResult {
+  TrackerState state = TrackerState::kIdle;
+  cv::Point2d pixel;          ///< target centre in this frame (valid unless idle or lost)
+  double correlation = 0;     ///< normalised correlation of the best match, [-1, 1]
+  TargetSource source = TargetSource::kAttention;
+  bool reacquired = false;    ///< took a new target from the attention map this frame
+};
+
+/// Options of Tracker.
+struct TrackerOptions {
+  int template_px = 21;          ///< odd side of the square template
+  int search_radius_px = 32;     ///< the largest per-frame displacement searched
+  double slip_correlation = 0.7; ///< below this the target is slipping
+  int frames_to_lose = 3;        ///< consecutive slipping frames before it is lost
+  double template_update = 0.2;  ///< blend of a good match into the template (drift vs change)
+};
+
+/// The 30 Hz tracker (thesis 8.5): commits to a target and follows it from frame to frame
+/// by normalised correlation of a template within a search window placed where the eye's
+/// own motion predicts the target; detects slipping when the correlation drops, and
+/// reacquires from the attention locus once lost. Not thread-safe.
+class Tracker {
+ public:
+  using Options = TrackerOptions;
+
+  explicit Tracker(const Options& options = {}) : options_(options) {}
+
+  /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now.
+  /// Clamped into the image so the template fits.
+  void Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source);
+  /// Drops the target (state idle).
+  void Release() { state_ = TrackerState::kIdle; }
+
+  /// Finds the target in a new frame; `predicted_shift_px` is the image shift the eye's
+  /// own motion caused since the last frame. If the target is lost and `attention_locus`
+  /// is given, commits to it (reacquired).
+  TrackResult Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
+                     const cv::Point2d* attention_locus = nullptr);
+
+  TrackerState state() const { return state_; }
+  const cv::Mat& target_template() const { return template_; }
+  cv::Point2d pixel() const { return pixel_; }
+  TargetSource source() const { return source_; }
+
+  /// Best normalised-correlation match of `templ` (CV_8UC3) in `rgb` within `window`
+  /// (clipped to the image); returns the centre and writes the correlation.
+  static cv::Point2d Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation);
+
+ private:
+  Options options_;
+  TrackerState state_ = TrackerState::kIdle;
+  TargetSource source_ = TargetSource::kAttention;
+  cv::Mat template_;
+  cv::Point2d pixel_;
+  int slipping_frames_ = 0;
+};
+
+}  // namespace gazed::tracking
