@@ -15,6 +15,8 @@ packages=(
   libsqlite3-dev
   nlohmann-json3-dev                                           # nlohmann_json: scene files
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri            # OpenGL (EGL): off-screen cameras
+  libdlib-dev libdlib-data                                     # dlib + its 68-point face model: landmark baseline
+  python-matplotlib-data                                       # grace_hopper.jpg: landmark baseline tests
 )
 
 missing=()

@@ -34,6 +34,9 @@ gazed_test(clients_unit_test
   SOURCES clients/gazectl_args_test.cc clients/latency_stats_test.cc
   LIBS gazectl_lib)
 
+gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
+  LIBS gazed_landmark_baseline opencv_imgcodecs opencv_imgproc)
+
 add_library(gazed_test_support STATIC
   support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)
@@ -64,6 +67,11 @@ foreach(bench grpc_status_bench dds_frame_bench)
   target_link_libraries(${bench} PRIVATE gazectl_lib)
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endforeach()
+add_executable(landmark_baseline_bench bench/landmark_baseline_bench.cc)
+gazed_warnings(landmark_baseline_bench)
+target_link_libraries(landmark_baseline_bench PRIVATE
+  gazed_landmark_baseline opencv_imgcodecs opencv_imgproc benchmark::benchmark)
+set_target_properties(landmark_baseline_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 
 # Two hosts in network namespaces: needs root with CAP_NET_ADMIN, so it is opt-in
 # (cmake -DGAZED_NETNS_TESTS=ON).
