@@ -15,3 +15,18 @@ target_link_libraries(gazectl PRIVATE gazectl_lib)
 add_executable(sim-snapshot sim_snapshot.cc)
 gazed_warnings(sim-snapshot)
 target_link_libraries(sim-snapshot PRIVATE gazed_robot_sim opencv_imgcodecs opencv_imgproc)
+
+# Small shared pieces of the evaluation tools: flags and a progress bar.
+add_library(gazed_client_tools STATIC tools/flags.cc tools/progress_bar.cc)
+gazed_warnings(gazed_client_tools)
+target_include_directories(gazed_client_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# bu-generate: head-pose sequences in the BU dataset layout, rendered from the head model.
+add_library(gazed_sequence_generator STATIC bu_generate/sequence_generator.cc)
+gazed_warnings(gazed_sequence_generator)
+target_include_directories(gazed_sequence_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazed_sequence_generator PUBLIC gazed_render gazed_headpose opencv_videoio PRIVATE opencv_imgproc)
+
+add_executable(bu-generate bu_generate/bu_generate_main.cc)
+gazed_warnings(bu-generate)
+target_link_libraries(bu-generate PRIVATE gazed_sequence_generator gazed_client_tools)

@@ -129,7 +129,15 @@ SceneSpec ParseScene(const std::string& json_text, const std::string& origin) {
     person.head_position = reader.Vector<3>(node, "head_position", "person", person.head_position);
     person.head_radii = reader.Vector<3>(node, "head_radii", "person", person.head_radii);
     if ((person.head_radii.array() <= 0).any()) reader.Fail("person.head_radii", "must be positive");
-    person.face_texture = reader.String(node, "face_texture", "person", "");
+    person.face = reader.String(node, "face", "person", "");
+    if (!person.face.empty()) {
+      try {
+        person.face_photo = render::FindFace(render::LoadFaceCatalogue(render::DefaultFaceCatalogue()), person.face,
+                                             render::DefaultFacesDir());
+      } catch (const std::runtime_error& e) {
+        reader.Fail("person.face", e.what());
+      }
+    }
     person.rotation_amplitude_deg =
         reader.Vector<3>(node, "rotation_amplitude_deg", "person", person.rotation_amplitude_deg);
     person.translation_amplitude_m =

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "render/head_model.h"
 
 namespace gazed::sim {
 
@@ -52,7 +55,8 @@ struct PersonSpec {
   Eigen::Vector3d head_radii{0.09, 0.075, 0.115};  ///< semi-axes: through the face, ear to ear, up
   Eigen::Vector3f skin_rgb{0.85f, 0.68f, 0.58f};
   Eigen::Vector3f shirt_rgb{0.2f, 0.3f, 0.6f};
-  std::string face_texture;  ///< image file: a frontal photo across the middle half
+  std::string face;  ///< a name in the faces catalogue (robot_sim/faces/faces.json), or empty
+  std::optional<render::FacePhoto> face_photo;  ///< that entry, its photo found on disk
   /// Amplitudes of the scripted motion: yaw, pitch, roll in degrees; x, y, z in metres.
   Eigen::Vector3d rotation_amplitude_deg{30, 15, 10};
   Eigen::Vector3d translation_amplitude_m{0.05, 0.08, 0.03};

@@ -37,7 +37,7 @@ MassProperties OffsetMass(double mass, const Vec3& com, const SimTK::UnitInertia
 
 Visual Shape(Visual::Shape shape, const Vec3& size, const Eigen::Vector3f& rgb, uint16_t id,
              const std::string& texture = "") {
-  return Visual{shape, Eigen::Vector3d(size[0], size[1], size[2]), rgb, texture, id};
+  return Visual{shape, Eigen::Vector3d(size[0], size[1], size[2]), rgb, texture, id, std::nullopt};
 }
 
 // Turns a visual's z (a cylinder's axis) onto the body's x or y.
@@ -186,11 +186,11 @@ void SimWorld::Impl::AddHead() {
 
 void SimWorld::Impl::AddPerson() {
   const PersonSpec& person = scene.person;
-  const std::string texture = person.face_texture.empty() ? "" : scene.directory + "/" + person.face_texture;
   person_head_visual = static_cast<int>(visuals.size());
-  AddVisual(matter.Ground(), Transform(),
-            Shape(Visual::Shape::kEllipsoid, 2 * Vec3(person.head_radii[0], person.head_radii[1], person.head_radii[2]),
-                  texture.empty() ? person.skin_rgb : Eigen::Vector3f(1, 1, 1), kPersonHeadTruthId, texture));
+  Visual face = Shape(Visual::Shape::kEllipsoid, 2 * Vec3(person.head_radii[0], person.head_radii[1], person.head_radii[2]),
+                      person.face_photo ? Eigen::Vector3f(1, 1, 1) : person.skin_rgb, kPersonHeadTruthId);
+  face.face = person.face_photo;
+  AddVisual(matter.Ground(), Transform(), face);
   person_torso_visual = static_cast<int>(visuals.size());
   AddVisual(matter.Ground(), Transform(),
             Shape(Visual::Shape::kBox, Vec3(0.22, 0.40, 0.50), person.shirt_rgb, kPersonTorsoTruthId));

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "render/head_model.h"
 #include "render/mesh.h"
 
 namespace gazed::sim {
@@ -24,7 +25,11 @@ render::Mesh MeshOf(const Visual& visual) {
 render::Material MaterialOf(const Visual& visual) {
   render::Material material;
   material.rgb = visual.rgb;
-  if (!visual.texture.empty()) {
+  if (visual.face) {
+    render::HeadModel head;
+    head.radii = (visual.size / 2).cast<float>();
+    material.texture = render::LoadHeadTexture(*visual.face, head);
+  } else if (!visual.texture.empty()) {
     const cv::Mat bgr = cv::imread(visual.texture, cv::IMREAD_COLOR);
     if (bgr.empty()) throw std::runtime_error("cannot read texture '" + visual.texture + "'");
     cv::cvtColor(bgr, material.texture, cv::COLOR_BGR2RGB);

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "render/head_model.h"
 
 #include "robot_model.h"
 #include "scene.h"
@@ -49,6 +52,7 @@ struct Visual {
   Eigen::Vector3f rgb{0.8f, 0.8f, 0.8f};
   std::string texture;   ///< image file, or empty
   uint16_t truth_id = 0; ///< its value in ground-truth id images, see kTableTruthId
+  std::optional<render::FacePhoto> face;  ///< an ellipsoid dressed as the head model instead
 };
 
 /// Ground-truth ids: the scene's object i is i + 1; these mark the rest.

@@ -5,6 +5,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_library(gazed_render STATIC
   camera_model.cc
+  head_model.cc
   mesh.cc
   renderer.cc
   internal/egl_context.cc
@@ -18,7 +19,9 @@ gazed_warnings(gazed_render)
 target_include_directories(gazed_render
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gazed_render PRIVATE
+  GAZED_FACES_CATALOGUE="${CMAKE_CURRENT_SOURCE_DIR}/../faces/faces.json")
 # GLVND: libOpenGL (core GL entry points, no GLX) + libEGL; never libGL or OSMesa here.
 target_link_libraries(gazed_render
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE OpenGL::EGL OpenGL::OpenGL opencv_imgproc)
+  PRIVATE OpenGL::EGL OpenGL::OpenGL opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

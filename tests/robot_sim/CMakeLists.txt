@@ -2,7 +2,8 @@
 # (no display needed); Mesa's shader cache goes to the build tree, not the home directory.
 set(GAZED_MESA_SHADER_CACHE_DIR ${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache)
 
-gazed_test(render_geometry_test SOURCES mesh_test.cc camera_model_test.cc LIBS gazed_render)
+gazed_test(render_geometry_test SOURCES mesh_test.cc camera_model_test.cc head_model_test.cc
+  LIBS gazed_render opencv_imgproc)
 gazed_test(renderer_test SOURCES renderer_test.cc LIBS gazed_render opencv_imgproc)
 target_compile_definitions(renderer_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${GAZED_MESA_SHADER_CACHE_DIR}")

@@ -105,3 +105,45 @@ TEST_F(SimCamerasTest, ThePersonsHeadMovesOnItsScriptAndIsSeenWhereItIs) {
 
 }  // namespace
 }  // namespace gazed::sim
+
+namespace gazed::sim {
+namespace {
+
+// The default scene's person wears the catalogued photo (grace_hopper, from Debian's
+// python-matplotlib-data): her dark cap, eyes and glasses give the head near-black
+// pixels, which a skin-coloured head never has (its shading keeps it above 70 grey).
+TEST_F(SimCamerasTest, ThePersonWearsAFacePhoto) {
+  SceneSpec scene = LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json");
+  ASSERT_TRUE(scene.person.face_photo.has_value());
+  EXPECT_EQ(scene.person.face_photo->name, "grace_hopper");
+  auto dark_fraction = [](const SceneSpec& s) {
+    SimWorld world(s);
+    world.SetHeadPosition(HeadJoint::kNeckTilt, 0.0);
+    world.SetHeadPosition(HeadJoint::kHeadTilt, 0.1);
+    world.Step(1500);
+    SimCameras cameras(world, {});
+    const EyeImage image = cameras.Render(Eye::kLeft);
+    cv::Mat grey;
+    cv::cvtColor(image.rgb, grey, cv::COLOR_RGB2GRAY);
+    const cv::Mat head = image.truth_ids == kPersonHeadTruthId;
+    return static_cast<double>(cv::countNonZero(head & (grey < 40))) / cv::countNonZero(head);
+  };
+  const double photo = dark_fraction(scene);
+  scene.person.face_photo.reset();
+  EXPECT_GT(photo, 0.1);
+  EXPECT_EQ(dark_fraction(scene), 0.0);
+}
+
+// A face the catalogue does not know is a scene error that lists the known faces.
+TEST(SceneFaceTest, UnknownFaceIsAClearError) {
+  try {
+    ParseScene(R"({"person": {"face": "nobody"}})", "test.json");
+    FAIL() << "accepted an unknown face";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("person.face"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("grace_hopper"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gazed::sim

@@ -1,0 +1,165 @@
+#include "bu_generate/sequence_generator.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "render/renderer.h"
+
+namespace gazed::bu_generate {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// A smooth excursion of amplitude up to `amplitude` that starts at 0: two sinusoids.
+struct Excursion {
+  double amplitude = 0, f1 = 0, f2 = 0;
+  double At(double t) const { return amplitude * (0.8 * std::sin(2 * kPi * f1 * t) + 0.2 * std::sin(2 * kPi * f2 * t)); }
+};
+
+/// A wall of random shapes and colours (the clutter of an office behind the subject).
+cv::Mat ClutterTexture(std::mt19937& rng) {
+  cv::Mat wall(512, 512, CV_8UC3, cv::Scalar(180, 175, 165));
+  std::uniform_int_distribution<int> pos(0, 511), extent(10, 90), colour(20, 240), kind(0, 2);
+  for (int i = 0; i < 70; ++i) {
+    const cv::Point p(pos(rng), pos(rng));
+    const cv::Scalar c(colour(rng), colour(rng), colour(rng));
+    switch (kind(rng)) {
+      case 0: cv::rectangle(wall, p, p + cv::Point(extent(rng), extent(rng)), c, cv::FILLED); break;
+      case 1: cv::circle(wall, p, extent(rng) / 2, c, cv::FILLED); break;
+      default: cv::line(wall, p, cv::Point(pos(rng), pos(rng)), c, 3); break;
+    }
+  }
+  return wall;
+}
+
+Eigen::Isometry3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.linear() = rotation;
+  x.translation() = position;
+  return x;
+}
+
+}  // namespace
+
+Eigen::Matrix3d CameraFromModel(const headpose::EulerDeg& angles) {
+  // Model axes in the zero-pose head frame: +x (through the face) looks back along the
+  // camera's -z, +y (the head's left) is image right, +z (up) is image up.
+  Eigen::Matrix3d head_from_model;
+  head_from_model << 0, 1, 0,  //
+      0, 0, -1,                //
+      -1, 0, 0;
+  return headpose::RotationFromEuler(angles) * head_from_model;
+}
+
+std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& o) {
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> major(0.75, 1.0), minor(0.1, 0.35), freq(0.12, 0.3), sign(-1, 1);
+  const int dominant = static_cast<int>(o.seed % 5);  // yaw, pitch, roll, translation, all
+  auto excursion = [&](int axis, double max) {
+    const bool big = dominant == axis || dominant == 4;
+    return Excursion{(sign(rng) < 0 ? -1 : 1) * max * (big ? major(rng) : minor(rng)), freq(rng), 2.3 * freq(rng)};
+  };
+  const Excursion yaw = excursion(0, o.max_yaw_deg), pitch = excursion(1, o.max_pitch_deg),
+                  roll = excursion(2, o.max_roll_deg), x = excursion(3, o.max_shift_m),
+                  y = excursion(3, o.max_shift_m), z = excursion(3, o.max_depth_change_m);
+  std::vector<headpose::BuPoseRow> rows;
+  for (int i = 0; i < o.frames; ++i) {
+    const double t = i / o.fps;
+    headpose::BuPoseRow row;
+    row.stamp = i + 1;
+    row.angles = {yaw.At(t), pitch.At(t), roll.At(t)};
+    row.position = {x.At(t), y.At(t), o.distance_m + z.At(t)};
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct SequenceRenderer::Impl {
+  SequenceOptions options;
+  render::CameraModel camera;
+  std::unique_ptr<render::Renderer> renderer;
+  int head = -1, torso = -1, wall = -1;
+  cv::RNG noise;
+};
+
+SequenceRenderer::SequenceRenderer(const SequenceOptions& options, const render::HeadModel& model,
+                                   const cv::Mat& head_texture)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  m.noise = cv::RNG(options.seed * 7919u + 1u);
+  m.camera = render::CameraModel::FromFieldOfView(options.size.width, options.size.height,
+                                                  options.horizontal_fov_deg * kPi / 180);
+  m.renderer = render::Renderer::Create();
+  std::mt19937 rng(options.seed ^ 0x9e3779b9u);
+  render::Material skin;
+  skin.rgb = {1, 1, 1};
+  skin.texture = head_texture;
+  m.head = m.renderer->AddMesh(render::MakeEllipsoid(model.radii, 64, 32), skin);
+  std::uniform_real_distribution<float> shade(0.1f, 0.7f);
+  render::Material shirt;
+  shirt.rgb = {shade(rng), shade(rng), shade(rng)};
+  m.torso = m.renderer->AddMesh(render::MakeBox({0.1f, 0.2f, 0.22f}), shirt);
+  render::Material wall;
+  if (options.clutter) {
+    wall.rgb = {1, 1, 1};
+    wall.texture = ClutterTexture(rng);
+  } else {
+    wall.rgb = {0.7f, 0.68f, 0.62f};
+  }
+  m.wall = m.renderer->AddMesh(render::MakeBox({0.05f, 2.0f, 1.5f}), wall);
+}
+
+SequenceRenderer::~SequenceRenderer() = default;
+
+double SequenceRenderer::focal_px() const { return impl_->camera.fx; }
+
+cv::Mat SequenceRenderer::Render(const headpose::BuPoseRow& pose) {
+  Impl& m = *impl_;
+  const Eigen::Matrix3d upright = CameraFromModel({});
+  const std::vector<render::Instance> scene{
+      {m.head, Pose(CameraFromModel(pose.angles), pose.position), 1},
+      // The torso follows the head's translation, not its rotation: the neck turns.
+      {m.torso, Pose(upright, pose.position + Eigen::Vector3d(0, 0.33, 0.04)), 2},
+      {m.wall, Pose(upright, Eigen::Vector3d(0, 0.2, m.options.distance_m + 1.0)), 0}};
+  render::Light light;
+  const double az = m.options.light_azimuth_deg * kPi / 180;
+  light.direction_W = Eigen::Vector3d(-std::sin(az), 0.6, std::cos(az));
+  light.ambient = m.options.ambient;
+  light.diffuse = 1 - m.options.ambient;
+  cv::Mat rgb, bgr;
+  m.renderer->Render(m.camera, Eigen::Isometry3d::Identity(), scene, light, &rgb, nullptr);
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  if (m.options.noise_sigma > 0) {
+    cv::Mat noise(bgr.size(), CV_16SC3);
+    m.noise.fill(noise, cv::RNG::NORMAL, 0, m.options.noise_sigma);
+    cv::Mat noisy;
+    bgr.convertTo(noisy, CV_16SC3);
+    noisy += noise;
+    noisy.convertTo(bgr, CV_8UC3);
+  }
+  return bgr;
+}
+
+void WriteSequence(const std::string& dir, const std::string& name, const SequenceOptions& options,
+                   const render::HeadModel& model, const cv::Mat& head_texture,
+                   const std::function<void(int)>& progress) {
+  const std::vector<headpose::BuPoseRow> trajectory = MakeTrajectory(options);
+  SequenceRenderer renderer(options, model, head_texture);
+  const std::string video_path = dir + "/" + name + ".avi";
+  cv::VideoWriter video(video_path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), options.fps,
+                        options.size);
+  if (!video.isOpened()) throw std::runtime_error("cannot write video '" + video_path + "'");
+  for (size_t i = 0; i < trajectory.size(); ++i) {
+    video.write(renderer.Render(trajectory[i]));
+    if (progress) progress(static_cast<int>(i) + 1);
+  }
+  video.release();
+  headpose::WriteBuTruth(dir + "/" + name + ".dat", trajectory);
+}
+
+}  // namespace gazed::bu_generate

@@ -1,0 +1,66 @@
+#include "headpose/pose_evaluation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gazed::headpose {
+
+std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses) {
+  std::vector<EulerDeg> out;
+  if (poses.empty()) return out;
+  const Eigen::Matrix3d first_inverse = RotationFromEuler(poses.front()).transpose();
+  out.reserve(poses.size());
+  for (const EulerDeg& pose : poses) out.push_back(EulerFromRotation(first_inverse * RotationFromEuler(pose)));
+  return out;
+}
+
+AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth) {
+  if (estimate.size() != truth.size() || estimate.empty())
+    throw std::invalid_argument("EvaluatePoses: " + std::to_string(estimate.size()) + " estimates for " +
+                                std::to_string(truth.size()) + " ground-truth frames");
+  const std::vector<EulerDeg> e = RebaseToFirst(estimate), t = RebaseToFirst(truth);
+  ErrorAccumulator sum;
+  AxisErrors one;
+  one.frames = 1;
+  for (size_t i = 0; i < e.size(); ++i) {
+    const std::array<double, 3> d{e[i].yaw - t[i].yaw, e[i].pitch - t[i].pitch, e[i].roll - t[i].roll};
+    for (int a = 0; a < 3; ++a) one.mae[a] = one.rms[a] = std::abs(d[a]);
+    sum.Add(one);
+  }
+  return sum.Total();
+}
+
+void ErrorAccumulator::Add(const AxisErrors& sequence) {
+  for (int a = 0; a < 3; ++a) {
+    sum_abs_[a] += sequence.mae[a] * sequence.frames;
+    sum_sq_[a] += sequence.rms[a] * sequence.rms[a] * sequence.frames;
+  }
+  frames_ += sequence.frames;
+}
+
+AxisErrors ErrorAccumulator::Total() const {
+  AxisErrors total;
+  total.frames = frames_;
+  if (frames_ == 0) return total;
+  for (int a = 0; a < 3; ++a) {
+    total.mae[a] = sum_abs_[a] / frames_;
+    total.rms[a] = std::sqrt(sum_sq_[a] / frames_);
+  }
+  return total;
+}
+
+std::vector<int> LoopedFrameOrder(int frames, int iterations) {
+  if (frames < 2 || iterations < 1)
+    throw std::invalid_argument("LoopedFrameOrder: need at least 2 frames and 1 iteration");
+  std::vector<int> order;
+  for (int i = 0; i < frames; ++i) order.push_back(i);
+  for (int k = 1; k < 2 * iterations; ++k) {
+    if (k % 2 == 1)
+      for (int i = frames - 2; i >= 0; --i) order.push_back(i);
+    else
+      for (int i = 1; i < frames; ++i) order.push_back(i);
+  }
+  return order;
+}
+
+}  // namespace gazed::headpose

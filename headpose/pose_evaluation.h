@@ -1,0 +1,43 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "headpose/head_pose.h"
+
+namespace gazed::headpose {
+
+/// Per-axis errors in degrees, index 0 yaw, 1 pitch, 2 roll.
+struct AxisErrors {
+  std::array<double, 3> mae{};  ///< mean absolute error
+  std::array<double, 3> rms{};  ///< root mean square error
+  int frames = 0;
+  double MeanMae() const { return (mae[0] + mae[1] + mae[2]) / 3; }
+};
+
+/// Poses re-based to the first frame, as the best public BU evaluations do: each pose
+/// becomes R_0^T R_t, so a tracker is not charged for what it takes as frontal.
+std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses);
+
+/// Errors of `estimate` against `truth` frame by frame, both re-based to their first
+/// frame. @throws std::invalid_argument if the lengths differ or are zero.
+AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth);
+
+/// Accumulates squared and absolute errors over many sequences for an overall figure
+/// (every frame weighs the same, as in the published tables).
+class ErrorAccumulator {
+ public:
+  void Add(const AxisErrors& sequence);
+  AxisErrors Total() const;
+
+ private:
+  std::array<double, 3> sum_abs_{}, sum_sq_{};
+  int frames_ = 0;
+};
+
+/// The thesis' stability test (8.7.2): frame indices of a sequence of `frames` played
+/// forward, then back, `iterations` times, as one run: 0..n-1, n-2..0, 1..n-1, ...
+std::vector<int> LoopedFrameOrder(int frames, int iterations);
+
+}  // namespace gazed::headpose
