@@ -37,6 +37,9 @@ gazed_test(clients_unit_test
 gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
   LIBS gazed_landmark_baseline opencv_imgcodecs opencv_imgproc)
 
+gazed_test(headpose_test SOURCES headpose/flat_track_parts_test.cc headpose/flat_track_test.cc
+  LIBS gazed_headpose)
+
 add_library(gazed_test_support STATIC
   support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)

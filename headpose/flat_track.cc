@@ -1,0 +1,261 @@
+#include "flat_track.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::headpose {
+namespace {
+
+constexpr int kPatchW = 64;  // upright face patch the eyes are searched in
+constexpr int kPatchH = 80;
+constexpr double kGoodFit = 0.08;  // outline fit error good enough to trust its colours
+constexpr double kOutlineBlend = 0.5;  // weight of the probed outline against the mesh's prediction
+constexpr double kMaxDeviation = 0.3;
+constexpr int kMinNodes = 5;
+constexpr int kMinLandmarks = 6;
+
+cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
+  cv::RotatedRect out = e;
+  out.center = cv::Point2f(m.Apply(e.center));
+  out.size = cv::Size2f(static_cast<float>(e.size.width * m.scale), static_cast<float>(e.size.height * m.scale));
+  out.angle = static_cast<float>(e.angle + m.theta * 180 / CV_PI);
+  return out;
+}
+
+cv::RotatedRect Blend(const cv::RotatedRect& a, const cv::RotatedRect& b, double w) {
+  const auto mix = [w](double x, double y) { return static_cast<float>((1 - w) * x + w * y); };
+  return cv::RotatedRect(cv::Point2f(mix(a.center.x, b.center.x), mix(a.center.y, b.center.y)),
+                         cv::Size2f(mix(a.size.width, b.size.width), mix(a.size.height, b.size.height)),
+                         mix(a.angle, b.angle));
+}
+
+// Maps face-patch pixels to the image: the outline becomes the patch's inscribed ellipse.
+cv::Mat PatchToImage(const cv::RotatedRect& e) {
+  const double a = e.angle * CV_PI / 180, sx = e.size.width / kPatchW, sy = e.size.height / kPatchH;
+  const double c = std::cos(a), s = std::sin(a);
+  return (cv::Mat_<double>(2, 3) << c * sx, -s * sy, e.center.x - c * sx * kPatchW / 2 + s * sy * kPatchH / 2,
+          s * sx, c * sy, e.center.y - s * sx * kPatchW / 2 - c * sy * kPatchH / 2);
+}
+
+cv::Point2f Map(const cv::Mat& a, const cv::Point2f& p) {
+  return {static_cast<float>(a.at<double>(0, 0) * p.x + a.at<double>(0, 1) * p.y + a.at<double>(0, 2)),
+          static_cast<float>(a.at<double>(1, 0) * p.x + a.at<double>(1, 1) * p.y + a.at<double>(1, 2))};
+}
+
+}  // namespace
+
+FlatTrack::FlatTrack(const FlatTrackParams& params)
+    : params_(params),
+      two_layer_(params.two_layer),
+      mesh_(params.mesh),
+      region_(params.region),
+      frontal_(params.frontal),
+      head_model_(params.head) {
+  if (!(params.focal_px > 0))
+    throw std::invalid_argument("FlatTrack: focal_px must be positive, got " + std::to_string(params.focal_px));
+}
+
+void FlatTrack::Reset() {
+  two_layer_.Reset();
+  prev_gray_.release();
+  Lose();
+  skin_.Reset();
+}
+
+void FlatTrack::Lose() {
+  head_ = false;
+  oriented_ = false;
+  missed_ = 0;
+  mesh_.Clear();
+  state_ = FlatTrackState{};
+}
+
+HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
+  if (bgr.empty()) throw std::invalid_argument("FlatTrack::Track: empty image");
+  if (bgr.type() != CV_8UC3)
+    throw std::invalid_argument("FlatTrack::Track: expected a CV_8UC3 BGR image, got type " +
+                                std::to_string(bgr.type()) + " with " + std::to_string(bgr.channels()) + " channels");
+  if (!prev_gray_.empty() && prev_gray_.size() != bgr.size()) Reset();
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  two_layer_.Update(gray);
+  state_.estimate.reinitialised = false;
+  if (!head_) {
+    Detect(bgr, gray);
+  } else {
+    Follow(bgr, gray);
+  }
+  prev_gray_ = gray;
+  state_.focal_px = params_.focal_px;
+  state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
+  return state_.estimate;
+}
+
+void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
+  if (!two_layer_.has_body()) return;
+  const HeadOutline found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
+  if (!found.valid) return;
+  head_ = true;
+  state_ = FlatTrackState{};
+  state_.outline = found.ellipse;
+  state_.probe_hits = found.hits;
+  region_.Reset();
+  mesh_.Clear();
+  mesh_.Populate(gray, found.ellipse);
+  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
+  state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
+  Estimate(found.fit_error);
+}
+
+void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
+  const cv::RotatedRect before = state_.outline;
+  const std::optional<Similarity> motion = mesh_.Track(prev_gray_, gray);
+  const cv::Point body = two_layer_.body_motion();
+  const Similarity m = motion.value_or(Similarity{1, 0, {static_cast<double>(body.x), static_cast<double>(body.y)}});
+  const cv::RotatedRect predicted = Moved(before, m);
+  // The outline is probed on the body layer, and on skin once its colour is known.
+  cv::Mat mask = two_layer_.body_mask().clone();
+  if (skin_.initialised()) {
+    const cv::Rect roi = cv::Rect(predicted.boundingRect()) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+    if (roi.area() > 0) {
+      cv::Mat skin;
+      cv::threshold(skin_.Likelihood(bgr(roi)), skin, 30, 255, cv::THRESH_BINARY);
+      cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+      cv::Mat sub = mask(roi);
+      sub |= skin;
+    }
+  }
+  const HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, params_.outline);
+  state_.probe_hits = probed.hits;
+  if (probed.valid) {
+    state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
+    missed_ = 0;
+    if (!skin_.initialised() && probed.fit_error <= kGoodFit)
+      skin_.Initialise(bgr, probed.ellipse, params_.skin_inner_fraction);
+  } else {
+    state_.outline = predicted;
+    ++missed_;
+  }
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  if (missed_ > params_.lost_after_frames || !frame.contains(cv::Point(state_.outline.center)) ||
+      state_.outline.size.width < 2 * params_.outline.min_semi_axis_px) {
+    Lose();
+    return;
+  }
+  mesh_.Prune(state_.outline);
+  std::vector<cv::Point2f> from, to;
+  for (const auto& n : mesh_.nodes()) from.push_back(n.prev), to.push_back(n.p);
+  region_.Update(from, to, before, state_.outline);
+  mesh_.Populate(gray, state_.outline);
+  if (static_cast<int>(mesh_.nodes().size()) < kMinNodes) {
+    Lose();
+    return;
+  }
+  if (oriented_) UpdateSurface(motion);
+  LocateEyes(bgr, gray);
+  if (state_.frontal.frontal) Reinitialise(bgr);
+  ++frames_since_reinit_;
+  Estimate(probed.valid ? probed.fit_error : params_.outline.max_fit_error);
+}
+
+void FlatTrack::UpdateSurface(const std::optional<Similarity>& motion) {
+  if (motion) surface_to_image_ = motion->After(surface_to_image_);
+  // Surface points inside the parallel region are landmarks for the surface frame.
+  std::vector<cv::Point2f> s, p;
+  for (const auto& n : mesh_.nodes())
+    if (n.has_surface && region_.Contains(state_.outline, n.p)) s.emplace_back(n.s), p.push_back(n.p);
+  if (static_cast<int>(s.size()) >= kMinLandmarks) {
+    const std::optional<Similarity> fit = FitSimilarity(s, p, 1.5);
+    if (fit && std::abs(std::log(fit->scale / surface_to_image_.scale)) < 0.2) surface_to_image_ = *fit;
+  }
+  // Points entering the region take their surface coordinate from the current frame.
+  const Similarity image_to_surface = surface_to_image_.Inverse();
+  for (auto& n : mesh_.nodes())
+    if (!n.has_surface && n.age > 0 && region_.Contains(state_.outline, n.p)) {
+      n.has_surface = true;
+      n.s = image_to_surface.Apply(n.p);
+    }
+}
+
+void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
+  const cv::Mat to_image = PatchToImage(state_.outline);
+  cv::Mat face, face_bgr;
+  cv::warpAffine(gray, face, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  cv::Mat skin;
+  if (skin_.initialised()) {
+    cv::warpAffine(bgr, face_bgr, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_REPLICATE);
+    skin = skin_.Likelihood(face_bgr);
+  }
+  cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
+  cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
+              cv::FILLED);
+  const cv::Rect band(kPatchW / 12, kPatchH * 22 / 100, kPatchW * 10 / 12, kPatchH * 40 / 100);
+  const EyePathsResult found = FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, band, params_.eyes);
+  state_.frontal = frontal_.Detect(face, found.eyes);
+  state_.eyes = found.eyes;
+  if (found.eyes.found) {
+    state_.eyes.left = Map(to_image, found.eyes.left);
+    state_.eyes.right = Map(to_image, found.eyes.right);
+  }
+}
+
+void FlatTrack::Reinitialise(const cv::Mat& bgr) {
+  const cv::Point2f bridge = (state_.eyes.left + state_.eyes.right) * 0.5f;
+  const cv::Point2f eye_line = state_.eyes.right - state_.eyes.left;
+  surface_to_image_ = {state_.outline.size.width / 2.0, std::atan2(eye_line.y, eye_line.x), cv::Point2d(bridge)};
+  head_model_.b = head_model_.a * state_.outline.size.height / state_.outline.size.width;
+  region_.Reset();
+  const Similarity image_to_surface = surface_to_image_.Inverse();
+  for (auto& n : mesh_.nodes()) {
+    n.has_surface = region_.Contains(state_.outline, n.p);
+    n.s = image_to_surface.Apply(n.p);
+  }
+  skin_.Initialise(bgr, state_.outline, params_.skin_inner_fraction);
+  oriented_ = true;
+  frames_since_reinit_ = 0;
+  state_.estimate.reinitialised = true;
+}
+
+void FlatTrack::Estimate(double fit_error) {
+  HeadPoseEstimate& e = state_.estimate;
+  const cv::RotatedRect& o = state_.outline;
+  e.tracked = head_;
+  e.oriented = oriented_;
+  state_.mesh = mesh_.nodes();
+  state_.region_centre = region_.Centre(o);
+  state_.region_radius = region_.Radius(o);
+  state_.surface_to_image = surface_to_image_;
+  const double quality = std::clamp(1 - fit_error / params_.outline.max_fit_error, 0.0, 1.0);
+  const cv::Point2d centre = oriented_ ? cv::Point2d(state_.region_centre) : cv::Point2d(o.center);
+  const Eigen::Vector3d ray = Eigen::Vector3d((centre.x - state_.principal_point.x) / params_.focal_px,
+                                              (centre.y - state_.principal_point.y) / params_.focal_px, 1)
+                                  .normalized();
+  if (!oriented_) {
+    // Before a frontal pose only the outline's tilt is known.
+    e.coords = {o.center.x, o.center.y, o.size.width / 2.0, o.angle * CV_PI / 180, 0, 0};
+    e.euler = {0, 0, o.angle};
+    e.position = ray * (params_.focal_px / e.coords.z / ray.z());
+    e.confidence = 0.2 * quality;
+    return;
+  }
+  const cv::Point2d s = surface_to_image_.Inverse().Apply(centre);
+  e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
+  const FlatTrackView view{s + head_model_.bridge, surface_to_image_.theta};
+  e.euler = EulerFromView(head_model_, view, ray);
+  // The parallel region lies at depth f / z; the centre is behind it by the model.
+  const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
+  e.position = surface - RotationFromEuler(e.euler) * PointFromSurface(head_model_, view.s);
+  int landmarks = 0;
+  for (const auto& n : state_.mesh) landmarks += n.has_surface && region_.Contains(o, n.p);
+  e.confidence = std::clamp(quality * std::min(1.0, landmarks / 8.0) * std::exp(-frames_since_reinit_ / params_.drift_frames),
+                            0.0, 1.0);
+}
+
+}  // namespace gazed::headpose

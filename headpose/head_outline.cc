@@ -1,0 +1,128 @@
+#include "head_outline.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::headpose {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Probe {
+  cv::Point2f hit;
+  double length;
+  double angle;
+};
+
+// Walks from `origin` along each direction until the mask ends.
+std::vector<Probe> SendProbes(const cv::Mat& mask, cv::Point2f origin, const HeadOutlineParams& params) {
+  std::vector<Probe> probes;
+  for (int i = 0; i < params.num_probes; ++i) {
+    const double a = 2 * kPi * i / params.num_probes;
+    const double dx = std::cos(a), dy = std::sin(a);
+    for (double r = 1; r < params.max_probe_px; r += 1) {
+      const int x = static_cast<int>(std::lround(origin.x + r * dx));
+      const int y = static_cast<int>(std::lround(origin.y + r * dy));
+      const bool outside = x < 0 || y < 0 || x >= mask.cols || y >= mask.rows;
+      if (outside || mask.at<unsigned char>(y, x) == 0) {
+        if (!outside) probes.push_back({cv::Point2f(static_cast<float>(x), static_cast<float>(y)), r, a});
+        break;
+      }
+    }
+  }
+  return probes;
+}
+
+double FitError(const cv::RotatedRect& e, const std::vector<cv::Point2f>& pts) {
+  double sum = 0;
+  for (const auto& p : pts) {
+    const double d = EllipseRadius(e, p) - 1;
+    sum += d * d;
+  }
+  return pts.empty() ? 1 : std::sqrt(sum / static_cast<double>(pts.size()));
+}
+
+HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin, const HeadOutlineParams& params,
+                       double reference_deg) {
+  HeadOutline out;
+  out.probe_origin = origin;
+  out.hits = hits;
+  if (hits.size() < 6) return out;
+  out.ellipse = UprightEllipse(cv::fitEllipse(hits), reference_deg);
+  out.fit_error = FitError(out.ellipse, hits);
+  out.valid = out.fit_error <= params.max_fit_error && out.ellipse.size.width / 2 >= params.min_semi_axis_px &&
+              std::isfinite(out.ellipse.center.x) && out.ellipse.size.height < 3 * out.ellipse.size.width;
+  return out;
+}
+
+// Drops probes that run much longer than the median: they went down into the body.
+std::vector<cv::Point2f> DropWanderers(const std::vector<Probe>& probes, double ratio) {
+  std::vector<double> lengths;
+  for (const auto& p : probes) lengths.push_back(p.length);
+  std::vector<cv::Point2f> kept;
+  if (lengths.empty()) return kept;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  const double median = lengths[lengths.size() / 2];
+  for (const auto& p : probes)
+    if (p.length <= ratio * median) kept.push_back(p.hit);
+  return kept;
+}
+
+}  // namespace
+
+double EllipseRadius(const cv::RotatedRect& e, const cv::Point2f& p) {
+  const double a = e.angle * kPi / 180;
+  const double dx = p.x - e.center.x, dy = p.y - e.center.y;
+  const double u = std::cos(a) * dx + std::sin(a) * dy;
+  const double v = -std::sin(a) * dx + std::cos(a) * dy;
+  const double su = std::max(e.size.width / 2.0, 1e-6), sv = std::max(e.size.height / 2.0, 1e-6);
+  return std::sqrt(u * u / (su * su) + v * v / (sv * sv));
+}
+
+cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg) {
+  cv::RotatedRect r = e;
+  if (r.size.width > r.size.height) {
+    std::swap(r.size.width, r.size.height);
+    r.angle += 90;
+  }
+  while (r.angle - reference_deg > 90) r.angle -= 180;
+  while (r.angle - reference_deg <= -90) r.angle += 180;
+  return r;
+}
+
+HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params) {
+  const cv::Rect box = cv::boundingRect(body_mask);
+  if (box.area() == 0) return {};
+  // Start a head's half-width below the top of the body, at the top rows' centre.
+  const int band = std::max(2, box.height / 10);
+  const cv::Moments top = cv::moments(body_mask(cv::Rect(box.x, box.y, box.width, band)), true);
+  if (top.m00 <= 0) return {};
+  const float cx = static_cast<float>(box.x + top.m10 / top.m00);
+  int row = box.y + band;
+  const unsigned char* line = body_mask.ptr<unsigned char>(std::min(row, body_mask.rows - 1));
+  int width = 0;
+  for (int x = box.x; x < box.x + box.width; ++x) width += line[x] != 0;
+  const cv::Point2f origin(cx, static_cast<float>(box.y + std::max(band, static_cast<int>(0.6 * width))));
+  HeadOutline first = FitOutline(DropWanderers(SendProbes(body_mask, origin, params), params.wander_ratio), origin,
+                                 params, 0);
+  if (first.hits.size() < 6) return first;
+  const cv::Point2f centre = first.ellipse.center;
+  if (centre.x < 0 || centre.y < 0 || centre.x >= body_mask.cols || centre.y >= body_mask.rows ||
+      body_mask.at<unsigned char>(cv::Point(centre)) == 0)
+    return first;
+  return RefineHeadOutline(body_mask, first.ellipse, 0.5, params);
+}
+
+HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
+                              const HeadOutlineParams& params) {
+  HeadOutlineParams p = params;
+  p.max_probe_px = std::min<double>(params.max_probe_px, predicted.size.height * (1 + max_deviation));
+  std::vector<cv::Point2f> kept;
+  for (const auto& probe : SendProbes(mask, predicted.center, p))
+    if (std::abs(EllipseRadius(predicted, probe.hit) - 1) <= max_deviation) kept.push_back(probe.hit);
+  return FitOutline(kept, predicted.center, params, predicted.angle);
+}
+
+}  // namespace gazed::headpose

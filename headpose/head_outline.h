@@ -1,0 +1,45 @@
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace gazed::headpose {
+
+/// Tuning of the head outline search (thesis 8.7.1, figure 8-14).
+struct HeadOutlineParams {
+  int num_probes = 36;           ///< probes radiated evenly in all directions
+  double max_probe_px = 120;     ///< a probe that has not left the body by then is dropped
+  double wander_ratio = 1.5;     ///< probes longer than this times the median wander into the body
+  double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse
+  double min_semi_axis_px = 8;   ///< smaller ellipses are not heads
+};
+
+/// An oriented ellipse fit to the contour points that radial probes met.
+struct HeadOutline {
+  bool valid = false;
+  /// Upright form: size.height >= size.width (height along the head's vertical axis),
+  /// angle in degrees, clockwise in the image, the head's tilt from upright.
+  cv::RotatedRect ellipse;
+  double fit_error = 1;  ///< rms of |r_hit / r_ellipse - 1| over the kept probes
+  cv::Point2f probe_origin;
+  std::vector<cv::Point2f> hits;  ///< where each kept probe left the body
+};
+
+/// Finds the head on a body mask (CV_8UC1, non-zero = body): probes start near the top
+/// of the body, those that wander back down the body are dropped, an ellipse is fit to
+/// the rest, then probing is repeated once from the ellipse centre.
+HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params);
+
+/// Refines a predicted outline on `mask`: probes from its centre; hits further than
+/// `max_deviation` (relative) from the prediction are treated as wandering.
+HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
+                              const HeadOutlineParams& params);
+
+/// The same ellipse with height >= width and the angle nearest `reference_deg`.
+cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg = 0);
+
+/// Relative radial distance of `p` from the ellipse: 0 at the centre, 1 on the outline.
+double EllipseRadius(const cv::RotatedRect& e, const cv::Point2f& p);
+
+}  // namespace gazed::headpose

@@ -1,0 +1,58 @@
+#include "parallel_region.h"
+
+#include <cmath>
+
+namespace gazed::headpose {
+namespace {
+
+cv::Point2d ToOutline(const cv::RotatedRect& e, const cv::Point2d& p) {
+  const double a = e.angle * CV_PI / 180;
+  const double dx = p.x - e.center.x, dy = p.y - e.center.y;
+  return {(std::cos(a) * dx + std::sin(a) * dy) / (e.size.width / 2.0),
+          (-std::sin(a) * dx + std::cos(a) * dy) / (e.size.height / 2.0)};
+}
+
+cv::Point2d FromOutline(const cv::RotatedRect& e, const cv::Point2d& q) {
+  const double a = e.angle * CV_PI / 180;
+  const double u = q.x * e.size.width / 2.0, v = q.y * e.size.height / 2.0;
+  return {e.center.x + std::cos(a) * u - std::sin(a) * v, e.center.y + std::sin(a) * u + std::cos(a) * v};
+}
+
+}  // namespace
+
+ParallelRegion::ParallelRegion(const ParallelRegionParams& params) : params_(params) {}
+
+void ParallelRegion::Update(const std::vector<cv::Point2f>& prev, const std::vector<cv::Point2f>& cur,
+                            const cv::RotatedRect& outline_prev, const cv::RotatedRect& outline_cur) {
+  if (prev.empty() || prev.size() != cur.size()) return;
+  const cv::Point2d shift = outline_cur.center - outline_prev.center;
+  double sum_w = 0, sum_flow = 0;
+  cv::Point2d peak(0, 0);
+  for (size_t i = 0; i < cur.size(); ++i) {
+    const cv::Point2d flow = cv::Point2d(cur[i] - prev[i]) - shift;
+    const double w = flow.dot(flow);
+    sum_flow += std::sqrt(w);
+    sum_w += w;
+    peak += w * cv::Point2d(cur[i]);
+  }
+  if (sum_flow / static_cast<double>(cur.size()) < params_.min_flow_px || sum_w <= 0) return;
+  const cv::Point2d q = ToOutline(outline_cur, peak / sum_w);
+  offset_ += params_.smoothing * (q - offset_);
+  const double r = std::hypot(offset_.x, offset_.y);
+  if (r > params_.max_offset) offset_ *= params_.max_offset / r;
+}
+
+cv::Point2f ParallelRegion::Centre(const cv::RotatedRect& outline) const {
+  return cv::Point2f(FromOutline(outline, offset_));
+}
+
+double ParallelRegion::Radius(const cv::RotatedRect& outline) const {
+  return params_.extent * outline.size.width / 2.0;
+}
+
+bool ParallelRegion::Contains(const cv::RotatedRect& outline, const cv::Point2f& p) const {
+  const cv::Point2f d = p - Centre(outline);
+  return std::hypot(d.x, d.y) <= Radius(outline);
+}
+
+}  // namespace gazed::headpose

@@ -1,0 +1,46 @@
+#include "skin_model.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazed::headpose {
+namespace {
+
+constexpr int kHueBins = 30;
+constexpr int kSatBins = 32;
+const float kHueRange[] = {0, 180};
+const float kSatRange[] = {0, 256};
+const float* kRanges[] = {kHueRange, kSatRange};
+const int kChannels[] = {0, 1};
+
+}  // namespace
+
+void SkinModel::Initialise(const cv::Mat& bgr, const cv::RotatedRect& outline, double inner_fraction) {
+  cv::Mat hsv;
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::Mat mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
+  cv::RotatedRect inner = outline;
+  inner.size.width *= static_cast<float>(inner_fraction);
+  inner.size.height *= static_cast<float>(inner_fraction);
+  cv::ellipse(mask, inner, cv::Scalar(255), cv::FILLED);
+  // Very dark pixels have no reliable hue.
+  cv::Mat bright;
+  cv::inRange(hsv, cv::Scalar(0, 0, 40), cv::Scalar(180, 256, 256), bright);
+  mask &= bright;
+  if (cv::countNonZero(mask) == 0) return;
+  const int sizes[] = {kHueBins, kSatBins};
+  cv::Mat hist;
+  cv::calcHist(&hsv, 1, kChannels, mask, hist, 2, sizes, kRanges);
+  cv::GaussianBlur(hist, hist, cv::Size(3, 3), 0.7);
+  cv::normalize(hist, hist, 0, 255, cv::NORM_MINMAX);
+  hist_ = hist;
+}
+
+cv::Mat SkinModel::Likelihood(const cv::Mat& bgr) const {
+  if (hist_.empty()) return cv::Mat::zeros(bgr.size(), CV_8UC1);
+  cv::Mat hsv, out;
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::calcBackProject(&hsv, 1, kChannels, hist_, out, kRanges);
+  return out;
+}
+
+}  // namespace gazed::headpose

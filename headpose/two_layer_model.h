@@ -1,0 +1,51 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace gazed::headpose {
+
+/// Tuning of the two-layer body/background model (thesis 8.7.1).
+struct TwoLayerParams {
+  int diff_threshold = 15;   ///< grey levels; |I_t - I_t-1| above this is motion
+  int min_blob_area = 250;   ///< px; smaller moving blobs get no body tracker
+  int search_radius = 10;    ///< px the body template tracker searches each frame
+  int layer_margin = 3;      ///< grey levels one layer must beat the other by to take a pixel
+};
+
+/// Head detection by image differencing: a template tracker follows the largest moving
+/// blob, and each pixel is assigned to whichever of two layers predicts it better, a
+/// "body layer" moving with that tracker or a stationary "background layer". Pixels
+/// that neither layer explains better keep their previous layer, which gives a cleaner,
+/// more persistent body outline than raw differencing. Not thread-safe.
+class TwoLayerModel {
+ public:
+  explicit TwoLayerModel(const TwoLayerParams& params);
+
+  /// Feeds one grey frame (CV_8UC1, same size every call until Reset()).
+  void Update(const cv::Mat& gray);
+  void Reset();
+
+  /// True once a moving blob has been found and while its layer keeps some support.
+  bool has_body() const { return has_body_; }
+  /// Body layer, CV_8UC1 0/255, holes filled; all zero without a body.
+  const cv::Mat& body_mask() const { return body_mask_; }
+  /// Displacement of the body layer in the last frame, px.
+  cv::Point body_motion() const { return motion_; }
+
+ private:
+  void StartBody(const cv::Mat& moving);
+  void TrackBody(const cv::Mat& cur);
+  void AssignLayers(const cv::Mat& cur);
+
+  TwoLayerParams params_;
+  cv::Mat prev_;
+  cv::Mat body_mask_;
+  cv::Rect body_box_;
+  bool has_body_ = false;
+  cv::Point motion_{0, 0};
+};
+
+/// The largest 8-connected blob of `mask` with its holes filled (CV_8UC1 0/255).
+cv::Mat LargestBlob(const cv::Mat& mask);
+
+}  // namespace gazed::headpose

@@ -1,0 +1,319 @@
+// Unit tests of the flat-track pieces on synthetic images.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "headpose/ellipsoid_pose.h"
+#include "headpose/eye_paths.h"
+#include "headpose/frontal_detector.h"
+#include "headpose/head_outline.h"
+#include "headpose/parallel_region.h"
+#include "headpose/skin_model.h"
+#include "headpose/tracker_mesh.h"
+#include "headpose/two_layer_model.h"
+#include "synthetic_images.h"
+
+namespace gazed::headpose {
+namespace {
+
+using testing::FaceSprite;
+using testing::Texture;
+
+double IoU(const cv::Mat& a, const cv::Mat& b) {
+  return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
+}
+
+TEST(TwoLayerModelTest, SeparatesMovingTexturedDiscFromStaticTexturedBackground) {
+  const cv::Mat background = Texture({320, 240}, 40, 220, 1.5, 1);
+  const cv::Mat disc_texture = Texture({320, 240}, 40, 220, 1.5, 2);
+  TwoLayerModel model(TwoLayerParams{});
+  cv::Mat truth;
+  for (int f = 0; f < 14; ++f) {
+    const cv::Point centre(100 + 3 * f, 120);
+    // The disc's texture moves with it.
+    cv::Mat shifted;
+    cv::warpAffine(disc_texture, shifted, cv::Mat((cv::Mat_<double>(2, 3) << 1, 0, 3 * f, 0, 1, 0)), background.size(),
+                   cv::INTER_NEAREST, cv::BORDER_REFLECT);
+    truth = cv::Mat::zeros(background.size(), CV_8UC1);
+    cv::circle(truth, centre, 35, cv::Scalar(255), cv::FILLED);
+    cv::Mat frame = background.clone();
+    shifted.copyTo(frame, truth);
+    model.Update(frame);
+  }
+  ASSERT_TRUE(model.has_body());
+  EXPECT_EQ(model.body_motion(), cv::Point(3, 0));
+  EXPECT_GT(IoU(model.body_mask(), truth), 0.8);
+}
+
+TEST(TwoLayerModelTest, NoBodyWithoutMotion) {
+  const cv::Mat background = Texture({160, 120}, 40, 220, 1.5, 3);
+  TwoLayerModel model(TwoLayerParams{});
+  for (int f = 0; f < 5; ++f) model.Update(background);
+  EXPECT_FALSE(model.has_body());
+  EXPECT_EQ(cv::countNonZero(model.body_mask()), 0);
+}
+
+cv::Mat BodyMask(const cv::RotatedRect& head) {
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  cv::ellipse(mask, head, cv::Scalar(255), cv::FILLED);
+  const int x = static_cast<int>(head.center.x), y = static_cast<int>(head.center.y);
+  cv::rectangle(mask, cv::Rect(x - 10, y + 30, 20, 25), cv::Scalar(255), cv::FILLED);  // neck
+  cv::rectangle(mask, cv::Rect(x - 70, y + 50, 140, 100), cv::Scalar(255), cv::FILLED);  // shoulders
+  return mask;
+}
+
+TEST(HeadOutlineTest, EllipseFitRecoversTheDrawnHead) {
+  for (const float tilt : {0.f, 15.f, -12.f}) {
+    const cv::RotatedRect head({160, 80}, {56, 72}, tilt);
+    const HeadOutline o = FindHeadOutline(BodyMask(head), HeadOutlineParams{});
+    ASSERT_TRUE(o.valid) << "tilt " << tilt;
+    EXPECT_NEAR(o.ellipse.center.x, 160, 3) << "tilt " << tilt;
+    EXPECT_NEAR(o.ellipse.center.y, 80, 4) << "tilt " << tilt;
+    EXPECT_NEAR(o.ellipse.size.width, 56, 56 * 0.12) << "tilt " << tilt;
+    EXPECT_NEAR(o.ellipse.size.height, 72, 72 * 0.12) << "tilt " << tilt;
+    EXPECT_NEAR(o.ellipse.angle, tilt, 8) << "tilt " << tilt;
+  }
+}
+
+TEST(HeadOutlineTest, UprightEllipsePutsTheLongAxisVertical) {
+  const cv::RotatedRect e = UprightEllipse(cv::RotatedRect({0, 0}, {80, 60}, 95), 0);
+  EXPECT_FLOAT_EQ(e.size.height, 80);
+  EXPECT_FLOAT_EQ(e.angle, 5);
+  EXPECT_NEAR(EllipseRadius(e, {0, 0}), 0, 1e-9);
+}
+
+TEST(SkinModelTest, InnerHistogramPrefersFaceColour) {
+  cv::Mat face_mask;
+  const cv::Mat face = FaceSprite(30, 0, face_mask, 4);
+  cv::Mat frame(200, 200, CV_8UC3, cv::Scalar(200, 120, 40));  // blue surroundings
+  face.copyTo(frame(cv::Rect(70, 60, face.cols, face.rows)), face_mask);
+  SkinModel skin;
+  EXPECT_FALSE(skin.initialised());
+  skin.Initialise(frame, cv::RotatedRect({100, 99}, {60, 78}, 0), 0.6);
+  ASSERT_TRUE(skin.initialised());
+  const cv::Mat p = skin.Likelihood(frame);
+  EXPECT_GT(cv::mean(p(cv::Rect(90, 105, 20, 10)))[0], 100);  // cheeks
+  EXPECT_LT(cv::mean(p(cv::Rect(5, 5, 40, 40)))[0], 5);
+}
+
+struct DarkBlobs {
+  cv::Mat cost, mask;
+  cv::Point2f left{20, 30}, right{44, 32};
+};
+
+DarkBlobs TwoDarkBlobs() {
+  DarkBlobs d;
+  cv::Mat gray(80, 64, CV_8UC1, cv::Scalar(200));
+  cv::ellipse(gray, d.left, {5, 3}, 0, 0, 360, cv::Scalar(40), cv::FILLED);
+  cv::ellipse(gray, d.right, {5, 3}, 0, 0, 360, cv::Scalar(40), cv::FILLED);
+  d.cost = EyePathCost(gray, {}, 1);
+  d.mask = cv::Mat(80, 64, CV_8UC1, cv::Scalar(255));
+  return d;
+}
+
+TEST(EyePathsTest, ViterbiPathsAvoidTwoDarkBlobsAndLocateThem) {
+  const DarkBlobs d = TwoDarkBlobs();
+  const EyePathsResult r = FindEyes(d.cost, d.mask, {4, 16, 56, 30}, EyePathsParams{});
+  ASSERT_FALSE(r.paths.empty());
+  for (const auto& path : r.paths) {
+    for (size_t k = 1; k < path.size(); ++k) {
+      EXPECT_EQ(path[k].x - path[k - 1].x, 2);  // always one lattice step right
+      EXPECT_LE(std::abs(path[k].y - path[k - 1].y), 2);  // at most one step up or down
+    }
+    for (const auto& p : path) EXPECT_LT(d.cost.at<unsigned char>(p), 100) << "path through a blob at " << p;
+  }
+  ASSERT_TRUE(r.eyes.found);
+  EXPECT_NEAR(r.eyes.left.x, d.left.x, 2.5);
+  EXPECT_NEAR(r.eyes.left.y, d.left.y, 2.5);
+  EXPECT_NEAR(r.eyes.right.x, d.right.x, 2.5);
+  EXPECT_NEAR(r.eyes.right.y, d.right.y, 2.5);
+}
+
+TEST(EyePathsTest, NoEyesOnPlainSkin) {
+  const cv::Mat cost(80, 64, CV_8UC1, cv::Scalar(55));
+  const EyePathsResult r = FindEyes(cost, cv::Mat(80, 64, CV_8UC1, cv::Scalar(255)), {4, 16, 56, 30}, EyePathsParams{});
+  EXPECT_FALSE(r.eyes.found);
+}
+
+// The upright face patch as flat-track makes it: the face filling 64x80.
+cv::Mat FacePatch(double feature_shift, bool blotch) {
+  cv::Mat mask;
+  const cv::Mat bgr = FaceSprite(32, feature_shift, mask, 5);
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  gray.setTo(cv::Scalar(70), ~mask);
+  if (blotch) cv::circle(gray, {44, 58}, 9, cv::Scalar(60), cv::FILLED);
+  cv::resize(gray, gray, {64, 80});
+  return gray;
+}
+
+EyePair EyesOf(const cv::Mat& face) {
+  cv::Mat mask = cv::Mat::zeros(face.size(), CV_8UC1);
+  cv::ellipse(mask, cv::RotatedRect({32, 40}, {57.6f, 72}, 0), cv::Scalar(255), cv::FILLED);
+  return FindEyes(EyePathCost(face, {}, 1), mask, {5, 17, 53, 32}, EyePathsParams{}).eyes;
+}
+
+TEST(FrontalDetectorTest, FiresOnAFrontalFace) {
+  FrontalDetector detector(FrontalParams{});
+  const cv::Mat face = FacePatch(0, false);
+  const EyePair eyes = EyesOf(face);
+  ASSERT_TRUE(eyes.found);
+  const FrontalResult r = detector.Detect(face, eyes);
+  EXPECT_TRUE(r.frontal) << "symmetry " << r.symmetry << " offset " << r.bridge_offset;
+  EXPECT_GT(r.symmetry, 0.6);
+  EXPECT_LT(r.bridge_offset, 0.03);
+}
+
+TEST(FrontalDetectorTest, RejectsATurnedFace) {
+  FrontalDetector detector(FrontalParams{});
+  const cv::Mat face = FacePatch(0.3, false);
+  const FrontalResult r = detector.Detect(face, EyesOf(face));
+  EXPECT_FALSE(r.frontal);
+  EXPECT_GT(r.bridge_offset, 0.07);
+}
+
+TEST(FrontalDetectorTest, RejectsAnAsymmetricFace) {
+  FrontalDetector detector(FrontalParams{});
+  const cv::Mat face = FacePatch(0, true);
+  const EyePair eyes = EyesOf(face);
+  ASSERT_TRUE(eyes.found);
+  const FrontalResult r = detector.Detect(face, eyes);
+  EXPECT_FALSE(r.frontal);
+  EXPECT_LT(r.symmetry, 0.55) << r.symmetry;
+}
+
+TEST(FrontalDetectorTest, MissingCascadeIsAnError) {
+  FrontalParams p;
+  p.cascade_path = "/nonexistent/cascade.xml";
+  try {
+    FrontalDetector detector(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "FrontalDetector: cannot load the cascade '/nonexistent/cascade.xml' (install opencv-data, or leave "
+              "cascade_path empty for symmetry only)");
+  }
+}
+
+TEST(TrackerMeshTest, RecoversAKnownSimilarity) {
+  const cv::Mat a = Texture({320, 240}, 30, 230, 1.5, 6);
+  const cv::RotatedRect outline({160, 120}, {90, 110}, 0);
+  const double scale = 1.04, theta = 3 * CV_PI / 180;
+  cv::Mat m = cv::getRotationMatrix2D({160, 120}, -3, scale);
+  m.at<double>(0, 2) += 2.5;
+  m.at<double>(1, 2) -= 1.5;
+  cv::Mat b;
+  cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  TrackerMesh mesh(TrackerMeshParams{});
+  mesh.Populate(a, outline);
+  const size_t placed = mesh.nodes().size();
+  ASSERT_GT(placed, 80u);
+  const auto motion = mesh.Track(a, b);
+  ASSERT_TRUE(motion);
+  EXPECT_NEAR(motion->scale, scale, 0.005);
+  EXPECT_NEAR(motion->theta, theta, 0.003);
+  for (const cv::Point2d p : {cv::Point2d(130, 90), cv::Point2d(190, 150)}) {
+    const cv::Point2d truth(m.at<double>(0, 0) * p.x + m.at<double>(0, 1) * p.y + m.at<double>(0, 2),
+                            m.at<double>(1, 0) * p.x + m.at<double>(1, 1) * p.y + m.at<double>(1, 2));
+    const cv::Point2d got = motion->Apply(p);
+    EXPECT_NEAR(got.x, truth.x, 0.3);
+    EXPECT_NEAR(got.y, truth.y, 0.3);
+  }
+  EXPECT_GT(mesh.nodes().size(), placed * 9 / 10);
+}
+
+TEST(TrackerMeshTest, DestroysTrackersThatMisbehave) {
+  const cv::Mat base = Texture({320, 240}, 30, 230, 1.5, 7);
+  const cv::RotatedRect outline({160, 120}, {100, 120}, 0);
+  const cv::Rect patch(150, 110, 24, 24);
+  TrackerMesh mesh(TrackerMeshParams{});
+  mesh.Populate(base, outline);
+  cv::Mat prev = base;
+  for (int f = 1; f <= 3; ++f) {
+    cv::Mat cur;
+    cv::warpAffine(base, cur, cv::Mat((cv::Mat_<double>(2, 3) << 1, 0, f, 0, 1, 0)), base.size(), cv::INTER_LINEAR,
+                   cv::BORDER_REFLECT);
+    // One part of the head changes appearance each frame (say, an occlusion).
+    Texture(patch.size(), 30, 230, 1.0, 100 + f).copyTo(cur(patch));
+    mesh.Track(prev, cur);
+    prev = cur;
+  }
+  const cv::Rect inner(patch.x + 5, patch.y + 5, patch.width - 10, patch.height - 10);
+  int inside = 0;
+  for (const auto& n : mesh.nodes()) inside += inner.contains(n.p);
+  EXPECT_EQ(inside, 0);
+  EXPECT_GT(mesh.nodes().size(), 50u);
+  mesh.Prune(cv::RotatedRect({160, 120}, {40, 40}, 0));
+  for (const auto& n : mesh.nodes()) EXPECT_LE(std::hypot(n.p.x - 160, n.p.y - 120), 20 * 0.92 + 1e-3);
+}
+
+TEST(ParallelRegionTest, FollowsThePeakOfRotationFlowAfterOutlineTranslation) {
+  const cv::RotatedRect before({160, 120}, {80, 100}, 0), after({163, 120}, {80, 100}, 0);
+  const cv::Point2f peak(172, 112);  // where the rotation flow is largest
+  std::vector<cv::Point2f> prev, cur;
+  for (int y = 75; y <= 165; y += 6)
+    for (int x = 125; x <= 195; x += 6) {
+      const cv::Point2f p(static_cast<float>(x), static_cast<float>(y));
+      const float d2 = static_cast<float>((p - peak).dot(p - peak));
+      const float rotation = 2.f * std::exp(-d2 / (2 * 15.f * 15.f));
+      prev.push_back(p);
+      cur.push_back(p + cv::Point2f(3.f + rotation, 0));  // the outline moved 3 px too
+    }
+  ParallelRegion region(ParallelRegionParams{});
+  for (int i = 0; i < 40; ++i) region.Update(prev, cur, before, after);
+  const cv::Point2f c = region.Centre(after);
+  const cv::Point2f moved = peak + cv::Point2f(3, 0);  // the peak in the current frame
+  EXPECT_NEAR(c.x, moved.x, 3);
+  EXPECT_NEAR(c.y, moved.y, 3);
+  EXPECT_TRUE(region.Contains(after, moved));
+  EXPECT_FALSE(region.Contains(after, {125, 165}));
+}
+
+TEST(ParallelRegionTest, PureTranslationCarriesNoEvidence) {
+  const cv::RotatedRect before({160, 120}, {80, 100}, 0), after({165, 118}, {80, 100}, 0);
+  std::vector<cv::Point2f> prev{{150, 110}, {170, 130}, {160, 140}}, cur;
+  for (const auto& p : prev) cur.push_back(p + cv::Point2f(5, -2));
+  ParallelRegion region(ParallelRegionParams{});
+  region.Update(prev, cur, before, after);
+  EXPECT_EQ(region.offset(), cv::Point2d(0, 0));
+}
+
+TEST(EllipsoidPoseTest, SurfaceCoordinatesRoundTrip) {
+  const EllipsoidHead head;
+  for (const double u : {-0.9, -0.2, 0.0, 0.5, 1.1})
+    for (const double v : {-0.6, 0.0, 0.4}) {
+      const cv::Point2d uv = AnglesFromSurface(head, SurfaceFromAngles(head, u, v));
+      EXPECT_NEAR(uv.x, u, 1e-6);
+      EXPECT_NEAR(uv.y, v, 1e-6);
+    }
+}
+
+TEST(EllipsoidPoseTest, EulerRoundTripsThroughFlatTrackView) {
+  const EllipsoidHead head;
+  const Eigen::Vector3d ray = Eigen::Vector3d(0.15, -0.1, 1).normalized();
+  for (const double yaw : {-40.0, -15.0, 0.0, 20.0, 40.0})
+    for (const double pitch : {-25.0, 0.0, 25.0})
+      for (const double roll : {-20.0, 0.0, 10.0}) {
+        const FlatTrackView view = ViewFromEuler(head, {yaw, pitch, roll}, ray);
+        const EulerDeg back = EulerFromView(head, view, ray);
+        EXPECT_NEAR(back.yaw, yaw, 0.05) << yaw << " " << pitch << " " << roll;
+        EXPECT_NEAR(back.pitch, pitch, 0.05) << yaw << " " << pitch << " " << roll;
+        EXPECT_NEAR(back.roll, roll, 0.05) << yaw << " " << pitch << " " << roll;
+      }
+}
+
+TEST(EllipsoidPoseTest, SignsFollowTheImage) {
+  const EllipsoidHead head;
+  const Eigen::Vector3d ahead(0, 0, 1);
+  // Face turned to image left: the camera now faces a point right of the front point.
+  EXPECT_GT(ViewFromEuler(head, {30, 0, 0}, ahead).s.x, 0.3);
+  // Face tipped down: the camera faces the forehead, above the front point.
+  EXPECT_LT(ViewFromEuler(head, {0, 20, 0}, ahead).s.y, -0.2);
+  // Clockwise roll turns the surface's x axis clockwise in the image.
+  EXPECT_NEAR(ViewFromEuler(head, {0, 0, 12}, ahead).theta, 12 * CV_PI / 180, 1e-9);
+}
+
+}  // namespace
+}  // namespace gazed::headpose

@@ -1,0 +1,104 @@
+// FlatTrack end to end on a synthetic person: detection by motion, outline, mesh,
+// frontal re-initialisation and the pose it gives.
+
+#include "headpose/flat_track.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "headpose/draw_flat_track.h"
+#include "synthetic_images.h"
+
+namespace gazed::headpose {
+namespace {
+
+using testing::FaceSprite;
+using testing::PersonFrame;
+using testing::Texture;
+
+FlatTrackParams SymmetryOnly() {
+  FlatTrackParams p;
+  p.frontal.cascade_path.clear();  // a cartoon face is not for Viola-Jones
+  return p;
+}
+
+class SyntheticPerson {
+ public:
+  SyntheticPerson() {
+    cv::cvtColor(Texture({320, 240}, 50, 200, 2.0, 11), background_, cv::COLOR_GRAY2BGR);
+    cv::Mat shirt = Texture({160, 120}, 20, 120, 2.0, 12);
+    cv::merge(std::vector<cv::Mat>{shirt * 1.6, shirt, shirt * 0.5}, shirt_);
+    face_ = FaceSprite(30, 0, face_mask_, 13);
+  }
+  cv::Mat Frame(cv::Point2f head, double roll_deg) const {
+    return PersonFrame(background_, shirt_, face_, face_mask_, head, roll_deg);
+  }
+
+ private:
+  cv::Mat background_, shirt_, face_, face_mask_;
+};
+
+TEST(FlatTrackTest, DetectsAWalkingPersonAndReinitialisesOnTheFrontalFace) {
+  const SyntheticPerson person;
+  FlatTrack tracker(SymmetryOnly());
+  HeadPoseEstimate e;
+  int reinitialisations = 0;
+  constexpr double kRoll = 8;
+  for (int f = 0; f < 40; ++f) {
+    // Walks in from the left, then stands still, head tilted.
+    const cv::Point2f head(std::min(100.f + 4.f * f, 160.f), 90);
+    e = tracker.Track(person.Frame(head, kRoll));
+    reinitialisations += e.reinitialised;
+  }
+  ASSERT_TRUE(e.tracked);
+  const FlatTrackState& st = tracker.state();
+  EXPECT_NEAR(st.outline.center.x, 160, 6);
+  EXPECT_NEAR(st.outline.center.y, 90, 8);
+  EXPECT_GT(st.mesh.size(), 20u);
+  EXPECT_GT(reinitialisations, 0);
+  ASSERT_TRUE(e.oriented);
+  EXPECT_NEAR(e.euler.roll, kRoll, 4);
+  EXPECT_NEAR(e.euler.yaw, 0, 8);
+  EXPECT_NEAR(e.euler.pitch, 0, 12);
+  EXPECT_GT(e.confidence, 0.3);
+  EXPECT_LE(e.confidence, 1.0);
+  EXPECT_GT(e.position.z(), 0);
+  // Drawing touches the frame where the head is.
+  cv::Mat frame = person.Frame({160, 90}, kRoll), drawn = frame.clone();
+  DrawFlatTrack(drawn, st);
+  EXPECT_GT(cv::norm(frame, drawn, cv::NORM_L1), 0);
+}
+
+TEST(FlatTrackTest, StaticSceneHasNoHead) {
+  const SyntheticPerson person;
+  FlatTrack tracker(SymmetryOnly());
+  for (int f = 0; f < 5; ++f) {
+    const HeadPoseEstimate e = tracker.Track(person.Frame({160, 90}, 0));
+    EXPECT_FALSE(e.tracked);
+    EXPECT_EQ(e.confidence, 0);
+  }
+}
+
+TEST(FlatTrackTest, InvalidInputIsRefused) {
+  FlatTrack tracker(SymmetryOnly());
+  try {
+    tracker.Track(cv::Mat());
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "FlatTrack::Track: empty image");
+  }
+  try {
+    tracker.Track(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)));
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "FlatTrack::Track: expected a CV_8UC3 BGR image, got type 0 with 1 channels");
+  }
+  FlatTrackParams bad = SymmetryOnly();
+  bad.focal_px = 0;
+  EXPECT_THROW(FlatTrack{bad}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gazed::headpose
