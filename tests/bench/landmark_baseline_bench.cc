@@ -2,7 +2,7 @@
 // Grace Hopper photograph (Debian python-matplotlib-data), face about 125 px wide, in
 // detection mode (the HOG detector on the whole frame, then landmarks and pose) and in
 // tracking mode (landmarks in the box from the previous frame, and pose). The fps
-// counter is frames per second of wall time.
+// counter is frames per second of CPU time, which holds on a shared machine; one thread.
 //
 //   landmark_baseline_bench [--benchmark_repetitions=N ...]
 #include <stdexcept>
