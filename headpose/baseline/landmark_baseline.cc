@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include <dlib/image_processing.h>
@@ -66,13 +67,13 @@ struct LandmarkBaseline::Impl {
     if (params.detect_upsample > 0) cv::resize(gray, scaled, {}, scale, scale, cv::INTER_LINEAR);
     std::vector<dlib::rect_detection> detections;
     detector(dlib::cv_image<unsigned char>(scaled), detections, near ? params.redetect_threshold : 0.0);
+    // Acquiring: the strongest face. Tracking: the detection that overlaps the tracked face most.
     std::optional<dlib::rectangle> best;
-    double best_score = 0;
+    double best_score = near ? 0.0 : -std::numeric_limits<double>::infinity();
     for (const dlib::rect_detection& d : detections) {
       const dlib::rectangle r(std::lround(d.rect.left() / scale), std::lround(d.rect.top() / scale),
                               std::lround(d.rect.right() / scale), std::lround(d.rect.bottom() / scale));
-      // Acquiring: the strongest face. Tracking: the detection over the tracked face.
-      const double score = near ? Overlap(r, *near) : d.detection_confidence + 1e3;
+      const double score = near ? Overlap(r, *near) : d.detection_confidence;
       if (score > best_score) {
         best = r;
         best_score = score;

@@ -35,7 +35,7 @@ struct LandmarkPose {
   /// Nose tip of the generic face in the camera frame, metres (the face is average-sized,
   /// so this is the true position only up to the subject's scale).
   Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();
-  std::vector<cv::Point2f> landmarks;  // the 68 iBUG points, pixels
+  std::vector<cv::Point2f> landmarks;  // the 68 iBUG points, pixels; also when the fit was rejected
   cv::Rect face_box;                   // where the shape predictor ran
   /// 1 - RMS reprojection error / its maximum, in [0, 1]; 0 when not found.
   double confidence = 0;

@@ -110,6 +110,23 @@ TEST(LandmarkBaselineTest, ClockwiseImageRotationIsPositiveRoll) {
   }
 }
 
+TEST(LandmarkBaselineTest, UsesTheGivenCameraIntrinsics) {
+  const cv::Mat photo = Photo();
+  const LandmarkPose standard = LandmarkBaseline().Track(photo);
+  ASSERT_TRUE(standard.found);
+  LandmarkBaselineParams params;
+  params.focal_px = 2.0 * photo.cols;
+  params.principal_point = cv::Point2d(standard.landmarks[30]);  // the nose tip, the face's origin
+  const LandmarkPose pose = LandmarkBaseline(params).Track(photo);
+  ASSERT_TRUE(pose.found);
+  // Twice the focal length, the same image: about twice as far (the face's own depth
+  // keeps it from being exactly twice).
+  EXPECT_NEAR(pose.translation_m.z() / standard.translation_m.z(), 2.0, 0.1);
+  // The origin projects to the principal point, so it lies on the optical axis.
+  EXPECT_NEAR(pose.translation_m.x(), 0, 0.003);
+  EXPECT_NEAR(pose.translation_m.y(), 0, 0.003);
+}
+
 TEST(LandmarkBaselineTest, TracksFromThePreviousLandmarksBetweenDetections) {
   LandmarkBaselineParams params;
   params.redetect_every = 3;
