@@ -30,3 +30,16 @@ target_link_libraries(gazed_sequence_generator PUBLIC gazed_render gazed_headpos
 add_executable(bu-generate bu_generate/bu_generate_main.cc)
 gazed_warnings(bu-generate)
 target_link_libraries(bu-generate PRIVATE gazed_sequence_generator gazed_client_tools)
+
+# flattrack-eval: flat-track and the landmark baseline side by side on a BU-layout dataset.
+add_library(gazed_flattrack_eval STATIC
+  flattrack_eval/evaluation_report.cc flattrack_eval/pose_plot.cc flattrack_eval/tracker_runs.cc)
+gazed_warnings(gazed_flattrack_eval)
+target_include_directories(gazed_flattrack_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazed_flattrack_eval
+  PUBLIC gazed_headpose gazed_landmark_baseline gazed_client_tools
+  PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc)
+
+add_executable(flattrack-eval flattrack_eval/flattrack_eval_main.cc)
+gazed_warnings(flattrack-eval)
+target_link_libraries(flattrack-eval PRIVATE gazed_flattrack_eval)

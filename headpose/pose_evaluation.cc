@@ -15,14 +15,22 @@ std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses) {
 }
 
 AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth) {
+  return EvaluatePoses(estimate, truth, 0, truth.size());
+}
+
+AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth, size_t begin,
+                         size_t end) {
   if (estimate.size() != truth.size() || estimate.empty())
     throw std::invalid_argument("EvaluatePoses: " + std::to_string(estimate.size()) + " estimates for " +
                                 std::to_string(truth.size()) + " ground-truth frames");
+  if (begin >= end || end > truth.size())
+    throw std::invalid_argument("EvaluatePoses: frames [" + std::to_string(begin) + ", " + std::to_string(end) +
+                                ") of " + std::to_string(truth.size()));
   const std::vector<EulerDeg> e = RebaseToFirst(estimate), t = RebaseToFirst(truth);
   ErrorAccumulator sum;
   AxisErrors one;
   one.frames = 1;
-  for (size_t i = 0; i < e.size(); ++i) {
+  for (size_t i = begin; i < end; ++i) {
     const std::array<double, 3> d{e[i].yaw - t[i].yaw, e[i].pitch - t[i].pitch, e[i].roll - t[i].roll};
     for (int a = 0; a < 3; ++a) one.mae[a] = one.rms[a] = std::abs(d[a]);
     sum.Add(one);
@@ -61,6 +69,16 @@ std::vector<int> LoopedFrameOrder(int frames, int iterations) {
       for (int i = 1; i < frames; ++i) order.push_back(i);
   }
   return order;
+}
+
+std::vector<std::pair<size_t, size_t>> LoopIterationSpans(int frames, int iterations) {
+  LoopedFrameOrder(frames, iterations);  // the same argument checks
+  const auto n = static_cast<size_t>(frames);
+  // Leg 0 plays n frames; every later leg n - 1 (the turning frame is not repeated).
+  auto leg_start = [n](size_t leg) { return leg == 0 ? 0 : n + (leg - 1) * (n - 1); };
+  std::vector<std::pair<size_t, size_t>> spans;
+  for (size_t k = 0; k < static_cast<size_t>(iterations); ++k) spans.emplace_back(leg_start(2 * k), leg_start(2 * k + 2));
+  return spans;
 }
 
 }  // namespace gazed::headpose

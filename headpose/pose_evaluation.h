@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "headpose/head_pose.h"
@@ -24,6 +25,11 @@ std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses);
 /// frame. @throws std::invalid_argument if the lengths differ or are zero.
 AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth);
 
+/// The same, scoring frames [begin, end) only (still re-based to frame 0): one iteration
+/// of a looped run. @throws std::invalid_argument also for an empty or out-of-range span.
+AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth, size_t begin,
+                         size_t end);
+
 /// Accumulates squared and absolute errors over many sequences for an overall figure
 /// (every frame weighs the same, as in the published tables).
 class ErrorAccumulator {
@@ -39,5 +45,8 @@ class ErrorAccumulator {
 /// The thesis' stability test (8.7.2): frame indices of a sequence of `frames` played
 /// forward, then back, `iterations` times, as one run: 0..n-1, n-2..0, 1..n-1, ...
 std::vector<int> LoopedFrameOrder(int frames, int iterations);
+
+/// [begin, end) of each iteration (one forward and one backward pass) in that order.
+std::vector<std::pair<size_t, size_t>> LoopIterationSpans(int frames, int iterations);
 
 }  // namespace gazed::headpose

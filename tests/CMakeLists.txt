@@ -40,6 +40,17 @@ gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
 gazed_test(headpose_test SOURCES headpose/flat_track_parts_test.cc headpose/flat_track_test.cc
   LIBS gazed_headpose)
 
+gazed_test(headpose_dataset_test SOURCES headpose/bu_dataset_test.cc headpose/pose_evaluation_test.cc
+  LIBS gazed_headpose)
+
+# bu-generate and flattrack-eval, run as a user runs them.
+gazed_test(headpose_tools_test SOURCES clients/headpose_tools_test.cc
+  LIBS gazed_sequence_generator gazed_test_support)
+target_compile_definitions(headpose_tools_test PRIVATE
+  BU_GENERATE_BINARY="$<TARGET_FILE:bu-generate>" FLATTRACK_EVAL_BINARY="$<TARGET_FILE:flattrack-eval>"
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+add_dependencies(headpose_tools_test bu-generate flattrack-eval)
+
 add_library(gazed_test_support STATIC
   support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)
@@ -86,3 +97,4 @@ if(GAZED_NETNS_TESTS)
 endif()
 
 add_subdirectory(robot_sim)
+add_subdirectory(tracking)

@@ -1,0 +1,217 @@
+#include "flattrack_eval/evaluation_report.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "flattrack_eval/pose_plot.h"
+#include "flattrack_eval/tracker_runs.h"
+#include "headpose/bu_dataset.h"
+#include "headpose/pose_evaluation.h"
+#include "tools/progress_bar.h"
+
+namespace gazed::flattrack_eval {
+namespace {
+
+using headpose::AxisErrors;
+using headpose::EulerDeg;
+
+/// One tracker's figures over the whole dataset.
+struct TrackerTotals {
+  std::string name;
+  cv::Scalar colour;
+  headpose::ErrorAccumulator errors;
+  double seconds = 0;
+  long frames = 0;
+  long valid = 0;
+  int reinitialisations = 0;
+  std::vector<headpose::ErrorAccumulator> per_iteration;
+};
+
+std::vector<headpose::BuSequence> ChosenSequences(const EvaluationOptions& options) {
+  std::vector<headpose::BuSequence> all = headpose::ListBuSequences(options.data_dir);
+  if (options.sequences.empty()) return all;
+  std::vector<headpose::BuSequence> chosen;
+  for (const std::string& name : options.sequences) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.name == name; });
+    if (it == all.end()) throw std::runtime_error("no sequence '" + name + "' in '" + options.data_dir + "'");
+    chosen.push_back(*it);
+  }
+  return chosen;
+}
+
+std::string Row(const AxisErrors& e) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << std::setw(6) << e.mae[0] << std::setw(7) << e.mae[1] << std::setw(7)
+    << e.mae[2] << std::setw(7) << e.MeanMae();
+  return s.str();
+}
+
+std::vector<double> Axis(const std::vector<EulerDeg>& poses, int axis) {
+  std::vector<double> out;
+  for (const EulerDeg& p : poses) out.push_back(axis == 0 ? p.yaw : axis == 1 ? p.pitch : p.roll);
+  return out;
+}
+
+void WriteImage(const std::string& path, const cv::Mat& image) {
+  if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+/// Tracked frames, a row per tracker.
+cv::Mat SnapshotSheet(const std::vector<const TrackerRun*>& runs) {
+  std::vector<cv::Mat> rows;
+  for (const TrackerRun* run : runs) {
+    if (run->snapshots.empty()) continue;
+    cv::Mat row;
+    cv::hconcat(run->snapshots, row);
+    rows.push_back(row);
+  }
+  cv::Mat sheet;
+  if (!rows.empty()) cv::vconcat(rows, sheet);
+  return sheet;
+}
+
+}  // namespace
+
+int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
+  namespace fs = std::filesystem;
+  fs::create_directories(options.out_dir);
+  const std::vector<headpose::BuSequence> sequences = ChosenSequences(options);
+
+  headpose::FlatTrackParams flat_params;
+  flat_params.focal_px = options.focal_px;
+  headpose::LandmarkBaselineParams landmark_params;
+  landmark_params.focal_px = options.focal_px;
+
+  std::vector<TrackerTotals> totals;
+  if (options.run_flat_track) totals.push_back({"flat-track", cv::Scalar(200, 80, 0), {}, 0, 0, 0, 0, {}});
+  if (options.run_landmarks) totals.push_back({"landmarks", cv::Scalar(0, 0, 220), {}, 0, 0, 0, 0, {}});
+  if (totals.empty()) throw std::runtime_error("no tracker chosen");
+  for (TrackerTotals& t : totals) t.per_iteration.resize(static_cast<size_t>(options.loop_iterations));
+
+  std::ofstream summary(options.out_dir + "/summary.csv");
+  summary << "sequence,tracker,frames,mae_yaw,mae_pitch,mae_roll,rms_yaw,rms_pitch,rms_roll,valid_fraction,"
+             "reinitialisations,fps\n";
+  out << "errors in degrees (mean absolute, re-based to frame 0): yaw pitch roll mean\n";
+  out << std::left << std::setw(10) << "sequence";
+  for (const TrackerTotals& t : totals) out << "| " << std::setw(27) << t.name << std::setw(13) << "valid reinit ";
+  out << std::right << "\n";
+
+  for (const headpose::BuSequence& sequence : sequences) {
+    const std::vector<cv::Mat> frames = ReadVideo(sequence.video_path);
+    const int n = static_cast<int>(frames.size());
+    const std::vector<headpose::BuPoseRow> truth_rows = headpose::ReadBuTruth(sequence.truth_path, n);
+    std::vector<int> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    if (options.loop_iterations > 1) order = headpose::LoopedFrameOrder(n, options.loop_iterations);
+    std::vector<EulerDeg> truth;
+    for (int i : order) truth.push_back(truth_rows[static_cast<size_t>(i)].angles);
+    const std::set<int> snapshot_at{0, n / 3, 2 * n / 3, n - 1};
+
+    std::vector<TrackerRun> runs;
+    for (const TrackerTotals& t : totals) {
+      tools::ProgressBar bar(sequence.name + " " + t.name, static_cast<int>(order.size()));
+      const auto progress = [&bar](int done) { bar.Update(done); };
+      runs.push_back(t.name == "flat-track" ? RunFlatTrack(frames, order, flat_params, snapshot_at, progress)
+                                            : RunLandmarks(frames, order, landmark_params, snapshot_at, progress));
+      bar.Finish();
+    }
+
+    out << std::left << std::setw(10) << sequence.name << std::right;
+    std::vector<std::vector<Series>> panels(3);
+    for (int axis = 0; axis < 3; ++axis)
+      panels[static_cast<size_t>(axis)].push_back({"truth", cv::Scalar(0, 0, 0), Axis(headpose::RebaseToFirst(truth), axis)});
+    for (size_t k = 0; k < totals.size(); ++k) {
+      TrackerTotals& t = totals[k];
+      const TrackerRun& run = runs[k];
+      const AxisErrors errors = headpose::EvaluatePoses(run.poses, truth);
+      t.errors.Add(errors);
+      t.seconds += run.seconds;
+      t.frames += static_cast<long>(order.size());
+      t.valid += std::lround(run.ValidFraction() * static_cast<double>(order.size()));
+      t.reinitialisations += run.Reinitialisations();
+      if (options.loop_iterations > 1) {
+        const auto spans = headpose::LoopIterationSpans(n, options.loop_iterations);
+        for (size_t it = 0; it < spans.size(); ++it)
+          t.per_iteration[it].Add(headpose::EvaluatePoses(run.poses, truth, spans[it].first, spans[it].second));
+      }
+      out << " |" << Row(errors) << std::setw(6) << std::lround(100 * run.ValidFraction()) << "%" << std::setw(6)
+          << run.Reinitialisations() << " ";
+      summary << sequence.name << ',' << t.name << ',' << order.size() << ',' << errors.mae[0] << ',' << errors.mae[1]
+              << ',' << errors.mae[2] << ',' << errors.rms[0] << ',' << errors.rms[1] << ',' << errors.rms[2] << ','
+              << run.ValidFraction() << ',' << run.Reinitialisations() << ','
+              << static_cast<double>(order.size()) / std::max(run.seconds, 1e-9) << '\n';
+      const std::vector<EulerDeg> rebased = headpose::RebaseToFirst(run.poses);
+      for (int axis = 0; axis < 3; ++axis)
+        panels[static_cast<size_t>(axis)].push_back({t.name, t.colour, Axis(rebased, axis)});
+    }
+    out << "\n";
+
+    std::ofstream frame_csv(options.out_dir + "/" + sequence.name + ".csv");
+    frame_csv << "run_frame,video_frame,truth_yaw,truth_pitch,truth_roll";
+    for (const TrackerTotals& t : totals) frame_csv << ',' << t.name << "_yaw," << t.name << "_pitch," << t.name << "_roll," << t.name << "_valid," << t.name << "_reinit";
+    frame_csv << "\n";
+    for (size_t i = 0; i < order.size(); ++i) {
+      frame_csv << i << ',' << order[i];
+      frame_csv << ',' << panels[0][0].values[i] << ',' << panels[1][0].values[i] << ',' << panels[2][0].values[i];
+      for (size_t k = 0; k < totals.size(); ++k)
+        frame_csv << ',' << panels[0][k + 1].values[i] << ',' << panels[1][k + 1].values[i] << ','
+                  << panels[2][k + 1].values[i] << ',' << runs[k].valid[i] << ',' << runs[k].reinitialised[i];
+      frame_csv << "\n";
+    }
+    WriteImage(options.out_dir + "/" + sequence.name + "_pose.png",
+               PlotPoseAxes(sequence.name + ": re-based pose against ground truth", panels, {"yaw", "pitch", "roll"}));
+    std::vector<const TrackerRun*> run_pointers;
+    for (const TrackerRun& run : runs) run_pointers.push_back(&run);
+    const cv::Mat sheet = SnapshotSheet(run_pointers);
+    if (!sheet.empty()) WriteImage(options.out_dir + "/" + sequence.name + "_frames.png", sheet);
+  }
+
+  out << std::left << std::setw(10) << "overall" << std::right;
+  for (const TrackerTotals& t : totals)
+    out << " |" << Row(t.errors.Total()) << std::setw(6) << std::lround(100.0 * static_cast<double>(t.valid) / static_cast<double>(t.frames))
+        << "%" << std::setw(6) << t.reinitialisations << " ";
+  out << "\n\n";
+  for (const TrackerTotals& t : totals) {
+    const AxisErrors e = t.errors.Total();
+    out << std::fixed << std::setprecision(2) << t.name << ": RMS yaw " << e.rms[0] << ", pitch " << e.rms[1]
+        << ", roll " << e.rms[2] << "; " << std::setprecision(1) << static_cast<double>(t.frames) / t.seconds
+        << " frames/s over " << t.frames << " frames\n";
+    summary << "overall," << t.name << ',' << t.frames << ',' << e.mae[0] << ',' << e.mae[1] << ',' << e.mae[2] << ','
+            << e.rms[0] << ',' << e.rms[1] << ',' << e.rms[2] << ','
+            << static_cast<double>(t.valid) / static_cast<double>(t.frames) << ',' << t.reinitialisations << ','
+            << static_cast<double>(t.frames) / t.seconds << '\n';
+  }
+  if (totals.size() == 2) {
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    out << std::setprecision(2) << "flat-track / landmarks: mean error "
+        << ratio(totals[0].errors.Total().MeanMae(), totals[1].errors.Total().MeanMae()) << "x, speed "
+        << ratio(static_cast<double>(totals[0].frames) / totals[0].seconds,
+                 static_cast<double>(totals[1].frames) / totals[1].seconds)
+        << "x\n";
+  }
+  if (options.loop_iterations > 1) {
+    out << "\nstability (thesis 8.7.2): mean error per forward-and-back iteration\n";
+    for (const TrackerTotals& t : totals) {
+      out << t.name << ":";
+      for (size_t it = 0; it < t.per_iteration.size(); ++it)
+        if (it < 3 || it + 3 >= t.per_iteration.size() || it % 5 == 4)
+          out << " [" << it + 1 << "] " << std::setprecision(2) << t.per_iteration[it].Total().MeanMae();
+      out << "\n";
+    }
+  }
+  summary.close();
+  if (!summary) throw std::runtime_error("cannot write '" + options.out_dir + "/summary.csv'");
+  return 0;
+}
+
+}  // namespace gazed::flattrack_eval

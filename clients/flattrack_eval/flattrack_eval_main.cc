@@ -1,0 +1,69 @@
+// flattrack-eval: runs flat-track and the landmark baseline over a head-pose dataset
+// directory (the BU layout, real or from bu-generate), prints a per-sequence and overall
+// table, writes CSVs and PNG plots. See `flattrack-eval --help`.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "flattrack_eval/evaluation_report.h"
+#include "tools/flags.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: flattrack-eval --data DIR [options]
+
+Runs flat-track and the landmark baseline (dlib 68 landmarks + solvePnP) on every NAME.avi
+with a NAME.dat in DIR. Errors are per axis, in degrees, after re-basing estimate and truth
+to their first frame (as the published BU results are); every frame counts, a lost tracker
+holding its last pose. Speeds are frames per second of wall time in each tracker's Track(),
+one thread, measured in the same run.
+
+  --data DIR         the dataset directory
+  --out DIR          CSVs and PNGs go here (default flattrack-eval-out)
+  --sequences A,B    only these sequences (default all)
+  --loop N           the thesis' stability test: each sequence played forward and back N
+                     times as one run (default 1: played once, forward)
+  --no-reinit        flat-track initialises on its first frontal detection only
+  --focal PX         camera focal length, pixels (default 343.1: 320 px across 50 deg,
+                     what bu-generate renders)
+  --trackers LIST    flat-track,landmarks (default both)
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gazed;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& arg : args)
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+  try {
+    const tools::Flags flags(args, {"data", "out", "sequences", "loop", "focal", "trackers"}, {"no-reinit"});
+    if (!flags.Has("data")) throw tools::UsageError("--data DIR is required");
+    flattrack_eval::EvaluationOptions options;
+    options.data_dir = flags.String("data", "");
+    options.out_dir = flags.String("out", "flattrack-eval-out");
+    options.sequences = flags.List("sequences", {});
+    options.loop_iterations = flags.Int("loop", 1, 1, 1000);
+    options.reinitialise = !flags.Has("no-reinit");
+    options.focal_px = flags.Double("focal", 343.1, 1, 100000);
+    for (const std::string& tracker : flags.List("trackers", {"flat-track", "landmarks"})) {
+      if (tracker == "flat-track") options.run_flat_track = true;
+      else if (tracker == "landmarks") options.run_landmarks = true;
+      else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks)");
+    }
+    if (!flags.Has("trackers")) options.run_flat_track = options.run_landmarks = true;
+    return flattrack_eval::RunEvaluation(options, std::cout);
+  } catch (const tools::UsageError& error) {
+    std::fprintf(stderr, "flattrack-eval: %s (see flattrack-eval --help)\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "flattrack-eval: %s\n", error.what());
+    return 1;
+  }
+}

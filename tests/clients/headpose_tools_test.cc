@@ -1,0 +1,94 @@
+// bu-generate and flattrack-eval as a user runs them: a small generated dataset in the BU
+// layout, evaluated by both trackers, with the table, CSVs and PNGs they promise.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "bu_generate/sequence_generator.h"
+#include "headpose/bu_dataset.h"
+#include "subprocess.h"
+
+namespace gazed {
+namespace {
+
+namespace fs = std::filesystem;
+
+class HeadposeToolsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 1);
+    dir_ = fs::temp_directory_path() / ("headpose_tools_test_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST(SequenceGeneratorTest, TrajectoryStartsFrontalStaysInRangeAndIsDeterministic) {
+  bu_generate::SequenceOptions options;
+  for (uint32_t seed = 1; seed <= 5; ++seed) {
+    options.seed = seed;
+    const auto rows = bu_generate::MakeTrajectory(options);
+    ASSERT_EQ(rows.size(), 200u);
+    EXPECT_NEAR(rows[0].angles.yaw, 0, 1e-9);
+    double max_yaw = 0, max_pitch = 0, max_roll = 0;
+    for (const auto& r : rows) {
+      max_yaw = std::max(max_yaw, std::abs(r.angles.yaw));
+      max_pitch = std::max(max_pitch, std::abs(r.angles.pitch));
+      max_roll = std::max(max_roll, std::abs(r.angles.roll));
+    }
+    EXPECT_LE(max_yaw, options.max_yaw_deg);
+    EXPECT_LE(max_pitch, options.max_pitch_deg);
+    EXPECT_LE(max_roll, options.max_roll_deg);
+    // Seeds 1..3 lead with pitch, roll, translation; 5 with yaw; 4 moves every axis widely.
+    if (seed % 5 == 0 || seed % 5 == 4) {
+      EXPECT_GT(max_yaw, 0.5 * options.max_yaw_deg) << "seed " << seed;
+    }
+    EXPECT_EQ(bu_generate::MakeTrajectory(options)[77].angles.roll, rows[77].angles.roll);
+  }
+}
+
+TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
+  const testing::Completed generated = testing::Run(
+      {BU_GENERATE_BINARY, "--out", dir_.string(), "--sequences", "2", "--frames", "40", "--faces", "grace_hopper"},
+      std::chrono::seconds(120));
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const std::vector<headpose::BuSequence> sequences = headpose::ListBuSequences(dir_.string());
+  ASSERT_EQ(sequences.size(), 2u);
+  EXPECT_EQ(sequences[0].name, "jam1");
+  EXPECT_EQ(sequences[1].name, "jim1");
+  EXPECT_EQ(headpose::ReadBuTruth(sequences[0].truth_path, 40).size(), 40u);
+
+  const fs::path out = dir_ / "eval";
+  const testing::Completed eval =
+      testing::Run({FLATTRACK_EVAL_BINARY, "--data", dir_.string(), "--out", out.string()}, std::chrono::seconds(240));
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_NE(eval.out.find("jam1"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("overall"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("flat-track / landmarks"), std::string::npos) << eval.out;
+  for (const char* file : {"summary.csv", "jam1.csv", "jam1_pose.png", "jam1_frames.png", "jim1_pose.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream per_frame(out / "jam1.csv");
+  int lines = 0;
+  for (std::string line; std::getline(per_frame, line);) ++lines;
+  EXPECT_EQ(lines, 41) << "a header and a row per frame";
+}
+
+TEST_F(HeadposeToolsTest, BadArgumentsAndMissingDataAreClearErrors) {
+  const testing::Completed no_data = testing::Run({FLATTRACK_EVAL_BINARY, "--out", dir_.string()});
+  EXPECT_EQ(no_data.exit_code, 2);
+  EXPECT_NE(no_data.err.find("--data DIR is required"), std::string::npos) << no_data.err;
+  const testing::Completed empty = testing::Run({FLATTRACK_EVAL_BINARY, "--data", dir_.string()});
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.err.find("no sequence in"), std::string::npos) << empty.err;
+  const testing::Completed loop = testing::Run({FLATTRACK_EVAL_BINARY, "--data", dir_.string(), "--loop", "nan"});
+  EXPECT_EQ(loop.exit_code, 2);
+  const testing::Completed face =
+      testing::Run({BU_GENERATE_BINARY, "--out", dir_.string(), "--faces", "nobody"});
+  EXPECT_EQ(face.exit_code, 1);
+  EXPECT_NE(face.err.find("no face called 'nobody'"), std::string::npos) << face.err;
+}
+
+}  // namespace
+}  // namespace gazed
