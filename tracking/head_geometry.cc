@@ -58,7 +58,7 @@ EyeAngles FixateEyes(const HeadGeometry& g, const JointAngles& q, const Eigen::V
 std::array<double, 2> OrientNeck(const HeadGeometry& g, const JointAngles& q, const Eigen::Vector3d& p_Torso) {
   JointAngles x = q;
   At(x, Joint::kEyeTilt) = At(x, Joint::kLeftEyePan) = At(x, Joint::kRightEyePan) = 0;
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < 8; ++pass) {
     // Aim the point between the eyes at the target: the pan/tilt that zero its angles.
     const EyeAngles eyes = FixateEyes(g, x, p_Torso);
     At(x, Joint::kNeckPan) += 0.5 * (eyes.left_pan + eyes.right_pan);

@@ -52,7 +52,7 @@ struct EyeAngles {
 EyeAngles FixateEyes(const HeadGeometry& geometry, const JointAngles& q, const Eigen::Vector3d& p_Torso);
 
 /// Neck pan and tilt that turn the head (eyes centred, head tilt and roll as in `q`)
-/// towards `p_Torso`; two fixed-point passes through the link offsets.
+/// towards `p_Torso`, by fixed-point passes through the link offsets.
 std::array<double, 2> OrientNeck(const HeadGeometry& geometry, const JointAngles& q,
                                  const Eigen::Vector3d& p_Torso);
 

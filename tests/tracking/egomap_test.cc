@@ -1,0 +1,114 @@
+// The egomap's bins, its SQLite file, and what it does with bad files and killed processes.
+#include "tracking/egomap.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+namespace gazed::tracking {
+namespace {
+
+class EgomapTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("egomap_test_" + std::to_string(getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+  std::string Path(const std::string& name) const { return (directory_ / name).string(); }
+
+  static ColourHistogram Blue() {
+    const cv::Mat rgb(20, 20, CV_8UC3, cv::Scalar(30, 90, 220));
+    return ColourHistogram::Of(rgb, cv::Rect(0, 0, 20, 20));
+  }
+
+  std::filesystem::path directory_;
+};
+
+TEST_F(EgomapTest, RecordsBinsAndReadsBackAfterReopening) {
+  const Eigen::Vector3d origin = Egomap::Options().origin_Torso;
+  const Eigen::Vector3d p = origin + Eigen::Vector3d(0.5, 0.2, -0.45);
+  {
+    Egomap map(Path("map.db"));
+    map.Record("target-1", p, 12.5, Blue());
+    map.Record("target-2", origin + Eigen::Vector3d(0.5, -0.3, -0.4), 13, Blue());
+  }
+  Egomap map(Path("map.db"));
+  const std::optional<EgomapEntry> entry = map.Find("target-1");
+  ASSERT_TRUE(entry.has_value());
+  EXPECT_LT((entry->Point(origin) - p).norm(), 1e-12);
+  EXPECT_EQ(entry->seen_s, 12.5);
+  EXPECT_TRUE(entry->present);
+  EXPECT_NEAR(entry->histogram.Similarity(Blue()), 1.0, 1e-6);
+  const auto [az, el] = map.BinOf(entry->direction);
+  EXPECT_EQ(az, static_cast<int>(std::floor(std::atan2(0.2, 0.5) / (5 * M_PI / 180))));
+  ASSERT_EQ(map.InBin(az, el).size(), 1u);
+  EXPECT_EQ(map.InBin(az, el)[0].target, "target-1");
+  EXPECT_EQ(map.entries().size(), 2u);
+  EXPECT_FALSE(map.Find("target-9").has_value());
+}
+
+TEST_F(EgomapTest, ARemovedTargetIsMarkedAbsentAndComesBackWhenSeen) {
+  Egomap map(":memory:");
+  map.Record("target-1", {0.6, 0, 1}, 1, Blue());
+  map.MarkAbsent("target-1", 2);
+  EXPECT_FALSE(map.Find("target-1")->present);
+  EXPECT_EQ(map.Find("target-1")->seen_s, 2);
+  map.Record("target-1", {0.6, 0.1, 1}, 3, Blue());
+  EXPECT_TRUE(map.Find("target-1")->present);
+  try {
+    map.MarkAbsent("target-7", 4);
+    FAIL() << "no exception";
+  } catch (const EgomapError& error) {
+    EXPECT_EQ(std::string(error.what()), "egomap ':memory:': no target 'target-7' to mark absent");
+  }
+}
+
+TEST_F(EgomapTest, ACorruptFileIsRefusedWithAClearError) {
+  std::ofstream(Path("corrupt.db")) << std::string(4096, 'x');
+  try {
+    Egomap map(Path("corrupt.db"));
+    FAIL() << "no exception";
+  } catch (const EgomapError& error) {
+    EXPECT_NE(std::string(error.what()).find("is not an egomap database or is corrupt"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(EgomapTest, AnUnwritablePlaceIsRefusedWithAClearError) {
+  try {
+    Egomap map(Path("no/such/directory/map.db"));
+    FAIL() << "no exception";
+  } catch (const EgomapError& error) {
+    EXPECT_NE(std::string(error.what()).find("cannot open the egomap"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("writable"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(EgomapTest, AKilledProcessLosesNoCommittedSighting) {
+  const std::string path = Path("killed.db");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Egomap map(path);
+    for (int i = 0; i < 50; ++i) map.Record("target-" + std::to_string(i), {0.6, 0.01 * i, 1}, i, Blue());
+    raise(SIGKILL);  // no destructor, no close
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  Egomap map(path);
+  EXPECT_EQ(map.entries().size(), 50u);
+}
+
+}  // namespace
+}  // namespace gazed::tracking

@@ -1,0 +1,90 @@
+// The gaze controller without the simulator: minimum-jerk profiles, option checks, VOR
+// sign and gain on a synthetic gyro.
+#include "tracking/gaze_controller.h"
+
+#include <gtest/gtest.h>
+
+#include "tracking/minimum_jerk.h"
+
+namespace gazed::tracking {
+namespace {
+
+TEST(MinimumJerkTest, StartsAndEndsAtRestAndPeaksAtTheMiddle) {
+  EXPECT_EQ(MinimumJerk(0, 0.25), 0);
+  EXPECT_EQ(MinimumJerk(0.25, 0.25), 1);
+  EXPECT_EQ(MinimumJerk(0.5, 0.25), 1);
+  EXPECT_NEAR(MinimumJerk(0.125, 0.25), 0.5, 1e-12);
+  EXPECT_EQ(MinimumJerkRate(0, 0.25), 0);
+  EXPECT_NEAR(MinimumJerkRate(0.125, 0.25), 1.875 / 0.25, 1e-12);
+  const double h = 1e-6;
+  EXPECT_NEAR((MinimumJerk(0.1 + h, 0.25) - MinimumJerk(0.1 - h, 0.25)) / (2 * h), MinimumJerkRate(0.1, 0.25), 1e-6);
+}
+
+TEST(GazeControllerTest, RefusesBadSettingsNamingThem) {
+  GazeController controller({}, {});
+  try {
+    controller.SetTrajectoryTimes(0.5, 0.2);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "trajectory times: neck_trajectory_s 0.2 must be >= eye_trajectory_s 0.5; ");
+  }
+  EXPECT_THROW(controller.SetVorGain(-1), std::invalid_argument);
+  controller.SetVorGain(0.8);
+  controller.SetTrajectoryTimes(0.2, 1.0);
+  EXPECT_EQ(controller.options().vor_gain, 0.8);
+  EXPECT_EQ(controller.options().neck_trajectory_s, 1.0);
+}
+
+TEST(GazeControllerTest, TheVorCounterRotatesTheEyesByItsGain) {
+  GazeController::Options options;
+  options.vor_gain = 0.9;
+  options.drive_neck = false;
+  HeadState state;
+  GazeController controller(options, state);
+  HeadCommand command;
+  state.gyro_rad_s = Eigen::Vector3d(0, 0.2, 0.5);  // head turning left and down
+  for (int i = 1; i <= 100; ++i) {
+    state.time_s = 0.001 * i;
+    command = controller.Update(state);
+  }
+  // The pan axes tilt with the eyes (by ~1 degree here), so pan sees cos(tilt) of the turn.
+  EXPECT_NEAR(At(command.position, Joint::kLeftEyePan), -0.9 * 0.5 * 0.1, 1e-5);
+  EXPECT_NEAR(At(command.position, Joint::kRightEyePan), -0.9 * 0.5 * 0.1, 1e-5);
+  EXPECT_NEAR(At(command.position, Joint::kEyeTilt), -0.9 * 0.2 * 0.1, 1e-9);
+  EXPECT_NEAR(At(command.velocity, Joint::kLeftEyePan), -0.45, 1e-3);
+}
+
+TEST(GazeControllerTest, ASaccadeFollowsMinimumJerkProfiles) {
+  GazeController::Options options;
+  HeadState state;
+  GazeController controller(options, state);
+  const Eigen::Vector3d target(0.8, 0.3, 1.0);
+  controller.Saccade(state, target);
+  EXPECT_EQ(controller.mode(), GazeMode::kSaccade);
+  HeadCommand command;
+  for (int i = 1; i <= 125; ++i) {  // half the eye trajectory; joints track commands exactly
+    state.time_s = 0.001 * i;
+    command = controller.Update(state);
+    state.q = command.position;
+  }
+  const double half_pan = At(command.position, Joint::kLeftEyePan);
+  const EyeAngles final_eyes = FixateEyes(options.geometry, state.q, target);
+  EXPECT_GT(half_pan, 0.3 * final_eyes.left_pan);
+  EXPECT_LT(half_pan, 0.7 * final_eyes.left_pan);
+  for (int i = 126; i <= 1500 && controller.mode() == GazeMode::kSaccade; ++i) {
+    state.time_s = 0.001 * i;
+    state.q = controller.Update(state).position;
+  }
+  EXPECT_EQ(controller.mode(), GazeMode::kFixate);
+  EXPECT_TRUE(controller.eyes_done());
+  EXPECT_TRUE(controller.neck_done());
+  // The neck carries the gaze at the end; the eyes are nearly centred and on target.
+  const EyeAngles eyes = FixateEyes(options.geometry, state.q, target);
+  EXPECT_NEAR(At(state.q, Joint::kLeftEyePan), eyes.left_pan, 1e-3);
+  EXPECT_LT(std::abs(0.5 * (eyes.left_pan + eyes.right_pan)), 0.01);
+  EXPECT_GT(At(state.q, Joint::kNeckPan), 0.3);
+}
+
+}  // namespace
+}  // namespace gazed::tracking

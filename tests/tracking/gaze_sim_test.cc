@@ -1,0 +1,224 @@
+// The gaze system closed through the simulated head: saccade, smooth pursuit, VOR and
+// refixation through the egomap. Each prints the figures it measures; truth (object
+// positions, the eye poses) is used to set scenes up and to score, never by the loop.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "closed_loop.h"
+
+namespace gazed::tracking {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+GazeLoop::Options RequestsOnly() {
+  GazeLoop::Options options;
+  options.follow_attention = false;  // only the test's requests steer gaze
+  return options;
+}
+
+// Joint angles that look at `p` with the neck as far as it goes and the eyes the rest.
+JointAngles LookingAt(const Eigen::Vector3d& p) {
+  const HeadGeometry geometry;
+  JointAngles q{};
+  const std::array<double, 2> neck = OrientNeck(geometry, q, p);
+  At(q, Joint::kNeckPan) = neck[0];
+  At(q, Joint::kNeckTilt) = std::min(neck[1], 30 * kDeg);
+  const EyeAngles eyes = FixateEyes(geometry, q, p);
+  At(q, Joint::kEyeTilt) = eyes.tilt;
+  At(q, Joint::kLeftEyePan) = eyes.left_pan;
+  At(q, Joint::kRightEyePan) = eyes.right_pan;
+  return q;
+}
+
+double Percentile(std::vector<double> values, double fraction) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(fraction * (values.size() - 1))];
+}
+
+// Angle between the left eye's optical axis and the direction to `p`.
+double GazeError(const sim::SimWorld& world, const Eigen::Vector3d& p) {
+  const Eigen::Isometry3d X = world.X_WorldEye(sim::Eye::kLeft);
+  return std::acos(std::clamp((p - X.translation()).normalized().dot(X.linear().col(2)), -1.0, 1.0));
+}
+
+TEST(GazeSimTest, SaccadeToATargetTwentyDegreesAway) {
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);  // the scene's ball at rest (setup only)
+  // Start looking at a point on the table 20 degrees to the ball's left.
+  const HeadGeometry geometry;
+  double lo = 0, hi = 0.8;
+  for (int i = 0; i < 40; ++i) {
+    const double y = 0.5 * (lo + hi);
+    const Eigen::Vector3d p(ball.x(), ball.y() + y, ball.z());
+    const Eigen::Vector3d eye = X_TorsoEye(geometry, LookingAt(p), Side::kLeft).translation();
+    const double angle = std::acos((p - eye).normalized().dot((ball - eye).normalized()));
+    (angle < 20 * kDeg ? lo : hi) = y;
+  }
+  ClosedLoop sim(RequestsOnly(), LookingAt({ball.x(), ball.y() + lo, ball.z()}));
+  const int index = sim.ObjectIndex("ball");
+  sim.Run(0.1);
+  const double start_error = GazeError(sim.world(), sim.ObjectCentre(index));
+  EXPECT_NEAR(start_error, 20 * kDeg, 1.5 * kDeg);
+
+  // The request: look at the ball's pixel (as `gazectl look --pixel U V` would).
+  sim.loop().LookAtPixel(sim.TruthPixel(index));
+  const double t0 = sim.world().time_s();
+  double eyes_on_target = -1, eyes_done = -1, neck_done = -1;
+  sim.Run(1.5, {}, [&] {
+    const double t = sim.world().time_s() - t0;
+    const GazeController& c = sim.loop().controller();
+    if (eyes_on_target < 0 && GazeError(sim.world(), sim.ObjectCentre(index)) < 1 * kDeg) eyes_on_target = t;
+    if (eyes_done < 0 && c.eyes_done()) eyes_done = t;
+    if (neck_done < 0 && c.neck_done()) neck_done = t;
+  });
+  const double final_px = (sim.TruthPixel(index) - sim.camera().centre()).norm();
+  std::printf("saccade %.1f deg: eyes within 1 deg of the ball %.3f s, eyes done (0.1 deg) %.3f s, "
+              "neck done (0.5 deg) %.3f s, final error %.2f px\n",
+              start_error / kDeg, eyes_on_target, eyes_done, neck_done, final_px);
+  EXPECT_GT(eyes_on_target, 0);
+  EXPECT_LT(eyes_on_target, 0.4);
+  EXPECT_GT(eyes_done, 0.2);
+  EXPECT_GT(neck_done, eyes_done) << "the neck catches up after the eyes";
+  EXPECT_LT(neck_done, 1.3);
+  EXPECT_LT(final_px, 3.0);
+}
+
+TEST(GazeSimTest, SmoothPursuitOfABallRollingAcrossTheTable) {
+  ClosedLoop* sim_ptr = nullptr;
+  const Eigen::Vector3d start(0.80, 0.30, 0.785);  // beyond the other objects: nothing in its way
+  ClosedLoop sim(RequestsOnly(), LookingAt(start));
+  sim_ptr = &sim;
+  const int index = sim.ObjectIndex("ball");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = start;
+  sim.Override(index, X);
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(index));
+  sim.Run(1.0);
+  ASSERT_EQ(sim.loop().tracker().state(), TrackerState::kTracking);
+
+  const double speed = 0.3, duration = 2.0, t0 = sim.world().time_s();
+  std::vector<double> errors;
+  int lost_frames = 0;
+  sim.Run(duration, [&](const LoopResult& result) {
+    errors.push_back((sim_ptr->TruthPixel(index) - sim_ptr->camera().centre()).norm());
+    lost_frames += result.track.state == TrackerState::kLost;
+  }, [&] {
+    X.translation() = start - Eigen::Vector3d(0, speed * std::min(duration, sim_ptr->world().time_s() - t0), 0);
+    sim_ptr->Override(index, X);
+  });
+  // Score from the first frame after motion onset onwards: all of it.
+  const double median = Percentile(errors, 0.5), p95 = Percentile(errors, 0.95);
+  std::printf("pursuit at %.2f m/s over %.1f s (%zu frames): error median %.2f px, p95 %.2f px, max %.2f px\n",
+              speed, duration, errors.size(), median, p95, Percentile(errors, 1.0));
+  EXPECT_EQ(lost_frames, 0);
+  EXPECT_LT(median, 3.0);
+  EXPECT_LT(p95, 6.0);
+}
+
+struct VorFigures {
+  double gain, slip_rms_px, slip_max_px;
+};
+
+VorFigures MeasureVor(double vor_gain, double okr_gain) {
+  GazeLoop::Options options = RequestsOnly();
+  options.controller.drive_neck = false;
+  options.controller.vor_gain = vor_gain;
+  options.controller.okr_gain = okr_gain;
+  ClosedLoop sim(options, JointAngles{});
+  sim.Run(0.1);
+  // A world point at the image centre 1.3 m away (the person across the table).
+  const Eigen::Isometry3d X0 = sim.world().X_WorldEye(sim::Eye::kLeft);
+  const Eigen::Vector3d p = X0 * Eigen::Vector3d(0, 0, 1.3);
+  const double amplitude = 10 * kDeg, hz = 1.0, t0 = sim.world().time_s();
+  sim.ScriptNeckPan([&](double t) { return amplitude * std::sin(2 * M_PI * hz * (t - t0)); });
+  double sum_en = 0, sum_nn = 0, slip_sq = 0, slip_max = 0;
+  int samples = 0;
+  sim.Run(4.0, {}, [&] {
+    if (sim.world().time_s() - t0 < 1.0) return;  // past the start transient
+    const double neck = sim.world().head_joint(sim::HeadJoint::kNeckPan).qdot_rad_s;
+    const double eye = sim.world().head_joint(sim::HeadJoint::kLeftEyePan).qdot_rad_s;
+    sum_en += eye * neck;
+    sum_nn += neck * neck;
+    const Eigen::Vector3d p_C = sim.world().X_WorldEye(sim::Eye::kLeft).inverse() * p;
+    const double slip = (sim.camera().Project(p_C).value() - sim.camera().centre()).norm();
+    slip_sq += slip * slip;
+    slip_max = std::max(slip_max, slip);
+    ++samples;
+  });
+  return {-sum_en / sum_nn, std::sqrt(slip_sq / samples), slip_max};
+}
+
+TEST(GazeSimTest, VestibuloOcularReflexWhileTheNeckIsDrivenSinusoidally) {
+  const VorFigures vor = MeasureVor(1.0, 0.0), both = MeasureVor(1.0, 0.5), half = MeasureVor(0.5, 0.0);
+  std::printf("VOR (neck pan 10 deg at 1 Hz): gain %.3f, drift from the fixation %.2f px rms, %.2f px max; "
+              "with OKR %.3f, %.2f px rms, %.2f px max; VOR gain set to 0.5: %.3f\n",
+              vor.gain, vor.slip_rms_px, vor.slip_max_px, both.gain, both.slip_rms_px, both.slip_max_px, half.gain);
+  EXPECT_GE(vor.gain, 0.95);
+  EXPECT_LE(vor.gain, 1.05);
+  EXPECT_NEAR(half.gain, 0.5, 0.05) << "the gain setting is obeyed";
+  EXPECT_LT(both.slip_rms_px, 10.0);
+  EXPECT_LT(both.slip_rms_px, half.slip_rms_px);
+}
+
+TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("gaze_sim_egomap_" + std::to_string(getpid()) + ".db")).string();
+  std::filesystem::remove(path);
+  Egomap egomap(path);
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  ClosedLoop sim(RequestsOnly(), LookingAt(ball + Eigen::Vector3d(0, 0.05, 0)), &egomap);
+  const int index = sim.ObjectIndex("ball");
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(index));
+  sim.Run(1.5);
+  const std::string target = sim.loop().target();
+  const std::optional<EgomapEntry> entry = egomap.Find(target);
+  ASSERT_TRUE(entry.has_value()) << "the fixated ball was not recorded";
+  EXPECT_TRUE(entry->present);
+
+  sim.loop().LookAtDirection({35 * kDeg, -30 * kDeg});
+  sim.Run(1.5);
+  const double away = GazeError(sim.world(), sim.ObjectCentre(index));
+  EXPECT_GT(away, 25 * kDeg);
+
+  sim.loop().Refixate(*entry);
+  const double t0 = sim.world().time_s();
+  double found_at = -1, on_target_at = -1;
+  sim.Run(2.0, [&](const LoopResult& result) {
+    if (result.refixation == Refixation::kFound) found_at = sim.world().time_s() - t0;
+  }, [&] {
+    if (on_target_at < 0 && GazeError(sim.world(), sim.ObjectCentre(index)) < 1 * kDeg) {
+      on_target_at = sim.world().time_s() - t0;
+    }
+  });
+  const double error = GazeError(sim.world(), sim.ObjectCentre(index));
+  std::printf("refixation from %.1f deg away: found by local search %.3f s, within 1 deg %.3f s, "
+              "final error %.3f deg (%.2f px)\n",
+              away / kDeg, found_at, on_target_at, error / kDeg,
+              (sim.TruthPixel(index) - sim.camera().centre()).norm());
+  EXPECT_GT(found_at, 0);
+  EXPECT_GT(on_target_at, 0);
+  EXPECT_LT(error, 0.5 * kDeg);
+  EXPECT_EQ(sim.loop().target(), target);
+
+  // Take the ball away while the robot looks elsewhere: the refixation finds it gone.
+  sim.loop().LookAtDirection({35 * kDeg, -30 * kDeg});
+  sim.Run(1.5);
+  Eigen::Isometry3d gone = Eigen::Isometry3d::Identity();
+  gone.translation() = Eigen::Vector3d(0.45, -0.25, -3);
+  sim.Override(index, gone);
+  sim.loop().Refixate(*egomap.Find(target));
+  bool absent = false;
+  sim.Run(2.0, [&](const LoopResult& result) { absent = absent || result.refixation == Refixation::kAbsent; });
+  EXPECT_TRUE(absent);
+  EXPECT_FALSE(egomap.Find(target)->present);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gazed::tracking
