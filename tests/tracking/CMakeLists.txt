@@ -5,7 +5,7 @@ set(GAZED_MESA_SHADER_CACHE_DIR ${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache)
 gazed_test(tracking_test
   SOURCES head_geometry_test.cc gaze_geometry_test.cc attention_test.cc tracker_test.cc
           egomap_test.cc gaze_controller_test.cc
-  LIBS gazed_tracking gazed_robot_sim)
+  LIBS gazed_tracking gazed_robot_sim opencv_imgcodecs)
 
 add_library(gazed_tracking_closed_loop STATIC closed_loop.cc)
 gazed_warnings(gazed_tracking_closed_loop)

@@ -1,6 +1,7 @@
 // Feature maps, their weighted sum, habituation and persistence on synthetic images.
 #include "tracking/attention.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <gtest/gtest.h>
@@ -54,6 +55,21 @@ TEST(FeatureMapsTest, TheFaceDetectorLoadsAndAMissingCascadeIsNamed) {
     EXPECT_EQ(std::string(error.what()),
               "cannot load the face cascade '/nonexistent/cascade.xml' (Debian: apt-get install opencv-data)");
   }
+}
+
+TEST(FeatureMapsTest, TheFaceDetectorFindsAFrontalFace) {
+  // Public-domain portrait from Debian's python-matplotlib-data.
+  const cv::Mat bgr = cv::imread("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg");
+  if (bgr.empty()) GTEST_SKIP() << "python-matplotlib-data is not installed";
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  cv::resize(rgb, rgb, cv::Size(320, 320 * rgb.rows / rgb.cols));  // eye-image scale
+  FaceDetector faces;
+  const std::vector<cv::Rect> found = faces.Detect(rgb);
+  ASSERT_EQ(found.size(), 1u);
+  // The face is in the upper middle of the portrait; the map marks it.
+  EXPECT_NEAR(found[0].x + found[0].width / 2.0, rgb.cols / 2.0, rgb.cols / 6.0);
+  EXPECT_EQ(faces.Map(rgb).at<float>(found[0].y + found[0].height / 2, found[0].x + found[0].width / 2), 1.f);
 }
 
 TEST(AttentionTest, WeightsChooseTheWinner) {

@@ -121,7 +121,9 @@ TEST(GazeSimTest, SmoothPursuitOfABallRollingAcrossTheTable) {
 }
 
 struct VorFigures {
-  double gain, slip_rms_px, slip_max_px;
+  double gain;            // -(eye pan velocity) / (neck pan velocity), least squares
+  double slip_rms_px_s;   // image velocity of the fixated world point
+  double drift_rms_px;    // its distance from the image centre
 };
 
 VorFigures MeasureVor(double vor_gain, double okr_gain) {
@@ -131,38 +133,49 @@ VorFigures MeasureVor(double vor_gain, double okr_gain) {
   options.controller.okr_gain = okr_gain;
   ClosedLoop sim(options, JointAngles{});
   sim.Run(0.1);
-  // A world point at the image centre 1.3 m away (the person across the table).
-  const Eigen::Isometry3d X0 = sim.world().X_WorldEye(sim::Eye::kLeft);
-  const Eigen::Vector3d p = X0 * Eigen::Vector3d(0, 0, 1.3);
+  // The world point at the image centre 1.3 m away (the person across the table).
+  const Eigen::Vector3d p = sim.world().X_WorldEye(sim::Eye::kLeft) * Eigen::Vector3d(0, 0, 1.3);
   const double amplitude = 10 * kDeg, hz = 1.0, t0 = sim.world().time_s();
   sim.ScriptNeckPan([&](double t) { return amplitude * std::sin(2 * M_PI * hz * (t - t0)); });
-  double sum_en = 0, sum_nn = 0, slip_sq = 0, slip_max = 0;
-  int samples = 0;
-  sim.Run(4.0, {}, [&] {
+  double sum_en = 0, sum_nn = 0, slip_sq = 0, drift_sq = 0;
+  int ticks = 0, frames = 0;
+  std::optional<Eigen::Vector2d> last;
+  auto pixel = [&] {
+    return sim.camera().Project(sim.world().X_WorldEye(sim::Eye::kLeft).inverse() * p).value();
+  };
+  sim.Run(4.0, [&](const LoopResult&) {
     if (sim.world().time_s() - t0 < 1.0) return;  // past the start transient
+    const Eigen::Vector2d uv = pixel();
+    if (last) slip_sq += ((uv - *last) / (ClosedLoop::kStepsPerFrame * 1e-3)).squaredNorm();
+    drift_sq += (uv - sim.camera().centre()).squaredNorm();
+    last = uv;
+    ++frames;
+  }, [&] {
+    if (sim.world().time_s() - t0 < 1.0) return;
     const double neck = sim.world().head_joint(sim::HeadJoint::kNeckPan).qdot_rad_s;
-    const double eye = sim.world().head_joint(sim::HeadJoint::kLeftEyePan).qdot_rad_s;
-    sum_en += eye * neck;
+    sum_en += sim.world().head_joint(sim::HeadJoint::kLeftEyePan).qdot_rad_s * neck;
     sum_nn += neck * neck;
-    const Eigen::Vector3d p_C = sim.world().X_WorldEye(sim::Eye::kLeft).inverse() * p;
-    const double slip = (sim.camera().Project(p_C).value() - sim.camera().centre()).norm();
-    slip_sq += slip * slip;
-    slip_max = std::max(slip_max, slip);
-    ++samples;
+    ++ticks;
   });
-  return {-sum_en / sum_nn, std::sqrt(slip_sq / samples), slip_max};
+  return {-sum_en / sum_nn, std::sqrt(slip_sq / (frames - 1)), std::sqrt(drift_sq / frames)};
 }
 
 TEST(GazeSimTest, VestibuloOcularReflexWhileTheNeckIsDrivenSinusoidally) {
   const VorFigures vor = MeasureVor(1.0, 0.0), both = MeasureVor(1.0, 0.5), half = MeasureVor(0.5, 0.0);
-  std::printf("VOR (neck pan 10 deg at 1 Hz): gain %.3f, drift from the fixation %.2f px rms, %.2f px max; "
-              "with OKR %.3f, %.2f px rms, %.2f px max; VOR gain set to 0.5: %.3f\n",
-              vor.gain, vor.slip_rms_px, vor.slip_max_px, both.gain, both.slip_rms_px, both.slip_max_px, half.gain);
+  // Without the reflex the point would slip at up to 2 pi 10 deg/s = 60 deg/s (~300 px/s).
+  std::printf("VOR (neck pan 10 deg at 1 Hz, no visual target): gain %.3f, slip %.1f px/s rms, "
+              "drift %.2f px rms; VOR + OKR: gain %.3f, slip %.1f px/s, drift %.2f px; VOR gain set to 0.5: "
+              "gain %.3f, slip %.1f px/s\n",
+              vor.gain, vor.slip_rms_px_s, vor.drift_rms_px, both.gain, both.slip_rms_px_s, both.drift_rms_px,
+              half.gain, half.slip_rms_px_s);
   EXPECT_GE(vor.gain, 0.95);
   EXPECT_LE(vor.gain, 1.05);
   EXPECT_NEAR(half.gain, 0.5, 0.05) << "the gain setting is obeyed";
-  EXPECT_LT(both.slip_rms_px, 10.0);
-  EXPECT_LT(both.slip_rms_px, half.slip_rms_px);
+  EXPECT_LT(vor.slip_rms_px_s, 0.2 * half.slip_rms_px_s);
+  // Perfect rotation leaves the slip of the eye's translation (the eye is ~0.1 m off the
+  // neck axis, so a point 1.3 m away needs a gain of ~1.07); the opto-kinetic response
+  // takes part of it out.
+  EXPECT_LT(both.slip_rms_px_s, vor.slip_rms_px_s);
 }
 
 TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
