@@ -91,6 +91,23 @@ WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
   return watch;
 }
 
+HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest) {
+  HeadPoseArgs headpose;
+  for (size_t i = 0; i < rest.size(); ++i) {
+    const std::string& flag = rest[i];
+    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
+    const std::string& value = rest[++i];
+    if (flag == "--camera") {
+      headpose.camera = value;
+    } else if (flag == "--follow") {
+      headpose.follow = ParseNumber<long>(flag, value, 1, 1'000'000'000);
+    } else {
+      throw UsageError("unknown option '" + flag + "' for headpose");
+    }
+  }
+  return headpose;
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -108,6 +125,8 @@ std::string Usage() {
          "  watch frames [--count N] [--camera NAME]\n"
          "                                          receive frames over DDS, print rate,\n"
          "                                          latency and drops; exit 0 after N\n"
+         "  headpose [--camera NAME] [--follow N]   flat-track's head pose (yaw, pitch, roll,\n"
+         "                                          flat-track coordinates); N: stream N poses\n"
          "\n"
          "exit codes: 0 ok, 1 gazed unreachable or failing, 2 bad command line\n";
 }

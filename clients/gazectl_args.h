@@ -36,6 +36,15 @@ struct WatchFramesArgs {
 /// Parses the arguments after "watch". @throws UsageError.
 WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest);
 
+/// Options of `headpose [--camera NAME] [--follow N]`.
+struct HeadPoseArgs {
+  std::string camera;  ///< empty: the camera flat-track runs on
+  long follow = 0;     ///< 0: the latest pose only; N: stream the next N
+};
+
+/// Parses the arguments after "headpose". @throws UsageError.
+HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest);
+
 std::string Usage();
 
 }  // namespace gazectl

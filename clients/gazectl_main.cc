@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     if (args.verb == "health") return gazectl::RunHealth(args);
     if (args.verb == "sim") return gazectl::RunSim(args);
     if (args.verb == "watch") return gazectl::RunWatchFrames(args);
+    if (args.verb == "headpose") return gazectl::RunHeadPose(args);
     throw gazectl::UsageError("unknown verb '" + args.verb + "'");
   } catch (const gazectl::UsageError& error) {
     std::fprintf(stderr, "gazectl: %s (see gazectl --help)\n", error.what());

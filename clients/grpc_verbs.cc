@@ -124,4 +124,45 @@ int RunHealth(const Args& args) {
   return response.status() == grpc::health::v1::HealthCheckResponse::SERVING ? 0 : 1;
 }
 
+namespace {
+
+void PrintHeadPose(const gaze::v1::HeadPose& p) {
+  if (!p.tracked()) {
+    std::printf("%s frame %llu: no head\n", p.camera().c_str(), static_cast<unsigned long long>(p.frame_sequence()));
+    return;
+  }
+  const gaze::v1::FlatTrackCoordinates& c = p.flat_track();
+  std::printf("%s frame %llu: yaw %+.1f pitch %+.1f roll %+.1f deg%s, confidence %.2f%s | flat-track x %.1f y %.1f "
+              "z %.2f theta %+.3f sx %+.3f sy %+.3f\n",
+              p.camera().c_str(), static_cast<unsigned long long>(p.frame_sequence()), p.yaw_deg(), p.pitch_deg(),
+              p.roll_deg(), p.oriented() ? "" : " (roll only: no frontal view yet)", p.confidence(),
+              p.reinitialised() ? ", re-initialised" : "", c.x(), c.y(), c.z(), c.theta(), c.sx(), c.sy());
+}
+
+}  // namespace
+
+int RunHeadPose(const Args& args) {
+  const HeadPoseArgs options = ParseHeadPoseArgs(args.rest);
+  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  if (options.follow == 0) {
+    grpc::ClientContext context;
+    SetDeadline(args, &context);
+    gaze::v1::GetHeadPoseRequest request;
+    request.set_camera(options.camera);
+    gaze::v1::HeadPose pose;
+    const grpc::Status result = stub->GetHeadPose(&context, request, &pose);
+    if (!result.ok()) return ReportFailure(args, result);
+    PrintHeadPose(pose);
+    return 0;
+  }
+  grpc::ClientContext context;
+  gaze::v1::StreamHeadPoseRequest request;
+  request.set_camera(options.camera);
+  request.set_max_poses(static_cast<uint32_t>(options.follow));
+  auto reader = stub->StreamHeadPose(&context, request);
+  for (gaze::v1::HeadPose pose; reader->Read(&pose);) PrintHeadPose(pose);
+  const grpc::Status result = reader->Finish();
+  return result.ok() ? 0 : ReportFailure(args, result);
+}
+
 }  // namespace gazectl

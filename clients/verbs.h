@@ -13,6 +13,8 @@ int RunStatus(const Args& args);
 int RunSim(const Args& args);
 /// `health`: grpc.health.v1 Check of the whole server.
 int RunHealth(const Args& args);
+/// `headpose [--camera NAME] [--follow N]`: flat-track's pose over gRPC. @throws UsageError.
+int RunHeadPose(const Args& args);
 /// `watch frames`: subscribes to a camera topic over DDS. @throws UsageError.
 int RunWatchFrames(const Args& args);
 

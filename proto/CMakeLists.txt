@@ -12,7 +12,8 @@ set(idls
   geometry_msgs/msg/PoseStamped.idl
   gaze_msgs/msg/Status.idl
   gaze_msgs/msg/RobotState.idl
-  gaze_msgs/msg/JointCommand.idl)
+  gaze_msgs/msg/JointCommand.idl
+  gaze_msgs/msg/HeadPose.idl)
 
 add_library(gazed_proto STATIC)
 target_sources(gazed_proto PRIVATE ${protos})

@@ -13,6 +13,8 @@ add_library(gazed_service STATIC
   gaze_service.cc
   gazed_app.cc
   grpc_server.cc
+  head_pose_handlers.cc
+  head_pose_stage.cc
   log.cc
   net_address.cc
   pacer.cc

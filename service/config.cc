@@ -145,7 +145,7 @@ const std::vector<KeySpec>& Keys() {
          c.sim_mode = v;
        },
        [](const Config& c) { return c.sim_mode; }},
-      {"camera.fov_deg", "horizontal field of view of the simulated eyes, degrees, (0, 170]",
+      {"camera.fov_deg", "horizontal field of view of the cameras (the simulated eyes; taken as a video's), degrees, (0, 170]",
        [](Config& c, std::string_view v) { c.camera_fov_deg = ParsePositive("camera.fov_deg", v, 170, "an angle in degrees"); },
        [](const Config& c) { return FormatDouble(c.camera_fov_deg); }},
       {"camera.video_path", "video file for camera.source = video",
@@ -174,6 +174,9 @@ const std::vector<KeySpec>& Keys() {
          c.camera_name = v;
        },
        [](const Config& c) { return c.camera_name; }},
+      {"headpose.camera", "camera flat-track head pose runs on: a camera name, empty for the first (left_eye on a robot), or none",
+       [](Config& c, std::string_view v) { c.headpose_camera = v; },
+       [](const Config& c) { return c.headpose_camera; }},
       {"status.rate_hz", "heartbeat rate on rt/gazed/status, Hz, (0, 100]",
        [](Config& c, std::string_view v) { c.status_rate_hz = ParsePositive("status.rate_hz", v, 100, "a rate in Hz"); },
        [](const Config& c) { return FormatDouble(c.status_rate_hz); }},

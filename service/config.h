@@ -35,7 +35,8 @@ struct Config {
   /// Simulation clock: "realtime", "fast" (as fast as it goes) or "paused" (lock-step:
   /// moves only when a client steps it).
   std::string sim_mode = "realtime";
-  /// Horizontal field of view of the simulated eye cameras, degrees, (0, 170].
+  /// Horizontal field of view of the cameras, degrees, (0, 170]: the simulated eyes',
+  /// and what flat-track takes a video's or a remote robot's to be.
   double camera_fov_deg = 60;
   /// Video file read by the "video" source (any format OpenCV decodes, e.g. .avi).
   std::string camera_video_path;
@@ -48,6 +49,9 @@ struct Config {
   double camera_rate_hz = 30.0;
   /// Camera name: topic rt/gazed/<name>/image_raw, frame id <name>_optical_frame.
   std::string camera_name = "camera";
+  /// Camera flat-track runs on (thesis 8.7): a camera's name, "" for the first camera
+  /// (left_eye on a robot), or "none".
+  std::string headpose_camera;
   /// Heartbeat rate on rt/gazed/status, Hz, 0 < rate <= 100.
   double status_rate_hz = 1.0;
   /// Lowest log level written: debug, info, warn, error.

@@ -85,4 +85,25 @@ gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t n
   return status;
 }
 
+gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate, int64_t stamp_ns,
+                                           const std::string& frame_id) {
+  gaze_msgs::msg::HeadPose message;
+  message.header().stamp(ToStamp(stamp_ns));
+  message.header().frame_id(frame_id);
+  message.tracked(estimate.tracked);
+  message.oriented(estimate.oriented);
+  message.reinitialised(estimate.reinitialised);
+  const headpose::FlatTrackCoordinates& c = estimate.coords;
+  gaze_msgs::msg::FlatTrackCoordinates& f = message.flat_track();
+  f.x(c.x), f.y(c.y), f.z(c.z), f.theta(c.theta), f.sx(c.sx), f.sy(c.sy);
+  message.yaw_deg(estimate.euler.yaw);
+  message.pitch_deg(estimate.euler.pitch);
+  message.roll_deg(estimate.euler.roll);
+  message.x(estimate.position.x());
+  message.y(estimate.position.y());
+  message.z(estimate.position.z());
+  message.confidence(estimate.confidence);
+  return message;
+}
+
 }  // namespace gazed

@@ -5,8 +5,10 @@
 
 #include "builtin_interfaces/msg/Time.h"
 #include "frame.h"
+#include "gaze_msgs/msg/HeadPose.h"
 #include "gaze_msgs/msg/Status.h"
 #include "geometry_msgs/msg/PoseStamped.h"
+#include "headpose/flat_track.h"
 #include "sensor_msgs/msg/Image.h"
 #include "status_board.h"
 
@@ -25,6 +27,10 @@ void ToImageMessage(const Frame& frame, const std::string& frame_id,
 geometry_msgs::msg::PoseStamped ToPoseMessage(const Eigen::Isometry3d& X, int64_t stamp_ns,
                                               const std::string& parent);
 Eigen::Isometry3d FromPoseMessage(const geometry_msgs::msg::Pose& pose);
+
+/// flat-track's estimate for a frame stamped `stamp_ns` in optical frame `frame_id`.
+gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate, int64_t stamp_ns,
+                                           const std::string& frame_id);
 
 /// The heartbeat for `snapshot`, stamped `now_ns`.
 gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t now_ns);

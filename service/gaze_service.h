@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "head_pose_stage.h"
 #include "robot.h"
 #include "status_board.h"
 
@@ -10,8 +11,10 @@ namespace gazed {
 /// result; they never touch vision state directly. Thread-safe (sync server pool).
 class GazeService final : public gaze::v1::Gaze::Service {
  public:
-  /// `board` and `sim` (null when the robot is not simulated) must outlive the service.
-  GazeService(const StatusBoard& board, SimClock* sim) : board_(board), sim_(sim) {}
+  /// `board`, `sim` (null when the robot is not simulated) and `head_pose` (null when
+  /// flat-track does not run) must outlive the service.
+  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose)
+      : board_(board), sim_(sim), head_pose_(head_pose) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -25,14 +28,21 @@ class GazeService final : public gaze::v1::Gaze::Service {
                        gaze::v1::SimClock* response) override;
   grpc::Status ResetSim(grpc::ServerContext* context, const gaze::v1::ResetSimRequest* request,
                         gaze::v1::SimClock* response) override;
+  grpc::Status GetHeadPose(grpc::ServerContext* context, const gaze::v1::GetHeadPoseRequest* request,
+                           gaze::v1::HeadPose* response) override;
+  grpc::Status StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
+                              grpc::ServerWriter<gaze::v1::HeadPose>* writer) override;
 
  private:
+  /// The head-pose stage for `camera` ("" is flat-track's own), or NOT_FOUND.
+  grpc::Status FindHeadPose(const std::string& camera, const HeadPoseStage** stage) const;
   /// Runs `action` on the sim and maps its errors to status codes.
   grpc::Status WithSim(const std::function<SimClockReport(SimClock&)>& action,
                        gaze::v1::SimClock* response);
 
   const StatusBoard& board_;
   SimClock* sim_;
+  const HeadPoseStage* head_pose_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

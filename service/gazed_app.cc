@@ -1,5 +1,6 @@
 #include "gazed_app.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "log.h"
@@ -26,6 +27,21 @@ std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
   return cameras;
 }
 
+void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cameras) {
+  if (config.headpose_camera == "none") return;
+  const std::string name = config.headpose_camera.empty() ? cameras.front().name : config.headpose_camera;
+  const auto camera = std::find_if(cameras.begin(), cameras.end(), [&](const Camera& c) { return c.name == name; });
+  if (camera == cameras.end()) {
+    std::string names;
+    for (const Camera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+    throw ConfigError("headpose.camera: '" + name + "' is not a camera (cameras: " + names + "; or none)");
+  }
+  const double focal_px = FocalLengthPx(camera->source->size().width, config.camera_fov_deg);
+  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, focal_px);
+  board_->SetModule("headpose", ModuleState::kRunning, "flat-track on " + name + " (focal length " +
+                                                           std::to_string(static_cast<int>(focal_px)) + " px)");
+}
+
 GazedApp::GazedApp(const Config& config) {
   dds_ = std::make_unique<DdsParticipant>(
       DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
@@ -43,18 +59,23 @@ GazedApp::GazedApp(const Config& config) {
   board_->SetModule("dds", ModuleState::kRunning, dds_->transport_summary());
 
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
+  MakeHeadPose(config, cameras);
   for (size_t i = 0; i < cameras.size(); ++i) {
     auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
                                                       OpticalFrameId(cameras[i].name),
                                                       PoseTopic(cameras[i].name));
     FramePublisher* sink = publisher.get();
     frame_publishers_.push_back(std::move(publisher));
-    frame_loops_.push_back(std::make_unique<FrameLoop>(
-        cameras[i].name, i, std::move(cameras[i].source), *board_,
-        std::vector<FrameLoop::Sink>{[sink](const Frame& frame) { sink->Publish(frame); }}));
+    std::vector<FrameLoop::Sink> sinks{[sink](const Frame& frame) { sink->Publish(frame); }};
+    if (head_pose_ != nullptr && head_pose_->camera() == cameras[i].name) {
+      sinks.push_back([stage = head_pose_.get()](const Frame& frame) { stage->OnFrame(frame); });
+    }
+    frame_loops_.push_back(std::make_unique<FrameLoop>(cameras[i].name, i, std::move(cameras[i].source),
+                                                       *board_, std::move(sinks)));
   }
 
-  gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr);
+  gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
+                                                head_pose_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -80,6 +101,7 @@ void GazedApp::Shutdown() {
   GAZED_LOG(Debug) << "frame loops stopped";
   heartbeat_.reset();
   frame_publishers_.clear();
+  head_pose_.reset();
   robot_.reset();
   dds_.reset();
   GAZED_LOG(Debug) << "left the DDS domain";

@@ -7,6 +7,7 @@
 #include "frame_loop.h"
 #include "gaze_service.h"
 #include "grpc_server.h"
+#include "head_pose_stage.h"
 #include "publishers.h"
 #include "robot.h"
 #include "status_board.h"
@@ -37,6 +38,9 @@ class GazedApp {
     std::unique_ptr<FrameSource> source;
   };
   std::vector<Camera> MakeCameras(const Config& config);
+  /// flat-track on the camera headpose.camera names, or none. @throws ConfigError for a
+  /// name that is not a camera.
+  void MakeHeadPose(const Config& config, const std::vector<Camera>& cameras);
 
   std::unique_ptr<DdsParticipant> dds_;
   std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
@@ -44,6 +48,7 @@ class GazedApp {
   std::vector<std::unique_ptr<FramePublisher>> frame_publishers_;
   std::unique_ptr<HeartbeatPublisher> heartbeat_;
   std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
+  std::unique_ptr<HeadPoseStage> head_pose_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

@@ -39,6 +39,8 @@ dds::DataReaderQos CommandReaderQos() {
   return qos;
 }
 
+std::string HeadPoseTopic(const std::string& camera_name) { return "rt/gazed/" + camera_name + "/head_pose"; }
+
 std::string OpticalFrameId(const std::string& camera_name) {
   return camera_name + "_optical_frame";
 }

@@ -15,6 +15,9 @@ std::string ImageTopic(const std::string& camera_name);
 /// Pose of a camera's optical frame for each frame, geometry_msgs/PoseStamped in "world":
 /// "rt/gazed/<camera>/pose" (same stamp as the frame; same QoS as frames).
 std::string PoseTopic(const std::string& camera_name);
+/// flat-track's head pose for each frame of a camera, gaze_msgs/HeadPose:
+/// "rt/gazed/<camera>/head_pose" (same stamp as the frame; same QoS as frames).
+std::string HeadPoseTopic(const std::string& camera_name);
 /// Optical frame of a camera's images: "<camera>_optical_frame".
 std::string OpticalFrameId(const std::string& camera_name);
 /// Heartbeat, gaze_msgs/msg/Status.

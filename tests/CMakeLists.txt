@@ -68,6 +68,11 @@ gazed_test(sim_service_test SOURCES integration/sim_service_test.cc
   LIBS gazed_test_support LOCK dds)
 gazed_test(remote_robot_test SOURCES integration/remote_robot_test.cc
   LIBS gazed_test_support LOCK dds)
+gazed_test(head_pose_service_test SOURCES integration/head_pose_service_test.cc
+  LIBS gazed_test_support gazed_sequence_generator LOCK dds)
+target_compile_definitions(head_pose_service_test PRIVATE
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+add_dependencies(head_pose_service_test gazed)
 target_compile_definitions(remote_robot_test PRIVATE ROBOT_SIM_BINARY="$<TARGET_FILE:robot-sim>")
 add_dependencies(remote_robot_test gazed robot-sim)
 add_dependencies(service_test gazed)

@@ -47,5 +47,17 @@ TEST(GazectlArgsTest, Errors) {
   EXPECT_THROW(ParseWatchFramesArgs({"frames", "--fps", "3"}), UsageError);
 }
 
+TEST(GazectlArgsTest, HeadPose) {
+  const HeadPoseArgs latest = ParseHeadPoseArgs({});
+  EXPECT_EQ(latest.camera, "");
+  EXPECT_EQ(latest.follow, 0);
+  const HeadPoseArgs follow = ParseHeadPoseArgs({"--camera", "left_eye", "--follow", "30"});
+  EXPECT_EQ(follow.camera, "left_eye");
+  EXPECT_EQ(follow.follow, 30);
+  EXPECT_THROW(ParseHeadPoseArgs({"--follow", "-1"}), UsageError);
+  EXPECT_THROW(ParseHeadPoseArgs({"--follow"}), UsageError);
+  EXPECT_THROW(ParseHeadPoseArgs({"--rate", "3"}), UsageError);
+}
+
 }  // namespace
 }  // namespace gazectl

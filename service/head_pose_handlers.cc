@@ -1,0 +1,71 @@
+// gaze.v1.Gaze's head-pose calls: flat-track's estimates, latest or streamed.
+#include <google/protobuf/util/time_util.h>
+
+#include "gaze_service.h"
+
+namespace gazed {
+namespace {
+
+void ToHeadPoseProto(const std::string& camera, const HeadPoseSample& sample, gaze::v1::HeadPose* out) {
+  const headpose::HeadPoseEstimate& e = sample.estimate;
+  out->set_camera(camera);
+  *out->mutable_stamp() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(sample.stamp_ns);
+  out->set_frame_sequence(sample.frame_sequence);
+  out->set_tracked(e.tracked);
+  out->set_oriented(e.oriented);
+  out->set_reinitialised(e.reinitialised);
+  gaze::v1::FlatTrackCoordinates* c = out->mutable_flat_track();
+  c->set_x(e.coords.x), c->set_y(e.coords.y), c->set_z(e.coords.z);
+  c->set_theta(e.coords.theta), c->set_sx(e.coords.sx), c->set_sy(e.coords.sy);
+  out->set_yaw_deg(e.euler.yaw);
+  out->set_pitch_deg(e.euler.pitch);
+  out->set_roll_deg(e.euler.roll);
+  out->set_x(e.position.x());
+  out->set_y(e.position.y());
+  out->set_z(e.position.z());
+  out->set_confidence(e.confidence);
+}
+
+}  // namespace
+
+grpc::Status GazeService::FindHeadPose(const std::string& camera, const HeadPoseStage** stage) const {
+  if (head_pose_ == nullptr)
+    return {grpc::StatusCode::NOT_FOUND, "flat-track runs on no camera (headpose.camera = none)"};
+  if (!camera.empty() && camera != head_pose_->camera())
+    return {grpc::StatusCode::NOT_FOUND, "flat-track does not run on camera '" + camera + "'; it runs on '" +
+                                             head_pose_->camera() + "' (headpose.camera sets it)"};
+  *stage = head_pose_;
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
+                                      gaze::v1::HeadPose* response) {
+  const HeadPoseStage* stage = nullptr;
+  if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+  const std::optional<HeadPoseSample> sample = stage->Latest();
+  if (!sample)
+    return {grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet"};
+  ToHeadPoseProto(stage->camera(), *sample, response);
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
+                                         grpc::ServerWriter<gaze::v1::HeadPose>* writer) {
+  const HeadPoseStage* stage = nullptr;
+  if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+  uint64_t last = stage->Latest() ? stage->Latest()->count : 0;
+  for (uint32_t sent = 0; request->max_poses() == 0 || sent < request->max_poses();) {
+    if (context->IsCancelled()) return grpc::Status::CANCELLED;
+    // Short waits, so a cancelled call or a shutting-down server is noticed promptly.
+    const auto sample = stage->WaitNewer(last, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
+    if (!sample) continue;
+    last = sample->count;
+    gaze::v1::HeadPose pose;
+    ToHeadPoseProto(stage->camera(), *sample, &pose);
+    if (!writer->Write(pose)) return grpc::Status::CANCELLED;  // the client went away
+    ++sent;
+  }
+  return grpc::Status::OK;
+}
+
+}  // namespace gazed
