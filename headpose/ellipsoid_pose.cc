@@ -1,5 +1,6 @@
 #include "ellipsoid_pose.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/ceres.h>
@@ -10,34 +11,29 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-// Arc length of t -> (p sin t, q cos t) from 0 to t (Simpson's rule).
-double Arc(double p, double q, double t) {
+// Integral of the support distance hypot(p cos x, q sin x) from 0 to t (Simpson's rule).
+double Support(double p, double q, double t) {
   constexpr int kSteps = 16;
-  auto speed = [&](double x) { return std::hypot(p * std::cos(x), q * std::sin(x)); };
-  const double h = t / kSteps;
-  double sum = speed(0) + speed(t);
-  for (int i = 1; i < kSteps; ++i) sum += (i % 2 ? 4 : 2) * speed(i * h);
-  return sum * h / 3;
+  auto h = [&](double x) { return std::hypot(p * std::cos(x), q * std::sin(x)); };
+  const double step = t / kSteps;
+  double sum = h(0) + h(t);
+  for (int i = 1; i < kSteps; ++i) sum += (i % 2 ? 4 : 2) * h(i * step);
+  return sum * step / 3;
 }
 
-// Angle t with Arc(p, q, t) = length (Newton; the arc is monotonic).
-double InverseArc(double p, double q, double length) {
+// Angle t with Support(p, q, t) = length (Newton; the integral is monotonic).
+double InverseSupport(double p, double q, double length) {
   double t = length / p;
-  for (int i = 0; i < 8; ++i) t -= (Arc(p, q, t) - length) / std::hypot(p * std::cos(t), q * std::sin(t));
+  for (int i = 0; i < 8; ++i) t -= (Support(p, q, t) - length) / std::hypot(p * std::cos(t), q * std::sin(t));
   return t;
 }
 
-Eigen::Vector3d Point(const EllipsoidHead& h, double u, double v) {
-  return {h.a * std::sin(u) * std::cos(v), h.b * std::sin(v), -h.c * std::cos(u) * std::cos(v)};
+Eigen::Vector3d NormalAt(double phi, double lambda) {
+  return {std::sin(phi) * std::cos(lambda), std::sin(lambda), -std::cos(phi) * std::cos(lambda)};
 }
 
-Eigen::Vector3d Normal(const EllipsoidHead& h, const Eigen::Vector3d& p) {
-  return Eigen::Vector3d(p.x() / (h.a * h.a), p.y() / (h.b * h.b), p.z() / (h.c * h.c)).normalized();
-}
-
-Eigen::Vector3d TangentU(const EllipsoidHead& h, double u, double v) {
-  return Eigen::Vector3d(h.a * std::cos(u) * std::cos(v), 0, h.c * std::sin(u) * std::cos(v)).normalized();
-}
+// The surface's x direction at the normal's angles: horizontal, perpendicular to it.
+Eigen::Vector3d TangentAt(double phi) { return {std::cos(phi), 0, std::sin(phi)}; }
 
 // Image direction of the 3D direction `t` at a point along `ray` (perspective).
 template <typename T>
@@ -76,40 +72,37 @@ struct FacingResidual {
 
 }  // namespace
 
-cv::Point2d SurfaceFromAngles(const EllipsoidHead& head, double u, double v) {
-  return {Arc(head.a, head.c, u) / head.a, Arc(head.b, head.c, v) / head.a};
+cv::Point2d SurfaceFromAngles(const EllipsoidHead& head, double phi, double lambda) {
+  return {Support(head.c, head.a, phi) / head.a, Support(head.c, head.b, lambda) / head.a};
 }
 
 cv::Point2d AnglesFromSurface(const EllipsoidHead& head, const cv::Point2d& s) {
-  return {InverseArc(head.a, head.c, s.x * head.a), InverseArc(head.b, head.c, s.y * head.a)};
+  return {InverseSupport(head.c, head.a, s.x * head.a), InverseSupport(head.c, head.b, s.y * head.a)};
 }
 
 Eigen::Vector3d PointFromSurface(const EllipsoidHead& head, const cv::Point2d& s) {
-  const cv::Point2d uv = AnglesFromSurface(head, s);
-  return Point(head, uv.x, uv.y);
+  const cv::Point2d angles = AnglesFromSurface(head, s);
+  const Eigen::Vector3d n = NormalAt(angles.x, angles.y);
+  const Eigen::Vector3d p(head.a * head.a * n.x(), head.b * head.b * n.y(), head.c * head.c * n.z());
+  return p / Eigen::Vector3d(head.a * n.x(), head.b * n.y(), head.c * n.z()).norm();
 }
 
 FlatTrackView ViewFromEuler(const EllipsoidHead& head, const EulerDeg& euler, const Eigen::Vector3d& ray) {
   const Eigen::Matrix3d r = RotationFromEuler(euler);
-  // The point whose normal is -R^T ray: P = (a^2 m_x, b^2 m_y, c^2 m_z) / |(a m_x, b m_y, c m_z)|.
-  const Eigen::Vector3d m = -(r.transpose() * ray);
-  const Eigen::Vector3d p =
-      Eigen::Vector3d(head.a * head.a * m.x(), head.b * head.b * m.y(), head.c * head.c * m.z()) /
-      Eigen::Vector3d(head.a * m.x(), head.b * m.y(), head.c * m.z()).norm();
-  const double v = std::atan2(p.y() / head.b, std::hypot(p.x() / head.a, p.z() / head.c));
-  const double u = std::atan2(p.x() / head.a, -p.z() / head.c);
-  const Eigen::Vector3d t = r * TangentU(head, u, v);
+  const Eigen::Vector3d m = -(r.transpose() * ray);  // the normal that faces the camera
+  const double lambda = std::asin(std::clamp(m.y(), -1.0, 1.0));
+  const double phi = std::atan2(m.x(), -m.z());
+  const Eigen::Vector3d t = r * TangentAt(phi);
   double g[2];
   ImageDirection(t.data(), ray, g);
-  return {SurfaceFromAngles(head, u, v), std::atan2(g[1], g[0])};
+  return {SurfaceFromAngles(head, phi, lambda), std::atan2(g[1], g[0])};
 }
 
 EulerDeg EulerFromView(const EllipsoidHead& head, const FlatTrackView& view, const Eigen::Vector3d& ray) {
-  const cv::Point2d uv = AnglesFromSurface(head, view.s);
-  const Eigen::Vector3d p = Point(head, uv.x, uv.y);
+  const cv::Point2d angles = AnglesFromSurface(head, view.s);
   auto* cost = new ceres::AutoDiffCostFunction<FacingResidual, 4, 3>(
-      new FacingResidual{Normal(head, p), TangentU(head, uv.x, uv.y), ray, view.theta});
-  double e[3] = {uv.x + std::atan2(ray.x(), ray.z()), -uv.y - std::atan2(ray.y(), ray.z()), view.theta};
+      new FacingResidual{NormalAt(angles.x, angles.y), TangentAt(angles.x), ray, view.theta});
+  double e[3] = {angles.x + std::atan2(ray.x(), ray.z()), -angles.y - std::atan2(ray.y(), ray.z()), view.theta};
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, e);
   ceres::Solver::Options options;

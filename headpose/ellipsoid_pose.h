@@ -19,14 +19,17 @@ struct EllipsoidHead {
   cv::Point2d bridge{0, -0.3};
 };
 
-/// The surface is flattened by arc length: s.x along the equator from the front point,
-/// s.y along the central meridian, both in units of `a`, positive right and down.
-/// (u, v): longitude and latitude of P(u, v) = (a sin u cos v, b sin v, -c cos u cos v).
-cv::Point2d SurfaceFromAngles(const EllipsoidHead& head, double u, double v);
-/// Inverse of SurfaceFromAngles for |u|, |v| < 90 deg.
+/// The surface is flattened the way flat-track integrates it: turning the head by d(phi)
+/// slides the surface under the parallel region by the support distance h(n) = |P . n|
+/// of the point P with normal n facing the camera, so s.x = integral of h over the
+/// normal's longitude phi (the a-c section) and s.y over its latitude lambda (the b-c
+/// section), in units of `a`, from the front point, positive right and down. The normal
+/// at (phi, lambda) is (sin phi cos lambda, sin lambda, -cos phi cos lambda).
+cv::Point2d SurfaceFromAngles(const EllipsoidHead& head, double phi, double lambda);
+/// Inverse of SurfaceFromAngles for |phi|, |lambda| < 90 deg: (phi, lambda).
 cv::Point2d AnglesFromSurface(const EllipsoidHead& head, const cv::Point2d& s);
 
-/// The point P(u, v) (head frame) at surface coordinate `s` (relative to the front point).
+/// The point (head frame) whose normal is at the angles of surface coordinate `s`.
 Eigen::Vector3d PointFromSurface(const EllipsoidHead& head, const cv::Point2d& s);
 
 /// What flat-track sees of a head pose: the surface point (relative to the front point)

@@ -68,7 +68,9 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
   EyePathsResult result;
   const int step = params.grid_step;
   const cv::Rect clipped = band & cv::Rect(0, 0, cost.cols, cost.rows);
-  const Lattice l = MakeLattice(cost, face_mask, clipped, step);
+  cv::Mat smooth;  // highlights and single dark pixels are not eyes
+  cv::GaussianBlur(cost, smooth, cv::Size(0, 0), 1.0);
+  const Lattice l = MakeLattice(smooth, face_mask, clipped, step);
   if (l.cols < 4 || l.rows < 3) return result;
   cv::Mat1i visits = cv::Mat1i::zeros(l.rows, l.cols);
   cv::Mat1f acc;
@@ -111,9 +113,10 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
       const int id = labels.at<int>(j, k);
       if (id == 0) continue;
       Region& r = regions[static_cast<size_t>(id)];
-      const double w = l.cost(j, k);
+      // The centre is weighted by how much costlier than the paths a cell is.
+      const double c = l.cost(j, k), w = std::max(0.0, c - path_mean) + 1e-3;
       r.sum_cost += w;
-      r.max_cost = std::max(r.max_cost, w);
+      r.max_cost = std::max(r.max_cost, c);
       r.wx += w * (clipped.x + k * step + step / 2.0);
       r.wy += w * (clipped.y + j * step + step / 2.0);
       ++r.cells;

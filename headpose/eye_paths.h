@@ -9,12 +9,12 @@ namespace gazed::headpose {
 /// Tuning of eye localisation by optimal paths (thesis 8.7.1, figure 8-16).
 struct EyePathsParams {
   int grid_step = 2;               ///< px between lattice nodes, in the face patch
-  int max_end_rise = 3;            ///< lattice rows the far end point may differ from the near one
-  double min_separation = 0.22;    ///< eye distance range, fraction of the face width
-  double max_separation = 0.65;
+  int max_end_rise = 6;            ///< lattice rows the far end point may differ from the near one
+  double min_separation = 0.3;     ///< eye distance range, fraction of the face width
+  double max_separation = 0.6; 
   double max_tilt_deg = 25;        ///< only pairs roughly horizontal are eyes
   int min_region_cells = 2;        ///< avoided regions smaller than this are noise
-  int max_region_cells = 80;
+  int max_region_cells = 200;
   double min_contrast = 40;        ///< an eye's darkest cell costs this much more than the paths' mean (cost units)
 };
 

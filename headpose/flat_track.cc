@@ -124,7 +124,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
     const cv::Rect roi = cv::Rect(predicted.boundingRect()) & cv::Rect(0, 0, bgr.cols, bgr.rows);
     if (roi.area() > 0) {
       cv::Mat skin;
-      cv::threshold(skin_.Likelihood(bgr(roi)), skin, 30, 255, cv::THRESH_BINARY);
+      cv::threshold(skin_.Likelihood(bgr(roi)), skin, 128, 255, cv::THRESH_BINARY);
       cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
       cv::Mat sub = mask(roi);
       sub |= skin;
@@ -196,7 +196,7 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
   cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
   cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
               cv::FILLED);
-  const cv::Rect band(kPatchW / 12, kPatchH * 22 / 100, kPatchW * 10 / 12, kPatchH * 40 / 100);
+  const cv::Rect band(kPatchW * 12 / 100, kPatchH * 32 / 100, kPatchW * 76 / 100, kPatchH * 28 / 100);
   const EyePathsResult found = FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, band, params_.eyes);
   state_.frontal = frontal_.Detect(face, found.eyes);
   state_.eyes = found.eyes;

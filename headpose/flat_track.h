@@ -36,7 +36,7 @@ struct FlatTrackParams {
   /// at each frontal detection.
   EllipsoidHead head;
   double skin_inner_fraction = 0.6;  ///< of the ellipse used to initialise the skin model
-  double darkness_weight = 0.5;      ///< of the eye path cost; the rest is distance from skin
+  double darkness_weight = 0.7;      ///< of the eye path cost; the rest is distance from skin
   int lost_after_frames = 15;        ///< frames without an outline before the head is dropped
   double drift_frames = 300;         ///< confidence falls by 1/e over this many frames after a re-initialisation
   TwoLayerParams two_layer;

@@ -16,21 +16,42 @@ struct Probe {
   double angle;
 };
 
-// Walks from `origin` along each direction until the mask ends.
-std::vector<Probe> SendProbes(const cv::Mat& mask, cv::Point2f origin, const HeadOutlineParams& params) {
+// Walks from `origin` along each direction until the mask ends. With a `prior` outline,
+// to the last end of the mask within `reach` times the prior's radius instead, so holes
+// (eyes, shadow) do not stop it.
+std::vector<Probe> SendProbes(const cv::Mat& mask, cv::Point2f origin, const HeadOutlineParams& params,
+                              const cv::RotatedRect* prior = nullptr, double reach = 1) {
   std::vector<Probe> probes;
+  const bool outermost = prior != nullptr;
   for (int i = 0; i < params.num_probes; ++i) {
     const double a = 2 * kPi * i / params.num_probes;
     const double dx = std::cos(a), dy = std::sin(a);
-    for (double r = 1; r < params.max_probe_px; r += 1) {
+    const double max_r =
+        outermost ? reach / std::max(1e-6, EllipseRadius(*prior, origin + cv::Point2f(static_cast<float>(dx),
+                                                                                      static_cast<float>(dy))))
+                  : params.max_probe_px;
+    bool inside = true, found = false;
+    Probe last{};
+    for (double r = 1; r <= max_r; r += 1) {
       const int x = static_cast<int>(std::lround(origin.x + r * dx));
       const int y = static_cast<int>(std::lround(origin.y + r * dy));
-      const bool outside = x < 0 || y < 0 || x >= mask.cols || y >= mask.rows;
-      if (outside || mask.at<unsigned char>(y, x) == 0) {
-        if (!outside) probes.push_back({cv::Point2f(static_cast<float>(x), static_cast<float>(y)), r, a});
-        break;
+      if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows) break;
+      const bool on = mask.at<unsigned char>(y, x) != 0;
+      if (inside && !on) {
+        last = {cv::Point2f(static_cast<float>(x), static_cast<float>(y)), r, a};
+        found = true;
+        if (!outermost) break;
       }
+      inside = on;
     }
+    // Still on the mask at the end of its reach: with `outermost` the outline is at least
+    // that far, so the probe reports its reach and a small outline can grow.
+    if (outermost && inside) {
+      const double r = max_r;
+      last = {cv::Point2f(static_cast<float>(origin.x + r * dx), static_cast<float>(origin.y + r * dy)), r, a};
+      found = true;
+    }
+    if (found) probes.push_back(last);
   }
   return probes;
 }
@@ -117,11 +138,24 @@ HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& p
 
 HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
                               const HeadOutlineParams& params) {
-  HeadOutlineParams p = params;
-  p.max_probe_px = std::min<double>(params.max_probe_px, predicted.size.height * (1 + max_deviation));
+  const double down = (predicted.angle + 90) * kPi / 180;  // the head's axis towards the body
+  std::vector<Probe> probes;
+  std::vector<double> ratios;
+  for (const auto& probe : SendProbes(mask, predicted.center, params, &predicted, 1 + max_deviation)) {
+    const double ratio = EllipseRadius(predicted, probe.hit);
+    // Probes below the head that run long have wandered onto the body.
+    const bool towards_body = std::cos(probe.angle - down) > std::cos(50 * kPi / 180);
+    if (std::abs(ratio - 1) > max_deviation || (towards_body && ratio > 1.05)) continue;
+    probes.push_back(probe);
+    ratios.push_back(ratio);
+  }
+  if (ratios.empty()) return {};
+  std::vector<double> sorted = ratios;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
   std::vector<cv::Point2f> kept;
-  for (const auto& probe : SendProbes(mask, predicted.center, p))
-    if (std::abs(EllipseRadius(predicted, probe.hit) - 1) <= max_deviation) kept.push_back(probe.hit);
+  for (size_t i = 0; i < probes.size(); ++i)
+    if (std::abs(ratios[i] - median) <= 0.12) kept.push_back(probes[i].hit);
   return FitOutline(kept, predicted.center, params, predicted.angle);
 }
 

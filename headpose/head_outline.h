@@ -12,7 +12,7 @@ struct HeadOutlineParams {
   double max_probe_px = 120;     ///< a probe that has not left the body by then is dropped
   double wander_ratio = 1.5;     ///< probes longer than this times the median wander into the body
   double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse
-  double min_semi_axis_px = 8;   ///< smaller ellipses are not heads
+  double min_semi_axis_px = 12;  ///< smaller ellipses are not heads
 };
 
 /// An oriented ellipse fit to the contour points that radial probes met.

@@ -1,5 +1,8 @@
 #include "skin_model.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <opencv2/imgproc.hpp>
 
 namespace gazed::headpose {
@@ -30,9 +33,18 @@ void SkinModel::Initialise(const cv::Mat& bgr, const cv::RotatedRect& outline, d
   const int sizes[] = {kHueBins, kSatBins};
   cv::Mat hist;
   cv::calcHist(&hsv, 1, kChannels, mask, hist, 2, sizes, kRanges);
-  cv::GaussianBlur(hist, hist, cv::Size(3, 3), 0.7);
+  cv::GaussianBlur(hist, hist, cv::Size(5, 5), 1.0);
+  // Scaled so that three quarters of the face's own pixels saturate: skin reads as skin
+  // however its colours spread, and the cost of anything else stands out.
   cv::normalize(hist, hist, 0, 255, cv::NORM_MINMAX);
-  hist_ = hist;
+  cv::Mat back;
+  cv::calcBackProject(&hsv, 1, kChannels, hist, back, kRanges);
+  std::vector<unsigned char> values;
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<unsigned char>(y, x)) values.push_back(back.at<unsigned char>(y, x));
+  std::nth_element(values.begin(), values.begin() + values.size() / 4, values.end());
+  hist_ = hist * (255.0 / std::max<int>(1, values[values.size() / 4]));
 }
 
 cv::Mat SkinModel::Likelihood(const cv::Mat& bgr) const {
