@@ -91,6 +91,12 @@ gazed_warnings(landmark_baseline_bench)
 target_link_libraries(landmark_baseline_bench PRIVATE
   gazed_landmark_baseline opencv_imgcodecs opencv_imgproc benchmark::benchmark)
 set_target_properties(landmark_baseline_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+add_executable(headpose_bench bench/headpose_bench.cc)
+gazed_warnings(headpose_bench)
+target_link_libraries(headpose_bench PRIVATE gazed_sequence_generator gazed_landmark_baseline benchmark::benchmark)
+target_compile_definitions(headpose_bench PRIVATE
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+set_target_properties(headpose_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 
 # Two hosts in network namespaces: needs root with CAP_NET_ADMIN, so it is opt-in
 # (cmake -DGAZED_NETNS_TESTS=ON).
