@@ -129,7 +129,7 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
     out << std::left << std::setw(10) << sequence.name << std::right;
     std::vector<std::vector<Series>> panels(3);
     for (int axis = 0; axis < 3; ++axis)
-      panels[static_cast<size_t>(axis)].push_back({"truth", cv::Scalar(0, 0, 0), Axis(headpose::RebaseToFirst(truth), axis)});
+      panels[static_cast<size_t>(axis)].push_back({"truth", cv::Scalar(0, 0, 0), Axis(headpose::RebaseToFirst(truth), axis), false});
     for (size_t k = 0; k < totals.size(); ++k) {
       TrackerTotals& t = totals[k];
       const TrackerRun& run = runs[k];
@@ -152,7 +152,7 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
               << static_cast<double>(order.size()) / std::max(run.seconds, 1e-9) << '\n';
       const std::vector<EulerDeg> rebased = headpose::RebaseToFirst(run.poses);
       for (int axis = 0; axis < 3; ++axis)
-        panels[static_cast<size_t>(axis)].push_back({t.name, t.colour, Axis(rebased, axis)});
+        panels[static_cast<size_t>(axis)].push_back({t.name, t.colour, Axis(rebased, axis), false});
     }
     out << "\n";
 

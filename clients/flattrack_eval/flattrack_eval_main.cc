@@ -9,11 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "flattrack_eval/evaluation_report.h"
+#include "flattrack_eval/video_hold.h"
 #include "tools/flags.h"
 
 namespace {
 
 constexpr const char* kUsage = R"(usage: flattrack-eval --data DIR [options]
+       flattrack-eval --video FILE [--frames N] [--out DIR]
 
 Runs flat-track and the landmark baseline (dlib 68 landmarks + solvePnP) on every NAME.avi
 with a NAME.dat in DIR. Errors are per axis, in degrees, after re-basing estimate and truth
@@ -30,6 +32,11 @@ one thread, measured in the same run.
   --focal PX         camera focal length, pixels (default 343.1: 320 px across 50 deg,
                      what bu-generate renders)
   --trackers LIST    flat-track,landmarks (default both)
+
+With --video, flat-track plays a video with no ground truth (e.g. franck.mp4, the FG-net
+talking face: scripts/fetch-faces.sh fetches it) scaled to 320 px wide, and reports how
+long it holds the face, how often it re-initialises, and how often it is on the face an
+independent Viola-Jones detector finds; --frames N stops after N frames.
 )";
 
 }  // namespace
@@ -43,8 +50,20 @@ int main(int argc, char** argv) {
       return 0;
     }
   try {
-    const tools::Flags flags(args, {"data", "out", "sequences", "loop", "focal", "trackers"}, {"no-reinit"});
-    if (!flags.Has("data")) throw tools::UsageError("--data DIR is required");
+    const tools::Flags flags(args, {"data", "video", "frames", "out", "sequences", "loop", "focal", "trackers"},
+                             {"no-reinit"});
+    if (flags.Has("video")) {
+      flattrack_eval::VideoHoldOptions video;
+      video.video_path = flags.String("video", "");
+      video.out_dir = flags.String("out", "flattrack-eval-out");
+      video.max_frames = flags.Int("frames", 0, 0, 10'000'000);
+      std::filesystem::create_directories(video.out_dir);
+      headpose::FlatTrackParams params;
+      params.focal_px = flags.Double("focal", params.focal_px, 1, 100000);
+      flattrack_eval::RunVideoHold(video, params, std::cout);
+      return 0;
+    }
+    if (!flags.Has("data")) throw tools::UsageError("--data DIR (or --video FILE) is required");
     flattrack_eval::EvaluationOptions options;
     options.data_dir = flags.String("data", "");
     options.out_dir = flags.String("out", "flattrack-eval-out");

@@ -33,9 +33,14 @@ void DrawPanel(cv::Mat& image, cv::Rect area, const std::string& name, const std
   }
   cv::putText(image, name + " (deg)", {area.x + 6, area.y + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
   for (const Series& s : series)
-    for (size_t i = 1; i < s.values.size(); ++i)
-      if (std::isfinite(s.values[i - 1]) && std::isfinite(s.values[i]))
+    for (size_t i = 0; i < s.values.size(); ++i) {
+      if (!std::isfinite(s.values[i])) continue;
+      if (s.dots) {
+        cv::circle(image, to_px(i, s.values[i]), 2, s.colour, cv::FILLED);
+      } else if (i > 0 && std::isfinite(s.values[i - 1])) {
         cv::line(image, to_px(i - 1, s.values[i - 1]), to_px(i, s.values[i]), s.colour, 1, cv::LINE_AA);
+      }
+    }
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ namespace gazed::flattrack_eval {
 struct Series {
   std::string label;
   cv::Scalar colour;
-  std::vector<double> values;
+  std::vector<double> values;  ///< NaN: no value at that frame
+  bool dots = false;           ///< marks at each value instead of a line
 };
 
 /// A panel per axis (yaw, pitch, roll), stacked: each series drawn against the frame

@@ -78,7 +78,7 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
 TEST_F(HeadposeToolsTest, BadArgumentsAndMissingDataAreClearErrors) {
   const testing::Completed no_data = testing::Run({FLATTRACK_EVAL_BINARY, "--out", dir_.string()});
   EXPECT_EQ(no_data.exit_code, 2);
-  EXPECT_NE(no_data.err.find("--data DIR is required"), std::string::npos) << no_data.err;
+  EXPECT_NE(no_data.err.find("--data DIR (or --video FILE) is required"), std::string::npos) << no_data.err;
   const testing::Completed empty = testing::Run({FLATTRACK_EVAL_BINARY, "--data", dir_.string()});
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.err.find("no sequence in"), std::string::npos) << empty.err;
