@@ -109,6 +109,9 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   mesh_.Populate(gray, found.ellipse);
   if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
   state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
+  // Someone walking in often faces the camera: look for a frontal pose at once.
+  LocateEyes(bgr, gray);
+  if (state_.frontal.frontal) Reinitialise(bgr);
   Estimate(found.fit_error);
 }
 
@@ -135,8 +138,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   if (probed.valid) {
     state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
     missed_ = 0;
-    if (!skin_.initialised() && probed.fit_error <= kGoodFit)
-      skin_.Initialise(bgr, probed.ellipse, params_.skin_inner_fraction);
+    if (probed.fit_error <= kGoodFit) skin_.Initialise(bgr, probed.ellipse, params_.skin_inner_fraction);
   } else {
     state_.outline = predicted;
     ++missed_;

@@ -11,7 +11,7 @@ namespace gazed::headpose {
 
 /// Tuning of the frontal pose detector (thesis 8.7.1).
 struct FrontalParams {
-  double min_symmetry = 0.55;      ///< normalised correlation of the face with its mirror image
+  double min_symmetry = 0.4;       ///< normalised correlation of the face with its mirror image
   double max_bridge_offset = 0.03; ///< |bridge x - outline axis| / face width (~0.005 per degree of yaw)
   double max_eye_tilt_deg = 20;
   /// Viola-Jones cascade that must also fire on the upright face patch; empty = none.

@@ -74,7 +74,8 @@ HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin,
   out.ellipse = UprightEllipse(cv::fitEllipse(hits), reference_deg);
   out.fit_error = FitError(out.ellipse, hits);
   out.valid = out.fit_error <= params.max_fit_error && out.ellipse.size.width / 2 >= params.min_semi_axis_px &&
-              std::isfinite(out.ellipse.center.x) && out.ellipse.size.height < 3 * out.ellipse.size.width;
+              std::isfinite(out.ellipse.center.x) && out.ellipse.size.height < 3 * out.ellipse.size.width &&
+              std::abs(out.ellipse.angle) <= params.max_tilt_deg;
   return out;
 }
 
@@ -116,16 +117,14 @@ cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg) {
 HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params) {
   const cv::Rect box = cv::boundingRect(body_mask);
   if (box.area() == 0) return {};
-  // Start a head's half-width below the top of the body, at the top rows' centre.
-  const int band = std::max(2, box.height / 10);
+  // Start near the top of the body: at the centroid of a band as deep as the top quarter
+  // of the body is wide on average (about a head's width).
+  const cv::Mat top_quarter = body_mask(cv::Rect(box.x, box.y, box.width, std::max(1, box.height / 4)));
+  const double head_width = cv::countNonZero(top_quarter) / static_cast<double>(top_quarter.rows);
+  const int band = std::clamp(static_cast<int>(head_width), 2, box.height);
   const cv::Moments top = cv::moments(body_mask(cv::Rect(box.x, box.y, box.width, band)), true);
   if (top.m00 <= 0) return {};
-  const float cx = static_cast<float>(box.x + top.m10 / top.m00);
-  int row = box.y + band;
-  const unsigned char* line = body_mask.ptr<unsigned char>(std::min(row, body_mask.rows - 1));
-  int width = 0;
-  for (int x = box.x; x < box.x + box.width; ++x) width += line[x] != 0;
-  const cv::Point2f origin(cx, static_cast<float>(box.y + std::max(band, static_cast<int>(0.6 * width))));
+  const cv::Point2f origin(static_cast<float>(box.x + top.m10 / top.m00), static_cast<float>(box.y + top.m01 / top.m00));
   HeadOutline first = FitOutline(DropWanderers(SendProbes(body_mask, origin, params), params.wander_ratio), origin,
                                  params, 0);
   if (first.hits.size() < 6) return first;

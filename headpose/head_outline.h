@@ -13,6 +13,7 @@ struct HeadOutlineParams {
   double wander_ratio = 1.5;     ///< probes longer than this times the median wander into the body
   double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse
   double min_semi_axis_px = 12;  ///< smaller ellipses are not heads
+  double max_tilt_deg = 50;      ///< ellipses tilted further from upright are not heads
 };
 
 /// An oriented ellipse fit to the contour points that radial probes met.

@@ -34,6 +34,7 @@ TwoLayerModel::TwoLayerModel(const TwoLayerParams& params) : params_(params) {}
 
 void TwoLayerModel::Reset() {
   prev_.release();
+  history_.clear();
   body_mask_.release();
   has_body_ = false;
   motion_ = {0, 0};
@@ -44,16 +45,21 @@ void TwoLayerModel::Update(const cv::Mat& gray) {
   cv::GaussianBlur(gray, cur, cv::Size(5, 5), 1.2);
   if (prev_.empty() || prev_.size() != cur.size()) {
     prev_ = cur;
+    history_.assign(1, cur);
     body_mask_ = cv::Mat::zeros(cur.size(), CV_8UC1);
     has_body_ = false;
     return;
   }
   if (!has_body_) {
+    // Differencing across a few frames: a head that mostly turns moves little per frame.
+    history_.push_back(cur);
+    if (static_cast<int>(history_.size()) > params_.detect_span) history_.pop_front();
     cv::Mat diff, moving;
-    cv::absdiff(cur, prev_, diff);
+    cv::absdiff(cur, history_.front(), diff);
     cv::threshold(diff, moving, params_.diff_threshold, 255, cv::THRESH_BINARY);
     cv::morphologyEx(moving, moving, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
     StartBody(moving);
+    if (has_body_) history_.clear();
   } else {
     TrackBody(cur);
     AssignLayers(cur);

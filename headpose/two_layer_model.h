@@ -1,5 +1,7 @@
 #pragma once
 
+#include <deque>
+
 #include <opencv2/core.hpp>
 
 namespace gazed::headpose {
@@ -10,6 +12,7 @@ struct TwoLayerParams {
   int min_blob_area = 250;   ///< px; smaller moving blobs get no body tracker
   int search_radius = 10;    ///< px the body template tracker searches each frame
   int layer_margin = 3;      ///< grey levels one layer must beat the other by to take a pixel
+  int detect_span = 4;       ///< frames apart of the difference a body is first found in
 };
 
 /// Head detection by image differencing: a template tracker follows the largest moving
@@ -39,6 +42,7 @@ class TwoLayerModel {
 
   TwoLayerParams params_;
   cv::Mat prev_;
+  std::deque<cv::Mat> history_;  // the last detect_span frames while there is no body
   cv::Mat body_mask_;
   cv::Rect body_box_;
   bool has_body_ = false;

@@ -39,6 +39,10 @@ gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
 
 gazed_test(headpose_test SOURCES headpose/flat_track_parts_test.cc headpose/flat_track_test.cc
   LIBS gazed_headpose)
+gazed_test(flat_track_sequence_test SOURCES headpose/flat_track_sequence_test.cc
+  LIBS gazed_sequence_generator)
+target_compile_definitions(flat_track_sequence_test PRIVATE
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 gazed_test(headpose_dataset_test SOURCES headpose/bu_dataset_test.cc headpose/pose_evaluation_test.cc
   LIBS gazed_headpose)
