@@ -8,11 +8,11 @@ namespace gazed::tracking {
 
 Attention::Attention(const Options& options) : options_(options), habituation_(options.habituation) {}
 
-AttentionResult Attention::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
-                                  const Eigen::Isometry3d& X_TorsoEye, double dt_s) {
+AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego_motion,
+                                  const Eigen::Isometry3d& X_TorsoEye, double dt_s, const cv::Point2d* attended) {
   const Pinhole& camera = options_.camera;
   cv::Mat map = weights_.colour * ColourMap(rgb);
-  const cv::Mat motion = motion_.Update(rgb, predicted_shift_px);
+  const cv::Mat motion = motion_.Update(rgb, ego_motion);
   if (weights_.motion > 0) map += weights_.motion * motion;
   if (weights_.skin > 0) map += weights_.skin * SkinToneMap(rgb);
   if (weights_.face > 0) map += weights_.face * faces_.Map(rgb);
@@ -29,16 +29,22 @@ AttentionResult Attention::Update(const cv::Mat& rgb, const cv::Point2d& predict
   result.peak = peak;
   result.peak_salience = static_cast<float>(peak_value);
 
-  // The locus moves with the image shift, then to its blob's local maximum.
-  const cv::Point2d moved = locus_ + predicted_shift_px;
+  // The locus moves with the eye's own motion, then to its blob's local maximum (or stays
+  // on what gaze rests on).
+  const Eigen::Vector2d carried = Apply(ego_motion, Eigen::Vector2d(locus_.x, locus_.y));
+  const cv::Point2d moved = attended != nullptr ? *attended : cv::Point2d(carried.x(), carried.y());
   const cv::Rect bounds(0, 0, map.cols, map.rows);
-  if (has_locus_ && bounds.contains(moved)) {
-    const int r = static_cast<int>(options_.follow_radius_px);
-    const cv::Rect window = cv::Rect(static_cast<int>(moved.x) - r, static_cast<int>(moved.y) - r, 2 * r + 1, 2 * r + 1) & bounds;
-    double local_value;
-    cv::Point local;
-    cv::minMaxLoc(map(window), nullptr, &local_value, nullptr, &local);
-    locus_ = cv::Point2d(local + window.tl());
+  if ((has_locus_ || attended != nullptr) && bounds.contains(moved)) {
+    double local_value = map.at<float>(static_cast<int>(moved.y), static_cast<int>(moved.x));
+    locus_ = moved;
+    if (attended == nullptr) {
+      const int r = static_cast<int>(options_.follow_radius_px);
+      const cv::Rect window = cv::Rect(static_cast<int>(moved.x) - r, static_cast<int>(moved.y) - r, 2 * r + 1, 2 * r + 1) & bounds;
+      cv::Point local;
+      cv::minMaxLoc(map(window), nullptr, &local_value, nullptr, &local);
+      locus_ = cv::Point2d(local + window.tl());
+    }
+    has_locus_ = true;
     result.locus_salience = static_cast<float>(local_value);
     if (peak_value > (1 + options_.persistence) * local_value) {
       locus_ = result.peak;

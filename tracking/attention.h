@@ -56,10 +56,13 @@ class Attention {
   double persistence() const { return options_.persistence; }
 
   /// One frame, `dt_s` after the last, seen by the eye at `X_TorsoEye`;
-  /// `predicted_shift_px` is the image shift the eye's own motion caused since the last
-  /// frame (see PredictPixel). @pre rgb is CV_8UC3 of the camera's size.
-  AttentionResult Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
-                         const Eigen::Isometry3d& X_TorsoEye, double dt_s);
+  /// `ego_motion` is the image motion the eye's own rotation caused since the last frame
+  /// (EgoMotion). `attended`, if given, is where gaze rests now (the
+  /// tracker's target): the locus is held there until a rival wins; otherwise the locus
+  /// follows its own blob. @pre rgb is CV_8UC3 of the camera's size.
+  AttentionResult Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego_motion,
+                         const Eigen::Isometry3d& X_TorsoEye, double dt_s,
+                         const cv::Point2d* attended = nullptr);
 
   Habituation& habituation() { return habituation_; }
 

@@ -73,8 +73,12 @@ std::optional<HistogramMatch> FindByHistogram(const cv::Mat& rgb, const ColourHi
   cv::Point at;
   cv::minMaxLoc(likelihood, nullptr, &best, nullptr, &at);
   if (best <= 0) return std::nullopt;
+  // The box filter has a plateau over a blob larger than the patch: take its centroid.
+  const cv::Rect near = cv::Rect(at.x - patch_px, at.y - patch_px, 2 * patch_px + 1, 2 * patch_px + 1) &
+                        cv::Rect(0, 0, likelihood.cols, likelihood.rows);
+  const cv::Moments plateau = cv::moments(likelihood(near) >= 0.9 * best, true);
   HistogramMatch match;
-  match.pixel = cv::Point2d(at + region.tl());
+  match.pixel = cv::Point2d(plateau.m10 / plateau.m00 + near.x + region.x, plateau.m01 / plateau.m00 + near.y + region.y);
   const cv::Rect patch(static_cast<int>(match.pixel.x) - patch_px / 2, static_cast<int>(match.pixel.y) - patch_px / 2,
                        patch_px, patch_px);
   match.similarity = ColourHistogram::Of(rgb, patch).Similarity(histogram);

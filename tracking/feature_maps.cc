@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 namespace gazed::tracking {
@@ -33,16 +34,21 @@ cv::Mat SkinToneMap(const cv::Mat& rgb) {
   return map;
 }
 
-cv::Mat MotionMap::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px) {
+cv::Mat MotionMap::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego_motion) {
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   cv::Mat map = cv::Mat::zeros(rgb.size(), CV_32F);
-  if (!previous_grey_.empty() && previous_grey_.size() == grey.size()) {
-    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, predicted_shift_px.x, 0, 1, predicted_shift_px.y);
+  const Eigen::Vector3d centre((grey.cols - 1) / 2.0, (grey.rows - 1) / 2.0, 1);
+  const double ego_shift = ((ego_motion * centre).hnormalized() - centre.head<2>()).norm();
+  if (!previous_grey_.empty() && previous_grey_.size() == grey.size() && ego_shift <= max_ego_shift_px_) {
+    cv::Matx33d H;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) H(r, c) = ego_motion(r, c);
+    }
     cv::Mat moved, valid, difference;
-    cv::warpAffine(previous_grey_, moved, shift, grey.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-    // Pixels shifted in from outside the previous frame say nothing about motion.
-    cv::warpAffine(cv::Mat(grey.size(), CV_8U, 255), valid, shift, grey.size(), cv::INTER_NEAREST);
+    cv::warpPerspective(previous_grey_, moved, H, grey.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    // Pixels brought in from outside the previous frame say nothing about motion.
+    cv::warpPerspective(cv::Mat(grey.size(), CV_8U, 255), valid, H, grey.size(), cv::INTER_NEAREST);
     cv::absdiff(grey, moved, difference);
     cv::Mat moving = (difference > threshold_) & (valid == 255);
     moving.convertTo(map, CV_32F, 1.0 / 255);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
 
@@ -18,19 +19,22 @@ cv::Mat ColourMap(const cv::Mat& rgb);
 /// green above blue, neither too dark nor grey; 0 elsewhere.
 cv::Mat SkinToneMap(const cv::Mat& rgb);
 
-/// Motion by differencing successive frames. The robot's own eye motion shifts the whole
-/// image; the previous frame is first moved by the shift the joint-angle change predicts,
-/// so only things that moved in the world remain. Not thread-safe.
+/// Motion by differencing successive frames. The robot's own eye motion moves the whole
+/// image; the previous frame is first warped by the motion the joint-angle change
+/// predicts (EgoMotion), so only things that moved in the world remain. Not thread-safe.
 class MotionMap {
  public:
-  /// `threshold` in grey levels: smaller differences are noise.
-  explicit MotionMap(double threshold = 12) : threshold_(threshold) {}
-  /// `predicted_shift_px`: where a point of the previous frame appears in this one, minus
-  /// where it was. The first frame (or one of a new size) gives an empty (all 0) map.
-  cv::Mat Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px);
+  /// `threshold` in grey levels: smaller differences are noise. Frames whose ego-motion
+  /// moves the image centre more than `max_ego_shift_px` give an empty map: the eyes'
+  /// translation then adds parallax the rotation cannot predict (saccadic suppression).
+  explicit MotionMap(double threshold = 12, double max_ego_shift_px = 4)
+      : threshold_(threshold), max_ego_shift_px_(max_ego_shift_px) {}
+  /// `ego_motion`: homography from pixels of the previous frame to this one. The first
+  /// frame (or one of a new size) gives an empty (all 0) map.
+  cv::Mat Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego_motion);
 
  private:
-  double threshold_;
+  double threshold_, max_ego_shift_px_;
   cv::Mat previous_grey_;
 };
 

@@ -10,7 +10,9 @@
 namespace gazed::tracking {
 namespace {
 
-constexpr double kSettleAfterNeckS = 0.5;  // a saccade hands over to fixation at the latest then
+// After their trajectories, how long eyes and neck may take to arrive before the controller
+// moves on regardless (a target beyond reach, a blocked joint).
+constexpr double kEyesLateS = 0.25, kNeckLateS = 0.5;
 
 }  // namespace
 
@@ -77,19 +79,22 @@ void GazeController::Start(GazeMode mode, const HeadState& state) {
   mode_ = mode;
   start_time_s_ = last_time_s_ = state.time_s;
   eyes_start_ = eyes_ref_;
-  neck_start_[0] = neck_ref_[0];
-  neck_start_[1] = neck_ref_[1];
   target_rate_.setZero();
   okr_rate_.setZero();
 }
 
 void GazeController::Saccade(const HeadState& state, const Eigen::Vector3d& p_Torso) {
   Start(GazeMode::kSaccade, state);
+  neck_start_s_ = state.time_s;
+  neck_start_[0] = neck_ref_[0];
+  neck_start_[1] = neck_ref_[1];
   point_ = p_Torso;
   const std::array<double, 2> neck = OrientNeck(options_.geometry, state.q, p_Torso);
   neck_goal_[0] = options_.drive_neck ? std::clamp(neck[0], -options_.neck_pan_limit_rad, options_.neck_pan_limit_rad) : neck_ref_[0];
   neck_goal_[1] = options_.drive_neck ? std::clamp(neck[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad) : neck_ref_[1];
-  eyes_done_ = neck_done_ = false;
+  eyes_done_ = false;
+  neck_done_ = !options_.drive_neck;
+  neck_moving_ = options_.drive_neck;
 }
 
 void GazeController::Fixate(const HeadState& state) {
@@ -133,11 +138,19 @@ HeadCommand GazeController::Update(const HeadState& state) {
   last_time_s_ = state.time_s;
   const double since = state.time_s - start_time_s_;
   const Eigen::Vector2d vor = VorRate(state);
-  if (mode_ == GazeMode::kSaccade) {
-    const double s_neck = MinimumJerk(since, options_.neck_trajectory_s);
+  if (neck_moving_ && mode_ != GazeMode::kHold) {
+    // The neck's minimum-jerk trajectory of the last saccade runs on into fixation.
+    const double since_neck = state.time_s - neck_start_s_;
+    const double s_neck = MinimumJerk(since_neck, options_.neck_trajectory_s);
     for (int i = 0; i < 2; ++i) neck_ref_[i] = neck_start_[i] + s_neck * (neck_goal_[i] - neck_start_[i]);
+    const double neck_error = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_goal_[0]),
+                                       std::abs(At(state.q, Joint::kNeckTilt) - neck_goal_[1]));
+    neck_done_ = since_neck >= options_.neck_trajectory_s && neck_error < options_.neck_done_rad;
+    neck_moving_ = !neck_done_ && since_neck < options_.neck_trajectory_s + kNeckLateS;
+  }
+  if (mode_ == GazeMode::kSaccade) {
     // Eyes go to where the point is from the head as it now is: once there they
-    // counter-rotate exactly as the neck catches up.
+    // counter-rotate exactly as the neck moves on.
     const Eyes target = EyesOf(FixateEyes(options_.geometry, state.q, point_));
     const double s_eyes = MinimumJerk(since, options_.eye_trajectory_s);
     eyes_ref_.tilt = eyes_start_.tilt + s_eyes * (target.tilt - eyes_start_.tilt);
@@ -146,12 +159,9 @@ HeadCommand GazeController::Update(const HeadState& state) {
     const Eyes measured = EyesOf(state.q);
     const double eye_error = std::max({std::abs(measured.tilt - target.tilt), std::abs(measured.pan - target.pan),
                                        std::abs((measured.pan - measured.vergence) - (target.pan - target.vergence))});
-    eyes_done_ = eyes_done_ || (since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad);
-    const double neck_error = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_goal_[0]),
-                                       std::abs(At(state.q, Joint::kNeckTilt) - neck_goal_[1]));
-    neck_done_ = neck_done_ || !options_.drive_neck ||
-                 (since >= options_.neck_trajectory_s && neck_error < options_.neck_done_rad);
-    if ((eyes_done_ && neck_done_) || since > options_.neck_trajectory_s + kSettleAfterNeckS) {
+    eyes_done_ = since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad;
+    // The eyes have landed: fixation (VOR and vision) holds them while the neck goes on.
+    if (eyes_done_ || since > options_.eye_trajectory_s + kEyesLateS) {
       Start(GazeMode::kFixate, state);
       goal_ = eyes_ref_ = target;
     }
@@ -162,7 +172,7 @@ HeadCommand GazeController::Update(const HeadState& state) {
     eyes_ref_.tilt += (target_rate_.x() + vor.x()) * dt + k * (goal_.tilt - eyes_ref_.tilt);
     eyes_ref_.pan += (target_rate_.y() + vor.y()) * dt + k * (goal_.pan - eyes_ref_.pan);
     eyes_ref_.vergence += options_.vergence_rate_per_s * dt * (goal_.vergence - eyes_ref_.vergence);
-    if (options_.drive_neck) {
+    if (options_.drive_neck && !neck_moving_) {
       // The neck turns the head towards where the eyes look; the VOR keeps the eyes on it.
       const double rate = 3 / options_.neck_trajectory_s * dt;
       neck_ref_[0] += rate * (eyes_ref_.pan - 0.5 * eyes_ref_.vergence);

@@ -35,8 +35,9 @@ struct VisualFeedback {
 
 enum class GazeMode {
   kHold,     ///< keep the gaze still: vestibulo-ocular and opto-kinetic reflexes
-  kSaccade,  ///< ballistic: eyes fast, then the neck catches up as the eyes counter-rotate
-  kFixate,   ///< on a visual target: smooth pursuit, VOR, vergence, neck catching up
+  kSaccade,  ///< ballistic: the eyes in flight to the target (the neck starts with them)
+  kFixate,   ///< on a visual target: smooth pursuit, VOR, vergence; the neck finishes the
+             ///< saccade's trajectory, then keeps turning the head towards the target
 };
 
 const char* GazeModeName(GazeMode mode);
@@ -90,8 +91,8 @@ class GazeController {
   HeadCommand Update(const HeadState& state);
 
   GazeMode mode() const { return mode_; }
-  /// Of the last saccade: the eyes reached their target within eyes_done_rad; the neck
-  /// within neck_done_rad. Both true outside saccades once reached.
+  /// Of the last saccade: the eyes reached their target within eyes_done_rad (then the
+  /// mode is fixate); the neck its goal within neck_done_rad. Stay true once reached.
   bool eyes_done() const { return eyes_done_; }
   bool neck_done() const { return neck_done_; }
   /// Where the saccade goes, or the last one went (torso frame).
@@ -109,14 +110,14 @@ class GazeController {
 
   Options options_;
   GazeMode mode_ = GazeMode::kHold;
-  double last_time_s_ = 0, start_time_s_ = 0;
+  double last_time_s_ = 0, start_time_s_ = 0, neck_start_s_ = 0;
   Eyes eyes_ref_, eyes_start_, goal_;
   Eigen::Vector2d target_rate_{0, 0};  // (tilt, pan) rad/s of the target, head-relative
   Eigen::Vector2d okr_rate_{0, 0};
   double neck_ref_[2] = {0, 0}, neck_start_[2] = {0, 0}, neck_goal_[2] = {0, 0};
   double head_tilt_ = 0, head_roll_ = 0;
   Eigen::Vector3d point_{0, 0, 0};
-  bool eyes_done_ = true, neck_done_ = true;
+  bool eyes_done_ = true, neck_done_ = true, neck_moving_ = false;
   JointAngles last_position_{};
 };
 

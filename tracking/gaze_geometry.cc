@@ -48,6 +48,17 @@ Eigen::Vector2d PredictPixel(const Pinhole& camera, const Eigen::Isometry3d& X_T
   return PointToPixel(camera, X_TorsoEye_after, p_Torso).value_or(uv);
 }
 
+Eigen::Matrix3d EgoMotion(const Pinhole& camera, const Eigen::Isometry3d& X_TorsoEye_before,
+                          const Eigen::Isometry3d& X_TorsoEye_after) {
+  Eigen::Matrix3d K;
+  K << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1;
+  return K * X_TorsoEye_after.linear().transpose() * X_TorsoEye_before.linear() * K.inverse();
+}
+
+Eigen::Vector2d Apply(const Eigen::Matrix3d& H, const Eigen::Vector2d& uv) {
+  return (H * uv.homogeneous()).hnormalized();
+}
+
 std::optional<Eigen::Vector3d> Triangulate(const Pinhole& camera, const Eigen::Isometry3d& X_TorsoLeft,
                                            const Eigen::Vector2d& left_uv, const Eigen::Isometry3d& X_TorsoRight,
                                            const Eigen::Vector2d& right_uv) {

@@ -50,6 +50,14 @@ Eigen::Vector2d PredictPixel(const Pinhole& camera, const Eigen::Isometry3d& X_T
                              const Eigen::Isometry3d& X_TorsoEye_after, const Eigen::Vector2d& uv,
                              double distance_m);
 
+/// The image motion an eye's own rotation causes, as a homography of pixels (homogeneous,
+/// before -> after): K R_after^T R_before K^-1. Exact for distant points; the translation
+/// of the eye (~0.1 m lever arm) adds parallax on near ones.
+Eigen::Matrix3d EgoMotion(const Pinhole& camera, const Eigen::Isometry3d& X_TorsoEye_before,
+                          const Eigen::Isometry3d& X_TorsoEye_after);
+/// A pixel moved by a homography.
+Eigen::Vector2d Apply(const Eigen::Matrix3d& H, const Eigen::Vector2d& uv);
+
 /// The point nearest both rays (left pixel in the left eye, right pixel in the right eye),
 /// torso frame; nullopt if the rays are parallel or it lies behind either eye.
 std::optional<Eigen::Vector3d> Triangulate(const Pinhole& camera, const Eigen::Isometry3d& X_TorsoLeft,

@@ -87,7 +87,10 @@ void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
   if (match && match->similarity >= options_.present_similarity) {
     CommitTarget(match->pixel, TargetSource::kEgomap, refixating_->target);
     const Eigen::Vector2d uv(match->pixel.x, match->pixel.y);
-    controller_.Saccade(now_, PointAt(frame.head.q, uv, Stereo(frame, match->pixel)));
+    // Near the fovea the running saccade ends in fixation on it; farther needs a new one.
+    if (std::atan((uv - c.camera.centre()).norm() / c.camera.fx) > options_.catch_up_saccade_rad) {
+      controller_.Saccade(now_, PointAt(frame.head.q, uv, Stereo(frame, match->pixel)));
+    }
     result->refixation = Refixation::kFound;
   } else {
     if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
@@ -106,12 +109,18 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   const Eigen::Isometry3d X_before = first ? X_now : X_TorsoEye(c.geometry, last_.head.q, Side::kLeft);
   const double dt = first ? 1.0 / 30 : std::max(1e-3, frame.head.time_s - last_.head.time_s);
   const Eigen::Vector2d centre = c.camera.centre();
-  const Eigen::Vector2d shift = PredictPixel(c.camera, X_before, X_now, centre, c.default_distance_m) - centre;
+  const Eigen::Matrix3d ego_motion = EgoMotion(c.camera, X_before, X_now);
+  // The tracker's search starts where the eye's own motion carries its target, parallax
+  // included at the target's last known distance.
+  const Eigen::Vector2d from(tracker_.pixel().x, tracker_.pixel().y);
+  const Eigen::Vector2d shift = PredictPixel(c.camera, X_before, X_now, from, target_distance_m_) - from;
   const cv::Point2d predicted_shift(shift.x(), shift.y());
   last_ = {frame.left_rgb.clone(), frame.right_rgb.clone(), frame.head};
 
   LoopResult result;
-  result.attention = attention_.Update(frame.left_rgb, predicted_shift, X_now, dt);
+  const bool had_target = tracker_.state() == TrackerState::kTracking || tracker_.state() == TrackerState::kSlipping;
+  const cv::Point2d attended = tracker_.pixel() + predicted_shift;
+  result.attention = attention_.Update(frame.left_rgb, ego_motion, X_now, dt, had_target ? &attended : nullptr);
   // Slip: the raw motion of the whole image, at half size (what the opto-kinetic response sees).
   cv::Mat grey;
   cv::cvtColor(frame.left_rgb, grey, cv::COLOR_RGB2GRAY);
@@ -123,12 +132,19 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   }
   last_grey_ = grey;
 
+  // Saccadic suppression: attention does not steer while the eyes are in flight, nor
+  // before a fixation has lasted its minimum (unless the target is gone).
+  if (controller_.mode() == GazeMode::kSaccade) saccade_end_s_ = frame.head.time_s;
+  const bool target_gone = tracker_.state() == TrackerState::kIdle || tracker_.state() == TrackerState::kLost;
   const bool attention_may_steer = options_.follow_attention && !refixating_ &&
+                                   controller_.mode() != GazeMode::kSaccade &&
+                                   (target_gone || frame.head.time_s - saccade_end_s_ >= options_.min_fixation_s) &&
                                    (tracker_.state() == TrackerState::kIdle || tracker_.source() == TargetSource::kAttention);
   result.track = tracker_.Update(frame.left_rgb, predicted_shift,
                                  options_.follow_attention && !refixating_ ? &result.attention.locus : nullptr);
   if (result.track.reacquired) target_ = "target-" + std::to_string(next_target_++);
-  if (refixating_ && controller_.mode() != GazeMode::kSaccade) SearchLocally(frame, &result);
+  // Search as soon as the eyes have arrived; the neck may still be catching up.
+  if (refixating_ && controller_.eyes_done()) SearchLocally(frame, &result);
   if (attention_may_steer && !result.track.reacquired && result.attention.switched) {
     CommitTarget(result.attention.locus, TargetSource::kAttention, "");
     result.track = tracker_.Update(frame.left_rgb, cv::Point2d(0, 0));
@@ -142,6 +158,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   if (on_target) {
     const Eigen::Vector2d uv(tracker_.pixel().x, tracker_.pixel().y);
     result.target_Torso = Stereo(frame, tracker_.pixel());
+    target_distance_m_ = result.target_Torso ? (*result.target_Torso - X_now.translation()).norm() : c.default_distance_m;
     feedback.target_px = uv;
     feedback.target_Torso = result.target_Torso;
     const double off_axis = std::atan((uv - centre).norm() / c.camera.fx);

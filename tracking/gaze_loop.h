@@ -39,7 +39,8 @@ struct GazeLoopOptions {
   Attention::Options attention;
   Tracker::Options tracker;
   bool follow_attention = true;               ///< saccade to the attention locus when it switches
-  double catch_up_saccade_rad = 4 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade
+  double catch_up_saccade_rad = 6 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade
+  double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long
   double present_similarity = 0.5;            ///< histogram match that counts as "still there"
   int search_radius_px = 60;                  ///< local search after a refixation saccade
 };
@@ -92,6 +93,8 @@ class GazeLoop {
   cv::Mat last_grey_;
   bool recorded_ = false;          // the current target's sighting is in the egomap
   int next_target_ = 1;
+  double saccade_end_s_ = -1e9;     // when the eyes last landed
+  double target_distance_m_ = 0.8;  // from the left eye, for predicting the target's image motion
   std::string target_;
   std::optional<EgomapEntry> refixating_;
 };

@@ -11,7 +11,7 @@ namespace gazed::tracking {
 
 /// Options of Habituation.
 struct HabituationOptions {
-  double radius_rad = 0.06;   ///< angular radius (1 sigma) of the inhibition at a fixation
+  double radius_rad = 0.18;   ///< angular radius (1 sigma) of the inhibition: a whole toy at arm's length
   double build_time_s = 3;    ///< of continuous fixation to reach full inhibition
   double decay_time_s = 6;    ///< time constant of the decay once the gaze has left
 };

@@ -31,7 +31,7 @@ struct TrackerOptions {
   int search_radius_px = 32;     ///< the largest per-frame displacement searched
   double slip_correlation = 0.7; ///< below this the target is slipping
   int frames_to_lose = 3;        ///< consecutive slipping frames before it is lost
-  double template_update = 0.2;  ///< blend of a good match into the template (drift vs change)
+  double template_update = 0.05; ///< blend of a good match into the template (drift vs change)
 };
 
 /// The 30 Hz tracker (thesis 8.5): commits to a target and follows it from frame to frame

@@ -52,7 +52,7 @@ void BM_Attention(benchmark::State& state) {
   Attention attention(AttentionOptions{});
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(attention.Update(frames[i++ % frames.size()].left_rgb, {0, 0},
+    benchmark::DoNotOptimize(attention.Update(frames[i++ % frames.size()].left_rgb, Eigen::Matrix3d::Identity(),
                                               Eigen::Isometry3d::Identity(), 1.0 / 30));
   }
 }

@@ -9,6 +9,8 @@
 namespace gazed::tracking {
 namespace {
 
+const Eigen::Matrix3d kStill = Eigen::Matrix3d::Identity();
+
 // A dull grey scene with a saturated blue disc and a skin-coloured disc.
 cv::Mat Scene(cv::Point blue, cv::Point skin) {
   cv::Mat rgb(240, 320, CV_8UC3, cv::Scalar(110, 110, 105));
@@ -39,10 +41,13 @@ TEST(FeatureMapsTest, MotionIgnoresTheShiftTheEyesCaused) {
   cv::Mat shifted;
   const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 7, 0, 1, -3);
   cv::warpAffine(before, shifted, shift, before.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  motion.Update(before, {0, 0});
-  EXPECT_EQ(cv::countNonZero(motion.Update(shifted, {7, -3})), 0) << "own motion predicted";
-  motion.Update(before, {0, 0});
-  EXPECT_GT(cv::countNonZero(motion.Update(shifted, {0, 0})), 50) << "unpredicted motion shows";
+  Eigen::Matrix3d eyes_moved = Eigen::Matrix3d::Identity();
+  eyes_moved(0, 2) = 7;
+  eyes_moved(1, 2) = -3;
+  motion.Update(before, kStill);
+  EXPECT_EQ(cv::countNonZero(motion.Update(shifted, eyes_moved)), 0) << "own motion predicted";
+  motion.Update(before, kStill);
+  EXPECT_GT(cv::countNonZero(motion.Update(shifted, kStill)), 50) << "unpredicted motion shows";
 }
 
 TEST(FeatureMapsTest, TheFaceDetectorLoadsAndAMissingCascadeIsNamed) {
@@ -79,12 +84,12 @@ TEST(AttentionTest, WeightsChooseTheWinner) {
   AttentionWeights colour_only;
   colour_only.skin = colour_only.motion = colour_only.face = colour_only.habituation = 0;
   attention.set_weights(colour_only);
-  EXPECT_LT(cv::norm(attention.Update(rgb, {0, 0}, X, 0.03).peak - cv::Point2d(80, 120)), 4);
+  EXPECT_LT(cv::norm(attention.Update(rgb, kStill, X, 0.03).peak - cv::Point2d(80, 120)), 4);
   AttentionWeights skin_heavy = colour_only;
   skin_heavy.colour = 0.2f;
   skin_heavy.skin = 2;
   attention.set_weights(skin_heavy);
-  EXPECT_LT(cv::norm(attention.Update(rgb, {0, 0}, X, 0.03).peak - cv::Point2d(240, 120)), 4);
+  EXPECT_LT(cv::norm(attention.Update(rgb, kStill, X, 0.03).peak - cv::Point2d(240, 120)), 4);
 }
 
 TEST(AttentionTest, PersistenceHoldsTheLocusAgainstASlightlyBetterRival) {
@@ -97,14 +102,14 @@ TEST(AttentionTest, PersistenceHoldsTheLocusAgainstASlightlyBetterRival) {
   const Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   cv::Mat rgb(240, 320, CV_8UC3, cv::Scalar(110, 110, 105));
   cv::circle(rgb, {80, 120}, 12, cv::Scalar(25, 100, 230), cv::FILLED);
-  ASSERT_TRUE(attention.Update(rgb, {0, 0}, X, 0.03).switched);
+  ASSERT_TRUE(attention.Update(rgb, kStill, X, 0.03).switched);
   cv::circle(rgb, {240, 120}, 14, cv::Scalar(20, 80, 250), cv::FILLED);  // a little more salient
-  AttentionResult held = attention.Update(rgb, {0, 0}, X, 0.03);
+  AttentionResult held = attention.Update(rgb, kStill, X, 0.03);
   EXPECT_GT(held.peak_salience, held.locus_salience);
   EXPECT_FALSE(held.switched);
   EXPECT_LT(cv::norm(held.locus - cv::Point2d(80, 120)), 4);
   attention.set_persistence(0);  // no persistence: a slave to fluctuations
-  EXPECT_TRUE(attention.Update(rgb, {0, 0}, X, 0.03).switched);
+  EXPECT_TRUE(attention.Update(rgb, kStill, X, 0.03).switched);
 }
 
 TEST(AttentionTest, HabituationMakesTheRobotLookAway) {
@@ -118,10 +123,10 @@ TEST(AttentionTest, HabituationMakesTheRobotLookAway) {
   cv::circle(rgb, {40, 120}, 12, cv::Scalar(60, 100, 170), cv::FILLED);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical frame looking along torso x
-  EXPECT_LT(cv::norm(attention.Update(rgb, {0, 0}, X, 0.03).locus - cv::Point2d(160, 120)), 4);
+  EXPECT_LT(cv::norm(attention.Update(rgb, kStill, X, 0.03).locus - cv::Point2d(160, 120)), 4);
   bool looked_away = false;
   for (int frame = 0; frame < 200 && !looked_away; ++frame) {
-    looked_away = cv::norm(attention.Update(rgb, {0, 0}, X, 1.0 / 30).locus - cv::Point2d(40, 120)) < 6;
+    looked_away = cv::norm(attention.Update(rgb, kStill, X, 1.0 / 30).locus - cv::Point2d(40, 120)) < 6;
   }
   EXPECT_TRUE(looked_away) << "habituation never let the dimmer disc win";
   EXPECT_GT(attention.habituation().Level({0, 0}), 0.3);

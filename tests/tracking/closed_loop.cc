@@ -71,7 +71,21 @@ Eigen::Vector2d ClosedLoop::TruthPixel(int object_index) const {
   return camera_.Project(p_C).value_or(Eigen::Vector2d(-1e6, -1e6));
 }
 
+uint16_t ClosedLoop::TruthIdAtCentre() {
+  cv::Mat rgb, ids;
+  Render(sim::Eye::kLeft, &rgb, &ids);
+  return ids.at<uint16_t>(static_cast<int>(camera_.cy + 0.5), static_cast<int>(camera_.cx + 0.5));
+}
+
 StereoFrame ClosedLoop::Frame() {
+  StereoFrame frame;
+  frame.head = HeadStateOf(world_);
+  Render(sim::Eye::kLeft, &frame.left_rgb, nullptr);
+  Render(sim::Eye::kRight, &frame.right_rgb, nullptr);
+  return frame;
+}
+
+void ClosedLoop::Render(sim::Eye eye, cv::Mat* rgb, cv::Mat* ids) {
   const std::vector<Eigen::Isometry3d> poses = world_.visual_poses();
   const std::vector<sim::Visual>& visuals = world_.visuals();
   for (size_t i = 0; i < instances_.size(); ++i) {
@@ -90,11 +104,7 @@ StereoFrame ClosedLoop::Frame() {
   model.fy = camera_.fy;
   model.cx = camera_.cx;
   model.cy = camera_.cy;
-  StereoFrame frame;
-  frame.head = HeadStateOf(world_);
-  renderer_->Render(model, world_.X_WorldEye(sim::Eye::kLeft), instances_, {}, &frame.left_rgb, nullptr);
-  renderer_->Render(model, world_.X_WorldEye(sim::Eye::kRight), instances_, {}, &frame.right_rgb, nullptr);
-  return frame;
+  renderer_->Render(model, world_.X_WorldEye(eye), instances_, {}, rgb, ids);
 }
 
 void ClosedLoop::Tick() {

@@ -40,6 +40,8 @@ class ClosedLoop {
   int ObjectIndex(const std::string& id) const;
   /// Renders both eyes now.
   StereoFrame Frame();
+  /// Ground-truth id (sim::Visual::truth_id) at the left image's centre now: scoring only.
+  uint16_t TruthIdAtCentre();
 
   sim::SimWorld& world() { return world_; }
   GazeLoop& loop() { return *loop_; }
@@ -47,6 +49,7 @@ class ClosedLoop {
 
  private:
   void Tick();
+  void Render(sim::Eye eye, cv::Mat* rgb, cv::Mat* ids);
 
   sim::SimWorld world_;
   Pinhole camera_;

@@ -55,6 +55,14 @@ TEST(GazeControllerTest, TheVorCounterRotatesTheEyesByItsGain) {
   EXPECT_NEAR(At(command.velocity, Joint::kLeftEyePan), -0.45, 1e-3);
 }
 
+// The joints follow the commands exactly; the gyro reads the head link's rotation.
+void Follow(const GazeController::Options& options, const HeadCommand& command, double dt, HeadState* state) {
+  const Eigen::Matrix3d before = X_TorsoHead(options.geometry, state->q).linear();
+  state->q = command.position;
+  const Eigen::AngleAxisd turn(before.transpose() * X_TorsoHead(options.geometry, state->q).linear());
+  state->gyro_rad_s = turn.axis() * turn.angle() / dt;
+}
+
 TEST(GazeControllerTest, ASaccadeFollowsMinimumJerkProfiles) {
   GazeController::Options options;
   HeadState state;
@@ -66,23 +74,29 @@ TEST(GazeControllerTest, ASaccadeFollowsMinimumJerkProfiles) {
   for (int i = 1; i <= 125; ++i) {  // half the eye trajectory; joints track commands exactly
     state.time_s = 0.001 * i;
     command = controller.Update(state);
-    state.q = command.position;
+    Follow(options, command, 0.001, &state);
   }
   const double half_pan = At(command.position, Joint::kLeftEyePan);
   const EyeAngles final_eyes = FixateEyes(options.geometry, state.q, target);
   EXPECT_GT(half_pan, 0.3 * final_eyes.left_pan);
   EXPECT_LT(half_pan, 0.7 * final_eyes.left_pan);
-  for (int i = 126; i <= 1500 && controller.mode() == GazeMode::kSaccade; ++i) {
+  for (int i = 126; i <= 400; ++i) {
     state.time_s = 0.001 * i;
-    state.q = controller.Update(state).position;
+    Follow(options, controller.Update(state), 0.001, &state);
   }
-  EXPECT_EQ(controller.mode(), GazeMode::kFixate);
+  EXPECT_EQ(controller.mode(), GazeMode::kFixate) << "the eyes have landed";
   EXPECT_TRUE(controller.eyes_done());
+  EXPECT_FALSE(controller.neck_done()) << "the neck is still on its way";
+  for (int i = 401; i <= 1500; ++i) {
+    state.time_s = 0.001 * i;
+    Follow(options, controller.Update(state), 0.001, &state);
+  }
   EXPECT_TRUE(controller.neck_done());
-  // The neck carries the gaze at the end; the eyes are nearly centred and on target.
+  // The neck carries the gaze at the end, the eyes counter-rotated by the VOR. Without
+  // vision to correct it, the parallax of the eyes' ~0.1 m lever arm remains (~3 deg).
   const EyeAngles eyes = FixateEyes(options.geometry, state.q, target);
-  EXPECT_NEAR(At(state.q, Joint::kLeftEyePan), eyes.left_pan, 1e-3);
-  EXPECT_LT(std::abs(0.5 * (eyes.left_pan + eyes.right_pan)), 0.01);
+  EXPECT_NEAR(At(state.q, Joint::kLeftEyePan), eyes.left_pan, 0.07);
+  EXPECT_LT(std::abs(At(state.q, Joint::kLeftEyePan)), 0.1) << "eyes nearly centred";
   EXPECT_GT(At(state.q, Joint::kNeckPan), 0.3);
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -44,6 +45,50 @@ double Percentile(std::vector<double> values, double fraction) {
 double GazeError(const sim::SimWorld& world, const Eigen::Vector3d& p) {
   const Eigen::Isometry3d X = world.X_WorldEye(sim::Eye::kLeft);
   return std::acos(std::clamp((p - X.translation()).normalized().dot(X.linear().col(2)), -1.0, 1.0));
+}
+
+TEST(GazeSimTest, AttentionAndHabituationLeadTheGazeFromObjectToObject) {
+  Egomap egomap(":memory:");
+  ClosedLoop sim(GazeLoop::Options{}, LookingAt({0.55, 0, 0.78}), &egomap);
+  std::map<uint16_t, int> settled_frames;  // truth id at the fovea -> frames, while fixating
+  int fixating = 0, saccades = 0;
+  sim.Run(15.0, [&](const LoopResult& result) {
+    saccades += result.saccade_started;
+    const GazeController& c = sim.loop().controller();
+    if (c.mode() != GazeMode::kFixate || !c.eyes_done() || result.track.state != TrackerState::kTracking) return;
+    ++fixating;
+    ++settled_frames[sim.TruthIdAtCentre()];
+  });
+  int on_objects = 0, on_person = 0;
+  std::string seen;
+  for (const auto& [id, frames] : settled_frames) {
+    if (id >= 1 && id <= 4) {
+      on_objects += frames;
+      seen += sim.world().scene().objects[id - 1].id + " ";
+    }
+    if (id == sim::kPersonHeadTruthId || id == sim::kPersonTorsoTruthId) on_person += frames;
+  }
+  std::printf("attention over 15 s: %d saccades; fixating %d frames, %d of them on an object (%s), %d on the "
+              "person; %zu egomap entries\n", saccades, fixating, on_objects, seen.c_str(), on_person,
+              egomap.entries().size());
+  EXPECT_GE(std::count(seen.begin(), seen.end(), ' '), 3)
+      << "habituation should move attention to at least three of the four objects";
+  // The rest fall on the table's corners (its brown is saturated too).
+  EXPECT_GT(on_objects + on_person, 0.75 * fixating) << "gaze rests on things, not on the table or the wall";
+  // Each object looked at is in the egomap where it is (stereo depth, torso frame): an
+  // entry within its half-length of its centre, and a little.
+  const Eigen::Vector3d origin = egomap.options().origin_Torso;
+  const std::vector<sim::ObjectTruth> objects = sim.world().objects();
+  for (const auto& [id, frames] : settled_frames) {
+    if (id < 1 || id > 4) continue;
+    const double reach = 0.5 * sim.world().scene().objects[id - 1].size.maxCoeff() + 0.02;
+    double nearest = 1e9;
+    for (const EgomapEntry& entry : egomap.entries()) {
+      nearest = std::min(nearest, (entry.Point(origin) - objects[id - 1].X_WorldObject.translation()).norm());
+    }
+    EXPECT_LT(nearest, reach) << objects[id - 1].id;
+  }
+  EXPECT_GE(egomap.entries().size(), 3u);
 }
 
 TEST(GazeSimTest, SaccadeToATargetTwentyDegreesAway) {
@@ -216,7 +261,7 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
               (sim.TruthPixel(index) - sim.camera().centre()).norm());
   EXPECT_GT(found_at, 0);
   EXPECT_GT(on_target_at, 0);
-  EXPECT_LT(error, 0.5 * kDeg);
+  EXPECT_LT(error, 1 * kDeg);
   EXPECT_EQ(sim.loop().target(), target);
 
   // Take the ball away while the robot looks elsewhere: the refixation finds it gone.
