@@ -49,7 +49,7 @@ void ViterbiFrom(const Lattice& l, int j0, cv::Mat1f& acc, cv::Mat1b& back) {
 }
 
 struct Region {
-  double sum_cost = 0, max_cost = 0, wx = 0, wy = 0;
+  double weight = 0, max_cost = 0, wx = 0, wy = 0;
   int cells = 0;
 };
 
@@ -115,7 +115,7 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
       Region& r = regions[static_cast<size_t>(id)];
       // The centre is weighted by how much costlier than the paths a cell is.
       const double c = l.cost(j, k), w = std::max(0.0, c - path_mean) + 1e-3;
-      r.sum_cost += w;
+      r.weight += w;
       r.max_cost = std::max(r.max_cost, c);
       r.wx += w * (clipped.x + k * step + step / 2.0);
       r.wy += w * (clipped.y + j * step + step / 2.0);
@@ -131,8 +131,8 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
       if (a == b || ra.cells < params.min_region_cells || rb.cells < params.min_region_cells ||
           ra.cells > params.max_region_cells || rb.cells > params.max_region_cells)
         continue;
-      const cv::Point2f pa(static_cast<float>(ra.wx / ra.sum_cost), static_cast<float>(ra.wy / ra.sum_cost));
-      const cv::Point2f pb(static_cast<float>(rb.wx / rb.sum_cost), static_cast<float>(rb.wy / rb.sum_cost));
+      const cv::Point2f pa(static_cast<float>(ra.wx / ra.weight), static_cast<float>(ra.wy / ra.weight));
+      const cv::Point2f pb(static_cast<float>(rb.wx / rb.weight), static_cast<float>(rb.wy / rb.weight));
       const double dx = pb.x - pa.x, dy = pb.y - pa.y;
       if (dx < params.min_separation * width || dx > params.max_separation * width || std::abs(dy) > max_slope * dx)
         continue;

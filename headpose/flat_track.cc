@@ -18,6 +18,7 @@ constexpr double kOutlineBlend = 0.5;  // weight of the probed outline against t
 constexpr double kMaxDeviation = 0.3;
 constexpr int kMinNodes = 5;
 constexpr int kMinLandmarks = 6;
+constexpr int kDetectionRefinements = 3;
 
 cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   cv::RotatedRect out = e;
@@ -98,8 +99,16 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
 
 void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   if (!two_layer_.has_body()) return;
-  const HeadOutline found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
+  HeadOutline found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
   if (!found.valid) return;
+  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
+  // A moving blob is often only part of the head: let the outline grow onto skin now.
+  for (int i = 0; i < kDetectionRefinements; ++i) {
+    const HeadOutline grown = RefineHeadOutline(OutlineMask(bgr, found.ellipse), found.ellipse, kMaxDeviation,
+                                                params_.outline);
+    if (!grown.valid) break;
+    found = grown;
+  }
   head_ = true;
   state_ = FlatTrackState{};
   state_.outline = found.ellipse;
@@ -107,12 +116,25 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   region_.Reset();
   mesh_.Clear();
   mesh_.Populate(gray, found.ellipse);
-  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
   state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
   // Someone walking in often faces the camera: look for a frontal pose at once.
   LocateEyes(bgr, gray);
   if (state_.frontal.frontal) Reinitialise(bgr);
   Estimate(found.fit_error);
+}
+
+cv::Mat FlatTrack::OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const {
+  // The outline is probed on the body layer, and on skin once its colour is known.
+  cv::Mat mask = two_layer_.body_mask().clone();
+  if (!skin_.initialised()) return mask;
+  const cv::Rect roi = cv::Rect(around.boundingRect()) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (roi.area() == 0) return mask;
+  cv::Mat skin;
+  cv::threshold(skin_.Likelihood(bgr(roi)), skin, 128, 255, cv::THRESH_BINARY);
+  cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+  cv::Mat sub = mask(roi);
+  sub |= skin;
+  return mask;
 }
 
 void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
@@ -121,19 +143,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   const cv::Point body = two_layer_.body_motion();
   const Similarity m = motion.value_or(Similarity{1, 0, {static_cast<double>(body.x), static_cast<double>(body.y)}});
   const cv::RotatedRect predicted = Moved(before, m);
-  // The outline is probed on the body layer, and on skin once its colour is known.
-  cv::Mat mask = two_layer_.body_mask().clone();
-  if (skin_.initialised()) {
-    const cv::Rect roi = cv::Rect(predicted.boundingRect()) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-    if (roi.area() > 0) {
-      cv::Mat skin;
-      cv::threshold(skin_.Likelihood(bgr(roi)), skin, 128, 255, cv::THRESH_BINARY);
-      cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-      cv::Mat sub = mask(roi);
-      sub |= skin;
-    }
-  }
-  const HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, params_.outline);
+  const HeadOutline probed = RefineHeadOutline(OutlineMask(bgr, predicted), predicted, kMaxDeviation, params_.outline);
   state_.probe_hits = probed.hits;
   if (probed.valid) {
     state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
