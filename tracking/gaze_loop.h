@@ -57,6 +57,7 @@ class GazeLoop {
   GazeLoop(const Options& options, const HeadState& start, Egomap* egomap);
 
   /// One frame: returns what attention, the tracker and the controller did with it.
+  /// @throws EgomapError if a sighting cannot be written to the egomap.
   LoopResult OnFrame(const StereoFrame& frame);
   /// One control tick: the head joint commands.
   HeadCommand Control(const HeadState& state);
@@ -73,6 +74,8 @@ class GazeLoop {
 
   Attention& attention() { return attention_; }
   Tracker& tracker() { return tracker_; }
+  /// Whether attention may steer the gaze (off while a request is carried out).
+  void set_follow_attention(bool follow) { options_.follow_attention = follow; }
   GazeController& controller() { return controller_; }
   const std::string& target() const { return target_; }
 

@@ -32,7 +32,6 @@ class Habituation {
   double Level(const GazeDirection& direction) const;
   /// Inhibition seen by an eye, CV_32FC1 in [0, 1].
   cv::Mat Map(const Pinhole& camera, const Eigen::Isometry3d& X_TorsoEye) const;
-  void Clear() { spots_.clear(); }
 
  private:
   struct Spot {

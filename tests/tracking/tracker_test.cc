@@ -2,6 +2,8 @@
 // lost and reacquires from attention.
 #include "tracking/tracker.h"
 
+#include "tracking/gaze_controller.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <gtest/gtest.h>
@@ -57,6 +59,7 @@ TEST(TrackerTest, SlipsThenIsLostThenReacquiresFromAttention) {
   EXPECT_EQ(again.state, TrackerState::kTracking);
   EXPECT_EQ(tracker.Update(Frame(locus), {0, 0}).state, TrackerState::kTracking);
   EXPECT_STREQ(TrackerStateName(TrackerState::kLost), "lost");
+  EXPECT_STREQ(GazeModeName(GazeMode::kFixate), "fixate");
 }
 
 }  // namespace
