@@ -66,8 +66,8 @@ Eigen::Vector3d ClosedLoop::ObjectCentre(int object_index) const {
   return world_.objects()[object_index].X_WorldObject.translation();
 }
 
-Eigen::Vector2d ClosedLoop::TruthPixel(int object_index) const {
-  const Eigen::Vector3d p_C = world_.X_WorldEye(sim::Eye::kLeft).inverse() * ObjectCentre(object_index);
+Eigen::Vector2d ClosedLoop::TruthPixel(int object_index, sim::Eye eye) const {
+  const Eigen::Vector3d p_C = world_.X_WorldEye(eye).inverse() * ObjectCentre(object_index);
   return camera_.Project(p_C).value_or(Eigen::Vector2d(-1e6, -1e6));
 }
 

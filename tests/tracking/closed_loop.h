@@ -35,8 +35,8 @@ class ClosedLoop {
   void Override(int object_index, const Eigen::Isometry3d& X_WorldObject);
   /// Where object `index` is drawn (override or physics truth): scoring only.
   Eigen::Vector3d ObjectCentre(int object_index) const;
-  /// Pixel of object `index` in the left eye now: scoring only.
-  Eigen::Vector2d TruthPixel(int object_index) const;
+  /// Pixel of object `index` in an eye now: scoring only.
+  Eigen::Vector2d TruthPixel(int object_index, sim::Eye eye = sim::Eye::kLeft) const;
   int ObjectIndex(const std::string& id) const;
   /// Renders both eyes now.
   StereoFrame Frame();

@@ -121,15 +121,18 @@ TEST(GazeSimTest, SaccadeToATargetTwentyDegreesAway) {
     if (neck_done < 0 && c.neck_done()) neck_done = t;
   });
   const double final_px = (sim.TruthPixel(index) - sim.camera().centre()).norm();
+  // Vergence: the right eye converges on the same ball (depth from left/right disparity).
+  const double right_px = (sim.TruthPixel(index, sim::Eye::kRight) - sim.camera().centre()).norm();
   std::printf("saccade %.1f deg: eyes within 1 deg of the ball %.3f s, eyes done (0.1 deg) %.3f s, "
-              "neck done (0.5 deg) %.3f s, final error %.2f px\n",
-              start_error / kDeg, eyes_on_target, eyes_done, neck_done, final_px);
+              "neck done (0.5 deg) %.3f s, final error %.2f px (right eye, verged: %.2f px)\n",
+              start_error / kDeg, eyes_on_target, eyes_done, neck_done, final_px, right_px);
   EXPECT_GT(eyes_on_target, 0);
   EXPECT_LT(eyes_on_target, 0.4);
   EXPECT_GT(eyes_done, 0.2);
   EXPECT_GT(neck_done, eyes_done) << "the neck catches up after the eyes";
   EXPECT_LT(neck_done, 1.3);
   EXPECT_LT(final_px, 3.0);
+  EXPECT_LT(right_px, 3.0);
 }
 
 TEST(GazeSimTest, SmoothPursuitOfABallRollingAcrossTheTable) {
