@@ -19,6 +19,10 @@ constexpr double kMaxDeviation = 0.3;
 constexpr int kMinNodes = 5;
 constexpr int kMinLandmarks = 6;
 constexpr int kDetectionRefinements = 3;
+constexpr double kMaxOutlineChange = 0.04;
+// Surface coordinates further than this (head half-widths) from the front point mean the
+// surface frame has gone wrong: no head turns that far and stays tracked.
+constexpr double kMaxSurfaceRange = 1.6;
 
 cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   cv::RotatedRect out = e;
@@ -28,11 +32,20 @@ cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   return out;
 }
 
+// Moves the mesh's prediction `a` towards the probed outline `b` by `w`, at most
+// kMaxOutlineChange of its size per frame: the outline may not run off onto a skin-coloured
+// background faster than the mesh says the head grows.
 cv::RotatedRect Blend(const cv::RotatedRect& a, const cv::RotatedRect& b, double w) {
-  const auto mix = [w](double x, double y) { return static_cast<float>((1 - w) * x + w * y); };
-  return cv::RotatedRect(cv::Point2f(mix(a.center.x, b.center.x), mix(a.center.y, b.center.y)),
-                         cv::Size2f(mix(a.size.width, b.size.width), mix(a.size.height, b.size.height)),
-                         mix(a.angle, b.angle));
+  const auto mix = [w](double x, double y) { return (1 - w) * x + w * y; };
+  const auto limited = [](double from, double to, double range) {
+    return static_cast<float>(std::clamp(to, from - range, from + range));
+  };
+  const double step = kMaxOutlineChange * a.size.width;
+  return cv::RotatedRect(cv::Point2f(limited(a.center.x, mix(a.center.x, b.center.x), step),
+                                     limited(a.center.y, mix(a.center.y, b.center.y), step)),
+                         cv::Size2f(limited(a.size.width, mix(a.size.width, b.size.width), step),
+                                    limited(a.size.height, mix(a.size.height, b.size.height), step)),
+                         static_cast<float>(mix(a.angle, b.angle)));
 }
 
 // Maps face-patch pixels to the image: the outline becomes the patch's inscribed ellipse.
@@ -258,8 +271,14 @@ void FlatTrack::Estimate(double fit_error) {
     return;
   }
   const cv::Point2d s = surface_to_image_.Inverse().Apply(centre);
-  e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
   const FlatTrackView view{s + head_model_.bridge, surface_to_image_.theta};
+  if (std::hypot(view.s.x, view.s.y) > kMaxSurfaceRange) {
+    // Drift has carried the surface frame off the head: wait for the next frontal pose.
+    oriented_ = false;
+    Estimate(fit_error);
+    return;
+  }
+  e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
   e.euler = EulerFromView(head_model_, view, ray);
   // The parallel region lies at depth f / z; the centre is behind it by the model.
   const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
