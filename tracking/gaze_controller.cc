@@ -138,8 +138,9 @@ HeadCommand GazeController::Update(const HeadState& state) {
   last_time_s_ = state.time_s;
   const double since = state.time_s - start_time_s_;
   const Eigen::Vector2d vor = VorRate(state);
-  if (neck_moving_ && mode_ != GazeMode::kHold) {
-    // The neck's minimum-jerk trajectory of the last saccade runs on into fixation.
+  if (neck_moving_) {
+    // The neck's minimum-jerk trajectory of the last saccade runs on into fixation or a
+    // hold (a look with no visual target): stopping it halfway would leave it never done.
     const double since_neck = state.time_s - neck_start_s_;
     const double s_neck = MinimumJerk(since_neck, options_.neck_trajectory_s);
     for (int i = 0; i < 2; ++i) neck_ref_[i] = neck_start_[i] + s_neck * (neck_goal_[i] - neck_start_[i]);

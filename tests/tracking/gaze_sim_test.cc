@@ -246,6 +246,8 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
   sim.Run(1.5);
   const double away = GazeError(sim.world(), sim.ObjectCentre(index));
   EXPECT_GT(away, 25 * kDeg);
+  EXPECT_TRUE(sim.loop().controller().eyes_done());
+  EXPECT_TRUE(sim.loop().controller().neck_done()) << "the neck finishes its move with no target to fixate";
 
   sim.loop().Refixate(*entry);
   const double t0 = sim.world().time_s();
