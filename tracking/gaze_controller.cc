@@ -10,9 +10,9 @@
 namespace gazed::tracking {
 namespace {
 
-// After their trajectories, how long eyes and neck may take to arrive before the controller
-// moves on regardless (a target beyond reach, a blocked joint).
-constexpr double kEyesLateS = 0.25, kNeckLateS = 0.5;
+// After the neck's trajectory, how long eyes and neck may take to arrive before the
+// controller moves on regardless (a target beyond reach, a blocked joint).
+constexpr double kLateS = 0.5;
 
 }  // namespace
 
@@ -147,7 +147,7 @@ HeadCommand GazeController::Update(const HeadState& state) {
     const double neck_error = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_goal_[0]),
                                        std::abs(At(state.q, Joint::kNeckTilt) - neck_goal_[1]));
     neck_done_ = since_neck >= options_.neck_trajectory_s && neck_error < options_.neck_done_rad;
-    neck_moving_ = !neck_done_ && since_neck < options_.neck_trajectory_s + kNeckLateS;
+    neck_moving_ = !neck_done_ && since_neck < options_.neck_trajectory_s + kLateS;
   }
   if (mode_ == GazeMode::kSaccade) {
     // Eyes go to where the point is from the head as it now is: once there they
@@ -162,7 +162,8 @@ HeadCommand GazeController::Update(const HeadState& state) {
                                        std::abs((measured.pan - measured.vergence) - (target.pan - target.vergence))});
     eyes_done_ = since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad;
     // The eyes have landed: fixation (VOR and vision) holds them while the neck goes on.
-    if (eyes_done_ || since > options_.eye_trajectory_s + kEyesLateS) {
+    // A target beyond the eyes' range comes within it as the neck turns.
+    if (eyes_done_ || since > options_.neck_trajectory_s + kLateS) {
       Start(GazeMode::kFixate, state);
       goal_ = eyes_ref_ = target;
     }
@@ -198,8 +199,11 @@ HeadCommand GazeController::Command(const HeadState& state, double dt_s) {
   At(q, Joint::kNeckTilt) = std::clamp(neck_ref_[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad);
   At(q, Joint::kHeadTilt) = head_tilt_;
   At(q, Joint::kHeadRoll) = head_roll_;
-  At(q, Joint::kEyeTilt) = std::clamp(eyes_ref_.tilt, -eye_limit, eye_limit);
-  At(q, Joint::kLeftEyePan) = std::clamp(eyes_ref_.pan, -eye_limit, eye_limit);
+  // The references stay within reach, so nothing winds up against a limit.
+  eyes_ref_.tilt = std::clamp(eyes_ref_.tilt, -eye_limit, eye_limit);
+  eyes_ref_.pan = std::clamp(eyes_ref_.pan, -eye_limit, eye_limit);
+  At(q, Joint::kEyeTilt) = eyes_ref_.tilt;
+  At(q, Joint::kLeftEyePan) = eyes_ref_.pan;
   At(q, Joint::kRightEyePan) = std::clamp(eyes_ref_.pan - eyes_ref_.vergence, -eye_limit, eye_limit);
   for (int i = 0; i < kJointCount; ++i) {
     command.velocity[i] = dt_s > 0 ? (q[i] - last_position_[i]) / dt_s : 0;
