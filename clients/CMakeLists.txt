@@ -1,6 +1,7 @@
 # gazectl, the command-line client, as a library (for tests and benchmarks) and an executable.
 add_library(gazectl_lib STATIC
   gazectl_args.cc
+  gaze_verbs.cc
   grpc_verbs.cc
   latency_stats.cc
   watch_frames.cc)

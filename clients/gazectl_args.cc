@@ -73,7 +73,7 @@ Args ParseArgs(const std::vector<std::string>& argv) {
 
 WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
   if (rest.empty() || rest[0] != "frames") {
-    throw UsageError("watch needs a stream: 'watch frames [--count N] [--camera NAME]'");
+    throw UsageError("watch needs a stream: 'watch frames [--count N] [--camera NAME]' or 'watch gaze [--count N]'");
   }
   WatchFramesArgs watch;
   for (size_t i = 1; i < rest.size(); ++i) {
@@ -108,6 +108,50 @@ HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest) {
   return headpose;
 }
 
+LookArgs ParseLookArgs(const std::vector<std::string>& rest) {
+  LookArgs look;
+  const std::string usage = "look needs --azimuth DEG --elevation DEG, --pixel U V or --object ID";
+  if (rest.empty()) throw UsageError(usage);
+  if (rest[0] == "--pixel" && rest.size() == 3) {
+    look.kind = LookArgs::Kind::kPixel;
+    look.a = ParseNumber<double>("--pixel", rest[1], -1e6, 1e6);
+    look.b = ParseNumber<double>("--pixel", rest[2], -1e6, 1e6);
+  } else if (rest[0] == "--object" && rest.size() == 2) {
+    look.kind = LookArgs::Kind::kObject;
+    look.object = rest[1];
+  } else if (rest.size() == 4) {
+    bool azimuth = false, elevation = false;
+    for (size_t i = 0; i < 4; i += 2) {
+      if (rest[i] == "--azimuth") look.a = ParseNumber<double>(rest[i], rest[i + 1], -360.0, 360.0), azimuth = true;
+      else if (rest[i] == "--elevation") look.b = ParseNumber<double>(rest[i], rest[i + 1], -360.0, 360.0), elevation = true;
+    }
+    if (!azimuth || !elevation) throw UsageError(usage);
+  } else {
+    throw UsageError(usage);
+  }
+  return look;
+}
+
+GazeArgs ParseGazeArgs(const std::vector<std::string>& rest) {
+  GazeArgs gaze;
+  for (size_t i = 0; i < rest.size(); ++i) {
+    const std::string& flag = rest[i];
+    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
+    const std::string& value = rest[++i];
+    if (flag == "--eye-time") gaze.eye_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
+    else if (flag == "--neck-time") gaze.neck_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
+    else if (flag == "--vor-gain") gaze.vor_gain = ParseNumber<double>(flag, value, 0.0, 100.0);
+    else throw UsageError("unknown option '" + flag + "' for gaze");
+  }
+  return gaze;
+}
+
+long ParseWatchGazeCount(const std::vector<std::string>& rest) {
+  if (rest.size() == 1) return 0;
+  if (rest.size() == 3 && rest[1] == "--count") return ParseNumber<long>("--count", rest[2], 1, 1'000'000'000);
+  throw UsageError("usage: watch gaze [--count N]");
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -127,6 +171,12 @@ std::string Usage() {
          "                                          latency and drops; exit 0 after N\n"
          "  headpose [--camera NAME] [--follow N]   flat-track's head pose (yaw, pitch, roll,\n"
          "                                          flat-track coordinates); N: stream N poses\n"
+         "  look --azimuth DEG --elevation DEG      turn the gaze (torso frame) and wait for fixation\n"
+         "  look --pixel U V | --object ID          ... to a left-eye pixel, or an egomap entry\n"
+         "  egomap                                  what was seen where and when\n"
+         "  gaze [--eye-time S] [--neck-time S] [--vor-gain G]\n"
+         "                                          the gaze state; set the controller's settings\n"
+         "  watch gaze [--count N]                  gaze events as they happen\n"
          "\n"
          "exit codes: 0 ok, 1 gazed unreachable or failing, 2 bad command line\n";
 }

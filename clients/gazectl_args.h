@@ -1,6 +1,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,23 @@ struct HeadPoseArgs {
 
 /// Parses the arguments after "headpose". @throws UsageError.
 HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest);
+
+/// `look --azimuth DEG --elevation DEG | --pixel U V | --object ID`.
+struct LookArgs {
+  enum class Kind { kDirection, kPixel, kObject } kind = Kind::kDirection;
+  double a = 0, b = 0;  ///< azimuth and elevation (deg), or u and v (px)
+  std::string object;   ///< an egomap entry
+};
+LookArgs ParseLookArgs(const std::vector<std::string>& rest);
+
+/// `gaze [--eye-time S] [--neck-time S] [--vor-gain G]`: unset ones stay as they are.
+struct GazeArgs {
+  std::optional<double> eye_time_s, neck_time_s, vor_gain;
+};
+GazeArgs ParseGazeArgs(const std::vector<std::string>& rest);
+
+/// `watch gaze [--count N]`: N events, 0 until interrupted.
+long ParseWatchGazeCount(const std::vector<std::string>& rest);
 
 std::string Usage();
 

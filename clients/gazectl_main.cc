@@ -16,7 +16,11 @@ int main(int argc, char** argv) {
     if (args.verb == "status") return gazectl::RunStatus(args);
     if (args.verb == "health") return gazectl::RunHealth(args);
     if (args.verb == "sim") return gazectl::RunSim(args);
+    if (args.verb == "watch" && !args.rest.empty() && args.rest[0] == "gaze") return gazectl::RunWatchGaze(args);
     if (args.verb == "watch") return gazectl::RunWatchFrames(args);
+    if (args.verb == "look") return gazectl::RunLook(args);
+    if (args.verb == "egomap") return gazectl::RunEgomap(args);
+    if (args.verb == "gaze") return gazectl::RunGaze(args);
     if (args.verb == "headpose") return gazectl::RunHeadPose(args);
     throw gazectl::UsageError("unknown verb '" + args.verb + "'");
   } catch (const gazectl::UsageError& error) {

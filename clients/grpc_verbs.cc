@@ -10,10 +10,10 @@
 
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "grpc_call.h"
 #include "verbs.h"
 
 namespace gazectl {
-namespace {
 
 std::shared_ptr<grpc::Channel> Connect(const Args& args) {
   return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
@@ -43,8 +43,6 @@ int ReportFailure(const Args& args, const grpc::Status& status) {
   }
   return 1;
 }
-
-}  // namespace
 
 int RunStatus(const Args& args) {
   auto stub = gaze::v1::Gaze::NewStub(Connect(args));

@@ -15,6 +15,14 @@ int RunSim(const Args& args);
 int RunHealth(const Args& args);
 /// `headpose [--camera NAME] [--follow N]`: flat-track's pose over gRPC. @throws UsageError.
 int RunHeadPose(const Args& args);
+/// `look ...`: LookAt over gRPC, waits for fixation. @throws UsageError.
+int RunLook(const Args& args);
+/// `egomap`: GetEgomap over gRPC.
+int RunEgomap(const Args& args);
+/// `gaze [...]`: SetGazeParams (if any given) and GetGazeState. @throws UsageError.
+int RunGaze(const Args& args);
+/// `watch gaze [--count N]`: StreamGazeEvents. @throws UsageError.
+int RunWatchGaze(const Args& args);
 /// `watch frames`: subscribes to a camera topic over DDS. @throws UsageError.
 int RunWatchFrames(const Args& args);
 

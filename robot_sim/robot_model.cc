@@ -1,5 +1,6 @@
 #include "robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -44,6 +45,11 @@ void CheckCommand(const std::string& what, double value, double min, double max,
 void CheckHeadPosition(HeadJoint joint, double q_rad) {
   const auto& p = HeadJointParams(joint);
   CheckCommand(std::string("head ") + HeadJointName(joint) + " position", q_rad, p.min_rad, p.max_rad, "rad");
+}
+
+double ClampHeadPosition(HeadJoint joint, double q_rad) {
+  const auto& p = HeadJointParams(joint);
+  return std::clamp(q_rad, p.min_rad, p.max_rad);
 }
 
 void CheckHeadVelocity(HeadJoint joint, double v_rad_s) {

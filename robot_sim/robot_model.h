@@ -43,6 +43,9 @@ class RobotCommandError : public std::invalid_argument {
 /// joint, the value and the range ("head neck_tilt position: 2 rad is outside ...").
 void CheckHeadPosition(HeadJoint joint, double q_rad);
 void CheckHeadVelocity(HeadJoint joint, double v_rad_s);
+/// `q_rad` (finite) moved into the joint's range: for controllers, whose references may
+/// run a little past a limit.
+double ClampHeadPosition(HeadJoint joint, double q_rad);
 void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad);
 void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm);
 

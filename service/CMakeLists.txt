@@ -11,6 +11,8 @@ add_library(gazed_service STATIC
   frame_loop.cc
   frame_sources.cc
   gaze_service.cc
+  gaze_handlers.cc
+  gaze_stage.cc
   gazed_app.cc
   grpc_server.cc
   head_pose_handlers.cc

@@ -52,6 +52,9 @@ struct Config {
   /// Camera flat-track runs on (thesis 8.7): a camera's name, "" for the first camera
   /// (left_eye on a robot), or "none".
   std::string headpose_camera;
+  /// The egomap's SQLite file (thesis 8.6); "" for $XDG_STATE_HOME/gazed/egomap.sqlite
+  /// (~/.local/state/gazed/egomap.sqlite), ":memory:" for one that is not kept.
+  std::string egomap_path;
   /// Heartbeat rate on rt/gazed/status, Hz, 0 < rate <= 100.
   double status_rate_hz = 1.0;
   /// Lowest log level written: debug, info, warn, error.

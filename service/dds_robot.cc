@@ -1,8 +1,10 @@
 #include "dds_robot.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "dds_messages.h"
+#include "pacer.h"
 #include "robot_messages.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "topics.h"
@@ -93,6 +95,23 @@ RobotState DdsRobot::State() const {
   gaze_msgs::msg::RobotState message;
   while (state_reader_.Take(0, &message)) latest_ = FromRobotStateMessage(message);
   return latest_;
+}
+
+void DdsRobot::SetHeadControl(HeadControl control) {
+  control_thread_ = {};  // stops and joins the previous one
+  if (!control) return;
+  control_thread_ = std::jthread([this, control = std::move(control)](const std::stop_token& stop) {
+    Pacer pacer(200);
+    while (pacer.WaitNextTick(stop)) {
+      const std::optional<HeadPositions> positions = control(State());
+      if (!positions) continue;
+      for (int j = 0; j < sim::kHeadJointCount; ++j) {
+        const auto joint = static_cast<sim::HeadJoint>(j);
+        const double q = (*positions)[static_cast<size_t>(j)];
+        if (std::isfinite(q)) SetHeadPosition(joint, sim::ClampHeadPosition(joint, q));
+      }
+    }
+  });
 }
 
 }  // namespace gazed

@@ -3,6 +3,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "dds_endpoint.h"
 #include "gaze_msgs/msg/JointCommandPubSubTypes.h"
@@ -30,6 +31,9 @@ class DdsRobot final : public Robot {
   void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) override;
   /// The latest state the robot published.
   RobotState State() const override;
+  /// Runs `control` at 200 Hz of wall time on a thread of its own, sending what it
+  /// returns as position commands.
+  void SetHeadControl(HeadControl control) override;
   /// Not offered over DDS: the remote robot keeps its own clock.
   SimClock* sim_clock() override { return nullptr; }
 
@@ -43,6 +47,7 @@ class DdsRobot final : public Robot {
   mutable TypedReader<gaze_msgs::msg::RobotStatePubSubType> state_reader_;
   TypedWriter<gaze_msgs::msg::JointCommandPubSubType> command_writer_;
   mutable RobotState latest_;
+  std::jthread control_thread_;  // last: stopped before the rest goes
 };
 
 }  // namespace gazed

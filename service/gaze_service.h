@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "gaze_stage.h"
 #include "head_pose_stage.h"
 #include "robot.h"
 #include "status_board.h"
@@ -11,10 +12,10 @@ namespace gazed {
 /// result; they never touch vision state directly. Thread-safe (sync server pool).
 class GazeService final : public gaze::v1::Gaze::Service {
  public:
-  /// `board`, `sim` (null when the robot is not simulated) and `head_pose` (null when
-  /// flat-track does not run) must outlive the service.
-  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose)
-      : board_(board), sim_(sim), head_pose_(head_pose) {}
+  /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
+  /// flat-track does not run) and `gaze` (null without a robot) must outlive the service.
+  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze)
+      : board_(board), sim_(sim), head_pose_(head_pose), gaze_(gaze) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -32,6 +33,16 @@ class GazeService final : public gaze::v1::Gaze::Service {
                            gaze::v1::HeadPose* response) override;
   grpc::Status StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
                               grpc::ServerWriter<gaze::v1::HeadPose>* writer) override;
+  grpc::Status LookAt(grpc::ServerContext* context, const gaze::v1::LookAtRequest* request,
+                      gaze::v1::GazeState* response) override;
+  grpc::Status StreamGazeEvents(grpc::ServerContext* context, const gaze::v1::StreamGazeEventsRequest* request,
+                                grpc::ServerWriter<gaze::v1::GazeEvent>* writer) override;
+  grpc::Status GetGazeState(grpc::ServerContext* context, const gaze::v1::GetGazeStateRequest* request,
+                            gaze::v1::GazeState* response) override;
+  grpc::Status GetEgomap(grpc::ServerContext* context, const gaze::v1::GetEgomapRequest* request,
+                         gaze::v1::Egomap* response) override;
+  grpc::Status SetGazeParams(grpc::ServerContext* context, const gaze::v1::GazeParams* request,
+                             gaze::v1::GazeParams* response) override;
 
  private:
   /// The head-pose stage for `camera` ("" is flat-track's own), or NOT_FOUND.
@@ -43,6 +54,7 @@ class GazeService final : public gaze::v1::Gaze::Service {
   const StatusBoard& board_;
   SimClock* sim_;
   const HeadPoseStage* head_pose_;
+  GazeStage* gaze_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
-#include "log.h"
 #include "dds_robot.h"
+#include "log.h"
+#include "render/camera_model.h"
 #include "sim_robot.h"
 #include "topics.h"
 
@@ -42,6 +46,38 @@ void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cam
                                                            std::to_string(static_cast<int>(focal_px)) + " px)");
 }
 
+namespace {
+
+/// egomap.path, or the default under the XDG state directory (created if need be).
+std::string EgomapPath(const Config& config) {
+  if (!config.egomap_path.empty()) return config.egomap_path;
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path dir = state ? std::filesystem::path(state) / "gazed"
+                                          : std::filesystem::path(home ? home : ".") / ".local/state/gazed";
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);  // a failure shows when the file is opened
+  return (dir / "egomap.sqlite").string();
+}
+
+}  // namespace
+
+void GazedApp::MakeGaze(const Config& config) {
+  if (robot_ == nullptr) return;
+  const render::CameraModel eye = render::CameraModel::FromFieldOfView(config.camera_width, config.camera_height,
+                                                                       config.camera_fov_deg * M_PI / 180);
+  tracking::Pinhole camera;
+  camera.width = eye.width, camera.height = eye.height;
+  camera.fx = eye.fx, camera.fy = eye.fy, camera.cx = eye.cx, camera.cy = eye.cy;
+  try {
+    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, EgomapPath(config)});
+  } catch (const tracking::EgomapError& error) {
+    throw ConfigError(std::string("egomap.path: ") + error.what());
+  }
+  board_->SetModule("gaze", ModuleState::kRunning, "attention, tracker and gaze control on both eyes; egomap " +
+                                                       gaze_->egomap().path());
+}
+
 GazedApp::GazedApp(const Config& config) {
   dds_ = std::make_unique<DdsParticipant>(
       DdsOptions{config.dds_domain, config.dds_interface, config.dds_peers,
@@ -60,6 +96,7 @@ GazedApp::GazedApp(const Config& config) {
 
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
   MakeHeadPose(config, cameras);
+  MakeGaze(config);
   for (size_t i = 0; i < cameras.size(); ++i) {
     auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
                                                       OpticalFrameId(cameras[i].name),
@@ -70,12 +107,16 @@ GazedApp::GazedApp(const Config& config) {
     if (head_pose_ != nullptr && head_pose_->camera() == cameras[i].name) {
       sinks.push_back([stage = head_pose_.get()](const Frame& frame) { stage->OnFrame(frame); });
     }
+    if (gaze_ != nullptr) {
+      const sim::Eye eye = cameras[i].name == "left_eye" ? sim::Eye::kLeft : sim::Eye::kRight;
+      sinks.push_back([stage = gaze_.get(), eye](const Frame& frame) { stage->OnEyeFrame(eye, frame); });
+    }
     frame_loops_.push_back(std::make_unique<FrameLoop>(cameras[i].name, i, std::move(cameras[i].source),
                                                        *board_, std::move(sinks)));
   }
 
   gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
-                                                head_pose_.get());
+                                                head_pose_.get(), gaze_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -99,6 +140,7 @@ void GazedApp::Shutdown() {
   GAZED_LOG(Debug) << "gRPC stopped";
   frame_loops_.clear();
   GAZED_LOG(Debug) << "frame loops stopped";
+  gaze_.reset();  // takes its controller off the robot
   heartbeat_.reset();
   frame_publishers_.clear();
   head_pose_.reset();

@@ -6,6 +6,7 @@
 #include "dds_participant.h"
 #include "frame_loop.h"
 #include "gaze_service.h"
+#include "gaze_stage.h"
 #include "grpc_server.h"
 #include "head_pose_stage.h"
 #include "publishers.h"
@@ -41,6 +42,9 @@ class GazedApp {
   /// flat-track on the camera headpose.camera names, or none. @throws ConfigError for a
   /// name that is not a camera.
   void MakeHeadPose(const Config& config, const std::vector<Camera>& cameras);
+  /// The gaze on a robot's eyes, its egomap at egomap.path. @throws ConfigError for an
+  /// egomap file that cannot be used.
+  void MakeGaze(const Config& config);
 
   std::unique_ptr<DdsParticipant> dds_;
   std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
@@ -49,6 +53,7 @@ class GazedApp {
   std::unique_ptr<HeartbeatPublisher> heartbeat_;
   std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
   std::unique_ptr<HeadPoseStage> head_pose_;
+  std::unique_ptr<GazeStage> gaze_;  // with a robot
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +76,18 @@ class Robot {
   virtual void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) = 0;
 
   virtual RobotState State() const = 0;
+
+  /// Head joint position references, by sim::HeadJoint.
+  using HeadPositions = std::array<double, sim::kHeadJointCount>;
+  /// A head controller: called at every control tick with the state, returns the head's
+  /// position references, or nullopt to leave the head as it is. It runs on the robot's
+  /// control thread and must not call back into the Robot.
+  using HeadControl = std::function<std::optional<HeadPositions>(const RobotState&)>;
+  /// Installs `control` (empty: none), replacing any earlier one. The simulator runs it
+  /// at every physics step (1 kHz of sim time, so lock-step and fast modes keep it);
+  /// a robot over DDS at `control_rate_hz` of wall time. A reference outside a joint's
+  /// range is clamped to it; a NaN is ignored.
+  virtual void SetHeadControl(HeadControl control) = 0;
 
   /// The clock of a simulated robot; nullptr for one that runs in real time only.
   virtual SimClock* sim_clock() = 0;

@@ -1,5 +1,6 @@
 #include "sim_robot.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -21,6 +22,29 @@ constexpr size_t kQueuedFrames = 2;
 
 using Clock = std::chrono::steady_clock;
 
+RobotState StateOf(const sim::SimWorld& world) {
+  RobotState robot;
+  robot.time_s = world.time_s();
+  for (int j = 0; j < sim::kHeadJointCount; ++j) robot.head[j] = world.head_joint(static_cast<sim::HeadJoint>(j));
+  for (sim::Arm arm : {sim::Arm::kLeft, sim::Arm::kRight}) {
+    for (int j = 0; j < sim::kArmJointCount; ++j) {
+      robot.arms[static_cast<int>(arm)][j] = world.arm_joint(arm, static_cast<sim::ArmJoint>(j));
+    }
+  }
+  robot.gyro_rad_s = world.gyro_rad_s();
+  return robot;
+}
+
+void ApplyHeadControl(const Robot::HeadControl& control, sim::SimWorld& world) {
+  const std::optional<Robot::HeadPositions> positions = control(StateOf(world));
+  if (!positions) return;
+  for (int j = 0; j < sim::kHeadJointCount; ++j) {
+    const auto joint = static_cast<sim::HeadJoint>(j);
+    const double q = (*positions)[static_cast<size_t>(j)];
+    if (std::isfinite(q)) world.SetHeadPosition(joint, sim::ClampHeadPosition(joint, q));  // NaN: ignored
+  }
+}
+
 }  // namespace
 
 struct SimRobot::Shared {
@@ -33,6 +57,7 @@ struct SimRobot::Shared {
   double real_time_factor = 0;
   std::deque<Frame> eye_frames[2];
   uint64_t eye_sequence[2] = {0, 0};
+  Robot::HeadControl head_control;
 
   SimClockReport Report(const std::string& mode) const {
     return {world->time_s(), steps, 0.001, paused, mode, real_time_factor};
@@ -120,6 +145,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
           continue;
         }
       }
+      if (state_->head_control) ApplyHeadControl(state_->head_control, *state_->world);
       state_->world->Step(1);
       ++state_->steps;
       if (state_->pending_steps > 0 && --state_->pending_steps == 0) state_->changed.notify_all();
@@ -176,17 +202,12 @@ void SimRobot::SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm)
 
 RobotState SimRobot::State() const {
   std::lock_guard<std::mutex> lock(state_->mutex);
-  const sim::SimWorld& world = *state_->world;
-  RobotState robot;
-  robot.time_s = world.time_s();
-  for (int j = 0; j < sim::kHeadJointCount; ++j) robot.head[j] = world.head_joint(static_cast<sim::HeadJoint>(j));
-  for (sim::Arm arm : {sim::Arm::kLeft, sim::Arm::kRight}) {
-    for (int j = 0; j < sim::kArmJointCount; ++j) {
-      robot.arms[static_cast<int>(arm)][j] = world.arm_joint(arm, static_cast<sim::ArmJoint>(j));
-    }
-  }
-  robot.gyro_rad_s = world.gyro_rad_s();
-  return robot;
+  return StateOf(*state_->world);
+}
+
+void SimRobot::SetHeadControl(HeadControl control) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->head_control = std::move(control);
 }
 
 std::unique_ptr<FrameSource> SimRobot::EyeSource(sim::Eye eye) {

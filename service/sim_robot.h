@@ -40,6 +40,7 @@ class SimRobot final : public Robot, public SimClock {
   void SetArmPosition(sim::Arm arm, sim::ArmJoint joint, double q_rad) override;
   void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) override;
   RobotState State() const override;
+  void SetHeadControl(HeadControl control) override;
   SimClock* sim_clock() override { return this; }
 
   SimClockReport Clock() const override;

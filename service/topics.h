@@ -20,6 +20,12 @@ std::string PoseTopic(const std::string& camera_name);
 std::string HeadPoseTopic(const std::string& camera_name);
 /// Optical frame of a camera's images: "<camera>_optical_frame".
 std::string OpticalFrameId(const std::string& camera_name);
+/// The gaze (joints, controller, tracker) once per frame, gaze_msgs/msg/GazeState; same
+/// QoS as frames.
+inline constexpr const char* kGazeStateTopic = "rt/gazed/gaze_state";
+/// The attention map of the left eye as a heat-map image (sensor_msgs/Image, rgb8):
+/// ImageTopic(kAttentionCamera) = "rt/gazed/attention/image_raw".
+inline constexpr const char* kAttentionCamera = "attention";
 /// Heartbeat, gaze_msgs/msg/Status.
 inline constexpr const char* kStatusTopic = "rt/gazed/status";
 

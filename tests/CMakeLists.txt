@@ -77,6 +77,8 @@ gazed_test(head_pose_service_test SOURCES integration/head_pose_service_test.cc
 target_compile_definitions(head_pose_service_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 add_dependencies(head_pose_service_test gazed)
+gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
+add_dependencies(gaze_service_test gazed gazectl)
 target_compile_definitions(remote_robot_test PRIVATE ROBOT_SIM_BINARY="$<TARGET_FILE:robot-sim>")
 add_dependencies(remote_robot_test gazed robot-sim)
 add_dependencies(service_test gazed)

@@ -20,6 +20,7 @@ HeadCommand GazeLoop::Control(const HeadState& state) {
 }
 
 void GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id) {
+  holding_direction_ = false;
   tracker_.Commit(last_.left_rgb, uv, source);
   target_ = id.empty() ? "target-" + std::to_string(next_target_++) : id;
   recorded_ = false;
@@ -66,9 +67,11 @@ void GazeLoop::LookAtDirection(const GazeDirection& direction) {
   const GazeController::Options& c = options_.controller;
   const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
   controller_.Saccade(now_, eye + c.default_distance_m * UnitVector(direction));
+  holding_direction_ = true;
 }
 
 void GazeLoop::Refixate(const EgomapEntry& entry) {
+  holding_direction_ = false;
   tracker_.Release();
   refixating_ = entry;
   target_ = entry.target;
@@ -142,7 +145,10 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
                                    (tracker_.state() == TrackerState::kIdle || tracker_.source() == TargetSource::kAttention);
   result.track = tracker_.Update(frame.left_rgb, predicted_shift,
                                  options_.follow_attention && !refixating_ ? &result.attention.locus : nullptr);
-  if (result.track.reacquired) target_ = "target-" + std::to_string(next_target_++);
+  if (result.track.reacquired) {
+    target_ = "target-" + std::to_string(next_target_++);
+    holding_direction_ = false;
+  }
   // Search as soon as the eyes have arrived; the neck may still be catching up.
   if (refixating_ && controller_.eyes_done()) SearchLocally(frame, &result);
   if (attention_may_steer && !result.track.reacquired && result.attention.switched) {
@@ -176,7 +182,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
                       ColourHistogram::Of(frame.left_rgb, box));
       recorded_ = true;
     }
-  } else if (!refixating_ && controller_.mode() == GazeMode::kFixate) {
+  } else if (!refixating_ && !holding_direction_ && controller_.mode() == GazeMode::kFixate) {
     controller_.Hold(now_);
   }
   controller_.OnFrame(feedback);

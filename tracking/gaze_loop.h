@@ -100,6 +100,7 @@ class GazeLoop {
   double target_distance_m_ = 0.8;  // from the left eye, for predicting the target's image motion
   std::string target_;
   std::optional<EgomapEntry> refixating_;
+  bool holding_direction_ = false;  // fixating a requested direction: no visual target, yet not a hold
 };
 
 }  // namespace gazed::tracking

@@ -19,7 +19,7 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(ConfigTest, EveryKeyIsDocumentedWithItsDefault) {
   const auto docs = ConfigKeyDocs();
-  ASSERT_EQ(docs.size(), 19u);
+  ASSERT_EQ(docs.size(), 20u);
   EXPECT_EQ(docs[0].key, "grpc.address");
   EXPECT_EQ(docs[0].default_value, "127.0.0.1:50051");
   for (const auto& doc : docs) EXPECT_FALSE(doc.help.empty()) << doc.key;

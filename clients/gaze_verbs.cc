@@ -1,0 +1,102 @@
+// The verbs that steer and watch the gaze over gRPC: look, egomap, gaze, watch gaze.
+#include <cmath>
+#include <cstdio>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "grpc_call.h"
+#include "verbs.h"
+
+namespace gazectl {
+namespace {
+
+void PrintGazeState(const gaze::v1::GazeState& s) {
+  std::printf("gaze at t = %.3f s: azimuth %+.2f, elevation %+.2f deg; mode %s, eyes %s, neck %s\n", s.time_s(),
+              s.gaze_azimuth_deg(), s.gaze_elevation_deg(), s.mode().c_str(), s.eyes_done() ? "done" : "moving",
+              s.neck_done() ? "settled" : "moving");
+  std::printf("  fixation point (%.3f, %.3f, %.3f) m, torso frame; target %s (%s)\n", s.fixation_x(), s.fixation_y(),
+              s.fixation_z(), s.target().empty() ? "none" : s.target().c_str(), s.tracker_state().c_str());
+  std::printf("  joints");
+  for (int j = 0; j < s.joint_name_size(); ++j)
+    std::printf(" %s %+.2f", s.joint_name(j).c_str() + 5, s.joint_position_rad(j) * 180 / M_PI);  // drop "head/"
+  std::printf(" deg\n  eye trajectory %.3f s, neck trajectory %.3f s, VOR gain %.2f\n", s.params().eye_trajectory_s(),
+              s.params().neck_trajectory_s(), s.params().vor_gain());
+}
+
+}  // namespace
+
+int RunLook(const Args& args) {
+  const LookArgs look = ParseLookArgs(args.rest);
+  gaze::v1::LookAtRequest request;
+  switch (look.kind) {
+    case LookArgs::Kind::kDirection:
+      request.mutable_direction()->set_azimuth_deg(look.a);
+      request.mutable_direction()->set_elevation_deg(look.b);
+      break;
+    case LookArgs::Kind::kPixel:
+      request.mutable_pixel()->set_u(look.a);
+      request.mutable_pixel()->set_v(look.b);
+      break;
+    case LookArgs::Kind::kObject: request.set_egomap_target(look.object); break;
+  }
+  grpc::ClientContext context;
+  SetDeadline(args, &context);
+  gaze::v1::GazeState state;
+  const grpc::Status result = gaze::v1::Gaze::NewStub(Connect(args))->LookAt(&context, request, &state);
+  if (!result.ok()) return ReportFailure(args, result);
+  PrintGazeState(state);
+  return 0;
+}
+
+int RunEgomap(const Args& args) {
+  if (!args.rest.empty()) throw UsageError("egomap takes no arguments");
+  grpc::ClientContext context;
+  SetDeadline(args, &context);
+  gaze::v1::Egomap map;
+  const grpc::Status result = gaze::v1::Gaze::NewStub(Connect(args))->GetEgomap(&context, {}, &map);
+  if (!result.ok()) return ReportFailure(args, result);
+  std::printf("egomap %s: %d entries, bins of %.1f deg\n", map.path().c_str(), map.entries_size(), map.bin_deg());
+  for (const gaze::v1::EgomapEntry& e : map.entries()) {
+    std::printf("  %-12s azimuth %+7.2f elevation %+7.2f deg (bin %d, %d), %.2f m, seen at %.2f s%s\n",
+                e.target().c_str(), e.azimuth_deg(), e.elevation_deg(), e.azimuth_bin(), e.elevation_bin(),
+                e.distance_m(), e.seen_s(), e.present() ? "" : ", gone");
+  }
+  return 0;
+}
+
+int RunGaze(const Args& args) {
+  const GazeArgs gaze = ParseGazeArgs(args.rest);
+  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  if (gaze.eye_time_s || gaze.neck_time_s || gaze.vor_gain) {
+    gaze::v1::GazeParams params, now;
+    if (gaze.eye_time_s) params.set_eye_trajectory_s(*gaze.eye_time_s);
+    if (gaze.neck_time_s) params.set_neck_trajectory_s(*gaze.neck_time_s);
+    if (gaze.vor_gain) params.set_vor_gain(*gaze.vor_gain);
+    grpc::ClientContext context;
+    SetDeadline(args, &context);
+    const grpc::Status result = stub->SetGazeParams(&context, params, &now);
+    if (!result.ok()) return ReportFailure(args, result);
+  }
+  grpc::ClientContext context;
+  SetDeadline(args, &context);
+  gaze::v1::GazeState state;
+  const grpc::Status result = stub->GetGazeState(&context, {}, &state);
+  if (!result.ok()) return ReportFailure(args, result);
+  PrintGazeState(state);
+  return 0;
+}
+
+int RunWatchGaze(const Args& args) {
+  const long count = ParseWatchGazeCount(args.rest);
+  grpc::ClientContext context;
+  gaze::v1::StreamGazeEventsRequest request;
+  request.set_max_events(static_cast<uint32_t>(count));
+  auto reader = gaze::v1::Gaze::NewStub(Connect(args))->StreamGazeEvents(&context, request);
+  for (gaze::v1::GazeEvent event; reader->Read(&event);) {
+    std::printf("%10.3f s  %-18s %s\n", event.time_s(), event.kind().c_str(), event.detail().c_str());
+    std::fflush(stdout);
+  }
+  const grpc::Status result = reader->Finish();
+  return result.ok() ? 0 : ReportFailure(args, result);
+}
+
+}  // namespace gazectl

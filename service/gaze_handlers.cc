@@ -1,0 +1,142 @@
+// gaze.v1.Gaze's gaze calls: LookAt, the event stream, the gaze state, the egomap and the
+// controller's run-time settings.
+#include <cmath>
+
+#include "gaze_service.h"
+
+namespace gazed {
+namespace {
+
+constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
+
+double Deg(double rad) { return rad * 180 / M_PI; }
+double Rad(double deg) { return deg * M_PI / 180; }
+
+const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
+                            "no gaze: there is no robot (camera.source = sim or remote has one)");
+
+void ToParamsProto(const GazeSnapshot& s, gaze::v1::GazeParams* out) {
+  out->set_eye_trajectory_s(s.eye_trajectory_s);
+  out->set_neck_trajectory_s(s.neck_trajectory_s);
+  out->set_vor_gain(s.vor_gain);
+}
+
+void ToGazeStateProto(const GazeSnapshot& s, gaze::v1::GazeState* out) {
+  out->set_time_s(s.time_s);
+  for (int j = 0; j < sim::kHeadJointCount; ++j) {
+    out->add_joint_name(std::string("head/") + sim::HeadJointName(static_cast<sim::HeadJoint>(j)));
+    out->add_joint_position_rad(s.q[static_cast<size_t>(j)]);
+  }
+  out->set_mode(tracking::GazeModeName(s.mode));
+  out->set_eyes_done(s.eyes_done);
+  out->set_neck_done(s.neck_done);
+  out->set_fixation_x(s.fixation_Torso.x());
+  out->set_fixation_y(s.fixation_Torso.y());
+  out->set_fixation_z(s.fixation_Torso.z());
+  out->set_gaze_azimuth_deg(Deg(s.gaze.azimuth_rad));
+  out->set_gaze_elevation_deg(Deg(s.gaze.elevation_rad));
+  out->set_target(s.target);
+  out->set_tracker_state(tracking::TrackerStateName(s.tracker_state));
+  ToParamsProto(s, out->mutable_params());
+}
+
+grpc::StatusCode CodeOf(GazeRequestError::Code code) {
+  switch (code) {
+    case GazeRequestError::Code::kInvalid: return grpc::StatusCode::INVALID_ARGUMENT;
+    case GazeRequestError::Code::kUnreachable: return grpc::StatusCode::OUT_OF_RANGE;
+    case GazeRequestError::Code::kUnknownTarget: return grpc::StatusCode::NOT_FOUND;
+    case GazeRequestError::Code::kNotReady: return grpc::StatusCode::FAILED_PRECONDITION;
+    case GazeRequestError::Code::kDeadline: return grpc::StatusCode::DEADLINE_EXCEEDED;
+  }
+  return grpc::StatusCode::UNKNOWN;
+}
+
+}  // namespace
+
+grpc::Status GazeService::LookAt(grpc::ServerContext* context, const gaze::v1::LookAtRequest* request,
+                                 gaze::v1::GazeState* response) {
+  if (gaze_ == nullptr) return kNoRobot;
+  LookTarget target;
+  switch (request->target_case()) {
+    case gaze::v1::LookAtRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
+    case gaze::v1::LookAtRequest::kDirection:
+      target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
+      break;
+    case gaze::v1::LookAtRequest::kEgomapTarget: target = request->egomap_target(); break;
+    default:
+      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction or egomap_target"};
+  }
+  // The call's own deadline, if it has one that comes sooner.
+  const auto remaining = context->deadline() - std::chrono::system_clock::now();
+  const auto wait = std::min<std::chrono::system_clock::duration>(remaining, kDefaultLookDeadline);
+  try {
+    ToGazeStateProto(gaze_->LookAt(target, std::chrono::steady_clock::now() + wait), response);
+    return grpc::Status::OK;
+  } catch (const GazeRequestError& error) {
+    return {CodeOf(error.code()), error.what()};
+  }
+}
+
+grpc::Status GazeService::StreamGazeEvents(grpc::ServerContext* context,
+                                           const gaze::v1::StreamGazeEventsRequest* request,
+                                           grpc::ServerWriter<gaze::v1::GazeEvent>* writer) {
+  if (gaze_ == nullptr) return kNoRobot;
+  uint64_t last = gaze_->event_count();
+  for (uint32_t sent = 0; request->max_events() == 0 || sent < request->max_events();) {
+    if (context->IsCancelled()) return grpc::Status::CANCELLED;
+    // Short waits, so a cancelled call or a shutting-down server is noticed promptly.
+    const auto event = gaze_->WaitEvent(last, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
+    if (!event) continue;
+    last = event->count;
+    gaze::v1::GazeEvent out;
+    out.set_time_s(event->time_s);
+    out.set_kind(event->kind);
+    out.set_detail(event->detail);
+    if (!writer->Write(out)) return grpc::Status::CANCELLED;
+    ++sent;
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::GetGazeState(grpc::ServerContext*, const gaze::v1::GetGazeStateRequest*,
+                                       gaze::v1::GazeState* response) {
+  if (gaze_ == nullptr) return kNoRobot;
+  ToGazeStateProto(gaze_->Snapshot(), response);
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest*,
+                                    gaze::v1::Egomap* response) {
+  if (gaze_ == nullptr) return kNoRobot;
+  response->set_path(gaze_->egomap().path());
+  response->set_bin_deg(Deg(gaze_->egomap().options().bin_rad));
+  for (const tracking::EgomapEntry& e : gaze_->EgomapEntries()) {
+    gaze::v1::EgomapEntry* out = response->add_entries();
+    out->set_target(e.target);
+    out->set_azimuth_deg(Deg(e.direction.azimuth_rad));
+    out->set_elevation_deg(Deg(e.direction.elevation_rad));
+    out->set_distance_m(e.distance_m);
+    out->set_azimuth_bin(e.azimuth_bin);
+    out->set_elevation_bin(e.elevation_bin);
+    out->set_seen_s(e.seen_s);
+    out->set_present(e.present);
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::SetGazeParams(grpc::ServerContext*, const gaze::v1::GazeParams* request,
+                                        gaze::v1::GazeParams* response) {
+  if (gaze_ == nullptr) return kNoRobot;
+  auto field = [](bool has, double value) { return has ? std::optional<double>(value) : std::nullopt; };
+  try {
+    gaze_->SetParams(field(request->has_eye_trajectory_s(), request->eye_trajectory_s()),
+                     field(request->has_neck_trajectory_s(), request->neck_trajectory_s()),
+                     field(request->has_vor_gain(), request->vor_gain()));
+  } catch (const std::invalid_argument& error) {
+    return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+  }
+  ToParamsProto(gaze_->Snapshot(), response);
+  return grpc::Status::OK;
+}
+
+}  // namespace gazed

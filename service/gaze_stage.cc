@@ -1,0 +1,284 @@
+#include "gaze_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "dds_messages.h"
+#include "topics.h"
+
+namespace gazed {
+namespace {
+
+using tracking::GazeMode;
+using tracking::TrackerState;
+
+constexpr size_t kHistoryTicks = 2000;  // 2 s of 1 kHz control ticks
+constexpr size_t kKeptEvents = 1000;
+constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
+constexpr double kRequestHoldS = 2.0;   // after a request, attention waits this long before steering again
+
+tracking::HeadState HeadStateOf(const RobotState& state) {
+  tracking::HeadState head;
+  head.time_s = state.time_s;
+  for (int j = 0; j < sim::kHeadJointCount; ++j) head.q[static_cast<size_t>(j)] = state.head[static_cast<size_t>(j)].q_rad;
+  head.gyro_rad_s = state.gyro_rad_s;
+  return head;
+}
+
+tracking::GazeLoop::Options LoopOptions(const tracking::Pinhole& camera) {
+  tracking::GazeLoop::Options options;
+  options.controller.camera = camera;
+  options.attention.camera = camera;
+  return options;
+}
+
+double Deg(double rad) { return rad * 180 / M_PI; }
+
+gaze_msgs::msg::GazeState ToGazeStateMessage(const GazeSnapshot& s, int64_t stamp_ns) {
+  gaze_msgs::msg::GazeState m;
+  m.header().stamp(ToStamp(stamp_ns));
+  m.header().frame_id("torso");
+  for (int j = 0; j < sim::kHeadJointCount; ++j) {
+    m.joint_name().push_back(std::string("head/") + sim::HeadJointName(static_cast<sim::HeadJoint>(j)));
+    m.joint_position().push_back(s.q[static_cast<size_t>(j)]);
+  }
+  m.mode(tracking::GazeModeName(s.mode));
+  m.eyes_done(s.eyes_done);
+  m.neck_done(s.neck_done);
+  m.fixation_x(s.fixation_Torso.x());
+  m.fixation_y(s.fixation_Torso.y());
+  m.fixation_z(s.fixation_Torso.z());
+  m.gaze_azimuth_deg(Deg(s.gaze.azimuth_rad));
+  m.gaze_elevation_deg(Deg(s.gaze.elevation_rad));
+  m.target(s.target);
+  m.tracker_state(tracking::TrackerStateName(s.tracker_state));
+  m.target_u(s.target_px.x);
+  m.target_v(s.target_px.y);
+  return m;
+}
+
+/// The attention map as an image people can look at: a heat map, RGB.
+cv::Mat HeatMap(const cv::Mat& salience) {
+  cv::Mat scaled, colour, rgb;
+  double max = 0;
+  cv::minMaxLoc(salience, nullptr, &max);
+  salience.convertTo(scaled, CV_8U, max > 0 ? 255.0 / max : 0.0);
+  cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
+  cv::cvtColor(colour, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+}  // namespace
+
+GazeStage::GazeStage(Robot& robot, DdsParticipant& dds, const Options& options)
+    : robot_(robot),
+      options_(options),
+      egomap_(std::make_unique<tracking::Egomap>(options.egomap_path)),
+      state_writer_(dds, kGazeStateTopic, FrameWriterQos()),
+      attention_publisher_(dds, ImageTopic(kAttentionCamera), OpticalFrameId("left_eye")),
+      now_(HeadStateOf(robot.State())) {
+  loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options.camera), now_, egomap_.get());
+  robot_.SetHeadControl([this](const RobotState& state) { return Control(state); });
+}
+
+GazeStage::~GazeStage() { robot_.SetHeadControl({}); }
+
+std::optional<Robot::HeadPositions> GazeStage::Control(const RobotState& state) {
+  const std::lock_guard lock(mutex_);
+  now_ = HeadStateOf(state);
+  history_.push_back(now_);
+  if (history_.size() > kHistoryTicks) history_.pop_front();
+  const tracking::HeadCommand command = loop_->Control(now_);
+  ++ticks_;
+  if (now_.time_s >= attention_resumes_s_) {
+    loop_->set_follow_attention(true);
+    attention_resumes_s_ = std::numeric_limits<double>::infinity();
+  }
+  const tracking::GazeController& c = loop_->controller();
+  const bool done = c.eyes_done() && c.neck_done();
+  if (!eyes_moving_ && c.mode() == GazeMode::kSaccade && !c.eyes_done()) {
+    eyes_moving_ = true;
+    AddEvent(now_.time_s, "saccade_onset");
+  } else if (eyes_moving_ && c.eyes_done()) {
+    eyes_moving_ = false;
+    AddEvent(now_.time_s, "saccade_done");
+  }
+  if (!moving_ && !done) {
+    moving_ = true;
+    AddEvent(now_.time_s, "motion_onset");
+  } else if (moving_ && done) {
+    moving_ = false;
+    ++motions_done_;
+    AddEvent(now_.time_s, "motion_done");
+  }
+  changed_.notify_all();  // LookAt counts ticks
+  return command.position;
+}
+
+tracking::HeadState GazeStage::HeadAt(double time_s) const {
+  // The control tick nearest the frame's stamp: joints as they were when it was taken.
+  if (history_.empty()) return now_;
+  const auto later = std::lower_bound(history_.begin(), history_.end(), time_s,
+                                      [](const tracking::HeadState& h, double t) { return h.time_s < t; });
+  if (later == history_.end()) return history_.back();
+  if (later == history_.begin()) return *later;
+  const auto earlier = std::prev(later);
+  return time_s - earlier->time_s < later->time_s - time_s ? *earlier : *later;
+}
+
+void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
+  tracking::StereoFrame stereo;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto e = static_cast<size_t>(eye);
+    pending_[e] = frame;
+    const Frame& other = pending_[1 - e];
+    if (other.rgb.empty() || other.stamp_ns != frame.stamp_ns) return;  // wait for the other eye
+    stereo.left_rgb = pending_[0].rgb;
+    stereo.right_rgb = pending_[1].rgb;
+    stereo.head = HeadAt(static_cast<double>(frame.stamp_ns) * 1e-9);
+    pending_[0] = Frame{};
+    pending_[1] = Frame{};
+  }
+  RunLoop(stereo, frame.stamp_ns);
+}
+
+void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
+  GazeSnapshot snapshot;
+  cv::Mat salience;
+  uint64_t sequence = 0;
+  {
+    const std::lock_guard lock(mutex_);
+    const std::string target = loop_->target();
+    const tracking::LoopResult result = loop_->OnFrame(frame);
+    const double t = frame.head.time_s;
+    if (result.track.reacquired) AddEvent(t, "target_reacquired", result.target);
+    if (result.track.state == TrackerState::kLost && tracker_state_ != TrackerState::kLost)
+      AddEvent(t, "target_lost", target);
+    tracker_state_ = result.track.state;
+    if (result.refixation == tracking::Refixation::kFound) AddEvent(t, "refixation_found", result.target);
+    if (result.refixation == tracking::Refixation::kAbsent) AddEvent(t, "refixation_absent", target);
+    sequence = frames_++;
+    snapshot = SnapshotLocked();
+    salience = result.attention.map;
+  }
+  gaze_msgs::msg::GazeState message = ToGazeStateMessage(snapshot, stamp_ns);
+  state_writer_.Write(message);
+  if (!salience.empty()) attention_publisher_.Publish(Frame{HeatMap(salience), stamp_ns, sequence, std::nullopt});
+}
+
+GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline) {
+  using Code = GazeRequestError::Code;
+  std::unique_lock lock(mutex_);
+  const tracking::GazeController::Options& c = loop_->controller().options();
+  if (const auto* uv = std::get_if<Eigen::Vector2d>(&target)) {
+    if (!uv->allFinite() || uv->x() < 0 || uv->y() < 0 || uv->x() > c.camera.width - 1 || uv->y() > c.camera.height - 1) {
+      std::ostringstream message;
+      message << "pixel (" << uv->x() << ", " << uv->y() << ") is not in the " << c.camera.width << "x"
+              << c.camera.height << " image";
+      throw GazeRequestError(Code::kInvalid, message.str());
+    }
+    if (frames_ == 0) throw GazeRequestError(Code::kNotReady, "no frame seen yet: a pixel has nothing to refer to");
+    loop_->LookAtPixel(*uv);
+    loop_->set_follow_attention(false);
+  } else if (const auto* d = std::get_if<tracking::GazeDirection>(&target)) {
+    if (!std::isfinite(d->azimuth_rad) || !std::isfinite(d->elevation_rad))
+      throw GazeRequestError(Code::kInvalid, "azimuth and elevation must be finite numbers of degrees");
+    const double max_azimuth = c.neck_pan_limit_rad + c.eye_limit_rad, max_elevation = c.neck_tilt_limit_rad + c.eye_limit_rad;
+    if (std::abs(d->azimuth_rad) > max_azimuth || std::abs(d->elevation_rad) > max_elevation) {
+      std::ostringstream message;
+      message << "direction (azimuth " << Deg(d->azimuth_rad) << ", elevation " << Deg(d->elevation_rad)
+              << " deg) is out of the head's reach: azimuth within +-" << Deg(max_azimuth) << ", elevation within +-"
+              << Deg(max_elevation) << " deg (neck and eyes together)";
+      throw GazeRequestError(Code::kUnreachable, message.str());
+    }
+    loop_->set_follow_attention(false);
+    loop_->LookAtDirection(*d);
+  } else {
+    const std::string& id = std::get<std::string>(target);
+    const std::optional<tracking::EgomapEntry> entry = egomap_->Find(id);
+    if (!entry) {
+      std::string known;
+      for (const auto& e : egomap_->entries()) known += (known.empty() ? "" : ", ") + e.target;
+      throw GazeRequestError(Code::kUnknownTarget, "no egomap entry '" + id + "' (entries: " +
+                                                       (known.empty() ? "none yet" : known) + ")");
+    }
+    loop_->set_follow_attention(false);
+    loop_->Refixate(*entry);
+  }
+  const uint64_t before = motions_done_, requested_at = ticks_;
+  attention_resumes_s_ = std::numeric_limits<double>::infinity();
+  const bool reached = changed_.wait_until(lock, deadline, [&] {
+    return motions_done_ > before || (!moving_ && ticks_ > requested_at + kSettleTicks);
+  });
+  attention_resumes_s_ = now_.time_s + kRequestHoldS;
+  if (!reached)
+    throw GazeRequestError(Code::kDeadline, "fixation not reached before the deadline (is the simulation paused? "
+                                            "gazectl sim resume)");
+  return SnapshotLocked();
+}
+
+GazeSnapshot GazeStage::SnapshotLocked() const {
+  const tracking::GazeController& c = loop_->controller();
+  GazeSnapshot s;
+  s.time_s = now_.time_s;
+  s.q = now_.q;
+  s.mode = c.mode();
+  s.eyes_done = c.eyes_done();
+  s.neck_done = c.neck_done();
+  s.fixation_Torso = c.fixation_point();
+  s.gaze = tracking::DirectionOf(
+      tracking::X_TorsoEye(c.options().geometry, now_.q, tracking::Side::kLeft).linear().col(2));
+  s.target = loop_->target();
+  s.tracker_state = tracker_state_;
+  s.target_px = loop_->tracker().pixel();
+  s.eye_trajectory_s = c.options().eye_trajectory_s;
+  s.neck_trajectory_s = c.options().neck_trajectory_s;
+  s.vor_gain = c.options().vor_gain;
+  return s;
+}
+
+GazeSnapshot GazeStage::Snapshot() const {
+  const std::lock_guard lock(mutex_);
+  return SnapshotLocked();
+}
+
+std::vector<tracking::EgomapEntry> GazeStage::EgomapEntries() const {
+  const std::lock_guard lock(mutex_);
+  return egomap_->entries();
+}
+
+void GazeStage::SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain) {
+  const std::lock_guard lock(mutex_);
+  tracking::GazeController& c = loop_->controller();
+  if (eye_s || neck_s) c.SetTrajectoryTimes(eye_s.value_or(c.options().eye_trajectory_s),
+                                            neck_s.value_or(c.options().neck_trajectory_s));
+  if (vor_gain) c.SetVorGain(*vor_gain);
+}
+
+void GazeStage::AddEvent(double time_s, std::string kind, std::string detail) {
+  events_.push_back({++event_count_, time_s, std::move(kind), std::move(detail)});
+  if (events_.size() > kKeptEvents) events_.pop_front();
+  changed_.notify_all();
+}
+
+uint64_t GazeStage::event_count() const {
+  const std::lock_guard lock(mutex_);
+  return event_count_;
+}
+
+std::optional<GazeEvent> GazeStage::WaitEvent(uint64_t after, std::chrono::steady_clock::time_point deadline) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_until(lock, deadline, [&] { return event_count_ > after; });
+  if (event_count_ <= after) return std::nullopt;
+  // The oldest kept event after `after` (a slow reader may have missed some).
+  for (const GazeEvent& e : events_)
+    if (e.count > after) return e;
+  return std::nullopt;
+}
+
+}  // namespace gazed

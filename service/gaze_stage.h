@@ -1,0 +1,123 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "dds_endpoint.h"
+#include "frame.h"
+#include "gaze_msgs/msg/GazeStatePubSubTypes.h"
+#include "publishers.h"
+#include "robot.h"
+#include "tracking/egomap.h"
+#include "tracking/gaze_loop.h"
+
+namespace gazed {
+
+/// A request to LookAt that cannot be carried out as asked; `code` says why.
+class GazeRequestError : public std::runtime_error {
+ public:
+  enum class Code { kInvalid, kUnreachable, kUnknownTarget, kNotReady, kDeadline };
+  GazeRequestError(Code code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  Code code() const { return code_; }
+
+ private:
+  Code code_;
+};
+
+/// Something the gaze did, for the event stream.
+struct GazeEvent {
+  uint64_t count = 0;  ///< 1, 2, 3... in order
+  double time_s = 0;   ///< robot clock
+  std::string kind;    ///< motion_onset, motion_done, saccade_onset, saccade_done, target_lost, ...
+  std::string detail;
+};
+
+/// The gaze now: joints, controller and tracker.
+struct GazeSnapshot {
+  double time_s = 0;
+  tracking::JointAngles q{};
+  tracking::GazeMode mode = tracking::GazeMode::kHold;
+  bool eyes_done = true, neck_done = true;
+  Eigen::Vector3d fixation_Torso = Eigen::Vector3d::Zero();
+  tracking::GazeDirection gaze;  ///< the left eye's optical axis
+  std::string target;
+  tracking::TrackerState tracker_state = tracking::TrackerState::kIdle;
+  cv::Point2d target_px;
+  double eye_trajectory_s = 0, neck_trajectory_s = 0, vor_gain = 0;
+};
+
+/// What to look at: a left-eye pixel, a torso-frame direction, or an egomap entry's id.
+using LookTarget = std::variant<Eigen::Vector2d, tracking::GazeDirection, std::string>;
+
+/// The gaze of thesis figure 8-1 in the service: the perception loop (attention, tracker,
+/// egomap) on both eyes' frames, the gaze controller on the robot's control loop, and the
+/// requests that steer it. Publishes the gaze state (rt/gazed/gaze_state) and the
+/// attention map (rt/gazed/attention/image_raw, a heat map of the left eye) per frame.
+/// Thread-safe: frames, control ticks and requests come from different threads.
+class GazeStage {
+ public:
+  struct Options {
+    tracking::Pinhole camera;
+    std::string egomap_path;
+  };
+
+  /// Installs the head controller on `robot` (removed again on destruction); both must
+  /// outlive the stage. @throws tracking::EgomapError for an unusable egomap file and
+  /// std::runtime_error if a DDS writer or the face cascade cannot be made.
+  GazeStage(Robot& robot, DdsParticipant& dds, const Options& options);
+  ~GazeStage();
+
+  /// Frame-loop sink of one eye; a pair with the same stamp runs the perception loop.
+  void OnEyeFrame(sim::Eye eye, const Frame& frame);
+
+  /// Turns the gaze to `target` and waits until the eyes are on it and the neck has
+  /// settled, or `deadline`. @throws GazeRequestError.
+  GazeSnapshot LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline);
+
+  GazeSnapshot Snapshot() const;
+  std::vector<tracking::EgomapEntry> EgomapEntries() const;
+  const tracking::Egomap& egomap() const { return *egomap_; }
+  /// The first event with count > `after`, waiting until `deadline` at most.
+  std::optional<GazeEvent> WaitEvent(uint64_t after, std::chrono::steady_clock::time_point deadline) const;
+  uint64_t event_count() const;
+
+  /// Run-time settings; unset ones keep their value. @throws std::invalid_argument.
+  void SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain);
+
+ private:
+  std::optional<Robot::HeadPositions> Control(const RobotState& state);
+  void RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns);
+  void AddEvent(double time_s, std::string kind, std::string detail = "");
+  tracking::HeadState HeadAt(double time_s) const;
+  GazeSnapshot SnapshotLocked() const;
+
+  Robot& robot_;
+  Options options_;
+  std::unique_ptr<tracking::Egomap> egomap_;
+  std::unique_ptr<tracking::GazeLoop> loop_;
+  TypedWriter<gaze_msgs::msg::GazeStatePubSubType> state_writer_;
+  FramePublisher attention_publisher_;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  tracking::HeadState now_;
+  std::deque<tracking::HeadState> history_;  // the last 2 s of control ticks
+  Frame pending_[2];                         // the latest frame of each eye
+  std::deque<GazeEvent> events_;
+  uint64_t event_count_ = 0;
+  bool moving_ = false, eyes_moving_ = false;
+  uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
+  double attention_resumes_s_ = std::numeric_limits<double>::infinity();  // a request holds attention off until this robot time
+  tracking::TrackerState tracker_state_ = tracking::TrackerState::kIdle;
+};
+
+}  // namespace gazed

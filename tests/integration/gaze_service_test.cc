@@ -1,0 +1,191 @@
+// The gaze in the service, as a client drives it: LookAt over gRPC on the simulated head,
+// the event stream, the egomap in its SQLite file, run-time settings, the DDS topics, and
+// a clear error for every bad request.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "dds_endpoint.h"
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "gaze_msgs/msg/GazeStatePubSubTypes.h"
+#include "gazed_fixture.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "topics.h"
+
+namespace gazed::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class GazeServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    egomap_ = fs::temp_directory_path() / ("gaze_service_test_" + std::to_string(getpid()) + ".sqlite");
+    gazed_ = std::make_unique<GazedProcess>(std::vector<std::string>{
+        "--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=" + egomap_.string()});
+    ASSERT_TRUE(gazed_->serving()) << gazed_->process().Stderr();
+    stub_ = gaze::v1::Gaze::NewStub(gazed_->channel());
+  }
+  void TearDown() override {
+    gazed_.reset();
+    fs::remove(egomap_);
+  }
+
+  grpc::Status Look(const gaze::v1::LookAtRequest& request, gaze::v1::GazeState* state, int seconds = 20) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(seconds));
+    return stub_->LookAt(&context, request, state);
+  }
+  static gaze::v1::LookAtRequest Direction(double azimuth_deg, double elevation_deg) {
+    gaze::v1::LookAtRequest request;
+    request.mutable_direction()->set_azimuth_deg(azimuth_deg);
+    request.mutable_direction()->set_elevation_deg(elevation_deg);
+    return request;
+  }
+
+  fs::path egomap_;
+  std::unique_ptr<GazedProcess> gazed_;
+  std::unique_ptr<gaze::v1::Gaze::Stub> stub_;
+};
+
+TEST_F(GazeServiceTest, LookAtADirectionReturnsOnFixationWithTheEventsOnTheStream) {
+  grpc::ClientContext events_context;
+  gaze::v1::StreamGazeEventsRequest events_request;
+  auto events = stub_->StreamGazeEvents(&events_context, events_request);
+
+  gaze::v1::GazeState state;
+  const grpc::Status status = Look(Direction(20, -10), &state);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_TRUE(state.eyes_done());
+  EXPECT_TRUE(state.neck_done());
+  // The left eye's axis: vergence on a point 0.8 m away turns it a little off the request.
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 20, 3);
+  EXPECT_NEAR(state.gaze_elevation_deg(), -10, 3);
+  EXPECT_EQ(state.joint_name_size(), 7);
+
+  bool onset = false, done = false;
+  gaze::v1::GazeEvent event;
+  while (!(onset && done) && events->Read(&event)) {
+    onset |= event.kind() == "motion_onset";
+    done |= onset && event.kind() == "motion_done";
+  }
+  EXPECT_TRUE(onset && done) << "motion onset and done reach the stream";
+  events_context.TryCancel();
+}
+
+TEST_F(GazeServiceTest, BadRequestsGetTheRightCodeAndSayWhy) {
+  gaze::v1::GazeState state;
+  grpc::Status status = Look(Direction(std::nan(""), 0), &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+  status = Look(Direction(170, 0), &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::OUT_OF_RANGE);
+  EXPECT_NE(status.error_message().find("out of the head's reach"), std::string::npos) << status.error_message();
+  gaze::v1::LookAtRequest pixel;
+  pixel.mutable_pixel()->set_u(-5);
+  pixel.mutable_pixel()->set_v(10);
+  status = Look(pixel, &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("is not in the 320x240 image"), std::string::npos) << status.error_message();
+  gaze::v1::LookAtRequest unknown;
+  unknown.set_egomap_target("nothing-here");
+  status = Look(unknown, &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_NE(status.error_message().find("no egomap entry 'nothing-here'"), std::string::npos) << status.error_message();
+  status = Look(gaze::v1::LookAtRequest(), &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+
+  gaze::v1::GazeParams params, now;
+  params.set_eye_trajectory_s(0.3);
+  params.set_neck_trajectory_s(1.0);
+  params.set_vor_gain(0.9);
+  grpc::ClientContext set_context;
+  ASSERT_TRUE(stub_->SetGazeParams(&set_context, params, &now).ok());
+  EXPECT_DOUBLE_EQ(now.eye_trajectory_s(), 0.3);
+  EXPECT_DOUBLE_EQ(now.neck_trajectory_s(), 1.0);
+  EXPECT_DOUBLE_EQ(now.vor_gain(), 0.9);
+  gaze::v1::GazeParams bad;
+  bad.set_neck_trajectory_s(0.1);  // shorter than the eyes'
+  grpc::ClientContext bad_context;
+  EXPECT_EQ(stub_->SetGazeParams(&bad_context, bad, &now).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  gaze::v1::GazeParams nan;
+  nan.set_vor_gain(std::nan(""));
+  grpc::ClientContext nan_context;
+  EXPECT_EQ(stub_->SetGazeParams(&nan_context, nan, &now).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
+TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRefixated) {
+  gaze::v1::Egomap map;
+  for (int attempt = 0; attempt < 200 && map.entries_size() == 0; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    grpc::ClientContext context;
+    ASSERT_TRUE(stub_->GetEgomap(&context, {}, &map).ok());
+  }
+  ASSERT_GT(map.entries_size(), 0) << "attention fixates something on the table within 20 s";
+  EXPECT_EQ(map.path(), egomap_.string());
+  EXPECT_TRUE(fs::exists(egomap_)) << "the egomap is a real SQLite file";
+
+  gaze::v1::GazeState away;
+  const grpc::Status away_status = Look(Direction(-40, 10), &away);
+  ASSERT_TRUE(away_status.ok()) << away_status.error_message();
+  gaze::v1::LookAtRequest back;
+  back.set_egomap_target(map.entries(0).target());
+  gaze::v1::GazeState state;
+  const grpc::Status status = Look(back, &state);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_NEAR(state.gaze_azimuth_deg(), map.entries(0).azimuth_deg(), 8) << "back where it was seen";
+
+  const Completed egomap = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "egomap"});
+  EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
+  EXPECT_NE(egomap.out.find(map.entries(0).target()), std::string::npos) << egomap.out;
+}
+
+TEST_F(GazeServiceTest, GazeStateAndAttentionMapStreamOverDds) {
+  DdsOptions options;
+  options.domain = gazed_->domain();
+  options.name = "gaze_service_test";
+  DdsParticipant dds(options);
+  TypedReader<gaze_msgs::msg::GazeStatePubSubType> states(dds, kGazeStateTopic, FrameReaderQos());
+  TypedReader<sensor_msgs::msg::ImagePubSubType> attention(dds, ImageTopic(kAttentionCamera), FrameReaderQos());
+  gaze_msgs::msg::GazeState state;
+  ASSERT_TRUE(states.Take(10.0, &state)) << "no gaze state on " << kGazeStateTopic;
+  EXPECT_EQ(state.joint_position().size(), 7u);
+  EXPECT_EQ(state.header().frame_id(), "torso");
+  sensor_msgs::msg::Image image;
+  ASSERT_TRUE(attention.Take(10.0, &image)) << "no attention map";
+  EXPECT_EQ(image.width(), 320u);
+  EXPECT_EQ(image.encoding(), "rgb8");
+
+  const Completed look = testing::Run(
+      {GAZECTL_BINARY, "--address", gazed_->address(), "--timeout", "20", "look", "--azimuth", "10", "--elevation", "-5"});
+  EXPECT_EQ(look.exit_code, 0) << look.err;
+  EXPECT_NE(look.out.find("eyes done, neck settled"), std::string::npos) << look.out;
+  const Completed far = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "look", "--azimuth", "179",
+                                      "--elevation", "0"});
+  EXPECT_EQ(far.exit_code, 1);
+  EXPECT_NE(far.err.find("OUT_OF_RANGE"), std::string::npos) << far.err;
+}
+
+TEST(GazeWithoutRobotTest, LookAtNeedsARobotAndABadEgomapStopsStartup) {
+  GazedProcess gazed;  // the test scene: no robot
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  gaze::v1::GazeState state;
+  grpc::ClientContext context;
+  gaze::v1::LookAtRequest request;
+  request.mutable_direction()->set_azimuth_deg(10);
+  const grpc::Status status = gaze::v1::Gaze::NewStub(gazed.channel())->LookAt(&context, request, &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(status.error_message().find("there is no robot"), std::string::npos) << status.error_message();
+
+  const fs::path dir = fs::temp_directory_path() / ("gaze_service_test_dir_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const Completed run = testing::Run({GAZED_BINARY, "--set", "camera.source=sim", "--set", "egomap.path=" + dir.string(),
+                                      "--grpc-address", "127.0.0.1:" + std::to_string(FreePort()), "--dds-domain",
+                                      std::to_string(PrivateDomain())});
+  fs::remove_all(dir);
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("egomap.path: "), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace gazed::testing
