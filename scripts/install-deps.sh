@@ -16,7 +16,7 @@ packages=(
   nlohmann-json3-dev                                           # nlohmann_json: scene files
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri            # OpenGL (EGL): off-screen cameras
   libdlib-dev libdlib-data                                     # dlib + its 68-point face model: landmark baseline
-  python-matplotlib-data                                       # grace_hopper.jpg: landmark baseline tests
+  python-matplotlib-data                                       # grace_hopper.jpg: the simulated person's face, tests
 )
 
 missing=()

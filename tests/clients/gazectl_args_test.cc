@@ -59,5 +59,32 @@ TEST(GazectlArgsTest, HeadPose) {
   EXPECT_THROW(ParseHeadPoseArgs({"--rate", "3"}), UsageError);
 }
 
+TEST(GazectlArgsTest, LookGazeAndWatchGaze) {
+  const LookArgs direction = ParseLookArgs({"--elevation", "-5", "--azimuth", "20"});
+  EXPECT_EQ(direction.kind, LookArgs::Kind::kDirection);
+  EXPECT_EQ(direction.a, 20);
+  EXPECT_EQ(direction.b, -5);
+  const LookArgs pixel = ParseLookArgs({"--pixel", "160", "120.5"});
+  EXPECT_EQ(pixel.kind, LookArgs::Kind::kPixel);
+  EXPECT_EQ(pixel.b, 120.5);
+  EXPECT_EQ(ParseLookArgs({"--object", "target-3"}).object, "target-3");
+  EXPECT_THROW(ParseLookArgs({}), UsageError);
+  EXPECT_THROW(ParseLookArgs({"--azimuth", "20"}), UsageError);
+  EXPECT_THROW(ParseLookArgs({"--azimuth", "nan", "--elevation", "0"}), UsageError);
+  EXPECT_THROW(ParseLookArgs({"--azimuth", "1", "--azimuth", "2"}), UsageError);
+  EXPECT_THROW(ParseLookArgs({"--pixel", "1"}), UsageError);
+
+  const GazeArgs set = ParseGazeArgs({"--vor-gain", "0.9", "--eye-time", "0.3"});
+  EXPECT_EQ(set.vor_gain, 0.9);
+  EXPECT_EQ(set.eye_time_s, 0.3);
+  EXPECT_FALSE(set.neck_time_s.has_value());
+  EXPECT_THROW(ParseGazeArgs({"--vor-gain"}), UsageError);
+  EXPECT_THROW(ParseGazeArgs({"--gain", "1"}), UsageError);
+
+  EXPECT_EQ(ParseWatchGazeCount({"gaze"}), 0);
+  EXPECT_EQ(ParseWatchGazeCount({"gaze", "--count", "7"}), 7);
+  EXPECT_THROW(ParseWatchGazeCount({"gaze", "--count", "0"}), UsageError);
+}
+
 }  // namespace
 }  // namespace gazectl

@@ -65,7 +65,7 @@ TEST(FeatureMapsTest, TheFaceDetectorLoadsAndAMissingCascadeIsNamed) {
 TEST(FeatureMapsTest, TheFaceDetectorFindsAFrontalFace) {
   // Public-domain portrait from Debian's python-matplotlib-data.
   const cv::Mat bgr = cv::imread("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg");
-  if (bgr.empty()) GTEST_SKIP() << "python-matplotlib-data is not installed";
+  ASSERT_FALSE(bgr.empty()) << "grace_hopper.jpg missing: install python-matplotlib-data (scripts/install-deps.sh does)";
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   cv::resize(rgb, rgb, cv::Size(320, 320 * rgb.rows / rgb.cols));  // eye-image scale
