@@ -9,6 +9,7 @@ add_library(gazed_headpose STATIC
   head_outline.cc
   skin_model.cc
   eye_paths.cc
+  face_cascade.cc
   frontal_detector.cc
   tracker_mesh.cc
   parallel_region.cc

@@ -20,6 +20,9 @@ constexpr int kMinNodes = 5;
 constexpr int kMinLandmarks = 6;
 constexpr int kDetectionRefinements = 3;
 constexpr double kMaxOutlineChange = 0.04;
+// |log| of the outline's size against the size the cascade's face box implies, beyond
+// which the outline is put back round the face.
+constexpr double kMaxOutlineMisfit = 0.3;
 // Surface coordinates further than this (head half-widths) from the front point mean the
 // surface frame has gone wrong: no head turns that far and stays tracked.
 constexpr double kMaxSurfaceRange = 1.6;
@@ -84,6 +87,8 @@ void FlatTrack::Reset() {
 void FlatTrack::Lose() {
   head_ = false;
   oriented_ = false;
+  initialised_ = false;
+  last_oriented_.reset();
   missed_ = 0;
   mesh_.Clear();
   state_ = FlatTrackState{};
@@ -111,8 +116,23 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
 }
 
 void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
-  if (!two_layer_.has_body()) return;
-  HeadOutline found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
+  HeadOutline found;
+  if (two_layer_.has_body()) found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
+  // A head that has not moved (or only rolled in place) gives no body or part of one:
+  // a frontal face box seeds the outline instead.
+  const std::optional<cv::Rect> face =
+      frontal_.FindFaceInImage(gray, static_cast<int>(2 * params_.outline.min_semi_axis_px));
+  if (face) {
+    const cv::RotatedRect seed = OutlineFromFaceBox(*face);
+    const cv::Point2f centre(static_cast<float>(face->x + face->width / 2.0), static_cast<float>(face->y + face->height / 2.0));
+    if (!found.valid || EllipseRadius(found.ellipse, centre) > 0.5 || found.ellipse.size.width < 0.8 * seed.size.width) {
+      skin_.Initialise(bgr, seed, params_.skin_inner_fraction);
+      found.valid = true;
+      found.ellipse = seed;
+      found.fit_error = kGoodFit;
+      found.hits.clear();
+    }
+  }
   if (!found.valid) return;
   if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
   // A moving blob is often only part of the head: let the outline grow onto skin now.
@@ -132,7 +152,7 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
   // Someone walking in often faces the camera: look for a frontal pose at once.
   LocateEyes(bgr, gray);
-  if (state_.frontal.frontal) Reinitialise(bgr);
+  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
   Estimate(found.fit_error);
 }
 
@@ -183,7 +203,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   }
   if (oriented_) UpdateSurface(motion);
   LocateEyes(bgr, gray);
-  if (state_.frontal.frontal) Reinitialise(bgr);
+  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
   ++frames_since_reinit_;
   Estimate(probed.valid ? probed.fit_error : params_.outline.max_fit_error);
 }
@@ -221,14 +241,40 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
   cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
   cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
               cv::FILLED);
-  const cv::Rect band(kPatchW * 12 / 100, kPatchH * 32 / 100, kPatchW * 76 / 100, kPatchH * 28 / 100);
-  const EyePathsResult found = FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, band, params_.eyes);
-  state_.frontal = frontal_.Detect(face, found.eyes);
+  const std::optional<cv::Rect> box = frontal_.FindFace(face);
+  const EyePathsResult found =
+      FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, EyeBand(face.size(), box), params_.eyes);
+  state_.frontal = frontal_.Detect(face, found.eyes, box);
+  frontal_run_ = state_.frontal.frontal ? frontal_run_ + 1 : 0;
   state_.eyes = found.eyes;
+  if (box) CorrectOutline(*box, to_image);
+  state_.face_box.clear();
+  if (box)
+    for (const cv::Point c : {box->tl(), cv::Point(box->x + box->width, box->y), box->br(), cv::Point(box->x, box->y + box->height)})
+      state_.face_box.push_back(Map(to_image, cv::Point2f(c)));
   if (found.eyes.found) {
     state_.eyes.left = Map(to_image, found.eyes.left);
     state_.eyes.right = Map(to_image, found.eyes.right);
   }
+}
+
+void FlatTrack::CorrectOutline(const cv::Rect& box, const cv::Mat& to_image) {
+  const double ratio = kOutlinePerBox * box.width / kPatchW;
+  if (std::abs(std::log(ratio)) < kMaxOutlineMisfit) return;
+  // The outline has run off the head (onto a skin-coloured background, or shrunk onto
+  // part of the face): put it back round the face the cascade sees.
+  const cv::Point2f centre = Map(to_image, cv::Point2f(static_cast<float>(box.x + box.width / 2.0), static_cast<float>(box.y + box.height / 2.0)));
+  const float scale = state_.outline.size.width / kPatchW;
+  const cv::RotatedRect seed = OutlineFromFaceBox(cv::Rect(0, 0, box.width, box.width));
+  state_.outline = cv::RotatedRect(centre, seed.size * scale, state_.outline.angle);
+}
+
+bool FlatTrack::MayReinitialise() const {
+  if (!initialised_) return true;
+  if (!params_.reinitialise) return false;
+  if (!oriented_ || frontal_run_ >= params_.persistent_frontal_frames) return true;
+  const EulerDeg& e = state_.estimate.euler;
+  return std::abs(e.yaw) <= params_.max_reinit_change_deg && std::abs(e.pitch) <= params_.max_reinit_change_deg;
 }
 
 void FlatTrack::Reinitialise(const cv::Mat& bgr) {
@@ -244,6 +290,7 @@ void FlatTrack::Reinitialise(const cv::Mat& bgr) {
   }
   skin_.Initialise(bgr, state_.outline, params_.skin_inner_fraction);
   oriented_ = true;
+  initialised_ = true;
   frames_since_reinit_ = 0;
   state_.estimate.reinitialised = true;
 }
@@ -253,6 +300,7 @@ void FlatTrack::Estimate(double fit_error) {
   const cv::RotatedRect& o = state_.outline;
   e.tracked = head_;
   e.oriented = oriented_;
+  e.held = false;
   state_.mesh = mesh_.nodes();
   state_.region_centre = region_.Centre(o);
   state_.region_radius = region_.Radius(o);
@@ -268,6 +316,13 @@ void FlatTrack::Estimate(double fit_error) {
     e.euler = {0, 0, o.angle};
     e.position = ray * (params_.focal_px / e.coords.z / ray.z());
     e.confidence = 0.2 * quality;
+    unoriented_frames_ = std::min(unoriented_frames_ + 1, params_.hold_frames + 1);
+    if (last_oriented_ && unoriented_frames_ <= params_.hold_frames) {
+      // Briefly unoriented: the last orientation is a better guess than facing the camera.
+      e.held = true;
+      e.euler = *last_oriented_;
+      e.confidence *= 1 - static_cast<double>(unoriented_frames_) / (params_.hold_frames + 1);
+    }
     return;
   }
   const cv::Point2d s = surface_to_image_.Inverse().Apply(centre);
@@ -280,6 +335,8 @@ void FlatTrack::Estimate(double fit_error) {
   }
   e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
   e.euler = EulerFromView(head_model_, view, ray);
+  last_oriented_ = e.euler;
+  unoriented_frames_ = 0;
   // The parallel region lies at depth f / z; the centre is behind it by the model.
   const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
   e.position = surface - RotationFromEuler(e.euler) * PointFromSurface(head_model_, view.s);

@@ -39,6 +39,17 @@ struct FlatTrackParams {
   double darkness_weight = 0.7;      ///< of the eye path cost; the rest is distance from skin
   int lost_after_frames = 15;        ///< frames without an outline before the head is dropped
   double drift_frames = 300;         ///< confidence falls by 1/e over this many frames after a re-initialisation
+  /// When false, only the first frontal detection of a head sets its surface frame
+  /// (to measure drift without re-initialisation).
+  bool reinitialise = true;
+  /// A frontal detection more than this (yaw or pitch, degrees) from the oriented
+  /// tracker's pose is taken for a false one (the cascade fires on turned faces too),
+  /// unless it persists for `persistent_frontal_frames` frames: the tracker has drifted.
+  double max_reinit_change_deg = 12;
+  int persistent_frontal_frames = 5;
+  /// Frames the last orientation is still reported (at lower confidence) after the
+  /// surface frame is dropped.
+  int hold_frames = 60;
   TwoLayerParams two_layer;
   HeadOutlineParams outline;
   TrackerMeshParams mesh;
@@ -59,9 +70,10 @@ struct FlatTrackCoordinates {
 struct HeadPoseEstimate {
   bool tracked = false;        ///< a head outline is being followed
   bool oriented = false;       ///< surface coordinates exist (a frontal pose has been seen)
+  bool held = false;           ///< not oriented, but euler is the last orientation (for hold_frames)
   bool reinitialised = false;  ///< this frame's frontal detection reset the surface frame
   FlatTrackCoordinates coords;
-  EulerDeg euler;  ///< head_pose.h convention; roll only (from the outline) until oriented
+  EulerDeg euler;  ///< head_pose.h convention; roll only (from the outline) unless oriented or held
   /// Head centre in the camera frame, in head half-widths (depth known only up to scale).
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double confidence = 0;  ///< [0, 1]: 0 untracked, low before orientation, decays with drift
@@ -76,6 +88,7 @@ struct FlatTrackState {
   cv::Point2f region_centre;
   double region_radius = 0;
   EyePair eyes;  ///< image coordinates
+  std::vector<cv::Point2f> face_box;  ///< the cascade's face box corners in the image; empty without one
   FrontalResult frontal;
   Similarity surface_to_image;  ///< surface coordinates (from the bridge) to image, px
   double focal_px = 0;
@@ -108,6 +121,11 @@ class FlatTrack {
   cv::Mat OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const;
   void UpdateSurface(const std::optional<Similarity>& motion);
   void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray);
+  /// Puts the outline back round the cascade's face `box` (face-patch pixels) when their
+  /// sizes disagree.
+  void CorrectOutline(const cv::Rect& box, const cv::Mat& to_image);
+  /// Whether this frame's frontal detection may set the surface frame.
+  bool MayReinitialise() const;
   void Reinitialise(const cv::Mat& bgr);
   void Estimate(double fit_error);
 
@@ -121,7 +139,11 @@ class FlatTrack {
   cv::Mat prev_gray_;
   bool head_ = false;
   bool oriented_ = false;
+  bool initialised_ = false;  // the surface frame has been set since the head was found
   int missed_ = 0;
+  int unoriented_frames_ = 0;
+  int frontal_run_ = 0;  // consecutive frames with a frontal detection
+  std::optional<EulerDeg> last_oriented_;  // of the head being tracked
   int frames_since_reinit_ = 0;
   Similarity surface_to_image_;
   FlatTrackState state_;

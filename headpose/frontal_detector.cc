@@ -2,17 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 namespace gazed::headpose {
 
-FrontalDetector::FrontalDetector(const FrontalParams& params) : params_(params) {
-  if (!params_.cascade_path.empty() && !cascade_.load(params_.cascade_path))
-    throw std::invalid_argument("FrontalDetector: cannot load the cascade '" + params_.cascade_path +
-                                "' (install opencv-data, or leave cascade_path empty for symmetry only)");
+FrontalDetector::FrontalDetector(const FrontalParams& params) : params_(params), cascade_(params.cascade_path) {}
+
+std::optional<cv::Rect> FrontalDetector::FindFace(const cv::Mat& face) {
+  return cascade_.Find(face, face.cols * 2 / 5, {face.cols / 2.f, face.rows / 2.f});
+}
+
+cv::Rect EyeBand(const cv::Size& patch, const std::optional<cv::Rect>& face_box) {
+  if (!face_box) return {patch.width * 12 / 100, patch.height * 32 / 100, patch.width * 76 / 100, patch.height * 28 / 100};
+  const cv::Rect& b = *face_box;
+  // The cascade's eyes sit at about 0.38 of its box height.
+  return cv::Rect(b.x + b.width / 20, b.y + b.height * 18 / 100, b.width * 9 / 10, b.height * 40 / 100) &
+         cv::Rect(0, 0, patch.width, patch.height);
 }
 
 double MirrorSymmetry(const cv::Mat& face, const EyePair& eyes, int top, int bottom, int half) {
@@ -35,7 +41,7 @@ double MirrorSymmetry(const cv::Mat& face, const EyePair& eyes, int top, int bot
   return score.at<float>(0, 0);
 }
 
-FrontalResult FrontalDetector::Detect(const cv::Mat& face, const EyePair& eyes) {
+FrontalResult FrontalDetector::Detect(const cv::Mat& face, const EyePair& eyes, const std::optional<cv::Rect>& face_box) {
   FrontalResult r;
   if (!eyes.found) return r;
   const double tilt = std::atan2(eyes.right.y - eyes.left.y, eyes.right.x - eyes.left.x) * 180 / CV_PI;
@@ -46,13 +52,14 @@ FrontalResult FrontalDetector::Detect(const cv::Mat& face, const EyePair& eyes) 
   const int top = std::max(0, eye_y - static_cast<int>(0.3 * eye_distance));
   const int bottom = std::min(face.rows, eye_y + static_cast<int>(1.1 * eye_distance));
   r.symmetry = MirrorSymmetry(face, eyes, top, bottom, static_cast<int>(std::min({0.8 * eye_distance, bridge_x - 1, face.cols - bridge_x - 1})));
-  r.cascade_hit = cascade_.empty();
   const bool geometric = r.symmetry >= params_.min_symmetry && r.bridge_offset <= params_.max_bridge_offset &&
                          std::abs(tilt) <= params_.max_eye_tilt_deg;
-  if (geometric && !cascade_.empty()) {
-    std::vector<cv::Rect> faces;
-    cascade_.detectMultiScale(face, faces, 1.1, 2, 0, cv::Size(face.cols / 2, face.cols / 2));
-    r.cascade_hit = !faces.empty();
+  r.cascade_hit = cascade_.empty();
+  if (face_box && !cascade_.empty()) {
+    const cv::Rect& b = *face_box;
+    r.box_offset = std::abs(b.x + b.width / 2.0 - face.cols / 2.0) / face.cols;
+    r.cascade_hit = b.contains(cv::Point(eyes.left)) && b.contains(cv::Point(eyes.right)) &&
+                    r.box_offset <= params_.max_box_offset;
   }
   r.frontal = geometric && r.cascade_hit;
   return r;

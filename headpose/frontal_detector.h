@@ -1,19 +1,23 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
-#include <opencv2/objdetect.hpp>
 
 #include "eye_paths.h"
+#include "face_cascade.h"
 
 namespace gazed::headpose {
 
 /// Tuning of the frontal pose detector (thesis 8.7.1).
 struct FrontalParams {
   double min_symmetry = 0.4;       ///< normalised correlation of the face with its mirror image
-  double max_bridge_offset = 0.03; ///< |bridge x - outline axis| / face width (~0.005 per degree of yaw)
+  double max_bridge_offset = 0.05; ///< |bridge x - outline axis| / face width (~0.005 per degree of yaw)
   double max_eye_tilt_deg = 20;
+  /// |face box centre x - outline axis| / face width: the box follows the features as the
+  /// head turns, the outline does not.
+  double max_box_offset = 0.04;
   /// Viola-Jones cascade that must also fire on the upright face patch; empty = none.
   std::string cascade_path;
 };
@@ -23,6 +27,7 @@ struct FrontalResult {
   double symmetry = 0;       ///< in [-1, 1]
   double bridge_offset = 1;  ///< fraction of the face width
   bool cascade_hit = false;  ///< true when there is no cascade
+  double box_offset = 0;     ///< fraction of the face width; 0 without a box
 };
 
 /// Decides whether an upright face patch (the head outline warped so its axis is the
@@ -34,13 +39,26 @@ class FrontalDetector {
   /// @throws std::invalid_argument if a cascade path is given and does not load.
   explicit FrontalDetector(const FrontalParams& params);
 
-  /// `face` is CV_8UC1; `eyes` are in its pixel coordinates.
-  FrontalResult Detect(const cv::Mat& face, const EyePair& eyes);
+  /// The cascade's face on the upright face patch (CV_8UC1), nearest its centre;
+  /// nullopt without a cascade.
+  std::optional<cv::Rect> FindFace(const cv::Mat& face);
+  /// `face` is CV_8UC1; `eyes` and `face_box` (FindFace's) are in its pixel coordinates.
+  /// With a cascade, a frontal face needs its box, centred on the outline's axis, with
+  /// both eyes inside.
+  FrontalResult Detect(const cv::Mat& face, const EyePair& eyes, const std::optional<cv::Rect>& face_box = std::nullopt);
+  /// The full-frame search for a face to seed the head outline (a head that has not moved).
+  std::optional<cv::Rect> FindFaceInImage(const cv::Mat& gray, int min_side) {
+    return cascade_.Find(gray, min_side, {gray.cols / 2.f, gray.rows / 2.f});
+  }
 
  private:
   FrontalParams params_;
-  cv::CascadeClassifier cascade_;
+  FaceCascade cascade_;
 };
+
+/// The band of a face patch the eyes are searched in: inside the cascade's box when
+/// there is one, else the upper middle of the patch.
+cv::Rect EyeBand(const cv::Size& patch, const std::optional<cv::Rect>& face_box);
 
 /// Mirror symmetry of `face` about the vertical line through `axis_x` that is
 /// perpendicular to the eye line: rows from `top` to `bottom`, half-width `half`.

@@ -89,6 +89,7 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
 
   headpose::FlatTrackParams flat_params;
   flat_params.focal_px = options.focal_px;
+  flat_params.reinitialise = options.reinitialise;
   headpose::LandmarkBaselineParams landmark_params;
   landmark_params.focal_px = options.focal_px;
 
