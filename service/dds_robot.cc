@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dds_messages.h"
+#include "log.h"
 #include "pacer.h"
 #include "robot_messages.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
@@ -102,13 +103,22 @@ void DdsRobot::SetHeadControl(HeadControl control) {
   if (!control) return;
   control_thread_ = std::jthread([this, control = std::move(control)](const std::stop_token& stop) {
     Pacer pacer(200);
+    uint64_t refused = 0;
     while (pacer.WaitNextTick(stop)) {
       const std::optional<HeadPositions> positions = control(State());
       if (!positions) continue;
       for (int j = 0; j < sim::kHeadJointCount; ++j) {
         const auto joint = static_cast<sim::HeadJoint>(j);
         const double q = (*positions)[static_cast<size_t>(j)];
-        if (std::isfinite(q)) SetHeadPosition(joint, sim::ClampHeadPosition(joint, q));
+        if (!std::isfinite(q)) continue;
+        try {
+          SetHeadPosition(joint, sim::ClampHeadPosition(joint, q));
+        } catch (const std::exception& error) {
+          // A full writer queue loses this tick's reference, not the service: the next follows in 5 ms.
+          if (refused++ % 1000 == 0) {
+            GAZED_LOG(Warn) << error.what() << " (" << refused << " so far)";
+          }
+        }
       }
     }
   });

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dds_messages.h"
+#include "log.h"
 #include "topics.h"
 
 namespace gazed {
@@ -154,7 +155,16 @@ void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
   {
     const std::lock_guard lock(mutex_);
     const std::string target = loop_->target();
-    const tracking::LoopResult result = loop_->OnFrame(frame);
+    tracking::LoopResult result;
+    try {
+      result = loop_->OnFrame(frame);
+    } catch (const tracking::EgomapError& error) {
+      // A full disk or a lost file costs the sighting, not the gaze.
+      if (egomap_failures_++ % 100 == 0) {
+        GAZED_LOG(Error) << error.what() << " (" << egomap_failures_ << " sightings lost so far)";
+      }
+      return;
+    }
     const double t = frame.head.time_s;
     if (result.track.reacquired) AddEvent(t, "target_reacquired", result.target);
     if (result.track.state == TrackerState::kLost && tracker_state_ != TrackerState::kLost)

@@ -116,6 +116,7 @@ class GazeStage {
   uint64_t event_count_ = 0;
   bool moving_ = false, eyes_moving_ = false;
   uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
+  uint64_t egomap_failures_ = 0;
   double attention_resumes_s_ = std::numeric_limits<double>::infinity();  // a request holds attention off until this robot time
   tracking::TrackerState tracker_state_ = tracking::TrackerState::kIdle;
 };

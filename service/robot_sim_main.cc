@@ -21,7 +21,7 @@
 
 namespace {
 
-constexpr double kStateRateHz = 100;
+constexpr double kStateRateHz = 500;
 
 // Serves `robot` on `dds` until destroyed: eye frames, state at 100 Hz, joint commands.
 class RobotServer {

@@ -7,6 +7,9 @@ namespace {
 
 constexpr double kStereoCorrelation = 0.8;  // a right-eye match below this gives no depth
 constexpr double kNearestM = 0.15, kFarthestM = 4.0;
+// A direction is a point at infinity: at 20 m the parallax of the eyes' ~0.1 m lever arm
+// about the neck stays under 0.3 deg, where at the default 0.8 m it reached 5 deg.
+constexpr double kDirectionDistanceM = 20.0;
 
 }  // namespace
 
@@ -66,7 +69,7 @@ void GazeLoop::LookAtDirection(const GazeDirection& direction) {
   target_.clear();
   const GazeController::Options& c = options_.controller;
   const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
-  controller_.Saccade(now_, eye + c.default_distance_m * UnitVector(direction));
+  controller_.Saccade(now_, eye + kDirectionDistanceM * UnitVector(direction));
   holding_direction_ = true;
 }
 

@@ -66,7 +66,7 @@ class GazeLoop {
   /// Requests start from the head state of the last Control() tick.
   /// Look at pixel `uv` of the last left frame. @pre a frame has been seen.
   void LookAtPixel(const Eigen::Vector2d& uv);
-  /// Look along a torso-frame direction (a point at the default distance from the eyes).
+  /// Look along a torso-frame direction (a point 20 m away: as good as at infinity).
   void LookAtDirection(const GazeDirection& direction);
   /// Refixate an egomap entry: turn to where it was last seen, then search locally for its
   /// colours; found -> tracked and re-recorded, not found -> marked absent.

@@ -120,8 +120,8 @@ TEST(GazectlTest, BadCommandLinesExit2) {
   const Completed bad_watch = Gazectl({"watch", "pixels"});
   EXPECT_EQ(bad_watch.exit_code, 2);
   EXPECT_EQ(bad_watch.err,
-            "gazectl: watch needs a stream: 'watch frames [--count N] [--camera NAME]' (see "
-            "gazectl --help)\n");
+            "gazectl: watch needs a stream: 'watch frames [--count N] [--camera NAME]' or 'watch gaze "
+            "[--count N]' (see gazectl --help)\n");
 }
 
 TEST(GazectlTest, StatusAndWatchAgainstARunningService) {

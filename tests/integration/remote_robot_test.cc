@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "dds_robot.h"
+#include "gaze/v1/gaze.grpc.pb.h"
 #include "gazed_fixture.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "topics.h"
@@ -28,17 +29,30 @@ TEST(RemoteRobotTest, GazedStreamsTheEyesOfARobotInAnotherProcess) {
   EXPECT_EQ(image.width(), 320u);
   EXPECT_EQ(image.header().frame_id(), "left_eye_optical_frame");
 
-  // Commands from this process reach the robot in robot-sim; its state comes back.
+  // gazed's gaze drives the remote head over DDS: a look turns robot-sim's neck.
+  gaze::v1::LookAtRequest look;
+  look.mutable_direction()->set_azimuth_deg(25);
+  look.mutable_direction()->set_elevation_deg(-10);
+  gaze::v1::GazeState state;
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
+  const grpc::Status status = gaze::v1::Gaze::NewStub(gazed.channel())->LookAt(&context, look, &state);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 25, 3);
   DdsRobot robot(dds, 10.0, cv::Size(320, 240));
-  robot.SetHeadPosition(sim::HeadJoint::kNeckPan, 0.3);
+  EXPECT_GT(robot.State().head[static_cast<int>(sim::HeadJoint::kNeckPan)].q_rad, 0.2) << "the neck turned left";
+
+  // Commands from this process reach the robot in robot-sim (gazed leaves the arms
+  // alone); its state comes back.
+  robot.SetArmPosition(sim::Arm::kLeft, sim::ArmJoint::kElbowPitch, 0.3);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   double q = 0;
   while (std::chrono::steady_clock::now() < give_up) {
-    q = robot.State().head[static_cast<int>(sim::HeadJoint::kNeckPan)].q_rad;
-    if (std::abs(q - 0.3) < 0.01) break;
+    q = robot.State().arms[static_cast<int>(sim::Arm::kLeft)][static_cast<int>(sim::ArmJoint::kElbowPitch)].q_rad;
+    if (std::abs(q - 0.3) < 0.02) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  EXPECT_NEAR(q, 0.3, 0.01);
+  EXPECT_NEAR(q, 0.3, 0.02);
   EXPECT_THROW(robot.SetArmTorque(sim::Arm::kLeft, sim::ArmJoint::kElbowPitch, 1e6), sim::RobotCommandError);
 
   robot_sim.Signal(SIGTERM);
