@@ -1,9 +1,11 @@
 #include "dds_robot.h"
 
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 
 #include "dds_messages.h"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "log.h"
 #include "pacer.h"
 #include "robot_messages.h"
@@ -15,11 +17,15 @@ namespace {
 
 const char* EyeName(sim::Eye eye) { return eye == sim::Eye::kLeft ? "left_eye" : "right_eye"; }
 
-// One eye's frames from the robot's image topic.
+// One eye's frames from the robot's image topic, with the camera pose from its pose
+// topic when the robot publishes one (written before its frame, with the same stamp).
 class DdsEyeSource final : public FrameSource {
  public:
-  DdsEyeSource(DdsParticipant& dds, const std::string& topic, cv::Size size)
-      : topic_(topic), size_(size), reader_(dds, topic, FrameReaderQos()) {}
+  DdsEyeSource(DdsParticipant& dds, const std::string& eye, cv::Size size)
+      : topic_(RobotImageTopic(eye)),
+        size_(size),
+        reader_(dds, topic_, FrameReaderQos()),
+        pose_reader_(dds, RobotPoseTopic(eye), FrameReaderQos()) {}
 
   std::optional<Frame> Next(const std::stop_token& stop) override {
     sensor_msgs::msg::Image image;
@@ -35,6 +41,7 @@ class DdsEyeSource final : public FrameSource {
                       .clone();
       frame.stamp_ns = FromStamp(image.header().stamp());
       frame.sequence = static_cast<uint64_t>(sequence);
+      frame.X_WorldCamera = PoseAt(frame.stamp_ns);
       return frame;
     }
     return std::nullopt;
@@ -43,9 +50,23 @@ class DdsEyeSource final : public FrameSource {
   cv::Size size() const override { return size_; }
 
  private:
+  // The pose stamped `stamp_ns`, from the poses received so far (older ones are dropped).
+  std::optional<Eigen::Isometry3d> PoseAt(int64_t stamp_ns) {
+    geometry_msgs::msg::PoseStamped pose;
+    while (pose_reader_.Take(0.0, &pose)) poses_.emplace_back(FromStamp(pose.header().stamp()), FromPoseMessage(pose.pose()));
+    // The pose may trail its frame by a moment on another reader: wait briefly, once.
+    if ((poses_.empty() || poses_.back().first < stamp_ns) && pose_reader_.Take(0.02, &pose))
+      poses_.emplace_back(FromStamp(pose.header().stamp()), FromPoseMessage(pose.pose()));
+    while (!poses_.empty() && poses_.front().first < stamp_ns) poses_.pop_front();
+    if (poses_.empty() || poses_.front().first != stamp_ns) return std::nullopt;
+    return poses_.front().second;
+  }
+
   std::string topic_;
   cv::Size size_;
   TypedReader<sensor_msgs::msg::ImagePubSubType> reader_;
+  TypedReader<geometry_msgs::msg::PoseStampedPubSubType> pose_reader_;
+  std::deque<std::pair<int64_t, Eigen::Isometry3d>> poses_;
 };
 
 }  // namespace
@@ -66,7 +87,7 @@ DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s, cv::Size eye_size)
 }
 
 std::unique_ptr<FrameSource> DdsRobot::EyeSource(sim::Eye eye) {
-  return std::make_unique<DdsEyeSource>(dds_, RobotImageTopic(EyeName(eye)), eye_size_);
+  return std::make_unique<DdsEyeSource>(dds_, EyeName(eye), eye_size_);
 }
 
 void DdsRobot::Send(const std::string& joint, CommandMode mode, double value) {

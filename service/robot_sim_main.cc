@@ -36,8 +36,8 @@ class RobotServer {
         state_writer_(dds, gazed::kRobotStateTopic, gazed::StatusWriterQos()),
         command_reader_(dds, gazed::kJointCommandTopic, gazed::CommandReaderQos()) {
     for (const char* eye : {"left_eye", "right_eye"}) {
-      publishers_.push_back(std::make_unique<gazed::FramePublisher>(dds, gazed::RobotImageTopic(eye),
-                                                                    std::string(eye) + "_optical_frame"));
+      publishers_.push_back(std::make_unique<gazed::FramePublisher>(
+          dds, gazed::RobotImageTopic(eye), std::string(eye) + "_optical_frame", gazed::RobotPoseTopic(eye)));
     }
     for (int e = 0; e < 2; ++e) {
       gazed::FramePublisher* publisher = publishers_[e].get();

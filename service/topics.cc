@@ -27,6 +27,8 @@ std::string PoseTopic(const std::string& camera_name) { return "rt/gazed/" + cam
 
 std::string RobotImageTopic(const std::string& eye_name) { return "rt/robot/" + eye_name + "/image_raw"; }
 
+std::string RobotPoseTopic(const std::string& eye_name) { return "rt/robot/" + eye_name + "/pose"; }
+
 dds::DataWriterQos CommandWriterQos() {
   auto qos = Reliable(dds::DATAWRITER_QOS_DEFAULT, dds::VOLATILE_DURABILITY_QOS, 1);
   qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;

@@ -33,6 +33,8 @@ inline constexpr const char* kStatusTopic = "rt/gazed/status";
 /// "rt/robot/<eye>/image_raw" (eye: left_eye, right_eye), its state (gaze_msgs/RobotState)
 /// and the joint commands it takes (gaze_msgs/JointCommand).
 std::string RobotImageTopic(const std::string& eye_name);
+/// The pose of a robot's eye camera for each frame, as PoseTopic: "rt/robot/<eye>/pose".
+std::string RobotPoseTopic(const std::string& eye_name);
 inline constexpr const char* kRobotStateTopic = "rt/robot/state";
 inline constexpr const char* kJointCommandTopic = "rt/robot/joint_command";
 

@@ -7,6 +7,7 @@
 #include "dds_robot.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gazed_fixture.h"
+#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "topics.h"
 
@@ -24,10 +25,15 @@ TEST(RemoteRobotTest, GazedStreamsTheEyesOfARobotInAnotherProcess) {
   options.name = "remote_robot_test";
   DdsParticipant dds(options);
   TypedReader<sensor_msgs::msg::ImagePubSubType> left(dds, ImageTopic("left_eye"), FrameReaderQos());
+  TypedReader<geometry_msgs::msg::PoseStampedPubSubType> left_pose(dds, PoseTopic("left_eye"), FrameReaderQos());
   sensor_msgs::msg::Image image;
   ASSERT_TRUE(left.Take(10.0, &image)) << "no frame relayed by gazed";
   EXPECT_EQ(image.width(), 320u);
   EXPECT_EQ(image.header().frame_id(), "left_eye_optical_frame");
+  // The camera pose crosses the process boundary with its frame.
+  geometry_msgs::msg::PoseStamped pose;
+  ASSERT_TRUE(left_pose.Take(10.0, &pose)) << "no camera pose relayed by gazed";
+  EXPECT_GT(pose.pose().position().z(), 1.0) << "the eye is above the table";
 
   // gazed's gaze drives the remote head over DDS: a look turns robot-sim's neck.
   gaze::v1::LookAtRequest look;
