@@ -10,6 +10,7 @@ add_library(gazed_headpose STATIC
   skin_model.cc
   eye_paths.cc
   face_cascade.cc
+  orientation_hold.cc
   frontal_detector.cc
   tracker_mesh.cc
   parallel_region.cc

@@ -1,6 +1,7 @@
 #include "draw_flat_track.h"
 
 #include <cstdio>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
@@ -29,6 +30,10 @@ void DrawFlatTrack(cv::Mat& bgr, const FlatTrackState& state) {
   if (e.oriented)
     cv::circle(bgr, state.region_centre, static_cast<int>(state.region_radius), cv::Scalar(0, 255, 255), 1,
                cv::LINE_AA);
+  if (!state.face_box.empty()) {
+    std::vector<cv::Point> box(state.face_box.begin(), state.face_box.end());
+    cv::polylines(bgr, box, true, cv::Scalar(255, 160, 0), 1, cv::LINE_AA);
+  }
   if (state.eyes.found) {
     const cv::Scalar colour = state.frontal.frontal ? cv::Scalar(255, 0, 255) : cv::Scalar(255, 255, 0);
     cv::circle(bgr, state.eyes.left, 3, colour, 1, cv::LINE_AA);

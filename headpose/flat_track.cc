@@ -72,7 +72,8 @@ FlatTrack::FlatTrack(const FlatTrackParams& params)
       mesh_(params.mesh),
       region_(params.region),
       frontal_(params.frontal),
-      head_model_(params.head) {
+      head_model_(params.head),
+      hold_(params.hold_frames) {
   if (!(params.focal_px > 0))
     throw std::invalid_argument("FlatTrack: focal_px must be positive, got " + std::to_string(params.focal_px));
 }
@@ -88,7 +89,7 @@ void FlatTrack::Lose() {
   head_ = false;
   oriented_ = false;
   initialised_ = false;
-  last_oriented_.reset();
+  hold_.Reset();
   missed_ = 0;
   mesh_.Clear();
   state_ = FlatTrackState{};
@@ -316,12 +317,10 @@ void FlatTrack::Estimate(double fit_error) {
     e.euler = {0, 0, o.angle};
     e.position = ray * (params_.focal_px / e.coords.z / ray.z());
     e.confidence = 0.2 * quality;
-    unoriented_frames_ = std::min(unoriented_frames_ + 1, params_.hold_frames + 1);
-    if (last_oriented_ && unoriented_frames_ <= params_.hold_frames) {
-      // Briefly unoriented: the last orientation is a better guess than facing the camera.
+    if (const auto held = hold_.Unoriented()) {
       e.held = true;
-      e.euler = *last_oriented_;
-      e.confidence *= 1 - static_cast<double>(unoriented_frames_) / (params_.hold_frames + 1);
+      e.euler = held->first;
+      e.confidence *= held->second;
     }
     return;
   }
@@ -335,8 +334,7 @@ void FlatTrack::Estimate(double fit_error) {
   }
   e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
   e.euler = EulerFromView(head_model_, view, ray);
-  last_oriented_ = e.euler;
-  unoriented_frames_ = 0;
+  hold_.Oriented(e.euler);
   // The parallel region lies at depth f / z; the centre is behind it by the model.
   const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
   e.position = surface - RotationFromEuler(e.euler) * PointFromSurface(head_model_, view.s);

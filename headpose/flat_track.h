@@ -12,6 +12,7 @@
 #include "frontal_detector.h"
 #include "head_outline.h"
 #include "head_pose.h"
+#include "orientation_hold.h"
 #include "parallel_region.h"
 #include "similarity.h"
 #include "skin_model.h"
@@ -141,9 +142,8 @@ class FlatTrack {
   bool oriented_ = false;
   bool initialised_ = false;  // the surface frame has been set since the head was found
   int missed_ = 0;
-  int unoriented_frames_ = 0;
   int frontal_run_ = 0;  // consecutive frames with a frontal detection
-  std::optional<EulerDeg> last_oriented_;  // of the head being tracked
+  OrientationHold hold_;
   int frames_since_reinit_ = 0;
   Similarity surface_to_image_;
   FlatTrackState state_;

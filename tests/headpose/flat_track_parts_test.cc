@@ -7,8 +7,11 @@
 
 #include "headpose/ellipsoid_pose.h"
 #include "headpose/eye_paths.h"
+#include "headpose/face_cascade.h"
+#include "headpose/flat_track.h"
 #include "headpose/frontal_detector.h"
 #include "headpose/head_outline.h"
+#include "headpose/orientation_hold.h"
 #include "headpose/parallel_region.h"
 #include "headpose/skin_model.h"
 #include "headpose/tracker_mesh.h"
@@ -195,6 +198,76 @@ TEST(FrontalDetectorTest, MissingCascadeIsAnError) {
               "FrontalDetector: cannot load the cascade '/nonexistent/cascade.xml' (install opencv-data, or leave "
               "cascade_path empty for symmetry only)");
   }
+}
+
+// With a cascade, the frontal test needs the caller's face box centred on the outline's
+// axis with both eyes inside it (the box is given, so no cascade runs on the cartoon).
+TEST(FrontalDetectorTest, WithACascadeTheFaceBoxMustBeCentredAndHoldTheEyes) {
+  FrontalDetector detector(DefaultFrontalParams());
+  const cv::Mat face = FacePatch(0, false);
+  const EyePair eyes = EyesOf(face);
+  ASSERT_TRUE(eyes.found);
+  const cv::Rect centred(5, 12, 54, 54);
+  const FrontalResult good = detector.Detect(face, eyes, centred);
+  EXPECT_TRUE(good.cascade_hit);
+  EXPECT_TRUE(good.frontal) << "symmetry " << good.symmetry << " offset " << good.bridge_offset;
+  EXPECT_LT(good.box_offset, 0.01);
+  const FrontalResult shifted = detector.Detect(face, eyes, cv::Rect(12, 12, 54, 54));
+  EXPECT_GT(shifted.box_offset, 0.08);
+  EXPECT_FALSE(shifted.frontal);
+  EXPECT_FALSE(detector.Detect(face, eyes, cv::Rect(5, 50, 54, 28)).frontal) << "eyes above the box";
+  EXPECT_FALSE(detector.Detect(face, eyes).frontal) << "no box";
+}
+
+TEST(FrontalDetectorTest, EyeBandLiesInTheFaceBox) {
+  const cv::Rect box(6, 10, 50, 50);
+  const cv::Rect band = EyeBand({64, 80}, box);
+  EXPECT_EQ(band & box, band);
+  EXPECT_GT(band.width, box.width * 8 / 10);
+  EXPECT_LT(band.y + band.height, box.y + box.height * 2 / 3) << "above the mouth";
+  EXPECT_EQ(EyeBand({64, 80}, cv::Rect(40, 60, 50, 50)) & cv::Rect(0, 0, 64, 80), EyeBand({64, 80}, cv::Rect(40, 60, 50, 50)));
+  EXPECT_EQ(EyeBand({64, 80}, std::nullopt), cv::Rect(7, 25, 48, 22));
+}
+
+TEST(FaceCascadeTest, AnEmptyPathFindsNothing) {
+  FaceCascade none("");
+  EXPECT_TRUE(none.empty());
+  EXPECT_FALSE(none.Find(cv::Mat(240, 320, CV_8UC1, cv::Scalar(128)), 24, {160, 120}));
+  EXPECT_FALSE(FaceCascade(kFrontalFaceCascade).empty());
+}
+
+TEST(FaceCascadeTest, OutlineFromFaceBoxSurroundsTheBox) {
+  const cv::Rect box(100, 60, 50, 50);
+  const cv::RotatedRect o = OutlineFromFaceBox(box);
+  EXPECT_NEAR(o.center.x, 125, 0.5);
+  EXPECT_GT(o.size.width, box.width);
+  EXPECT_GT(o.size.height, o.size.width) << "upright";
+  EXPECT_FLOAT_EQ(o.angle, 0);
+  // The box's sides (cheeks, brows, mouth) are inside the head; the head reaches above the brows.
+  for (const cv::Point2f c : {cv::Point2f(100, 85), cv::Point2f(150, 85), cv::Point2f(125, 60), cv::Point2f(125, 110)})
+    EXPECT_LT(EllipseRadius(o, c), 1.0) << c;
+  EXPECT_LT(o.center.y - o.size.height / 2, box.y);
+}
+
+TEST(OrientationHoldTest, HoldsTheLastOrientationWithFallingConfidenceThenLetsGo) {
+  OrientationHold hold(3);
+  EXPECT_FALSE(hold.Unoriented()) << "nothing measured yet";
+  hold.Oriented({10, -5, 2});
+  double previous = 1;
+  for (int i = 0; i < 3; ++i) {
+    const auto held = hold.Unoriented();
+    ASSERT_TRUE(held) << i;
+    EXPECT_DOUBLE_EQ(held->first.yaw, 10);
+    EXPECT_DOUBLE_EQ(held->first.pitch, -5);
+    EXPECT_LT(held->second, previous);
+    EXPECT_GT(held->second, 0);
+    previous = held->second;
+  }
+  EXPECT_FALSE(hold.Unoriented()) << "too old";
+  hold.Oriented({1, 2, 3});
+  ASSERT_TRUE(hold.Unoriented());
+  hold.Reset();
+  EXPECT_FALSE(hold.Unoriented()) << "a new head has no orientation to hold";
 }
 
 TEST(TrackerMeshTest, RecoversAKnownSimilarity) {

@@ -14,12 +14,16 @@
 namespace gazed::headpose {
 namespace {
 
-TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
+// grace_hopper comes with Debian's python-matplotlib-data; nothing to fetch.
+cv::Mat GraceHopper(const render::HeadModel& model) {
   setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 1);
-  const render::HeadModel model;
   const auto catalogue = render::LoadFaceCatalogue(render::DefaultFaceCatalogue());
-  // grace_hopper comes with Debian's python-matplotlib-data; nothing to fetch.
-  const cv::Mat texture = render::LoadHeadTexture(render::FindFace(catalogue, "grace_hopper", ""), model);
+  return render::LoadHeadTexture(render::FindFace(catalogue, "grace_hopper", ""), model);
+}
+
+TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
+  const render::HeadModel model;
+  const cv::Mat texture = GraceHopper(model);
   bu_generate::SequenceOptions options;
   options.frames = 150;
   options.seed = 3;  // translation the dominant motion, yaw, pitch and roll smaller
@@ -49,6 +53,55 @@ TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
   EXPECT_LT(err.mae[0], 8) << "yaw";
   EXPECT_LT(err.mae[1], 12) << "pitch";
   EXPECT_LT(err.mae[2], 6) << "roll";
+}
+
+}  // namespace
+}  // namespace gazed::headpose
+
+namespace gazed::headpose {
+namespace {
+
+// Nothing moves, so image differencing finds no body: the face cascade seeds the outline
+// and the frontal head is oriented at once.
+TEST(FlatTrackSequenceTest, AStillFrontalHeadIsFoundAndOriented) {
+  const render::HeadModel model;
+  bu_generate::SequenceOptions options;
+  options.frames = 10;
+  bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
+  FlatTrackParams params;
+  params.focal_px = renderer.focal_px();
+  FlatTrack tracker(params);
+  const cv::Mat frame = renderer.Render(bu_generate::MakeTrajectory(options).front());
+  HeadPoseEstimate e;
+  int reinitialisations = 0;  // each needs the cascade's box on the face patch
+  for (int i = 0; i < options.frames; ++i) reinitialisations += (e = tracker.Track(frame)).reinitialised;
+  ASSERT_TRUE(e.tracked);
+  EXPECT_GE(reinitialisations, 1);
+  EXPECT_TRUE(e.oriented);
+  EXPECT_NEAR(e.euler.yaw, 0, 5);
+  EXPECT_NEAR(e.euler.pitch, 0, 5);
+  EXPECT_NEAR(e.euler.roll, 0, 5);
+  EXPECT_NEAR(tracker.state().outline.center.x, frame.cols / 2.0, frame.cols / 8.0);
+}
+
+// reinitialise = false: the first frontal detection sets the surface frame, no later one.
+TEST(FlatTrackSequenceTest, WithoutReinitialisationOnlyTheFirstFrontalPoseCounts) {
+  const render::HeadModel model;
+  bu_generate::SequenceOptions options;
+  options.frames = 60;
+  options.seed = 3;
+  bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
+  const std::vector<BuPoseRow> rows = bu_generate::MakeTrajectory(options);
+  int counts[2] = {0, 0};
+  for (const bool reinitialise : {true, false}) {
+    FlatTrackParams params;
+    params.focal_px = renderer.focal_px();
+    params.reinitialise = reinitialise;
+    FlatTrack tracker(params);
+    for (const BuPoseRow& row : rows) counts[reinitialise] += tracker.Track(renderer.Render(row)).reinitialised;
+  }
+  EXPECT_EQ(counts[false], 1);
+  EXPECT_GT(counts[true], 1) << "a near-frontal sequence re-initialises more than once";
 }
 
 }  // namespace
