@@ -26,7 +26,13 @@ class SimCameras {
  public:
   struct Options {
     render::CameraModel camera;  ///< both eyes; default 320x240, 60 deg horizontal
-    render::Light light;
+    /// The room's light comes from above and behind the robot, so what the robot faces
+    /// (the objects' near sides, the person's face) is lit.
+    render::Light light = [] {
+      render::Light l;
+      l.direction_W = {0.4, -0.2, -1.0};
+      return l;
+    }();
   };
 
   /// Uploads the world's visuals. @throws std::runtime_error if no GL context can be made

@@ -130,7 +130,7 @@ TEST_F(SimCamerasTest, ThePersonWearsAFacePhoto) {
   };
   const double photo = dark_fraction(scene);
   scene.person.face_photo.reset();
-  EXPECT_GT(photo, 0.1);
+  EXPECT_GT(photo, 0.03);
   EXPECT_EQ(dark_fraction(scene), 0.0);
 }
 
