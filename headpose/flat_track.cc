@@ -25,7 +25,7 @@ constexpr double kMaxOutlineChange = 0.04;
 constexpr double kMaxOutlineMisfit = 0.3;
 // Surface coordinates further than this (head half-widths) from the front point mean the
 // surface frame has gone wrong: no head turns that far and stays tracked.
-constexpr double kMaxSurfaceRange = 1.6;
+constexpr double kMaxSurfaceRange = 1.1;
 
 cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   cv::RotatedRect out = e;
@@ -90,6 +90,7 @@ void FlatTrack::Lose() {
   oriented_ = false;
   initialised_ = false;
   hold_.Reset();
+  unoriented_run_ = 0;
   missed_ = 0;
   mesh_.Clear();
   state_ = FlatTrackState{};
@@ -105,6 +106,10 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   two_layer_.Update(gray);
   state_.estimate.reinitialised = false;
+  if (head_ && unoriented_run_ > params_.hold_frames) {
+    // A head that cannot be oriented for so long is likely not the head: search afresh.
+    Lose();
+  }
   if (!head_) {
     Detect(bgr, gray);
   } else {
@@ -317,6 +322,7 @@ void FlatTrack::Estimate(double fit_error) {
     e.euler = {0, 0, o.angle};
     e.position = ray * (params_.focal_px / e.coords.z / ray.z());
     e.confidence = 0.2 * quality;
+    ++unoriented_run_;
     if (const auto held = hold_.Unoriented()) {
       e.held = true;
       e.euler = held->first;
@@ -335,6 +341,7 @@ void FlatTrack::Estimate(double fit_error) {
   e.coords = {centre.x, centre.y, surface_to_image_.scale, surface_to_image_.theta, s.x, s.y};
   e.euler = EulerFromView(head_model_, view, ray);
   hold_.Oriented(e.euler);
+  unoriented_run_ = 0;
   // The parallel region lies at depth f / z; the centre is behind it by the model.
   const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
   e.position = surface - RotationFromEuler(e.euler) * PointFromSurface(head_model_, view.s);

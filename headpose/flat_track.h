@@ -49,7 +49,7 @@ struct FlatTrackParams {
   double max_reinit_change_deg = 12;
   int persistent_frontal_frames = 5;
   /// Frames the last orientation is still reported (at lower confidence) after the
-  /// surface frame is dropped.
+  /// surface frame is dropped; a head unoriented for longer is dropped and searched for again.
   int hold_frames = 60;
   TwoLayerParams two_layer;
   HeadOutlineParams outline;
@@ -143,6 +143,7 @@ class FlatTrack {
   bool initialised_ = false;  // the surface frame has been set since the head was found
   int missed_ = 0;
   int frontal_run_ = 0;  // consecutive frames with a frontal detection
+  int unoriented_run_ = 0;  // consecutive tracked frames without a surface frame
   OrientationHold hold_;
   int frames_since_reinit_ = 0;
   Similarity surface_to_image_;
