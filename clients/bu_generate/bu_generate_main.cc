@@ -1,7 +1,6 @@
 // bu-generate: renders head-pose sequences in the Boston University dataset's layout
 // (NAME.avi + NAME.dat, 200 frames of 320x240) from the project's head model wearing
 // real face photographs. See `bu-generate --help`.
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -65,20 +64,7 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  for (const std::string& arg : args)
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-  try {
-    return Run(gazed::tools::Flags(args, {"out", "sequences", "frames", "faces", "faces-dir", "catalogue", "noise", "seed"},
-                                   {"plain"}));
-  } catch (const gazed::tools::UsageError& error) {
-    std::fprintf(stderr, "bu-generate: %s (see bu-generate --help)\n", error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "bu-generate: %s\n", error.what());
-    return 1;
-  }
+  return gazed::tools::RunTool("bu-generate", kUsage, argc, argv,
+                               {"out", "sequences", "frames", "faces", "faces-dir", "catalogue", "noise", "seed"},
+                               {"plain"}, Run);
 }

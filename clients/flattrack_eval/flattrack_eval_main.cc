@@ -1,7 +1,6 @@
 // flattrack-eval: runs flat-track and the landmark baseline over a head-pose dataset
 // directory (the BU layout, real or from bu-generate), prints a per-sequence and overall
 // table, writes CSVs and PNG plots. See `flattrack-eval --help`.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -39,50 +38,39 @@ long it holds the face, how often it re-initialises, and how often it is on the 
 independent Viola-Jones detector finds; --frames N stops after N frames.
 )";
 
+int Run(const gazed::tools::Flags& flags) {
+  using namespace gazed;
+  if (flags.Has("video")) {
+    flattrack_eval::VideoHoldOptions video;
+    video.video_path = flags.String("video", "");
+    video.out_dir = flags.String("out", "flattrack-eval-out");
+    video.max_frames = flags.Int("frames", 0, 0, 10'000'000);
+    std::filesystem::create_directories(video.out_dir);
+    headpose::FlatTrackParams params;
+    params.focal_px = flags.Double("focal", params.focal_px, 1, 100000);
+    flattrack_eval::RunVideoHold(video, params, std::cout);
+    return 0;
+  }
+  if (!flags.Has("data")) throw tools::UsageError("--data DIR (or --video FILE) is required");
+  flattrack_eval::EvaluationOptions options;
+  options.data_dir = flags.String("data", "");
+  options.out_dir = flags.String("out", "flattrack-eval-out");
+  options.sequences = flags.List("sequences", {});
+  options.loop_iterations = flags.Int("loop", 1, 1, 1000);
+  options.reinitialise = !flags.Has("no-reinit");
+  options.focal_px = flags.Double("focal", 343.1, 1, 100000);
+  for (const std::string& tracker : flags.List("trackers", {"flat-track", "landmarks"})) {
+    if (tracker == "flat-track") options.run_flat_track = true;
+    else if (tracker == "landmarks") options.run_landmarks = true;
+    else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks)");
+  }
+  return flattrack_eval::RunEvaluation(options, std::cout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace gazed;
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  for (const std::string& arg : args)
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-  try {
-    const tools::Flags flags(args, {"data", "video", "frames", "out", "sequences", "loop", "focal", "trackers"},
-                             {"no-reinit"});
-    if (flags.Has("video")) {
-      flattrack_eval::VideoHoldOptions video;
-      video.video_path = flags.String("video", "");
-      video.out_dir = flags.String("out", "flattrack-eval-out");
-      video.max_frames = flags.Int("frames", 0, 0, 10'000'000);
-      std::filesystem::create_directories(video.out_dir);
-      headpose::FlatTrackParams params;
-      params.focal_px = flags.Double("focal", params.focal_px, 1, 100000);
-      flattrack_eval::RunVideoHold(video, params, std::cout);
-      return 0;
-    }
-    if (!flags.Has("data")) throw tools::UsageError("--data DIR (or --video FILE) is required");
-    flattrack_eval::EvaluationOptions options;
-    options.data_dir = flags.String("data", "");
-    options.out_dir = flags.String("out", "flattrack-eval-out");
-    options.sequences = flags.List("sequences", {});
-    options.loop_iterations = flags.Int("loop", 1, 1, 1000);
-    options.reinitialise = !flags.Has("no-reinit");
-    options.focal_px = flags.Double("focal", 343.1, 1, 100000);
-    for (const std::string& tracker : flags.List("trackers", {"flat-track", "landmarks"})) {
-      if (tracker == "flat-track") options.run_flat_track = true;
-      else if (tracker == "landmarks") options.run_landmarks = true;
-      else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks)");
-    }
-    if (!flags.Has("trackers")) options.run_flat_track = options.run_landmarks = true;
-    return flattrack_eval::RunEvaluation(options, std::cout);
-  } catch (const tools::UsageError& error) {
-    std::fprintf(stderr, "flattrack-eval: %s (see flattrack-eval --help)\n", error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "flattrack-eval: %s\n", error.what());
-    return 1;
-  }
+  return gazed::tools::RunTool("flattrack-eval", kUsage, argc, argv,
+                               {"data", "video", "frames", "out", "sequences", "loop", "focal", "trackers"},
+                               {"no-reinit"}, Run);
 }

@@ -1,6 +1,8 @@
 #include "tools/flags.h"
 
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <sstream>
 
 namespace gazed::tools {
@@ -56,6 +58,25 @@ std::vector<std::string> Flags::List(const std::string& name, const std::vector<
     if (!item.empty()) items.push_back(item);
   if (items.empty()) throw UsageError("--" + name + " needs at least one name");
   return items;
+}
+
+int RunTool(const char* name, const char* usage, int argc, char** argv, const std::set<std::string>& with_value,
+            const std::set<std::string>& switches, const std::function<int(const Flags&)>& run) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& arg : args)
+    if (arg == "--help" || arg == "-h") {
+      std::cout << usage;
+      return 0;
+    }
+  try {
+    return run(Flags(args, with_value, switches));
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", name, error.what(), name);
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "%s: %s\n", name, error.what());
+    return 1;
+  }
 }
 
 }  // namespace gazed::tools

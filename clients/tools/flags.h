@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -31,5 +32,11 @@ class Flags {
  private:
   std::map<std::string, std::string> values_;
 };
+
+/// The main() of an evaluation tool: prints `usage` for --help or -h; otherwise parses
+/// the flags and returns run(flags), mapping a UsageError to exit code 2 and any other
+/// error to 1, each printed as one line "NAME: what".
+int RunTool(const char* name, const char* usage, int argc, char** argv, const std::set<std::string>& with_value,
+            const std::set<std::string>& switches, const std::function<int(const Flags&)>& run);
 
 }  // namespace gazed::tools
