@@ -3,6 +3,7 @@
 
 #include "headpose/flat_track.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,6 +80,29 @@ TEST(FlatTrackTest, StaticSceneHasNoHead) {
     EXPECT_FALSE(e.tracked);
     EXPECT_EQ(e.confidence, 0);
   }
+}
+
+// A head that is never oriented (no face is symmetric enough here) is dropped after
+// hold_frames and found afresh: its mesh never grows older than that.
+TEST(FlatTrackTest, AHeadNeverOrientedIsSearchedForAgain) {
+  const SyntheticPerson person;
+  int oldest[2] = {0, 0};
+  for (const int hold : {3, 1000}) {
+    FlatTrackParams p = SymmetryOnly();
+    p.frontal.min_symmetry = 2;  // never frontal
+    p.hold_frames = hold;
+    FlatTrack tracker(p);
+    int tracked = 0;
+    for (int f = 0; f < 40; ++f) {
+      const HeadPoseEstimate e = tracker.Track(person.Frame({100.f + 3.f * static_cast<float>(f), 90}, 0));
+      EXPECT_FALSE(e.oriented);
+      tracked += e.tracked;
+      for (const MeshNode& n : tracker.state().mesh) oldest[hold == 3] = std::max(oldest[hold == 3], n.age);
+    }
+    EXPECT_GT(tracked, 20) << hold;
+  }
+  EXPECT_LE(oldest[true], 5);
+  EXPECT_GT(oldest[false], 15);
 }
 
 TEST(FlatTrackTest, InvalidInputIsRefused) {
