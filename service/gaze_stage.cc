@@ -83,10 +83,25 @@ GazeStage::GazeStage(Robot& robot, DdsParticipant& dds, const Options& options)
       attention_publisher_(dds, ImageTopic(kAttentionCamera), OpticalFrameId("left_eye")),
       now_(HeadStateOf(robot.State())) {
   loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options.camera), now_, egomap_.get());
+  worker_ = std::jthread([this](const std::stop_token& stop) {
+    while (true) {
+      std::pair<tracking::StereoFrame, int64_t> pair;
+      {
+        std::unique_lock lock(mutex_);
+        if (!changed_.wait(lock, stop, [&] { return next_pair_.has_value(); })) return;
+        pair = std::move(*next_pair_);
+        next_pair_.reset();
+      }
+      RunLoop(pair.first, pair.second);
+    }
+  });
   robot_.SetHeadControl([this](const RobotState& state) { return Control(state); });
 }
 
-GazeStage::~GazeStage() { robot_.SetHeadControl({}); }
+GazeStage::~GazeStage() {
+  robot_.SetHeadControl({});
+  worker_ = {};  // stops and joins
+}
 
 std::optional<Robot::HeadPositions> GazeStage::Control(const RobotState& state) {
   const std::lock_guard lock(mutex_);
@@ -132,20 +147,22 @@ tracking::HeadState GazeStage::HeadAt(double time_s) const {
 }
 
 void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
+  constexpr size_t kPendingFrames = 4;  // the eyes' loops may drift a few frames apart
+  const std::lock_guard lock(mutex_);
+  const auto e = static_cast<size_t>(eye);
+  pending_[e].push_back(frame);
+  if (pending_[e].size() > kPendingFrames) pending_[e].pop_front();
+  std::deque<Frame>& other = pending_[1 - e];
+  const auto match = std::find_if(other.begin(), other.end(), [&](const Frame& f) { return f.stamp_ns == frame.stamp_ns; });
+  if (match == other.end()) return;  // wait for the other eye
   tracking::StereoFrame stereo;
-  {
-    const std::lock_guard lock(mutex_);
-    const auto e = static_cast<size_t>(eye);
-    pending_[e] = frame;
-    const Frame& other = pending_[1 - e];
-    if (other.rgb.empty() || other.stamp_ns != frame.stamp_ns) return;  // wait for the other eye
-    stereo.left_rgb = pending_[0].rgb;
-    stereo.right_rgb = pending_[1].rgb;
-    stereo.head = HeadAt(static_cast<double>(frame.stamp_ns) * 1e-9);
-    pending_[0] = Frame{};
-    pending_[1] = Frame{};
-  }
-  RunLoop(stereo, frame.stamp_ns);
+  stereo.left_rgb = (e == 0 ? frame : *match).rgb;
+  stereo.right_rgb = (e == 0 ? *match : frame).rgb;
+  stereo.head = HeadAt(static_cast<double>(frame.stamp_ns) * 1e-9);
+  other.erase(other.begin(), std::next(match));
+  pending_[e].clear();
+  next_pair_.emplace(std::move(stereo), frame.stamp_ns);
+  changed_.notify_all();
 }
 
 void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {

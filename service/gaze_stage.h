@@ -9,6 +9,8 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -76,7 +78,8 @@ class GazeStage {
   GazeStage(Robot& robot, DdsParticipant& dds, const Options& options);
   ~GazeStage();
 
-  /// Frame-loop sink of one eye; a pair with the same stamp runs the perception loop.
+  /// Frame-loop sink of one eye: a pair with the same stamp goes to the perception loop,
+  /// which runs on the stage's own thread (a pair it has no time for gives way to the next).
   void OnEyeFrame(sim::Eye eye, const Frame& frame);
 
   /// Turns the gaze to `target` and waits until the eyes are on it and the neck has
@@ -108,16 +111,18 @@ class GazeStage {
   FramePublisher attention_publisher_;
 
   mutable std::mutex mutex_;
-  mutable std::condition_variable changed_;
+  mutable std::condition_variable_any changed_;
   tracking::HeadState now_;
   std::deque<tracking::HeadState> history_;  // the last 2 s of control ticks
-  Frame pending_[2];                         // the latest frame of each eye
+  std::deque<Frame> pending_[2];             // each eye's latest frames, waiting for their pair
+  std::optional<std::pair<tracking::StereoFrame, int64_t>> next_pair_;  // for the worker, with its stamp
   std::deque<GazeEvent> events_;
   uint64_t event_count_ = 0;
   bool moving_ = false, eyes_moving_ = false;
   uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
   uint64_t egomap_failures_ = 0;
   double attention_resumes_s_ = std::numeric_limits<double>::infinity();  // a request holds attention off until this robot time
+  std::jthread worker_;  // last: stopped first
   tracking::TrackerState tracker_state_ = tracking::TrackerState::kIdle;
 };
 

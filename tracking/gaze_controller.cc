@@ -168,8 +168,13 @@ HeadCommand GazeController::Update(const HeadState& state) {
       goal_ = eyes_ref_ = target;
     }
   } else if (mode_ == GazeMode::kFixate) {
-    goal_.tilt += (target_rate_.x() + vor.x()) * dt;
-    goal_.pan += (target_rate_.y() + vor.y()) * dt;
+    if (hold_point_) {
+      // The VOR alone leaves a few degrees when the head is tilted (pan axes not parallel).
+      goal_ = EyesOf(FixateEyes(options_.geometry, state.q, point_));
+    } else {
+      goal_.tilt += (target_rate_.x() + vor.x()) * dt;
+      goal_.pan += (target_rate_.y() + vor.y()) * dt;
+    }
     const double k = options_.fixation_rate_per_s * dt;
     eyes_ref_.tilt += (target_rate_.x() + vor.x()) * dt + k * (goal_.tilt - eyes_ref_.tilt);
     eyes_ref_.pan += (target_rate_.y() + vor.y()) * dt + k * (goal_.pan - eyes_ref_.pan);

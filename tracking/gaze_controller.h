@@ -86,6 +86,9 @@ class GazeController {
   void Fixate(const HeadState& state);
   /// Keep the gaze where it is.
   void Hold(const HeadState& state);
+  /// While fixating, hold the eyes on the saccade's point by kinematics rather than by
+  /// vision and the VOR: for a requested direction, where there is nothing to see.
+  void set_hold_point(bool hold) { hold_point_ = hold; }
 
   void OnFrame(const VisualFeedback& frame);
   HeadCommand Update(const HeadState& state);
@@ -118,6 +121,7 @@ class GazeController {
   double head_tilt_ = 0, head_roll_ = 0;
   Eigen::Vector3d point_{0, 0, 0};
   bool eyes_done_ = true, neck_done_ = true, neck_moving_ = false;
+  bool hold_point_ = false;
   JointAngles last_position_{};
 };
 

@@ -22,8 +22,13 @@ HeadCommand GazeLoop::Control(const HeadState& state) {
   return controller_.Update(state);
 }
 
+void GazeLoop::SetHoldingDirection(bool holding) {
+  holding_direction_ = holding;
+  controller_.set_hold_point(holding);
+}
+
 void GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id) {
-  holding_direction_ = false;
+  SetHoldingDirection(false);
   tracker_.Commit(last_.left_rgb, uv, source);
   target_ = id.empty() ? "target-" + std::to_string(next_target_++) : id;
   recorded_ = false;
@@ -70,11 +75,11 @@ void GazeLoop::LookAtDirection(const GazeDirection& direction) {
   const GazeController::Options& c = options_.controller;
   const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
   controller_.Saccade(now_, eye + kDirectionDistanceM * UnitVector(direction));
-  holding_direction_ = true;
+  SetHoldingDirection(true);
 }
 
 void GazeLoop::Refixate(const EgomapEntry& entry) {
-  holding_direction_ = false;
+  SetHoldingDirection(false);
   tracker_.Release();
   refixating_ = entry;
   target_ = entry.target;
@@ -150,7 +155,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
                                  options_.follow_attention && !refixating_ ? &result.attention.locus : nullptr);
   if (result.track.reacquired) {
     target_ = "target-" + std::to_string(next_target_++);
-    holding_direction_ = false;
+    SetHoldingDirection(false);
   }
   // Search as soon as the eyes have arrived; the neck may still be catching up.
   if (refixating_ && controller_.eyes_done()) SearchLocally(frame, &result);

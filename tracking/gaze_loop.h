@@ -81,6 +81,7 @@ class GazeLoop {
 
  private:
   void CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id);
+  void SetHoldingDirection(bool holding);
   std::optional<Eigen::Vector3d> Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const;
   Eigen::Vector3d PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
                           const std::optional<Eigen::Vector3d>& stereo) const;

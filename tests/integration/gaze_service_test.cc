@@ -51,17 +51,20 @@ class GazeServiceTest : public ::testing::Test {
 
 TEST_F(GazeServiceTest, LookAtADirectionReturnsOnFixationWithTheEventsOnTheStream) {
   grpc::ClientContext events_context;
+  events_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
   gaze::v1::StreamGazeEventsRequest events_request;
   auto events = stub_->StreamGazeEvents(&events_context, events_request);
+  // The call is served from when gazed takes it: give it a moment before the look.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
 
   gaze::v1::GazeState state;
   const grpc::Status status = Look(Direction(20, -10), &state);
   ASSERT_TRUE(status.ok()) << status.error_message();
   EXPECT_TRUE(state.eyes_done());
   EXPECT_TRUE(state.neck_done());
-  // The left eye's axis: vergence on a point 0.8 m away turns it a little off the request.
-  EXPECT_NEAR(state.gaze_azimuth_deg(), 20, 3);
-  EXPECT_NEAR(state.gaze_elevation_deg(), -10, 3);
+  // The left eye's optical axis, within a degree of the request.
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 20, 1);
+  EXPECT_NEAR(state.gaze_elevation_deg(), -10, 1);
   EXPECT_EQ(state.joint_name_size(), 7);
 
   bool onset = false, done = false;

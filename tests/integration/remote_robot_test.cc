@@ -44,7 +44,7 @@ TEST(RemoteRobotTest, GazedStreamsTheEyesOfARobotInAnotherProcess) {
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
   const grpc::Status status = gaze::v1::Gaze::NewStub(gazed.channel())->LookAt(&context, look, &state);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_NEAR(state.gaze_azimuth_deg(), 25, 3);
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 25, 1.5);
   DdsRobot robot(dds, 10.0, cv::Size(320, 240));
   EXPECT_GT(robot.State().head[static_cast<int>(sim::HeadJoint::kNeckPan)].q_rad, 0.2) << "the neck turned left";
 
