@@ -237,6 +237,7 @@ GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clo
     loop_->set_follow_attention(false);
     loop_->Refixate(*entry);
   }
+  moving_ = false;  // a request starts a motion of its own: its onset is reported even mid-motion
   const uint64_t before = motions_done_, requested_at = ticks_;
   attention_resumes_s_ = std::numeric_limits<double>::infinity();
   const bool reached = changed_.wait_until(lock, deadline, [&] {
