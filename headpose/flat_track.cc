@@ -13,6 +13,8 @@ namespace {
 
 constexpr int kPatchW = 64;  // upright face patch the eyes are searched in
 constexpr int kPatchH = 80;
+constexpr int kPatchMargin = 12;  // context round the patch for the cascade, patch px each side
+constexpr double kMaxBoxOffCentre = 0.25;  // of the patch width
 constexpr double kGoodFit = 0.08;  // outline fit error good enough to trust its colours
 constexpr double kOutlineBlend = 0.5;  // weight of the probed outline against the mesh's prediction
 constexpr double kMaxDeviation = 0.3;
@@ -194,7 +196,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   }
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   if (missed_ > params_.lost_after_frames || !frame.contains(cv::Point(state_.outline.center)) ||
-      state_.outline.size.width < 2 * params_.outline.min_semi_axis_px) {
+      state_.outline.size.width < 2 * params_.outline.min_semi_axis_px || state_.outline.size.height > bgr.rows) {
     Lose();
     return;
   }
@@ -247,20 +249,35 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
   cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
   cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
               cv::FILLED);
-  const std::optional<cv::Rect> box = frontal_.FindFace(face);
-  const EyePathsResult found =
-      FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, EyeBand(face.size(), box), params_.eyes);
-  state_.frontal = frontal_.Detect(face, found.eyes, box);
+  cv::Mat to_wide = to_image.clone();
+  to_wide.col(2) -= kPatchMargin * (to_image.col(0) + to_image.col(1));
+  cv::Mat wide;
+  cv::warpAffine(gray, wide, to_wide, {kPatchW + 2 * kPatchMargin, kPatchH + 2 * kPatchMargin},
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  std::optional<cv::Rect> box = frontal_.FindFace(wide, kPatchMargin);
+  // A box off the outline's middle is clutter (or another face), not this head.
+  if (box && std::hypot(box->x + box->width / 2.0 - kPatchW / 2.0, box->y + box->height / 2.0 - kPatchH / 2.0) >
+                 kMaxBoxOffCentre * kPatchW)
+    box.reset();
+  EyePair eyes =
+      FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, EyeBand(face.size(), box), params_.eyes).eyes;
+  state_.frontal = frontal_.Detect(face, eyes, box);
+  if (!state_.frontal.frontal && box) {
+    // The paths found no eyes, or not a frontal pair of them: try where the box puts them.
+    const EyePair boxed = EyesFromFaceBox(*box);
+    const FrontalResult by_box = frontal_.Detect(face, boxed, box);
+    if (by_box.frontal || !eyes.found) eyes = boxed, state_.frontal = by_box;
+  }
   frontal_run_ = state_.frontal.frontal ? frontal_run_ + 1 : 0;
-  state_.eyes = found.eyes;
+  state_.eyes = eyes;
   if (box) CorrectOutline(*box, to_image);
   state_.face_box.clear();
   if (box)
     for (const cv::Point c : {box->tl(), cv::Point(box->x + box->width, box->y), box->br(), cv::Point(box->x, box->y + box->height)})
       state_.face_box.push_back(Map(to_image, cv::Point2f(c)));
-  if (found.eyes.found) {
-    state_.eyes.left = Map(to_image, found.eyes.left);
-    state_.eyes.right = Map(to_image, found.eyes.right);
+  if (eyes.found) {
+    state_.eyes.left = Map(to_image, eyes.left);
+    state_.eyes.right = Map(to_image, eyes.right);
   }
 }
 

@@ -9,8 +9,11 @@ namespace gazed::headpose {
 
 FrontalDetector::FrontalDetector(const FrontalParams& params) : params_(params), cascade_(params.cascade_path) {}
 
-std::optional<cv::Rect> FrontalDetector::FindFace(const cv::Mat& face) {
-  return cascade_.Find(face, face.cols * 2 / 5, {face.cols / 2.f, face.rows / 2.f});
+std::optional<cv::Rect> FrontalDetector::FindFace(const cv::Mat& face, int margin) {
+  const int inner = face.cols - 2 * margin;
+  std::optional<cv::Rect> box = cascade_.Find(face, inner * 2 / 5, {face.cols / 2.f, face.rows / 2.f});
+  if (box) *box -= cv::Point(margin, margin);
+  return box;
 }
 
 cv::Rect EyeBand(const cv::Size& patch, const std::optional<cv::Rect>& face_box) {
@@ -19,6 +22,15 @@ cv::Rect EyeBand(const cv::Size& patch, const std::optional<cv::Rect>& face_box)
   // The cascade's eyes sit at about 0.38 of its box height.
   return cv::Rect(b.x + b.width / 20, b.y + b.height * 18 / 100, b.width * 9 / 10, b.height * 40 / 100) &
          cv::Rect(0, 0, patch.width, patch.height);
+}
+
+EyePair EyesFromFaceBox(const cv::Rect& box) {
+  const float y = static_cast<float>(box.y + 0.356 * box.height);
+  EyePair eyes;
+  eyes.found = true;
+  eyes.left = {static_cast<float>(box.x + 0.255 * box.width), y};
+  eyes.right = {static_cast<float>(box.x + 0.743 * box.width), y};
+  return eyes;
 }
 
 double MirrorSymmetry(const cv::Mat& face, const EyePair& eyes, int top, int bottom, int half) {

@@ -39,9 +39,10 @@ class FrontalDetector {
   /// @throws std::invalid_argument if a cascade path is given and does not load.
   explicit FrontalDetector(const FrontalParams& params);
 
-  /// The cascade's face on the upright face patch (CV_8UC1), nearest its centre;
-  /// nullopt without a cascade.
-  std::optional<cv::Rect> FindFace(const cv::Mat& face);
+  /// The cascade's face on the upright face patch (CV_8UC1), nearest its centre, in the
+  /// coordinates of the patch without its `margin` (px each side, context so that a face
+  /// larger than the outline is still found); nullopt without a cascade.
+  std::optional<cv::Rect> FindFace(const cv::Mat& face, int margin = 0);
   /// `face` is CV_8UC1; `eyes` and `face_box` (FindFace's) are in its pixel coordinates.
   /// With a cascade, a frontal face needs its box, centred on the outline's axis, with
   /// both eyes inside.
@@ -59,6 +60,11 @@ class FrontalDetector {
 /// The band of a face patch the eyes are searched in: inside the cascade's box when
 /// there is one, else the upper middle of the patch.
 cv::Rect EyeBand(const cv::Size& patch, const std::optional<cv::Rect>& face_box);
+
+/// Where the eyes of a frontal face sit in the cascade's box (measured on the rendered
+/// heads where the eye paths find them): the support when the paths find none, as on a
+/// face behind glasses, whose rims every path must cross.
+EyePair EyesFromFaceBox(const cv::Rect& box);
 
 /// Mirror symmetry of `face` about the vertical line through `axis_x` that is
 /// perpendicular to the eye line: rows from `top` to `bottom`, half-width `half`.

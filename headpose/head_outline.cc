@@ -73,6 +73,7 @@ HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin,
   if (hits.size() < 6) return out;
   out.ellipse = UprightEllipse(cv::fitEllipse(hits), reference_deg);
   out.fit_error = FitError(out.ellipse, hits);
+  out.ellipse = HeadShaped(out.ellipse, params.max_aspect);
   out.valid = out.fit_error <= params.max_fit_error && out.ellipse.size.width / 2 >= params.min_semi_axis_px &&
               std::isfinite(out.ellipse.center.x) && out.ellipse.size.height < 3 * out.ellipse.size.width &&
               std::abs(out.ellipse.angle) <= params.max_tilt_deg;
@@ -112,6 +113,15 @@ cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg) {
   while (r.angle - reference_deg > 90) r.angle -= 180;
   while (r.angle - reference_deg <= -90) r.angle += 180;
   return r;
+}
+
+cv::RotatedRect HeadShaped(const cv::RotatedRect& e, double max_aspect) {
+  const float height = static_cast<float>(max_aspect) * e.size.width;
+  if (e.size.height <= height) return e;
+  // Move the centre up the head's axis (the top stays) by half the height cut.
+  const double a = e.angle * CV_PI / 180, cut = (e.size.height - height) / 2;
+  const cv::Point2f centre(static_cast<float>(e.center.x + std::sin(a) * cut), static_cast<float>(e.center.y - std::cos(a) * cut));
+  return {centre, cv::Size2f(e.size.width, height), e.angle};
 }
 
 HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params) {

@@ -14,6 +14,9 @@ struct HeadOutlineParams {
   double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse
   double min_semi_axis_px = 12;  ///< smaller ellipses are not heads
   double max_tilt_deg = 50;      ///< ellipses tilted further from upright are not heads
+  /// A head is at most this much taller than wide (hair included); a taller fit has run
+  /// down onto the neck or a skin-coloured body, and is cut back from the bottom.
+  double max_aspect = 1.6;
 };
 
 /// An oriented ellipse fit to the contour points that radial probes met.
@@ -39,6 +42,9 @@ HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predic
 
 /// The same ellipse with height >= width and the angle nearest `reference_deg`.
 cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg = 0);
+
+/// `e` (upright form) at most `max_aspect` times taller than wide, its top kept.
+cv::RotatedRect HeadShaped(const cv::RotatedRect& e, double max_aspect);
 
 /// Relative radial distance of `p` from the ellipse: 0 at the centre, 1 on the outline.
 double EllipseRadius(const cv::RotatedRect& e, const cv::Point2f& p);

@@ -8,10 +8,14 @@ namespace gazed::headpose {
 
 /// Tuning of the parallel region (thesis 8.7.1).
 struct ParallelRegionParams {
-  double extent = 0.45;       ///< radius as a fraction of the outline's half-width
+  double extent = 0.6;        ///< radius as a fraction of the outline's half-width
   double min_flow_px = 0.25;  ///< mean rotation flow below this carries no evidence
   double smoothing = 0.15;    ///< weight of each frame's flow peak
-  double max_offset = 0.5;    ///< furthest the region goes from the outline centre (outline units)
+  /// Furthest the region goes from the outline centre (outline units). 0 by default: the
+  /// flow peak is a weighted mean over the mesh, which is densest on the textured face, so
+  /// it follows the face as it turns and hides the sliding that measures the turn (on the
+  /// generated sequences it cost 1.6 deg of yaw).
+  double max_offset = 0;
 };
 
 /// The part of the head that faces the camera, where image and surface coordinates are

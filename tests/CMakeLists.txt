@@ -38,7 +38,7 @@ gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
   LIBS gazed_landmark_baseline opencv_imgcodecs opencv_imgproc)
 
 gazed_test(headpose_test SOURCES headpose/flat_track_parts_test.cc headpose/flat_track_test.cc
-  LIBS gazed_headpose)
+  LIBS gazed_headpose opencv_imgcodecs)
 gazed_test(flat_track_sequence_test SOURCES headpose/flat_track_sequence_test.cc
   LIBS gazed_sequence_generator)
 target_compile_definitions(flat_track_sequence_test PRIVATE

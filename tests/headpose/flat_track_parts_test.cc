@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "headpose/ellipsoid_pose.h"
@@ -85,6 +86,22 @@ TEST(HeadOutlineTest, UprightEllipsePutsTheLongAxisVertical) {
   EXPECT_FLOAT_EQ(e.size.height, 80);
   EXPECT_FLOAT_EQ(e.angle, 5);
   EXPECT_NEAR(EllipseRadius(e, {0, 0}), 0, 1e-9);
+}
+
+TEST(HeadOutlineTest, ATallFitIsCutFromTheBottom) {
+  const cv::RotatedRect tall({160, 120}, {50, 100}, 10);
+  const cv::RotatedRect cut = HeadShaped(tall, 1.6);
+  EXPECT_FLOAT_EQ(cut.size.width, 50);
+  EXPECT_FLOAT_EQ(cut.size.height, 80);
+  EXPECT_FLOAT_EQ(cut.angle, 10);
+  // The top of the head, up the tilted axis, stays where it was.
+  const auto top = [](const cv::RotatedRect& e) {
+    const double a = e.angle * CV_PI / 180;
+    return cv::Point2d(e.center.x + std::sin(a) * e.size.height / 2, e.center.y - std::cos(a) * e.size.height / 2);
+  };
+  EXPECT_NEAR(cv::norm(top(cut) - top(tall)), 0, 1e-3);
+  const cv::RotatedRect head({160, 120}, {50, 70}, 0);
+  EXPECT_EQ(HeadShaped(head, 1.6).size, head.size) << "a head-shaped fit is left alone";
 }
 
 TEST(SkinModelTest, InnerHistogramPrefersFaceColour) {
@@ -219,6 +236,37 @@ TEST(FrontalDetectorTest, WithACascadeTheFaceBoxMustBeCentredAndHoldTheEyes) {
   EXPECT_FALSE(detector.Detect(face, eyes).frontal) << "no box";
 }
 
+// Behind glasses every path crosses the rims and none finds the eyes; the box says where
+// they are, and symmetry about them still tells a frontal face from a turned one.
+TEST(FrontalDetectorTest, TheFaceBoxPlacesTheEyesWhenThePathsFindNone) {
+  const cv::Rect box(5, 12, 54, 54);
+  const EyePair eyes = EyesFromFaceBox(box);
+  ASSERT_TRUE(eyes.found);
+  EXPECT_FLOAT_EQ(eyes.left.y, eyes.right.y) << "level in the upright patch";
+  EXPECT_NEAR((eyes.left.x + eyes.right.x) / 2, box.x + box.width / 2.0, 0.5);
+  EXPECT_TRUE(box.contains(cv::Point(eyes.left)) && box.contains(cv::Point(eyes.right)));
+  EXPECT_LT(eyes.left.y, box.y + box.height / 2.0) << "above the middle of the box";
+  FrontalDetector detector(DefaultFrontalParams());
+  EXPECT_TRUE(detector.Detect(FacePatch(0, false), eyes, box).frontal);
+  EXPECT_FALSE(detector.Detect(FacePatch(0, true), eyes, box).frontal) << "asymmetric";
+}
+
+// The cascade needs context round a face larger than the patch: the margin gives it, and
+// the box comes back in the coordinates of the patch inside the margin.
+TEST(FrontalDetectorTest, AMarginRoundThePatchKeepsTheBoxInPatchCoordinates) {
+  const cv::Mat photo = cv::imread("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(photo.empty()) << "python-matplotlib-data is installed by scripts/install-deps.sh";
+  cv::Mat wide;
+  cv::resize(photo, wide, {112, 140}, 0, 0, cv::INTER_AREA);
+  FaceCascade cascade(kFrontalFaceCascade);
+  const std::optional<cv::Rect> found = cascade.Find(wide, (wide.cols - 24) * 2 / 5, {wide.cols / 2.f, wide.rows / 2.f});
+  ASSERT_TRUE(found);
+  FrontalDetector detector(DefaultFrontalParams());
+  const std::optional<cv::Rect> inner = detector.FindFace(wide, 12);
+  ASSERT_TRUE(inner);
+  EXPECT_EQ(*inner, *found - cv::Point(12, 12));
+}
+
 TEST(FrontalDetectorTest, EyeBandLiesInTheFaceBox) {
   const cv::Rect box(6, 10, 50, 50);
   const cv::Rect band = EyeBand({64, 80}, box);
@@ -334,8 +382,13 @@ TEST(ParallelRegionTest, FollowsThePeakOfRotationFlowAfterOutlineTranslation) {
       prev.push_back(p);
       cur.push_back(p + cv::Point2f(3.f + rotation, 0));  // the outline moved 3 px too
     }
-  ParallelRegion region(ParallelRegionParams{});
+  ParallelRegionParams params;
+  params.max_offset = 0.5;  // the thesis' flow-peak placement, off by default
+  ParallelRegion region(params);
   for (int i = 0; i < 40; ++i) region.Update(prev, cur, before, after);
+  ParallelRegion centred(ParallelRegionParams{});
+  for (int i = 0; i < 40; ++i) centred.Update(prev, cur, before, after);
+  EXPECT_EQ(centred.Centre(after), after.center);
   const cv::Point2f c = region.Centre(after);
   const cv::Point2f moved = peak + cv::Point2f(3, 0);  // the peak in the current frame
   EXPECT_NEAR(c.x, moved.x, 3);
