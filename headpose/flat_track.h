@@ -118,7 +118,7 @@ class FlatTrack {
   void Detect(const cv::Mat& bgr, const cv::Mat& gray);
   void Follow(const cv::Mat& bgr, const cv::Mat& gray);
   void Lose();
-  /// Body layer, with skin around `around` once the skin model exists.
+  /// Body layer until the skin model exists, then skin around `around`.
   cv::Mat OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const;
   void UpdateSurface(const std::optional<Similarity>& motion);
   void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray);
