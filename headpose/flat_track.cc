@@ -22,6 +22,7 @@ constexpr int kMinNodes = 5;
 constexpr int kMinLandmarks = 6;
 constexpr int kDetectionRefinements = 3;
 constexpr double kMaxOutlineChange = 0.04;
+constexpr double kRoundAspect = 0.25;  // height / width - 1 below which the tilt counts for less
 // |log| of the outline's size against the size the cascade's face box implies, beyond
 // which the outline is put back round the face.
 constexpr double kMaxOutlineMisfit = 0.3;
@@ -37,6 +38,12 @@ cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   return out;
 }
 
+// How far the probed outline's tilt is to be believed: a near-round fit (a face whose chin
+// or hair the skin colour misses) has no axis to speak of, and the mesh's rotation knows better.
+double AngleWeight(const cv::RotatedRect& probed) {
+  return std::clamp((probed.size.height / probed.size.width - 1.0) / kRoundAspect, 0.0, 1.0);
+}
+
 // Moves the mesh's prediction `a` towards the probed outline `b` by `w`, at most
 // kMaxOutlineChange of its size per frame: the outline may not run off onto a skin-coloured
 // background faster than the mesh says the head grows.
@@ -50,7 +57,7 @@ cv::RotatedRect Blend(const cv::RotatedRect& a, const cv::RotatedRect& b, double
                                      limited(a.center.y, mix(a.center.y, b.center.y), step)),
                          cv::Size2f(limited(a.size.width, mix(a.size.width, b.size.width), step),
                                     limited(a.size.height, mix(a.size.height, b.size.height), step)),
-                         static_cast<float>(mix(a.angle, b.angle)));
+                         static_cast<float>(a.angle + AngleWeight(b) * w * (b.angle - a.angle)));
 }
 
 // Maps face-patch pixels to the image: the outline becomes the patch's inscribed ellipse.
@@ -148,7 +155,9 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
     const HeadOutline grown = RefineHeadOutline(OutlineMask(bgr, found.ellipse), found.ellipse, kMaxDeviation,
                                                 params_.outline);
     if (!grown.valid) break;
+    const float tilt = found.ellipse.angle;
     found = grown;
+    found.ellipse.angle = static_cast<float>(tilt + AngleWeight(grown.ellipse) * (grown.ellipse.angle - tilt));
   }
   head_ = true;
   state_ = FlatTrackState{};
@@ -186,7 +195,13 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   const cv::Point body = two_layer_.body_motion();
   const Similarity m = motion.value_or(Similarity{1, 0, {static_cast<double>(body.x), static_cast<double>(body.y)}});
   const cv::RotatedRect predicted = Moved(before, m);
-  const HeadOutline probed = RefineHeadOutline(OutlineMask(bgr, predicted), predicted, kMaxDeviation, params_.outline);
+  const cv::Mat mask = OutlineMask(bgr, predicted);
+  HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, params_.outline);
+  if (!probed.valid && skin_.initialised() && two_layer_.has_body()) {
+    // Skin alone gave no head (its colour has drifted, or the light changed): the body layer
+    // is the better evidence now.
+    probed = RefineHeadOutline(mask | two_layer_.body_mask(), predicted, kMaxDeviation, params_.outline);
+  }
   state_.probe_hits = probed.hits;
   if (probed.valid) {
     state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
