@@ -50,9 +50,11 @@ TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
   RecordProperty("yaw_mae", std::to_string(err.mae[0]));
   RecordProperty("pitch_mae", std::to_string(err.mae[1]));
   RecordProperty("roll_mae", std::to_string(err.mae[2]));
-  EXPECT_LT(err.mae[0], 8) << "yaw";
-  EXPECT_LT(err.mae[1], 12) << "pitch";
-  EXPECT_LT(err.mae[2], 6) << "roll";
+  // Measured 2.0 / 1.8 / 0.7; the bounds are the thesis' floor (5 deg yaw and roll, 10 pitch)
+  // or tighter.
+  EXPECT_LT(err.mae[0], 5) << "yaw";
+  EXPECT_LT(err.mae[1], 6) << "pitch";
+  EXPECT_LT(err.mae[2], 3) << "roll";
 }
 
 }  // namespace
