@@ -133,7 +133,8 @@ void PrintHeadPose(const gaze::v1::HeadPose& p) {
   std::printf("%s frame %llu: yaw %+.1f pitch %+.1f roll %+.1f deg%s, confidence %.2f%s | flat-track x %.1f y %.1f "
               "z %.2f theta %+.3f sx %+.3f sy %+.3f\n",
               p.camera().c_str(), static_cast<unsigned long long>(p.frame_sequence()), p.yaw_deg(), p.pitch_deg(),
-              p.roll_deg(), p.oriented() ? "" : " (roll only: no frontal view yet)", p.confidence(),
+              p.roll_deg(), p.oriented() ? "" : p.held() ? " (held: the last orientation)" : " (roll only: no frontal view yet)",
+              p.confidence(),
               p.reinitialised() ? ", re-initialised" : "", c.x(), c.y(), c.z(), c.theta(), c.sx(), c.sy());
 }
 

@@ -93,6 +93,7 @@ gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& est
   message.tracked(estimate.tracked);
   message.oriented(estimate.oriented);
   message.reinitialised(estimate.reinitialised);
+  message.held(estimate.held);
   const headpose::FlatTrackCoordinates& c = estimate.coords;
   gaze_msgs::msg::FlatTrackCoordinates& f = message.flat_track();
   f.x(c.x), f.y(c.y), f.z(c.z), f.theta(c.theta), f.sx(c.sx), f.sy(c.sy);

@@ -14,6 +14,7 @@ void ToHeadPoseProto(const std::string& camera, const HeadPoseSample& sample, ga
   out->set_tracked(e.tracked);
   out->set_oriented(e.oriented);
   out->set_reinitialised(e.reinitialised);
+  out->set_held(e.held);
   gaze::v1::FlatTrackCoordinates* c = out->mutable_flat_track();
   c->set_x(e.coords.x), c->set_y(e.coords.y), c->set_z(e.coords.z);
   c->set_theta(e.coords.theta), c->set_sx(e.coords.sx), c->set_sy(e.coords.sy);

@@ -54,6 +54,28 @@ TEST(DdsMessagesTest, PosesRoundTrip) {
   EXPECT_TRUE(FromPoseMessage(message.pose()).isApprox(X, 1e-12));
 }
 
+TEST(DdsMessagesTest, HeadPoseCarriesEveryFlag) {
+  headpose::HeadPoseEstimate e;
+  e.tracked = true;
+  e.held = true;
+  e.euler = {12, -3, 4};
+  e.coords = {160, 120, 35, 0.1, -0.2, 0.3};
+  e.position = Eigen::Vector3d(0.5, -0.1, 9.8);
+  e.confidence = 0.25;
+  const gaze_msgs::msg::HeadPose m = ToHeadPoseMessage(e, 42, "camera_optical_frame");
+  EXPECT_EQ(FromStamp(m.header().stamp()), 42);
+  EXPECT_TRUE(m.tracked());
+  EXPECT_FALSE(m.oriented());
+  EXPECT_FALSE(m.reinitialised());
+  EXPECT_TRUE(m.held());
+  EXPECT_EQ(m.yaw_deg(), 12);
+  EXPECT_EQ(m.pitch_deg(), -3);
+  EXPECT_EQ(m.roll_deg(), 4);
+  EXPECT_EQ(m.flat_track().sy(), 0.3);
+  EXPECT_EQ(m.z(), 9.8);
+  EXPECT_EQ(m.confidence(), 0.25);
+}
+
 TEST(DdsMessagesTest, TypeAndTopicNamesAreWhatRos2Expects) {
   // rmw_fastrtps maps sensor_msgs/msg/Image to this DDS type name and /x to topic rt/x.
   EXPECT_STREQ(sensor_msgs::msg::ImagePubSubType().getName(), "sensor_msgs::msg::dds_::Image_");
