@@ -14,7 +14,7 @@ struct ParallelRegionParams {
   /// Furthest the region goes from the outline centre (outline units). 0 by default: the
   /// flow peak is a weighted mean over the mesh, which is densest on the textured face, so
   /// it follows the face as it turns and hides the sliding that measures the turn (on the
-  /// generated sequences it cost 1.6 deg of yaw).
+  /// generated sequences it cost 1.5 deg of yaw).
   double max_offset = 0;
 };
 
