@@ -8,6 +8,7 @@ namespace gazed {
 namespace {
 
 constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
+constexpr auto kReplyMargin = std::chrono::milliseconds(100);
 
 double Deg(double rad) { return rad * 180 / M_PI; }
 double Rad(double deg) { return deg * M_PI / 180; }
@@ -66,9 +67,11 @@ grpc::Status GazeService::LookAt(grpc::ServerContext* context, const gaze::v1::L
     default:
       return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction or egomap_target"};
   }
-  // The call's own deadline, if it has one that comes sooner.
-  const auto remaining = context->deadline() - std::chrono::system_clock::now();
-  const auto wait = std::min<std::chrono::system_clock::duration>(remaining, kDefaultLookDeadline);
+  // The call's own deadline, less the time to get the answer back (so the client hears
+  // why); kDefaultLookDeadline for a call without one.
+  const bool has_deadline = context->deadline() != std::chrono::system_clock::time_point::max();
+  const auto wait = has_deadline ? context->deadline() - std::chrono::system_clock::now() - kReplyMargin
+                                 : std::chrono::system_clock::duration(kDefaultLookDeadline);
   try {
     ToGazeStateProto(gaze_->LookAt(target, std::chrono::steady_clock::now() + wait), response);
     return grpc::Status::OK;

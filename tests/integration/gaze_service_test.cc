@@ -169,6 +169,19 @@ TEST_F(GazeServiceTest, GazeStateAndAttentionMapStreamOverDds) {
   EXPECT_NE(far.err.find("OUT_OF_RANGE"), std::string::npos) << far.err;
 }
 
+TEST(GazePausedTest, ALookThatCannotFinishInTheCallsDeadlineSaysWhy) {
+  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=paused"});
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  gaze::v1::LookAtRequest request;
+  request.mutable_direction()->set_azimuth_deg(10);
+  gaze::v1::GazeState state;
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(2));
+  const grpc::Status status = gaze::v1::Gaze::NewStub(gazed.channel())->LookAt(&context, request, &state);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+  EXPECT_NE(status.error_message().find("is the simulation paused?"), std::string::npos) << status.error_message();
+}
+
 TEST(GazeWithoutRobotTest, LookAtNeedsARobotAndABadEgomapStopsStartup) {
   GazedProcess gazed;  // the test scene: no robot
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
