@@ -73,6 +73,16 @@ cv::Point2f Map(const cv::Mat& a, const cv::Point2f& p) {
           static_cast<float>(a.at<double>(1, 0) * p.x + a.at<double>(1, 1) * p.y + a.at<double>(1, 2))};
 }
 
+// The face-patch rectangle round an image rectangle.
+cv::Rect ToPatch(const cv::Rect& r, const cv::Mat& to_image) {
+  cv::Mat to_patch;
+  cv::invertAffineTransform(to_image, to_patch);
+  std::vector<cv::Point2f> corners;
+  for (const cv::Point c : {r.tl(), cv::Point(r.x + r.width, r.y), r.br(), cv::Point(r.x, r.y + r.height)})
+    corners.push_back(Map(to_patch, cv::Point2f(c)));
+  return cv::boundingRect(corners);
+}
+
 }  // namespace
 
 FlatTrack::FlatTrack(const FlatTrackParams& params)
@@ -168,7 +178,7 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   mesh_.Populate(gray, found.ellipse);
   state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
   // Someone walking in often faces the camera: look for a frontal pose at once.
-  LocateEyes(bgr, gray);
+  LocateEyes(bgr, gray, face);
   if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
   Estimate(found.fit_error);
 }
@@ -252,7 +262,7 @@ void FlatTrack::UpdateSurface(const std::optional<Similarity>& motion) {
     }
 }
 
-void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
+void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::optional<cv::Rect>& image_face) {
   const cv::Mat to_image = PatchToImage(state_.outline);
   cv::Mat face, face_bgr;
   cv::warpAffine(gray, face, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
@@ -272,6 +282,7 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray) {
   cv::warpAffine(gray, wide, to_wide, {kPatchW + 2 * kPatchMargin, kPatchH + 2 * kPatchMargin},
                  cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
   std::optional<cv::Rect> box = frontal_.FindFace(wide, kPatchMargin);
+  if (!box && image_face) box = ToPatch(*image_face, to_image);
   // A box off the outline's middle is clutter (or another face), not this head.
   if (box && std::hypot(box->x + box->width / 2.0 - kPatchW / 2.0, box->y + box->height / 2.0 - kPatchH / 2.0) >
                  kMaxBoxOffCentre * kPatchW)

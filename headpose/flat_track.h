@@ -121,7 +121,8 @@ class FlatTrack {
   /// Body layer until the skin model exists, then skin around `around`.
   cv::Mat OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const;
   void UpdateSurface(const std::optional<Similarity>& motion);
-  void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray);
+  /// `image_face`: a face the full-frame cascade found, for when the patch's cascade finds none.
+  void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::optional<cv::Rect>& image_face = std::nullopt);
   /// Puts the outline back round the cascade's face `box` (face-patch pixels) when their
   /// sizes disagree.
   void CorrectOutline(const cv::Rect& box, const cv::Mat& to_image);

@@ -74,9 +74,11 @@ TEST(FlatTrackSequenceTest, AStillFrontalHeadIsFoundAndOriented) {
   params.focal_px = renderer.focal_px();
   FlatTrack tracker(params);
   const cv::Mat frame = renderer.Render(bu_generate::MakeTrajectory(options).front());
-  HeadPoseEstimate e;
-  int reinitialisations = 0;  // each needs the cascade's box on the face patch
-  for (int i = 0; i < options.frames; ++i) reinitialisations += (e = tracker.Track(frame)).reinitialised;
+  HeadPoseEstimate e = tracker.Track(frame);
+  // The full-frame face that seeds the outline also backs the first frontal test.
+  EXPECT_TRUE(e.oriented) << "oriented on the first frame";
+  int reinitialisations = e.reinitialised;  // each needs the cascade's box
+  for (int i = 1; i < options.frames; ++i) reinitialisations += (e = tracker.Track(frame)).reinitialised;
   ASSERT_TRUE(e.tracked);
   EXPECT_GE(reinitialisations, 1);
   EXPECT_TRUE(e.oriented);
