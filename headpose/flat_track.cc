@@ -73,14 +73,12 @@ cv::Point2f Map(const cv::Mat& a, const cv::Point2f& p) {
           static_cast<float>(a.at<double>(1, 0) * p.x + a.at<double>(1, 1) * p.y + a.at<double>(1, 2))};
 }
 
-// The face-patch rectangle round an image rectangle.
-cv::Rect ToPatch(const cv::Rect& r, const cv::Mat& to_image) {
-  cv::Mat to_patch;
-  cv::invertAffineTransform(to_image, to_patch);
+// `r`'s corners mapped by `a`, clockwise from the top left.
+std::vector<cv::Point2f> MappedCorners(const cv::Mat& a, const cv::Rect& r) {
   std::vector<cv::Point2f> corners;
   for (const cv::Point c : {r.tl(), cv::Point(r.x + r.width, r.y), r.br(), cv::Point(r.x, r.y + r.height)})
-    corners.push_back(Map(to_patch, cv::Point2f(c)));
-  return cv::boundingRect(corners);
+    corners.push_back(Map(a, cv::Point2f(c)));
+  return corners;
 }
 
 }  // namespace
@@ -276,17 +274,7 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::o
   cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
   cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
               cv::FILLED);
-  cv::Mat to_wide = to_image.clone();
-  to_wide.col(2) -= kPatchMargin * (to_image.col(0) + to_image.col(1));
-  cv::Mat wide;
-  cv::warpAffine(gray, wide, to_wide, {kPatchW + 2 * kPatchMargin, kPatchH + 2 * kPatchMargin},
-                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
-  std::optional<cv::Rect> box = frontal_.FindFace(wide, kPatchMargin);
-  if (!box && image_face) box = ToPatch(*image_face, to_image);
-  // A box off the outline's middle is clutter (or another face), not this head.
-  if (box && std::hypot(box->x + box->width / 2.0 - kPatchW / 2.0, box->y + box->height / 2.0 - kPatchH / 2.0) >
-                 kMaxBoxOffCentre * kPatchW)
-    box.reset();
+  const std::optional<cv::Rect> box = FaceBox(gray, to_image, image_face);
   EyePair eyes =
       FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, EyeBand(face.size(), box), params_.eyes).eyes;
   state_.frontal = frontal_.Detect(face, eyes, box);
@@ -299,14 +287,31 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::o
   frontal_run_ = state_.frontal.frontal ? frontal_run_ + 1 : 0;
   state_.eyes = eyes;
   if (box) CorrectOutline(*box, to_image);
-  state_.face_box.clear();
-  if (box)
-    for (const cv::Point c : {box->tl(), cv::Point(box->x + box->width, box->y), box->br(), cv::Point(box->x, box->y + box->height)})
-      state_.face_box.push_back(Map(to_image, cv::Point2f(c)));
+  state_.face_box = box ? MappedCorners(to_image, *box) : std::vector<cv::Point2f>{};
   if (eyes.found) {
     state_.eyes.left = Map(to_image, eyes.left);
     state_.eyes.right = Map(to_image, eyes.right);
   }
+}
+
+std::optional<cv::Rect> FlatTrack::FaceBox(const cv::Mat& gray, const cv::Mat& to_image,
+                                            const std::optional<cv::Rect>& image_face) {
+  cv::Mat to_wide = to_image.clone();
+  to_wide.col(2) -= kPatchMargin * (to_image.col(0) + to_image.col(1));
+  cv::Mat wide;
+  cv::warpAffine(gray, wide, to_wide, {kPatchW + 2 * kPatchMargin, kPatchH + 2 * kPatchMargin},
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  std::optional<cv::Rect> box = frontal_.FindFace(wide, kPatchMargin);
+  if (!box && image_face) {
+    cv::Mat to_patch;
+    cv::invertAffineTransform(to_image, to_patch);
+    box = cv::boundingRect(MappedCorners(to_patch, *image_face));
+  }
+  // A box off the outline's middle is clutter (or another face), not this head.
+  if (box && std::hypot(box->x + box->width / 2.0 - kPatchW / 2.0, box->y + box->height / 2.0 - kPatchH / 2.0) >
+                 kMaxBoxOffCentre * kPatchW)
+    box.reset();
+  return box;
 }
 
 void FlatTrack::CorrectOutline(const cv::Rect& box, const cv::Mat& to_image) {

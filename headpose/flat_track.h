@@ -123,6 +123,9 @@ class FlatTrack {
   void UpdateSurface(const std::optional<Similarity>& motion);
   /// `image_face`: a face the full-frame cascade found, for when the patch's cascade finds none.
   void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::optional<cv::Rect>& image_face = std::nullopt);
+  /// The cascade's face on the face patch (`to_image` maps patch to image pixels), seen with
+  /// a margin of context; else `image_face` (image pixels) if given; none off the patch's middle.
+  std::optional<cv::Rect> FaceBox(const cv::Mat& gray, const cv::Mat& to_image, const std::optional<cv::Rect>& image_face);
   /// Puts the outline back round the cascade's face `box` (face-patch pixels) when their
   /// sizes disagree.
   void CorrectOutline(const cv::Rect& box, const cv::Mat& to_image);
