@@ -36,6 +36,17 @@ void SetDdsOption(const std::string& flag, const std::string& value, Args* args)
   args->dds_peers = config.dds_peers;
 }
 
+// Hands each `--flag value` pair of rest[first..] to `take`, which returns false for a flag
+// it does not know.
+template <typename Take>
+void ForEachFlagValue(const std::vector<std::string>& rest, size_t first, const std::string& verb, Take take) {
+  for (size_t i = first; i < rest.size(); i += 2) {
+    const std::string& flag = rest[i];
+    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
+    if (!take(flag, rest[i + 1])) throw UsageError("unknown option '" + flag + "' for " + verb);
+  }
+}
+
 }  // namespace
 
 Args ParseArgs(const std::vector<std::string>& argv) {
@@ -76,35 +87,23 @@ WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
     throw UsageError("watch needs a stream: 'watch frames [--count N] [--camera NAME]' or 'watch gaze [--count N]'");
   }
   WatchFramesArgs watch;
-  for (size_t i = 1; i < rest.size(); ++i) {
-    const std::string& flag = rest[i];
-    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
-    const std::string& value = rest[++i];
-    if (flag == "--count") {
-      watch.count = ParseNumber<long>(flag, value, 1, 1'000'000'000);
-    } else if (flag == "--camera") {
-      watch.camera = value;
-    } else {
-      throw UsageError("unknown option '" + flag + "' for watch frames");
-    }
-  }
+  ForEachFlagValue(rest, 1, "watch frames", [&](const std::string& flag, const std::string& value) {
+    if (flag == "--count") watch.count = ParseNumber<long>(flag, value, 1, 1'000'000'000);
+    else if (flag == "--camera") watch.camera = value;
+    else return false;
+    return true;
+  });
   return watch;
 }
 
 HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest) {
   HeadPoseArgs headpose;
-  for (size_t i = 0; i < rest.size(); ++i) {
-    const std::string& flag = rest[i];
-    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
-    const std::string& value = rest[++i];
-    if (flag == "--camera") {
-      headpose.camera = value;
-    } else if (flag == "--follow") {
-      headpose.follow = ParseNumber<long>(flag, value, 1, 1'000'000'000);
-    } else {
-      throw UsageError("unknown option '" + flag + "' for headpose");
-    }
-  }
+  ForEachFlagValue(rest, 0, "headpose", [&](const std::string& flag, const std::string& value) {
+    if (flag == "--camera") headpose.camera = value;
+    else if (flag == "--follow") headpose.follow = ParseNumber<long>(flag, value, 1, 1'000'000'000);
+    else return false;
+    return true;
+  });
   return headpose;
 }
 
@@ -134,15 +133,13 @@ LookArgs ParseLookArgs(const std::vector<std::string>& rest) {
 
 GazeArgs ParseGazeArgs(const std::vector<std::string>& rest) {
   GazeArgs gaze;
-  for (size_t i = 0; i < rest.size(); ++i) {
-    const std::string& flag = rest[i];
-    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
-    const std::string& value = rest[++i];
+  ForEachFlagValue(rest, 0, "gaze", [&](const std::string& flag, const std::string& value) {
     if (flag == "--eye-time") gaze.eye_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
     else if (flag == "--neck-time") gaze.neck_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
     else if (flag == "--vor-gain") gaze.vor_gain = ParseNumber<double>(flag, value, 0.0, 100.0);
-    else throw UsageError("unknown option '" + flag + "' for gaze");
-  }
+    else return false;
+    return true;
+  });
   return gaze;
 }
 

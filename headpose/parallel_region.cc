@@ -24,7 +24,7 @@ ParallelRegion::ParallelRegion(const ParallelRegionParams& params) : params_(par
 
 void ParallelRegion::Update(const std::vector<cv::Point2f>& prev, const std::vector<cv::Point2f>& cur,
                             const cv::RotatedRect& outline_prev, const cv::RotatedRect& outline_cur) {
-  if (prev.empty() || prev.size() != cur.size()) return;
+  if (params_.max_offset <= 0 || prev.empty() || prev.size() != cur.size()) return;  // held on the centre
   const cv::Point2d shift = outline_cur.center - outline_prev.center;
   double sum_w = 0, sum_flow = 0;
   cv::Point2d peak(0, 0);

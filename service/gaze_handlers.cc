@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gaze_service.h"
+#include "poll_stream.h"
 
 namespace gazed {
 namespace {
@@ -85,20 +86,17 @@ grpc::Status GazeService::StreamGazeEvents(grpc::ServerContext* context,
                                            grpc::ServerWriter<gaze::v1::GazeEvent>* writer) {
   if (gaze_ == nullptr) return kNoRobot;
   uint64_t last = gaze_->event_count();
-  for (uint32_t sent = 0; request->max_events() == 0 || sent < request->max_events();) {
-    if (context->IsCancelled()) return grpc::Status::CANCELLED;
-    // Short waits, so a cancelled call or a shutting-down server is noticed promptly.
-    const auto event = gaze_->WaitEvent(last, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
-    if (!event) continue;
-    last = event->count;
-    gaze::v1::GazeEvent out;
-    out.set_time_s(event->time_s);
-    out.set_kind(event->kind);
-    out.set_detail(event->detail);
-    if (!writer->Write(out)) return grpc::Status::CANCELLED;
-    ++sent;
-  }
-  return grpc::Status::OK;
+  return PollStream(context, writer, request->max_events(),
+                    [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::GazeEvent> {
+                      const auto event = gaze_->WaitEvent(last, deadline);
+                      if (!event) return std::nullopt;
+                      last = event->count;
+                      gaze::v1::GazeEvent out;
+                      out.set_time_s(event->time_s);
+                      out.set_kind(event->kind);
+                      out.set_detail(event->detail);
+                      return out;
+                    });
 }
 
 grpc::Status GazeService::GetGazeState(grpc::ServerContext*, const gaze::v1::GetGazeStateRequest*,

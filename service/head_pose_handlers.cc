@@ -2,6 +2,7 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "gaze_service.h"
+#include "poll_stream.h"
 
 namespace gazed {
 namespace {
@@ -55,18 +56,15 @@ grpc::Status GazeService::StreamHeadPose(grpc::ServerContext* context, const gaz
   const HeadPoseStage* stage = nullptr;
   if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
   uint64_t last = stage->Latest() ? stage->Latest()->count : 0;
-  for (uint32_t sent = 0; request->max_poses() == 0 || sent < request->max_poses();) {
-    if (context->IsCancelled()) return grpc::Status::CANCELLED;
-    // Short waits, so a cancelled call or a shutting-down server is noticed promptly.
-    const auto sample = stage->WaitNewer(last, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
-    if (!sample) continue;
-    last = sample->count;
-    gaze::v1::HeadPose pose;
-    ToHeadPoseProto(stage->camera(), *sample, &pose);
-    if (!writer->Write(pose)) return grpc::Status::CANCELLED;  // the client went away
-    ++sent;
-  }
-  return grpc::Status::OK;
+  return PollStream(context, writer, request->max_poses(),
+                    [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::HeadPose> {
+                      const auto sample = stage->WaitNewer(last, deadline);
+                      if (!sample) return std::nullopt;
+                      last = sample->count;
+                      gaze::v1::HeadPose pose;
+                      ToHeadPoseProto(stage->camera(), *sample, &pose);
+                      return pose;
+                    });
 }
 
 }  // namespace gazed

@@ -401,7 +401,9 @@ TEST(ParallelRegionTest, PureTranslationCarriesNoEvidence) {
   const cv::RotatedRect before({160, 120}, {80, 100}, 0), after({165, 118}, {80, 100}, 0);
   std::vector<cv::Point2f> prev{{150, 110}, {170, 130}, {160, 140}}, cur;
   for (const auto& p : prev) cur.push_back(p + cv::Point2f(5, -2));
-  ParallelRegion region(ParallelRegionParams{});
+  ParallelRegionParams params;
+  params.max_offset = 0.5;  // the flow-peak placement, which this evidence would move
+  ParallelRegion region(params);
   region.Update(prev, cur, before, after);
   EXPECT_EQ(region.offset(), cv::Point2d(0, 0));
 }
