@@ -51,12 +51,15 @@ SimCameras::SimCameras(const SimWorld& world, const Options& options)
 
 SimCameras::~SimCameras() = default;
 
-EyeImage SimCameras::Render(Eye eye) {
-  const std::vector<Eigen::Isometry3d> poses = world_.visual_poses();
-  for (size_t i = 0; i < instances_.size(); ++i) instances_[i].X_WorldObject = poses[i];
+EyeView SimCameras::Capture(Eye eye) const {
+  return {world_.visual_poses(), world_.X_WorldEye(eye), world_.time_s()};
+}
+
+EyeImage SimCameras::Draw(const EyeView& view) {
+  for (size_t i = 0; i < instances_.size(); ++i) instances_[i].X_WorldObject = view.X_WorldVisual[i];
   EyeImage image;
-  image.X_WorldCamera = world_.X_WorldEye(eye);
-  image.sim_time_s = world_.time_s();
+  image.X_WorldCamera = view.X_WorldCamera;
+  image.sim_time_s = view.sim_time_s;
   renderer_->Render(options_.camera, image.X_WorldCamera, instances_, options_.light, &image.rgb,
                     &image.truth_ids);
   return image;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
@@ -19,9 +20,17 @@ struct EyeImage {
   double sim_time_s = 0;
 };
 
+/// What one eye's frame needs from the world, read while the world is held still so the
+/// frame can be drawn while it steps on.
+struct EyeView {
+  std::vector<Eigen::Isometry3d> X_WorldVisual;  ///< per visual, in SimWorld::visuals() order
+  Eigen::Isometry3d X_WorldCamera;
+  double sim_time_s = 0;
+};
+
 /// The camera in each eye of a SimWorld (thesis 2.1.2), rendered off-screen with the
 /// project's one renderer. Not thread-safe; the world must outlive it and must not step
-/// during Render().
+/// during Render() or Capture(); Draw() does not touch the world.
 class SimCameras {
  public:
   struct Options {
@@ -40,7 +49,9 @@ class SimCameras {
   SimCameras(const SimWorld& world, const Options& options);
   ~SimCameras();
 
-  EyeImage Render(Eye eye);
+  EyeImage Render(Eye eye) { return Draw(Capture(eye)); }
+  EyeView Capture(Eye eye) const;
+  EyeImage Draw(const EyeView& view);
   const render::CameraModel& camera() const { return options_.camera; }
 
  private:

@@ -1,5 +1,6 @@
 // gaze.v1.Gaze's gaze calls: LookAt, the event stream, the gaze state, the egomap and the
 // controller's run-time settings.
+#include <algorithm>
 #include <cmath>
 
 #include "gaze_service.h"
@@ -9,7 +10,7 @@ namespace gazed {
 namespace {
 
 constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
-constexpr auto kReplyMargin = std::chrono::milliseconds(100);
+constexpr auto kReplyMargin = std::chrono::milliseconds(100);  // at least; a twentieth of a long deadline
 
 double Deg(double rad) { return rad * 180 / M_PI; }
 double Rad(double deg) { return deg * M_PI / 180; }
@@ -68,11 +69,13 @@ grpc::Status GazeService::LookAt(grpc::ServerContext* context, const gaze::v1::L
     default:
       return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction or egomap_target"};
   }
-  // The call's own deadline, less the time to get the answer back (so the client hears
-  // why); kDefaultLookDeadline for a call without one.
-  const bool has_deadline = context->deadline() != std::chrono::system_clock::time_point::max();
-  const auto wait = has_deadline ? context->deadline() - std::chrono::system_clock::now() - kReplyMargin
-                                 : std::chrono::system_clock::duration(kDefaultLookDeadline);
+  // The call's own deadline, less the time to get the answer back on a loaded machine (so
+  // the client hears why); kDefaultLookDeadline for a call without one.
+  std::chrono::system_clock::duration wait = kDefaultLookDeadline;
+  if (context->deadline() != std::chrono::system_clock::time_point::max()) {
+    const auto left = context->deadline() - std::chrono::system_clock::now();
+    wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
+  }
   try {
     ToGazeStateProto(gaze_->LookAt(target, std::chrono::steady_clock::now() + wait), response);
     return grpc::Status::OK;

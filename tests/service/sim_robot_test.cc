@@ -1,8 +1,12 @@
 // The simulated robot through the Robot interface the service uses.
 #include "sim_robot.h"
 
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <future>
 #include <limits>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +57,33 @@ TEST_F(SimRobotTest, BadRequestsAreRefused) {
   const SimClockReport paused = robot.sim_clock()->Pause();
   EXPECT_TRUE(paused.paused);
   EXPECT_EQ(robot.sim_clock()->Reset().physics_steps, 0u);
+}
+
+TEST(SimRobotBehindRealTimeTest, StateAndFramesStillComeOut) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  SimRobot robot(SimRobot::Options{GAZED_SCENE_DIR "/four_objects.json", "realtime"});
+  // A head controller slower than the physics step keeps the simulation behind real time
+  // for good, as a loaded machine does: the stepping loop never has to wait.
+  robot.SetHeadControl([](const RobotState&) -> std::optional<Robot::HeadPositions> {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    return std::nullopt;
+  });
+  // A bound on liveness, not on speed: with a lock held through the steps these never returned.
+  constexpr auto kLiveness = std::chrono::seconds(30);
+  auto eye = robot.EyeSource(sim::Eye::kLeft);
+  auto frame = std::async(std::launch::async, [&] { return eye->Next(std::stop_source().get_token()); });
+  ASSERT_EQ(frame.wait_for(kLiveness), std::future_status::ready) << "the eye's frames were shut out";
+  ASSERT_TRUE(frame.get().has_value());
+  // The state is read between steps, not only while a frame is drawn (every 33 steps).
+  int between_frames = 0;
+  for (int i = 0; i < 20; ++i) {
+    auto state = std::async(std::launch::async, [&] { return robot.State(); });
+    ASSERT_EQ(state.wait_for(kLiveness), std::future_status::ready) << "State() was shut out";
+    if (std::llround(state.get().time_s * 1000) % 33 != 0) ++between_frames;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_GE(between_frames, 10) << "the state only came out while a frame was drawn";
+  EXPECT_LT(robot.sim_clock()->Clock().real_time_factor, 0.9) << "the simulation was meant to run behind";
 }
 
 }  // namespace
