@@ -81,6 +81,12 @@ std::vector<cv::Point2f> MappedCorners(const cv::Mat& a, const cv::Rect& r) {
   return corners;
 }
 
+// The similarity `gain` of the way from `from` to `to` (scale geometrically, the turn the short way).
+Similarity Toward(const Similarity& from, const Similarity& to, double gain) {
+  const double turn = std::remainder(to.theta - from.theta, 2 * CV_PI);
+  return {from.scale * std::pow(to.scale / from.scale, gain), from.theta + gain * turn, from.t + gain * (to.t - from.t)};
+}
+
 }  // namespace
 
 FlatTrack::FlatTrack(const FlatTrackParams& params)
@@ -93,6 +99,9 @@ FlatTrack::FlatTrack(const FlatTrackParams& params)
       hold_(params.hold_frames) {
   if (!(params.focal_px > 0))
     throw std::invalid_argument("FlatTrack: focal_px must be positive, got " + std::to_string(params.focal_px));
+  if (!(params.frontal_weight_frames >= 0))
+    throw std::invalid_argument("FlatTrack: frontal_weight_frames must be 0 or more, got " +
+                                std::to_string(params.frontal_weight_frames));
 }
 
 void FlatTrack::Reset() {
@@ -325,19 +334,27 @@ void FlatTrack::CorrectOutline(const cv::Rect& box, const cv::Mat& to_image) {
   state_.outline = cv::RotatedRect(centre, seed.size * scale, state_.outline.angle);
 }
 
+bool FlatTrack::FarFromFrontal() const {
+  const EulerDeg& e = state_.estimate.euler;
+  return std::abs(e.yaw) > params_.max_reinit_change_deg || std::abs(e.pitch) > params_.max_reinit_change_deg;
+}
+
 bool FlatTrack::MayReinitialise() const {
   if (!initialised_) return true;
   if (!params_.reinitialise) return false;
-  if (!oriented_ || frontal_run_ >= params_.persistent_frontal_frames) return true;
-  const EulerDeg& e = state_.estimate.euler;
-  return std::abs(e.yaw) <= params_.max_reinit_change_deg && std::abs(e.pitch) <= params_.max_reinit_change_deg;
+  return !oriented_ || frontal_run_ >= params_.persistent_frontal_frames || !FarFromFrontal();
 }
 
 void FlatTrack::Reinitialise(const cv::Mat& bgr) {
   const cv::Point2f bridge = (state_.eyes.left + state_.eyes.right) * 0.5f;
   const cv::Point2f eye_line = state_.eyes.right - state_.eyes.left;
-  surface_to_image_ = {state_.outline.size.width / 2.0, std::atan2(eye_line.y, eye_line.x), cv::Point2d(bridge)};
-  head_model_.b = head_model_.a * state_.outline.size.height / state_.outline.size.width;
+  const Similarity measured{state_.outline.size.width / 2.0, std::atan2(eye_line.y, eye_line.x), cv::Point2d(bridge)};
+  const double measured_b = head_model_.a * state_.outline.size.height / state_.outline.size.width;
+  // A frontal pose that persists far from the estimate means the tracker has drifted: start afresh.
+  const double since = frames_since_reinit_, weight = params_.frontal_weight_frames;
+  const double gain = !oriented_ || FarFromFrontal() || weight == 0 ? 1.0 : since / (since + weight);
+  surface_to_image_ = Toward(surface_to_image_, measured, gain);
+  head_model_.b += gain * (measured_b - head_model_.b);
   region_.Reset();
   const Similarity image_to_surface = surface_to_image_.Inverse();
   for (auto& n : mesh_.nodes()) {

@@ -48,6 +48,10 @@ struct FlatTrackParams {
   /// unless it persists for `persistent_frontal_frames` frames: the tracker has drifted.
   double max_reinit_change_deg = 12;
   int persistent_frontal_frames = 5;
+  /// A frontal detection of an oriented head moves the surface frame n / (n + this) of the
+  /// way to what it measures, n frames after the last one: the tracker's drift grows with
+  /// n, a frontal measurement's error does not. 0 moves it all the way (the thesis).
+  double frontal_weight_frames = 120;
   /// Frames the last orientation is still reported (at lower confidence) after the
   /// surface frame is dropped; a head unoriented for longer is dropped and searched for again.
   int hold_frames = 60;
@@ -72,7 +76,7 @@ struct HeadPoseEstimate {
   bool tracked = false;        ///< a head outline is being followed
   bool oriented = false;       ///< surface coordinates exist (a frontal pose has been seen)
   bool held = false;           ///< not oriented, but euler is the last orientation (for hold_frames)
-  bool reinitialised = false;  ///< this frame's frontal detection reset the surface frame
+  bool reinitialised = false;  ///< this frame's frontal detection set (or corrected) the surface frame
   FlatTrackCoordinates coords;
   EulerDeg euler;  ///< head_pose.h convention; roll only (from the outline) unless oriented or held
   /// Head centre in the camera frame, in head half-widths (depth known only up to scale).
@@ -130,6 +134,7 @@ class FlatTrack {
   /// sizes disagree.
   void CorrectOutline(const cv::Rect& box, const cv::Mat& to_image);
   /// Whether this frame's frontal detection may set the surface frame.
+  bool FarFromFrontal() const;  // the estimate is further from frontal than a re-initialisation may move it
   bool MayReinitialise() const;
   void Reinitialise(const cv::Mat& bgr);
   void Estimate(double fit_error);

@@ -21,47 +21,50 @@ cv::Mat GraceHopper(const render::HeadModel& model) {
   return render::LoadHeadTexture(render::FindFace(catalogue, "grace_hopper", ""), model);
 }
 
-TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
-  const render::HeadModel model;
-  const cv::Mat texture = GraceHopper(model);
-  bu_generate::SequenceOptions options;
-  options.frames = 150;
-  options.seed = 3;  // translation the dominant motion, yaw, pitch and roll smaller
-  const std::vector<BuPoseRow> truth_rows = bu_generate::MakeTrajectory(options);
-  bu_generate::SequenceRenderer renderer(options, model, texture);
+// bu-generate's seed 3 (translation the dominant motion; yaw, pitch and roll smaller), rendered.
+struct RenderedSequence {
+  std::vector<cv::Mat> frames;
+  std::vector<EulerDeg> truth;
+  FlatTrackParams params;  // with the renderer's focal length
+};
 
-  FlatTrackParams params;
-  params.focal_px = renderer.focal_px();
-  FlatTrack tracker(params);
-  std::vector<EulerDeg> estimate, truth;
+RenderedSequence RenderSeed3(int frames) {
+  const render::HeadModel model;
+  bu_generate::SequenceOptions options;
+  options.frames = frames;
+  options.seed = 3;
+  bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
+  RenderedSequence sequence;
+  sequence.params.focal_px = renderer.focal_px();
+  for (const BuPoseRow& row : bu_generate::MakeTrajectory(options))
+    sequence.frames.push_back(renderer.Render(row)), sequence.truth.push_back(row.angles);
+  return sequence;
+}
+
+TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
+  const RenderedSequence sequence = RenderSeed3(150);
+  FlatTrack tracker(sequence.params);
+  std::vector<EulerDeg> estimate;
   int tracked = 0, reinitialisations = 0;
-  for (const BuPoseRow& row : truth_rows) {
-    const HeadPoseEstimate e = tracker.Track(renderer.Render(row));
+  for (const cv::Mat& frame : sequence.frames) {
+    const HeadPoseEstimate e = tracker.Track(frame);
     tracked += e.tracked;
     reinitialisations += e.reinitialised;
     estimate.push_back(e.oriented ? e.euler : EulerDeg{});
-    truth.push_back(row.angles);
     ASSERT_GE(e.confidence, 0);
     ASSERT_LE(e.confidence, 1);
   }
-  EXPECT_GE(tracked, options.frames * 9 / 10);
+  EXPECT_GE(tracked, 150 * 9 / 10);
   EXPECT_GE(reinitialisations, 1);
-  const AxisErrors err = EvaluatePoses(estimate, truth);
+  const AxisErrors err = EvaluatePoses(estimate, sequence.truth);
   RecordProperty("yaw_mae", std::to_string(err.mae[0]));
   RecordProperty("pitch_mae", std::to_string(err.mae[1]));
   RecordProperty("roll_mae", std::to_string(err.mae[2]));
-  // Measured 2.0 / 1.8 / 0.7; the bounds are the thesis' floor (5 deg yaw and roll, 10 pitch)
-  // or tighter.
-  EXPECT_LT(err.mae[0], 5) << "yaw";
-  EXPECT_LT(err.mae[1], 6) << "pitch";
-  EXPECT_LT(err.mae[2], 3) << "roll";
+  // Measured 0.8 / 0.5 / 0.5; the thesis' floor is 5 deg yaw and roll, 10 pitch.
+  EXPECT_LT(err.mae[0], 3) << "yaw";
+  EXPECT_LT(err.mae[1], 3) << "pitch";
+  EXPECT_LT(err.mae[2], 2) << "roll";
 }
-
-}  // namespace
-}  // namespace gazed::headpose
-
-namespace gazed::headpose {
-namespace {
 
 // Nothing moves, so image differencing finds no body: the face cascade seeds the outline
 // and the frontal head is oriented at once.
@@ -88,21 +91,41 @@ TEST(FlatTrackSequenceTest, AStillFrontalHeadIsFoundAndOriented) {
   EXPECT_NEAR(tracker.state().outline.center.x, frame.cols / 2.0, frame.cols / 8.0);
 }
 
+// A frontal detection soon after the last one moves the surface frame only part of the way
+// (frontal_weight_frames); moving it all the way each time, as the thesis does, adds the
+// measurement's error at every detection.
+TEST(FlatTrackSequenceTest, WeighingFrontalDetectionsBeatsTakingEachWhole) {
+  const RenderedSequence sequence = RenderSeed3(150);
+  double mean[2] = {0, 0};
+  for (const bool weighed : {false, true}) {
+    FlatTrackParams params = sequence.params;
+    if (!weighed) params.frontal_weight_frames = 0;
+    FlatTrack tracker(params);
+    std::vector<EulerDeg> estimate;
+    for (const cv::Mat& frame : sequence.frames) {
+      const HeadPoseEstimate e = tracker.Track(frame);
+      estimate.push_back(e.oriented ? e.euler : EulerDeg{});
+    }
+    const AxisErrors err = EvaluatePoses(estimate, sequence.truth);
+    mean[weighed] = (err.mae[0] + err.mae[1] + err.mae[2]) / 3;
+  }
+  RecordProperty("whole_mean_mae", std::to_string(mean[false]));
+  RecordProperty("weighed_mean_mae", std::to_string(mean[true]));
+  EXPECT_LT(mean[true], mean[false]);  // measured 0.61 against 1.52
+  FlatTrackParams bad;
+  bad.frontal_weight_frames = -1;
+  EXPECT_THROW(FlatTrack{bad}, std::invalid_argument);
+}
+
 // reinitialise = false: the first frontal detection sets the surface frame, no later one.
 TEST(FlatTrackSequenceTest, WithoutReinitialisationOnlyTheFirstFrontalPoseCounts) {
-  const render::HeadModel model;
-  bu_generate::SequenceOptions options;
-  options.frames = 60;
-  options.seed = 3;
-  bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
-  const std::vector<BuPoseRow> rows = bu_generate::MakeTrajectory(options);
+  const RenderedSequence sequence = RenderSeed3(60);
   int counts[2] = {0, 0};
   for (const bool reinitialise : {true, false}) {
-    FlatTrackParams params;
-    params.focal_px = renderer.focal_px();
+    FlatTrackParams params = sequence.params;
     params.reinitialise = reinitialise;
     FlatTrack tracker(params);
-    for (const BuPoseRow& row : rows) counts[reinitialise] += tracker.Track(renderer.Render(row)).reinitialised;
+    for (const cv::Mat& frame : sequence.frames) counts[reinitialise] += tracker.Track(frame).reinitialised;
   }
   EXPECT_EQ(counts[false], 1);
   EXPECT_GT(counts[true], 1) << "a near-frontal sequence re-initialises more than once";
