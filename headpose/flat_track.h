@@ -133,8 +133,9 @@ class FlatTrack {
   /// Puts the outline back round the cascade's face `box` (face-patch pixels) when their
   /// sizes disagree.
   void CorrectOutline(const cv::Rect& box, const cv::Mat& to_image);
+  /// Whether the estimate is further from frontal than a re-initialisation may move it.
+  bool FarFromFrontal() const;
   /// Whether this frame's frontal detection may set the surface frame.
-  bool FarFromFrontal() const;  // the estimate is further from frontal than a re-initialisation may move it
   bool MayReinitialise() const;
   void Reinitialise(const cv::Mat& bgr);
   void Estimate(double fit_error);
