@@ -81,12 +81,6 @@ std::vector<cv::Point2f> MappedCorners(const cv::Mat& a, const cv::Rect& r) {
   return corners;
 }
 
-// The similarity `gain` of the way from `from` to `to` (scale geometrically, the turn the short way).
-Similarity Toward(const Similarity& from, const Similarity& to, double gain) {
-  const double turn = std::remainder(to.theta - from.theta, 2 * CV_PI);
-  return {from.scale * std::pow(to.scale / from.scale, gain), from.theta + gain * turn, from.t + gain * (to.t - from.t)};
-}
-
 }  // namespace
 
 FlatTrack::FlatTrack(const FlatTrackParams& params)
@@ -353,7 +347,7 @@ void FlatTrack::Reinitialise(const cv::Mat& bgr) {
   // A frontal pose that persists far from the estimate means the tracker has drifted: start afresh.
   const double since = frames_since_reinit_, weight = params_.frontal_weight_frames;
   const double gain = !oriented_ || FarFromFrontal() || weight == 0 ? 1.0 : since / (since + weight);
-  surface_to_image_ = Toward(surface_to_image_, measured, gain);
+  surface_to_image_ = surface_to_image_.Toward(measured, gain);
   head_model_.b += gain * (measured_b - head_model_.b);
   region_.Reset();
   const Similarity image_to_surface = surface_to_image_.Inverse();

@@ -25,6 +25,11 @@ Similarity Similarity::After(const Similarity& first) const {
   return out;
 }
 
+Similarity Similarity::Toward(const Similarity& to, double gain) const {
+  const double turn = std::remainder(to.theta - theta, 2 * CV_PI);
+  return {scale * std::pow(to.scale / scale, gain), theta + gain * turn, t + gain * (to.t - t)};
+}
+
 std::optional<Similarity> FitSimilarity(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
                                         double inlier_px, std::vector<unsigned char>* inliers) {
   if (from.size() < 3 || from.size() != to.size()) return std::nullopt;

@@ -18,6 +18,8 @@ struct Similarity {
   Similarity Inverse() const;
   /// The similarity that applies `first`, then this one.
   Similarity After(const Similarity& first) const;
+  /// `gain` of the way from this one to `to`: scale geometrically, the turn the short way.
+  Similarity Toward(const Similarity& to, double gain) const;
 };
 
 /// Robust (RANSAC, then least squares on the inliers) similarity taking `from` to `to`;

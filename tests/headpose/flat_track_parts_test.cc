@@ -345,6 +345,18 @@ TEST(TrackerMeshTest, RecoversAKnownSimilarity) {
   EXPECT_GT(mesh.nodes().size(), placed * 9 / 10);
 }
 
+TEST(SimilarityTest, TowardGoesPartOfTheWayAndTurnsTheShortWay) {
+  const Similarity from{2, CV_PI - 0.1, {0, 0}}, to{8, -CV_PI + 0.1, {10, -4}};
+  const Similarity half = from.Toward(to, 0.5);
+  EXPECT_NEAR(half.scale, 4, 1e-9);                      // geometric
+  EXPECT_NEAR(std::cos(half.theta), -1, 1e-9);           // across pi, not through 0
+  EXPECT_NEAR(half.t.x, 5, 1e-9);
+  EXPECT_NEAR(half.t.y, -2, 1e-9);
+  const Similarity whole = from.Toward(to, 1);
+  EXPECT_NEAR(std::remainder(whole.theta - to.theta, 2 * CV_PI), 0, 1e-9);
+  EXPECT_NEAR(whole.scale, 8, 1e-9);
+}
+
 TEST(TrackerMeshTest, DestroysTrackersThatMisbehave) {
   const cv::Mat base = Texture({320, 240}, 30, 230, 1.5, 7);
   const cv::RotatedRect outline({160, 120}, {100, 120}, 0);
