@@ -7,7 +7,6 @@
 #include <future>
 #include <optional>
 
-#include "fair_mutex.h"
 #include "log.h"
 #include "rate_meter.h"
 #include "robot_sim/scene.h"
@@ -50,7 +49,7 @@ void ApplyHeadControl(const Robot::HeadControl& control, sim::SimWorld& world) {
 }  // namespace
 
 struct SimRobot::Shared {
-  mutable FairMutex mutex;  // the stepping loop hands the world over after every step
+  mutable std::mutex mutex;
   std::condition_variable_any changed;
   std::unique_ptr<sim::SimWorld> world;
   bool paused = false;
@@ -74,7 +73,7 @@ class EyeSource final : public FrameSource {
       : state_(std::move(state)), eye_(static_cast<int>(eye)), description_(std::move(description)), size_(size) {}
 
   std::optional<Frame> Next(const std::stop_token& stop) override {
-    std::unique_lock<FairMutex> lock(state_->mutex);
+    std::unique_lock<std::mutex> lock(state_->mutex);
     state_->changed.wait(lock, stop, [&] { return !state_->eye_frames[eye_].empty(); });
     if (stop.stop_requested()) return std::nullopt;
     Frame frame = std::move(state_->eye_frames[eye_].front());
@@ -122,7 +121,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
     auto wall_start = Clock::now();
     double sim_start = 0;
     RateMeter rate(1'000'000'000);
-    std::unique_lock<FairMutex> lock(state_->mutex);
+    std::unique_lock<std::mutex> lock(state_->mutex);
     while (!stop.stop_requested()) {
       if (state_->reset_requested) {
         state_->world->Reset();
@@ -156,7 +155,8 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
       state_->real_time_factor = rate.RateHz(now_ns) * 0.001;  // steps per second * 1 ms
       if (state_->steps % steps_per_frame == 0) {
         const std::array<sim::EyeView, 2> views = {cameras->Capture(sim::Eye::kLeft), cameras->Capture(sim::Eye::kRight)};
-        // Drawn with the world let go: the state and the commands need not wait for a frame.
+        // Drawn with the world let go: behind real time this loop never waits, and the state,
+        // the commands and the eyes' readers take their turn while a frame is drawn.
         lock.unlock();
         std::array<sim::EyeImage, 2> images = {cameras->Draw(views[0]), cameras->Draw(views[1])};
         lock.lock();
@@ -173,8 +173,6 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
         }
         state_->changed.notify_all();
       }
-      lock.unlock();  // behind real time this loop never waits: whoever is waiting has a turn
-      lock.lock();
     }
   });
   ready.get();  // rethrows a rendering failure
@@ -188,32 +186,32 @@ SimRobot::~SimRobot() {
 }
 
 void SimRobot::SetHeadPosition(sim::HeadJoint joint, double q_rad) {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->world->SetHeadPosition(joint, q_rad);
 }
 
 void SimRobot::SetHeadVelocity(sim::HeadJoint joint, double v_rad_s) {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->world->SetHeadVelocity(joint, v_rad_s);
 }
 
 void SimRobot::SetArmPosition(sim::Arm arm, sim::ArmJoint joint, double q_rad) {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->world->SetArmPosition(arm, joint, q_rad);
 }
 
 void SimRobot::SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->world->SetArmTorque(arm, joint, torque_nm);
 }
 
 RobotState SimRobot::State() const {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   return StateOf(*state_->world);
 }
 
 void SimRobot::SetHeadControl(HeadControl control) {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->head_control = std::move(control);
 }
 
@@ -224,19 +222,19 @@ std::unique_ptr<FrameSource> SimRobot::EyeSource(sim::Eye eye) {
 }
 
 SimClockReport SimRobot::Clock() const {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   return state_->Report(options_.mode);
 }
 
 SimClockReport SimRobot::Pause() {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->paused = true;
   state_->changed.notify_all();
   return state_->Report(options_.mode);
 }
 
 SimClockReport SimRobot::Resume() {
-  std::lock_guard<FairMutex> lock(state_->mutex);
+  std::lock_guard<std::mutex> lock(state_->mutex);
   state_->paused = false;
   state_->pending_steps = 0;
   state_->changed.notify_all();
@@ -248,7 +246,7 @@ SimClockReport SimRobot::Step(uint32_t steps) {
     throw std::invalid_argument("steps: " + std::to_string(steps) + " is outside [1, " +
                                 std::to_string(kMaxSteps) + "]");
   }
-  std::unique_lock<FairMutex> lock(state_->mutex);
+  std::unique_lock<std::mutex> lock(state_->mutex);
   if (!state_->paused) throw SimStateError("the simulation is running: pause it before stepping");
   state_->pending_steps += steps;
   state_->changed.notify_all();
@@ -257,7 +255,7 @@ SimClockReport SimRobot::Step(uint32_t steps) {
 }
 
 SimClockReport SimRobot::Reset() {
-  std::unique_lock<FairMutex> lock(state_->mutex);
+  std::unique_lock<std::mutex> lock(state_->mutex);
   state_->reset_requested = true;
   state_->changed.notify_all();
   state_->changed.wait(lock, [&] { return !state_->reset_requested; });

@@ -74,15 +74,20 @@ TEST(SimRobotBehindRealTimeTest, StateAndFramesStillComeOut) {
   auto frame = std::async(std::launch::async, [&] { return eye->Next(std::stop_source().get_token()); });
   ASSERT_EQ(frame.wait_for(kLiveness), std::future_status::ready) << "the eye's frames were shut out";
   ASSERT_TRUE(frame.get().has_value());
-  // The state is read between steps, not only while a frame is drawn (every 33 steps).
-  int between_frames = 0;
-  for (int i = 0; i < 20; ++i) {
+  // The state keeps coming out, and the simulation keeps stepping between reads.
+  double last_s = -1;
+  for (int i = 0; i < 5; ++i) {
     auto state = std::async(std::launch::async, [&] { return robot.State(); });
     ASSERT_EQ(state.wait_for(kLiveness), std::future_status::ready) << "State() was shut out";
-    if (std::llround(state.get().time_s * 1000) % 33 != 0) ++between_frames;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const double time_s = state.get().time_s;
+    EXPECT_GT(time_s, last_s);
+    last_s = time_s;
+    // Frames queued before this read do not count: wait for one taken after it.
+    std::optional<Frame> later;
+    do later = eye->Next(std::stop_source().get_token());
+    while (later && later->stamp_ns <= std::llround(time_s * 1e9));
+    ASSERT_TRUE(later.has_value());
   }
-  EXPECT_GE(between_frames, 10) << "the state only came out while a frame was drawn";
   EXPECT_LT(robot.sim_clock()->Clock().real_time_factor, 0.9) << "the simulation was meant to run behind";
 }
 
