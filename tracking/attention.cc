@@ -1,5 +1,6 @@
 #include "tracking/attention.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -8,10 +9,26 @@ namespace gazed::tracking {
 
 Attention::Attention(const Options& options) : options_(options), habituation_(options.habituation) {}
 
+const cv::Mat& Attention::BorderTaper(const cv::Size& size) {
+  if (taper_.size() == size) return taper_;
+  taper_.create(size, CV_32F);
+  const float band = static_cast<float>(std::max(options_.border_px, 1));
+  for (int r = 0; r < size.height; ++r) {
+    for (int c = 0; c < size.width; ++c) {
+      const int edge = std::min({r, c, size.height - 1 - r, size.width - 1 - c});
+      taper_.at<float>(r, c) = options_.border_px > 0 ? std::min(1.f, static_cast<float>(edge) / band) : 1.f;
+    }
+  }
+  return taper_;
+}
+
 AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego_motion,
                                   const Eigen::Isometry3d& X_TorsoEye, double dt_s, const cv::Point2d* attended) {
   const Pinhole& camera = options_.camera;
-  cv::Mat map = weights_.colour * ColourMap(rgb);
+  cv::Mat colour = ColourMap(rgb), surround;
+  const int s = options_.surround_px | 1;
+  cv::blur(colour, surround, cv::Size(s, s), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  cv::Mat map = weights_.colour * cv::max(colour - surround, 0);
   const cv::Mat motion = motion_.Update(rgb, ego_motion);
   if (weights_.motion > 0) map += weights_.motion * motion;
   if (weights_.skin > 0) map += weights_.skin * SkinToneMap(rgb);
@@ -21,6 +38,7 @@ AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego
   habituation_.Update(dt_s, PixelToDirection(camera, X_TorsoEye, camera.centre()));
   if (weights_.habituation > 0) map -= weights_.habituation * habituation_.Map(camera, X_TorsoEye);
   map = cv::max(map, 0);
+  cv::multiply(map, BorderTaper(map.size()), map);
 
   AttentionResult result;
   double peak_value;
@@ -46,18 +64,19 @@ AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego
     }
     has_locus_ = true;
     result.locus_salience = static_cast<float>(local_value);
-    if (peak_value > (1 + options_.persistence) * local_value) {
+    if (peak_value > (1 + options_.persistence) * local_value && peak_value >= options_.min_salience) {
       locus_ = result.peak;
       result.locus_salience = result.peak_salience;
       result.switched = true;
     }
-  } else {
+  } else if (peak_value >= options_.min_salience) {
     locus_ = result.peak;
     result.locus_salience = result.peak_salience;
     result.switched = true;
     has_locus_ = true;
   }
   result.locus = locus_;
+  result.salient = has_locus_ && result.locus_salience >= options_.min_salience;
   result.map = map;
   return result;
 }

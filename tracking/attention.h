@@ -27,6 +27,7 @@ struct AttentionResult {
   cv::Point2d locus;     ///< where attention rests after persistence: the target to look at
   float locus_salience = 0;
   bool switched = false; ///< the locus moved to a new place this frame
+  bool salient = false;  ///< the locus is worth looking at (>= AttentionOptions::min_salience)
 };
 
 /// Options of Attention.
@@ -35,7 +36,17 @@ struct AttentionOptions {
   /// In [0, inf): a rival must be (1 + persistence) times as salient as the locus to
   /// take attention. 0 follows every fluctuation; large values hold gaze.
   double persistence = 0.5;
+  /// Salience below which nothing is worth a look (a bare wall, a blank ceiling): the locus
+  /// does not switch to such a peak. >= 0; colour alone ranges over [0, 1].
+  double min_salience = 0.1;
   int blur_px = 15;               ///< smoothing so regions, not pixels, compete
+  /// Colour counts by how much it stands out from its surround of this size (odd, px):
+  /// a region larger than the view (the table top, a wall) is salient only at its edges,
+  /// so it cannot draw the gaze on and on past the image border.
+  int surround_px = 61;
+  /// Salience fades to 0 over this band at the image border, where a target is cut off
+  /// and the tracker's template does not fit; >= 0.
+  int border_px = 16;
   double follow_radius_px = 12;   ///< the locus follows its blob this far per frame
   Habituation::Options habituation;
 };
@@ -67,6 +78,9 @@ class Attention {
   Habituation& habituation() { return habituation_; }
 
  private:
+  /// Weights falling from 1 inside to 0 at the image border (Options::border_px), cached.
+  const cv::Mat& BorderTaper(const cv::Size& size);
+
   Options options_;
   AttentionWeights weights_;
   MotionMap motion_;
@@ -74,6 +88,7 @@ class Attention {
   Habituation habituation_;
   bool has_locus_ = false;
   cv::Point2d locus_;
+  cv::Mat taper_;
 };
 
 }  // namespace gazed::tracking

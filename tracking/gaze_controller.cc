@@ -10,9 +10,9 @@
 namespace gazed::tracking {
 namespace {
 
-// After the neck's trajectory, how long eyes and neck may take to arrive before the
-// controller moves on regardless (a target beyond reach, a blocked joint).
-constexpr double kLateS = 0.5;
+// Reachable() allows this much past a limit: a direction at the edge of reach is in it.
+constexpr double kReachToleranceRad = 0.1 * M_PI / 180;
+constexpr double kGoalHistoryS = 0.5;  // frames later than this are compared with the oldest goal
 
 }  // namespace
 
@@ -21,6 +21,15 @@ const char* GazeModeName(GazeMode mode) {
     case GazeMode::kHold: return "hold";
     case GazeMode::kSaccade: return "saccade";
     case GazeMode::kFixate: return "fixate";
+  }
+  return "?";
+}
+
+const char* GazeFailureName(GazeFailure failure) {
+  switch (failure) {
+    case GazeFailure::kNone: return "none";
+    case GazeFailure::kSaccadeMissed: return "the saccade did not land in time";
+    case GazeFailure::kHeldAtLimits: return "held at the joint limits";
   }
   return "?";
 }
@@ -34,6 +43,24 @@ bool GazeControllerOptions::IsValid(std::string* error) const {
   if (!(vor_gain >= 0 && vor_gain <= 1.5)) out << "vor_gain " << vor_gain << " must be in [0, 1.5]; ";
   if (!(okr_gain >= 0 && okr_gain <= 1)) out << "okr_gain " << okr_gain << " must be in [0, 1]; ";
   if (!(default_distance_m > 0)) out << "default_distance_m " << default_distance_m << " must be > 0; ";
+  if (!(pursuit_alpha >= 0 && pursuit_alpha <= 1)) out << "pursuit_alpha " << pursuit_alpha << " must be in [0, 1]; ";
+  if (!(pursuit_beta >= 0 && pursuit_beta <= 1)) out << "pursuit_beta " << pursuit_beta << " must be in [0, 1]; ";
+  if (!(fixation_rate_per_s > 0)) out << "fixation_rate_per_s " << fixation_rate_per_s << " must be > 0; ";
+  if (!(vergence_rate_per_s > 0)) out << "vergence_rate_per_s " << vergence_rate_per_s << " must be > 0; ";
+  if (!(eyes_done_rad > 0)) out << "eyes_done_rad " << eyes_done_rad << " must be > 0; ";
+  if (!(neck_done_rad > 0)) out << "neck_done_rad " << neck_done_rad << " must be > 0; ";
+  if (!(eye_limit_rad > 0)) out << "eye_limit_rad " << eye_limit_rad << " must be > 0; ";
+  if (!(neck_pan_limit_rad > 0)) out << "neck_pan_limit_rad " << neck_pan_limit_rad << " must be > 0; ";
+  if (!(neck_tilt_limit_rad > 0)) out << "neck_tilt_limit_rad " << neck_tilt_limit_rad << " must be > 0; ";
+  if (!(comfort_margin_rad >= 0 && comfort_margin_rad < eye_limit_rad)) {
+    out << "comfort_margin_rad " << comfort_margin_rad << " must be in [0, eye_limit_rad " << eye_limit_rad << "); ";
+  }
+  if (!(saccade_late_s > 0)) out << "saccade_late_s " << saccade_late_s << " must be > 0; ";
+  if (!(held_at_limits_s > 0)) out << "held_at_limits_s " << held_at_limits_s << " must be > 0; ";
+  if (camera.width <= 0 || camera.height <= 0 || !(camera.fx > 0) || !(camera.fy > 0)) {
+    out << "camera " << camera.width << "x" << camera.height << " fx " << camera.fx << " fy " << camera.fy
+        << " must have a positive size and focal lengths; ";
+  }
   if (error != nullptr) *error = out.str();
   return out.str().empty();
 }
@@ -77,6 +104,9 @@ GazeController::Eyes GazeController::EyesOf(const EyeAngles& angles) {
 
 void GazeController::Start(GazeMode mode, const HeadState& state) {
   mode_ = mode;
+  failure_ = GazeFailure::kNone;
+  held_since_s_ = -1;
+  goal_history_.clear();
   start_time_s_ = last_time_s_ = state.time_s;
   eyes_start_ = eyes_ref_;
   target_rate_.setZero();
@@ -90,8 +120,8 @@ void GazeController::Saccade(const HeadState& state, const Eigen::Vector3d& p_To
   neck_start_[1] = neck_ref_[1];
   point_ = p_Torso;
   const std::array<double, 2> neck = OrientNeck(options_.geometry, state.q, p_Torso);
-  neck_goal_[0] = options_.drive_neck ? std::clamp(neck[0], -options_.neck_pan_limit_rad, options_.neck_pan_limit_rad) : neck_ref_[0];
-  neck_goal_[1] = options_.drive_neck ? std::clamp(neck[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad) : neck_ref_[1];
+  neck_goal_[0] = options_.drive_neck ? NeckGoal(neck[0], options_.neck_pan_limit_rad) : neck_ref_[0];
+  neck_goal_[1] = options_.drive_neck ? NeckGoal(neck[1], options_.neck_tilt_limit_rad) : neck_ref_[1];
   eyes_done_ = false;
   neck_done_ = !options_.drive_neck;
   neck_moving_ = options_.drive_neck;
@@ -103,6 +133,28 @@ void GazeController::Fixate(const HeadState& state) {
 }
 
 void GazeController::Hold(const HeadState& state) { Start(GazeMode::kHold, state); }
+
+double GazeController::NeckGoal(double needed, double limit) const {
+  const double margin = options_.comfort_margin_rad, eyes = options_.eye_limit_rad - margin;
+  const double comfortable = std::clamp(needed, -(limit - margin), limit - margin);
+  if (std::abs(needed - comfortable) <= eyes) return comfortable;
+  return std::clamp(needed - std::copysign(eyes, needed), -limit, limit);
+}
+
+bool GazeController::Reachable(const JointAngles& q, const Eigen::Vector3d& p_Torso) const {
+  const std::array<double, 2> neck = OrientNeck(options_.geometry, q, p_Torso);
+  JointAngles x = q;
+  At(x, Joint::kNeckPan) = std::clamp(neck[0], -options_.neck_pan_limit_rad, options_.neck_pan_limit_rad);
+  At(x, Joint::kNeckTilt) = std::clamp(neck[1], -options_.neck_tilt_limit_rad, options_.neck_tilt_limit_rad);
+  At(x, Joint::kEyeTilt) = At(x, Joint::kLeftEyePan) = At(x, Joint::kRightEyePan) = 0;
+  const double limit = options_.eye_limit_rad + kReachToleranceRad;
+  const EyeAngles eyes = FixateEyes(options_.geometry, x, p_Torso);
+  At(x, Joint::kEyeTilt) = eyes.tilt;
+  At(x, Joint::kLeftEyePan) = eyes.left_pan;
+  const bool in_front = (X_TorsoEye(options_.geometry, x, Side::kLeft).inverse() * p_Torso).z() > 0;
+  return in_front && std::abs(eyes.tilt) <= limit && std::abs(eyes.left_pan) <= limit &&
+         std::abs(eyes.right_pan) <= limit;
+}
 
 Eigen::Vector2d GazeController::VorRate(const HeadState& state) const {
   // The gyro is on the head link; the eye pan axes are tilted with the eyes.
@@ -118,12 +170,15 @@ void GazeController::OnFrame(const VisualFeedback& frame) {
                 Eigen::Vector2d(std::atan(frame.slip_px.y() / camera.fy), -std::atan(frame.slip_px.x() / camera.fx));
     return;
   }
-  if (mode_ != GazeMode::kFixate || !frame.target_px) return;
+  // A frame taken before this fixation began says nothing about it.
+  if (mode_ != GazeMode::kFixate || !frame.target_px || frame.time_s < start_time_s_) return;
   const Eyes at_frame = EyesOf(frame.q);
   const Eigen::Vector2d& uv = *frame.target_px;
   const Eigen::Vector2d measured(at_frame.tilt + std::atan((uv.y() - camera.cy) / camera.fy),
                                  at_frame.pan - std::atan((uv.x() - camera.cx) / camera.fx));
-  const Eigen::Vector2d residual = measured - Eigen::Vector2d(goal_.tilt, goal_.pan);
+  // Against the goal as it was when the frame was taken: the VOR has moved the goal on
+  // since, and a late frame would read that as target motion and feed it back.
+  const Eigen::Vector2d residual = measured - GoalAt(frame.time_s);
   goal_.tilt += options_.pursuit_alpha * residual.x();
   goal_.pan += options_.pursuit_alpha * residual.y();
   target_rate_ += options_.pursuit_beta / frame.dt_s * residual;
@@ -131,6 +186,13 @@ void GazeController::OnFrame(const VisualFeedback& frame) {
                       (options_.default_distance_m * camera.Ray(uv));
   if (frame.target_Torso) p = *frame.target_Torso;
   goal_.vergence = EyesOf(FixateEyes(options_.geometry, frame.q, p)).vergence;
+}
+
+Eigen::Vector2d GazeController::GoalAt(double time_s) const {
+  const auto after = std::lower_bound(goal_history_.begin(), goal_history_.end(), time_s,
+                                      [](const auto& entry, double t) { return entry.first < t; });
+  if (after == goal_history_.end()) return {goal_.tilt, goal_.pan};
+  return after->second;
 }
 
 HeadCommand GazeController::Update(const HeadState& state) {
@@ -147,7 +209,7 @@ HeadCommand GazeController::Update(const HeadState& state) {
     const double neck_error = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_goal_[0]),
                                        std::abs(At(state.q, Joint::kNeckTilt) - neck_goal_[1]));
     neck_done_ = since_neck >= options_.neck_trajectory_s && neck_error < options_.neck_done_rad;
-    neck_moving_ = !neck_done_ && since_neck < options_.neck_trajectory_s + kLateS;
+    neck_moving_ = !neck_done_ && since_neck < options_.neck_trajectory_s + options_.saccade_late_s;
   }
   if (mode_ == GazeMode::kSaccade) {
     // Eyes go to where the point is from the head as it now is: once there they
@@ -163,9 +225,10 @@ HeadCommand GazeController::Update(const HeadState& state) {
     eyes_done_ = since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad;
     // The eyes have landed: fixation (VOR and vision) holds them while the neck goes on.
     // A target beyond the eyes' range comes within it as the neck turns.
-    if (eyes_done_ || since > options_.neck_trajectory_s + kLateS) {
+    if (eyes_done_ || since > options_.neck_trajectory_s + options_.saccade_late_s) {
       Start(GazeMode::kFixate, state);
       goal_ = eyes_ref_ = target;
+      if (!eyes_done_) failure_ = GazeFailure::kSaccadeMissed;
     }
   } else if (mode_ == GazeMode::kFixate) {
     if (hold_point_) {
@@ -182,13 +245,28 @@ HeadCommand GazeController::Update(const HeadState& state) {
     if (options_.drive_neck && !neck_moving_) {
       // The neck turns the head towards where the eyes look; the VOR keeps the eyes on it.
       const double rate = 3 / options_.neck_trajectory_s * dt;
-      neck_ref_[0] += rate * (eyes_ref_.pan - 0.5 * eyes_ref_.vergence);
-      neck_ref_[1] += rate * eyes_ref_.tilt;
+      const double pan = NeckGoal(neck_ref_[0] + eyes_ref_.pan - 0.5 * eyes_ref_.vergence, options_.neck_pan_limit_rad);
+      const double tilt = NeckGoal(neck_ref_[1] + eyes_ref_.tilt, options_.neck_tilt_limit_rad);
+      neck_ref_[0] += rate * (pan - neck_ref_[0]);
+      neck_ref_[1] += rate * (tilt - neck_ref_[1]);
+    }
+    // A goal the eyes cannot reach with the neck as far as it goes is given up.
+    const double limit = options_.eye_limit_rad;
+    const bool beyond = std::abs(goal_.tilt) > limit || std::abs(goal_.pan) > limit ||
+                        std::abs(goal_.pan - goal_.vergence) > limit;
+    if (!beyond) {
+      held_since_s_ = -1;
+    } else if (held_since_s_ < 0) {
+      held_since_s_ = state.time_s;
+    } else if (state.time_s - held_since_s_ > options_.held_at_limits_s && failure_ == GazeFailure::kNone) {
+      failure_ = GazeFailure::kHeldAtLimits;
     }
   } else {
     eyes_ref_.tilt += (vor.x() + okr_rate_.x()) * dt;
     eyes_ref_.pan += (vor.y() + okr_rate_.y()) * dt;
   }
+  goal_history_.emplace_back(state.time_s, Eigen::Vector2d(goal_.tilt, goal_.pan));
+  while (goal_history_.front().first < state.time_s - kGoalHistoryS) goal_history_.pop_front();
   return Command(state, dt);
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cmath>
+#include <deque>
 #include <optional>
+#include <utility>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -26,6 +28,7 @@ struct HeadCommand {
 
 /// What vision reports each frame (left eye dominant).
 struct VisualFeedback {
+  double time_s = 0;                    ///< when the frame was taken (it may arrive much later)
   double dt_s = 1.0 / 30;               ///< since the previous frame
   JointAngles q{};                      ///< joint angles when the frame was taken
   std::optional<Eigen::Vector2d> target_px;      ///< the tracked target in the left image
@@ -42,6 +45,15 @@ enum class GazeMode {
 
 const char* GazeModeName(GazeMode mode);
 
+/// Why the controller gave up on where it was sent (reported until the next request).
+enum class GazeFailure {
+  kNone,
+  kSaccadeMissed,   ///< the eyes did not land within the saccade's time budget
+  kHeldAtLimits,    ///< fixation wanted the eyes past their limits with the neck at its own
+};
+
+const char* GazeFailureName(GazeFailure failure);
+
 /// Options of GazeController.
 struct GazeControllerOptions {
   HeadGeometry geometry;
@@ -56,8 +68,18 @@ struct GazeControllerOptions {
   double eyes_done_rad = 0.1 * M_PI / 180, neck_done_rad = 0.5 * M_PI / 180;
   double default_distance_m = 0.8;  ///< assumed depth when stereo has none
   bool drive_neck = true;           ///< false: the caller moves the neck (VOR tests)
+  /// The joint ranges the gaze may use (inside the robot's own), > 0.
   double eye_limit_rad = 40 * M_PI / 180, neck_pan_limit_rad = 85 * M_PI / 180,
          neck_tilt_limit_rad = 35 * M_PI / 180;
+  /// The neck and the eyes keep this far inside their ranges, and the neck goes nearer
+  /// its limits only when the eyes cannot make up the rest; in [0, eye_limit_rad).
+  double comfort_margin_rad = 5 * M_PI / 180;
+  /// After the neck's trajectory, how long the eyes may take to land before the saccade
+  /// is given up (kSaccadeMissed), > 0.
+  double saccade_late_s = 0.5;
+  /// How long fixation may want the eyes past their limits before it is given up
+  /// (kHeldAtLimits), > 0.
+  double held_at_limits_s = 1.0;
 
   /// True if every field is in range; else false with the offending values in `error`.
   bool IsValid(std::string* error) const;
@@ -86,6 +108,9 @@ class GazeController {
   void Fixate(const HeadState& state);
   /// Keep the gaze where it is.
   void Hold(const HeadState& state);
+  /// Whether eyes and neck within their ranges can put `p_Torso` on both optical axes,
+  /// starting from the head and neck tilt of `q`: what Saccade() may be asked for.
+  bool Reachable(const JointAngles& q, const Eigen::Vector3d& p_Torso) const;
   /// While fixating, hold the eyes on the saccade's point by kinematics rather than by
   /// vision and the VOR: for a requested direction, where there is nothing to see.
   void set_hold_point(bool hold) { hold_point_ = hold; }
@@ -94,10 +119,15 @@ class GazeController {
   HeadCommand Update(const HeadState& state);
 
   GazeMode mode() const { return mode_; }
+  /// When the current mode began (the robot clock of HeadState::time_s).
+  double mode_since_s() const { return start_time_s_; }
   /// Of the last saccade: the eyes reached their target within eyes_done_rad (then the
   /// mode is fixate); the neck its goal within neck_done_rad. Stay true once reached.
   bool eyes_done() const { return eyes_done_; }
   bool neck_done() const { return neck_done_; }
+  /// Set when the controller gives up on the last request (see GazeFailure); cleared by
+  /// the next Saccade(), Fixate() or Hold().
+  GazeFailure failure() const { return failure_; }
   /// Where the saccade goes, or the last one went (torso frame).
   const Eigen::Vector3d& fixation_point() const { return point_; }
 
@@ -108,7 +138,11 @@ class GazeController {
   static Eyes EyesOf(const JointAngles& q);
   static Eyes EyesOf(const EyeAngles& angles);
   Eigen::Vector2d VorRate(const HeadState& state) const;  // (tilt, pan) rad/s
+  /// The pursuit goal (tilt, pan) as it was at `time_s`, from the last half second.
+  Eigen::Vector2d GoalAt(double time_s) const;
   void Start(GazeMode mode, const HeadState& state);
+  /// Neck angle for a gaze that needs `needed` of it, within +-`limit` (see comfort_margin_rad).
+  double NeckGoal(double needed, double limit) const;
   HeadCommand Command(const HeadState& state, double dt_s);
 
   Options options_;
@@ -122,6 +156,9 @@ class GazeController {
   Eigen::Vector3d point_{0, 0, 0};
   bool eyes_done_ = true, neck_done_ = true, neck_moving_ = false;
   bool hold_point_ = false;
+  GazeFailure failure_ = GazeFailure::kNone;
+  std::deque<std::pair<double, Eigen::Vector2d>> goal_history_;  // (time, tilt and pan) per tick
+  double held_since_s_ = -1;  // fixation has wanted the eyes past their limits since then
   JointAngles last_position_{};
 };
 

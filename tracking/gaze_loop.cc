@@ -27,11 +27,33 @@ void GazeLoop::SetHoldingDirection(bool holding) {
   controller_.set_hold_point(holding);
 }
 
-void GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id) {
+bool GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id) {
   SetHoldingDirection(false);
-  tracker_.Commit(last_.left_rgb, uv, source);
-  target_ = id.empty() ? "target-" + std::to_string(next_target_++) : id;
   recorded_ = false;
+  if (!tracker_.Commit(last_.left_rgb, uv, source)) {
+    target_.clear();
+    return false;
+  }
+  target_ = id.empty() ? "target-" + std::to_string(next_target_++) : id;
+  return true;
+}
+
+void GazeLoop::Abandon(const std::string& why, LoopResult* result) {
+  result->lost.emplace(target_, why);
+  refixating_.reset();
+  tracker_.Release();
+  target_.clear();
+  SetHoldingDirection(false);
+  controller_.Hold(now_);
+}
+
+bool GazeLoop::SaccadeOrAbandon(const Eigen::Vector3d& p_Torso, LoopResult* result) {
+  if (!controller_.Reachable(now_.q, p_Torso)) {
+    Abandon("out of reach", result);
+    return false;
+  }
+  controller_.Saccade(now_, p_Torso);
+  return true;
 }
 
 Eigen::Vector3d GazeLoop::PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
@@ -64,8 +86,13 @@ std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const 
 
 void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
   refixating_.reset();
-  CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
-  controller_.Saccade(now_, PointAt(last_.head.q, uv, Stereo(last_, cv::Point2d(uv.x(), uv.y()))));
+  const bool textured = CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
+  // Stereo matches the tracker's template, so a featureless patch has no depth either.
+  const std::optional<Eigen::Vector3d> stereo =
+      textured ? Stereo(last_, cv::Point2d(uv.x(), uv.y())) : std::optional<Eigen::Vector3d>();
+  controller_.Saccade(now_, PointAt(last_.head.q, uv, stereo));
+  // Nothing to track there: hold the place itself, as for a requested direction.
+  if (!textured) SetHoldingDirection(true);
 }
 
 void GazeLoop::LookAtDirection(const GazeDirection& direction) {
@@ -95,21 +122,22 @@ void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
   const cv::Rect window(static_cast<int>(expected.x()) - r, static_cast<int>(expected.y()) - r, 2 * r + 1, 2 * r + 1);
   const std::optional<HistogramMatch> match =
       FindByHistogram(frame.left_rgb, refixating_->histogram, window, options_.tracker.template_px);
-  if (match && match->similarity >= options_.present_similarity) {
-    CommitTarget(match->pixel, TargetSource::kEgomap, refixating_->target);
+  if (match && match->similarity >= options_.present_similarity &&
+      CommitTarget(match->pixel, TargetSource::kEgomap, refixating_->target)) {
     const Eigen::Vector2d uv(match->pixel.x, match->pixel.y);
+    result->refixation = Refixation::kFound;
+    refixating_.reset();
     // Near the fovea the running saccade ends in fixation on it; farther needs a new one.
     if (std::atan((uv - c.camera.centre()).norm() / c.camera.fx) > options_.catch_up_saccade_rad) {
-      controller_.Saccade(now_, PointAt(frame.head.q, uv, Stereo(frame, match->pixel)));
+      SaccadeOrAbandon(PointAt(frame.head.q, uv, Stereo(frame, match->pixel)), result);
     }
-    result->refixation = Refixation::kFound;
-  } else {
-    if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
-    tracker_.Release();
-    target_.clear();
-    controller_.Hold(now_);
-    result->refixation = Refixation::kAbsent;
+    return;
   }
+  if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
+  tracker_.Release();
+  target_.clear();
+  controller_.Hold(now_);
+  result->refixation = Refixation::kAbsent;
   refixating_.reset();
 }
 
@@ -143,6 +171,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   }
   last_grey_ = grey;
 
+  if (controller_.failure() != GazeFailure::kNone) Abandon(GazeFailureName(controller_.failure()), &result);
   // Saccadic suppression: attention does not steer while the eyes are in flight, nor
   // before a fixation has lasted its minimum (unless the target is gone).
   if (controller_.mode() == GazeMode::kSaccade) saccade_end_s_ = frame.head.time_s;
@@ -151,8 +180,9 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
                                    controller_.mode() != GazeMode::kSaccade &&
                                    (target_gone || frame.head.time_s - saccade_end_s_ >= options_.min_fixation_s) &&
                                    (tracker_.state() == TrackerState::kIdle || tracker_.source() == TargetSource::kAttention);
-  result.track = tracker_.Update(frame.left_rgb, predicted_shift,
-                                 options_.follow_attention && !refixating_ ? &result.attention.locus : nullptr);
+  const bool may_reacquire = options_.follow_attention && !refixating_ && result.attention.salient;
+  result.track = tracker_.Update(frame.left_rgb, predicted_shift, may_reacquire ? &result.attention.locus : nullptr);
+  if (result.track.loss != TrackLoss::kNone) result.lost.emplace(target_, TrackLossName(result.track.loss));
   if (result.track.reacquired) {
     target_ = "target-" + std::to_string(next_target_++);
     SetHoldingDirection(false);
@@ -165,6 +195,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   }
 
   VisualFeedback feedback;
+  feedback.time_s = frame.head.time_s;
   feedback.dt_s = dt;
   feedback.q = frame.head.q;
   feedback.slip_px = result.slip_px;
@@ -177,13 +208,15 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
     feedback.target_Torso = result.target_Torso;
     const double off_axis = std::atan((uv - centre).norm() / c.camera.fx);
     const bool new_target = result.track.reacquired || (result.attention.switched && attention_may_steer);
-    if (controller_.mode() != GazeMode::kSaccade && (new_target || off_axis > options_.catch_up_saccade_rad)) {
-      controller_.Saccade(now_, PointAt(frame.head.q, uv, result.target_Torso));
-      result.saccade_started = true;
+    // A frame taken before this fixation began shows where the eyes were, not an error.
+    const bool catch_up = off_axis > options_.catch_up_saccade_rad && frame.head.time_s >= controller_.mode_since_s();
+    if (controller_.mode() != GazeMode::kSaccade && (new_target || catch_up)) {
+      result.saccade_started = SaccadeOrAbandon(PointAt(frame.head.q, uv, result.target_Torso), &result);
     } else if (controller_.mode() == GazeMode::kHold) {
       controller_.Fixate(now_);
     }
-    if (egomap_ != nullptr && !recorded_ && controller_.mode() == GazeMode::kFixate && controller_.eyes_done()) {
+    if (egomap_ != nullptr && !recorded_ && !target_.empty() && controller_.mode() == GazeMode::kFixate &&
+        controller_.eyes_done()) {
       const int s = options_.tracker.template_px;
       const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
       egomap_->Record(target_, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,

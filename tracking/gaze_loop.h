@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -31,6 +32,10 @@ struct LoopResult {
   bool saccade_started = false;
   Refixation refixation = Refixation::kNone;
   std::string target;                           ///< id of the tracked target, "" if none
+  /// Set on the frame the loop gave up on a target: its id and why (out of reach, the
+  /// saccade did not land, held at the joint limits, or the tracker lost it). A target the
+  /// tracker lost keeps its id in `target` until the next one.
+  std::optional<std::pair<std::string, std::string>> lost;
 };
 
 /// Options of GazeLoop.
@@ -80,7 +85,12 @@ class GazeLoop {
   const std::string& target() const { return target_; }
 
  private:
-  void CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id);
+  /// False (and no target) if the tracker finds nothing to track at `uv`.
+  bool CommitTarget(const cv::Point2d& uv, TargetSource source, const std::string& id);
+  /// Drops the target and holds the gaze where it is, reporting why in `result`.
+  void Abandon(const std::string& why, LoopResult* result);
+  /// A saccade to `p_Torso` if the head can reach it; else the target is abandoned.
+  bool SaccadeOrAbandon(const Eigen::Vector3d& p_Torso, LoopResult* result);
   void SetHoldingDirection(bool holding);
   std::optional<Eigen::Vector3d> Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const;
   Eigen::Vector3d PointAt(const JointAngles& q, const Eigen::Vector2d& uv,

@@ -17,7 +17,17 @@ const char* TrackerStateName(TrackerState state) {
   return "?";
 }
 
-void Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
+const char* TrackLossName(TrackLoss loss) {
+  switch (loss) {
+    case TrackLoss::kNone: return "none";
+    case TrackLoss::kSlipped: return "slipped";
+    case TrackLoss::kOutOfView: return "left the view";
+    case TrackLoss::kFeatureless: return "featureless";
+  }
+  return "?";
+}
+
+bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
   const int half = options_.template_px / 2;
   const double u = std::clamp(pixel.x, static_cast<double>(half), static_cast<double>(rgb.cols - 1 - half));
   const double v = std::clamp(pixel.y, static_cast<double>(half), static_cast<double>(rgb.rows - 1 - half));
@@ -26,8 +36,15 @@ void Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource 
                      options_.template_px, options_.template_px);
   rgb(box).copyTo(template_);
   source_ = source;
-  state_ = TrackerState::kTracking;
   slipping_frames_ = 0;
+  cv::Mat grey;
+  cv::cvtColor(template_, grey, cv::COLOR_RGB2GRAY);
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(grey, mean, deviation);
+  const bool textured = deviation[0] >= options_.min_contrast;
+  state_ = textured ? TrackerState::kTracking : TrackerState::kLost;
+  loss_ = textured ? TrackLoss::kNone : TrackLoss::kFeatureless;
+  return textured;
 }
 
 cv::Point2d Tracker::Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation) {
@@ -57,36 +74,45 @@ cv::Point2d Tracker::Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect wi
 TrackResult Tracker::Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
                             const cv::Point2d* attention_locus) {
   TrackResult result;
+  const TrackerState before = state_;
   if (state_ == TrackerState::kLost && attention_locus != nullptr) {
-    Commit(rgb, *attention_locus, TargetSource::kAttention);
-    result.reacquired = true;
+    result.reacquired = Commit(rgb, *attention_locus, TargetSource::kAttention);
   } else if (state_ == TrackerState::kTracking || state_ == TrackerState::kSlipping) {
-    const cv::Point2d predicted = pixel_ + predicted_shift_px;
-    const int reach = options_.search_radius_px + options_.template_px / 2;
-    const cv::Rect window(static_cast<int>(predicted.x) - reach, static_cast<int>(predicted.y) - reach,
-                          2 * reach + 1, 2 * reach + 1);
-    double correlation;
-    const cv::Point2d found = Match(rgb, template_, window, &correlation);
-    result.correlation = correlation;
-    if (correlation >= options_.slip_correlation) {
-      pixel_ = found;
-      slipping_frames_ = 0;
-      state_ = TrackerState::kTracking;
-      const int half = options_.template_px / 2;
-      const cv::Rect box(static_cast<int>(std::lround(found.x)) - half, static_cast<int>(std::lround(found.y)) - half,
-                         options_.template_px, options_.template_px);
-      if ((box & cv::Rect(0, 0, rgb.cols, rgb.rows)) == box) {
-        cv::addWeighted(template_, 1 - options_.template_update, rgb(box), options_.template_update, 0, template_);
-      }
-    } else {
-      pixel_ = predicted;  // coast on the prediction while slipping
-      state_ = ++slipping_frames_ >= options_.frames_to_lose ? TrackerState::kLost : TrackerState::kSlipping;
-    }
+    Follow(rgb, pixel_ + predicted_shift_px, &result.correlation);
   }
+  if (state_ == TrackerState::kLost && before != TrackerState::kLost) result.loss = loss_;
   result.state = state_;
   result.pixel = pixel_;
   result.source = source_;
   return result;
+}
+
+void Tracker::Follow(const cv::Mat& rgb, const cv::Point2d& predicted, double* correlation) {
+  const int half = options_.template_px / 2;
+  if (predicted.x < half || predicted.y < half || predicted.x > rgb.cols - 1 - half || predicted.y > rgb.rows - 1 - half) {
+    // Matching in what is left of the window would lock onto the image's edge.
+    state_ = TrackerState::kLost;
+    loss_ = TrackLoss::kOutOfView;
+    return;
+  }
+  const int reach = options_.search_radius_px + half;
+  const cv::Rect window(static_cast<int>(predicted.x) - reach, static_cast<int>(predicted.y) - reach,
+                        2 * reach + 1, 2 * reach + 1);
+  const cv::Point2d found = Match(rgb, template_, window, correlation);
+  if (*correlation >= options_.slip_correlation) {
+    pixel_ = found;
+    slipping_frames_ = 0;
+    state_ = TrackerState::kTracking;
+    const cv::Rect box(static_cast<int>(std::lround(found.x)) - half, static_cast<int>(std::lround(found.y)) - half,
+                       options_.template_px, options_.template_px);
+    if ((box & cv::Rect(0, 0, rgb.cols, rgb.rows)) == box) {
+      cv::addWeighted(template_, 1 - options_.template_update, rgb(box), options_.template_update, 0, template_);
+    }
+  } else {
+    pixel_ = predicted;  // coast on the prediction while slipping
+    state_ = ++slipping_frames_ >= options_.frames_to_lose ? TrackerState::kLost : TrackerState::kSlipping;
+    if (state_ == TrackerState::kLost) loss_ = TrackLoss::kSlipped;
+  }
 }
 
 }  // namespace gazed::tracking

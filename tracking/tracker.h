@@ -16,6 +16,17 @@ enum class TrackerState {
 
 const char* TrackerStateName(TrackerState state);
 
+/// Why the tracker gave up on its target (thesis 8.5: the tracker must notice it has lost
+/// it, or every influence on gaze follows a phantom).
+enum class TrackLoss {
+  kNone,
+  kSlipped,      ///< the correlation stayed below the slip threshold
+  kOutOfView,    ///< the eye's own motion carried the target out of the image
+  kFeatureless,  ///< the patch has no contrast: a correlation there means nothing
+};
+
+const char* TrackLossName(TrackLoss loss);
+
 /// What the tracker knows after a frame.
 struct TrackResult {
   TrackerState state = TrackerState::kIdle;
@@ -23,6 +34,7 @@ struct TrackResult {
   double correlation = 0;     ///< normalised correlation of the best match, [-1, 1]
   TargetSource source = TargetSource::kAttention;
   bool reacquired = false;    ///< took a new target from the attention map this frame
+  TrackLoss loss = TrackLoss::kNone;  ///< why it was lost, on the frame it was
 };
 
 /// Options of Tracker.
@@ -32,6 +44,9 @@ struct TrackerOptions {
   double slip_correlation = 0.7; ///< below this the target is slipping
   int frames_to_lose = 3;        ///< consecutive slipping frames before it is lost
   double template_update = 0.05; ///< blend of a good match into the template (drift vs change)
+  /// Standard deviation of the template's grey levels (0-255) below which a patch is
+  /// featureless: normalised correlation of flat patches is ~1 anywhere. >= 0.
+  double min_contrast = 4.0;
 };
 
 /// The 30 Hz tracker (thesis 8.5): commits to a target and follows it from frame to frame
@@ -45,18 +60,22 @@ class Tracker {
   explicit Tracker(const Options& options = {}) : options_(options) {}
 
   /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now.
-  /// Clamped into the image so the template fits.
-  void Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source);
+  /// Clamped into the image so the template fits. Returns false, and the state is lost
+  /// (kFeatureless), if the patch there has nothing to track.
+  bool Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source);
   /// Drops the target (state idle).
   void Release() { state_ = TrackerState::kIdle; }
 
   /// Finds the target in a new frame; `predicted_shift_px` is the image shift the eye's
-  /// own motion caused since the last frame. If the target is lost and `attention_locus`
-  /// is given, commits to it (reacquired).
+  /// own motion caused since the last frame. A target predicted outside the image is lost
+  /// at once (kOutOfView). If the target is lost and `attention_locus` is given, commits
+  /// to it (reacquired, if it has contrast).
   TrackResult Update(const cv::Mat& rgb, const cv::Point2d& predicted_shift_px,
                      const cv::Point2d* attention_locus = nullptr);
 
   TrackerState state() const { return state_; }
+  /// Why the target was last lost (kNone while tracking).
+  TrackLoss loss() const { return loss_; }
   const cv::Mat& target_template() const { return template_; }
   cv::Point2d pixel() const { return pixel_; }
   TargetSource source() const { return source_; }
@@ -66,12 +85,16 @@ class Tracker {
   static cv::Point2d Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation);
 
  private:
+  /// Looks for the target around `predicted`; updates state, pixel and template.
+  void Follow(const cv::Mat& rgb, const cv::Point2d& predicted, double* correlation);
+
   Options options_;
   TrackerState state_ = TrackerState::kIdle;
   TargetSource source_ = TargetSource::kAttention;
   cv::Mat template_;
   cv::Point2d pixel_;
   int slipping_frames_ = 0;
+  TrackLoss loss_ = TrackLoss::kNone;
 };
 
 }  // namespace gazed::tracking

@@ -77,10 +77,10 @@ uint16_t ClosedLoop::TruthIdAtCentre() {
   return ids.at<uint16_t>(static_cast<int>(camera_.cy + 0.5), static_cast<int>(camera_.cx + 0.5));
 }
 
-StereoFrame ClosedLoop::Frame() {
+StereoFrame ClosedLoop::Frame(cv::Mat* left_ids) {
   StereoFrame frame;
   frame.head = HeadStateOf(world_);
-  Render(sim::Eye::kLeft, &frame.left_rgb, nullptr);
+  Render(sim::Eye::kLeft, &frame.left_rgb, left_ids);
   Render(sim::Eye::kRight, &frame.right_rgb, nullptr);
   return frame;
 }
@@ -117,13 +117,20 @@ void ClosedLoop::Tick() {
 void ClosedLoop::Run(double seconds, const std::function<void(const LoopResult&)>& on_frame,
                      const std::function<void()>& on_tick) {
   const int frames = static_cast<int>(seconds * 1000 / kStepsPerFrame + 0.5);
-  for (int f = 0; f < frames; ++f) {
-    const LoopResult result = loop_->OnFrame(Frame());
-    if (on_frame) on_frame(result);
-    for (int s = 0; s < kStepsPerFrame; ++s) {
-      Tick();
-      if (on_tick) on_tick();
+  for (int s = 0; s < frames * kStepsPerFrame; ++s, ++steps_) {
+    if (steps_ % kStepsPerFrame == 0) {
+      InFlight taken{steps_ + latency_steps_, {}, {}};
+      taken.frame = Frame(&taken.left_ids);
+      in_flight_.push_back(std::move(taken));
     }
+    while (!in_flight_.empty() && in_flight_.front().arrives_at_step <= steps_) {
+      delivered_ids_ = in_flight_.front().left_ids;
+      const LoopResult result = loop_->OnFrame(in_flight_.front().frame);
+      in_flight_.pop_front();
+      if (on_frame) on_frame(result);
+    }
+    Tick();
+    if (on_tick) on_tick();
   }
 }
 

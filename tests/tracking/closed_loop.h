@@ -4,6 +4,7 @@
 // head servos at 1 kHz) and eye images rendered at 30 Hz, where a test may move an
 // object kinematically (the pursuit ball) or take it away. Truth is for scoring only.
 
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,6 +31,9 @@ class ClosedLoop {
            const std::function<void()>& on_tick = {});
   /// From now on the neck pan follows `script(t)` instead of the loop's command.
   void ScriptNeckPan(std::function<double(double)> script) { neck_script_ = std::move(script); }
+  /// From now on each frame reaches the loop `seconds` of sim time after it was taken, as
+  /// a busy perception thread sees it (0: at once). The head goes on moving meanwhile.
+  void set_frame_latency(double seconds) { latency_steps_ = static_cast<int>(seconds * 1000 + 0.5); }
 
   /// Draws scene object `index` at `X_WorldObject` instead of where physics has it.
   void Override(int object_index, const Eigen::Isometry3d& X_WorldObject);
@@ -38,8 +42,10 @@ class ClosedLoop {
   /// Pixel of object `index` in an eye now: scoring only.
   Eigen::Vector2d TruthPixel(int object_index, sim::Eye eye = sim::Eye::kLeft) const;
   int ObjectIndex(const std::string& id) const;
-  /// Renders both eyes now.
-  StereoFrame Frame();
+  /// Renders both eyes now, and the left eye's ground-truth ids if asked (scoring only).
+  StereoFrame Frame(cv::Mat* left_ids = nullptr);
+  /// Ground-truth ids (CV_16U) of the left image last handed to the loop: scoring only.
+  const cv::Mat& delivered_ids() const { return delivered_ids_; }
   /// Ground-truth id (sim::Visual::truth_id) at the left image's centre now: scoring only.
   uint16_t TruthIdAtCentre();
 
@@ -58,6 +64,15 @@ class ClosedLoop {
   std::map<int, Eigen::Isometry3d> overrides_;  // by object index
   std::unique_ptr<GazeLoop> loop_;
   std::function<double(double)> neck_script_;
+  int latency_steps_ = 0;
+  long steps_ = 0;                                     // since construction
+  struct InFlight {
+    long arrives_at_step;
+    StereoFrame frame;
+    cv::Mat left_ids;
+  };
+  std::deque<InFlight> in_flight_;  // frames taken, waiting for their latency
+  cv::Mat delivered_ids_;
 };
 
 }  // namespace gazed::tracking
