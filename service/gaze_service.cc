@@ -104,7 +104,11 @@ grpc::Status GazeService::StepSim(grpc::ServerContext*, const gaze::v1::StepSimR
 
 grpc::Status GazeService::ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*,
                                    gaze::v1::SimClock* response) {
-  return WithSim([](SimClock& sim) { return sim.Reset(); }, response);
+  return WithSim([this](SimClock& sim) {
+    const SimClockReport clock = sim.Reset();
+    if (gaze_ != nullptr) gaze_->Reset();  // its clock, targets and motions were the old world's
+    return clock;
+  }, response);
 }
 
 }  // namespace gazed

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <iomanip>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
@@ -38,6 +39,28 @@ tracking::GazeLoop::Options LoopOptions(const tracking::Pinhole& camera) {
 }
 
 double Deg(double rad) { return rad * 180 / M_PI; }
+
+// The number at the end of an id ("target-12" -> 12), or -1.
+long IdNumber(const std::string& id) {
+  const size_t digits = id.find_last_not_of("0123456789") + 1;
+  return digits < id.size() && id.size() - digits <= 9 ? std::stol(id.substr(digits)) : -1;
+}
+
+/// NOT_FOUND for an egomap id: names the few known ids nearest it, not all of them.
+std::string UnknownEntryMessage(const std::string& id, const std::vector<tracking::EgomapEntry>& entries) {
+  constexpr size_t kNamed = 5;
+  if (entries.empty()) return "no egomap entry '" + id + "' (the egomap is empty: nothing has been fixated yet)";
+  std::vector<std::string> ids;
+  for (const auto& e : entries) ids.push_back(e.target);
+  const long wanted = IdNumber(id);
+  std::sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
+    return std::make_pair(std::labs(IdNumber(a) - wanted), IdNumber(a)) < std::make_pair(std::labs(IdNumber(b) - wanted), IdNumber(b));
+  });
+  std::string named;
+  for (size_t i = 0; i < std::min(kNamed, ids.size()); ++i) named += (i > 0 ? ", " : "") + ids[i];
+  return "no egomap entry '" + id + "' (" + std::to_string(entries.size()) + " entries; nearest: " + named +
+         "; gazectl egomap lists them all)";
+}
 
 gaze_msgs::msg::GazeState ToGazeStateMessage(const GazeSnapshot& s, int64_t stamp_ns) {
   gaze_msgs::msg::GazeState m;
@@ -183,9 +206,11 @@ void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
       return;
     }
     const double t = frame.head.time_s;
+    if (result.lost) {
+      const auto& [id, why] = *result.lost;
+      AddEvent(t, "target_lost", id.empty() ? why : id + ": " + why);
+    }
     if (result.track.reacquired) AddEvent(t, "target_reacquired", result.target);
-    if (result.track.state == TrackerState::kLost && tracker_state_ != TrackerState::kLost)
-      AddEvent(t, "target_lost", target);
     tracker_state_ = result.track.state;
     if (result.refixation == tracking::Refixation::kFound) AddEvent(t, "refixation_found", result.target);
     if (result.refixation == tracking::Refixation::kAbsent) AddEvent(t, "refixation_absent", target);
@@ -215,12 +240,16 @@ GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clo
   } else if (const auto* d = std::get_if<tracking::GazeDirection>(&target)) {
     if (!std::isfinite(d->azimuth_rad) || !std::isfinite(d->elevation_rad))
       throw GazeRequestError(Code::kInvalid, "azimuth and elevation must be finite numbers of degrees");
-    const double max_azimuth = c.neck_pan_limit_rad + c.eye_limit_rad, max_elevation = c.neck_tilt_limit_rad + c.eye_limit_rad;
-    if (std::abs(d->azimuth_rad) > max_azimuth || std::abs(d->elevation_rad) > max_elevation) {
+    const Eigen::Vector3d eye = tracking::X_TorsoEye(c.geometry, now_.q, tracking::Side::kLeft).translation();
+    if (!loop_->controller().Reachable(now_.q, eye + 20.0 * tracking::UnitVector(*d))) {
+      // Elevation is positive up, tilt positive down; the head's own tilt is fixed.
+      const double head_tilt = now_.q[static_cast<size_t>(tracking::Joint::kHeadTilt)];
       std::ostringstream message;
-      message << "direction (azimuth " << Deg(d->azimuth_rad) << ", elevation " << Deg(d->elevation_rad)
-              << " deg) is out of the head's reach: azimuth within +-" << Deg(max_azimuth) << ", elevation within +-"
-              << Deg(max_elevation) << " deg (neck and eyes together)";
+      message << std::fixed << std::setprecision(1) << "direction (azimuth " << Deg(d->azimuth_rad) << ", elevation "
+              << Deg(d->elevation_rad) << " deg) is out of the head's reach: azimuth within about +-"
+              << Deg(c.neck_pan_limit_rad + c.eye_limit_rad) << ", elevation from about "
+              << -Deg(c.neck_tilt_limit_rad + head_tilt + c.eye_limit_rad) << " to "
+              << Deg(c.neck_tilt_limit_rad - head_tilt + c.eye_limit_rad) << " deg (neck and eyes together)";
       throw GazeRequestError(Code::kUnreachable, message.str());
     }
     loop_->set_follow_attention(false);
@@ -228,12 +257,7 @@ GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clo
   } else {
     const std::string& id = std::get<std::string>(target);
     const std::optional<tracking::EgomapEntry> entry = egomap_->Find(id);
-    if (!entry) {
-      std::string known;
-      for (const auto& e : egomap_->entries()) known += (known.empty() ? "" : ", ") + e.target;
-      throw GazeRequestError(Code::kUnknownTarget, "no egomap entry '" + id + "' (entries: " +
-                                                       (known.empty() ? "none yet" : known) + ")");
-    }
+    if (!entry) throw GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(id, egomap_->entries()));
     loop_->set_follow_attention(false);
     loop_->Refixate(*entry);
   }
@@ -248,6 +272,20 @@ GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clo
     throw GazeRequestError(Code::kDeadline, "fixation not reached before the deadline (is the simulation paused? "
                                             "gazectl sim resume)");
   return SnapshotLocked();
+}
+
+void GazeStage::Reset() {
+  const tracking::HeadState start = HeadStateOf(robot_.State());  // before mutex_: Control() holds the robot's lock
+  const std::lock_guard lock(mutex_);
+  now_ = start;
+  history_.clear();
+  for (auto& frames : pending_) frames.clear();
+  next_pair_.reset();
+  loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options_.camera), now_, egomap_.get());
+  moving_ = eyes_moving_ = false;
+  tracker_state_ = TrackerState::kIdle;
+  attention_resumes_s_ = std::numeric_limits<double>::infinity();
+  AddEvent(now_.time_s, "gaze_reset", "the simulation was reset");
 }
 
 GazeSnapshot GazeStage::SnapshotLocked() const {

@@ -93,6 +93,10 @@ class GazeStage {
   std::optional<GazeEvent> WaitEvent(uint64_t after, std::chrono::steady_clock::time_point deadline) const;
   uint64_t event_count() const;
 
+  /// Starts the gaze afresh from the robot's head as it is now (after a sim reset): no
+  /// target, no motion, the attention and the tracker new; the egomap is kept.
+  void Reset();
+
   /// Run-time settings; unset ones keep their value. @throws std::invalid_argument.
   void SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain);
 
