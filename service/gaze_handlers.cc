@@ -40,6 +40,8 @@ void ToGazeStateProto(const GazeSnapshot& s, gaze::v1::GazeState* out) {
   out->set_gaze_elevation_deg(Deg(s.gaze.elevation_rad));
   out->set_target(s.target);
   out->set_tracker_state(tracking::TrackerStateName(s.tracker_state));
+  out->set_target_u(s.target_px.x);
+  out->set_target_v(s.target_px.y);
   ToParamsProto(s, out->mutable_params());
 }
 

@@ -31,8 +31,13 @@ target_compile_definitions(service_unit_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 gazed_test(clients_unit_test
-  SOURCES clients/gazectl_args_test.cc clients/latency_stats_test.cc
+  SOURCES clients/gazectl_args_test.cc clients/flags_test.cc clients/latency_stats_test.cc
+          clients/natural_order_test.cc
   LIBS gazectl_lib)
+
+# gazectl against a stand-in gRPC server, for the replies and failures a live gazed gives.
+gazed_test(gazectl_calls_test SOURCES clients/gazectl_calls_test.cc LIBS gazed_test_support)
+add_dependencies(gazectl_calls_test gazectl)
 
 gazed_test(landmark_baseline_test SOURCES headpose/landmark_baseline_test.cc
   LIBS gazed_landmark_baseline opencv_imgcodecs opencv_imgproc)
@@ -47,13 +52,14 @@ target_compile_definitions(flat_track_sequence_test PRIVATE
 gazed_test(headpose_dataset_test SOURCES headpose/bu_dataset_test.cc headpose/pose_evaluation_test.cc
   LIBS gazed_headpose)
 
-# bu-generate and flattrack-eval, run as a user runs them.
+# bu-generate, flattrack-eval and sim-snapshot, run as a user runs them.
 gazed_test(headpose_tools_test SOURCES clients/headpose_tools_test.cc
   LIBS gazed_sequence_generator gazed_test_support)
 target_compile_definitions(headpose_tools_test PRIVATE
   BU_GENERATE_BINARY="$<TARGET_FILE:bu-generate>" FLATTRACK_EVAL_BINARY="$<TARGET_FILE:flattrack-eval>"
+  SIM_SNAPSHOT_BINARY="$<TARGET_FILE:sim-snapshot>"
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
-add_dependencies(headpose_tools_test bu-generate flattrack-eval)
+add_dependencies(headpose_tools_test bu-generate flattrack-eval sim-snapshot)
 
 add_library(gazed_test_support STATIC
   support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
@@ -78,6 +84,14 @@ target_compile_definitions(head_pose_service_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 add_dependencies(head_pose_service_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
+
+# gazed left alone for minutes, as people leave it running: alone on the machine (serial),
+# so its CPU hog slows no other test.
+add_executable(gaze_soak_test integration/gaze_soak_test.cc)
+gazed_warnings(gaze_soak_test)
+target_link_libraries(gaze_soak_test PRIVATE gazed_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(gaze_soak_test gazed)
+gtest_discover_tests(gaze_soak_test DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE TIMEOUT 1200)
 add_dependencies(gaze_service_test gazed gazectl)
 target_compile_definitions(remote_robot_test PRIVATE ROBOT_SIM_BINARY="$<TARGET_FILE:robot-sim>")
 add_dependencies(remote_robot_test gazed robot-sim)

@@ -1,0 +1,218 @@
+// gazed on its default scene left alone, the way people leave it running: ten minutes of
+// sim time in fast mode, then a look at every egomap entry in reach; and two minutes in
+// realtime mode with a CPU hog beside it. The gaze state is sampled every sim second over
+// gRPC and saccades are timed from the event stream. The scene file's object and person
+// positions score where the gaze rested; gazed never reads them.
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "gazed_fixture.h"
+
+namespace gazed::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kAtLimitDeg = 0.5;   // a joint this near a limit of the gaze is at it
+constexpr double kMaxAtLimitS = 2.0, kMaxSaccadeS = 2.0;
+constexpr double kReachAzimuthDeg = 125;  // neck pan 85 + eyes 40, as LookAt states it
+constexpr int kWidth = 320, kHeight = 240;
+// The gaze's own joint ranges, in GazeState joint order (neck pan, neck tilt, head tilt,
+// head roll, eye tilt, left eye pan, right eye pan); 0: not the gaze's to move.
+constexpr double kLimitDeg[7] = {85, 35, 0, 0, 40, 40, 40};
+
+/// Where the gaze rested, from the scene file: on an object, on the person, or elsewhere.
+class Scorer {
+ public:
+  Scorer() {
+    std::ifstream file(std::string(GAZED_SCENE_DIR) + "/four_objects.json");
+    const nlohmann::json scene = nlohmann::json::parse(file);
+    for (const auto& object : scene["objects"]) objects_.emplace_back(object["position"][0], object["position"][1]);
+    person_x_ = scene["person"]["head_position"][0];
+  }
+  std::string Where(const gaze::v1::GazeState& s) const {
+    for (const auto& [x, y] : objects_) {
+      if (std::hypot(s.fixation_x() - x, s.fixation_y() - y) < 0.12 && s.fixation_z() < 1.0) return "objects";
+    }
+    return std::abs(s.fixation_x() - person_x_) < 0.35 && s.fixation_z() > 0.8 ? "person" : "elsewhere";
+  }
+
+ private:
+  std::vector<std::pair<double, double>> objects_;
+  double person_x_ = 0;
+};
+
+struct SoakFigures {
+  double sim_s = 0, longest_at_limit_s = 0, longest_saccade_s = 0, worst_azimuth_deg = 0;
+  int samples = 0, tracking_out_of_view = 0, target_lost_events = 0;
+  std::map<std::string, int> rested;  // fixating samples by where
+  std::string worst;                  // the sample that set a record, for the failure message
+};
+
+class GazeSoakTest : public ::testing::Test {
+ protected:
+  void Start(const std::string& mode) {
+    egomap_ = fs::temp_directory_path() / ("gaze_soak_test_" + std::to_string(getpid()) + ".sqlite");
+    fs::remove(egomap_);
+    gazed_ = std::make_unique<GazedProcess>(std::vector<std::string>{
+        "--set", "camera.source=sim", "--set", "sim.mode=" + mode, "--set", "egomap.path=" + egomap_.string()});
+    ASSERT_TRUE(gazed_->serving()) << gazed_->process().Stderr();
+    stub_ = gaze::v1::Gaze::NewStub(gazed_->channel());
+  }
+  void TearDown() override {
+    gazed_.reset();
+    fs::remove(egomap_);
+  }
+
+  gaze::v1::GazeState State() {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    gaze::v1::GazeState state;
+    const grpc::Status status = stub_->GetGazeState(&context, gaze::v1::GetGazeStateRequest(), &state);
+    EXPECT_TRUE(status.ok()) << status.error_message();
+    return state;
+  }
+
+  // Leaves gazed alone for `sim_seconds` of its clock, sampling every sim second.
+  SoakFigures LeaveAlone(double sim_seconds) {
+    SoakFigures figures;
+    std::mutex mutex;
+    grpc::ClientContext events_context;
+    auto events = stub_->StreamGazeEvents(&events_context, gaze::v1::StreamGazeEventsRequest());
+    std::thread timer([&] {
+      gaze::v1::GazeEvent event;
+      double onset = -1;
+      while (events->Read(&event)) {
+        const std::lock_guard lock(mutex);
+        if (event.kind() == "saccade_onset") onset = event.time_s();
+        if (event.kind() == "saccade_done" && onset >= 0) {
+          figures.longest_saccade_s = std::max(figures.longest_saccade_s, event.time_s() - onset);
+          onset = -1;
+        }
+        figures.target_lost_events += event.kind() == "target_lost";
+      }
+    });
+    const Scorer scorer;
+    double at_limit_since[7] = {-1, -1, -1, -1, -1, -1, -1};
+    const double start = State().time_s();
+    double next = std::ceil(start);
+    int last_progress = -1;
+    while (next < start + sim_seconds && !HasFatalFailure()) {
+      const gaze::v1::GazeState s = State();
+      if (s.time_s() < next) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
+      next = std::floor(s.time_s()) + 1;
+      const std::lock_guard lock(mutex);
+      ++figures.samples;
+      figures.sim_s = s.time_s() - start;
+      for (int j = 0; j < 7 && j < s.joint_position_rad_size(); ++j) {
+        const bool at = kLimitDeg[j] > 0 && std::abs(s.joint_position_rad(j)) * 180 / M_PI >= kLimitDeg[j] - kAtLimitDeg;
+        if (!at) at_limit_since[j] = -1;
+        if (at && at_limit_since[j] < 0) at_limit_since[j] = s.time_s();
+        if (at && s.time_s() - at_limit_since[j] > figures.longest_at_limit_s) {
+          figures.longest_at_limit_s = s.time_s() - at_limit_since[j];
+          figures.worst = s.ShortDebugString();
+        }
+      }
+      figures.worst_azimuth_deg = std::max(figures.worst_azimuth_deg, std::abs(s.gaze_azimuth_deg()));
+      const bool in_view = s.target_u() >= 0 && s.target_v() >= 0 && s.target_u() <= kWidth - 1 && s.target_v() <= kHeight - 1;
+      if (s.tracker_state() == "tracking" && !in_view) ++figures.tracking_out_of_view;
+      if (s.mode() == "fixate" && s.eyes_done() && s.tracker_state() == "tracking") ++figures.rested[scorer.Where(s)];
+      const int minute = static_cast<int>(figures.sim_s / 60);
+      if (minute != last_progress) {
+        std::fprintf(stderr, "soak: %d of %.0f sim minutes\n", minute, sim_seconds / 60);
+        last_progress = minute;
+      }
+    }
+    events_context.TryCancel();
+    timer.join();
+    return figures;
+  }
+
+  static void Report(const char* run, SoakFigures& f) {
+    int rested = 0;
+    for (const char* where : {"objects", "person", "elsewhere"}) rested += f.rested[where];
+    auto share = [&](const char* where) { return rested > 0 ? 100.0 * f.rested[where] / rested : 0.0; };
+    std::printf("%s: %.0f s of sim time, %d samples; longest at a joint limit %.1f s, longest saccade %.2f s, "
+                "widest azimuth %.1f deg, tracking out of view %d samples, %d target_lost events; fixating in %d "
+                "samples: %.0f%% objects, %.0f%% person, %.0f%% elsewhere\n",
+                run, f.sim_s, f.samples, f.longest_at_limit_s, f.longest_saccade_s, f.worst_azimuth_deg,
+                f.tracking_out_of_view, f.target_lost_events, rested, share("objects"), share("person"),
+                share("elsewhere"));
+  }
+
+  static void Check(const SoakFigures& f) {
+    EXPECT_LE(f.longest_at_limit_s, kMaxAtLimitS) << f.worst;
+    EXPECT_LE(f.longest_saccade_s, kMaxSaccadeS);
+    EXPECT_LE(f.worst_azimuth_deg, kReachAzimuthDeg);
+    EXPECT_EQ(f.tracking_out_of_view, 0);
+  }
+
+  fs::path egomap_;
+  std::unique_ptr<GazedProcess> gazed_;
+  std::unique_ptr<gaze::v1::Gaze::Stub> stub_;
+};
+
+TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
+  Start("fast");
+  SoakFigures figures = LeaveAlone(600);
+  Report("fast mode", figures);
+  Check(figures);
+  EXPECT_GE(figures.sim_s, 599);
+
+  grpc::ClientContext context;
+  gaze::v1::Egomap map;
+  ASSERT_TRUE(stub_->GetEgomap(&context, gaze::v1::GetEgomapRequest(), &map).ok());
+  int in_reach = 0, reached = 0;
+  std::string failures;
+  for (const gaze::v1::EgomapEntry& entry : map.entries()) {
+    if (std::abs(entry.azimuth_deg()) > kReachAzimuthDeg || !entry.present()) continue;
+    ++in_reach;
+    gaze::v1::LookAtRequest request;
+    request.set_egomap_target(entry.target());
+    grpc::ClientContext look;
+    look.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
+    gaze::v1::GazeState state;
+    const grpc::Status status = stub_->LookAt(&look, request, &state);
+    if (status.ok()) {
+      ++reached;
+    } else {
+      failures += entry.target() + ": " + status.error_message() + "\n";
+    }
+  }
+  std::printf("look --object over the egomap: %d of %d entries in reach reached (%d entries in all)\n", reached,
+              in_reach, map.entries_size());
+  EXPECT_GT(in_reach, 0);
+  EXPECT_EQ(reached, in_reach) << failures;
+}
+
+TEST_F(GazeSoakTest, TwoMinutesInRealtimeWithACpuHogBesideIt) {
+  std::atomic<bool> stop{false};
+  std::thread hog([&] {
+    volatile unsigned long spin = 0;
+    while (!stop) spin = spin + 1;
+  });
+  Start("realtime");
+  SoakFigures figures = LeaveAlone(120);
+  stop = true;
+  hog.join();
+  Report("realtime with a CPU hog", figures);
+  Check(figures);
+  EXPECT_GE(figures.samples, 100) << "gazed should answer every sim second under load";
+}
+
+}  // namespace
+}  // namespace gazed::testing
