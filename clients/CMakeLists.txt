@@ -2,12 +2,15 @@
 add_library(gazectl_lib STATIC
   gazectl_args.cc
   gaze_verbs.cc
+  grpc_call.cc
   grpc_verbs.cc
   latency_stats.cc
+  natural_order.cc
+  sim_verb.cc
   watch_frames.cc)
 gazed_warnings(gazectl_lib)
 target_include_directories(gazectl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gazectl_lib PUBLIC gazed_service)
+target_link_libraries(gazectl_lib PUBLIC gazed_service gazed_client_tools)
 
 add_executable(gazectl gazectl_main.cc)
 gazed_warnings(gazectl)
@@ -15,9 +18,9 @@ target_link_libraries(gazectl PRIVATE gazectl_lib)
 
 add_executable(sim-snapshot sim_snapshot.cc)
 gazed_warnings(sim-snapshot)
-target_link_libraries(sim-snapshot PRIVATE gazed_robot_sim opencv_imgcodecs opencv_imgproc)
+target_link_libraries(sim-snapshot PRIVATE gazed_robot_sim gazed_client_tools opencv_imgcodecs opencv_imgproc)
 
-# Small shared pieces of the evaluation tools: flags and a progress bar.
+# Small shared pieces of the tools: flags (gazectl's too) and a progress bar.
 add_library(gazed_client_tools STATIC tools/flags.cc tools/progress_bar.cc)
 gazed_warnings(gazed_client_tools)
 target_include_directories(gazed_client_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,9 +1,12 @@
 // The verbs that steer and watch the gaze over gRPC: look, egomap, gaze, watch gaze.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "grpc_call.h"
+#include "natural_order.h"
 #include "verbs.h"
 
 namespace gazectl {
@@ -38,24 +41,30 @@ int RunLook(const Args& args) {
       break;
     case LookArgs::Kind::kObject: request.set_egomap_target(look.object); break;
   }
+  const auto channel = Connect(args);
   grpc::ClientContext context;
   SetDeadline(args, &context);
   gaze::v1::GazeState state;
-  const grpc::Status result = gaze::v1::Gaze::NewStub(Connect(args))->LookAt(&context, request, &state);
-  if (!result.ok()) return ReportFailure(args, result);
+  const grpc::Status result = gaze::v1::Gaze::NewStub(channel)->LookAt(&context, request, &state);
+  if (!result.ok()) return ReportFailure(args, result, *channel);
   PrintGazeState(state);
   return 0;
 }
 
 int RunEgomap(const Args& args) {
   if (!args.rest.empty()) throw UsageError("egomap takes no arguments");
+  const auto channel = Connect(args);
   grpc::ClientContext context;
   SetDeadline(args, &context);
   gaze::v1::Egomap map;
-  const grpc::Status result = gaze::v1::Gaze::NewStub(Connect(args))->GetEgomap(&context, {}, &map);
-  if (!result.ok()) return ReportFailure(args, result);
+  const grpc::Status result = gaze::v1::Gaze::NewStub(channel)->GetEgomap(&context, {}, &map);
+  if (!result.ok()) return ReportFailure(args, result, *channel);
   std::printf("egomap %s: %d entries, bins of %.1f deg\n", map.path().c_str(), map.entries_size(), map.bin_deg());
-  for (const gaze::v1::EgomapEntry& e : map.entries()) {
+  std::vector<const gaze::v1::EgomapEntry*> entries;
+  for (const gaze::v1::EgomapEntry& e : map.entries()) entries.push_back(&e);
+  std::sort(entries.begin(), entries.end(), [](auto* a, auto* b) { return NaturalLess(a->target(), b->target()); });
+  for (const gaze::v1::EgomapEntry* entry : entries) {
+    const gaze::v1::EgomapEntry& e = *entry;
     std::printf("  %-12s azimuth %+7.2f elevation %+7.2f deg (bin %d, %d), %.2f m, seen at %.2f s%s\n",
                 e.target().c_str(), e.azimuth_deg(), e.elevation_deg(), e.azimuth_bin(), e.elevation_bin(),
                 e.distance_m(), e.seen_s(), e.present() ? "" : ", gone");
@@ -65,7 +74,8 @@ int RunEgomap(const Args& args) {
 
 int RunGaze(const Args& args) {
   const GazeArgs gaze = ParseGazeArgs(args.rest);
-  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  const auto channel = Connect(args);
+  auto stub = gaze::v1::Gaze::NewStub(channel);
   if (gaze.eye_time_s || gaze.neck_time_s || gaze.vor_gain) {
     gaze::v1::GazeParams params, now;
     if (gaze.eye_time_s) params.set_eye_trajectory_s(*gaze.eye_time_s);
@@ -74,29 +84,31 @@ int RunGaze(const Args& args) {
     grpc::ClientContext context;
     SetDeadline(args, &context);
     const grpc::Status result = stub->SetGazeParams(&context, params, &now);
-    if (!result.ok()) return ReportFailure(args, result);
+    if (!result.ok()) return ReportFailure(args, result, *channel);
   }
   grpc::ClientContext context;
   SetDeadline(args, &context);
   gaze::v1::GazeState state;
   const grpc::Status result = stub->GetGazeState(&context, {}, &state);
-  if (!result.ok()) return ReportFailure(args, result);
+  if (!result.ok()) return ReportFailure(args, result, *channel);
   PrintGazeState(state);
   return 0;
 }
 
 int RunWatchGaze(const Args& args) {
   const long count = ParseWatchGazeCount(args.rest);
+  const auto channel = Connect(args);
   grpc::ClientContext context;
+  if (count > 0) SetDeadline(args, &context);  // without --count: until interrupted
   gaze::v1::StreamGazeEventsRequest request;
   request.set_max_events(static_cast<uint32_t>(count));
-  auto reader = gaze::v1::Gaze::NewStub(Connect(args))->StreamGazeEvents(&context, request);
-  for (gaze::v1::GazeEvent event; reader->Read(&event);) {
+  auto reader = gaze::v1::Gaze::NewStub(channel)->StreamGazeEvents(&context, request);
+  long received = 0;
+  for (gaze::v1::GazeEvent event; reader->Read(&event); ++received) {
     std::printf("%10.3f s  %-18s %s\n", event.time_s(), event.kind().c_str(), event.detail().c_str());
     std::fflush(stdout);
   }
-  const grpc::Status result = reader->Finish();
-  return result.ok() ? 0 : ReportFailure(args, result);
+  return FinishStream(args, reader->Finish(), received, count, "gaze events", *channel);
 }
 
 }  // namespace gazectl

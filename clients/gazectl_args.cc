@@ -1,7 +1,6 @@
 #include "gazectl_args.h"
 
-#include <charconv>
-#include <sstream>
+#include <algorithm>
 
 #include "config.h"
 #include "net_address.h"
@@ -9,122 +8,112 @@
 namespace gazectl {
 namespace {
 
-template <typename T>
-T ParseNumber(const std::string& flag, const std::string& text, T min, T max) {
-  T value{};
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !(value >= min) ||
-      !(value <= max)) {
-    std::ostringstream message;
-    message << flag << ": '" << text << "' is not a number in [" << min << ", " << max << "]";
-    throw UsageError(message.str());
-  }
-  return value;
-}
+using gazed::tools::Flags;
+
+constexpr int kMaxCount = 1'000'000'000;
+constexpr int kMaxSimSteps = 100'000;  // StepSim's limit (gaze.proto)
 
 // The DDS flags take gazed's own config syntax, checked by gazed's own parser.
-void SetDdsOption(const std::string& flag, const std::string& value, Args* args) {
+void SetDdsOption(const std::string& name, const std::string& value, Args* args) {
   gazed::Config config;
   config.dds_interface = args->dds_interface;
   config.dds_peers = args->dds_peers;
   try {
-    gazed::SetConfigValue(&config, flag == "--dds-interface" ? "dds.interface" : "dds.peers", value);
+    gazed::SetConfigValue(&config, name == "dds-interface" ? "dds.interface" : "dds.peers", value);
   } catch (const gazed::ConfigError& error) {
-    throw UsageError(flag + ": " + error.what());
+    throw UsageError("--" + name + ": " + error.what());
   }
   args->dds_interface = config.dds_interface;
   args->dds_peers = config.dds_peers;
 }
 
-// Hands each `--flag value` pair of rest[first..] to `take`, which returns false for a flag
-// it does not know.
-template <typename Take>
-void ForEachFlagValue(const std::vector<std::string>& rest, size_t first, const std::string& verb, Take take) {
-  for (size_t i = first; i < rest.size(); i += 2) {
-    const std::string& flag = rest[i];
-    if (i + 1 >= rest.size()) throw UsageError(flag + " needs a value");
-    if (!take(flag, rest[i + 1])) throw UsageError("unknown option '" + flag + "' for " + verb);
-  }
+// The verb's options: rest[first..], every one taking a value.
+Flags VerbFlags(const std::vector<std::string>& rest, size_t first, const std::set<std::string>& options) {
+  return Flags(std::vector<std::string>(rest.begin() + static_cast<long>(std::min(first, rest.size())), rest.end()),
+               options, {});
 }
 
 }  // namespace
 
-Args ParseArgs(const std::vector<std::string>& argv) {
+const std::set<std::string> kGlobalOptions = {"address", "domain", "timeout", "dds-interface", "dds-peers"};
+
+Args ParseArgs(const Flags& flags) {
   Args args;
-  size_t i = 0;
-  for (; i < argv.size() && argv[i].starts_with("-"); ++i) {
-    const std::string& flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      args.verb = "help";
-      return args;
+  if (flags.Has("address")) {
+    const std::string value = flags.String("address", "");
+    std::string why;
+    if (!gazed::ParseHostPort(value, nullptr, nullptr, &why)) {
+      throw UsageError("--address: '" + value + "' is not " + why);
     }
-    if (i + 1 >= argv.size()) throw UsageError(flag + " needs a value");
-    const std::string& value = argv[++i];
-    if (flag == "--address") {
-      std::string why;
-      if (!gazed::ParseHostPort(value, nullptr, nullptr, &why)) {
-        throw UsageError("--address: '" + value + "' is not " + why);
-      }
-      args.address = value;
-    } else if (flag == "--domain") {
-      args.domain = ParseNumber<int>(flag, value, 0, 232);
-    } else if (flag == "--timeout") {
-      args.timeout_s = ParseNumber<double>(flag, value, 0.001, 3600.0);
-    } else if (flag == "--dds-interface" || flag == "--dds-peers") {
-      SetDdsOption(flag, value, &args);
-    } else {
-      throw UsageError("unknown option '" + flag + "'");
-    }
+    args.address = value;
   }
-  if (i == argv.size()) throw UsageError("no verb given");
-  args.verb = argv[i];
-  args.rest.assign(argv.begin() + static_cast<long>(i) + 1, argv.end());
+  args.domain = flags.Int("domain", args.domain, 0, 232);
+  args.timeout_s = flags.Double("timeout", args.timeout_s, 0.001, 3600.0);
+  for (const char* name : {"dds-interface", "dds-peers"})
+    if (flags.Has(name)) SetDdsOption(name, flags.String(name, ""), &args);
+  if (flags.rest().empty()) throw UsageError("no verb given");
+  args.verb = flags.rest()[0];
+  args.rest.assign(flags.rest().begin() + 1, flags.rest().end());
   return args;
+}
+
+Args ParseArgs(const std::vector<std::string>& argv) {
+  return ParseArgs(Flags(argv, kGlobalOptions, {}, Flags::Positional::kStop));
+}
+
+SimArgs ParseSimArgs(const std::vector<std::string>& rest) {
+  SimArgs sim;
+  sim.action = rest.empty() ? "" : rest[0];
+  const bool plain = sim.action == "time" || sim.action == "pause" || sim.action == "resume" || sim.action == "reset";
+  if (plain && rest.size() == 1) return sim;
+  if (sim.action == "step" && rest.size() == 2) {
+    sim.steps = static_cast<uint32_t>(gazed::tools::ParseInt("sim step", rest[1], 1, kMaxSimSteps));
+    return sim;
+  }
+  if (sim.action == "step" && rest.size() == 3 && rest[1] == "--frames") {
+    sim.frames = static_cast<uint32_t>(gazed::tools::ParseInt("sim step --frames", rest[2], 1, kMaxSimSteps));
+    return sim;
+  }
+  throw UsageError("sim needs one of: time, pause, resume, reset, step N (physics steps), step --frames N");
 }
 
 WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
   if (rest.empty() || rest[0] != "frames") {
     throw UsageError("watch needs a stream: 'watch frames [--count N] [--camera NAME]' or 'watch gaze [--count N]'");
   }
+  const Flags flags = VerbFlags(rest, 1, {"count", "camera"});
   WatchFramesArgs watch;
-  ForEachFlagValue(rest, 1, "watch frames", [&](const std::string& flag, const std::string& value) {
-    if (flag == "--count") watch.count = ParseNumber<long>(flag, value, 1, 1'000'000'000);
-    else if (flag == "--camera") watch.camera = value;
-    else return false;
-    return true;
-  });
+  watch.count = flags.Int("count", 0, 1, kMaxCount);
+  watch.camera = flags.String("camera", watch.camera);
   return watch;
 }
 
 HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest) {
+  const Flags flags = VerbFlags(rest, 0, {"camera", "follow"});
   HeadPoseArgs headpose;
-  ForEachFlagValue(rest, 0, "headpose", [&](const std::string& flag, const std::string& value) {
-    if (flag == "--camera") headpose.camera = value;
-    else if (flag == "--follow") headpose.follow = ParseNumber<long>(flag, value, 1, 1'000'000'000);
-    else return false;
-    return true;
-  });
+  headpose.camera = flags.String("camera", "");
+  headpose.follow = flags.Int("follow", 0, 1, kMaxCount);
   return headpose;
 }
 
 LookArgs ParseLookArgs(const std::vector<std::string>& rest) {
+  using gazed::tools::ParseDouble;
   LookArgs look;
   const std::string usage = "look needs --azimuth DEG --elevation DEG, --pixel U V or --object ID";
-  if (rest.empty()) throw UsageError(usage);
-  if (rest[0] == "--pixel" && rest.size() == 3) {
+  if (!rest.empty() && rest[0] == "--pixel") {
+    if (rest.size() != 3) throw UsageError(usage);
     look.kind = LookArgs::Kind::kPixel;
-    look.a = ParseNumber<double>("--pixel", rest[1], -1e6, 1e6);
-    look.b = ParseNumber<double>("--pixel", rest[2], -1e6, 1e6);
-  } else if (rest[0] == "--object" && rest.size() == 2) {
+    look.a = ParseDouble("--pixel", rest[1], -1e6, 1e6);
+    look.b = ParseDouble("--pixel", rest[2], -1e6, 1e6);
+    return look;
+  }
+  const Flags flags = VerbFlags(rest, 0, {"azimuth", "elevation", "object"});
+  if (flags.Has("object") && rest.size() == 2) {
     look.kind = LookArgs::Kind::kObject;
-    look.object = rest[1];
-  } else if (rest.size() == 4) {
-    bool azimuth = false, elevation = false;
-    for (size_t i = 0; i < 4; i += 2) {
-      if (rest[i] == "--azimuth") look.a = ParseNumber<double>(rest[i], rest[i + 1], -360.0, 360.0), azimuth = true;
-      else if (rest[i] == "--elevation") look.b = ParseNumber<double>(rest[i], rest[i + 1], -360.0, 360.0), elevation = true;
-    }
-    if (!azimuth || !elevation) throw UsageError(usage);
+    look.object = flags.String("object", "");
+  } else if (flags.Has("azimuth") && flags.Has("elevation") && rest.size() == 4) {
+    look.a = flags.Double("azimuth", 0, -360.0, 360.0);
+    look.b = flags.Double("elevation", 0, -360.0, 360.0);
   } else {
     throw UsageError(usage);
   }
@@ -132,21 +121,16 @@ LookArgs ParseLookArgs(const std::vector<std::string>& rest) {
 }
 
 GazeArgs ParseGazeArgs(const std::vector<std::string>& rest) {
+  const Flags flags = VerbFlags(rest, 0, {"eye-time", "neck-time", "vor-gain"});
   GazeArgs gaze;
-  ForEachFlagValue(rest, 0, "gaze", [&](const std::string& flag, const std::string& value) {
-    if (flag == "--eye-time") gaze.eye_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
-    else if (flag == "--neck-time") gaze.neck_time_s = ParseNumber<double>(flag, value, 0.0, 100.0);
-    else if (flag == "--vor-gain") gaze.vor_gain = ParseNumber<double>(flag, value, 0.0, 100.0);
-    else return false;
-    return true;
-  });
+  if (flags.Has("eye-time")) gaze.eye_time_s = flags.Double("eye-time", 0, 0.0, 100.0);
+  if (flags.Has("neck-time")) gaze.neck_time_s = flags.Double("neck-time", 0, 0.0, 100.0);
+  if (flags.Has("vor-gain")) gaze.vor_gain = flags.Double("vor-gain", 0, 0.0, 100.0);
   return gaze;
 }
 
 long ParseWatchGazeCount(const std::vector<std::string>& rest) {
-  if (rest.size() == 1) return 0;
-  if (rest.size() == 3 && rest[1] == "--count") return ParseNumber<long>("--count", rest[2], 1, 1'000'000'000);
-  throw UsageError("usage: watch gaze [--count N]");
+  return VerbFlags(rest, 1, {"count"}).Int("count", 0, 1, kMaxCount);
 }
 
 std::string Usage() {
@@ -155,17 +139,23 @@ std::string Usage() {
          "\n"
          "  --address HOST:PORT  gazed's gRPC address (127.0.0.1:50051)\n"
          "  --domain N           DDS domain of gazed's streams (0)\n"
-         "  --timeout S          seconds to wait for a reply or the next frame (5)\n"
+         "  --timeout S          seconds to wait for a reply, for all N of a --count or\n"
+         "                       --follow, and (watch frames) for the next frame (5)\n"
          "  --dds-interface IP   interface for DDS, as gazed's dds.interface (127.0.0.1)\n"
          "  --dds-peers IP,IP    other hosts to discover, as gazed's dds.peers (none)\n"
          "\n"
          "verbs:\n"
          "  status                                  version, uptime, frame rate, modules\n"
          "  health                                  gRPC health of gazed (SERVING or not)\n"
-         "  sim pause|resume|step N|time|reset      the simulated robot's clock (lock-step)\n"
+         "  sim time|pause|resume|reset             the simulated robot's clock (lock-step)\n"
+         "  sim step N                              advance a paused sim by N physics steps\n"
+         "                                          (1 ms each), not frames\n"
+         "  sim step --frames N                     ... by N camera frames (N x the steps per\n"
+         "                                          frame, from the cameras' rate)\n"
          "  watch frames [--count N] [--camera NAME]\n"
          "                                          receive frames over DDS, print rate,\n"
-         "                                          latency and drops; exit 0 after N\n"
+         "                                          latency and drops each second; exit 0\n"
+         "                                          after N, without --count run until Ctrl-C\n"
          "  headpose [--camera NAME] [--follow N]   flat-track's head pose (yaw, pitch, roll,\n"
          "                                          flat-track coordinates); N: stream N poses\n"
          "  look --azimuth DEG --elevation DEG      turn the gaze (torso frame) and wait for fixation\n"
@@ -173,9 +163,11 @@ std::string Usage() {
          "  egomap                                  what was seen where and when\n"
          "  gaze [--eye-time S] [--neck-time S] [--vor-gain G]\n"
          "                                          the gaze state; set the controller's settings\n"
-         "  watch gaze [--count N]                  gaze events as they happen\n"
+         "  watch gaze [--count N]                  gaze events as they happen; without --count\n"
+         "                                          until Ctrl-C\n"
          "\n"
-         "exit codes: 0 ok, 1 gazed unreachable or failing, 2 bad command line\n";
+         "exit codes: 0 ok; 1 gazed unreachable, failing, or not done within --timeout;\n"
+         "            2 bad command line\n";
 }
 
 }  // namespace gazectl

@@ -1,32 +1,47 @@
 #pragma once
 
-#include <stdexcept>
+#include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
+
+#include "tools/flags.h"
 
 namespace gazectl {
 
 /// A command-line mistake; the message says what to type instead.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using UsageError = gazed::tools::UsageError;
 
 /// `gazectl [--address HOST:PORT] [--domain N] [--timeout S] [--dds-interface IP]
 /// [--dds-peers IP,IP] VERB [ARGS]`.
 struct Args {
   std::string address = "127.0.0.1:50051";
   int domain = 0;
-  double timeout_s = 5.0;         ///< for a reply, or for the next frame
+  double timeout_s = 5.0;         ///< for a reply, a whole --count or --follow, or the next frame
   std::string dds_interface = "127.0.0.1";  ///< as gazed's dds.interface
   std::vector<std::string> dds_peers;       ///< as gazed's dds.peers
-  std::string verb;               ///< "status", "health", "watch"
+  std::string verb;               ///< "status", "health", "watch", ...
   std::vector<std::string> rest;  ///< the verb's own arguments
 };
 
-/// @throws UsageError.
+/// The options gazectl takes before the verb (names without "--"), all with a value.
+extern const std::set<std::string> kGlobalOptions;
+
+/// Args from the global options, parsed up to the verb. @throws UsageError.
+Args ParseArgs(const gazed::tools::Flags& flags);
+/// The same from the command line without argv[0]. @throws UsageError.
 Args ParseArgs(const std::vector<std::string>& argv);
+
+/// `sim time|pause|resume|reset|step N|step --frames N`.
+struct SimArgs {
+  std::string action;   ///< time, pause, resume, reset or step
+  uint32_t steps = 0;   ///< step N: physics steps
+  uint32_t frames = 0;  ///< step --frames N: camera frames
+};
+
+/// Parses the arguments after "sim". @throws UsageError.
+SimArgs ParseSimArgs(const std::vector<std::string>& rest);
 
 /// Options of `watch frames [--count N] [--camera NAME]`.
 struct WatchFramesArgs {
@@ -52,17 +67,22 @@ struct LookArgs {
   double a = 0, b = 0;  ///< azimuth and elevation (deg), or u and v (px)
   std::string object;   ///< an egomap entry
 };
+
+/// Parses the arguments after "look". @throws UsageError.
 LookArgs ParseLookArgs(const std::vector<std::string>& rest);
 
 /// `gaze [--eye-time S] [--neck-time S] [--vor-gain G]`: unset ones stay as they are.
 struct GazeArgs {
   std::optional<double> eye_time_s, neck_time_s, vor_gain;
 };
+
+/// Parses the arguments after "gaze". @throws UsageError.
 GazeArgs ParseGazeArgs(const std::vector<std::string>& rest);
 
-/// `watch gaze [--count N]`: N events, 0 until interrupted.
+/// `watch gaze [--count N]`: N events, 0 until interrupted. @throws UsageError.
 long ParseWatchGazeCount(const std::vector<std::string>& rest);
 
+/// What `gazectl --help` prints.
 std::string Usage();
 
 }  // namespace gazectl

@@ -10,9 +10,19 @@ namespace gazectl {
 
 /// A channel to gazed at --address.
 std::shared_ptr<grpc::Channel> Connect(const Args& args);
+
 /// The call's deadline: --timeout from now.
 void SetDeadline(const Args& args, grpc::ClientContext* context);
-/// Prints why a call failed (unreachable, or the status gazed answered) and returns 1.
-int ReportFailure(const Args& args, const grpc::Status& status);
+
+/// Prints why a call on `channel` failed and returns 1: gazed unreachable (no connection
+/// within --timeout), the call timed out (with gazed's reason when it gave one), or the
+/// status gazed answered.
+int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& channel);
+
+/// The end of a stream of `wanted` messages (0: until interrupted) with its deadline set
+/// by SetDeadline: 0 when it ended well, else 1 after saying so; `received` of them came,
+/// `what` names them (e.g. "gaze events").
+int FinishStream(const Args& args, const grpc::Status& status, long received, long wanted, const char* what,
+                 grpc::Channel& channel);
 
 }  // namespace gazectl

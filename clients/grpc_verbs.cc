@@ -1,9 +1,5 @@
-// The verbs that ask gazed over gRPC.
-#include <charconv>
-#include <chrono>
-#include <cstdint>
+// The verbs that ask gazed over gRPC: status, health, headpose.
 #include <cstdio>
-#include <iostream>
 
 #include <google/protobuf/util/time_util.h>
 #include <grpcpp/grpcpp.h>
@@ -15,42 +11,14 @@
 
 namespace gazectl {
 
-std::shared_ptr<grpc::Channel> Connect(const Args& args) {
-  return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
-}
-
-void SetDeadline(const Args& args, grpc::ClientContext* context) {
-  context->set_deadline(std::chrono::system_clock::now() +
-                        std::chrono::microseconds(static_cast<int64_t>(args.timeout_s * 1e6)));
-}
-
-int ReportFailure(const Args& args, const grpc::Status& status) {
-  if (status.error_code() == grpc::StatusCode::UNAVAILABLE ||
-      status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
-    std::fprintf(stderr,
-                 "gazectl: cannot reach gazed at %s within %g s (%s): is it running? "
-                 "(--address sets where to look)\n",
-                 args.address.c_str(), args.timeout_s, status.error_message().c_str());
-  } else {
-    static constexpr const char* kCodes[] = {
-        "OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT", "DEADLINE_EXCEEDED", "NOT_FOUND",
-        "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
-        "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
-        "UNAUTHENTICATED"};
-    const int code = static_cast<int>(status.error_code());
-    std::fprintf(stderr, "gazectl: gazed at %s answered %s: %s\n", args.address.c_str(),
-                 code >= 0 && code <= 16 ? kCodes[code] : "an unknown code", status.error_message().c_str());
-  }
-  return 1;
-}
-
 int RunStatus(const Args& args) {
-  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  const auto channel = Connect(args);
+  auto stub = gaze::v1::Gaze::NewStub(channel);
   grpc::ClientContext context;
   SetDeadline(args, &context);
   gaze::v1::Status status;
   const grpc::Status result = stub->GetStatus(&context, gaze::v1::GetStatusRequest(), &status);
-  if (!result.ok()) return ReportFailure(args, result);
+  if (!result.ok()) return ReportFailure(args, result, *channel);
 
   using google::protobuf::util::TimeUtil;
   std::printf("gazed %s at %s\n", status.version().c_str(), args.address.c_str());
@@ -73,50 +41,15 @@ int RunStatus(const Args& args) {
   return 0;
 }
 
-int RunSim(const Args& args) {
-  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
-  grpc::ClientContext context;
-  SetDeadline(args, &context);
-  gaze::v1::SimClock clock;
-  grpc::Status result;
-  const std::string action = args.rest.empty() ? "" : args.rest[0];
-  if (action == "time" && args.rest.size() == 1) {
-    result = stub->GetSimClock(&context, {}, &clock);
-  } else if (action == "pause" && args.rest.size() == 1) {
-    result = stub->PauseSim(&context, {}, &clock);
-  } else if (action == "resume" && args.rest.size() == 1) {
-    result = stub->ResumeSim(&context, {}, &clock);
-  } else if (action == "reset" && args.rest.size() == 1) {
-    result = stub->ResetSim(&context, {}, &clock);
-  } else if (action == "step" && args.rest.size() == 2) {
-    gaze::v1::StepSimRequest request;
-    const std::string& text = args.rest[1];
-    unsigned long steps = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), steps);
-    if (error != std::errc() || end != text.data() + text.size() || steps > UINT32_MAX) {
-      throw UsageError("sim step: '" + text + "' is not a number of steps");
-    }
-    request.set_steps(static_cast<uint32_t>(steps));
-    result = stub->StepSim(&context, request, &clock);
-  } else {
-    throw UsageError("sim needs one of: pause, resume, step N, time, reset");
-  }
-  if (!result.ok()) return ReportFailure(args, result);
-  std::printf("sim time %.3f s, %llu steps of %g s, %s (mode %s), real-time factor %.2f\n",
-              clock.sim_time_s(), static_cast<unsigned long long>(clock.physics_steps()),
-              clock.step_size_s(), clock.paused() ? "paused" : "running", clock.mode().c_str(),
-              clock.real_time_factor());
-  return 0;
-}
-
 int RunHealth(const Args& args) {
-  auto stub = grpc::health::v1::Health::NewStub(Connect(args));
+  const auto channel = Connect(args);
+  auto stub = grpc::health::v1::Health::NewStub(channel);
   grpc::ClientContext context;
   SetDeadline(args, &context);
   grpc::health::v1::HealthCheckResponse response;
   const grpc::Status result =
       stub->Check(&context, grpc::health::v1::HealthCheckRequest(), &response);
-  if (!result.ok()) return ReportFailure(args, result);
+  if (!result.ok()) return ReportFailure(args, result, *channel);
   std::printf("%s\n",
               grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status()).c_str());
   return response.status() == grpc::health::v1::HealthCheckResponse::SERVING ? 0 : 1;
@@ -142,7 +75,8 @@ void PrintHeadPose(const gaze::v1::HeadPose& p) {
 
 int RunHeadPose(const Args& args) {
   const HeadPoseArgs options = ParseHeadPoseArgs(args.rest);
-  auto stub = gaze::v1::Gaze::NewStub(Connect(args));
+  const auto channel = Connect(args);
+  auto stub = gaze::v1::Gaze::NewStub(channel);
   if (options.follow == 0) {
     grpc::ClientContext context;
     SetDeadline(args, &context);
@@ -150,18 +84,19 @@ int RunHeadPose(const Args& args) {
     request.set_camera(options.camera);
     gaze::v1::HeadPose pose;
     const grpc::Status result = stub->GetHeadPose(&context, request, &pose);
-    if (!result.ok()) return ReportFailure(args, result);
+    if (!result.ok()) return ReportFailure(args, result, *channel);
     PrintHeadPose(pose);
     return 0;
   }
   grpc::ClientContext context;
+  SetDeadline(args, &context);
   gaze::v1::StreamHeadPoseRequest request;
   request.set_camera(options.camera);
   request.set_max_poses(static_cast<uint32_t>(options.follow));
   auto reader = stub->StreamHeadPose(&context, request);
-  for (gaze::v1::HeadPose pose; reader->Read(&pose);) PrintHeadPose(pose);
-  const grpc::Status result = reader->Finish();
-  return result.ok() ? 0 : ReportFailure(args, result);
+  long received = 0;
+  for (gaze::v1::HeadPose pose; reader->Read(&pose); ++received) PrintHeadPose(pose);
+  return FinishStream(args, reader->Finish(), received, options.follow, "head poses", *channel);
 }
 
 }  // namespace gazectl

@@ -1,9 +1,9 @@
 // sim-snapshot: renders the simulated robot's eyes for a scene and writes PNGs of what
-// each eye sees and of its ground-truth object ids (each id its own colour).
-//
-//   sim-snapshot [--scene FILE] [--seconds S] [--out DIR]
+// each eye sees and of its ground-truth object ids (each id its own colour). See
+// `sim-snapshot --help`.
 #include <cstdio>
-#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,8 +11,20 @@
 
 #include "robot_sim/scene.h"
 #include "robot_sim/sim_cameras.h"
+#include "tools/flags.h"
 
 namespace {
+
+constexpr const char* kUsage = R"(usage: sim-snapshot [--scene FILE] [--seconds S] [--out DIR]
+
+Runs the simulated robot's world for S seconds of sim time and writes what each eye sees
+and its ground-truth object ids (each id its own colour) as PNGs into DIR: left_eye.png,
+left_eye_ids.png, right_eye.png, right_eye_ids.png.
+
+  --scene FILE   the scene (default )" GAZED_SCENE_DIR R"(/four_objects.json)
+  --seconds S    sim time before the snapshot, 0..600 (default 0.3)
+  --out DIR      where to write (default the current directory; created if missing)
+)";
 
 // A distinct hue per id, dark grey for the table, black for the background.
 cv::Mat ColourIds(const cv::Mat& ids) {
@@ -32,39 +44,27 @@ cv::Mat ColourIds(const cv::Mat& ids) {
   return bgr;
 }
 
+int Run(const gazed::tools::Flags& flags) {
+  const std::string out = flags.String("out", ".");
+  std::filesystem::create_directories(out);
+  gazed::sim::SimWorld world(gazed::sim::LoadScene(flags.String("scene", std::string(GAZED_SCENE_DIR) + "/four_objects.json")));
+  world.Step(static_cast<int>(flags.Double("seconds", 0.3, 0, 600) * 1000));
+  gazed::sim::SimCameras cameras(world, {});
+  for (auto eye : {gazed::sim::Eye::kLeft, gazed::sim::Eye::kRight}) {
+    const gazed::sim::EyeImage image = cameras.Render(eye);
+    const std::string name = out + (eye == gazed::sim::Eye::kLeft ? "/left_eye" : "/right_eye");
+    cv::Mat bgr;
+    cv::cvtColor(image.rgb, bgr, cv::COLOR_RGB2BGR);
+    if (!cv::imwrite(name + ".png", bgr) || !cv::imwrite(name + "_ids.png", ColourIds(image.truth_ids))) {
+      throw std::runtime_error("cannot write " + name + ".png in '" + out + "'");
+    }
+    std::printf("%s.png, %s_ids.png (t = %.3f s)\n", name.c_str(), name.c_str(), image.sim_time_s);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene = std::string(GAZED_SCENE_DIR) + "/four_objects.json", out = ".";
-  double seconds = 0.3;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--scene") scene = argv[i + 1];
-    else if (flag == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (flag == "--out") out = argv[i + 1];
-    else {
-      std::fprintf(stderr, "sim-snapshot: unknown option '%s'\n", flag.c_str());
-      return 2;
-    }
-  }
-  try {
-    gazed::sim::SimWorld world(gazed::sim::LoadScene(scene));
-    world.Step(static_cast<int>(seconds * 1000));
-    gazed::sim::SimCameras cameras(world, {});
-    for (auto eye : {gazed::sim::Eye::kLeft, gazed::sim::Eye::kRight}) {
-      const gazed::sim::EyeImage image = cameras.Render(eye);
-      const std::string name = out + (eye == gazed::sim::Eye::kLeft ? "/left_eye" : "/right_eye");
-      cv::Mat bgr;
-      cv::cvtColor(image.rgb, bgr, cv::COLOR_RGB2BGR);
-      if (!cv::imwrite(name + ".png", bgr) || !cv::imwrite(name + "_ids.png", ColourIds(image.truth_ids))) {
-        std::fprintf(stderr, "sim-snapshot: cannot write %s.png in '%s'\n", name.c_str(), out.c_str());
-        return 1;
-      }
-      std::printf("%s.png, %s_ids.png (t = %.3f s)\n", name.c_str(), name.c_str(), image.sim_time_s);
-    }
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "sim-snapshot: %s\n", error.what());
-    return 1;
-  }
-  return 0;
+  return gazed::tools::RunTool("sim-snapshot", kUsage, argc, argv, {"scene", "seconds", "out"}, {}, Run);
 }

@@ -5,15 +5,16 @@
 namespace gazectl {
 
 /// Each verb prints its result to stdout, errors to stderr, and returns the exit code:
-/// 0 ok, 1 gazed unreachable or failing.
+/// 0 ok, 1 gazed unreachable, failing, or not done within --timeout.
 
 /// `status`: GetStatus over gRPC.
 int RunStatus(const Args& args);
-/// `sim pause|resume|step N|time|reset`: the simulation clock. @throws UsageError.
+/// `sim time|pause|resume|reset|step N|step --frames N`: the simulation clock. @throws UsageError.
 int RunSim(const Args& args);
 /// `health`: grpc.health.v1 Check of the whole server.
 int RunHealth(const Args& args);
-/// `headpose [--camera NAME] [--follow N]`: flat-track's pose over gRPC. @throws UsageError.
+/// `headpose [--camera NAME] [--follow N]`: flat-track's pose over gRPC, all N within
+/// --timeout. @throws UsageError.
 int RunHeadPose(const Args& args);
 /// `look ...`: LookAt over gRPC, waits for fixation. @throws UsageError.
 int RunLook(const Args& args);
@@ -21,9 +22,10 @@ int RunLook(const Args& args);
 int RunEgomap(const Args& args);
 /// `gaze [...]`: SetGazeParams (if any given) and GetGazeState. @throws UsageError.
 int RunGaze(const Args& args);
-/// `watch gaze [--count N]`: StreamGazeEvents. @throws UsageError.
+/// `watch gaze [--count N]`: StreamGazeEvents, all N within --timeout. @throws UsageError.
 int RunWatchGaze(const Args& args);
-/// `watch frames`: subscribes to a camera topic over DDS. @throws UsageError.
+/// `watch frames [--count N] [--camera NAME]`: subscribes to a camera topic over DDS, all N
+/// frames within --timeout. @throws UsageError.
 int RunWatchFrames(const Args& args);
 
 }  // namespace gazectl

@@ -24,12 +24,11 @@ void OnInterrupt(int) { g_interrupted = 1; }
 struct FrameTally {
   long frames = 0;
   long dropped = 0;
-  std::vector<double> latency_ms;
+  std::vector<double> latency_ms;  ///< empty for sim-time stamps (said once, at the first frame)
 
   void Print(const char* label, double seconds) const {
-    // Sim-time stamps cannot be compared with the wall clock: no latency for them.
-    const std::string latency = latency_ms.empty() ? "n/a (stamps are sim time)" : ToString(Summarise(latency_ms));
-    std::printf("%s %ld frames, %.1f Hz, dropped %ld, latency %s\n", label, frames,
+    const std::string latency = latency_ms.empty() ? "" : ", latency " + ToString(Summarise(latency_ms));
+    std::printf("%s %ld frames, %.1f Hz, dropped %ld%s\n", label, frames,
                 seconds > 0 ? static_cast<double>(frames) / seconds : 0.0, dropped, latency.c_str());
     std::fflush(stdout);
   }
@@ -54,30 +53,32 @@ int RunWatchFrames(const Args& args) {
 
   FrameTally total, interval;
   int64_t last_sequence = -1;
-  const int64_t start_ns = gazed::WallClockNs();
+  const int64_t start_ns = gazed::WallClockNs(), timeout_ns = static_cast<int64_t>(args.timeout_s * 1e9);
   int64_t interval_start_ns = start_ns, last_frame_ns = start_ns;
   sensor_msgs::msg::Image image;
   while (!g_interrupted && (watch.count == 0 || total.frames < watch.count)) {
     int64_t sequence = 0;
-    if (!reader.Take(0.2, &image, &sequence)) {
-      if (gazed::WallClockNs() - last_frame_ns > static_cast<int64_t>(args.timeout_s * 1e9)) {
-        std::fprintf(stderr,
-                     "gazectl: no frame on %s in DDS domain %d for %g s: is gazed running on "
-                     "this domain? (--domain sets it)\n",
-                     topic.c_str(), args.domain, args.timeout_s);
-        return 1;
-      }
-      continue;
+    const bool took = reader.Take(0.2, &image, &sequence);
+    const int64_t now_ns = gazed::WallClockNs();
+    if (!took && now_ns - last_frame_ns > timeout_ns) {
+      std::fprintf(stderr,
+                   "gazectl: no frame on %s in DDS domain %d for %g s: is gazed running on "
+                   "this domain? (--domain sets it)\n",
+                   topic.c_str(), args.domain, args.timeout_s);
+      return 1;
     }
-    last_frame_ns = gazed::WallClockNs();
+    if (watch.count > 0 && now_ns - start_ns > timeout_ns) break;  // --timeout bounds the whole watch
+    if (!took) continue;
+    last_frame_ns = now_ns;
     const double latency_ms = static_cast<double>(last_frame_ns - gazed::FromStamp(image.header().stamp())) * 1e-6;
+    const bool wall_clock_stamp = std::abs(latency_ms) < 3.6e6;  // within an hour of now
     const long dropped = last_sequence < 0 ? 0 : static_cast<long>(sequence - last_sequence - 1);
     last_sequence = sequence;
     if (total.frames == 0) {
       std::printf("first frame: %ux%u %s, frame %s\n", image.width(), image.height(),
                   image.encoding().c_str(), image.header().frame_id().c_str());
+      if (!wall_clock_stamp) std::printf("no latency: the frames are stamped with sim time, not the wall clock\n");
     }
-    const bool wall_clock_stamp = std::abs(latency_ms) < 3.6e6;  // within an hour of now
     for (FrameTally* tally : {&total, &interval}) {
       ++tally->frames;
       tally->dropped += dropped;
@@ -90,6 +91,11 @@ int RunWatchFrames(const Args& args) {
     }
   }
   total.Print("total:", static_cast<double>(last_frame_ns - start_ns) * 1e-9);
+  if (watch.count > 0 && total.frames < watch.count && !g_interrupted) {
+    std::fprintf(stderr, "gazectl: only %ld of %ld frames on %s within %g s (--timeout S bounds the whole stream)\n",
+                 total.frames, watch.count, topic.c_str(), args.timeout_s);
+    return 1;
+  }
   return 0;
 }
 

@@ -49,11 +49,31 @@ std::vector<headpose::BuSequence> ChosenSequences(const EvaluationOptions& optio
   return chosen;
 }
 
-std::string Row(const AxisErrors& e) {
+constexpr int kNameWidth = 10, kCellWidth = 7;  // the sequence column, and every figure's
+
+// " |" and a tracker's figures: the mean absolute error per axis and their mean, the valid
+// frames and the re-initialisations.
+std::string Cells(const AxisErrors& e, double valid_fraction, long reinitialisations) {
   std::ostringstream s;
-  s << std::fixed << std::setprecision(2) << std::setw(6) << e.mae[0] << std::setw(7) << e.mae[1] << std::setw(7)
-    << e.mae[2] << std::setw(7) << e.MeanMae();
+  s << " |" << std::fixed << std::setprecision(2);
+  for (double error : {e.mae[0], e.mae[1], e.mae[2], e.MeanMae()}) s << std::setw(kCellWidth) << error;
+  s << std::setw(kCellWidth - 1) << std::lround(100 * valid_fraction) << '%' << std::setw(kCellWidth)
+    << reinitialisations;
   return s.str();
+}
+
+// The two lines over the Cells: the trackers' names, then each column's.
+void PrintHeader(std::ostream& out, const std::vector<TrackerTotals>& totals) {
+  out << std::setw(kNameWidth) << "";
+  for (size_t k = 0; k < totals.size(); ++k)
+    out << " | " << std::left << std::setw(k + 1 < totals.size() ? 6 * kCellWidth - 1 : 0) << totals[k].name
+        << std::right;
+  out << "\n" << std::left << std::setw(kNameWidth) << "sequence" << std::right;
+  for (size_t k = 0; k < totals.size(); ++k) {
+    out << " |";
+    for (const char* column : {"yaw", "pitch", "roll", "mean", "valid", "reinit"}) out << std::setw(kCellWidth) << column;
+  }
+  out << "\n";
 }
 
 std::vector<double> Axis(const std::vector<EulerDeg>& poses, int axis) {
@@ -84,8 +104,8 @@ cv::Mat SnapshotSheet(const std::vector<const TrackerRun*>& runs) {
 
 int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
   namespace fs = std::filesystem;
-  fs::create_directories(options.out_dir);
   const std::vector<headpose::BuSequence> sequences = ChosenSequences(options);
+  fs::create_directories(options.out_dir);  // once the dataset is known to be there
 
   headpose::FlatTrackParams flat_params;
   flat_params.focal_px = options.focal_px;
@@ -102,10 +122,8 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
   std::ofstream summary(options.out_dir + "/summary.csv");
   summary << "sequence,tracker,frames,mae_yaw,mae_pitch,mae_roll,rms_yaw,rms_pitch,rms_roll,valid_fraction,"
              "reinitialisations,fps\n";
-  out << "errors in degrees (mean absolute, re-based to frame 0): yaw pitch roll mean\n";
-  out << std::left << std::setw(10) << "sequence";
-  for (const TrackerTotals& t : totals) out << "| " << std::setw(27) << t.name << std::setw(13) << "valid reinit ";
-  out << std::right << "\n";
+  out << "errors in degrees (mean absolute, re-based to frame 0); valid frames; re-initialisations\n";
+  PrintHeader(out, totals);
 
   for (const headpose::BuSequence& sequence : sequences) {
     const std::vector<cv::Mat> frames = ReadVideo(sequence.video_path);
@@ -127,10 +145,13 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
       bar.Finish();
     }
 
-    out << std::left << std::setw(10) << sequence.name << std::right;
-    std::vector<std::vector<Series>> panels(3);
-    for (int axis = 0; axis < 3; ++axis)
-      panels[static_cast<size_t>(axis)].push_back({"truth", cv::Scalar(0, 0, 0), Axis(headpose::RebaseToFirst(truth), axis), false});
+    out << std::left << std::setw(kNameWidth) << sequence.name << std::right;
+    std::vector<Panel> panels(3);
+    for (int axis = 0; axis < 3; ++axis) {
+      Panel& panel = panels[static_cast<size_t>(axis)];
+      panel.axis_label = std::string(axis == 0 ? "yaw" : axis == 1 ? "pitch" : "roll") + " (deg)";
+      panel.series.push_back({"truth", cv::Scalar(0, 0, 0), Axis(headpose::RebaseToFirst(truth), axis), false});
+    }
     for (size_t k = 0; k < totals.size(); ++k) {
       TrackerTotals& t = totals[k];
       const TrackerRun& run = runs[k];
@@ -145,15 +166,14 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
         for (size_t it = 0; it < spans.size(); ++it)
           t.per_iteration[it].Add(headpose::EvaluatePoses(run.poses, truth, spans[it].first, spans[it].second));
       }
-      out << " |" << Row(errors) << std::setw(6) << std::lround(100 * run.ValidFraction()) << "%" << std::setw(6)
-          << run.Reinitialisations() << " ";
+      out << Cells(errors, run.ValidFraction(), run.Reinitialisations());
       summary << sequence.name << ',' << t.name << ',' << order.size() << ',' << errors.mae[0] << ',' << errors.mae[1]
               << ',' << errors.mae[2] << ',' << errors.rms[0] << ',' << errors.rms[1] << ',' << errors.rms[2] << ','
               << run.ValidFraction() << ',' << run.Reinitialisations() << ','
               << static_cast<double>(order.size()) / std::max(run.seconds, 1e-9) << '\n';
       const std::vector<EulerDeg> rebased = headpose::RebaseToFirst(run.poses);
       for (int axis = 0; axis < 3; ++axis)
-        panels[static_cast<size_t>(axis)].push_back({t.name, t.colour, Axis(rebased, axis), false});
+        panels[static_cast<size_t>(axis)].series.push_back({t.name, t.colour, Axis(rebased, axis), false});
     }
     out << "\n";
 
@@ -163,24 +183,24 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
     frame_csv << "\n";
     for (size_t i = 0; i < order.size(); ++i) {
       frame_csv << i << ',' << order[i];
-      frame_csv << ',' << panels[0][0].values[i] << ',' << panels[1][0].values[i] << ',' << panels[2][0].values[i];
-      for (size_t k = 0; k < totals.size(); ++k)
-        frame_csv << ',' << panels[0][k + 1].values[i] << ',' << panels[1][k + 1].values[i] << ','
-                  << panels[2][k + 1].values[i] << ',' << runs[k].valid[i] << ',' << runs[k].reinitialised[i];
+      for (const Panel& panel : panels) frame_csv << ',' << panel.series[0].values[i];
+      for (size_t k = 0; k < totals.size(); ++k) {
+        for (const Panel& panel : panels) frame_csv << ',' << panel.series[k + 1].values[i];
+        frame_csv << ',' << runs[k].valid[i] << ',' << runs[k].reinitialised[i];
+      }
       frame_csv << "\n";
     }
     WriteImage(options.out_dir + "/" + sequence.name + "_pose.png",
-               PlotPoseAxes(sequence.name + ": re-based pose against ground truth", panels, {"yaw", "pitch", "roll"}));
+               PlotPanels(sequence.name + ": re-based pose against ground truth", panels));
     std::vector<const TrackerRun*> run_pointers;
     for (const TrackerRun& run : runs) run_pointers.push_back(&run);
     const cv::Mat sheet = SnapshotSheet(run_pointers);
     if (!sheet.empty()) WriteImage(options.out_dir + "/" + sequence.name + "_frames.png", sheet);
   }
 
-  out << std::left << std::setw(10) << "overall" << std::right;
+  out << std::left << std::setw(kNameWidth) << "overall" << std::right;
   for (const TrackerTotals& t : totals)
-    out << " |" << Row(t.errors.Total()) << std::setw(6) << std::lround(100.0 * static_cast<double>(t.valid) / static_cast<double>(t.frames))
-        << "%" << std::setw(6) << t.reinitialisations << " ";
+    out << Cells(t.errors.Total(), static_cast<double>(t.valid) / static_cast<double>(t.frames), t.reinitialisations);
   out << "\n\n";
   for (const TrackerTotals& t : totals) {
     const AxisErrors e = t.errors.Total();

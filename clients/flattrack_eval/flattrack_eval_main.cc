@@ -1,8 +1,8 @@
 // flattrack-eval: runs flat-track and the landmark baseline over a head-pose dataset
 // directory (the BU layout, real or from bu-generate), prints a per-sequence and overall
 // table, writes CSVs and PNG plots. See `flattrack-eval --help`.
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -23,7 +23,8 @@ holding its last pose. Speeds are frames per second of wall time in each tracker
 one thread, measured in the same run.
 
   --data DIR         the dataset directory
-  --out DIR          CSVs and PNGs go here (default flattrack-eval-out)
+  --out DIR          CSVs and PNGs go here (created if missing; default
+                     $XDG_CACHE_HOME/gazed/flattrack-eval, else ~/.cache/gazed/flattrack-eval)
   --sequences A,B    only these sequences (default all)
   --loop N           the thesis' stability test: each sequence played forward and back N
                      times as one run (default 1: played once, forward)
@@ -38,23 +39,34 @@ long it holds the face, how often it re-initialises, and how often it is on the 
 independent Viola-Jones detector finds; --frames N stops after N frames.
 )";
 
+// Out of the working tree: $XDG_CACHE_HOME/gazed/flattrack-eval, else under ~/.cache.
+std::string DefaultOutDir() {
+  if (const char* cache = std::getenv("XDG_CACHE_HOME"); cache != nullptr && *cache != '\0')
+    return std::string(cache) + "/gazed/flattrack-eval";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
+    return std::string(home) + "/.cache/gazed/flattrack-eval";
+  return (std::filesystem::temp_directory_path() / "gazed-flattrack-eval").string();
+}
+
 int Run(const gazed::tools::Flags& flags) {
   using namespace gazed;
+  const std::string out_dir = flags.String("out", DefaultOutDir());
   if (flags.Has("video")) {
     flattrack_eval::VideoHoldOptions video;
     video.video_path = flags.String("video", "");
-    video.out_dir = flags.String("out", "flattrack-eval-out");
+    video.out_dir = out_dir;
     video.max_frames = flags.Int("frames", 0, 0, 10'000'000);
     std::filesystem::create_directories(video.out_dir);
     headpose::FlatTrackParams params;
     params.focal_px = flags.Double("focal", params.focal_px, 1, 100000);
     flattrack_eval::RunVideoHold(video, params, std::cout);
+    std::cout << "flattrack-eval: PNGs in " << out_dir << "\n";
     return 0;
   }
   if (!flags.Has("data")) throw tools::UsageError("--data DIR (or --video FILE) is required");
   flattrack_eval::EvaluationOptions options;
   options.data_dir = flags.String("data", "");
-  options.out_dir = flags.String("out", "flattrack-eval-out");
+  options.out_dir = out_dir;
   options.sequences = flags.List("sequences", {});
   options.loop_iterations = flags.Int("loop", 1, 1, 1000);
   options.reinitialise = !flags.Has("no-reinit");
@@ -64,7 +76,9 @@ int Run(const gazed::tools::Flags& flags) {
     else if (tracker == "landmarks") options.run_landmarks = true;
     else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks)");
   }
-  return flattrack_eval::RunEvaluation(options, std::cout);
+  const int exit_code = flattrack_eval::RunEvaluation(options, std::cout);
+  std::cout << "flattrack-eval: CSVs and PNGs in " << out_dir << "\n";
+  return exit_code;
 }
 
 }  // namespace

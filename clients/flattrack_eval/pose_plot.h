@@ -15,9 +15,17 @@ struct Series {
   bool dots = false;           ///< marks at each value instead of a line
 };
 
-/// A panel per axis (yaw, pitch, roll), stacked: each series drawn against the frame
-/// index, a shared legend, axes labelled in degrees. White background, `width` px wide.
-cv::Mat PlotPoseAxes(const std::string& title, const std::vector<std::vector<Series>>& panels,
-                     const std::vector<std::string>& panel_names, int width = 900);
+/// One panel: its series against the frame index, on a y axis from `lo` to `hi`, widened
+/// to fit the values when `fit` is set.
+struct Panel {
+  std::string axis_label;  ///< what the y axis shows, with its unit: "yaw (deg)"
+  std::vector<Series> series;
+  double lo = -5, hi = 5;
+  bool fit = true;
+};
+
+/// The panels stacked under a title and a legend (the first panel's series), sharing an
+/// x axis of frames with ticks. White background, `width` px wide.
+cv::Mat PlotPanels(const std::string& title, const std::vector<Panel>& panels, int width = 900);
 
 }  // namespace gazed::flattrack_eval

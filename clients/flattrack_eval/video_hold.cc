@@ -85,10 +85,13 @@ VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrac
       << report.checked << " checks (" << pct(report.on_face, report.checked) << "%)\n"
       << "  " << report.frames / report.seconds << " frames/s in Track()\n";
 
-  const cv::Mat plot = PlotPoseAxes("flat-track on " + options.video_path + ": confidence (line), on-face checks (dots: 1.05 on, -0.05 off)",
-                                    {{{"confidence", cv::Scalar(200, 80, 0), confidence, false},
-                                      {"on face", cv::Scalar(0, 150, 0), on_face_marks, true}}},
-                                    {"confidence"}, 1200);
+  const Panel timeline{.axis_label = "confidence; face checks",
+                       .series = {{"confidence", cv::Scalar(200, 80, 0), confidence, false},
+                                  {"face check: on (1.05), off (-0.05)", cv::Scalar(0, 150, 0), on_face_marks, true}},
+                       .lo = -0.1,
+                       .hi = 1.1,
+                       .fit = false};
+  const cv::Mat plot = PlotPanels("flat-track on " + options.video_path, {timeline}, 1200);
   if (!cv::imwrite(options.out_dir + "/video_timeline.png", plot))
     throw std::runtime_error("cannot write '" + options.out_dir + "/video_timeline.png'");
   if (!snapshots.empty()) {

@@ -34,7 +34,7 @@ struct VideoHoldOptions {
 };
 
 /// Plays the video through flat-track, prints the report to `out`, writes
-/// OUT/video_timeline.png (confidence and on-face checks against time) and
+/// OUT/video_timeline.png (confidence and on-face checks against the frame) and
 /// OUT/video_frames.png (tracked frames drawn). @throws std::runtime_error for an
 /// unreadable video or an unwritable output.
 VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrackParams params, std::ostream& out);

@@ -33,7 +33,7 @@ TEST(GazectlArgsTest, GlobalFlagsThenVerb) {
 
 TEST(GazectlArgsTest, Errors) {
   EXPECT_EQ(ErrorOf({}), "no verb given");
-  EXPECT_EQ(ErrorOf({"--domain", "233", "status"}), "--domain: '233' is not a number in [0, 232]");
+  EXPECT_EQ(ErrorOf({"--domain", "233", "status"}), "--domain: '233' is not a whole number in [0, 232]");
   EXPECT_EQ(ErrorOf({"--timeout", "nan", "status"}),
             "--timeout: 'nan' is not a number in [0.001, 3600]");
   EXPECT_EQ(ErrorOf({"--address", "x", "status"}),
@@ -43,6 +43,7 @@ TEST(GazectlArgsTest, Errors) {
             "--dds-peers: dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20");
   EXPECT_EQ(ErrorOf({"--verbose", "status"}), "unknown option '--verbose'");
   EXPECT_EQ(ErrorOf({"--domain"}), "--domain needs a value");
+  EXPECT_EQ(ErrorOf({"-v", "status"}), "unknown option '-v'");
   EXPECT_THROW(ParseWatchFramesArgs({"frames", "--count", "0"}), UsageError);
   EXPECT_THROW(ParseWatchFramesArgs({"frames", "--fps", "3"}), UsageError);
 }
@@ -84,6 +85,24 @@ TEST(GazectlArgsTest, LookGazeAndWatchGaze) {
   EXPECT_EQ(ParseWatchGazeCount({"gaze"}), 0);
   EXPECT_EQ(ParseWatchGazeCount({"gaze", "--count", "7"}), 7);
   EXPECT_THROW(ParseWatchGazeCount({"gaze", "--count", "0"}), UsageError);
+  EXPECT_THROW(ParseWatchGazeCount({"gaze", "--timeout", "3"}), UsageError);
+}
+
+TEST(GazectlArgsTest, SimStepsOrFrames) {
+  EXPECT_EQ(ParseSimArgs({"time"}).action, "time");
+  EXPECT_EQ(ParseSimArgs({"reset"}).action, "reset");
+  const SimArgs steps = ParseSimArgs({"step", "33"});
+  EXPECT_EQ(steps.action, "step");
+  EXPECT_EQ(steps.steps, 33u);
+  EXPECT_EQ(steps.frames, 0u);
+  const SimArgs frames = ParseSimArgs({"step", "--frames", "3"});
+  EXPECT_EQ(frames.steps, 0u);
+  EXPECT_EQ(frames.frames, 3u);
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {}, {"fly"}, {"time", "now"}, {"step"}, {"step", "0"}, {"step", "100001"}, {"step", "1.5"},
+           {"step", "--frames"}, {"step", "--frames", "0"}, {"step", "--steps", "3"}}) {
+    EXPECT_THROW(ParseSimArgs(bad), UsageError) << ::testing::PrintToString(bad);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// bu-generate and flattrack-eval as a user runs them: a small generated dataset in the BU
-// layout, evaluated by both trackers, with the table, CSVs and PNGs they promise.
+// bu-generate, flattrack-eval and sim-snapshot as a user runs them: a small generated
+// dataset in the BU layout, evaluated by both trackers, with the table, CSVs and PNGs they
+// promise; and the flags the three share.
 #include <filesystem>
 #include <fstream>
 
@@ -73,6 +74,50 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
   int lines = 0;
   for (std::string line; std::getline(per_frame, line);) ++lines;
   EXPECT_EQ(lines, 41) << "a header and a row per frame";
+}
+
+TEST_F(HeadposeToolsTest, HelpPrintsUsageAndWritesNothing) {
+  for (const char* tool : {BU_GENERATE_BINARY, FLATTRACK_EVAL_BINARY, SIM_SNAPSHOT_BINARY}) {
+    for (const char* help : {"--help", "-h"}) {
+      const testing::Completed run = testing::Run({"/bin/sh", "-c", "cd '" + dir_.string() + "' && exec " + tool + " " + help});
+      EXPECT_EQ(run.exit_code, 0) << tool << " " << help << ": " << run.err;
+      EXPECT_EQ(run.out.rfind("usage: ", 0), 0u) << tool << " " << help << ": " << run.out;
+    }
+    const testing::Completed bogus = testing::Run({tool, "--bogus"});
+    EXPECT_EQ(bogus.exit_code, 2) << tool;
+    EXPECT_NE(bogus.err.find("unknown option '--bogus'"), std::string::npos) << bogus.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir_)) << "a tool wrote into the working directory";
+}
+
+TEST_F(HeadposeToolsTest, SimSnapshotCreatesItsOutputDirectory) {
+  const fs::path out = dir_ / "new" / "snapshots";
+  const testing::Completed run = testing::Run({SIM_SNAPSHOT_BINARY, "--out", out.string(), "--seconds", "0.05"},
+                                              std::chrono::seconds(120));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* file : {"left_eye.png", "left_eye_ids.png", "right_eye.png", "right_eye_ids.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  EXPECT_EQ(testing::Run({SIM_SNAPSHOT_BINARY, "--seconds", "soon"}).exit_code, 2);
+}
+
+TEST_F(HeadposeToolsTest, FlattrackEvalWritesToTheUserCacheByDefault) {
+  const testing::Completed generated = testing::Run(
+      {BU_GENERATE_BINARY, "--out", (dir_ / "data").string(), "--sequences", "1", "--frames", "12", "--faces",
+       "grace_hopper"},
+      std::chrono::seconds(120));
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const fs::path cache = dir_ / "cache", work = dir_ / "work";
+  fs::create_directories(work);
+  const testing::Completed eval = testing::Run(
+      {"/usr/bin/env", "XDG_CACHE_HOME=" + cache.string(), "/bin/sh", "-c",
+       "cd '" + work.string() + "' && exec " FLATTRACK_EVAL_BINARY " --trackers flat-track --data '" +
+           (dir_ / "data").string() + "'"},
+      std::chrono::seconds(120));
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  const fs::path out = cache / "gazed" / "flattrack-eval";
+  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  EXPECT_NE(eval.out.find("flattrack-eval: CSVs and PNGs in " + out.string() + "\n"), std::string::npos) << eval.out;
+  EXPECT_TRUE(fs::is_empty(work)) << "nothing in the working directory";
 }
 
 TEST_F(HeadposeToolsTest, BadArgumentsAndMissingDataAreClearErrors) {

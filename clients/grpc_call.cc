@@ -1,0 +1,59 @@
+#include "grpc_call.h"
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+
+namespace gazectl {
+namespace {
+
+// Whether gazed was heard from: a status code can come from gazed, or be made up by gRPC
+// while it could not connect.
+bool Connected(grpc::Channel& channel) { return channel.GetState(false) == GRPC_CHANNEL_READY; }
+
+}  // namespace
+
+std::shared_ptr<grpc::Channel> Connect(const Args& args) {
+  return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
+}
+
+void SetDeadline(const Args& args, grpc::ClientContext* context) {
+  context->set_deadline(std::chrono::system_clock::now() +
+                        std::chrono::microseconds(static_cast<int64_t>(args.timeout_s * 1e6)));
+}
+
+int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& channel) {
+  const grpc::StatusCode code = status.error_code();
+  if (!Connected(channel) && (code == grpc::StatusCode::UNAVAILABLE || code == grpc::StatusCode::DEADLINE_EXCEEDED)) {
+    std::fprintf(stderr,
+                 "gazectl: cannot reach gazed at %s within %g s (%s): is it running? "
+                 "(--address sets where to look)\n",
+                 args.address.c_str(), args.timeout_s, status.error_message().c_str());
+  } else if (code == grpc::StatusCode::DEADLINE_EXCEEDED) {
+    std::fprintf(stderr, "gazectl: the call to gazed at %s timed out after %g s: %s (--timeout S waits longer)\n",
+                 args.address.c_str(), args.timeout_s, status.error_message().c_str());
+  } else {
+    static constexpr const char* kCodes[] = {
+        "OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT", "DEADLINE_EXCEEDED", "NOT_FOUND",
+        "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
+        "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
+        "UNAUTHENTICATED"};
+    const int number = static_cast<int>(code);
+    std::fprintf(stderr, "gazectl: gazed at %s answered %s: %s\n", args.address.c_str(),
+                 number >= 0 && number <= 16 ? kCodes[number] : "an unknown code", status.error_message().c_str());
+  }
+  return 1;
+}
+
+int FinishStream(const Args& args, const grpc::Status& status, long received, long wanted, const char* what,
+                 grpc::Channel& channel) {
+  if (status.ok()) return 0;
+  if (status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED || wanted == 0 || !Connected(channel)) {
+    return ReportFailure(args, status, channel);
+  }
+  std::fprintf(stderr, "gazectl: only %ld of %ld %s from gazed at %s within %g s (--timeout S bounds the whole stream)\n",
+               received, wanted, what, args.address.c_str(), args.timeout_s);
+  return 1;
+}
+
+}  // namespace gazectl

@@ -1,0 +1,141 @@
+// gazectl as a user runs it, against a stand-in for gazed: a gRPC server in the test that
+// answers as gazed would, so each reply and failure is exactly the one wanted.
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "subprocess.h"
+
+namespace gazed::testing {
+namespace {
+
+class FakeGazed final : public gaze::v1::Gaze::Service {
+ public:
+  std::atomic<uint32_t> stepped{0};  ///< steps of the last StepSim
+
+  grpc::Status GetStatus(grpc::ServerContext*, const gaze::v1::GetStatusRequest*, gaze::v1::Status* out) override {
+    out->add_cameras()->set_target_rate_hz(30);
+    return grpc::Status::OK;
+  }
+  grpc::Status GetSimClock(grpc::ServerContext*, const gaze::v1::GetSimClockRequest*, gaze::v1::SimClock* out) override {
+    Clock(out);
+    return grpc::Status::OK;
+  }
+  grpc::Status StepSim(grpc::ServerContext*, const gaze::v1::StepSimRequest* request, gaze::v1::SimClock* out) override {
+    stepped = request->steps();
+    Clock(out);
+    out->set_physics_steps(request->steps());
+    return grpc::Status::OK;
+  }
+  grpc::Status LookAt(grpc::ServerContext*, const gaze::v1::LookAtRequest*, gaze::v1::GazeState*) override {
+    return {grpc::StatusCode::DEADLINE_EXCEEDED, "fixation not reached before the deadline (is the simulation paused?)"};
+  }
+  grpc::Status GetGazeState(grpc::ServerContext* context, const gaze::v1::GetGazeStateRequest*,
+                            gaze::v1::GazeState*) override {
+    while (!context->IsCancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never answers
+    return grpc::Status::CANCELLED;
+  }
+  grpc::Status GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest*, gaze::v1::HeadPose*) override {
+    return {grpc::StatusCode::UNAVAILABLE, "no frame yet"};
+  }
+  grpc::Status GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest*, gaze::v1::Egomap* out) override {
+    for (const char* id : {"target-10", "target-2", "target-100", "target-1"}) out->add_entries()->set_target(id);
+    return grpc::Status::OK;
+  }
+  grpc::Status StreamGazeEvents(grpc::ServerContext* context, const gaze::v1::StreamGazeEventsRequest*,
+                                grpc::ServerWriter<gaze::v1::GazeEvent>* writer) override {
+    gaze::v1::GazeEvent event;
+    event.set_kind("saccade_onset");
+    writer->Write(event);  // one event, then nothing until the client gives up
+    while (!context->IsCancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return grpc::Status::CANCELLED;
+  }
+
+ private:
+  static void Clock(gaze::v1::SimClock* out) {
+    out->set_step_size_s(0.001);
+    out->set_paused(true);
+    out->set_mode("realtime");
+  }
+};
+
+class GazectlCallsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    grpc::ServerBuilder builder;
+    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
+    builder.RegisterService(&gazed_);
+    server_ = builder.BuildAndStart();
+    ASSERT_NE(port_, 0);
+  }
+  void TearDown() override { server_->Shutdown(std::chrono::system_clock::now()); }
+
+  Completed Gazectl(std::vector<std::string> args) {
+    args.insert(args.begin(), {GAZECTL_BINARY, "--address", address()});
+    return testing::Run(args);
+  }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+
+  FakeGazed gazed_;
+  int port_ = 0;
+  std::unique_ptr<grpc::Server> server_;
+};
+
+TEST_F(GazectlCallsTest, SimTimeSaysPausedAndTheConfiguredPace) {
+  const Completed time = Gazectl({"sim", "time"});
+  EXPECT_EQ(time.exit_code, 0) << time.err;
+  EXPECT_EQ(time.out, "sim time 0.000 s, 0 steps of 0.001 s, paused; resumes in real time (sim.mode realtime)\n");
+}
+
+TEST_F(GazectlCallsTest, SimStepFramesStepsWhatTheCamerasRateMakesAFrame) {
+  const Completed frames = Gazectl({"sim", "step", "--frames", "3"});
+  EXPECT_EQ(frames.exit_code, 0) << frames.err;
+  EXPECT_EQ(gazed_.stepped.load(), 99u) << "33 steps of 1 ms a frame at 30 Hz";
+  EXPECT_EQ(frames.out.rfind("a frame every 33 steps of 0.001 s (cameras at 30 Hz of sim time)\n", 0), 0u) << frames.out;
+  const Completed steps = Gazectl({"sim", "step", "5"});
+  EXPECT_EQ(steps.exit_code, 0) << steps.err;
+  EXPECT_EQ(gazed_.stepped.load(), 5u);
+}
+
+TEST_F(GazectlCallsTest, ATimeoutFromALiveGazedIsNotUnreachable) {
+  const Completed look = Gazectl({"--timeout", "2", "look", "--azimuth", "10", "--elevation", "0"});
+  EXPECT_EQ(look.exit_code, 1);
+  EXPECT_EQ(look.err, "gazectl: the call to gazed at " + address() +
+                          " timed out after 2 s: fixation not reached before the deadline (is the simulation "
+                          "paused?) (--timeout S waits longer)\n");
+  const Completed slow = Gazectl({"--timeout", "0.5", "gaze"});
+  EXPECT_EQ(slow.exit_code, 1);
+  EXPECT_NE(slow.err.find("the call to gazed at " + address() + " timed out after 0.5 s"), std::string::npos)
+      << slow.err;
+  const Completed unavailable = Gazectl({"headpose"});
+  EXPECT_EQ(unavailable.exit_code, 1);
+  EXPECT_EQ(unavailable.err, "gazectl: gazed at " + address() + " answered UNAVAILABLE: no frame yet\n");
+}
+
+TEST_F(GazectlCallsTest, EgomapIdsInNaturalOrder) {
+  const Completed egomap = Gazectl({"egomap"});
+  EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
+  const size_t one = egomap.out.find("target-1 "), two = egomap.out.find("target-2 "),
+               ten = egomap.out.find("target-10 "), hundred = egomap.out.find("target-100 ");
+  ASSERT_NE(hundred, std::string::npos) << egomap.out;
+  EXPECT_LT(one, two) << egomap.out;
+  EXPECT_LT(two, ten) << egomap.out;
+  EXPECT_LT(ten, hundred) << egomap.out;
+}
+
+TEST_F(GazectlCallsTest, TimeoutBoundsAWholeWatch) {
+  const auto start = std::chrono::steady_clock::now();
+  const Completed watch = Gazectl({"--timeout", "1", "watch", "gaze", "--count", "3"});
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  EXPECT_EQ(watch.exit_code, 1);
+  EXPECT_NE(watch.out.find("saccade_onset"), std::string::npos) << watch.out;
+  EXPECT_EQ(watch.err, "gazectl: only 1 of 3 gaze events from gazed at " + address() +
+                           " within 1 s (--timeout S bounds the whole stream)\n");
+}
+
+}  // namespace
+}  // namespace gazed::testing
