@@ -2,15 +2,29 @@
 
 #include <stdexcept>
 
+#include <grpc/support/log.h>
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 #include <grpcpp/security/server_credentials.h>
 #include <grpcpp/server_builder.h>
 
+#include "log.h"
+
 namespace gazed {
+namespace {
+
+// gRPC core's own lines (e.g. a multi-line dump for a busy port, which gazed says in one
+// line of its own) go to gazed's log at debug level: shown only with log.level = debug.
+void ForwardGrpcLog(gpr_log_func_args* args) {
+  GAZED_LOG(Debug) << "grpc " << gpr_log_severity_string(args->severity) << " " << args->file << ":" << args->line
+                   << ": " << args->message;
+}
+
+}  // namespace
 
 GrpcServer::GrpcServer(const std::string& address,
                        const std::vector<ServedService>& services) {
+  gpr_set_log_function(ForwardGrpcLog);
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,10 @@ TEST(GazedCommandLineTest, BusyPortIsAClearErrorNotASharedPort) {
                             "(choose another with --grpc-address HOST:PORT)\n"),
             std::string::npos)
       << result.err;
+  // Nothing but that line and gazed's own log lines: no dump from gRPC core.
+  EXPECT_EQ(std::regex_replace(result.err, std::regex(R"(\d{4}-\d\d-\d\dT[^\n]*\n)"), ""),
+            "gazed: cannot listen on " + busy + ": the port is in use or the address is not on this host "
+            "(choose another with --grpc-address HOST:PORT)\n");
 }
 
 TEST(GazectlTest, UnreachableServiceFailsWithinTheTimeout) {
