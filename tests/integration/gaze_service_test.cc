@@ -49,6 +49,22 @@ class GazeServiceTest : public ::testing::Test {
   std::unique_ptr<gaze::v1::Gaze::Stub> stub_;
 };
 
+TEST_F(GazeServiceTest, ASimResetStartsTheGazeAfresh) {
+  gaze::v1::GazeState looked;
+  ASSERT_TRUE(Look(Direction(30, -20), &looked).ok());
+  gaze::v1::SimClock clock;
+  grpc::ClientContext pause, reset, get;
+  ASSERT_TRUE(stub_->PauseSim(&pause, gaze::v1::PauseSimRequest(), &clock).ok());  // no frame moves it after
+  ASSERT_TRUE(stub_->ResetSim(&reset, gaze::v1::ResetSimRequest(), &clock).ok());
+  gaze::v1::GazeState after;
+  ASSERT_TRUE(stub_->GetGazeState(&get, gaze::v1::GetGazeStateRequest(), &after).ok());
+  EXPECT_EQ(after.mode(), "hold");
+  EXPECT_EQ(after.target(), "");
+  EXPECT_EQ(after.tracker_state(), "idle");
+  EXPECT_LT(after.time_s(), 0.01) << "the gaze's clock is the reset world's";
+  EXPECT_LT(std::abs(after.gaze_azimuth_deg()), 5) << "back at the rest pose, not the look's 30 deg";
+}
+
 TEST_F(GazeServiceTest, LookAtADirectionReturnsOnFixationWithTheEventsOnTheStream) {
   grpc::ClientContext events_context;
   events_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));

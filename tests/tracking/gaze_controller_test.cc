@@ -100,5 +100,52 @@ TEST(GazeControllerTest, ASaccadeFollowsMinimumJerkProfiles) {
   EXPECT_GT(At(state.q, Joint::kNeckPan), 0.3);
 }
 
+TEST(GazeControllerTest, ReachIsNeckAndEyesTogether) {
+  const GazeController controller({}, {});
+  const JointAngles rest{};
+  const Eigen::Isometry3d X_TorsoLeftEye = X_TorsoEye(HeadGeometry(), rest, Side::kLeft);
+  const Eigen::Vector3d eye = X_TorsoLeftEye.translation();
+  auto far = [&](double azimuth_deg) {
+    GazeDirection direction;
+    direction.azimuth_rad = azimuth_deg * M_PI / 180;
+    return Eigen::Vector3d(eye + 20.0 * UnitVector(direction));
+  };
+  EXPECT_TRUE(controller.Reachable(rest, far(0)));
+  EXPECT_TRUE(controller.Reachable(rest, far(120)));
+  EXPECT_FALSE(controller.Reachable(rest, far(130))) << "85 deg of neck pan and 40 of the eyes";
+  EXPECT_FALSE(controller.Reachable(rest, Eigen::Vector3d(eye - Eigen::Vector3d(1, 0, 0)))) << "behind the head";
+}
+
+TEST(GazeControllerTest, AFixationThatWantsTheEyesPastTheirLimitsIsGivenUp) {
+  GazeController::Options options;
+  HeadState state;
+  GazeController controller(options, state);
+  controller.Saccade(state, Eigen::Vector3d(-1.5, 0.5, 1.3));  // behind and to the left: past reach
+  HeadCommand command;
+  for (int i = 1; i <= 4000 && controller.failure() == GazeFailure::kNone; ++i) {
+    state.time_s = 0.001 * i;
+    command = controller.Update(state);
+    Follow(options, command, 0.001, &state);
+  }
+  EXPECT_NE(controller.failure(), GazeFailure::kNone) << "it never gave up";
+  EXPECT_LT(state.time_s, 2.5);
+  EXPECT_LE(std::abs(At(command.position, Joint::kNeckPan)), options.neck_pan_limit_rad + 1e-9);
+  controller.Hold(state);
+  EXPECT_EQ(controller.failure(), GazeFailure::kNone) << "cleared by the next request";
+}
+
+TEST(GazeControllerTest, TheNeckKeepsOffItsLimitsWhileTheEyesCanMakeUpTheRest) {
+  GazeController::Options options;
+  HeadState state;
+  GazeController controller(options, state);
+  controller.Saccade(state, Eigen::Vector3d(0.5, 0, 0.76));  // on the table: ~58 deg down
+  for (int i = 1; i <= 3000; ++i) {
+    state.time_s = 0.001 * i;
+    Follow(options, controller.Update(state), 0.001, &state);
+  }
+  EXPECT_LE(At(state.q, Joint::kNeckTilt), options.neck_tilt_limit_rad - options.comfort_margin_rad + 1e-3);
+  EXPECT_EQ(controller.failure(), GazeFailure::kNone);
+}
+
 }  // namespace
 }  // namespace gazed::tracking

@@ -62,5 +62,27 @@ TEST(TrackerTest, SlipsThenIsLostThenReacquiresFromAttention) {
   EXPECT_STREQ(GazeModeName(GazeMode::kFixate), "fixate");
 }
 
+TEST(TrackerTest, ATargetCarriedOutOfTheImageIsLostNotPinnedToTheEdge) {
+  Tracker tracker;
+  const cv::Point2d target(300, 120);
+  tracker.Commit(Frame(target), target, TargetSource::kAttention);
+  const TrackResult result = tracker.Update(Frame(target), {40, 0});  // the eyes turned away from it
+  EXPECT_EQ(result.state, TrackerState::kLost);
+  EXPECT_EQ(result.loss, TrackLoss::kOutOfView);
+  EXPECT_STREQ(TrackLossName(result.loss), "left the view");
+  EXPECT_EQ(tracker.Update(Frame(target), {0, 0}).loss, TrackLoss::kNone) << "reported once, when it happens";
+}
+
+TEST(TrackerTest, AFeaturelessPatchIsNotATarget) {
+  Tracker tracker;
+  const cv::Mat wall(240, 320, CV_8UC3, cv::Scalar(90, 95, 100));
+  EXPECT_FALSE(tracker.Commit(wall, {160, 120}, TargetSource::kAttention));
+  EXPECT_EQ(tracker.state(), TrackerState::kLost);
+  EXPECT_EQ(tracker.loss(), TrackLoss::kFeatureless);
+  const cv::Point2d locus(100, 100);
+  EXPECT_FALSE(tracker.Update(wall, {0, 0}, &locus).reacquired) << "nothing there to reacquire";
+  EXPECT_TRUE(tracker.Commit(Frame(locus), locus, TargetSource::kAttention));
+}
+
 }  // namespace
 }  // namespace gazed::tracking
