@@ -116,6 +116,10 @@ grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgo
   if (gaze_ == nullptr) return kNoRobot;
   response->set_path(gaze_->egomap().path());
   response->set_bin_deg(Deg(gaze_->egomap().options().bin_rad));
+  const Eigen::Vector3d& origin = gaze_->egomap().options().origin_Torso;
+  response->set_origin_x(origin.x());
+  response->set_origin_y(origin.y());
+  response->set_origin_z(origin.z());
   for (const tracking::EgomapEntry& e : gaze_->EgomapEntries()) {
     gaze::v1::EgomapEntry* out = response->add_entries();
     out->set_target(e.target);

@@ -152,7 +152,12 @@ TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRef
   gaze::v1::GazeState state;
   const grpc::Status status = Look(back, &state);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_NEAR(state.gaze_azimuth_deg(), map.entries(0).azimuth_deg(), 8) << "back where it was seen";
+  // The entry's direction is taken from the egomap's origin; the left eye sees the same point from a few cm
+  // aside, which at table distance is several degrees of parallax, so the fixation point is what is compared.
+  const double fixation_azimuth_deg = std::atan2(state.fixation_y() - map.origin_y(),
+                                                 state.fixation_x() - map.origin_x()) * 180.0 / M_PI;
+  EXPECT_NEAR(fixation_azimuth_deg, map.entries(0).azimuth_deg(), 5) << "back where it was seen";
+  EXPECT_NEAR(state.gaze_azimuth_deg(), map.entries(0).azimuth_deg(), 15) << "the eyes went there too";
 
   const Completed egomap = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "egomap"});
   EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
