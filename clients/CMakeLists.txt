@@ -7,6 +7,7 @@ add_library(gazectl_lib STATIC
   latency_stats.cc
   natural_order.cc
   sim_verb.cc
+  snapshot_verb.cc
   watch_frames.cc)
 gazed_warnings(gazectl_lib)
 target_include_directories(gazectl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -133,6 +133,13 @@ long ParseWatchGazeCount(const std::vector<std::string>& rest) {
   return VerbFlags(rest, 1, {"count"}).Int("count", 0, 1, kMaxCount);
 }
 
+SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest) {
+  SnapshotArgs snapshot;
+  snapshot.out = VerbFlags(rest, 0, {"out"}).String("out", snapshot.out);
+  if (snapshot.out.empty()) throw UsageError("--out needs a directory");
+  return snapshot;
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -165,6 +172,11 @@ std::string Usage() {
          "                                          the gaze state; set the controller's settings\n"
          "  watch gaze [--count N]                  gaze events as they happen; without --count\n"
          "                                          until Ctrl-C\n"
+         "  snapshot [--out DIR]                    what gazed sees now, as PNGs in DIR (the\n"
+         "                                          current directory; created if missing):\n"
+         "                                          left.png, right.png (the eyes), attention.png\n"
+         "                                          (the attention map's heat map), target.png\n"
+         "                                          (the left eye, the tracker's target marked)\n"
          "\n"
          "exit codes: 0 ok; 1 gazed unreachable, failing, or not done within --timeout;\n"
          "            2 bad command line\n";

@@ -82,6 +82,14 @@ GazeArgs ParseGazeArgs(const std::vector<std::string>& rest);
 /// `watch gaze [--count N]`: N events, 0 until interrupted. @throws UsageError.
 long ParseWatchGazeCount(const std::vector<std::string>& rest);
 
+/// `snapshot [--out DIR]`: where to write the PNGs, created if missing.
+struct SnapshotArgs {
+  std::string out = ".";
+};
+
+/// Parses the arguments after "snapshot". @throws UsageError.
+SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest);
+
 /// What `gazectl --help` prints.
 std::string Usage();
 

@@ -14,6 +14,7 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "egomap") return gazectl::RunEgomap(args);
   if (args.verb == "gaze") return gazectl::RunGaze(args);
   if (args.verb == "headpose") return gazectl::RunHeadPose(args);
+  if (args.verb == "snapshot") return gazectl::RunSnapshot(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

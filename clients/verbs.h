@@ -24,6 +24,9 @@ int RunEgomap(const Args& args);
 int RunGaze(const Args& args);
 /// `watch gaze [--count N]`: StreamGazeEvents, all N within --timeout. @throws UsageError.
 int RunWatchGaze(const Args& args);
+/// `snapshot [--out DIR]`: GetSnapshot over gRPC, its images written as PNGs into DIR.
+/// @throws UsageError.
+int RunSnapshot(const Args& args);
 /// `watch frames [--count N] [--camera NAME]`: subscribes to a camera topic over DDS, all N
 /// frames within --timeout. @throws UsageError.
 int RunWatchFrames(const Args& args);

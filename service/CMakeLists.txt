@@ -25,6 +25,7 @@ add_library(gazed_service STATIC
   robot_messages.cc
   shutdown_signals.cc
   sim_robot.cc
+  snapshot_images.cc
   status_board.cc
   test_scene.cc
   topics.cc)
@@ -34,7 +35,7 @@ target_include_directories(gazed_service PUBLIC
 target_link_libraries(gazed_service PUBLIC
   gazed_proto
   gazed_robot_sim gazed_tracking gazed_segmentation gazed_recognition gazed_headpose
-  opencv_core opencv_imgproc opencv_videoio
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
   gRPC::grpc++ gRPC::grpc++_reflection
   fastrtps Threads::Threads)
 

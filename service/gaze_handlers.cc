@@ -1,10 +1,13 @@
-// gaze.v1.Gaze's gaze calls: LookAt, the event stream, the gaze state, the egomap and the
-// controller's run-time settings.
+// gaze.v1.Gaze's gaze calls: LookAt, the event stream, the gaze state, the egomap, the
+// controller's run-time settings and the snapshot of what the gaze sees.
 #include <algorithm>
 #include <cmath>
 
+#include <google/protobuf/util/time_util.h>
+
 #include "gaze_service.h"
 #include "poll_stream.h"
+#include "snapshot_images.h"
 
 namespace gazed {
 namespace {
@@ -146,6 +149,35 @@ grpc::Status GazeService::SetGazeParams(grpc::ServerContext*, const gaze::v1::Ga
     return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
   }
   ToParamsProto(gaze_->Snapshot(), response);
+  return grpc::Status::OK;
+}
+
+grpc::Status GazeService::GetSnapshot(grpc::ServerContext*, const gaze::v1::GetSnapshotRequest*,
+                                      gaze::v1::Snapshot* response) {
+  if (gaze_ == nullptr) return kNoRobot;
+  const std::optional<GazeView> view = gaze_->LatestView();
+  if (!view) {
+    return {grpc::StatusCode::FAILED_PRECONDITION,
+            "no stereo pair seen yet (since the start or the last sim reset): if the simulation is paused, "
+            "gazectl sim step --frames 1 takes one"};
+  }
+  response->set_time_s(view->time_s);
+  *response->mutable_stamp() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(view->stamp_ns);
+  response->set_frame_sequence(view->sequence);
+  response->set_width(static_cast<uint32_t>(view->left_rgb.cols));
+  response->set_height(static_cast<uint32_t>(view->left_rgb.rows));
+  response->set_target(view->target);
+  response->set_tracker_state(tracking::TrackerStateName(view->tracker_state));
+  response->set_target_u(view->target_px.x);
+  response->set_target_v(view->target_px.y);
+  try {
+    response->set_left_png(EncodePng(view->left_rgb));
+    response->set_right_png(EncodePng(view->right_rgb));
+    if (!view->attention_rgb.empty()) response->set_attention_png(EncodePng(view->attention_rgb));
+    response->set_target_png(EncodePng(MarkTarget(*view)));
+  } catch (const std::exception& error) {
+    return {grpc::StatusCode::INTERNAL, std::string("cannot encode the snapshot: ") + error.what()};
+  }
   return grpc::Status::OK;
 }
 

@@ -43,6 +43,8 @@ class GazeService final : public gaze::v1::Gaze::Service {
                          gaze::v1::Egomap* response) override;
   grpc::Status SetGazeParams(grpc::ServerContext* context, const gaze::v1::GazeParams* request,
                              gaze::v1::GazeParams* response) override;
+  grpc::Status GetSnapshot(grpc::ServerContext* context, const gaze::v1::GetSnapshotRequest* request,
+                           gaze::v1::Snapshot* response) override;
 
  private:
   /// The head-pose stage for `camera` ("" is flat-track's own), or NOT_FOUND.

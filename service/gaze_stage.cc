@@ -190,7 +190,7 @@ void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
 
 void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
   GazeSnapshot snapshot;
-  cv::Mat salience;
+  cv::Mat heat_map;
   uint64_t sequence = 0;
   {
     const std::lock_guard lock(mutex_);
@@ -216,11 +216,14 @@ void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
     if (result.refixation == tracking::Refixation::kAbsent) AddEvent(t, "refixation_absent", target);
     sequence = frames_++;
     snapshot = SnapshotLocked();
-    salience = result.attention.map;
+    if (!result.attention.map.empty()) heat_map = HeatMap(result.attention.map);
+    // For LatestView(): the sources give each frame pixels of its own, so sharing them is safe.
+    view_ = GazeView{t, stamp_ns, sequence, frame.left_rgb, frame.right_rgb, heat_map,
+                     snapshot.target, snapshot.tracker_state, snapshot.target_px};
   }
   gaze_msgs::msg::GazeState message = ToGazeStateMessage(snapshot, stamp_ns);
   state_writer_.Write(message);
-  if (!salience.empty()) attention_publisher_.Publish(Frame{HeatMap(salience), stamp_ns, sequence, std::nullopt});
+  if (!heat_map.empty()) attention_publisher_.Publish(Frame{heat_map, stamp_ns, sequence, std::nullopt});
 }
 
 GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline) {
@@ -281,6 +284,7 @@ void GazeStage::Reset() {
   history_.clear();
   for (auto& frames : pending_) frames.clear();
   next_pair_.reset();
+  view_.reset();  // the pairs before the reset show a world that is gone
   loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options_.camera), now_, egomap_.get());
   moving_ = eyes_moving_ = false;
   tracker_state_ = TrackerState::kIdle;
@@ -311,6 +315,11 @@ GazeSnapshot GazeStage::SnapshotLocked() const {
 GazeSnapshot GazeStage::Snapshot() const {
   const std::lock_guard lock(mutex_);
   return SnapshotLocked();
+}
+
+std::optional<GazeView> GazeStage::LatestView() const {
+  const std::lock_guard lock(mutex_);
+  return view_;
 }
 
 std::vector<tracking::EgomapEntry> GazeStage::EgomapEntries() const {

@@ -57,6 +57,18 @@ struct GazeSnapshot {
   double eye_trajectory_s = 0, neck_trajectory_s = 0, vor_gain = 0;
 };
 
+/// The latest stereo pair the perception loop processed and what it made of it.
+struct GazeView {
+  double time_s = 0;      ///< robot clock when the pair was taken
+  int64_t stamp_ns = 0;   ///< the pair's stamp
+  uint64_t sequence = 0;  ///< pairs processed before it
+  cv::Mat left_rgb, right_rgb;  ///< CV_8UC3 RGB, as the eyes took them
+  cv::Mat attention_rgb;  ///< the heat map published on rt/gazed/attention/image_raw; empty if none
+  std::string target;     ///< "" for none
+  tracking::TrackerState tracker_state = tracking::TrackerState::kIdle;
+  cv::Point2d target_px;  ///< left image (meaningful while tracking or slipping)
+};
+
 /// What to look at: a left-eye pixel, a torso-frame direction, or an egomap entry's id.
 using LookTarget = std::variant<Eigen::Vector2d, tracking::GazeDirection, std::string>;
 
@@ -87,6 +99,8 @@ class GazeStage {
   GazeSnapshot LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline);
 
   GazeSnapshot Snapshot() const;
+  /// The latest pair the perception loop processed; none before the first (or since Reset()).
+  std::optional<GazeView> LatestView() const;
   std::vector<tracking::EgomapEntry> EgomapEntries() const;
   const tracking::Egomap& egomap() const { return *egomap_; }
   /// The first event with count > `after`, waiting until `deadline` at most.
@@ -121,6 +135,7 @@ class GazeStage {
   std::deque<Frame> pending_[2];             // each eye's latest frames, waiting for their pair
   std::optional<std::pair<tracking::StereoFrame, int64_t>> next_pair_;  // for the worker, with its stamp
   std::deque<GazeEvent> events_;
+  std::optional<GazeView> view_;  // the latest pair, for LatestView()
   uint64_t event_count_ = 0;
   bool moving_ = false, eyes_moving_ = false;
   uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
