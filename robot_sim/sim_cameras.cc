@@ -9,7 +9,6 @@
 #include "render/mesh.h"
 
 namespace gazed::sim {
-namespace {
 
 render::Mesh MeshOf(const Visual& visual) {
   const Eigen::Vector3f size = visual.size.cast<float>();
@@ -36,8 +35,6 @@ render::Material MaterialOf(const Visual& visual) {
   }
   return material;
 }
-
-}  // namespace
 
 SimCameras::SimCameras(const SimWorld& world, const Options& options)
     : world_(world), options_(options), renderer_(render::Renderer::Create()) {

@@ -12,6 +12,11 @@
 
 namespace gazed::sim {
 
+/// The renderer's mesh of a visual, and its material: its colour, its texture, a face on a
+/// person's head.
+render::Mesh MeshOf(const Visual& visual);
+render::Material MaterialOf(const Visual& visual);
+
 /// One rendered eye image with what the simulator knows about it.
 struct EyeImage {
   cv::Mat rgb;                      ///< CV_8UC3, RGB: what perception may see

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -32,7 +33,11 @@ AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego
   const cv::Mat motion = motion_.Update(rgb, ego_motion);
   if (weights_.motion > 0) map += weights_.motion * motion;
   if (weights_.skin > 0) map += weights_.skin * SkinToneMap(rgb);
-  if (weights_.face > 0) map += weights_.face * faces_.Map(rgb);
+  std::vector<cv::Rect> faces;
+  if (weights_.face > 0) {
+    faces = faces_.Detect(rgb);
+    map += weights_.face * FaceDetector::Map(faces, rgb.size());
+  }
   const int k = options_.blur_px | 1;
   cv::GaussianBlur(map, map, cv::Size(k, k), 0);
   habituation_.Update(dt_s, PixelToDirection(camera, X_TorsoEye, camera.centre()));
@@ -78,6 +83,7 @@ AttentionResult Attention::Update(const cv::Mat& rgb, const Eigen::Matrix3d& ego
   result.locus = locus_;
   result.salient = has_locus_ && result.locus_salience >= options_.min_salience;
   result.map = map;
+  result.faces = std::move(faces);
   return result;
 }
 

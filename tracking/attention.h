@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -28,6 +29,7 @@ struct AttentionResult {
   float locus_salience = 0;
   bool switched = false; ///< the locus moved to a new place this frame
   bool salient = false;  ///< the locus is worth looking at (>= AttentionOptions::min_salience)
+  std::vector<cv::Rect> faces;  ///< detected this frame (none looked for when the face weight is 0)
 };
 
 /// Options of Attention.
@@ -76,6 +78,7 @@ class Attention {
                          const cv::Point2d* attended = nullptr);
 
   Habituation& habituation() { return habituation_; }
+  FaceDetector& faces() { return faces_; }
 
  private:
   /// Weights falling from 1 inside to 0 at the image border (Options::border_px), cached.

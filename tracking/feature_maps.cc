@@ -65,17 +65,29 @@ FaceDetector::FaceDetector(const std::string& cascade_path) {
 }
 
 std::vector<cv::Rect> FaceDetector::Detect(const cv::Mat& rgb) {
+  return DetectMagnified(rgb, cv::Rect(0, 0, rgb.cols, rgb.rows), 1);
+}
+
+std::vector<cv::Rect> FaceDetector::DetectMagnified(const cv::Mat& rgb, const cv::Rect& window, int magnify) {
+  constexpr int kMinFacePx = 20;
+  const cv::Rect inside = window & cv::Rect(0, 0, rgb.cols, rgb.rows);
+  if (inside.empty()) return {};
   cv::Mat grey;
-  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  cv::equalizeHist(grey, grey);
+  cv::cvtColor(rgb(inside), grey, cv::COLOR_RGB2GRAY);
+  // No histogram equalization: on a plain wall it saturates a small face out of recognition.
+  if (magnify > 1) cv::resize(grey, grey, cv::Size(), magnify, magnify, cv::INTER_LINEAR);
+  std::vector<cv::Rect> found;
+  cascade_.detectMultiScale(grey, found, magnify > 1 ? 1.1 : 1.2, 3, 0, cv::Size(kMinFacePx, kMinFacePx) * magnify);
   std::vector<cv::Rect> faces;
-  cascade_.detectMultiScale(grey, faces, 1.2, 3, 0, cv::Size(20, 20));
+  for (const cv::Rect& f : found) {
+    faces.emplace_back(inside.x + f.x / magnify, inside.y + f.y / magnify, f.width / magnify, f.height / magnify);
+  }
   return faces;
 }
 
-cv::Mat FaceDetector::Map(const cv::Mat& rgb) {
-  cv::Mat map = cv::Mat::zeros(rgb.size(), CV_32F);
-  for (const cv::Rect& face : Detect(rgb)) map(face & cv::Rect(0, 0, map.cols, map.rows)).setTo(1);
+cv::Mat FaceDetector::Map(const std::vector<cv::Rect>& faces, const cv::Size& size) {
+  cv::Mat map = cv::Mat::zeros(size, CV_32F);
+  for (const cv::Rect& face : faces) map(face & cv::Rect(0, 0, map.cols, map.rows)).setTo(1);
   return map;
 }
 

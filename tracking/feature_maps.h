@@ -43,9 +43,14 @@ class FaceDetector {
  public:
   /// @throws std::runtime_error naming the file if the cascade cannot be loaded.
   explicit FaceDetector(const std::string& cascade_path = kDefaultCascade);
+  /// Faces in `rgb`, in image pixels.
   std::vector<cv::Rect> Detect(const cv::Mat& rgb);
-  /// 1 inside every detected face, 0 elsewhere.
-  cv::Mat Map(const cv::Mat& rgb);
+  /// Faces in `window` of `rgb` magnified `magnify` times, in image pixels: a foveal look,
+  /// as Cog's narrow-field cameras gave. A face across a table is ~25 px wide in a 320x240
+  /// eye, at the cascade's limit (thesis 8.3: too distant to be imaged well).
+  std::vector<cv::Rect> DetectMagnified(const cv::Mat& rgb, const cv::Rect& window, int magnify);
+  /// 1 inside every face of `faces`, 0 elsewhere, in an image of `size`.
+  static cv::Mat Map(const std::vector<cv::Rect>& faces, const cv::Size& size);
 
   static constexpr const char* kDefaultCascade =
       "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";

@@ -1,5 +1,8 @@
 #include "tracking/gaze_loop.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace gazed::tracking {
@@ -15,7 +18,7 @@ constexpr double kDirectionDistanceM = 20.0;
 
 GazeLoop::GazeLoop(const Options& options, const HeadState& start, Egomap* egomap)
     : options_(options), attention_(options.attention), tracker_(options.tracker),
-      controller_(options.controller, start), egomap_(egomap), now_(start) {}
+      controller_(options.controller, start), egomap_(egomap), now_(start), last_glance_s_(start.time_s) {}
 
 HeadCommand GazeLoop::Control(const HeadState& state) {
   now_ = state;
@@ -41,6 +44,7 @@ bool GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const st
 void GazeLoop::Abandon(const std::string& why, LoopResult* result) {
   result->lost.emplace(target_, why);
   refixating_.reset();
+  seeking_person_.reset();
   tracker_.Release();
   target_.clear();
   SetHoldingDirection(false);
@@ -86,6 +90,7 @@ std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const 
 
 void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
   refixating_.reset();
+  seeking_person_.reset();
   const bool textured = CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
   // Stereo matches the tracker's template, so a featureless patch has no depth either.
   const std::optional<Eigen::Vector3d> stereo =
@@ -97,6 +102,7 @@ void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
 
 void GazeLoop::LookAtDirection(const GazeDirection& direction) {
   refixating_.reset();
+  seeking_person_.reset();
   tracker_.Release();
   target_.clear();
   const GazeController::Options& c = options_.controller;
@@ -106,12 +112,76 @@ void GazeLoop::LookAtDirection(const GazeDirection& direction) {
 }
 
 void GazeLoop::Refixate(const EgomapEntry& entry) {
+  seeking_person_.reset();
   SetHoldingDirection(false);
   tracker_.Release();
   refixating_ = entry;
   target_ = entry.target;
   const Eigen::Vector3d origin = egomap_ ? egomap_->options().origin_Torso : Egomap::Options().origin_Torso;
   controller_.Saccade(now_, entry.Point(origin));
+}
+
+void GazeLoop::LookAtPerson() { LookForPerson(TargetSource::kRequest); }
+
+void GazeLoop::LookForPerson(TargetSource source) {
+  refixating_.reset();
+  tracker_.Release();
+  target_.clear();
+  seeking_person_ = source;
+  seek_since_s_ = last_glance_s_ = now_.time_s;
+  controller_.Saccade(now_, PersonPoint());
+  SetHoldingDirection(true);  // hold the place, not a target, while a face is looked for
+}
+
+Eigen::Vector3d GazeLoop::PersonPoint() const {
+  if (person_) return person_->p_Torso;
+  const GazeController::Options& c = options_.controller;
+  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
+  return eye + options_.social_distance_m * UnitVector(options_.social_direction);
+}
+
+void GazeLoop::SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& faces) {
+  if (faces.empty()) return;
+  const cv::Rect face = *std::max_element(faces.begin(), faces.end(),
+                                          [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
+  const GazeController::Options& c = options_.controller;
+  const Eigen::Vector2d uv(face.x + face.width / 2.0, face.y + face.height / 2.0);
+  const double distance = c.camera.fx * options_.face_width_m / face.width;
+  person_ = Sighting{X_TorsoEye(c.geometry, frame.head.q, Side::kLeft) * (distance * c.camera.Ray(uv)),
+                     frame.head.time_s};
+  last_glance_s_ = std::max(last_glance_s_, frame.head.time_s);
+}
+
+void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
+  const GazeController::Options& c = options_.controller;
+  const TargetSource source = *seeking_person_;
+  std::vector<cv::Rect> faces = result->attention.faces;
+  const cv::Rect middle(c.camera.width / 6, c.camera.height / 6, c.camera.width * 2 / 3, c.camera.height * 2 / 3);
+  for (const cv::Rect& face : attention_.faces().DetectMagnified(frame.left_rgb, middle, 2)) faces.push_back(face);
+  SeeFaces(frame, faces);
+  if (faces.empty()) {
+    if (frame.head.time_s < seek_since_s_ + c.eye_trajectory_s + options_.person_search_s) return;  // a few frames more
+    seeking_person_.reset();
+    result->person = Refixation::kAbsent;
+    if (source == TargetSource::kAttention) SetHoldingDirection(false);  // attention takes over again
+    return;
+  }
+  const Eigen::Vector2d centre = c.camera.centre();
+  auto off_centre = [&](const cv::Rect& f) {
+    return (Eigen::Vector2d(f.x + f.width / 2.0, f.y + f.height / 2.0) - centre).norm();
+  };
+  const cv::Rect face = *std::min_element(faces.begin(), faces.end(),
+                                          [&](const cv::Rect& a, const cv::Rect& b) { return off_centre(a) < off_centre(b); });
+  const cv::Point2d uv(face.x + face.width / 2.0, face.y + face.height / 2.0);
+  seeking_person_.reset();
+  if (!CommitTarget(uv, source, "person")) {
+    result->person = Refixation::kAbsent;
+    return;
+  }
+  result->person = Refixation::kFound;
+  if (std::atan(off_centre(face) / c.camera.fx) > options_.catch_up_saccade_rad) {
+    SaccadeOrAbandon(PointAt(frame.head.q, Eigen::Vector2d(uv.x, uv.y), Stereo(frame, uv)), result);
+  }
 }
 
 void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
@@ -160,6 +230,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   const bool had_target = tracker_.state() == TrackerState::kTracking || tracker_.state() == TrackerState::kSlipping;
   const cv::Point2d attended = tracker_.pixel() + predicted_shift;
   result.attention = attention_.Update(frame.left_rgb, ego_motion, X_now, dt, had_target ? &attended : nullptr);
+  SeeFaces(frame, result.attention.faces);
   // Slip: the raw motion of the whole image, at half size (what the opto-kinetic response sees).
   cv::Mat grey;
   cv::cvtColor(frame.left_rgb, grey, cv::COLOR_RGB2GRAY);
@@ -176,11 +247,11 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   // before a fixation has lasted its minimum (unless the target is gone).
   if (controller_.mode() == GazeMode::kSaccade) saccade_end_s_ = frame.head.time_s;
   const bool target_gone = tracker_.state() == TrackerState::kIdle || tracker_.state() == TrackerState::kLost;
-  const bool attention_may_steer = options_.follow_attention && !refixating_ &&
+  const bool attention_may_steer = options_.follow_attention && !refixating_ && !seeking_person_ &&
                                    controller_.mode() != GazeMode::kSaccade &&
                                    (target_gone || frame.head.time_s - saccade_end_s_ >= options_.min_fixation_s) &&
                                    (tracker_.state() == TrackerState::kIdle || tracker_.source() == TargetSource::kAttention);
-  const bool may_reacquire = options_.follow_attention && !refixating_ && result.attention.salient;
+  const bool may_reacquire = options_.follow_attention && !refixating_ && !seeking_person_ && result.attention.salient;
   result.track = tracker_.Update(frame.left_rgb, predicted_shift, may_reacquire ? &result.attention.locus : nullptr);
   if (result.track.loss != TrackLoss::kNone) result.lost.emplace(target_, TrackLossName(result.track.loss));
   if (result.track.reacquired) {
@@ -189,7 +260,15 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   }
   // Search as soon as the eyes have arrived; the neck may still be catching up.
   if (refixating_ && controller_.eyes_done()) SearchLocally(frame, &result);
-  if (attention_may_steer && !result.track.reacquired && result.attention.switched) {
+  // Faces in a frame taken before the eyes could have landed are where the eyes were.
+  if (seeking_person_ && controller_.eyes_done() && frame.head.time_s >= seek_since_s_ + c.eye_trajectory_s) {
+    SeekPerson(frame, &result);
+  }
+  const bool glance_due = options_.social_glance_s > 0 && frame.head.time_s - last_glance_s_ >= options_.social_glance_s;
+  if (attention_may_steer && !result.track.reacquired && glance_due) {
+    LookForPerson(TargetSource::kAttention);
+    result.social_glance = true;
+  } else if (attention_may_steer && !result.track.reacquired && result.attention.switched) {
     CommitTarget(result.attention.locus, TargetSource::kAttention, "");
     result.track = tracker_.Update(frame.left_rgb, cv::Point2d(0, 0));
   }

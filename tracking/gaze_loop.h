@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -20,7 +21,7 @@ struct StereoFrame {
   HeadState head;               ///< when the frames were taken
 };
 
-/// How a refixation through the egomap ended.
+/// How a refixation (of an egomap entry, or of the person) ended.
 enum class Refixation { kNone, kSearching, kFound, kAbsent };
 
 /// What one frame of the loop did.
@@ -31,6 +32,8 @@ struct LoopResult {
   Eigen::Vector2d slip_px{0, 0};                ///< whole-image shift since the last frame
   bool saccade_started = false;
   Refixation refixation = Refixation::kNone;
+  Refixation person = Refixation::kNone;        ///< how a look for the person ended
+  bool social_glance = false;                   ///< the gaze set off to look for the person
   std::string target;                           ///< id of the tracked target, "" if none
   /// Set on the frame the loop gave up on a target: its id and why (out of reach, the
   /// saccade did not land, held at the joint limits, or the tracker lost it). A target the
@@ -48,6 +51,15 @@ struct GazeLoopOptions {
   double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long
   double present_similarity = 0.5;            ///< histogram match that counts as "still there"
   int search_radius_px = 60;                  ///< local search after a refixation saccade
+  /// Social gaze (thesis 8.3): with no face seen for this long, attention's gaze glances
+  /// where the person was last seen; 0 never glances.
+  double social_glance_s = 20;
+  /// Where a person is expected before one has been seen: across the table, near eye level
+  /// (torso frame, from the left eye, this far away).
+  GazeDirection social_direction{0, 0};
+  double social_distance_m = 1.5;
+  double face_width_m = 0.15;                 ///< a detected face's width in the world gives its distance
+  double person_search_s = 0.5;               ///< a look for the person waits this long for a face
 };
 
 /// The perception loop of figure 8-1 at frame rate: attention, then the tracker (which
@@ -76,6 +88,15 @@ class GazeLoop {
   /// Refixate an egomap entry: turn to where it was last seen, then search locally for its
   /// colours; found -> tracked and re-recorded, not found -> marked absent.
   void Refixate(const EgomapEntry& entry);
+  /// Look for the person: turn to where a face was last seen (else `social_direction`), then
+  /// track the face found there as "person", or report it absent (LoopResult::person).
+  void LookAtPerson();
+  /// Where a face was last seen (torso frame) and when, if ever.
+  struct Sighting {
+    Eigen::Vector3d p_Torso;
+    double time_s;
+  };
+  const std::optional<Sighting>& person() const { return person_; }
 
   Attention& attention() { return attention_; }
   Tracker& tracker() { return tracker_; }
@@ -96,6 +117,15 @@ class GazeLoop {
   Eigen::Vector3d PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
                           const std::optional<Eigen::Vector3d>& stereo) const;
   void SearchLocally(const StereoFrame& frame, LoopResult* result);
+  /// Where the person is expected: the last face seen, else the social direction.
+  Eigen::Vector3d PersonPoint() const;
+  /// The face nearest the image centre (attention's, or a magnified look at the middle of
+  /// the image) becomes the target "person", if there is one.
+  void SeekPerson(const StereoFrame& frame, LoopResult* result);
+  /// Notes where the largest of `faces` is (its distance from its size).
+  void SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& faces);
+  /// Turns to PersonPoint() and holds there while a face is looked for.
+  void LookForPerson(TargetSource source);
 
   Options options_;
   Attention attention_;
@@ -112,6 +142,10 @@ class GazeLoop {
   std::string target_;
   std::optional<EgomapEntry> refixating_;
   bool holding_direction_ = false;  // fixating a requested direction: no visual target, yet not a hold
+  std::optional<Sighting> person_;
+  std::optional<TargetSource> seeking_person_;  // a look for the person on its way: a glance or a request
+  double last_glance_s_;                        // when a face was last seen or looked for
+  double seek_since_s_ = 0;                     // when the current look for the person set off
 };
 
 }  // namespace gazed::tracking

@@ -74,7 +74,7 @@ TEST(FeatureMapsTest, TheFaceDetectorFindsAFrontalFace) {
   ASSERT_EQ(found.size(), 1u);
   // The face is in the upper middle of the portrait; the map marks it.
   EXPECT_NEAR(found[0].x + found[0].width / 2.0, rgb.cols / 2.0, rgb.cols / 6.0);
-  EXPECT_EQ(faces.Map(rgb).at<float>(found[0].y + found[0].height / 2, found[0].x + found[0].width / 2), 1.f);
+  EXPECT_EQ(FaceDetector::Map(found, rgb.size()).at<float>(found[0].y + found[0].height / 2, found[0].x + found[0].width / 2), 1.f);
 }
 
 TEST(AttentionTest, WeightsChooseTheWinner) {

@@ -3,23 +3,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "robot_sim/render/mesh.h"
+#include "robot_sim/sim_cameras.h"
 
 namespace gazed::tracking {
-namespace {
-
-render::Mesh MeshOf(const sim::Visual& visual) {
-  const Eigen::Vector3f size = visual.size.cast<float>();
-  switch (visual.shape) {
-    case sim::Visual::Shape::kBox: return render::MakeBox(size / 2);
-    case sim::Visual::Shape::kSphere: return render::MakeSphere(size.x() / 2);
-    case sim::Visual::Shape::kCylinder: return render::MakeCylinder(size.x() / 2, size.z());
-    case sim::Visual::Shape::kEllipsoid: return render::MakeEllipsoid(size / 2);
-  }
-  throw std::logic_error("unknown shape");
-}
-
-}  // namespace
 
 HeadState HeadStateOf(const sim::SimWorld& world) {
   HeadState state;
@@ -34,12 +20,9 @@ ClosedLoop::ClosedLoop(const GazeLoop::Options& options, const JointAngles& star
   setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
   camera_ = options.controller.camera;
   renderer_ = render::Renderer::Create();
-  // Plain colours only (no textures): the loop needs the scene's shapes and colours.
   for (const sim::Visual& visual : world_.visuals()) {
-    render::Material material;
-    material.rgb = visual.rgb;
     render::Instance instance;
-    instance.mesh = renderer_->AddMesh(MeshOf(visual), material);
+    instance.mesh = renderer_->AddMesh(sim::MeshOf(visual), sim::MaterialOf(visual));
     instance.id = visual.truth_id;
     instances_.push_back(instance);
   }
