@@ -40,6 +40,7 @@ int RunLook(const Args& args) {
       request.mutable_pixel()->set_v(look.b);
       break;
     case LookArgs::Kind::kObject: request.set_egomap_target(look.object); break;
+    case LookArgs::Kind::kPerson: request.set_person(true); break;
   }
   const auto channel = Connect(args);
   grpc::ClientContext context;
@@ -48,6 +49,9 @@ int RunLook(const Args& args) {
   const grpc::Status result = gaze::v1::Gaze::NewStub(channel)->LookAt(&context, request, &state);
   if (!result.ok()) return ReportFailure(args, result, *channel);
   PrintGazeState(state);
+  if (look.kind == LookArgs::Kind::kPerson && state.target() != "person") {
+    std::printf("no face found there: the person is away or turned aside (gazectl snapshot shows the view)\n");
+  }
   return 0;
 }
 

@@ -99,12 +99,16 @@ HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest) {
 LookArgs ParseLookArgs(const std::vector<std::string>& rest) {
   using gazed::tools::ParseDouble;
   LookArgs look;
-  const std::string usage = "look needs --azimuth DEG --elevation DEG, --pixel U V or --object ID";
+  const std::string usage = "look needs --azimuth DEG --elevation DEG, --pixel U V, --object ID or --person";
   if (!rest.empty() && rest[0] == "--pixel") {
     if (rest.size() != 3) throw UsageError(usage);
     look.kind = LookArgs::Kind::kPixel;
     look.a = ParseDouble("--pixel", rest[1], -1e6, 1e6);
     look.b = ParseDouble("--pixel", rest[2], -1e6, 1e6);
+    return look;
+  }
+  if (rest.size() == 1 && rest[0] == "--person") {
+    look.kind = LookArgs::Kind::kPerson;
     return look;
   }
   const Flags flags = VerbFlags(rest, 0, {"azimuth", "elevation", "object"});
@@ -167,6 +171,7 @@ std::string Usage() {
          "                                          flat-track coordinates); N: stream N poses\n"
          "  look --azimuth DEG --elevation DEG      turn the gaze (torso frame) and wait for fixation\n"
          "  look --pixel U V | --object ID          ... to a left-eye pixel, or an egomap entry\n"
+         "  look --person                           ... to the person's face (where it was last seen)\n"
          "  egomap                                  what was seen where and when\n"
          "  gaze [--eye-time S] [--neck-time S] [--vor-gain G]\n"
          "                                          the gaze state; set the controller's settings\n"

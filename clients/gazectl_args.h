@@ -61,9 +61,9 @@ struct HeadPoseArgs {
 /// Parses the arguments after "headpose". @throws UsageError.
 HeadPoseArgs ParseHeadPoseArgs(const std::vector<std::string>& rest);
 
-/// `look --azimuth DEG --elevation DEG | --pixel U V | --object ID`.
+/// `look --azimuth DEG --elevation DEG | --pixel U V | --object ID | --person`.
 struct LookArgs {
-  enum class Kind { kDirection, kPixel, kObject } kind = Kind::kDirection;
+  enum class Kind { kDirection, kPixel, kObject, kPerson } kind = Kind::kDirection;
   double a = 0, b = 0;  ///< azimuth and elevation (deg), or u and v (px)
   std::string object;   ///< an egomap entry
 };

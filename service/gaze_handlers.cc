@@ -71,8 +71,12 @@ grpc::Status GazeService::LookAt(grpc::ServerContext* context, const gaze::v1::L
       target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
       break;
     case gaze::v1::LookAtRequest::kEgomapTarget: target = request->egomap_target(); break;
+    case gaze::v1::LookAtRequest::kPerson:
+      if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
+      target = PersonTarget{};
+      break;
     default:
-      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction or egomap_target"};
+      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
   }
   // The call's own deadline, less the time to get the answer back on a loaded machine (so
   // the client hears why); kDefaultLookDeadline for a call without one.

@@ -211,9 +211,15 @@ void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
       AddEvent(t, "target_lost", id.empty() ? why : id + ": " + why);
     }
     if (result.track.reacquired) AddEvent(t, "target_reacquired", result.target);
-    tracker_state_ = result.track.state;
     if (result.refixation == tracking::Refixation::kFound) AddEvent(t, "refixation_found", result.target);
     if (result.refixation == tracking::Refixation::kAbsent) AddEvent(t, "refixation_absent", target);
+    if (result.social_glance) AddEvent(t, "social_glance", "no face seen for a while: looking for the person");
+    if (result.person == tracking::Refixation::kFound) AddEvent(t, "person_found", "a face, tracked as 'person'");
+    if (result.person == tracking::Refixation::kAbsent) AddEvent(t, "person_absent", "no face where the person was expected");
+    const auto ended = [](tracking::Refixation r) {
+      return r == tracking::Refixation::kFound || r == tracking::Refixation::kAbsent;
+    };
+    if (ended(result.refixation) || ended(result.person)) ++searches_done_;
     sequence = frames_++;
     snapshot = SnapshotLocked();
     if (!result.attention.map.empty()) heat_map = HeatMap(result.attention.map);
@@ -257,17 +263,23 @@ GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clo
     }
     loop_->set_follow_attention(false);
     loop_->LookAtDirection(*d);
-  } else {
-    const std::string& id = std::get<std::string>(target);
-    const std::optional<tracking::EgomapEntry> entry = egomap_->Find(id);
-    if (!entry) throw GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(id, egomap_->entries()));
+  } else if (const auto* id = std::get_if<std::string>(&target)) {
+    const std::optional<tracking::EgomapEntry> entry = egomap_->Find(*id);
+    if (!entry) throw GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(*id, egomap_->entries()));
     loop_->set_follow_attention(false);
     loop_->Refixate(*entry);
+  } else {
+    if (frames_ == 0) throw GazeRequestError(Code::kNotReady, "no frame seen yet: nothing to look for a face in");
+    loop_->set_follow_attention(false);
+    loop_->LookAtPerson();
   }
+  // A look for something is over once the search found it or not, and the head is still.
+  const bool searches = std::holds_alternative<std::string>(target) || std::holds_alternative<PersonTarget>(target);
   moving_ = false;  // a request starts a motion of its own: its onset is reported even mid-motion
-  const uint64_t before = motions_done_, requested_at = ticks_;
+  const uint64_t before = motions_done_, requested_at = ticks_, searched = searches_done_;
   attention_resumes_s_ = std::numeric_limits<double>::infinity();
   const bool reached = changed_.wait_until(lock, deadline, [&] {
+    if (searches) return searches_done_ > searched && !moving_ && ticks_ > requested_at + kSettleTicks;
     return motions_done_ > before || (!moving_ && ticks_ > requested_at + kSettleTicks);
   });
   attention_resumes_s_ = now_.time_s + kRequestHoldS;
@@ -287,7 +299,6 @@ void GazeStage::Reset() {
   view_.reset();  // the pairs before the reset show a world that is gone
   loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options_.camera), now_, egomap_.get());
   moving_ = eyes_moving_ = false;
-  tracker_state_ = TrackerState::kIdle;
   attention_resumes_s_ = std::numeric_limits<double>::infinity();
   AddEvent(now_.time_s, "gaze_reset", "the simulation was reset");
 }
@@ -304,7 +315,7 @@ GazeSnapshot GazeStage::SnapshotLocked() const {
   s.gaze = tracking::DirectionOf(
       tracking::X_TorsoEye(c.options().geometry, now_.q, tracking::Side::kLeft).linear().col(2));
   s.target = loop_->target();
-  s.tracker_state = tracker_state_;
+  s.tracker_state = loop_->tracker().state();
   s.target_px = loop_->tracker().pixel();
   s.eye_trajectory_s = c.options().eye_trajectory_s;
   s.neck_trajectory_s = c.options().neck_trajectory_s;

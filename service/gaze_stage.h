@@ -69,8 +69,10 @@ struct GazeView {
   cv::Point2d target_px;  ///< left image (meaningful while tracking or slipping)
 };
 
-/// What to look at: a left-eye pixel, a torso-frame direction, or an egomap entry's id.
-using LookTarget = std::variant<Eigen::Vector2d, tracking::GazeDirection, std::string>;
+/// The person across the table (GazeLoop::LookAtPerson).
+struct PersonTarget {};
+/// What to look at: a left-eye pixel, a torso-frame direction, an egomap entry's id, or the person.
+using LookTarget = std::variant<Eigen::Vector2d, tracking::GazeDirection, std::string, PersonTarget>;
 
 /// The gaze of thesis figure 8-1 in the service: the perception loop (attention, tracker,
 /// egomap) on both eyes' frames, the gaze controller on the robot's control loop, and the
@@ -139,10 +141,10 @@ class GazeStage {
   uint64_t event_count_ = 0;
   bool moving_ = false, eyes_moving_ = false;
   uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
+  uint64_t searches_done_ = 0;  // looks for an egomap entry or the person that found it or not
   uint64_t egomap_failures_ = 0;
   double attention_resumes_s_ = std::numeric_limits<double>::infinity();  // a request holds attention off until this robot time
   std::jthread worker_;  // last: stopped first
-  tracking::TrackerState tracker_state_ = tracking::TrackerState::kIdle;
 };
 
 }  // namespace gazed

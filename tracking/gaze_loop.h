@@ -59,7 +59,8 @@ struct GazeLoopOptions {
   GazeDirection social_direction{0, 0};
   double social_distance_m = 1.5;
   double face_width_m = 0.15;                 ///< a detected face's width in the world gives its distance
-  double person_search_s = 0.5;               ///< a look for the person waits this long for a face
+  /// A look for the person waits this long for a frontal face (a head turned aside hides it).
+  double person_search_s = 3;
 };
 
 /// The perception loop of figure 8-1 at frame rate: attention, then the tracker (which

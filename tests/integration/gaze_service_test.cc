@@ -164,6 +164,28 @@ TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRef
   EXPECT_NE(egomap.out.find(map.entries(0).target()), std::string::npos) << egomap.out;
 }
 
+TEST_F(GazeServiceTest, ALookForThePersonTurnsToTheFaceAcrossTheTableAndTracksIt) {
+  gaze::v1::GazeState down;
+  ASSERT_TRUE(Look(Direction(35, -30), &down).ok());  // at the table, the person out of view
+  gaze::v1::LookAtRequest person;
+  person.set_person(true);
+  gaze::v1::GazeState state;
+  const grpc::Status status = Look(person, &state);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(state.target(), "person") << "a face across the table, straight ahead";
+  EXPECT_EQ(state.tracker_state(), "tracking");
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 0, 10);
+  EXPECT_GT(state.fixation_x(), 0.8) << "the face is across the table, not on it";
+
+  const Completed look = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "look", "--person"});
+  EXPECT_EQ(look.exit_code, 0) << look.err;
+  EXPECT_NE(look.out.find("target person"), std::string::npos) << look.out;
+
+  gaze::v1::LookAtRequest not_person;
+  not_person.set_person(false);
+  EXPECT_EQ(Look(not_person, &state).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
 TEST_F(GazeServiceTest, GazeStateAndAttentionMapStreamOverDds) {
   DdsOptions options;
   options.domain = gazed_->domain();
