@@ -1,7 +1,9 @@
 // The verbs that steer and watch the gaze over gRPC: look, egomap, gaze, watch gaze.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "gaze/v1/gaze.grpc.pb.h"
@@ -23,6 +25,18 @@ void PrintGazeState(const gaze::v1::GazeState& s) {
     std::printf(" %s %+.2f", s.joint_name(j).c_str() + 5, s.joint_position_rad(j) * 180 / M_PI);  // drop "head/"
   std::printf(" deg\n  eye trajectory %.3f s, neck trajectory %.3f s, VOR gain %.2f\n", s.params().eye_trajectory_s(),
               s.params().neck_trajectory_s(), s.params().vor_gain());
+}
+
+// "12 s ago", "5 min ago", "3 h ago", "2 days ago": the wall clock, which a sim reset
+// or a restart of gazed does not turn back as it does the robot clock.
+std::string Ago(double seconds) {
+  seconds = std::max(0.0, seconds);
+  char text[32];
+  if (seconds < 120) std::snprintf(text, sizeof text, "%.0f s ago", seconds);
+  else if (seconds < 2 * 3600) std::snprintf(text, sizeof text, "%.0f min ago", seconds / 60);
+  else if (seconds < 2 * 86400) std::snprintf(text, sizeof text, "%.0f h ago", seconds / 3600);
+  else std::snprintf(text, sizeof text, "%.0f days ago", seconds / 86400);
+  return text;
 }
 
 }  // namespace
@@ -67,11 +81,13 @@ int RunEgomap(const Args& args) {
   std::vector<const gaze::v1::EgomapEntry*> entries;
   for (const gaze::v1::EgomapEntry& e : map.entries()) entries.push_back(&e);
   std::sort(entries.begin(), entries.end(), [](auto* a, auto* b) { return NaturalLess(a->target(), b->target()); });
+  const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   for (const gaze::v1::EgomapEntry* entry : entries) {
     const gaze::v1::EgomapEntry& e = *entry;
-    std::printf("  %-12s azimuth %+7.2f elevation %+7.2f deg (bin %d, %d), %.2f m, seen at %.2f s%s\n",
+    std::printf("  %-12s azimuth %+7.2f elevation %+7.2f deg (bin %d, %d), %.2f m, seen at %.2f s robot time%s%s\n",
                 e.target().c_str(), e.azimuth_deg(), e.elevation_deg(), e.azimuth_bin(), e.elevation_bin(),
-                e.distance_m(), e.seen_s(), e.present() ? "" : ", gone");
+                e.distance_m(), e.seen_s(), e.seen_unix_s() > 0 ? (", " + Ago(now - e.seen_unix_s())).c_str() : "",
+                e.present() ? "" : ", gone");
   }
   return 0;
 }

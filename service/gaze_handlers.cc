@@ -135,6 +135,7 @@ grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgo
     out->set_distance_m(e.distance_m);
     out->set_azimuth_bin(e.azimuth_bin);
     out->set_elevation_bin(e.elevation_bin);
+    out->set_seen_unix_s(e.seen_unix_s);
     out->set_seen_s(e.seen_s);
     out->set_present(e.present);
   }

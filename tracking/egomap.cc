@@ -1,5 +1,6 @@
 #include "tracking/egomap.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -7,6 +8,10 @@
 
 namespace gazed::tracking {
 namespace {
+
+double UnixNow() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
 
 // Finalises a statement however the scope ends.
 struct Statement {
@@ -41,6 +46,7 @@ Egomap::Egomap(const std::string& path, const Options& options) : path_(path), o
             " distance REAL NOT NULL, azimuth_bin INTEGER NOT NULL, elevation_bin INTEGER NOT NULL,"
             " seen_s REAL NOT NULL, present INTEGER NOT NULL, histogram BLOB NOT NULL)");
     Execute("CREATE INDEX IF NOT EXISTS egomap_bins ON egomap (azimuth_bin, elevation_bin)");
+    if (!HasColumn("seen_unix")) Execute("ALTER TABLE egomap ADD COLUMN seen_unix REAL NOT NULL DEFAULT 0");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -67,23 +73,46 @@ void Egomap::Execute(const std::string& sql) const {
   if (rc != SQLITE_OK) Fail("'" + sql.substr(0, 40) + "' failed");
 }
 
+bool Egomap::HasColumn(const std::string& column) const {
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "SELECT 1 FROM pragma_table_info('egomap') WHERE name = ?1", -1, &st.s, nullptr) !=
+      SQLITE_OK) {
+    Fail("cannot read the table's columns");
+  }
+  sqlite3_bind_text(st.s, 1, column.c_str(), -1, SQLITE_TRANSIENT);
+  return sqlite3_step(st.s) == SQLITE_ROW;
+}
+
 std::pair<int, int> Egomap::BinOf(const GazeDirection& d) const {
   return {static_cast<int>(std::floor(d.azimuth_rad / options_.bin_rad)),
           static_cast<int>(std::floor(d.elevation_rad / options_.bin_rad))};
 }
 
-void Egomap::Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
-                    const ColourHistogram& histogram) {
+std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
+                           const ColourHistogram& histogram) {
   const Eigen::Vector3d v = p_Torso - options_.origin_Torso;
   const GazeDirection direction = DirectionOf(v);
   const auto [az_bin, el_bin] = BinOf(direction);
+  std::string id = target;
+  if (!Find(target)) {
+    double nearest = options_.bin_rad;
+    for (const EgomapEntry& e : Query("WHERE azimuth_bin BETWEEN ?1 AND ?2 AND elevation_bin BETWEEN ?3 AND ?4", {},
+                                      {az_bin - 1, az_bin + 1, el_bin - 1, el_bin + 1})) {
+      const double angle = AngleBetween(e.direction, direction);
+      if (angle < nearest && e.histogram.Similarity(histogram) >= options_.same_similarity) {
+        nearest = angle;
+        id = e.target;
+      }
+    }
+  }
   Statement st;
   const char* sql =
-      "INSERT INTO egomap VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, 1, ?8) ON CONFLICT(target) DO UPDATE SET"
+      "INSERT INTO egomap (target, azimuth, elevation, distance, azimuth_bin, elevation_bin, seen_s, present,"
+      " histogram, seen_unix) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, 1, ?8, ?9) ON CONFLICT(target) DO UPDATE SET"
       " azimuth = ?2, elevation = ?3, distance = ?4, azimuth_bin = ?5, elevation_bin = ?6, seen_s = ?7,"
-      " present = 1, histogram = ?8";
+      " present = 1, histogram = ?8, seen_unix = ?9";
   if (sqlite3_prepare_v2(db_, sql, -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot prepare a sighting");
-  sqlite3_bind_text(st.s, 1, target.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st.s, 1, id.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_double(st.s, 2, direction.azimuth_rad);
   sqlite3_bind_double(st.s, 3, direction.elevation_rad);
   sqlite3_bind_double(st.s, 4, v.norm());
@@ -92,17 +121,20 @@ void Egomap::Record(const std::string& target, const Eigen::Vector3d& p_Torso, d
   sqlite3_bind_double(st.s, 7, time_s);
   const std::vector<float>& bins = histogram.bins();
   sqlite3_bind_blob(st.s, 8, bins.data(), static_cast<int>(bins.size() * sizeof(float)), SQLITE_TRANSIENT);
-  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot record a sighting of '" + target + "'");
+  sqlite3_bind_double(st.s, 9, UnixNow());
+  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot record a sighting of '" + id + "'");
+  return id;
 }
 
 void Egomap::MarkAbsent(const std::string& target, double time_s) {
   Statement st;
-  if (sqlite3_prepare_v2(db_, "UPDATE egomap SET present = 0, seen_s = ?2 WHERE target = ?1", -1, &st.s,
-                         nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db_, "UPDATE egomap SET present = 0, seen_s = ?2, seen_unix = ?3 WHERE target = ?1", -1,
+                         &st.s, nullptr) != SQLITE_OK) {
     Fail("cannot prepare an absence");
   }
   sqlite3_bind_text(st.s, 1, target.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_double(st.s, 2, time_s);
+  sqlite3_bind_double(st.s, 3, UnixNow());
   if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot mark '" + target + "' absent");
   if (sqlite3_changes(db_) == 0) throw EgomapError("egomap '" + path_ + "': no target '" + target + "' to mark absent");
 }
@@ -111,7 +143,7 @@ std::vector<EgomapEntry> Egomap::Query(const std::string& where, const std::vect
                                        const std::vector<int>& numbers) const {
   Statement st;
   const std::string sql = "SELECT target, azimuth, elevation, distance, azimuth_bin, elevation_bin, seen_s,"
-                          " present, histogram FROM egomap " + where + " ORDER BY target";
+                          " present, histogram, seen_unix FROM egomap " + where + " ORDER BY target";
   if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot read");
   int index = 1;
   for (const std::string& t : text) sqlite3_bind_text(st.s, index++, t.c_str(), -1, SQLITE_TRANSIENT);
@@ -127,6 +159,7 @@ std::vector<EgomapEntry> Egomap::Query(const std::string& where, const std::vect
     e.elevation_bin = sqlite3_column_int(st.s, 5);
     e.seen_s = sqlite3_column_double(st.s, 6);
     e.present = sqlite3_column_int(st.s, 7) != 0;
+    e.seen_unix_s = sqlite3_column_double(st.s, 9);
     std::vector<float> bins(sqlite3_column_bytes(st.s, 8) / sizeof(float));
     if (!bins.empty()) std::memcpy(bins.data(), sqlite3_column_blob(st.s, 8), bins.size() * sizeof(float));
     try {

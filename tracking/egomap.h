@@ -30,6 +30,9 @@ struct EgomapEntry {
   double distance_m = 0;           ///< from the origin
   int azimuth_bin = 0, elevation_bin = 0;
   double seen_s = 0;               ///< time of the last sighting (or of the absence check)
+  /// The same moment on the wall clock (Unix seconds): the robot clock restarts with a sim
+  /// reset or a new gazed, the wall clock does not. 0 in maps written before it was kept.
+  double seen_unix_s = 0;
   bool present = true;             ///< false once a look found it gone
   ColourHistogram histogram;
 
@@ -41,6 +44,9 @@ struct EgomapEntry {
 struct EgomapOptions {
   double bin_rad = 5 * M_PI / 180;               ///< bin size in azimuth and elevation
   Eigen::Vector3d origin_Torso{0, 0, 1.20};      ///< the point directions are taken from
+  /// A new target this like an entry (ColourHistogram::Similarity) within a bin of it is
+  /// that entry seen again.
+  double same_similarity = 0.8;
 };
 
 /// The egocentric map of thesis 8.6 (figures 8-10, 8-11): bins of azimuth and elevation
@@ -59,10 +65,13 @@ class Egomap {
   Egomap(const Egomap&) = delete;
   Egomap& operator=(const Egomap&) = delete;
 
-  /// Records a sighting of `target` at `p_Torso` at `time_s` (present again).
+  /// Records a sighting of `target` at `p_Torso` at `time_s` (present again) and returns
+  /// the id it is filed under: a target new to the map that looks like an entry less than
+  /// a bin away (Options::same_similarity) is that entry seen again, so an object keeps
+  /// one id however often attention comes back to it.
   /// @throws EgomapError if the write fails.
-  void Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
-              const ColourHistogram& histogram);
+  std::string Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
+                     const ColourHistogram& histogram);
   /// Marks `target` absent: a look where it was found something else.
   /// @throws EgomapError if it is not in the map or the write fails.
   void MarkAbsent(const std::string& target, double time_s);
@@ -81,6 +90,7 @@ class Egomap {
   std::vector<EgomapEntry> Query(const std::string& where, const std::vector<std::string>& text,
                                  const std::vector<int>& numbers) const;
   void Execute(const std::string& sql) const;
+  bool HasColumn(const std::string& column) const;
   [[noreturn]] void Fail(const std::string& what) const;
 
   std::string path_;

@@ -298,8 +298,8 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
         controller_.eyes_done()) {
       const int s = options_.tracker.template_px;
       const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
-      egomap_->Record(target_, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
-                      ColourHistogram::Of(frame.left_rgb, box));
+      target_ = egomap_->Record(target_, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
+                                ColourHistogram::Of(frame.left_rgb, box));
       recorded_ = true;
     }
   } else if (!refixating_ && !holding_direction_ && controller_.mode() == GazeMode::kFixate) {

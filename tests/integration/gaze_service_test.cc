@@ -162,6 +162,8 @@ TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRef
   const Completed egomap = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "egomap"});
   EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
   EXPECT_NE(egomap.out.find(map.entries(0).target()), std::string::npos) << egomap.out;
+  EXPECT_NE(egomap.out.find(" s ago"), std::string::npos) << "wall-clock age beside robot time: " << egomap.out;
+  EXPECT_GT(map.entries(0).seen_unix_s(), 1.7e9);
 }
 
 TEST_F(GazeServiceTest, ALookForThePersonTurnsToTheFaceAcrossTheTableAndTracksIt) {

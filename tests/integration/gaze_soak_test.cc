@@ -177,16 +177,12 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   grpc::ClientContext context;
   gaze::v1::Egomap map;
   ASSERT_TRUE(stub_->GetEgomap(&context, gaze::v1::GetEgomapRequest(), &map).ok());
-  // The most recently seen entries first, at most kLooks of them: each look costs about a
-  // second, and ten minutes of looking around leave hundreds.
-  constexpr int kLooks = 60;
-  std::vector<gaze::v1::EgomapEntry> entries(map.entries().begin(), map.entries().end());
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.seen_s() > b.seen_s(); });
-  int in_reach = 0, reached = 0;
+  // Every entry in reach that was last seen present: the egomap files an object's
+  // re-sightings under one id, so ten minutes leave tens of entries, not hundreds.
+  int in_reach = 0, reached = 0, found = 0;
   std::string failures;
-  for (const gaze::v1::EgomapEntry& entry : entries) {
+  for (const gaze::v1::EgomapEntry& entry : map.entries()) {
     if (std::abs(entry.azimuth_deg()) > kReachAzimuthDeg || !entry.present()) continue;
-    if (in_reach == kLooks) break;
     ++in_reach;
     gaze::v1::LookAtRequest request;
     request.set_egomap_target(entry.target());
@@ -196,12 +192,13 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
     const grpc::Status status = stub_->LookAt(&look, request, &state);
     if (status.ok()) {
       ++reached;
+      found += state.target() == entry.target();
     } else {
       failures += entry.target() + ": " + status.error_message() + "\n";
     }
   }
-  std::printf("look --object over the egomap: %d of %d entries in reach reached (the %d latest; %d entries in all)\n", reached,
-              in_reach, kLooks, map.entries_size());
+  std::printf("look --object over the egomap: %d of %d entries in reach reached, %d of them found there again "
+              "(%d entries in all)\n", reached, in_reach, found, map.entries_size());
   EXPECT_GT(in_reach, 0);
   EXPECT_EQ(reached, in_reach) << failures;
 }

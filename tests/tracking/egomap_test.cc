@@ -4,6 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sqlite3.h>
+
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -26,9 +29,13 @@ class EgomapTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(directory_); }
   std::string Path(const std::string& name) const { return (directory_ / name).string(); }
 
-  static ColourHistogram Blue() {
-    const cv::Mat rgb(20, 20, CV_8UC3, cv::Scalar(30, 90, 220));
-    return ColourHistogram::Of(rgb, cv::Rect(0, 0, 20, 20));
+  static ColourHistogram Blue() { return Plain(cv::Scalar(30, 90, 220)); }
+  static ColourHistogram Red() { return Plain(cv::Scalar(220, 40, 30)); }
+  static ColourHistogram Plain(const cv::Scalar& rgb) {
+    return ColourHistogram::Of(cv::Mat(20, 20, CV_8UC3, rgb), cv::Rect(0, 0, 20, 20));
+  }
+  static double UnixNow() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   }
 
   std::filesystem::path directory_;
@@ -73,6 +80,51 @@ TEST_F(EgomapTest, ARemovedTargetIsMarkedAbsentAndComesBackWhenSeen) {
   }
 }
 
+TEST_F(EgomapTest, ANewTargetLookingLikeAnEntryBesideItIsThatEntrySeenAgain) {
+  Egomap map(":memory:");
+  const Eigen::Vector3d origin = Egomap::Options().origin_Torso;
+  EXPECT_EQ(map.Record("target-1", origin + Eigen::Vector3d(0.6, 0.1, -0.3), 1, Blue()), "target-1");
+  // 2 deg along, perhaps across a bin edge: the same blue thing.
+  EXPECT_EQ(map.Record("target-2", origin + Eigen::Vector3d(0.6, 0.12, -0.3), 2, Blue()), "target-1");
+  EXPECT_EQ(map.Record("target-3", origin + Eigen::Vector3d(0.6, 0.1, -0.3), 3, Red()), "target-3") << "other colours";
+  EXPECT_EQ(map.Record("target-4", origin + Eigen::Vector3d(0.6, -0.3, -0.3), 4, Blue()), "target-4") << "elsewhere";
+  EXPECT_EQ(map.Record("target-3", origin + Eigen::Vector3d(0.6, 0.1, -0.3), 5, Blue()), "target-3")
+      << "a target the map knows keeps its id";
+  EXPECT_EQ(map.entries().size(), 3u);
+  EXPECT_EQ(map.Find("target-1")->seen_s, 2);
+}
+
+TEST_F(EgomapTest, SightingsKeepTheWallClockBesideTheRobotClock) {
+  Egomap map(":memory:");
+  const double before = UnixNow();
+  map.Record("target-1", {0.6, 0, 1}, 1.5, Blue());
+  const double recorded = map.Find("target-1")->seen_unix_s;
+  EXPECT_GE(recorded, before);
+  EXPECT_LE(recorded, UnixNow());
+  map.MarkAbsent("target-1", 0.2);  // a reset robot clock starts again near 0
+  EXPECT_EQ(map.Find("target-1")->seen_s, 0.2);
+  EXPECT_GE(map.Find("target-1")->seen_unix_s, recorded);
+}
+
+TEST_F(EgomapTest, AMapWrittenBeforeTheWallClockWasKeptOpensAndGainsIt) {
+  const std::string path = Path("old.db");
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE egomap (target TEXT PRIMARY KEY, azimuth REAL NOT NULL, elevation REAL NOT NULL,"
+                         " distance REAL NOT NULL, azimuth_bin INTEGER NOT NULL, elevation_bin INTEGER NOT NULL,"
+                         " seen_s REAL NOT NULL, present INTEGER NOT NULL, histogram BLOB NOT NULL);"
+                         " INSERT INTO egomap VALUES ('target-1', 0, -0.5, 0.7, 0, -6, 4, 1, zeroblob(512));",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  Egomap map(path);
+  ASSERT_TRUE(map.Find("target-1").has_value());
+  EXPECT_EQ(map.Find("target-1")->seen_unix_s, 0) << "unknown for old sightings";
+  map.Record("target-2", {0.6, 0.3, 1}, 5, Blue());
+  EXPECT_GT(map.Find("target-2")->seen_unix_s, 0);
+}
+
 TEST_F(EgomapTest, ACorruptFileIsRefusedWithAClearError) {
   std::ofstream(Path("corrupt.db")) << std::string(4096, 'x');
   try {
@@ -100,7 +152,10 @@ TEST_F(EgomapTest, AKilledProcessLosesNoCommittedSighting) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     Egomap map(path);
-    for (int i = 0; i < 50; ++i) map.Record("target-" + std::to_string(i), {0.6, 0.01 * i, 1}, i, Blue());
+    for (int i = 0; i < 50; ++i) {  // 6 deg apart: each its own entry
+      const double azimuth = (-147 + 6 * i) * M_PI / 180;
+      map.Record("target-" + std::to_string(i), {0.6 * std::cos(azimuth), 0.6 * std::sin(azimuth), 1}, i, Blue());
+    }
     raise(SIGKILL);  // no destructor, no close
   }
   int status = 0;
