@@ -1,4 +1,6 @@
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "person.h"
 #include "sim_world_impl.h"
@@ -153,6 +155,19 @@ std::vector<ObjectTruth> SimWorld::objects() const {
                      ToEigen(object.body.getBodyOriginVelocity(s))});
   }
   return truth;
+}
+
+void SimWorld::Push(const std::string& object_id, const Eigen::Vector3d& v_W) {
+  if (!v_W.allFinite()) throw std::invalid_argument("a push needs a finite velocity");
+  for (const ObjectBody& object : impl_->objects) {
+    if (object.spec.id != object_id) continue;
+    SimTK::State& s = impl_->integrator->updAdvancedState();
+    impl_->system.realize(s, SimTK::Stage::Position);
+    object.body.setUToFitLinearVelocity(s, SimTK::Vec3(v_W.x(), v_W.y(), v_W.z()));
+    impl_->integrator->reinitialize(SimTK::Stage::Velocity, false);
+    return;
+  }
+  throw std::invalid_argument("no object '" + object_id + "' to push");
 }
 
 const std::vector<Visual>& SimWorld::visuals() const { return impl_->visuals; }

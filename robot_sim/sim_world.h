@@ -113,6 +113,11 @@ class SimWorld {
   /// Simulator truth about every object, in scene order.
   std::vector<ObjectTruth> objects() const;
 
+  /// Strikes object `object_id`: its centre moves at `v_W` (world, m/s) from now on, its
+  /// spin unchanged. A stand-in for an arm's poke in soak tests. @throws
+  /// std::invalid_argument for an unknown id or a non-finite velocity.
+  void Push(const std::string& object_id, const Eigen::Vector3d& v_W);
+
   const SceneSpec& scene() const;
 
  private:

@@ -145,6 +145,11 @@ const std::vector<KeySpec>& Keys() {
          c.sim_mode = v;
        },
        [](const Config& c) { return c.sim_mode; }},
+      {"sim.push_every_s", "a scripted poke every this many sim seconds: objects in turn struck across the table (soak tests); 0 never",
+       [](Config& c, std::string_view v) {
+         c.sim_push_every_s = v == "0" ? 0 : ParsePositive("sim.push_every_s", v, 3600, "seconds (0 for never)");
+       },
+       [](const Config& c) { return FormatDouble(c.sim_push_every_s); }},
       {"camera.fov_deg", "horizontal field of view of the cameras (the simulated eyes; taken as a video's), degrees, (0, 170]",
        [](Config& c, std::string_view v) { c.camera_fov_deg = ParsePositive("camera.fov_deg", v, 170, "an angle in degrees"); },
        [](const Config& c) { return FormatDouble(c.camera_fov_deg); }},

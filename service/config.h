@@ -35,6 +35,7 @@ struct Config {
   /// Simulation clock: "realtime", "fast" (as fast as it goes) or "paused" (lock-step:
   /// moves only when a client steps it).
   std::string sim_mode = "realtime";
+  double sim_push_every_s = 0;  ///< SimRobot::Options::push_every_s
   /// Horizontal field of view of the cameras, degrees, (0, 170]: the simulated eyes',
   /// and what flat-track takes a video's or a remote robot's to be.
   double camera_fov_deg = 60;

@@ -19,7 +19,8 @@ std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
   if (config.camera_source == "sim") {
     robot_ = std::make_unique<SimRobot>(SimRobot::Options{config.robot_scene, config.sim_mode,
                                                           config.camera_rate_hz, config.camera_width,
-                                                          config.camera_height, config.camera_fov_deg});
+                                                          config.camera_height, config.camera_fov_deg,
+                                                          config.sim_push_every_s});
   } else if (config.camera_source == "remote") {
     robot_ = std::make_unique<DdsRobot>(*dds_, 10.0, cv::Size(config.camera_width, config.camera_height));
   } else {

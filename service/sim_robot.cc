@@ -46,6 +46,19 @@ void ApplyHeadControl(const Robot::HeadControl& control, sim::SimWorld& world) {
   }
 }
 
+// The `n`th scripted poke (SimRobot::Options::push_every_s): objects in turn, the
+// direction turning by the golden angle so no two pokes push the same way.
+void Push(sim::SimWorld& world, uint64_t n) {
+  constexpr double kSpeed = 0.4, kGoldenAngle = 2.39996;
+  const std::vector<sim::ObjectTruth> objects = world.objects();
+  if (objects.empty()) return;
+  const sim::ObjectTruth& object = objects[n % objects.size()];
+  const double direction = static_cast<double>(n) * kGoldenAngle;
+  world.Push(object.id, kSpeed * Eigen::Vector3d(std::cos(direction), std::sin(direction), 0));
+  GAZED_LOG(Info) << "sim: scripted poke " << n << ": '" << object.id << "' struck to " << kSpeed << " m/s toward "
+                  << std::lround(std::remainder(direction, 2 * M_PI) * 180 / M_PI) << " deg";
+}
+
 }  // namespace
 
 struct SimRobot::Shared {
@@ -118,6 +131,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
       return;
     }
     const int steps_per_frame = std::max(1, static_cast<int>(std::lround(1000 / options_.camera_rate_hz)));
+    const uint64_t steps_per_push = static_cast<uint64_t>(std::llround(options_.push_every_s * 1000));  // 1 ms steps
     auto wall_start = Clock::now();
     double sim_start = 0;
     RateMeter rate(1'000'000'000);
@@ -149,6 +163,7 @@ SimRobot::SimRobot(const Options& options) : options_(options), state_(std::make
       if (state_->head_control) ApplyHeadControl(state_->head_control, *state_->world);
       state_->world->Step(1);
       ++state_->steps;
+      if (steps_per_push > 0 && state_->steps % steps_per_push == 0) Push(*state_->world, state_->steps / steps_per_push);
       if (state_->pending_steps > 0 && --state_->pending_steps == 0) state_->changed.notify_all();
       const int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
       rate.Record(now_ns);

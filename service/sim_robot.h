@@ -25,6 +25,10 @@ class SimRobot final : public Robot, public SimClock {
     double camera_rate_hz = 30;
     int width = 320, height = 240;
     double horizontal_fov_deg = 60;
+    /// A scripted poke every this many sim seconds: one object after another is struck
+    /// to 0.4 m/s across the table, each time in a new direction; 0 never. For soak tests,
+    /// until the arms poke of their own accord.
+    double push_every_s = 0;
   };
 
   /// Loads the scene and starts the thread (which makes the GL context).

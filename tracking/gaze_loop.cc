@@ -117,6 +117,7 @@ void GazeLoop::Refixate(const EgomapEntry& entry) {
   tracker_.Release();
   refixating_ = entry;
   target_ = entry.target;
+  search_since_s_ = now_.time_s;
   const Eigen::Vector3d origin = egomap_ ? egomap_->options().origin_Torso : Egomap::Options().origin_Torso;
   controller_.Saccade(now_, entry.Point(origin));
 }
@@ -128,7 +129,7 @@ void GazeLoop::LookForPerson(TargetSource source) {
   tracker_.Release();
   target_.clear();
   seeking_person_ = source;
-  seek_since_s_ = last_glance_s_ = now_.time_s;
+  search_since_s_ = last_glance_s_ = now_.time_s;
   controller_.Saccade(now_, PersonPoint());
   SetHoldingDirection(true);  // hold the place, not a target, while a face is looked for
 }
@@ -160,7 +161,7 @@ void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
   for (const cv::Rect& face : attention_.faces().DetectMagnified(frame.left_rgb, middle, 2)) faces.push_back(face);
   SeeFaces(frame, faces);
   if (faces.empty()) {
-    if (frame.head.time_s < seek_since_s_ + c.eye_trajectory_s + options_.person_search_s) return;  // a few frames more
+    if (frame.head.time_s < search_since_s_ + c.eye_trajectory_s + options_.person_search_s) return;  // a few frames more
     seeking_person_.reset();
     result->person = Refixation::kAbsent;
     if (source == TargetSource::kAttention) SetHoldingDirection(false);  // attention takes over again
@@ -258,12 +259,11 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
     target_ = "target-" + std::to_string(next_target_++);
     SetHoldingDirection(false);
   }
-  // Search as soon as the eyes have arrived; the neck may still be catching up.
-  if (refixating_ && controller_.eyes_done()) SearchLocally(frame, &result);
-  // Faces in a frame taken before the eyes could have landed are where the eyes were.
-  if (seeking_person_ && controller_.eyes_done() && frame.head.time_s >= seek_since_s_ + c.eye_trajectory_s) {
-    SeekPerson(frame, &result);
-  }
+  // Search as soon as the eyes have arrived (the neck may still be catching up), in a frame
+  // taken after they could have: an earlier one shows where they were.
+  const bool eyes_arrived = controller_.eyes_done() && frame.head.time_s >= search_since_s_ + c.eye_trajectory_s;
+  if (refixating_ && eyes_arrived) SearchLocally(frame, &result);
+  if (seeking_person_ && eyes_arrived) SeekPerson(frame, &result);
   const bool glance_due = options_.social_glance_s > 0 && frame.head.time_s - last_glance_s_ >= options_.social_glance_s;
   if (attention_may_steer && !result.track.reacquired && glance_due) {
     LookForPerson(TargetSource::kAttention);

@@ -146,7 +146,7 @@ class GazeLoop {
   std::optional<Sighting> person_;
   std::optional<TargetSource> seeking_person_;  // a look for the person on its way: a glance or a request
   double last_glance_s_;                        // when a face was last seen or looked for
-  double seek_since_s_ = 0;                     // when the current look for the person set off
+  double search_since_s_ = 0;  // when the current refixation or look for the person set off
 };
 
 }  // namespace gazed::tracking

@@ -1,6 +1,6 @@
 // gazed on its default scene left alone, the way people leave it running: ten minutes of
 // sim time in fast mode, then a look at every egomap entry in reach; and two minutes in
-// realtime mode with a CPU hog beside it. The gaze state is sampled every sim second over
+// realtime mode with a CPU hog beside it, still and with objects struck every 15 s. The gaze state is sampled every sim second over
 // gRPC and saccades are timed from the event stream. The scene file's object and person
 // positions score where the gaze rested; gazed never reads them.
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <mutex>
 #include <thread>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -42,11 +43,12 @@ class Scorer {
     for (const auto& object : scene["objects"]) objects_.emplace_back(object["position"][0], object["position"][1]);
     person_x_ = scene["person"]["head_position"][0];
   }
-  std::string Where(const gaze::v1::GazeState& s) const {
+  std::string Where(const gaze::v1::GazeState& s) const { return Where({s.fixation_x(), s.fixation_y(), s.fixation_z()}); }
+  std::string Where(const Eigen::Vector3d& p) const {
     for (const auto& [x, y] : objects_) {
-      if (std::hypot(s.fixation_x() - x, s.fixation_y() - y) < 0.12 && s.fixation_z() < 1.0) return "objects";
+      if (std::hypot(p.x() - x, p.y() - y) < 0.12 && p.z() < 1.0) return "objects";
     }
-    return std::abs(s.fixation_x() - person_x_) < 0.35 && s.fixation_z() > 0.8 ? "person" : "elsewhere";
+    return std::abs(p.x() - person_x_) < 0.35 && p.z() > 0.8 ? "person" : "elsewhere";
   }
 
  private:
@@ -63,11 +65,13 @@ struct SoakFigures {
 
 class GazeSoakTest : public ::testing::Test {
  protected:
-  void Start(const std::string& mode) {
+  void Start(const std::string& mode, double push_every_s = 0) {
     egomap_ = fs::temp_directory_path() / ("gaze_soak_test_" + std::to_string(getpid()) + ".sqlite");
     fs::remove(egomap_);
-    gazed_ = std::make_unique<GazedProcess>(std::vector<std::string>{
-        "--set", "camera.source=sim", "--set", "sim.mode=" + mode, "--set", "egomap.path=" + egomap_.string()});
+    std::vector<std::string> args = {"--set", "camera.source=sim", "--set", "sim.mode=" + mode,
+                                     "--set", "egomap.path=" + egomap_.string()};
+    if (push_every_s > 0) args.insert(args.end(), {"--set", "sim.push_every_s=" + std::to_string(push_every_s)});
+    gazed_ = std::make_unique<GazedProcess>(args);
     ASSERT_TRUE(gazed_->serving()) << gazed_->process().Stderr();
     stub_ = gaze::v1::Gaze::NewStub(gazed_->channel());
   }
@@ -143,16 +147,36 @@ class GazeSoakTest : public ::testing::Test {
     return figures;
   }
 
-  static void Report(const char* run, SoakFigures& f) {
+  // Two minutes of LeaveAlone with a thread spinning beside gazed.
+  SoakFigures UnderLoad(double sim_seconds) {
+    std::atomic<bool> stop{false};
+    std::thread hog([&] {
+      volatile unsigned long spin = 0;
+      while (!stop) spin = spin + 1;
+    });
+    SoakFigures figures = LeaveAlone(sim_seconds);
+    stop = true;
+    hog.join();
+    return figures;
+  }
+
+  // `objects_scored`: false once objects have moved from where the scene file put them.
+  static void Report(const char* run, SoakFigures& f, bool objects_scored = true) {
     int rested = 0;
     for (const char* where : {"objects", "person", "elsewhere"}) rested += f.rested[where];
     auto share = [&](const char* where) { return rested > 0 ? 100.0 * f.rested[where] / rested : 0.0; };
     std::printf("%s: %.0f s of sim time, %d samples; longest at a joint limit %.1f s, longest saccade %.2f s, "
                 "widest azimuth %.1f deg, tracking out of view %d samples, %d target_lost events; fixating in %d "
-                "samples: %.0f%% objects, %.0f%% person, %.0f%% elsewhere\n",
+                "samples: ",
                 run, f.sim_s, f.samples, f.longest_at_limit_s, f.longest_saccade_s, f.worst_azimuth_deg,
-                f.tracking_out_of_view, f.target_lost_events, rested, share("objects"), share("person"),
-                share("elsewhere"));
+                f.tracking_out_of_view, f.target_lost_events, rested);
+    if (objects_scored) {
+      std::printf("%.0f%% objects, %.0f%% person, %.0f%% elsewhere\n", share("objects"), share("person"),
+                  share("elsewhere"));
+    } else {
+      std::printf("%.0f%% person, %.0f%% objects or elsewhere (objects not scored: they moved)\n", share("person"),
+                  share("objects") + share("elsewhere"));
+    }
   }
 
   static void Check(const SoakFigures& f) {
@@ -179,11 +203,19 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   ASSERT_TRUE(stub_->GetEgomap(&context, gaze::v1::GetEgomapRequest(), &map).ok());
   // Every entry in reach that was last seen present: the egomap files an object's
   // re-sightings under one id, so ten minutes leave tens of entries, not hundreds.
+  const Scorer scorer;
   int in_reach = 0, reached = 0, found = 0;
+  std::map<std::string, std::pair<int, int>> found_by_where;  // found again, of how many
   std::string failures;
   for (const gaze::v1::EgomapEntry& entry : map.entries()) {
     if (std::abs(entry.azimuth_deg()) > kReachAzimuthDeg || !entry.present()) continue;
     ++in_reach;
+    const double az = entry.azimuth_deg() * M_PI / 180, el = entry.elevation_deg() * M_PI / 180;
+    const Eigen::Vector3d point = Eigen::Vector3d(map.origin_x(), map.origin_y(), map.origin_z()) +
+                                  entry.distance_m() * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                                                       std::cos(el) * std::sin(az), std::sin(el));
+    auto& [found_here, entries_here] = found_by_where[scorer.Where(point)];
+    ++entries_here;
     gaze::v1::LookAtRequest request;
     request.set_egomap_target(entry.target());
     grpc::ClientContext look;
@@ -193,27 +225,32 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
     if (status.ok()) {
       ++reached;
       found += state.target() == entry.target();
+      found_here += state.target() == entry.target();
     } else {
       failures += entry.target() + ": " + status.error_message() + "\n";
     }
   }
   std::printf("look --object over the egomap: %d of %d entries in reach reached, %d of them found there again "
-              "(%d entries in all)\n", reached, in_reach, found, map.entries_size());
+              "(%d entries in all); found again by where the entry is:", reached, in_reach, found, map.entries_size());
+  for (const auto& [where, counts] : found_by_where) std::printf(" %s %d of %d", where.c_str(), counts.first, counts.second);
+  std::printf("\n");
   EXPECT_GT(in_reach, 0);
   EXPECT_EQ(reached, in_reach) << failures;
 }
 
 TEST_F(GazeSoakTest, TwoMinutesInRealtimeWithACpuHogBesideIt) {
-  std::atomic<bool> stop{false};
-  std::thread hog([&] {
-    volatile unsigned long spin = 0;
-    while (!stop) spin = spin + 1;
-  });
   Start("realtime");
-  SoakFigures figures = LeaveAlone(120);
-  stop = true;
-  hog.join();
+  SoakFigures figures = UnderLoad(120);
   Report("realtime with a CPU hog", figures);
+  Check(figures);
+  EXPECT_GE(figures.samples, 100) << "gazed should answer every sim second under load";
+}
+
+TEST_F(GazeSoakTest, TwoMinutesInRealtimeWithACpuHogAndObjectsStruckEveryFifteenSeconds) {
+  Start("realtime", 15);
+  SoakFigures figures = UnderLoad(120);
+  // The scene file's object positions no longer say where the objects are.
+  Report("realtime with a CPU hog, an object struck every 15 s", figures, false);
   Check(figures);
   EXPECT_GE(figures.samples, 100) << "gazed should answer every sim second under load";
 }

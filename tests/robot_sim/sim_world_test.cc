@@ -33,6 +33,21 @@ TEST(SimWorldTest, ObjectsRestOnTheTable) {
   }
 }
 
+TEST(SimWorldTest, APushedBallRollsOffWhereItWasAndABadPushIsRefused) {
+  SimWorld world(FourObjects());
+  world.Step(300);
+  const std::string id = "ball";
+  const Eigen::Vector3d before = Find(world.objects(), id).X_WorldObject.translation();
+  world.Push(id, {0, 0.4, 0});
+  EXPECT_NEAR(Find(world.objects(), id).velocity_W.y(), 0.4, 1e-6);
+  world.Step(300);
+  const Eigen::Vector3d after = Find(world.objects(), id).X_WorldObject.translation();
+  EXPECT_GT(after.y() - before.y(), 0.03) << "it rolled the way it was struck";
+  EXPECT_LT(std::abs(after.x() - before.x()), after.y() - before.y());
+  EXPECT_THROW(world.Push("no-such-object", {0, 0.4, 0}), std::invalid_argument);
+  EXPECT_THROW(world.Push(id, {std::nan(""), 0, 0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gazed::sim
 

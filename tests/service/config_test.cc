@@ -19,7 +19,7 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(ConfigTest, EveryKeyIsDocumentedWithItsDefault) {
   const auto docs = ConfigKeyDocs();
-  ASSERT_EQ(docs.size(), 20u);
+  ASSERT_EQ(docs.size(), 21u);
   EXPECT_EQ(docs[0].key, "grpc.address");
   EXPECT_EQ(docs[0].default_value, "127.0.0.1:50051");
   for (const auto& doc : docs) EXPECT_FALSE(doc.help.empty()) << doc.key;
@@ -95,6 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValueCase{"dds.interface", "eth0", "dds.interface: 'eth0' is not an IPv4 address such as 192.168.1.20"},
         BadValueCase{"dds.peers", "10.0.0.2,robot", "dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20"},
         BadValueCase{"sim.mode", "slow", "sim.mode: 'slow' is not realtime, fast or paused"},
+        BadValueCase{"sim.push_every_s", "-5", "sim.push_every_s: '-5' is not seconds (0 for never) in (0, 3600]"},
         BadValueCase{"camera.fov_deg", "180", "camera.fov_deg: '180' is not an angle in degrees in (0, 170]"},
         BadValueCase{"log.level", "verbose", "log.level: 'verbose' is not debug, info, warn or error"}),
     [](const ::testing::TestParamInfo<BadValueCase>& param_info) {
