@@ -14,6 +14,8 @@ constexpr double kNearestM = 0.15, kFarthestM = 4.0;
 // about the neck stays under 0.3 deg, where at the default 0.8 m it reached 5 deg.
 constexpr double kDirectionDistanceM = 20.0;
 
+Eigen::Vector2d Centre(const cv::Rect& r) { return {r.x + r.width / 2.0, r.y + r.height / 2.0}; }
+
 }  // namespace
 
 GazeLoop::GazeLoop(const Options& options, const HeadState& start, Egomap* egomap)
@@ -146,7 +148,7 @@ void GazeLoop::SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& f
   const cv::Rect face = *std::max_element(faces.begin(), faces.end(),
                                           [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
   const GazeController::Options& c = options_.controller;
-  const Eigen::Vector2d uv(face.x + face.width / 2.0, face.y + face.height / 2.0);
+  const Eigen::Vector2d uv = Centre(face);
   const double distance = c.camera.fx * options_.face_width_m / face.width;
   person_ = Sighting{X_TorsoEye(c.geometry, frame.head.q, Side::kLeft) * (distance * c.camera.Ray(uv)),
                      frame.head.time_s};
@@ -168,20 +170,19 @@ void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
     return;
   }
   const Eigen::Vector2d centre = c.camera.centre();
-  auto off_centre = [&](const cv::Rect& f) {
-    return (Eigen::Vector2d(f.x + f.width / 2.0, f.y + f.height / 2.0) - centre).norm();
-  };
+  auto off_centre = [&](const cv::Rect& f) { return (Centre(f) - centre).norm(); };
   const cv::Rect face = *std::min_element(faces.begin(), faces.end(),
                                           [&](const cv::Rect& a, const cv::Rect& b) { return off_centre(a) < off_centre(b); });
-  const cv::Point2d uv(face.x + face.width / 2.0, face.y + face.height / 2.0);
+  const Eigen::Vector2d uv = Centre(face);
+  const cv::Point2d pixel(uv.x(), uv.y());
   seeking_person_.reset();
-  if (!CommitTarget(uv, source, "person")) {
+  if (!CommitTarget(pixel, source, "person")) {
     result->person = Refixation::kAbsent;
     return;
   }
   result->person = Refixation::kFound;
   if (std::atan(off_centre(face) / c.camera.fx) > options_.catch_up_saccade_rad) {
-    SaccadeOrAbandon(PointAt(frame.head.q, Eigen::Vector2d(uv.x, uv.y), Stereo(frame, uv)), result);
+    SaccadeOrAbandon(PointAt(frame.head.q, uv, Stereo(frame, pixel)), result);
   }
 }
 
