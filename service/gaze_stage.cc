@@ -190,7 +190,7 @@ void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
 
 void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
   GazeSnapshot snapshot;
-  cv::Mat heat_map;
+  cv::Mat salience;
   uint64_t sequence = 0;
   {
     const std::lock_guard lock(mutex_);
@@ -222,14 +222,16 @@ void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
     if (ended(result.refixation) || ended(result.person)) ++searches_done_;
     sequence = frames_++;
     snapshot = SnapshotLocked();
-    if (!result.attention.map.empty()) heat_map = HeatMap(result.attention.map);
+    salience = result.attention.map;
     // For LatestView(): the sources give each frame pixels of its own, so sharing them is safe.
-    view_ = GazeView{t, stamp_ns, sequence, frame.left_rgb, frame.right_rgb, heat_map,
+    view_ = GazeView{t, stamp_ns, sequence, frame.left_rgb, frame.right_rgb, {},
                      snapshot.target, snapshot.tracker_state, snapshot.target_px};
+    view_salience_ = salience;
   }
   gaze_msgs::msg::GazeState message = ToGazeStateMessage(snapshot, stamp_ns);
   state_writer_.Write(message);
-  if (!heat_map.empty()) attention_publisher_.Publish(Frame{heat_map, stamp_ns, sequence, std::nullopt});
+  // Drawn outside mutex_: the control tick waits on it.
+  if (!salience.empty()) attention_publisher_.Publish(Frame{HeatMap(salience), stamp_ns, sequence, std::nullopt});
 }
 
 GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline) {
@@ -297,6 +299,7 @@ void GazeStage::Reset() {
   for (auto& frames : pending_) frames.clear();
   next_pair_.reset();
   view_.reset();  // the pairs before the reset show a world that is gone
+  view_salience_.release();
   loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options_.camera), now_, egomap_.get());
   moving_ = eyes_moving_ = false;
   attention_resumes_s_ = std::numeric_limits<double>::infinity();
@@ -329,8 +332,15 @@ GazeSnapshot GazeStage::Snapshot() const {
 }
 
 std::optional<GazeView> GazeStage::LatestView() const {
-  const std::lock_guard lock(mutex_);
-  return view_;
+  std::optional<GazeView> view;
+  cv::Mat salience;
+  {
+    const std::lock_guard lock(mutex_);
+    view = view_;
+    salience = view_salience_;
+  }
+  if (view && !salience.empty()) view->attention_rgb = HeatMap(salience);  // drawn outside mutex_
+  return view;
 }
 
 std::vector<tracking::EgomapEntry> GazeStage::EgomapEntries() const {

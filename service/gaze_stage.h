@@ -137,7 +137,8 @@ class GazeStage {
   std::deque<Frame> pending_[2];             // each eye's latest frames, waiting for their pair
   std::optional<std::pair<tracking::StereoFrame, int64_t>> next_pair_;  // for the worker, with its stamp
   std::deque<GazeEvent> events_;
-  std::optional<GazeView> view_;  // the latest pair, for LatestView()
+  std::optional<GazeView> view_;  // the latest pair, for LatestView(), without its heat map
+  cv::Mat view_salience_;         // its attention map, drawn as a heat map only when asked for
   uint64_t event_count_ = 0;
   bool moving_ = false, eyes_moving_ = false;
   uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
