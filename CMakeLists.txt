@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(gazed VERSION 0.1.0 LANGUAGES CXX C)
+# Every include is written from the repository root ("service/dds/topics.h"); generated
+# headers are found from the build root.
+include_directories(${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -10,8 +10,7 @@ add_library(gazectl_lib STATIC
   snapshot_verb.cc
   watch_frames.cc)
 gazed_warnings(gazectl_lib)
-target_include_directories(gazectl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gazectl_lib PUBLIC gazed_service gazed_client_tools)
+target_link_libraries(gazectl_lib PUBLIC gazed_dds gazed_base gazed_proto gazed_client_tools)
 
 add_executable(gazectl gazectl_main.cc)
 gazed_warnings(gazectl)
@@ -24,12 +23,10 @@ target_link_libraries(sim-snapshot PRIVATE gazed_robot_sim gazed_client_tools op
 # Small shared pieces of the tools: flags (gazectl's too) and a progress bar.
 add_library(gazed_client_tools STATIC tools/flags.cc tools/progress_bar.cc)
 gazed_warnings(gazed_client_tools)
-target_include_directories(gazed_client_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # bu-generate: head-pose sequences in the BU dataset layout, rendered from the head model.
 add_library(gazed_sequence_generator STATIC bu_generate/sequence_generator.cc)
 gazed_warnings(gazed_sequence_generator)
-target_include_directories(gazed_sequence_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gazed_sequence_generator PUBLIC gazed_render gazed_headpose opencv_videoio PRIVATE opencv_imgproc)
 
 add_executable(bu-generate bu_generate/bu_generate_main.cc)
@@ -41,7 +38,6 @@ add_library(gazed_flattrack_eval STATIC
   flattrack_eval/evaluation_report.cc flattrack_eval/pose_plot.cc flattrack_eval/tracker_runs.cc
   flattrack_eval/video_hold.cc)
 gazed_warnings(gazed_flattrack_eval)
-target_include_directories(gazed_flattrack_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gazed_flattrack_eval
   PUBLIC gazed_headpose gazed_landmark_baseline gazed_client_tools
   PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc opencv_objdetect)

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "grpc_call.h"
-#include "natural_order.h"
-#include "verbs.h"
+#include "clients/grpc_call.h"
+#include "clients/natural_order.h"
+#include "clients/verbs.h"
 
 namespace gazectl {
 namespace {

@@ -1,9 +1,8 @@
-#include "gazectl_args.h"
+#include "clients/gazectl_args.h"
 
 #include <algorithm>
 
-#include "config.h"
-#include "net_address.h"
+#include "service/base/net_address.h"
 
 namespace gazectl {
 namespace {
@@ -13,18 +12,16 @@ using gazed::tools::Flags;
 constexpr int kMaxCount = 1'000'000'000;
 constexpr int kMaxSimSteps = 100'000;  // StepSim's limit (gaze.proto)
 
-// The DDS flags take gazed's own config syntax, checked by gazed's own parser.
+// The DDS flags take gazed's dds.interface and dds.peers syntax.
 void SetDdsOption(const std::string& name, const std::string& value, Args* args) {
-  gazed::Config config;
-  config.dds_interface = args->dds_interface;
-  config.dds_peers = args->dds_peers;
-  try {
-    gazed::SetConfigValue(&config, name == "dds-interface" ? "dds.interface" : "dds.peers", value);
-  } catch (const gazed::ConfigError& error) {
-    throw UsageError("--" + name + ": " + error.what());
+  const std::string example = " is not an IPv4 address such as 192.168.1.20";
+  if (name == "dds-interface") {
+    if (value != "any" && !gazed::IsIpv4Address(value)) throw UsageError("--dds-interface: '" + value + "'" + example + ", or any");
+    args->dds_interface = value;
+    return;
   }
-  args->dds_interface = config.dds_interface;
-  args->dds_peers = config.dds_peers;
+  std::string bad;
+  if (!gazed::ParseIpv4List(value, &args->dds_peers, &bad)) throw UsageError("--dds-peers: '" + bad + "'" + example);
 }
 
 // The verb's options: rest[first..], every one taking a value.

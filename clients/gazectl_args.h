@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/flags.h"
+#include "clients/tools/flags.h"
 
 namespace gazectl {
 

@@ -1,6 +1,6 @@
 // gazectl: the command-line client of gazed. See `gazectl --help`.
-#include "gazectl_args.h"
-#include "verbs.h"
+#include "clients/gazectl_args.h"
+#include "clients/verbs.h"
 
 namespace {
 

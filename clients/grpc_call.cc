@@ -1,4 +1,4 @@
-#include "grpc_call.h"
+#include "clients/grpc_call.h"
 
 #include <chrono>
 #include <cstdint>

@@ -4,7 +4,7 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "gazectl_args.h"
+#include "clients/gazectl_args.h"
 
 namespace gazectl {
 

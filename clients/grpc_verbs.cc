@@ -6,8 +6,8 @@
 
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
-#include "grpc_call.h"
-#include "verbs.h"
+#include "clients/grpc_call.h"
+#include "clients/verbs.h"
 
 namespace gazectl {
 

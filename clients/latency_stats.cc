@@ -1,4 +1,4 @@
-#include "latency_stats.h"
+#include "clients/latency_stats.h"
 
 #include <algorithm>
 #include <cmath>

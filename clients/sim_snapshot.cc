@@ -11,7 +11,7 @@
 
 #include "robot_sim/scene.h"
 #include "robot_sim/sim_cameras.h"
-#include "tools/flags.h"
+#include "clients/tools/flags.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <system_error>
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "grpc_call.h"
-#include "verbs.h"
+#include "clients/grpc_call.h"
+#include "clients/verbs.h"
 
 namespace gazectl {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gazectl_args.h"
+#include "clients/gazectl_args.h"
 
 namespace gazectl {
 

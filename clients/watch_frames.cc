@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "dds_endpoint.h"
-#include "dds_messages.h"
-#include "latency_stats.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/dds_messages.h"
+#include "clients/latency_stats.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "topics.h"
-#include "verbs.h"
-#include "wall_clock.h"
+#include "service/dds/topics.h"
+#include "clients/verbs.h"
+#include "service/base/wall_clock.h"
 
 namespace gazectl {
 namespace {

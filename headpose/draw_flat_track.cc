@@ -1,4 +1,4 @@
-#include "draw_flat_track.h"
+#include "headpose/draw_flat_track.h"
 
 #include <cstdio>
 #include <vector>

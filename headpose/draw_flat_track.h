@@ -2,7 +2,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "flat_track.h"
+#include "headpose/flat_track.h"
 
 namespace gazed::headpose {
 

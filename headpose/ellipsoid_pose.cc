@@ -1,4 +1,4 @@
-#include "ellipsoid_pose.h"
+#include "headpose/ellipsoid_pose.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "head_pose.h"
+#include "headpose/head_pose.h"
 
 namespace gazed::headpose {
 

@@ -1,4 +1,4 @@
-#include "eye_paths.h"
+#include "headpose/eye_paths.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "face_cascade.h"
+#include "headpose/face_cascade.h"
 
 #include <limits>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "flat_track.h"
+#include "headpose/flat_track.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,17 +7,17 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "ellipsoid_pose.h"
-#include "eye_paths.h"
-#include "frontal_detector.h"
-#include "head_outline.h"
-#include "head_pose.h"
-#include "orientation_hold.h"
-#include "parallel_region.h"
-#include "similarity.h"
-#include "skin_model.h"
-#include "tracker_mesh.h"
-#include "two_layer_model.h"
+#include "headpose/ellipsoid_pose.h"
+#include "headpose/eye_paths.h"
+#include "headpose/frontal_detector.h"
+#include "headpose/head_outline.h"
+#include "headpose/head_pose.h"
+#include "headpose/orientation_hold.h"
+#include "headpose/parallel_region.h"
+#include "headpose/similarity.h"
+#include "headpose/skin_model.h"
+#include "headpose/tracker_mesh.h"
+#include "headpose/two_layer_model.h"
 
 namespace gazed::headpose {
 

@@ -1,4 +1,4 @@
-#include "frontal_detector.h"
+#include "headpose/frontal_detector.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "eye_paths.h"
-#include "face_cascade.h"
+#include "headpose/eye_paths.h"
+#include "headpose/face_cascade.h"
 
 namespace gazed::headpose {
 

@@ -1,4 +1,4 @@
-#include "head_outline.h"
+#include "headpose/head_outline.h"
 
 #include <algorithm>
 #include <cmath>

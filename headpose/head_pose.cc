@@ -1,4 +1,4 @@
-#include "head_pose.h"
+#include "headpose/head_pose.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "orientation_hold.h"
+#include "headpose/orientation_hold.h"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 #include <optional>
 #include <utility>
 
-#include "head_pose.h"
+#include "headpose/head_pose.h"
 
 namespace gazed::headpose {
 

@@ -1,4 +1,4 @@
-#include "parallel_region.h"
+#include "headpose/parallel_region.h"
 
 #include <cmath>
 

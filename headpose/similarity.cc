@@ -1,4 +1,4 @@
-#include "similarity.h"
+#include "headpose/similarity.h"
 
 #include <cmath>
 

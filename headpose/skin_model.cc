@@ -1,4 +1,4 @@
-#include "skin_model.h"
+#include "headpose/skin_model.h"
 
 #include <algorithm>
 #include <vector>

@@ -1,11 +1,11 @@
-#include "tracker_mesh.h"
+#include "headpose/tracker_mesh.h"
 
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "head_outline.h"
+#include "headpose/head_outline.h"
 
 namespace gazed::headpose {
 

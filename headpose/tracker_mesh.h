@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "similarity.h"
+#include "headpose/similarity.h"
 
 namespace gazed::headpose {
 

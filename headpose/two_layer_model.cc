@@ -1,4 +1,4 @@
-#include "two_layer_model.h"
+#include "headpose/two_layer_model.h"
 
 #include <vector>
 

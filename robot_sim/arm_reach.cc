@@ -1,5 +1,5 @@
 // Arm inverse kinematics for reaching: damped least squares on the flipper tip.
-#include "sim_world_impl.h"
+#include "robot_sim/sim_world_impl.h"
 
 namespace gazed::sim {
 

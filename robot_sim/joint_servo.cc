@@ -1,4 +1,4 @@
-#include "joint_servo.h"
+#include "robot_sim/joint_servo.h"
 
 #include <algorithm>
 #include <cassert>

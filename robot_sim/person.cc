@@ -1,4 +1,4 @@
-#include "person.h"
+#include "robot_sim/person.h"
 
 #include <cmath>
 

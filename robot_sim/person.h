@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "scene.h"
+#include "robot_sim/scene.h"
 
 namespace gazed::sim {
 

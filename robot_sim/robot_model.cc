@@ -1,4 +1,4 @@
-#include "robot_model.h"
+#include "robot_sim/robot_model.h"
 
 #include <algorithm>
 #include <cmath>

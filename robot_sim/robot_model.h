@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "joint_servo.h"
-#include "sea_joint.h"
+#include "robot_sim/joint_servo.h"
+#include "robot_sim/sea_joint.h"
 
 namespace gazed::sim {
 

@@ -1,4 +1,4 @@
-#include "scene.h"
+#include "robot_sim/scene.h"
 
 #include <cmath>
 #include <fstream>

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "render/head_model.h"
+#include "robot_sim/render/head_model.h"
 
 namespace gazed::sim {
 

@@ -1,4 +1,4 @@
-#include "scripted_poke.h"
+#include "robot_sim/scripted_poke.h"
 
 #include <algorithm>
 #include <cmath>

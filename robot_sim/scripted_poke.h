@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "sim_world.h"
+#include "robot_sim/sim_world.h"
 
 namespace gazed::sim {
 

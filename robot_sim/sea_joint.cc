@@ -1,4 +1,4 @@
-#include "sea_joint.h"
+#include "robot_sim/sea_joint.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,7 +1,7 @@
 // Building the Simbody world: table, objects, head and arms.
 #include <cmath>
 
-#include "sim_world_impl.h"
+#include "robot_sim/sim_world_impl.h"
 
 namespace gazed::sim {
 namespace {

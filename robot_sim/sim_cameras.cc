@@ -1,12 +1,12 @@
-#include "sim_cameras.h"
+#include "robot_sim/sim_cameras.h"
 
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "render/head_model.h"
-#include "render/mesh.h"
+#include "robot_sim/render/head_model.h"
+#include "robot_sim/render/mesh.h"
 
 namespace gazed::sim {
 

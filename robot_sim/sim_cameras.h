@@ -6,9 +6,9 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
-#include "render/camera_model.h"
-#include "render/renderer.h"
-#include "sim_world.h"
+#include "robot_sim/render/camera_model.h"
+#include "robot_sim/render/renderer.h"
+#include "robot_sim/sim_world.h"
 
 namespace gazed::sim {
 

@@ -2,8 +2,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "person.h"
-#include "sim_world_impl.h"
+#include "robot_sim/person.h"
+#include "robot_sim/sim_world_impl.h"
 
 namespace gazed::sim {
 namespace {

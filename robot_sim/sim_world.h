@@ -7,10 +7,10 @@
 
 #include <Eigen/Geometry>
 
-#include "render/head_model.h"
+#include "robot_sim/render/head_model.h"
 
-#include "robot_model.h"
-#include "scene.h"
+#include "robot_sim/robot_model.h"
+#include "robot_sim/scene.h"
 
 namespace gazed::sim {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "sim_world.h"
+#include "robot_sim/sim_world.h"
 
 namespace gazed::sim {
 

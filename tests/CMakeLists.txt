@@ -9,7 +9,7 @@ function(gazed_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GAZED_BINARY="$<TARGET_FILE:gazed>" GAZECTL_BINARY="$<TARGET_FILE:gazectl>"
-    GAZED_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/service/gazed.conf.example")
+    GAZED_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/service/app/gazed.conf.example")
   set(properties)
   if(ARG_LOCK)
     set(properties PROPERTIES RESOURCE_LOCK ${ARG_LOCK})
@@ -26,7 +26,7 @@ target_include_directories(simbody_toolchain_test SYSTEM PRIVATE ${Simbody_INCLU
 gazed_test(service_unit_test
   SOURCES service/config_test.cc service/command_line_test.cc service/rate_meter_test.cc
           service/frame_source_test.cc service/dds_messages_test.cc service/sim_robot_test.cc
-  LIBS gazed_service opencv_videoio)
+  LIBS gazed_app opencv_videoio)
 target_compile_definitions(service_unit_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
@@ -64,8 +64,7 @@ add_dependencies(headpose_tools_test bu-generate flattrack-eval sim-snapshot)
 add_library(gazed_test_support STATIC
   support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)
-target_include_directories(gazed_test_support PUBLIC support integration)
-target_link_libraries(gazed_test_support PUBLIC gazed_service GTest::gtest)
+target_link_libraries(gazed_test_support PUBLIC gazed_app GTest::gtest)
 target_compile_definitions(gazed_test_support PRIVATE GAZED_BINARY="$<TARGET_FILE:gazed>")
 
 # Service-level tests start the real binaries; they hold the "dds" lock so two never
@@ -106,7 +105,7 @@ add_dependencies(command_line_errors_test gazed gazectl)
 foreach(bench grpc_status_bench dds_frame_bench)
   add_executable(${bench} bench/${bench}.cc)
   gazed_warnings(${bench})
-  target_link_libraries(${bench} PRIVATE gazectl_lib)
+  target_link_libraries(${bench} PRIVATE gazectl_lib gazed_app)
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endforeach()
 add_executable(landmark_baseline_bench bench/landmark_baseline_bench.cc)

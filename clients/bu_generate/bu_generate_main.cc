@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "bu_generate/sequence_generator.h"
-#include "tools/flags.h"
-#include "tools/progress_bar.h"
+#include "clients/bu_generate/sequence_generator.h"
+#include "clients/tools/flags.h"
+#include "clients/tools/progress_bar.h"
 
 namespace {
 

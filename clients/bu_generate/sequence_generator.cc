@@ -1,4 +1,4 @@
-#include "bu_generate/sequence_generator.h"
+#include "clients/bu_generate/sequence_generator.h"
 
 #include <cmath>
 #include <random>
@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "render/renderer.h"
+#include "robot_sim/render/renderer.h"
 
 namespace gazed::bu_generate {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "headpose/bu_dataset.h"
 #include "headpose/head_pose.h"
-#include "render/head_model.h"
+#include "robot_sim/render/head_model.h"
 
 namespace gazed::bu_generate {
 

@@ -1,4 +1,4 @@
-#include "flattrack_eval/evaluation_report.h"
+#include "clients/flattrack_eval/evaluation_report.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -13,11 +13,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "flattrack_eval/pose_plot.h"
-#include "flattrack_eval/tracker_runs.h"
+#include "clients/flattrack_eval/pose_plot.h"
+#include "clients/flattrack_eval/tracker_runs.h"
 #include "headpose/bu_dataset.h"
 #include "headpose/pose_evaluation.h"
-#include "tools/progress_bar.h"
+#include "clients/tools/progress_bar.h"
 
 namespace gazed::flattrack_eval {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "flattrack_eval/evaluation_report.h"
-#include "flattrack_eval/video_hold.h"
-#include "tools/flags.h"
+#include "clients/flattrack_eval/evaluation_report.h"
+#include "clients/flattrack_eval/video_hold.h"
+#include "clients/tools/flags.h"
 
 namespace {
 

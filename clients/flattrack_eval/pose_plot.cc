@@ -1,4 +1,4 @@
-#include "flattrack_eval/pose_plot.h"
+#include "clients/flattrack_eval/pose_plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "flattrack_eval/tracker_runs.h"
+#include "clients/flattrack_eval/tracker_runs.h"
 
 #include <algorithm>
 #include <chrono>

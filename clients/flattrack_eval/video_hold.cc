@@ -1,4 +1,4 @@
-#include "flattrack_eval/video_hold.h"
+#include "clients/flattrack_eval/video_hold.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,9 +11,9 @@
 #include <opencv2/objdetect.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "flattrack_eval/pose_plot.h"
+#include "clients/flattrack_eval/pose_plot.h"
 #include "headpose/draw_flat_track.h"
-#include "tools/progress_bar.h"
+#include "clients/tools/progress_bar.h"
 
 namespace gazed::flattrack_eval {
 

@@ -1,4 +1,4 @@
-#include "tools/flags.h"
+#include "clients/tools/flags.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "render/head_model.h"
+#include "robot_sim/render/head_model.h"
 
 #include <algorithm>
 #include <cmath>

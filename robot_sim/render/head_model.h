@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "render/mesh.h"
+#include "robot_sim/render/mesh.h"
 
 namespace gazed::render {
 

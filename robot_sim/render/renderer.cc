@@ -1,14 +1,14 @@
-#include "render/renderer.h"
+#include "robot_sim/render/renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "internal/egl_context.h"
-#include "internal/frame_buffer.h"
-#include "internal/gpu_mesh.h"
-#include "internal/shader_program.h"
+#include "robot_sim/render/internal/egl_context.h"
+#include "robot_sim/render/internal/frame_buffer.h"
+#include "robot_sim/render/internal/gpu_mesh.h"
+#include "robot_sim/render/internal/shader_program.h"
 
 namespace gazed::render {
 namespace {

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
-#include "render/camera_model.h"
-#include "render/mesh.h"
-#include "render/scene.h"
+#include "robot_sim/render/camera_model.h"
+#include "robot_sim/render/mesh.h"
+#include "robot_sim/render/scene.h"
 
 namespace gazed::render {
 

@@ -7,7 +7,7 @@
 //   headpose_bench [--benchmark_repetitions=N ...]
 #include <benchmark/benchmark.h>
 
-#include "bu_generate/sequence_generator.h"
+#include "clients/bu_generate/sequence_generator.h"
 #include "headpose/baseline/landmark_baseline.h"
 #include "headpose/flat_track.h"
 

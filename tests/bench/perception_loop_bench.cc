@@ -3,7 +3,7 @@
 // the loop is timed. Run by hand: build/tests/bench/perception_loop_bench
 #include <benchmark/benchmark.h>
 
-#include "closed_loop.h"
+#include "tests/tracking/closed_loop.h"
 
 namespace gazed::tracking {
 namespace {

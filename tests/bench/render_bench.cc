@@ -18,7 +18,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "render/renderer.h"
+#include "robot_sim/render/renderer.h"
 
 namespace {
 

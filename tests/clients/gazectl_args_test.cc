@@ -1,4 +1,4 @@
-#include "gazectl_args.h"
+#include "clients/gazectl_args.h"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST(GazectlArgsTest, Errors) {
             "--address: 'x' is not a HOST:PORT address with a port in [1, 65535], e.g. "
             "127.0.0.1:50051");
   EXPECT_EQ(ErrorOf({"--dds-peers", "robot", "status"}),
-            "--dds-peers: dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20");
+            "--dds-peers: 'robot' is not an IPv4 address such as 192.168.1.20");
   EXPECT_EQ(ErrorOf({"--verbose", "status"}), "unknown option '--verbose'");
   EXPECT_EQ(ErrorOf({"--domain"}), "--domain needs a value");
   EXPECT_EQ(ErrorOf({"-v", "status"}), "unknown option '-v'");

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "subprocess.h"
+#include "tests/support/subprocess.h"
 
 namespace gazed::testing {
 namespace {

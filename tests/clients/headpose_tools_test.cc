@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bu_generate/sequence_generator.h"
+#include "clients/bu_generate/sequence_generator.h"
 #include "headpose/bu_dataset.h"
-#include "subprocess.h"
+#include "tests/support/subprocess.h"
 
 namespace gazed {
 namespace {

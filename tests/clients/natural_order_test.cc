@@ -1,4 +1,4 @@
-#include "natural_order.h"
+#include "clients/natural_order.h"
 
 #include <algorithm>
 #include <string>

@@ -17,7 +17,7 @@
 #include "headpose/skin_model.h"
 #include "headpose/tracker_mesh.h"
 #include "headpose/two_layer_model.h"
-#include "synthetic_images.h"
+#include "tests/headpose/synthetic_images.h"
 
 namespace gazed::headpose {
 namespace {

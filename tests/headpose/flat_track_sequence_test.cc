@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bu_generate/sequence_generator.h"
+#include "clients/bu_generate/sequence_generator.h"
 #include "headpose/flat_track.h"
 #include "headpose/pose_evaluation.h"
 

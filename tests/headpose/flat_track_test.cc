@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "headpose/draw_flat_track.h"
-#include "synthetic_images.h"
+#include "tests/headpose/synthetic_images.h"
 
 namespace gazed::headpose {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gazed_fixture.h"
-#include "version.h"
+#include "tests/integration/gazed_fixture.h"
+#include "service/base/version.h"
 
 namespace gazed::testing {
 namespace {

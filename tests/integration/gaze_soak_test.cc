@@ -19,7 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "gazed_fixture.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

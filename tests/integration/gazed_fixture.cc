@@ -1,4 +1,4 @@
-#include "gazed_fixture.h"
+#include "tests/integration/gazed_fixture.h"
 
 #include <signal.h>
 

@@ -6,7 +6,7 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "subprocess.h"
+#include "tests/support/subprocess.h"
 
 namespace gazed::testing {
 

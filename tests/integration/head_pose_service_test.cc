@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "bu_generate/sequence_generator.h"
-#include "dds_endpoint.h"
+#include "clients/bu_generate/sequence_generator.h"
+#include "service/dds/dds_endpoint.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/HeadPosePubSubTypes.h"
-#include "gazed_fixture.h"
-#include "topics.h"
+#include "tests/integration/gazed_fixture.h"
+#include "service/dds/topics.h"
 
 namespace gazed::testing {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "dds_robot.h"
+#include "service/robot/dds_robot.h"
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "gazed_fixture.h"
+#include "tests/integration/gazed_fixture.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "topics.h"
+#include "service/dds/topics.h"
 
 namespace gazed::testing {
 namespace {

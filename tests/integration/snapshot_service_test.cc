@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "gazed_fixture.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

@@ -1,4 +1,4 @@
-#include "socket_addresses.h"
+#include "tests/integration/socket_addresses.h"
 
 #include <dirent.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "render/camera_model.h"
+#include "robot_sim/render/camera_model.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // The head model's texture puts a photo's eyes where the model's eyes are.
-#include "render/head_model.h"
+#include "robot_sim/render/head_model.h"
 
 #include <cmath>
 

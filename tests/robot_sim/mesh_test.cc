@@ -1,4 +1,4 @@
-#include "render/mesh.h"
+#include "robot_sim/render/mesh.h"
 
 #include <cmath>
 #include <functional>

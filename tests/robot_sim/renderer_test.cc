@@ -1,4 +1,4 @@
-#include "render/renderer.h"
+#include "robot_sim/render/renderer.h"
 
 #include <cmath>
 #include <cstdlib>

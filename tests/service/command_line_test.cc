@@ -1,4 +1,4 @@
-#include "command_line.h"
+#include "service/app/command_line.h"
 
 #include <unistd.h>
 
@@ -37,9 +37,9 @@ TEST(CommandLineTest, FlagsOverrideTheFileWhereverTheyAppear) {
       {"--dds-domain", "9", "--config", path, "--grpc-address", "127.0.0.1:7000",
        "--set", "camera.width=640"});
   EXPECT_EQ(command.config.grpc_address, "127.0.0.1:7000");
-  EXPECT_EQ(command.config.dds_domain, 9);
-  EXPECT_DOUBLE_EQ(command.config.camera_rate_hz, 10);
-  EXPECT_EQ(command.config.camera_width, 640);
+  EXPECT_EQ(command.config.dds.domain, 9);
+  EXPECT_DOUBLE_EQ(command.config.camera.rate_hz, 10);
+  EXPECT_EQ(command.config.camera.width, 640);
 }
 
 TEST(CommandLineTest, HelpListsEveryKey) {

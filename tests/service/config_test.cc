@@ -1,4 +1,4 @@
-#include "config.h"
+#include "service/app/config.h"
 
 #include <cctype>
 #include <fstream>
@@ -33,8 +33,8 @@ TEST(ConfigTest, FormatThenParseRoundTrips) {
   Config parsed;
   ApplyConfigText(&parsed, FormatConfig(config), "printed");
   EXPECT_EQ(FormatConfig(parsed), FormatConfig(config));
-  EXPECT_EQ(parsed.dds_peers, (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
-  EXPECT_DOUBLE_EQ(parsed.camera_rate_hz, 12.5);
+  EXPECT_EQ(parsed.dds.peers, (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
+  EXPECT_DOUBLE_EQ(parsed.camera.rate_hz, 12.5);
   EXPECT_EQ(parsed.log_level, LogLevel::kDebug);
 }
 
@@ -45,8 +45,8 @@ TEST(ConfigTest, TextWithCommentsAndBlankLines) {
                   "dds.domain=7\ncamera.loop = false\n",
                   "a.conf");
   EXPECT_EQ(config.grpc_address, "127.0.0.1:6000");
-  EXPECT_EQ(config.dds_domain, 7);
-  EXPECT_FALSE(config.camera_loop);
+  EXPECT_EQ(config.dds.domain, 7);
+  EXPECT_FALSE(config.camera.loop);
 }
 
 TEST(ConfigTest, UnknownKeyNamesFileAndLine) {
@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValueCase{"camera.name", "Left Eye", "camera.name: 'Left Eye' is not a name of lower-case letters, digits and _"},
         BadValueCase{"grpc.address", "localhost", "grpc.address: 'localhost' is not a HOST:PORT address with a port in [1, 65535], e.g. 127.0.0.1:50051"},
         BadValueCase{"grpc.address", "127.0.0.1:70000", "grpc.address: '127.0.0.1:70000' is not a HOST:PORT address with a port in [1, 65535], e.g. 127.0.0.1:50051"},
-        BadValueCase{"dds.interface", "eth0", "dds.interface: 'eth0' is not an IPv4 address such as 192.168.1.20"},
+        BadValueCase{"dds.interface", "eth0", "dds.interface: 'eth0' is not an IPv4 address such as 192.168.1.20, or any"},
         BadValueCase{"dds.peers", "10.0.0.2,robot", "dds.peers: 'robot' is not an IPv4 address such as 192.168.1.20"},
         BadValueCase{"sim.mode", "slow", "sim.mode: 'slow' is not realtime, fast or paused"},
         BadValueCase{"sim.push_every_s", "-5", "sim.push_every_s: '-5' is not seconds (0 for never) in (0, 3600]"},

@@ -1,4 +1,4 @@
-#include "dds_messages.h"
+#include "service/dds/dds_messages.h"
 
 #include <opencv2/core.hpp>
 
@@ -7,8 +7,8 @@
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "topics.h"
-#include "version.h"
+#include "service/dds/topics.h"
+#include "service/base/version.h"
 
 namespace gazed {
 namespace {

@@ -1,4 +1,4 @@
-#include "frame_source.h"
+#include "service/camera/frame_source.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_scene.h"
+#include "service/base/config_error.h"
+#include "service/camera/test_scene.h"
 
 namespace gazed {
 namespace {
@@ -25,11 +26,12 @@ TEST(TestSceneTest, IsAPureFunctionOfTimeThatMoves) {
 }
 
 TEST(FrameSourceTest, TestSceneFramesAreSequencedAndStamped) {
-  Config config;
-  config.camera_rate_hz = 200;
-  config.camera_width = 64;
-  config.camera_height = 48;
-  auto source = CreateFrameSource(config);
+  CameraOptions camera;
+  camera.source = CameraSource::kTestScene;
+  camera.rate_hz = 200;
+  camera.width = 64;
+  camera.height = 48;
+  auto source = CreateFrameSource(camera);
   EXPECT_EQ(source->description(), "test_scene");
   std::stop_source stop;
   const auto first = source->Next(stop.get_token());
@@ -56,15 +58,15 @@ std::string WriteVideo(int frames) {
 }
 
 TEST(FrameSourceTest, VideoFileFramesAreRgbAndEndOrLoop) {
-  Config config;
-  config.camera_source = "video";
-  config.camera_video_path = WriteVideo(3);
-  config.camera_rate_hz = 500;
-  config.camera_loop = false;
+  CameraOptions config;
+  config.source = CameraSource::kVideo;
+  config.video_path = WriteVideo(3);
+  config.rate_hz = 500;
+  config.loop = false;
   std::stop_source stop;
   {
     auto source = CreateFrameSource(config);
-    EXPECT_EQ(source->description(), "video:" + config.camera_video_path);
+    EXPECT_EQ(source->description(), "video:" + config.video_path);
     EXPECT_EQ(source->size(), cv::Size(80, 60));
     int count = 0;
     while (auto frame = source->Next(stop.get_token())) {
@@ -75,7 +77,7 @@ TEST(FrameSourceTest, VideoFileFramesAreRgbAndEndOrLoop) {
     }
     EXPECT_EQ(count, 3);
   }
-  config.camera_loop = true;
+  config.loop = true;
   auto looping = CreateFrameSource(config);
   for (int i = 0; i < 7; ++i) {
     const auto frame = looping->Next(stop.get_token());
@@ -85,9 +87,9 @@ TEST(FrameSourceTest, VideoFileFramesAreRgbAndEndOrLoop) {
 }
 
 TEST(FrameSourceTest, UnreadableVideoIsAClearError) {
-  Config config;
-  config.camera_source = "video";
-  config.camera_video_path = "/nonexistent/clip.avi";
+  CameraOptions config;
+  config.source = CameraSource::kVideo;
+  config.video_path = "/nonexistent/clip.avi";
   try {
     CreateFrameSource(config);
     FAIL() << "expected ConfigError";

@@ -1,4 +1,4 @@
-#include "rate_meter.h"
+#include "service/base/rate_meter.h"
 
 #include <gtest/gtest.h>
 

@@ -19,5 +19,4 @@ gazed_test(tracking_sim_test SOURCES gaze_sim_test.cc gaze_latency_test.cc socia
 add_executable(perception_loop_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/perception_loop_bench.cc)
 gazed_warnings(perception_loop_bench)
 target_link_libraries(perception_loop_bench PRIVATE gazed_tracking_closed_loop benchmark::benchmark)
-target_include_directories(perception_loop_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(perception_loop_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)

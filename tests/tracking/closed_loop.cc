@@ -1,4 +1,4 @@
-#include "closed_loop.h"
+#include "tests/tracking/closed_loop.h"
 
 #include <cstdlib>
 #include <stdexcept>

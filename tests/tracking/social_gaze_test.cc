@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "closed_loop.h"
+#include "tests/tracking/closed_loop.h"
 
 namespace gazed::tracking {
 namespace {

@@ -1,4 +1,4 @@
-#include "egl_context.h"
+#include "robot_sim/render/internal/egl_context.h"
 
 #include <cstdio>
 #include <cstring>

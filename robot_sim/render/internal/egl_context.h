@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "gl.h"
+#include "robot_sim/render/internal/gl.h"
 
 namespace gazed::render::internal {
 

@@ -1,4 +1,4 @@
-#include "frame_buffer.h"
+#include "robot_sim/render/internal/frame_buffer.h"
 
 #include <stdexcept>
 #include <string>

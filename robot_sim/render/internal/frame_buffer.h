@@ -4,7 +4,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "gl.h"
+#include "robot_sim/render/internal/gl.h"
 
 namespace gazed::render::internal {
 

@@ -1,4 +1,4 @@
-#include "gl.h"
+#include "robot_sim/render/internal/gl.h"
 
 #include <stdexcept>
 #include <string>

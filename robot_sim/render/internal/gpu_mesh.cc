@@ -1,4 +1,4 @@
-#include "gpu_mesh.h"
+#include "robot_sim/render/internal/gpu_mesh.h"
 
 #include <algorithm>
 #include <vector>

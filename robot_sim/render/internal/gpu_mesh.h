@@ -2,10 +2,10 @@
 
 // Private to gazed_render.
 
-#include "gl.h"
-#include "render/mesh.h"
-#include "render/scene.h"
-#include "shader_program.h"
+#include "robot_sim/render/internal/gl.h"
+#include "robot_sim/render/mesh.h"
+#include "robot_sim/render/scene.h"
+#include "robot_sim/render/internal/shader_program.h"
 
 namespace gazed::render::internal {
 

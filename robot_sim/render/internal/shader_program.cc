@@ -1,4 +1,4 @@
-#include "shader_program.h"
+#include "robot_sim/render/internal/shader_program.h"
 
 #include <stdexcept>
 #include <string>

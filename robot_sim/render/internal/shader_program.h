@@ -2,7 +2,7 @@
 
 // Private to gazed_render.
 
-#include "gl.h"
+#include "robot_sim/render/internal/gl.h"
 
 namespace gazed::render::internal {
 

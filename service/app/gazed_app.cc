@@ -1,0 +1,143 @@
+#include "service/app/gazed_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "service/robot/dds_robot.h"
+#include "service/base/log.h"
+#include "service/robot/sim_robot.h"
+#include "service/dds/topics.h"
+
+namespace gazed {
+
+std::vector<GazedApp::Camera> GazedApp::MakeCameras(const Config& config) {
+  std::vector<Camera> cameras;
+  if (config.camera.source == CameraSource::kSim) {
+    robot_ = std::make_unique<SimRobot>(config.sim, config.camera);
+  } else if (config.camera.source == CameraSource::kRemote) {
+    robot_ = std::make_unique<DdsRobot>(*dds_, 10.0, cv::Size(config.camera.width, config.camera.height));
+  } else {
+    cameras.push_back({config.camera.name, CreateFrameSource(config.camera)});
+    return cameras;
+  }
+  cameras.push_back({"left_eye", robot_->EyeSource(sim::Eye::kLeft)});
+  cameras.push_back({"right_eye", robot_->EyeSource(sim::Eye::kRight)});
+  return cameras;
+}
+
+void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cameras) {
+  if (config.headpose_camera == "none") return;
+  const std::string name = config.headpose_camera.empty() ? cameras.front().name : config.headpose_camera;
+  const auto camera = std::find_if(cameras.begin(), cameras.end(), [&](const Camera& c) { return c.name == name; });
+  if (camera == cameras.end()) {
+    std::string names;
+    for (const Camera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+    throw ConfigError("headpose.camera: '" + name + "' is not a camera (cameras: " + names + "; or none)");
+  }
+  const double focal_px = PinholeOf(config.camera, camera->source->size()).fx;
+  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, focal_px);
+  board_->SetModule("headpose", ModuleState::kRunning, "flat-track on " + name + " (focal length " +
+                                                           std::to_string(static_cast<int>(focal_px)) + " px)");
+}
+
+namespace {
+
+/// egomap.path, or the default under the XDG state directory (created if need be).
+std::string EgomapPath(const Config& config) {
+  if (!config.egomap_path.empty()) return config.egomap_path;
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path dir = state ? std::filesystem::path(state) / "gazed"
+                                          : std::filesystem::path(home ? home : ".") / ".local/state/gazed";
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);  // a failure shows when the file is opened
+  return (dir / "egomap.sqlite").string();
+}
+
+}  // namespace
+
+void GazedApp::MakeGaze(const Config& config) {
+  if (robot_ == nullptr) return;
+  const tracking::Pinhole camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
+  try {
+    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, EgomapPath(config)});
+  } catch (const tracking::EgomapError& error) {
+    throw ConfigError(std::string("egomap.path: ") + error.what());
+  }
+  board_->SetModule("gaze", ModuleState::kRunning, "attention, tracker and gaze control on both eyes; egomap " +
+                                                       gaze_->egomap().path());
+}
+
+GazedApp::GazedApp(const Config& config) {
+  dds_ = std::make_unique<DdsParticipant>(config.dds);
+  GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
+  std::vector<Camera> cameras = MakeCameras(config);
+  std::vector<CameraReport> reports;
+  for (const Camera& camera : cameras) {
+    const cv::Size size = camera.source->size();
+    reports.push_back({camera.source->description(), size.width, size.height, config.camera.rate_hz,
+                       ImageTopic(camera.name), OpticalFrameId(camera.name)});
+  }
+  board_ = std::make_unique<StatusBoard>(reports, config.dds.domain,
+                                         robot_ != nullptr ? robot_->description() : "none");
+  board_->SetModule("dds", ModuleState::kRunning, dds_->transport_summary());
+
+  heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
+  MakeHeadPose(config, cameras);
+  MakeGaze(config);
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
+                                                      OpticalFrameId(cameras[i].name),
+                                                      PoseTopic(cameras[i].name));
+    FramePublisher* sink = publisher.get();
+    frame_publishers_.push_back(std::move(publisher));
+    std::vector<FrameLoop::Sink> sinks{[sink](const Frame& frame) { sink->Publish(frame); }};
+    if (head_pose_ != nullptr && head_pose_->camera() == cameras[i].name) {
+      sinks.push_back([stage = head_pose_.get()](const Frame& frame) { stage->OnFrame(frame); });
+    }
+    if (gaze_ != nullptr) {
+      const sim::Eye eye = cameras[i].name == "left_eye" ? sim::Eye::kLeft : sim::Eye::kRight;
+      sinks.push_back([stage = gaze_.get(), eye](const Frame& frame) { stage->OnEyeFrame(eye, frame); });
+    }
+    frame_loops_.push_back(std::make_unique<FrameLoop>(cameras[i].name, i, std::move(cameras[i].source),
+                                                       *board_, std::move(sinks)));
+  }
+
+  gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
+                                                head_pose_.get(), gaze_.get());
+  grpc_server_ = std::make_unique<GrpcServer>(
+      config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
+  board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
+  GAZED_LOG(Info) << "gRPC: gaze.v1.Gaze, health and reflection on " << config.grpc_address;
+
+  for (auto& loop : frame_loops_) loop->Start();
+  for (const CameraReport& report : reports) {
+    GAZED_LOG(Info) << "camera: " << report.source << " " << report.width << "x" << report.height
+                    << " at " << config.camera.rate_hz << " Hz on " << report.topic;
+  }
+}
+
+GazedApp::~GazedApp() { Shutdown(); }
+
+void GazedApp::Shutdown() {
+  if (grpc_server_ == nullptr) return;  // already shut down
+  // Calls in flight get this long to finish; an idle client connection also holds the
+  // server until the deadline, so it bounds every shutdown.
+  grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
+  grpc_server_.reset();
+  GAZED_LOG(Debug) << "gRPC stopped";
+  frame_loops_.clear();
+  GAZED_LOG(Debug) << "frame loops stopped";
+  gaze_.reset();  // takes its controller off the robot
+  heartbeat_.reset();
+  frame_publishers_.clear();
+  head_pose_.reset();
+  robot_.reset();
+  dds_.reset();
+  GAZED_LOG(Debug) << "left the DDS domain";
+}
+
+}  // namespace gazed

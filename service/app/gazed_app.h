@@ -1,0 +1,61 @@
+#pragma once
+
+#include <memory>
+
+#include "service/app/config.h"
+#include "service/dds/dds_participant.h"
+#include "service/camera/frame_loop.h"
+#include "service/grpc/gaze_service.h"
+#include "service/stages/gaze_stage.h"
+#include "service/grpc/grpc_server.h"
+#include "service/stages/head_pose_stage.h"
+#include "service/dds/publishers.h"
+#include "service/robot/robot.h"
+#include "service/base/status_board.h"
+
+namespace gazed {
+
+/// The whole service wired together from a Config: frame source and loop, DDS participant
+/// and publishers, gRPC server. Construction starts everything; Shutdown() or the
+/// destructor stops it in reverse order.
+class GazedApp {
+ public:
+  /// @throws ConfigError for a source that cannot start (e.g. unreadable video) and
+  ///         std::runtime_error for a port or DDS failure; nothing is left running.
+  explicit GazedApp(const Config& config);
+  ~GazedApp();
+  GazedApp(const GazedApp&) = delete;
+  GazedApp& operator=(const GazedApp&) = delete;
+
+  /// Stops accepting calls, drains the frame loop and leaves the DDS domain. Idempotent.
+  void Shutdown();
+
+  const StatusBoard& board() const { return *board_; }
+
+ private:
+  /// A camera: its name (topic rt/gazed/<name>/image_raw) and where its frames come from.
+  struct Camera {
+    std::string name;
+    std::unique_ptr<FrameSource> source;
+  };
+  std::vector<Camera> MakeCameras(const Config& config);
+  /// flat-track on the camera headpose.camera names, or none. @throws ConfigError for a
+  /// name that is not a camera.
+  void MakeHeadPose(const Config& config, const std::vector<Camera>& cameras);
+  /// The gaze on a robot's eyes, its egomap at egomap.path. @throws ConfigError for an
+  /// egomap file that cannot be used.
+  void MakeGaze(const Config& config);
+
+  std::unique_ptr<DdsParticipant> dds_;
+  std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
+  std::unique_ptr<StatusBoard> board_;
+  std::vector<std::unique_ptr<FramePublisher>> frame_publishers_;
+  std::unique_ptr<HeartbeatPublisher> heartbeat_;
+  std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
+  std::unique_ptr<HeadPoseStage> head_pose_;
+  std::unique_ptr<GazeStage> gaze_;  // with a robot
+  std::unique_ptr<GazeService> gaze_service_;
+  std::unique_ptr<GrpcServer> grpc_server_;
+};
+
+}  // namespace gazed

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "service/dds/dds_endpoint.h"
+#include "service/camera/frame.h"
+#include "gaze_msgs/msg/HeadPosePubSubTypes.h"
+#include "headpose/flat_track.h"
+#include "service/base/status_board.h"
+
+namespace gazed {
+
+/// flat-track's estimate for one frame of a camera.
+struct HeadPoseSample {
+  uint64_t count = 0;  ///< 1 for the stage's first frame, then 2, 3...
+  int64_t stamp_ns = 0;
+  uint64_t frame_sequence = 0;
+  headpose::HeadPoseEstimate estimate;
+};
+
+/// Runs flat-track (thesis 8.7) on every frame of one camera, as a frame-loop sink, and
+/// publishes each estimate as gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. gRPC
+/// handlers read the latest estimate or wait for the next one from any thread.
+class HeadPoseStage {
+ public:
+  /// `focal_px` of the camera's frames. @throws std::runtime_error if the DDS writer
+  /// cannot be made or flat-track cannot start (e.g. the face cascade is missing).
+  HeadPoseStage(DdsParticipant& dds, std::string camera, double focal_px);
+
+  /// The frame-loop sink: tracks, publishes, wakes waiting readers.
+  void OnFrame(const Frame& frame);
+
+  const std::string& camera() const { return camera_; }
+  std::optional<HeadPoseSample> Latest() const;
+  /// The first sample with count > `after`, waiting until `deadline` at most.
+  std::optional<HeadPoseSample> WaitNewer(uint64_t after, std::chrono::steady_clock::time_point deadline) const;
+
+ private:
+  std::string camera_;
+  std::string frame_id_;
+  headpose::FlatTrack tracker_;
+  TypedWriter<gaze_msgs::msg::HeadPosePubSubType> writer_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable updated_;
+  std::optional<HeadPoseSample> latest_;
+};
+
+}  // namespace gazed
