@@ -10,6 +10,7 @@
 #include "clients/grpc_call.h"
 #include "clients/natural_order.h"
 #include "clients/verbs.h"
+#include "service/base/units.h"
 
 namespace gazectl {
 namespace {
@@ -22,7 +23,7 @@ void PrintGazeState(const gaze::v1::GazeState& s) {
               s.fixation_z(), s.target().empty() ? "none" : s.target().c_str(), s.tracker_state().c_str());
   std::printf("  joints");
   for (int j = 0; j < s.joint_name_size(); ++j)
-    std::printf(" %s %+.2f", s.joint_name(j).c_str() + 5, s.joint_position_rad(j) * 180 / M_PI);  // drop "head/"
+    std::printf(" %s %+.2f", s.joint_name(j).c_str() + 5, gazed::Deg(s.joint_position_rad(j)));  // drop "head/"
   std::printf(" deg\n  eye trajectory %.3f s, neck trajectory %.3f s, VOR gain %.2f\n", s.params().eye_trajectory_s(),
               s.params().neck_trajectory_s(), s.params().vor_gain());
 }

@@ -6,7 +6,18 @@
 #include <ceres/ceres.h>
 #include <Eigen/Geometry>
 
+#include "headpose/option_checks.h"
+
 namespace gazed::headpose {
+
+bool EllipsoidHead::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Positive("a", a);
+  check.Positive("b", b);
+  check.Positive("c", c);
+  check.Finite("bridge", bridge);
+  return check.Done(error);
+}
 namespace {
 
 constexpr double kDeg = M_PI / 180;

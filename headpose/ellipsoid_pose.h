@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -11,12 +13,16 @@ namespace gazed::headpose {
 /// (thesis 8.7.1). Head frame as in head_pose.h (x right, y down, face along -z);
 /// lengths in units of the head's half-width `a`.
 struct EllipsoidHead {
-  double a = 1;     ///< half-width
-  double b = 1.3;   ///< half-height, from the outline's aspect ratio
-  double c = 1.25;  ///< half-depth (anthropometric: not visible from the front)
+  double a = 1;     ///< half-width, > 0
+  double b = 1.3;   ///< half-height, from the outline's aspect ratio, > 0
+  double c = 1.25;  ///< half-depth (anthropometric: not visible from the front), > 0
   /// Surface coordinate of the nose bridge, the surface origin, relative to the front
-  /// point (0, 0, -c): the bridge sits above it.
+  /// point (0, 0, -c): the bridge sits above it. Finite.
   cv::Point2d bridge{0, -0.3};
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// The surface is flattened the way flat-track integrates it: turning the head by d(phi)

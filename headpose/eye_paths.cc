@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "headpose/option_checks.h"
+
 namespace gazed::headpose {
 namespace {
 
@@ -63,10 +65,24 @@ cv::Mat EyePathCost(const cv::Mat& gray, const cv::Mat& skin_likelihood, double 
   return cost;
 }
 
+bool EyePathsOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Positive("grid_step", grid_step);
+  check.AtLeast("max_end_rise", max_end_rise, 0);
+  check.InRange("min_separation", min_separation, 0.0, 1.0);
+  check.Require(max_separation >= min_separation && max_separation <= 1, "max_separation", max_separation,
+                "in [min_separation " + OptionChecks::Text(min_separation) + ", 1]");
+  check.Require(max_tilt_deg >= 0 && max_tilt_deg < 90, "max_tilt_deg", max_tilt_deg, "in [0, 90)");
+  check.Positive("min_region_cells", min_region_cells);
+  check.AtLeast("max_region_cells", max_region_cells, min_region_cells);
+  check.AtLeast("min_contrast", min_contrast, 0);
+  return check.Done(error);
+}
+
 EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv::Rect& band,
-                        const EyePathsParams& params) {
+                        const EyePathsOptions& options) {
   EyePathsResult result;
-  const int step = params.grid_step;
+  const int step = options.grid_step;
   const cv::Rect clipped = band & cv::Rect(0, 0, cost.cols, cost.rows);
   cv::Mat smooth;  // highlights and single dark pixels are not eyes
   cv::GaussianBlur(cost, smooth, cv::Size(0, 0), 1.0);
@@ -80,7 +96,7 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
   for (int j0 = 0; j0 < l.rows; ++j0) {
     if (l.cost(j0, 0) >= kBlocked) continue;
     ViterbiFrom(l, j0, acc, back);
-    for (int j1 = std::max(0, j0 - params.max_end_rise); j1 <= std::min(l.rows - 1, j0 + params.max_end_rise); ++j1) {
+    for (int j1 = std::max(0, j0 - options.max_end_rise); j1 <= std::min(l.rows - 1, j0 + options.max_end_rise); ++j1) {
       if (acc(j1, l.cols - 1) >= kBlocked) continue;
       std::vector<cv::Point> path(l.cols);
       int j = j1;
@@ -122,22 +138,22 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
       ++r.cells;
     }
   const double width = clipped.width;
-  const double max_slope = std::tan(params.max_tilt_deg * CV_PI / 180);
+  const double max_slope = std::tan(options.max_tilt_deg * CV_PI / 180);
   double best = -1;
   for (int a = 1; a < n; ++a)
     for (int b = 1; b < n; ++b) {
       const Region& ra = regions[static_cast<size_t>(a)];
       const Region& rb = regions[static_cast<size_t>(b)];
-      if (a == b || ra.cells < params.min_region_cells || rb.cells < params.min_region_cells ||
-          ra.cells > params.max_region_cells || rb.cells > params.max_region_cells)
+      if (a == b || ra.cells < options.min_region_cells || rb.cells < options.min_region_cells ||
+          ra.cells > options.max_region_cells || rb.cells > options.max_region_cells)
         continue;
       const cv::Point2f pa(static_cast<float>(ra.wx / ra.weight), static_cast<float>(ra.wy / ra.weight));
       const cv::Point2f pb(static_cast<float>(rb.wx / rb.weight), static_cast<float>(rb.wy / rb.weight));
       const double dx = pb.x - pa.x, dy = pb.y - pa.y;
-      if (dx < params.min_separation * width || dx > params.max_separation * width || std::abs(dy) > max_slope * dx)
+      if (dx < options.min_separation * width || dx > options.max_separation * width || std::abs(dy) > max_slope * dx)
         continue;
       const double contrast = std::min(ra.max_cost, rb.max_cost) - path_mean;
-      if (contrast < params.min_contrast || contrast <= best) continue;
+      if (contrast < options.min_contrast || contrast <= best) continue;
       best = contrast;
       result.eyes = {true, pa, pb, contrast};
     }

@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
+#include "headpose/option_checks.h"
+
 namespace gazed::headpose {
 namespace {
 
@@ -74,6 +76,11 @@ cv::Point2f Map(const cv::Mat& a, const cv::Point2f& p) {
 }
 
 // `r`'s corners mapped by `a`, clockwise from the top left.
+const FlatTrackOptions& Checked(const FlatTrackOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("flat-track options: " + error);
+  return options;
+}
+
 std::vector<cv::Point2f> MappedCorners(const cv::Mat& a, const cv::Rect& r) {
   std::vector<cv::Point2f> corners;
   for (const cv::Point c : {r.tl(), cv::Point(r.x + r.width, r.y), r.br(), cv::Point(r.x, r.y + r.height)})
@@ -83,20 +90,36 @@ std::vector<cv::Point2f> MappedCorners(const cv::Mat& a, const cv::Rect& r) {
 
 }  // namespace
 
-FlatTrack::FlatTrack(const FlatTrackParams& params)
-    : params_(params),
-      two_layer_(params.two_layer),
-      mesh_(params.mesh),
-      region_(params.region),
-      frontal_(params.frontal),
-      head_model_(params.head),
-      hold_(params.hold_frames) {
-  if (!(params.focal_px > 0))
-    throw std::invalid_argument("FlatTrack: focal_px must be positive, got " + std::to_string(params.focal_px));
-  if (!(params.frontal_weight_frames >= 0))
-    throw std::invalid_argument("FlatTrack: frontal_weight_frames must be 0 or more, got " +
-                                std::to_string(params.frontal_weight_frames));
+bool FlatTrackOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Positive("focal_px", focal_px);
+  check.Nested("head", head);
+  check.Require(skin_inner_fraction > 0 && skin_inner_fraction <= 1, "skin_inner_fraction", skin_inner_fraction,
+                "in (0, 1]");
+  check.InRange("darkness_weight", darkness_weight, 0.0, 1.0);
+  check.AtLeast("lost_after_frames", lost_after_frames, 0);
+  check.Positive("drift_frames", drift_frames);
+  check.InRange("max_reinit_change_deg", max_reinit_change_deg, 0, 180);
+  check.Positive("persistent_frontal_frames", persistent_frontal_frames);
+  check.AtLeast("frontal_weight_frames", frontal_weight_frames, 0);
+  check.AtLeast("hold_frames", hold_frames, 0);
+  check.Nested("two_layer", two_layer);
+  check.Nested("outline", outline);
+  check.Nested("mesh", mesh);
+  check.Nested("region", region);
+  check.Nested("eyes", eyes);
+  check.Nested("frontal", frontal);
+  return check.Done(error);  // reinitialise: either way
 }
+
+FlatTrack::FlatTrack(const FlatTrackOptions& options)
+    : options_(Checked(options)),
+      two_layer_(options.two_layer),
+      mesh_(options.mesh),
+      region_(options.region),
+      frontal_(options.frontal),
+      head_model_(options.head),
+      hold_(options.hold_frames) {}
 
 void FlatTrack::Reset() {
   two_layer_.Reset();
@@ -126,7 +149,7 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   two_layer_.Update(gray);
   state_.estimate.reinitialised = false;
-  if (head_ && unoriented_run_ > params_.hold_frames) {
+  if (head_ && unoriented_run_ > options_.hold_frames) {
     // A head that cannot be oriented for so long is likely not the head: search afresh.
     Lose();
   }
@@ -136,23 +159,23 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
     Follow(bgr, gray);
   }
   prev_gray_ = gray;
-  state_.focal_px = params_.focal_px;
+  state_.focal_px = options_.focal_px;
   state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
   return state_.estimate;
 }
 
 void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   HeadOutline found;
-  if (two_layer_.has_body()) found = FindHeadOutline(two_layer_.body_mask(), params_.outline);
+  if (two_layer_.has_body()) found = FindHeadOutline(two_layer_.body_mask(), options_.outline);
   // A head that has not moved (or only rolled in place) gives no body or part of one:
   // a frontal face box seeds the outline instead.
   const std::optional<cv::Rect> face =
-      frontal_.FindFaceInImage(gray, static_cast<int>(2 * params_.outline.min_semi_axis_px));
+      frontal_.FindFaceInImage(gray, static_cast<int>(2 * options_.outline.min_semi_axis_px));
   if (face) {
     const cv::RotatedRect seed = OutlineFromFaceBox(*face);
     const cv::Point2f centre(static_cast<float>(face->x + face->width / 2.0), static_cast<float>(face->y + face->height / 2.0));
     if (!found.valid || EllipseRadius(found.ellipse, centre) > 0.5 || found.ellipse.size.width < 0.8 * seed.size.width) {
-      skin_.Initialise(bgr, seed, params_.skin_inner_fraction);
+      skin_.Initialise(bgr, seed, options_.skin_inner_fraction);
       found.valid = true;
       found.ellipse = seed;
       found.fit_error = kGoodFit;
@@ -160,11 +183,11 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
     }
   }
   if (!found.valid) return;
-  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, params_.skin_inner_fraction);
+  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, options_.skin_inner_fraction);
   // A moving blob is often only part of the head: let the outline grow onto skin now.
   for (int i = 0; i < kDetectionRefinements; ++i) {
     const HeadOutline grown = RefineHeadOutline(OutlineMask(bgr, found.ellipse), found.ellipse, kMaxDeviation,
-                                                params_.outline);
+                                                options_.outline);
     if (!grown.valid) break;
     const float tilt = found.ellipse.angle;
     found = grown;
@@ -207,24 +230,24 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   const Similarity m = motion.value_or(Similarity{1, 0, {static_cast<double>(body.x), static_cast<double>(body.y)}});
   const cv::RotatedRect predicted = Moved(before, m);
   const cv::Mat mask = OutlineMask(bgr, predicted);
-  HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, params_.outline);
+  HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, options_.outline);
   if (!probed.valid && skin_.initialised() && two_layer_.has_body()) {
     // Skin alone gave no head (its colour has drifted, or the light changed): the body layer
     // is the better evidence now.
-    probed = RefineHeadOutline(mask | two_layer_.body_mask(), predicted, kMaxDeviation, params_.outline);
+    probed = RefineHeadOutline(mask | two_layer_.body_mask(), predicted, kMaxDeviation, options_.outline);
   }
   state_.probe_hits = probed.hits;
   if (probed.valid) {
     state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
     missed_ = 0;
-    if (probed.fit_error <= kGoodFit) skin_.Initialise(bgr, probed.ellipse, params_.skin_inner_fraction);
+    if (probed.fit_error <= kGoodFit) skin_.Initialise(bgr, probed.ellipse, options_.skin_inner_fraction);
   } else {
     state_.outline = predicted;
     ++missed_;
   }
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
-  if (missed_ > params_.lost_after_frames || !frame.contains(cv::Point(state_.outline.center)) ||
-      state_.outline.size.width < 2 * params_.outline.min_semi_axis_px || state_.outline.size.height > bgr.rows) {
+  if (missed_ > options_.lost_after_frames || !frame.contains(cv::Point(state_.outline.center)) ||
+      state_.outline.size.width < 2 * options_.outline.min_semi_axis_px || state_.outline.size.height > bgr.rows) {
     Lose();
     return;
   }
@@ -241,7 +264,7 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   LocateEyes(bgr, gray);
   if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
   ++frames_since_reinit_;
-  Estimate(probed.valid ? probed.fit_error : params_.outline.max_fit_error);
+  Estimate(probed.valid ? probed.fit_error : options_.outline.max_fit_error);
 }
 
 void FlatTrack::UpdateSurface(const std::optional<Similarity>& motion) {
@@ -279,7 +302,7 @@ void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::o
               cv::FILLED);
   const std::optional<cv::Rect> box = FaceBox(gray, to_image, image_face);
   EyePair eyes =
-      FindEyes(EyePathCost(face, skin, params_.darkness_weight), mask, EyeBand(face.size(), box), params_.eyes).eyes;
+      FindEyes(EyePathCost(face, skin, options_.darkness_weight), mask, EyeBand(face.size(), box), options_.eyes).eyes;
   state_.frontal = frontal_.Detect(face, eyes, box);
   if (!state_.frontal.frontal && box) {
     // The paths found no eyes, or not a frontal pair of them: try where the box puts them.
@@ -330,13 +353,13 @@ void FlatTrack::CorrectOutline(const cv::Rect& box, const cv::Mat& to_image) {
 
 bool FlatTrack::FarFromFrontal() const {
   const EulerDeg& e = state_.estimate.euler;
-  return std::abs(e.yaw) > params_.max_reinit_change_deg || std::abs(e.pitch) > params_.max_reinit_change_deg;
+  return std::abs(e.yaw) > options_.max_reinit_change_deg || std::abs(e.pitch) > options_.max_reinit_change_deg;
 }
 
 bool FlatTrack::MayReinitialise() const {
   if (!initialised_) return true;
-  if (!params_.reinitialise) return false;
-  return !oriented_ || frontal_run_ >= params_.persistent_frontal_frames || !FarFromFrontal();
+  if (!options_.reinitialise) return false;
+  return !oriented_ || frontal_run_ >= options_.persistent_frontal_frames || !FarFromFrontal();
 }
 
 void FlatTrack::Reinitialise(const cv::Mat& bgr) {
@@ -345,7 +368,7 @@ void FlatTrack::Reinitialise(const cv::Mat& bgr) {
   const Similarity measured{state_.outline.size.width / 2.0, std::atan2(eye_line.y, eye_line.x), cv::Point2d(bridge)};
   const double measured_b = head_model_.a * state_.outline.size.height / state_.outline.size.width;
   // A frontal pose that persists far from the estimate means the tracker has drifted: start afresh.
-  const double since = frames_since_reinit_, weight = params_.frontal_weight_frames;
+  const double since = frames_since_reinit_, weight = options_.frontal_weight_frames;
   const double gain = !oriented_ || FarFromFrontal() || weight == 0 ? 1.0 : since / (since + weight);
   surface_to_image_ = surface_to_image_.Toward(measured, gain);
   head_model_.b += gain * (measured_b - head_model_.b);
@@ -355,7 +378,7 @@ void FlatTrack::Reinitialise(const cv::Mat& bgr) {
     n.has_surface = region_.Contains(state_.outline, n.p);
     n.s = image_to_surface.Apply(n.p);
   }
-  skin_.Initialise(bgr, state_.outline, params_.skin_inner_fraction);
+  skin_.Initialise(bgr, state_.outline, options_.skin_inner_fraction);
   oriented_ = true;
   initialised_ = true;
   frames_since_reinit_ = 0;
@@ -372,16 +395,16 @@ void FlatTrack::Estimate(double fit_error) {
   state_.region_centre = region_.Centre(o);
   state_.region_radius = region_.Radius(o);
   state_.surface_to_image = surface_to_image_;
-  const double quality = std::clamp(1 - fit_error / params_.outline.max_fit_error, 0.0, 1.0);
+  const double quality = std::clamp(1 - fit_error / options_.outline.max_fit_error, 0.0, 1.0);
   const cv::Point2d centre = oriented_ ? cv::Point2d(state_.region_centre) : cv::Point2d(o.center);
-  const Eigen::Vector3d ray = Eigen::Vector3d((centre.x - state_.principal_point.x) / params_.focal_px,
-                                              (centre.y - state_.principal_point.y) / params_.focal_px, 1)
+  const Eigen::Vector3d ray = Eigen::Vector3d((centre.x - state_.principal_point.x) / options_.focal_px,
+                                              (centre.y - state_.principal_point.y) / options_.focal_px, 1)
                                   .normalized();
   if (!oriented_) {
     // Before a frontal pose only the outline's tilt is known.
     e.coords = {o.center.x, o.center.y, o.size.width / 2.0, o.angle * CV_PI / 180, 0, 0};
     e.euler = {0, 0, o.angle};
-    e.position = ray * (params_.focal_px / e.coords.z / ray.z());
+    e.position = ray * (options_.focal_px / e.coords.z / ray.z());
     e.confidence = 0.2 * quality;
     ++unoriented_run_;
     if (const auto held = hold_.Unoriented()) {
@@ -404,11 +427,11 @@ void FlatTrack::Estimate(double fit_error) {
   hold_.Oriented(e.euler);
   unoriented_run_ = 0;
   // The parallel region lies at depth f / z; the centre is behind it by the model.
-  const Eigen::Vector3d surface = ray * (params_.focal_px / e.coords.z / ray.z());
+  const Eigen::Vector3d surface = ray * (options_.focal_px / e.coords.z / ray.z());
   e.position = surface - RotationFromEuler(e.euler) * PointFromSurface(head_model_, view.s);
   int landmarks = 0;
   for (const auto& n : state_.mesh) landmarks += n.has_surface && region_.Contains(o, n.p);
-  e.confidence = std::clamp(quality * std::min(1.0, landmarks / 8.0) * std::exp(-frames_since_reinit_ / params_.drift_frames),
+  e.confidence = std::clamp(quality * std::min(1.0, landmarks / 8.0) * std::exp(-frames_since_reinit_ / options_.drift_frames),
                             0.0, 1.0);
 }
 

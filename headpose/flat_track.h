@@ -24,43 +24,49 @@ namespace gazed::headpose {
 /// OpenCV's frontal-face cascade (Debian package opencv-data).
 inline constexpr const char* kFrontalFaceCascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
 
-inline FrontalParams DefaultFrontalParams() {
-  FrontalParams p;
+inline FrontalOptions DefaultFrontalOptions() {
+  FrontalOptions p;
   p.cascade_path = kFrontalFaceCascade;
   return p;
 }
 
 /// Everything flat-track can be tuned by. Defaults suit 320x240 frames at 30 Hz.
-struct FlatTrackParams {
-  double focal_px = 343.1;  ///< 320 px across a 50 deg horizontal field of view
+struct FlatTrackOptions {
+  double focal_px = 343.1;  ///< 320 px across a 50 deg horizontal field of view; > 0
   /// Head model for the Euler conversion; b (half-height) is re-measured from the outline
   /// at each frontal detection.
   EllipsoidHead head;
-  double skin_inner_fraction = 0.6;  ///< of the ellipse used to initialise the skin model
-  double darkness_weight = 0.7;      ///< of the eye path cost; the rest is distance from skin
-  int lost_after_frames = 15;        ///< frames without an outline before the head is dropped
-  double drift_frames = 300;         ///< confidence falls by 1/e over this many frames after a re-initialisation
+  double skin_inner_fraction = 0.6;  ///< of the ellipse used to initialise the skin model, (0, 1]
+  double darkness_weight = 0.7;      ///< of the eye path cost; the rest is distance from skin; [0, 1]
+  int lost_after_frames = 15;        ///< frames without an outline before the head is dropped, >= 0
+  double drift_frames = 300;         ///< confidence falls by 1/e over this many frames after a re-initialisation, > 0
   /// When false, only the first frontal detection of a head sets its surface frame
   /// (to measure drift without re-initialisation).
   bool reinitialise = true;
-  /// A frontal detection more than this (yaw or pitch, degrees) from the oriented
+  /// A frontal detection more than this (yaw or pitch, degrees, [0, 180]) from the oriented
   /// tracker's pose is taken for a false one (the cascade fires on turned faces too),
-  /// unless it persists for `persistent_frontal_frames` frames: the tracker has drifted.
+  /// unless it persists for `persistent_frontal_frames` (> 0) frames: the tracker has drifted.
   double max_reinit_change_deg = 12;
   int persistent_frontal_frames = 5;
   /// A frontal detection of an oriented head moves the surface frame n / (n + this) of the
   /// way to what it measures, n frames after the last one: the tracker's drift grows with
-  /// n, a frontal measurement's error does not. 0 moves it all the way (the thesis).
+  /// n, a frontal measurement's error does not. 0 moves it all the way (the thesis). >= 0.
   double frontal_weight_frames = 120;
   /// Frames the last orientation is still reported (at lower confidence) after the
-  /// surface frame is dropped; a head unoriented for longer is dropped and searched for again.
+  /// surface frame is dropped; a head unoriented for longer is dropped and searched for
+  /// again. >= 0.
   int hold_frames = 60;
-  TwoLayerParams two_layer;
-  HeadOutlineParams outline;
-  TrackerMeshParams mesh;
-  ParallelRegionParams region;
-  EyePathsParams eyes;
-  FrontalParams frontal = DefaultFrontalParams();
+  TwoLayerOptions two_layer;
+  HeadOutlineOptions outline;
+  TrackerMeshOptions mesh;
+  ParallelRegionOptions region;
+  EyePathsOptions eyes;
+  FrontalOptions frontal = DefaultFrontalOptions();
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null), nested options' fields after their name
+  /// ("outline.num_probes 2 is not >= 5").
+  bool IsValid(std::string* error) const;
 };
 
 /// The flat-track compound coordinate system (thesis 8.7, figure 8-12).
@@ -107,8 +113,8 @@ struct FlatTrackState {
 /// not thread-safe.
 class FlatTrack {
  public:
-  /// @throws std::invalid_argument on a non-positive focal length or a cascade that does not load.
-  explicit FlatTrack(const FlatTrackParams& params);
+  /// @throws std::invalid_argument if !options.IsValid() or the cascade does not load.
+  explicit FlatTrack(const FlatTrackOptions& options);
 
   /// Processes the next frame (CV_8UC3 BGR, any size; a change of size resets).
   /// @throws std::invalid_argument on an empty image or another type.
@@ -140,7 +146,7 @@ class FlatTrack {
   void Reinitialise(const cv::Mat& bgr);
   void Estimate(double fit_error);
 
-  FlatTrackParams params_;
+  FlatTrackOptions options_;
   TwoLayerModel two_layer_;
   TrackerMesh mesh_;
   ParallelRegion region_;

@@ -2,12 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
-namespace gazed::headpose {
+#include "headpose/option_checks.h"
 
-FrontalDetector::FrontalDetector(const FrontalParams& params) : params_(params), cascade_(params.cascade_path) {}
+namespace gazed::headpose {
+namespace {
+
+const FrontalOptions& Checked(const FrontalOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("frontal detector options: " + error);
+  return options;
+}
+
+}  // namespace
+
+bool FrontalOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Finite("min_symmetry", min_symmetry);
+  check.AtLeast("max_bridge_offset", max_bridge_offset, 0);
+  check.InRange("max_eye_tilt_deg", max_eye_tilt_deg, 0, 90);
+  check.AtLeast("max_box_offset", max_box_offset, 0);
+  return check.Done(error);  // cascade_path: empty or a file, which the detector loads
+}
+
+FrontalDetector::FrontalDetector(const FrontalOptions& options)
+    : options_(Checked(options)), cascade_(options.cascade_path) {}
 
 std::optional<cv::Rect> FrontalDetector::FindFace(const cv::Mat& face, int margin) {
   const int inner = face.cols - 2 * margin;
@@ -64,14 +85,14 @@ FrontalResult FrontalDetector::Detect(const cv::Mat& face, const EyePair& eyes, 
   const int top = std::max(0, eye_y - static_cast<int>(0.3 * eye_distance));
   const int bottom = std::min(face.rows, eye_y + static_cast<int>(1.1 * eye_distance));
   r.symmetry = MirrorSymmetry(face, eyes, top, bottom, static_cast<int>(std::min({0.8 * eye_distance, bridge_x - 1, face.cols - bridge_x - 1})));
-  const bool geometric = r.symmetry >= params_.min_symmetry && r.bridge_offset <= params_.max_bridge_offset &&
-                         std::abs(tilt) <= params_.max_eye_tilt_deg;
+  const bool geometric = r.symmetry >= options_.min_symmetry && r.bridge_offset <= options_.max_bridge_offset &&
+                         std::abs(tilt) <= options_.max_eye_tilt_deg;
   r.cascade_hit = cascade_.empty();
   if (face_box && !cascade_.empty()) {
     const cv::Rect& b = *face_box;
     r.box_offset = std::abs(b.x + b.width / 2.0 - face.cols / 2.0) / face.cols;
     r.cascade_hit = b.contains(cv::Point(eyes.left)) && b.contains(cv::Point(eyes.right)) &&
-                    r.box_offset <= params_.max_box_offset;
+                    r.box_offset <= options_.max_box_offset;
   }
   r.frontal = geometric && r.cascade_hit;
   return r;

@@ -11,15 +11,22 @@
 namespace gazed::headpose {
 
 /// Tuning of the frontal pose detector (thesis 8.7.1).
-struct FrontalParams {
-  double min_symmetry = 0.4;       ///< normalised correlation of the face with its mirror image
-  double max_bridge_offset = 0.05; ///< |bridge x - outline axis| / face width (~0.005 per degree of yaw)
-  double max_eye_tilt_deg = 20;
+struct FrontalOptions {
+  /// Normalised correlation (in [-1, 1]) of the face with its mirror image that a frontal
+  /// face reaches; any finite number (above 1 no face is frontal).
+  double min_symmetry = 0.4;
+  double max_bridge_offset = 0.05; ///< |bridge x - outline axis| / face width (~0.005 per degree of yaw), >= 0
+  double max_eye_tilt_deg = 20;    ///< of the line through the eyes, [0, 90]
   /// |face box centre x - outline axis| / face width: the box follows the features as the
-  /// head turns, the outline does not.
+  /// head turns, the outline does not. >= 0.
   double max_box_offset = 0.04;
-  /// Viola-Jones cascade that must also fire on the upright face patch; empty = none.
+  /// Viola-Jones cascade that must also fire on the upright face patch; empty = none (the
+  /// detector's constructor finds out whether it loads).
   std::string cascade_path;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 struct FrontalResult {
@@ -36,8 +43,9 @@ struct FrontalResult {
 /// about the eye-bridge axis. Not thread-safe (the cascade keeps scratch state).
 class FrontalDetector {
  public:
-  /// @throws std::invalid_argument if a cascade path is given and does not load.
-  explicit FrontalDetector(const FrontalParams& params);
+  /// @throws std::invalid_argument if !options.IsValid() or a cascade path is given and
+  /// does not load.
+  explicit FrontalDetector(const FrontalOptions& options);
 
   /// The cascade's face on the upright face patch (CV_8UC1), nearest its centre, in the
   /// coordinates of the patch without its `margin` (px each side, context so that a face
@@ -53,7 +61,7 @@ class FrontalDetector {
   }
 
  private:
-  FrontalParams params_;
+  FrontalOptions options_;
   FaceCascade cascade_;
 };
 

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "headpose/option_checks.h"
+
 namespace gazed::headpose {
 namespace {
 
@@ -19,17 +21,17 @@ struct Probe {
 // Walks from `origin` along each direction until the mask ends. With a `prior` outline,
 // to the last end of the mask within `reach` times the prior's radius instead, so holes
 // (eyes, shadow) do not stop it.
-std::vector<Probe> SendProbes(const cv::Mat& mask, cv::Point2f origin, const HeadOutlineParams& params,
+std::vector<Probe> SendProbes(const cv::Mat& mask, cv::Point2f origin, const HeadOutlineOptions& options,
                               const cv::RotatedRect* prior = nullptr, double reach = 1) {
   std::vector<Probe> probes;
   const bool outermost = prior != nullptr;
-  for (int i = 0; i < params.num_probes; ++i) {
-    const double a = 2 * kPi * i / params.num_probes;
+  for (int i = 0; i < options.num_probes; ++i) {
+    const double a = 2 * kPi * i / options.num_probes;
     const double dx = std::cos(a), dy = std::sin(a);
     const double max_r =
         outermost ? reach / std::max(1e-6, EllipseRadius(*prior, origin + cv::Point2f(static_cast<float>(dx),
                                                                                       static_cast<float>(dy))))
-                  : params.max_probe_px;
+                  : options.max_probe_px;
     bool inside = true, found = false;
     Probe last{};
     for (double r = 1; r <= max_r; r += 1) {
@@ -65,7 +67,7 @@ double FitError(const cv::RotatedRect& e, const std::vector<cv::Point2f>& pts) {
   return pts.empty() ? 1 : std::sqrt(sum / static_cast<double>(pts.size()));
 }
 
-HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin, const HeadOutlineParams& params,
+HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin, const HeadOutlineOptions& options,
                        double reference_deg) {
   HeadOutline out;
   out.probe_origin = origin;
@@ -73,10 +75,10 @@ HeadOutline FitOutline(const std::vector<cv::Point2f>& hits, cv::Point2f origin,
   if (hits.size() < 6) return out;
   out.ellipse = UprightEllipse(cv::fitEllipse(hits), reference_deg);
   out.fit_error = FitError(out.ellipse, hits);
-  out.ellipse = HeadShaped(out.ellipse, params.max_aspect);
-  out.valid = out.fit_error <= params.max_fit_error && out.ellipse.size.width / 2 >= params.min_semi_axis_px &&
+  out.ellipse = HeadShaped(out.ellipse, options.max_aspect);
+  out.valid = out.fit_error <= options.max_fit_error && out.ellipse.size.width / 2 >= options.min_semi_axis_px &&
               std::isfinite(out.ellipse.center.x) && out.ellipse.size.height < 3 * out.ellipse.size.width &&
-              std::abs(out.ellipse.angle) <= params.max_tilt_deg;
+              std::abs(out.ellipse.angle) <= options.max_tilt_deg;
   return out;
 }
 
@@ -124,7 +126,19 @@ cv::RotatedRect HeadShaped(const cv::RotatedRect& e, double max_aspect) {
   return {centre, cv::Size2f(e.size.width, height), e.angle};
 }
 
-HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params) {
+bool HeadOutlineOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.AtLeast("num_probes", num_probes, 5);
+  check.Positive("max_probe_px", max_probe_px);
+  check.AtLeast("wander_ratio", wander_ratio, 1);
+  check.Positive("max_fit_error", max_fit_error);
+  check.Positive("min_semi_axis_px", min_semi_axis_px);
+  check.InRange("max_tilt_deg", max_tilt_deg, 0, 90);
+  check.AtLeast("max_aspect", max_aspect, 1);
+  return check.Done(error);
+}
+
+HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineOptions& options) {
   const cv::Rect box = cv::boundingRect(body_mask);
   if (box.area() == 0) return {};
   // Start near the top of the body: at the centroid of a band as deep as the top quarter
@@ -135,22 +149,22 @@ HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& p
   const cv::Moments top = cv::moments(body_mask(cv::Rect(box.x, box.y, box.width, band)), true);
   if (top.m00 <= 0) return {};
   const cv::Point2f origin(static_cast<float>(box.x + top.m10 / top.m00), static_cast<float>(box.y + top.m01 / top.m00));
-  HeadOutline first = FitOutline(DropWanderers(SendProbes(body_mask, origin, params), params.wander_ratio), origin,
-                                 params, 0);
+  HeadOutline first = FitOutline(DropWanderers(SendProbes(body_mask, origin, options), options.wander_ratio), origin,
+                                 options, 0);
   if (first.hits.size() < 6) return first;
   const cv::Point2f centre = first.ellipse.center;
   if (centre.x < 0 || centre.y < 0 || centre.x >= body_mask.cols || centre.y >= body_mask.rows ||
       body_mask.at<unsigned char>(cv::Point(centre)) == 0)
     return first;
-  return RefineHeadOutline(body_mask, first.ellipse, 0.5, params);
+  return RefineHeadOutline(body_mask, first.ellipse, 0.5, options);
 }
 
 HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
-                              const HeadOutlineParams& params) {
+                              const HeadOutlineOptions& options) {
   const double down = (predicted.angle + 90) * kPi / 180;  // the head's axis towards the body
   std::vector<Probe> probes;
   std::vector<double> ratios;
-  for (const auto& probe : SendProbes(mask, predicted.center, params, &predicted, 1 + max_deviation)) {
+  for (const auto& probe : SendProbes(mask, predicted.center, options, &predicted, 1 + max_deviation)) {
     const double ratio = EllipseRadius(predicted, probe.hit);
     // Probes below the head that run long have wandered onto the body.
     const bool towards_body = std::cos(probe.angle - down) > std::cos(50 * kPi / 180);
@@ -165,7 +179,7 @@ HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predic
   std::vector<cv::Point2f> kept;
   for (size_t i = 0; i < probes.size(); ++i)
     if (std::abs(ratios[i] - median) <= 0.12) kept.push_back(probes[i].hit);
-  return FitOutline(kept, predicted.center, params, predicted.angle);
+  return FitOutline(kept, predicted.center, options, predicted.angle);
 }
 
 }  // namespace gazed::headpose

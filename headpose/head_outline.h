@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -7,16 +8,20 @@
 namespace gazed::headpose {
 
 /// Tuning of the head outline search (thesis 8.7.1, figure 8-14).
-struct HeadOutlineParams {
-  int num_probes = 36;           ///< probes radiated evenly in all directions
-  double max_probe_px = 120;     ///< a probe that has not left the body by then is dropped
-  double wander_ratio = 1.5;     ///< probes longer than this times the median wander into the body
-  double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse
-  double min_semi_axis_px = 12;  ///< smaller ellipses are not heads
-  double max_tilt_deg = 50;      ///< ellipses tilted further from upright are not heads
+struct HeadOutlineOptions {
+  int num_probes = 36;           ///< probes radiated evenly in all directions, >= 5 (an ellipse needs 5 points)
+  double max_probe_px = 120;     ///< a probe that has not left the body by then is dropped, > 0
+  double wander_ratio = 1.5;     ///< probes longer than this times the median wander into the body, >= 1
+  double max_fit_error = 0.12;   ///< rms relative radial misfit of a good ellipse, > 0
+  double min_semi_axis_px = 12;  ///< smaller ellipses are not heads, > 0
+  double max_tilt_deg = 50;      ///< ellipses tilted further from upright are not heads, [0, 90]
   /// A head is at most this much taller than wide (hair included); a taller fit has run
-  /// down onto the neck or a skin-coloured body, and is cut back from the bottom.
+  /// down onto the neck or a skin-coloured body, and is cut back from the bottom. >= 1.
   double max_aspect = 1.6;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// An oriented ellipse fit to the contour points that radial probes met.
@@ -33,12 +38,12 @@ struct HeadOutline {
 /// Finds the head on a body mask (CV_8UC1, non-zero = body): probes start near the top
 /// of the body, those that wander back down the body are dropped, an ellipse is fit to
 /// the rest, then probing is repeated once from the ellipse centre.
-HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineParams& params);
+HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineOptions& options);
 
 /// Refines a predicted outline on `mask`: probes from its centre; hits further than
 /// `max_deviation` (relative) from the prediction are treated as wandering.
 HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
-                              const HeadOutlineParams& params);
+                              const HeadOutlineOptions& options);
 
 /// The same ellipse with height >= width and the angle nearest `reference_deg`.
 cv::RotatedRect UprightEllipse(const cv::RotatedRect& e, double reference_deg = 0);

@@ -1,6 +1,9 @@
 #include "headpose/parallel_region.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "headpose/option_checks.h"
 
 namespace gazed::headpose {
 namespace {
@@ -20,11 +23,22 @@ cv::Point2d FromOutline(const cv::RotatedRect& e, const cv::Point2d& q) {
 
 }  // namespace
 
-ParallelRegion::ParallelRegion(const ParallelRegionParams& params) : params_(params) {}
+bool ParallelRegionOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Require(extent > 0 && extent <= 1, "extent", extent, "in (0, 1]");
+  check.AtLeast("min_flow_px", min_flow_px, 0);
+  check.InRange("smoothing", smoothing, 0.0, 1.0);
+  check.AtLeast("max_offset", max_offset, 0);
+  return check.Done(error);
+}
+
+ParallelRegion::ParallelRegion(const ParallelRegionOptions& options) : options_(options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("parallel region options: " + error);
+}
 
 void ParallelRegion::Update(const std::vector<cv::Point2f>& prev, const std::vector<cv::Point2f>& cur,
                             const cv::RotatedRect& outline_prev, const cv::RotatedRect& outline_cur) {
-  if (params_.max_offset <= 0 || prev.empty() || prev.size() != cur.size()) return;  // held on the centre
+  if (options_.max_offset <= 0 || prev.empty() || prev.size() != cur.size()) return;  // held on the centre
   const cv::Point2d shift = outline_cur.center - outline_prev.center;
   double sum_w = 0, sum_flow = 0;
   cv::Point2d peak(0, 0);
@@ -35,11 +49,11 @@ void ParallelRegion::Update(const std::vector<cv::Point2f>& prev, const std::vec
     sum_w += w;
     peak += w * cv::Point2d(cur[i]);
   }
-  if (sum_flow / static_cast<double>(cur.size()) < params_.min_flow_px || sum_w <= 0) return;
+  if (sum_flow / static_cast<double>(cur.size()) < options_.min_flow_px || sum_w <= 0) return;
   const cv::Point2d q = ToOutline(outline_cur, peak / sum_w);
-  offset_ += params_.smoothing * (q - offset_);
+  offset_ += options_.smoothing * (q - offset_);
   const double r = std::hypot(offset_.x, offset_.y);
-  if (r > params_.max_offset) offset_ *= params_.max_offset / r;
+  if (r > options_.max_offset) offset_ *= options_.max_offset / r;
 }
 
 cv::Point2f ParallelRegion::Centre(const cv::RotatedRect& outline) const {
@@ -47,7 +61,7 @@ cv::Point2f ParallelRegion::Centre(const cv::RotatedRect& outline) const {
 }
 
 double ParallelRegion::Radius(const cv::RotatedRect& outline) const {
-  return params_.extent * outline.size.width / 2.0;
+  return options_.extent * outline.size.width / 2.0;
 }
 
 bool ParallelRegion::Contains(const cv::RotatedRect& outline, const cv::Point2f& p) const {

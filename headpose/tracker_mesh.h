@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -10,15 +11,19 @@
 namespace gazed::headpose {
 
 /// Tuning of the mesh of template trackers laid over the head (thesis 8.7.1, figure 8-18).
-struct TrackerMeshParams {
-  int spacing_px = 7;           ///< grid spacing of the mesh
-  int patch_px = 9;             ///< side of each tracker's template
-  double min_texture = 2e-4;    ///< cv::cornerMinEigenVal (block patch_px, aperture 3) to place a node
-  double max_match_error = 14;  ///< mean abs grey difference of a poor correlation
-  double residual_px = 1.2;     ///< allowed departure from the mesh's similarity motion ...
-  double residual_fraction = 0.35;  ///< ... plus this fraction of the node's own motion
-  int max_strikes = 2;          ///< consecutive inconsistent frames before a node is destroyed
-  double outline_margin = 0.92; ///< nodes must stay inside this fraction of the outline
+struct TrackerMeshOptions {
+  int spacing_px = 7;           ///< grid spacing of the mesh, px, > 0
+  int patch_px = 9;             ///< side of each tracker's template, px, >= 3
+  double min_texture = 2e-4;    ///< cv::cornerMinEigenVal (block patch_px, aperture 3) to place a node, >= 0
+  double max_match_error = 14;  ///< mean abs grey difference of a poor correlation, > 0
+  double residual_px = 1.2;     ///< allowed departure from the mesh's similarity motion, >= 0 ...
+  double residual_fraction = 0.35;  ///< ... plus this fraction of the node's own motion, >= 0
+  int max_strikes = 2;          ///< consecutive inconsistent frames before a node is destroyed, > 0
+  double outline_margin = 0.92; ///< nodes must stay inside this fraction of the outline, (0, 1]
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// One template tracker of the mesh.
@@ -37,7 +42,8 @@ struct MeshNode {
 /// textured parts of the head. Not thread-safe.
 class TrackerMesh {
  public:
-  explicit TrackerMesh(const TrackerMeshParams& params);
+  /// @throws std::invalid_argument if !options.IsValid().
+  explicit TrackerMesh(const TrackerMeshOptions& options);
 
   /// Adds nodes on the empty, textured cells of a grid over `outline`'s interior.
   void Populate(const cv::Mat& gray, const cv::RotatedRect& outline);
@@ -52,7 +58,7 @@ class TrackerMesh {
   const std::vector<MeshNode>& nodes() const { return nodes_; }
 
  private:
-  TrackerMeshParams params_;
+  TrackerMeshOptions options_;
   std::vector<MeshNode> nodes_;
 };
 

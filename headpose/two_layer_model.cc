@@ -1,8 +1,11 @@
 #include "headpose/two_layer_model.h"
 
+#include <stdexcept>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
+
+#include "headpose/option_checks.h"
 
 namespace gazed::headpose {
 namespace {
@@ -30,7 +33,19 @@ cv::Mat LargestBlob(const cv::Mat& mask) {
   return out;
 }
 
-TwoLayerModel::TwoLayerModel(const TwoLayerParams& params) : params_(params) {}
+bool TwoLayerOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.InRange("diff_threshold", diff_threshold, 0, 255);
+  check.Positive("min_blob_area", min_blob_area);
+  check.AtLeast("search_radius", search_radius, 0);
+  check.InRange("layer_margin", layer_margin, 0, 255);
+  check.Positive("detect_span", detect_span);
+  return check.Done(error);
+}
+
+TwoLayerModel::TwoLayerModel(const TwoLayerOptions& options) : options_(options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("two-layer model options: " + error);
+}
 
 void TwoLayerModel::Reset() {
   prev_.release();
@@ -53,10 +68,10 @@ void TwoLayerModel::Update(const cv::Mat& gray) {
   if (!has_body_) {
     // Differencing across a few frames: a head that mostly turns moves little per frame.
     history_.push_back(cur);
-    if (static_cast<int>(history_.size()) > params_.detect_span) history_.pop_front();
+    if (static_cast<int>(history_.size()) > options_.detect_span) history_.pop_front();
     cv::Mat diff, moving;
     cv::absdiff(cur, history_.front(), diff);
-    cv::threshold(diff, moving, params_.diff_threshold, 255, cv::THRESH_BINARY);
+    cv::threshold(diff, moving, options_.diff_threshold, 255, cv::THRESH_BINARY);
     cv::morphologyEx(moving, moving, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
     StartBody(moving);
     if (has_body_) history_.clear();
@@ -69,7 +84,7 @@ void TwoLayerModel::Update(const cv::Mat& gray) {
 
 void TwoLayerModel::StartBody(const cv::Mat& moving) {
   cv::Mat blob = LargestBlob(moving);
-  if (cv::countNonZero(blob) < params_.min_blob_area) return;
+  if (cv::countNonZero(blob) < options_.min_blob_area) return;
   body_mask_ = blob;
   body_box_ = cv::boundingRect(blob);
   has_body_ = true;
@@ -79,7 +94,7 @@ void TwoLayerModel::StartBody(const cv::Mat& moving) {
 void TwoLayerModel::TrackBody(const cv::Mat& cur) {
   // The template is the body's bounding box in the previous frame, searched for nearby.
   const cv::Rect frame(0, 0, cur.cols, cur.rows);
-  const int r = params_.search_radius;
+  const int r = options_.search_radius;
   const cv::Rect templ_box = body_box_ & frame;
   const cv::Rect search = cv::Rect(templ_box.x - r, templ_box.y - r, templ_box.width + 2 * r,
                                    templ_box.height + 2 * r) & frame;
@@ -97,8 +112,8 @@ void TwoLayerModel::AssignLayers(const cv::Mat& cur) {
   cv::absdiff(cur, prev_, err_bg);
   cv::absdiff(cur, Shifted(prev_, motion_), err_body);
   cv::Mat body_plus, bg_plus;
-  cv::add(err_body, cv::Scalar(params_.layer_margin), body_plus);
-  cv::add(err_bg, cv::Scalar(params_.layer_margin), bg_plus);
+  cv::add(err_body, cv::Scalar(options_.layer_margin), body_plus);
+  cv::add(err_bg, cv::Scalar(options_.layer_margin), bg_plus);
   cv::compare(body_plus, err_bg, body_better, cv::CMP_LT);
   cv::compare(bg_plus, err_body, bg_better, cv::CMP_LT);
   // Ambiguous pixels (textureless, or explained by neither) keep the layer they had,
@@ -110,7 +125,7 @@ void TwoLayerModel::AssignLayers(const cv::Mat& cur) {
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
   cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
   body_mask_ = LargestBlob(mask);
-  if (cv::countNonZero(body_mask_) < params_.min_blob_area / 2) {
+  if (cv::countNonZero(body_mask_) < options_.min_blob_area / 2) {
     has_body_ = false;
     body_mask_.setTo(0);
     return;

@@ -1,18 +1,23 @@
 #pragma once
 
 #include <deque>
+#include <string>
 
 #include <opencv2/core.hpp>
 
 namespace gazed::headpose {
 
 /// Tuning of the two-layer body/background model (thesis 8.7.1).
-struct TwoLayerParams {
-  int diff_threshold = 15;   ///< grey levels; |I_t - I_t-1| above this is motion
-  int min_blob_area = 250;   ///< px; smaller moving blobs get no body tracker
-  int search_radius = 10;    ///< px the body template tracker searches each frame
-  int layer_margin = 3;      ///< grey levels one layer must beat the other by to take a pixel
-  int detect_span = 4;       ///< frames apart of the difference a body is first found in
+struct TwoLayerOptions {
+  int diff_threshold = 15;   ///< grey levels; |I_t - I_t-1| above this is motion; [0, 255]
+  int min_blob_area = 250;   ///< px; smaller moving blobs get no body tracker; > 0
+  int search_radius = 10;    ///< px the body template tracker searches each frame, >= 0
+  int layer_margin = 3;      ///< grey levels one layer must beat the other by to take a pixel, [0, 255]
+  int detect_span = 4;       ///< frames apart of the difference a body is first found in, > 0
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Head detection by image differencing: a template tracker follows the largest moving
@@ -22,7 +27,8 @@ struct TwoLayerParams {
 /// more persistent body outline than raw differencing. Not thread-safe.
 class TwoLayerModel {
  public:
-  explicit TwoLayerModel(const TwoLayerParams& params);
+  /// @throws std::invalid_argument if !options.IsValid().
+  explicit TwoLayerModel(const TwoLayerOptions& options);
 
   /// Feeds one grey frame (CV_8UC1, same size every call until Reset()).
   void Update(const cv::Mat& gray);
@@ -40,7 +46,7 @@ class TwoLayerModel {
   void TrackBody(const cv::Mat& cur);
   void AssignLayers(const cv::Mat& cur);
 
-  TwoLayerParams params_;
+  TwoLayerOptions options_;
   cv::Mat prev_;
   std::deque<cv::Mat> history_;  // the last detect_span frames while there is no body
   cv::Mat body_mask_;

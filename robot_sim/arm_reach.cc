@@ -25,7 +25,7 @@ std::array<double, kArmJointCount> SimWorld::SolveArmReach(Arm arm,
     const Eigen::Matrix3d A = J_arm * J_arm.transpose() + kDamping * kDamping * Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, kArmJointCount, 1> dq = J_arm.transpose() * A.ldlt().solve(e);
     for (int j = 0; j < kArmJointCount; ++j) {
-      const SeaJoint::Params& p = joints[j].sea.params();
+      const SeaJoint::Options& p = joints[j].sea.options();
       joints[j].body.setOneQ(s, 0, std::clamp(joints[j].body.getOneQ(s, 0) + dq[j], p.min_rad, p.max_rad));
     }
   }

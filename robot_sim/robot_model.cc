@@ -10,7 +10,7 @@ namespace {
 constexpr double kDeg = M_PI / 180;
 
 // PD gains come from each joint's inertia for the bandwidth it should have.
-JointServo::Params Servo(double limit_deg, double velocity_deg_s, double torque_nm, double inertia,
+JointServo::Options Servo(double limit_deg, double velocity_deg_s, double torque_nm, double inertia,
                          double bandwidth_hz) {
   const double omega = 2 * M_PI * bandwidth_hz;
   // Full speed after two thirds of a bandwidth period (eyes ~35 ms, neck ~170 ms), so
@@ -20,16 +20,16 @@ JointServo::Params Servo(double limit_deg, double velocity_deg_s, double torque_
           2 * 0.9 * inertia * omega};
 }
 
-SeaJoint::Params Sea(double min_deg, double max_deg, double stiffness, double torque_nm, double kp,
+SeaJoint::Options Sea(double min_deg, double max_deg, double stiffness, double torque_nm, double kp,
                      double kd) {
-  SeaJoint::Params params;
-  params.min_rad = min_deg * kDeg;
-  params.max_rad = max_deg * kDeg;
-  params.spring_nm_per_rad = stiffness;
-  params.max_torque_nm = torque_nm;
-  params.kp = kp;
-  params.kd = kd;
-  return params;
+  SeaJoint::Options options;
+  options.min_rad = min_deg * kDeg;
+  options.max_rad = max_deg * kDeg;
+  options.spring_nm_per_rad = stiffness;
+  options.max_torque_nm = torque_nm;
+  options.kp = kp;
+  options.kd = kd;
+  return options;
 }
 
 void CheckCommand(const std::string& what, double value, double min, double max, const char* unit) {
@@ -43,28 +43,28 @@ void CheckCommand(const std::string& what, double value, double min, double max,
 }  // namespace
 
 void CheckHeadPosition(HeadJoint joint, double q_rad) {
-  const auto& p = HeadJointParams(joint);
+  const auto& p = HeadJointOptions(joint);
   CheckCommand(std::string("head ") + HeadJointName(joint) + " position", q_rad, p.min_rad, p.max_rad, "rad");
 }
 
 double ClampHeadPosition(HeadJoint joint, double q_rad) {
-  const auto& p = HeadJointParams(joint);
+  const auto& p = HeadJointOptions(joint);
   return std::clamp(q_rad, p.min_rad, p.max_rad);
 }
 
 void CheckHeadVelocity(HeadJoint joint, double v_rad_s) {
-  const double limit = HeadJointParams(joint).max_velocity_rad_s;
+  const double limit = HeadJointOptions(joint).max_velocity_rad_s;
   CheckCommand(std::string("head ") + HeadJointName(joint) + " velocity", v_rad_s, -limit, limit, "rad/s");
 }
 
 void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad) {
-  const auto& p = ArmJointParams(joint);
+  const auto& p = ArmJointOptions(joint);
   CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " position", q_rad,
                p.min_rad, p.max_rad, "rad");
 }
 
 void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm) {
-  const double limit = ArmJointParams(joint).max_torque_nm;
+  const double limit = ArmJointOptions(joint).max_torque_nm;
   CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " torque", torque_nm,
                -limit, limit, "N m");
 }
@@ -83,9 +83,9 @@ const char* ArmJointName(ArmJoint joint) {
 
 const char* ArmName(Arm arm) { return arm == Arm::kLeft ? "left" : "right"; }
 
-const JointServo::Params& HeadJointParams(HeadJoint joint) {
+const JointServo::Options& HeadJointOptions(HeadJoint joint) {
   // limit, speed, torque, inertia about the axis (kg m^2, from the bodies it moves), bandwidth
-  static const JointServo::Params kParams[] = {
+  static const JointServo::Options kOptions[] = {
       Servo(90, 120, 12, 0.045, 4),     // neck pan: the whole head
       Servo(40, 100, 15, 0.060, 4),     // neck tilt
       Servo(30, 150, 8, 0.030, 6),      // head tilt
@@ -94,12 +94,12 @@ const JointServo::Params& HeadJointParams(HeadJoint joint) {
       Servo(45, 900, 0.3, 2.5e-5, 20),  // left eye pan
       Servo(45, 900, 0.3, 2.5e-5, 20),  // right eye pan
   };
-  return kParams[static_cast<int>(joint)];
+  return kOptions[static_cast<int>(joint)];
 }
 
-const SeaJoint::Params& ArmJointParams(ArmJoint joint) {
+const SeaJoint::Options& ArmJointOptions(ArmJoint joint) {
   // min, max, spring stiffness, torque limit, outer-loop kp, kd
-  static const SeaJoint::Params kParams[] = {
+  static const SeaJoint::Options kOptions[] = {
       Sea(-60, 150, 80, 20, 60, 6),   // shoulder pitch: positive raises the arm forward
       Sea(-30, 90, 80, 20, 60, 6),    // shoulder roll: positive swings it out sideways
       Sea(-90, 90, 40, 8, 25, 2),     // elbow yaw: twist of the upper arm
@@ -107,7 +107,7 @@ const SeaJoint::Params& ArmJointParams(ArmJoint joint) {
       Sea(-90, 90, 20, 4, 10, 0.8),   // wrist yaw: twist of the forearm
       Sea(-90, 90, 20, 4, 10, 0.8),   // wrist pitch: the flipper
   };
-  return kParams[static_cast<int>(joint)];
+  return kOptions[static_cast<int>(joint)];
 }
 
 }  // namespace gazed::sim

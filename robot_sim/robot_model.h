@@ -28,9 +28,9 @@ const char* ArmJointName(ArmJoint joint);
 const char* ArmName(Arm arm);
 
 /// Servo parameters and limits of each head joint: eyes fast and light, neck slow and heavy.
-const JointServo::Params& HeadJointParams(HeadJoint joint);
+const JointServo::Options& HeadJointOptions(HeadJoint joint);
 /// Series-elastic actuator parameters and limits of each arm joint (same for both arms).
-const SeaJoint::Params& ArmJointParams(ArmJoint joint);
+const SeaJoint::Options& ArmJointOptions(ArmJoint joint);
 
 /// A command the robot refuses (NaN, out of range, unknown joint), with the value, the
 /// range and the joint it concerned. Nothing was changed.

@@ -163,11 +163,11 @@ void SimWorld::Impl::AddHead() {
   auto add = [&](SimTK::MobilizedBody& parent, const Vec3& at, const Vec3& axis, double mass,
                  const Vec3& half, HeadJoint joint) {
     SimTK::MobilizedBody::Pin pin = Revolute(parent, at, axis, BoxBody(mass, half));
-    const JointServo::Params& params = HeadJointParams(joint);
+    const JointServo::Options& servo = HeadJointOptions(joint);
     // Hard stops just past the servo limits, where a real head has its end stops.
-    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 200 * params.kp,
-                                     0.5, params.min_rad - 0.02, params.max_rad + 0.02);
-    head.push_back({pin, JointServo(params)});
+    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 200 * servo.kp,
+                                     0.5, servo.min_rad - 0.02, servo.max_rad + 0.02);
+    head.push_back({pin, JointServo(servo)});
     return pin;
   };
   SimTK::MobilizedBody ground = matter.Ground();
@@ -224,11 +224,11 @@ void SimWorld::Impl::AddArm(Arm arm) {
       sphere.joinClique(clique);  // links of one arm never collide with each other
       body.addContactSurface(Transform(Vec3(0, 0, -link.length * (s + 1) / link.spheres)), sphere);
     }
-    const SeaJoint::Params& params = ArmJointParams(static_cast<ArmJoint>(j));
+    const SeaJoint::Options& sea = ArmJointOptions(static_cast<ArmJoint>(j));
     SimTK::MobilizedBody::Pin pin = Revolute(parent, link.at, link.axis, body);
-    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 50 * params.kp, 0.5,
-                                     params.min_rad - 0.02, params.max_rad + 0.02);
-    joints.push_back({pin, SeaJoint(params)});
+    SimTK::Force::MobilityLinearStop(forces, pin, SimTK::MobilizerQIndex(0), 50 * sea.kp, 0.5,
+                                     sea.min_rad - 0.02, sea.max_rad + 0.02);
+    joints.push_back({pin, SeaJoint(sea)});
     if (link.length > 0) {
       const uint16_t id = arm == Arm::kLeft ? kLeftArmTruthId : kRightArmTruthId;
       const Eigen::Vector3f grey(0.6f, 0.6f, 0.65f);

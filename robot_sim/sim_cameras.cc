@@ -5,10 +5,30 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "robot_sim/option_checks.h"
 #include "robot_sim/render/head_model.h"
 #include "robot_sim/render/mesh.h"
 
 namespace gazed::sim {
+namespace {
+
+const SimCameras::Options& Checked(const SimCameras::Options& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("sim cameras options: " + error);
+  return options;
+}
+
+}  // namespace
+
+bool SimCameras::Options::IsValid(std::string* error) const {
+  OptionChecks check;
+  // render::CameraModel words its own complaint: it follows "camera: ".
+  if (std::string camera_error; !camera.IsValid(&camera_error)) check.Add("camera: " + camera_error);
+  check.Require(light.direction_W.allFinite() && !light.direction_W.isZero(0), "light.direction_W",
+                OptionChecks::Text(light.direction_W), "a finite, non-zero vector");
+  check.AtLeast("light.ambient", light.ambient, 0);
+  check.AtLeast("light.diffuse", light.diffuse, 0);
+  return check.Done(error);
+}
 
 render::Mesh MeshOf(const Visual& visual) {
   const Eigen::Vector3f size = visual.size.cast<float>();
@@ -37,7 +57,7 @@ render::Material MaterialOf(const Visual& visual) {
 }
 
 SimCameras::SimCameras(const SimWorld& world, const Options& options)
-    : world_(world), options_(options), renderer_(render::Renderer::Create()) {
+    : world_(world), options_(Checked(options)), renderer_(render::Renderer::Create()) {
   for (const Visual& visual : world.visuals()) {
     render::Instance instance;
     instance.mesh = renderer_->AddMesh(MeshOf(visual), MaterialOf(visual));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -39,18 +40,24 @@ struct EyeView {
 class SimCameras {
  public:
   struct Options {
-    render::CameraModel camera;  ///< both eyes; default 320x240, 60 deg horizontal
+    /// Both eyes; default 320x240, 60 deg horizontal. See render::CameraModel::IsValid.
+    render::CameraModel camera;
     /// The room's light comes from above and behind the robot, so what the robot faces
-    /// (the objects' near sides, the person's face) is lit.
+    /// (the objects' near sides, the person's face) is lit. Its direction finite and not
+    /// zero, ambient and diffuse intensities finite and >= 0.
     render::Light light = [] {
       render::Light l;
       l.direction_W = {0.4, -0.2, -1.0};
       return l;
     }();
+
+    /// True if every field is in range; else false naming each offending field, its value
+    /// and its range in `error` (if not null).
+    bool IsValid(std::string* error) const;
   };
 
-  /// Uploads the world's visuals. @throws std::runtime_error if no GL context can be made
-  /// or a texture cannot be read.
+  /// Uploads the world's visuals. @throws std::invalid_argument if !options.IsValid().
+  /// @throws std::runtime_error if no GL context can be made or a texture cannot be read.
   SimCameras(const SimWorld& world, const Options& options);
   ~SimCameras();
 

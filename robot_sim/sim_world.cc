@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "robot_sim/option_checks.h"
 #include "robot_sim/person.h"
 #include "robot_sim/sim_world_impl.h"
 
@@ -22,7 +23,19 @@ Eigen::Isometry3d ToEigen(const SimTK::Transform& X) {
 
 Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
+const SimOptions& Checked(const SimOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("sim options: " + error);
+  return options;
+}
+
 }  // namespace
+
+bool SimOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Positive("physics_step_s", physics_step_s);
+  check.Require(accuracy > 0 && accuracy < 1, "accuracy", accuracy, "in (0, 1)");
+  return check.Done(error);
+}
 
 SimWorld::Impl::Impl(const SceneSpec& scene_spec, const SimOptions& sim_options)
     : scene(scene_spec), options(sim_options) {
@@ -63,7 +76,7 @@ void SimWorld::Impl::Control(SimTK::State& s) {
 }
 
 SimWorld::SimWorld(const SceneSpec& scene, const SimOptions& options)
-    : impl_(std::make_unique<Impl>(scene, options)) {
+    : impl_(std::make_unique<Impl>(scene, Checked(options))) {
   Reset();
 }
 

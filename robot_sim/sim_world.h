@@ -16,8 +16,12 @@ namespace gazed::sim {
 
 /// How the world is stepped.
 struct SimOptions {
-  double physics_step_s = 0.001;  ///< control and stepping period (1 kHz)
-  double accuracy = 1e-3;         ///< integrator relative accuracy
+  double physics_step_s = 0.001;  ///< control and stepping period (1 kHz), > 0
+  double accuracy = 1e-3;         ///< integrator relative accuracy, (0, 1)
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Measured state of a head joint.
@@ -65,6 +69,7 @@ inline constexpr uint16_t kLeftArmTruthId = 101, kRightArmTruthId = 102,
 /// Not thread-safe: one thread owns it.
 class SimWorld {
  public:
+  /// @throws std::invalid_argument if !options.IsValid().
   /// @throws SceneError if the scene cannot be built.
   SimWorld(const SceneSpec& scene, const SimOptions& options = {});
   ~SimWorld();

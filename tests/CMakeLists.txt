@@ -54,7 +54,7 @@ gazed_test(headpose_dataset_test SOURCES headpose/bu_dataset_test.cc headpose/po
 
 # bu-generate, flattrack-eval and sim-snapshot, run as a user runs them.
 gazed_test(headpose_tools_test SOURCES clients/headpose_tools_test.cc
-  LIBS gazed_sequence_generator gazed_test_support)
+  LIBS gazed_sequence_generator gazed_flattrack_eval gazed_test_support)
 target_compile_definitions(headpose_tools_test PRIVATE
   BU_GENERATE_BINARY="$<TARGET_FILE:bu-generate>" FLATTRACK_EVAL_BINARY="$<TARGET_FILE:flattrack-eval>"
   SIM_SNAPSHOT_BINARY="$<TARGET_FILE:sim-snapshot>"
@@ -62,10 +62,16 @@ target_compile_definitions(headpose_tools_test PRIVATE
 add_dependencies(headpose_tools_test bu-generate flattrack-eval sim-snapshot)
 
 add_library(gazed_test_support STATIC
-  support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
+  support/fake_robot.cc support/subprocess.cc integration/gazed_fixture.cc integration/socket_addresses.cc)
 gazed_warnings(gazed_test_support)
 target_link_libraries(gazed_test_support PUBLIC gazed_app GTest::gtest)
 target_compile_definitions(gazed_test_support PRIVATE GAZED_BINARY="$<TARGET_FILE:gazed>")
+
+# The stages, the behaviours and the stage contract in-process, on a FakeRobot, with real
+# DDS participants (hence the lock).
+gazed_test(service_stage_test SOURCES service/stage_contract_test.cc service/gaze_stage_test.cc
+          service/status_mapping_test.cc
+  LIBS gazed_test_support LOCK dds)
 
 # Service-level tests start the real binaries; they hold the "dds" lock so two never
 # share a DDS domain.
@@ -131,3 +137,10 @@ endif()
 
 add_subdirectory(robot_sim)
 add_subdirectory(tracking)
+
+# The include layering (scripts/check_layering.sh holds the rules): the repository keeps to
+# it, and the check catches each kind of wrong arrow.
+add_test(NAME LayeringTest.EveryIncludeKeepsToTheLayering
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME LayeringTest.WrongArrowsFailByName
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/wrong_arrows_fail.sh ${PROJECT_SOURCE_DIR})

@@ -5,8 +5,10 @@ add_library(gazed_tracking STATIC
   colour_histogram.cc
   egomap.cc
   feature_maps.cc
+  controller_mirror.cc
   gaze_controller.cc
   gaze_geometry.cc
+  gaze_link.cc
   gaze_loop.cc
   habituation.cc
   head_geometry.cc

@@ -2,13 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
 
-namespace gazed::tracking {
+#include "tracking/option_checks.h"
 
-Attention::Attention(const Options& options) : options_(options), habituation_(options.habituation) {}
+namespace gazed::tracking {
+namespace {
+
+const AttentionOptions& Checked(const AttentionOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("attention options: " + error);
+  return options;
+}
+
+}  // namespace
+
+bool AttentionOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Nested("camera", camera);
+  check.AtLeast("persistence", persistence, 0);
+  check.AtLeast("min_salience", min_salience, 0);
+  check.AtLeast("blur_px", blur_px, 0);
+  check.Require(surround_px >= 1 && surround_px % 2 == 1, "surround_px", surround_px, "odd and >= 1");
+  check.AtLeast("border_px", border_px, 0);
+  check.AtLeast("follow_radius_px", follow_radius_px, 0);
+  check.Nested("habituation", habituation);
+  return check.Done(error);
+}
+
+Attention::Attention(const Options& options) : options_(Checked(options)), habituation_(options.habituation) {}
 
 const cv::Mat& Attention::BorderTaper(const cv::Size& size) {
   if (taper_.size() == size) return taper_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -34,14 +35,16 @@ struct AttentionResult {
 
 /// Options of Attention.
 struct AttentionOptions {
-  Pinhole camera;
+  Pinhole camera;  ///< see Pinhole::IsValid
   /// In [0, inf): a rival must be (1 + persistence) times as salient as the locus to
   /// take attention. 0 follows every fluctuation; large values hold gaze.
   double persistence = 0.5;
   /// Salience below which nothing is worth a look (a bare wall, a blank ceiling): the locus
   /// does not switch to such a peak. >= 0; colour alone ranges over [0, 1].
   double min_salience = 0.1;
-  int blur_px = 15;               ///< smoothing so regions, not pixels, compete
+  /// Smoothing so regions, not pixels, compete: the Gaussian's kernel size, px, >= 0 (an
+  /// even size is taken as the odd one above it).
+  int blur_px = 15;
   /// Colour counts by how much it stands out from its surround of this size (odd, px):
   /// a region larger than the view (the table top, a wall) is salient only at its edges,
   /// so it cannot draw the gaze on and on past the image border.
@@ -49,8 +52,12 @@ struct AttentionOptions {
   /// Salience fades to 0 over this band at the image border, where a target is cut off
   /// and the tracker's template does not fit; >= 0.
   int border_px = 16;
-  double follow_radius_px = 12;   ///< the locus follows its blob this far per frame
-  Habituation::Options habituation;
+  double follow_radius_px = 12;   ///< the locus follows its blob this far per frame, px, >= 0
+  Habituation::Options habituation;  ///< see HabituationOptions::IsValid
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// The attention system: feature maps combined by a weighted sum, habituation
@@ -60,6 +67,7 @@ class Attention {
  public:
   using Options = AttentionOptions;
 
+  /// @throws std::invalid_argument if !options.IsValid().
   /// @throws std::runtime_error if the face cascade cannot be loaded.
   explicit Attention(const Options& options);
 

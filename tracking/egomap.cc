@@ -3,8 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include <sqlite3.h>
+
+#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
 namespace {
@@ -25,7 +28,16 @@ Eigen::Vector3d EgomapEntry::Point(const Eigen::Vector3d& origin_Torso) const {
   return origin_Torso + distance_m * UnitVector(direction);
 }
 
+bool EgomapOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Require(bin_rad > 0 && bin_rad <= M_PI, "bin_rad", bin_rad, "in (0, pi]");
+  check.Finite("origin_Torso", origin_Torso);
+  check.InRange("same_similarity", same_similarity, 0.0, 1.0);
+  return check.Done(error);
+}
+
 Egomap::Egomap(const std::string& path, const Options& options) : path_(path), options_(options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("egomap options: " + error);
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
     const std::string reason = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -90,6 +102,7 @@ std::pair<int, int> Egomap::BinOf(const GazeDirection& d) const {
 
 std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
                            const ColourHistogram& histogram) {
+  const std::lock_guard lock(mutex_);
   const Eigen::Vector3d v = p_Torso - options_.origin_Torso;
   const GazeDirection direction = DirectionOf(v);
   const auto [az_bin, el_bin] = BinOf(direction);
@@ -127,6 +140,7 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
 }
 
 void Egomap::MarkAbsent(const std::string& target, double time_s) {
+  const std::lock_guard lock(mutex_);
   Statement st;
   if (sqlite3_prepare_v2(db_, "UPDATE egomap SET present = 0, seen_s = ?2, seen_unix = ?3 WHERE target = ?1", -1,
                          &st.s, nullptr) != SQLITE_OK) {
@@ -174,15 +188,20 @@ std::vector<EgomapEntry> Egomap::Query(const std::string& where, const std::vect
 }
 
 std::optional<EgomapEntry> Egomap::Find(const std::string& target) const {
+  const std::lock_guard lock(mutex_);
   std::vector<EgomapEntry> found = Query("WHERE target = ?1", {target}, {});
   if (found.empty()) return std::nullopt;
   return found.front();
 }
 
 std::vector<EgomapEntry> Egomap::InBin(int azimuth_bin, int elevation_bin) const {
+  const std::lock_guard lock(mutex_);
   return Query("WHERE azimuth_bin = ?1 AND elevation_bin = ?2", {}, {azimuth_bin, elevation_bin});
 }
 
-std::vector<EgomapEntry> Egomap::entries() const { return Query("", {}, {}); }
+std::vector<EgomapEntry> Egomap::entries() const {
+  const std::lock_guard lock(mutex_);
+  return Query("", {}, {});
+}
 
 }  // namespace gazed::tracking

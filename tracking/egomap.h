@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -42,22 +43,27 @@ struct EgomapEntry {
 
 /// Options of Egomap.
 struct EgomapOptions {
-  double bin_rad = 5 * M_PI / 180;               ///< bin size in azimuth and elevation
-  Eigen::Vector3d origin_Torso{0, 0, 1.20};      ///< the point directions are taken from
+  double bin_rad = 5 * M_PI / 180;               ///< bin size in azimuth and elevation, (0, pi]
+  Eigen::Vector3d origin_Torso{0, 0, 1.20};      ///< the point directions are taken from, finite
   /// A new target this like an entry (ColourHistogram::Similarity) within a bin of it is
-  /// that entry seen again.
+  /// that entry seen again; [0, 1].
   double same_similarity = 0.8;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// The egocentric map of thesis 8.6 (figures 8-10, 8-11): bins of azimuth and elevation
 /// in the torso frame that hold which target was seen where and when, with its colour
 /// histogram. Stored in SQLite: every change is one transaction, so a killed process
-/// loses nothing committed. Not thread-safe.
+/// loses nothing committed. Thread-safe: perception records while requests read.
 class Egomap {
  public:
   using Options = EgomapOptions;
 
   /// Opens or creates the map at `path` (":memory:" for none).
+  /// @throws std::invalid_argument if !options.IsValid() (before the file is touched).
   /// @throws EgomapError if it cannot be opened or created, is not a SQLite database or
   /// is corrupt, or cannot be written.
   explicit Egomap(const std::string& path, const Options& options = {});
@@ -96,6 +102,7 @@ class Egomap {
   std::string path_;
   Options options_;
   sqlite3* db_ = nullptr;
+  mutable std::recursive_mutex mutex_;  // recursive: Record() looks in its bins
 };
 
 }  // namespace gazed::tracking

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "tracking/minimum_jerk.h"
+#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
 namespace {
@@ -35,34 +35,29 @@ const char* GazeFailureName(GazeFailure failure) {
 }
 
 bool GazeControllerOptions::IsValid(std::string* error) const {
-  std::ostringstream out;
-  if (!(eye_trajectory_s > 0)) out << "eye_trajectory_s " << eye_trajectory_s << " must be > 0; ";
-  if (!(neck_trajectory_s >= eye_trajectory_s)) {
-    out << "neck_trajectory_s " << neck_trajectory_s << " must be >= eye_trajectory_s " << eye_trajectory_s << "; ";
-  }
-  if (!(vor_gain >= 0 && vor_gain <= 1.5)) out << "vor_gain " << vor_gain << " must be in [0, 1.5]; ";
-  if (!(okr_gain >= 0 && okr_gain <= 1)) out << "okr_gain " << okr_gain << " must be in [0, 1]; ";
-  if (!(default_distance_m > 0)) out << "default_distance_m " << default_distance_m << " must be > 0; ";
-  if (!(pursuit_alpha >= 0 && pursuit_alpha <= 1)) out << "pursuit_alpha " << pursuit_alpha << " must be in [0, 1]; ";
-  if (!(pursuit_beta >= 0 && pursuit_beta <= 1)) out << "pursuit_beta " << pursuit_beta << " must be in [0, 1]; ";
-  if (!(fixation_rate_per_s > 0)) out << "fixation_rate_per_s " << fixation_rate_per_s << " must be > 0; ";
-  if (!(vergence_rate_per_s > 0)) out << "vergence_rate_per_s " << vergence_rate_per_s << " must be > 0; ";
-  if (!(eyes_done_rad > 0)) out << "eyes_done_rad " << eyes_done_rad << " must be > 0; ";
-  if (!(neck_done_rad > 0)) out << "neck_done_rad " << neck_done_rad << " must be > 0; ";
-  if (!(eye_limit_rad > 0)) out << "eye_limit_rad " << eye_limit_rad << " must be > 0; ";
-  if (!(neck_pan_limit_rad > 0)) out << "neck_pan_limit_rad " << neck_pan_limit_rad << " must be > 0; ";
-  if (!(neck_tilt_limit_rad > 0)) out << "neck_tilt_limit_rad " << neck_tilt_limit_rad << " must be > 0; ";
-  if (!(comfort_margin_rad >= 0 && comfort_margin_rad < eye_limit_rad)) {
-    out << "comfort_margin_rad " << comfort_margin_rad << " must be in [0, eye_limit_rad " << eye_limit_rad << "); ";
-  }
-  if (!(saccade_late_s > 0)) out << "saccade_late_s " << saccade_late_s << " must be > 0; ";
-  if (!(held_at_limits_s > 0)) out << "held_at_limits_s " << held_at_limits_s << " must be > 0; ";
-  if (camera.width <= 0 || camera.height <= 0 || !(camera.fx > 0) || !(camera.fy > 0)) {
-    out << "camera " << camera.width << "x" << camera.height << " fx " << camera.fx << " fy " << camera.fy
-        << " must have a positive size and focal lengths; ";
-  }
-  if (error != nullptr) *error = out.str();
-  return out.str().empty();
+  OptionChecks check;
+  check.Nested("geometry", geometry);
+  check.Nested("camera", camera);
+  check.Positive("eye_trajectory_s", eye_trajectory_s);
+  check.Require(neck_trajectory_s >= eye_trajectory_s && std::isfinite(neck_trajectory_s), "neck_trajectory_s",
+                neck_trajectory_s, ">= eye_trajectory_s " + OptionChecks::Text(eye_trajectory_s));
+  check.InRange("vor_gain", vor_gain, 0.0, 1.5);
+  check.InRange("okr_gain", okr_gain, 0.0, 1.0);
+  check.InRange("pursuit_alpha", pursuit_alpha, 0.0, 1.0);
+  check.InRange("pursuit_beta", pursuit_beta, 0.0, 1.0);
+  check.Positive("fixation_rate_per_s", fixation_rate_per_s);
+  check.Positive("vergence_rate_per_s", vergence_rate_per_s);
+  check.Positive("eyes_done_rad", eyes_done_rad);
+  check.Positive("neck_done_rad", neck_done_rad);
+  check.Positive("default_distance_m", default_distance_m);
+  check.Positive("eye_limit_rad", eye_limit_rad);
+  check.Positive("neck_pan_limit_rad", neck_pan_limit_rad);
+  check.Positive("neck_tilt_limit_rad", neck_tilt_limit_rad);
+  check.Require(comfort_margin_rad >= 0 && comfort_margin_rad < eye_limit_rad, "comfort_margin_rad",
+                comfort_margin_rad, "in [0, eye_limit_rad " + OptionChecks::Text(eye_limit_rad) + ")");
+  check.Positive("saccade_late_s", saccade_late_s);
+  check.Positive("held_at_limits_s", held_at_limits_s);
+  return check.Done(error);  // drive_neck: either way
 }
 
 GazeController::GazeController(const Options& options, const HeadState& start) : options_(options) {

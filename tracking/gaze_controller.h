@@ -56,17 +56,18 @@ const char* GazeFailureName(GazeFailure failure);
 
 /// Options of GazeController.
 struct GazeControllerOptions {
-  HeadGeometry geometry;
-  Pinhole camera;
+  HeadGeometry geometry;            ///< see HeadGeometry::IsValid
+  Pinhole camera;                   ///< see Pinhole::IsValid
   double eye_trajectory_s = 0.25;   ///< saccade duration of the eyes, > 0
   double neck_trajectory_s = 0.75;  ///< of the neck, >= eye_trajectory_s
   double vor_gain = 1.0;            ///< eye counter-rotation per head rotation, [0, 1.5]
   double okr_gain = 0.5;            ///< fraction of the measured slip velocity corrected, [0, 1]
-  double pursuit_alpha = 0.5, pursuit_beta = 0.2;  ///< alpha-beta filter of the target
-  double fixation_rate_per_s = 25;  ///< how fast the eyes close on the filtered target
-  double vergence_rate_per_s = 10;
+  double pursuit_alpha = 0.5, pursuit_beta = 0.2;  ///< alpha-beta filter of the target, each [0, 1]
+  double fixation_rate_per_s = 25;  ///< how fast the eyes close on the filtered target, > 0
+  double vergence_rate_per_s = 10;  ///< how fast vergence closes on the target's depth, > 0
+  /// A saccade is done when the eyes (neck) are this near their goal, > 0.
   double eyes_done_rad = 0.1 * M_PI / 180, neck_done_rad = 0.5 * M_PI / 180;
-  double default_distance_m = 0.8;  ///< assumed depth when stereo has none
+  double default_distance_m = 0.8;  ///< assumed depth when stereo has none, > 0
   bool drive_neck = true;           ///< false: the caller moves the neck (VOR tests)
   /// The joint ranges the gaze may use (inside the robot's own), > 0.
   double eye_limit_rad = 40 * M_PI / 180, neck_pan_limit_rad = 85 * M_PI / 180,
@@ -81,7 +82,8 @@ struct GazeControllerOptions {
   /// (kHeldAtLimits), > 0.
   double held_at_limits_s = 1.0;
 
-  /// True if every field is in range; else false with the offending values in `error`.
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
   bool IsValid(std::string* error) const;
 };
 

@@ -3,7 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracking/option_checks.h"
+
 namespace gazed::tracking {
+
+bool Pinhole::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Positive("width", width);
+  check.Positive("height", height);
+  check.Positive("fx", fx);
+  check.Positive("fy", fy);
+  check.Finite("cx", cx);
+  check.Finite("cy", cy);
+  return check.Done(error);
+}
 
 Eigen::Vector3d Pinhole::Ray(const Eigen::Vector2d& uv) const {
   return Eigen::Vector3d((uv.x() - cx) / fx, (uv.y() - cy) / fy, 1).normalized();

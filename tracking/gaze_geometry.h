@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -10,9 +11,13 @@ namespace gazed::tracking {
 /// of the pixel in column u, row v; optical frame x right, y down, z forward). The
 /// defaults are the simulated eye: 320 x 240, 60 degrees horizontal field of view.
 struct Pinhole {
-  int width = 320, height = 240;
+  int width = 320, height = 240;  ///< pixels, > 0
   double fx = 277.1, fy = 277.1;  ///< pixels, > 0
-  double cx = 159.5, cy = 119.5;  ///< pixels
+  double cx = 159.5, cy = 119.5;  ///< pixels, finite
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 
   /// Unit ray through pixel (u, v) in the optical frame.
   Eigen::Vector3d Ray(const Eigen::Vector2d& uv) const;

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
+
+#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
 namespace {
@@ -16,15 +19,37 @@ constexpr double kDirectionDistanceM = 20.0;
 
 Eigen::Vector2d Centre(const cv::Rect& r) { return {r.x + r.width / 2.0, r.y + r.height / 2.0}; }
 
+const GazeLoopOptions& Checked(const GazeLoopOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("gaze loop options: " + error);
+  return options;
+}
+
 }  // namespace
 
-GazeLoop::GazeLoop(const Options& options, const HeadState& start, Egomap* egomap)
-    : options_(options), attention_(options.attention), tracker_(options.tracker),
-      controller_(options.controller, start), egomap_(egomap), now_(start), last_glance_s_(start.time_s) {}
+bool GazeLoopOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Nested("controller", controller);
+  check.Nested("attention", attention);
+  check.Nested("tracker", tracker);
+  check.Positive("catch_up_saccade_rad", catch_up_saccade_rad);
+  check.AtLeast("min_fixation_s", min_fixation_s, 0);
+  check.InRange("present_similarity", present_similarity, 0.0, 1.0);
+  check.Positive("search_radius_px", search_radius_px);
+  check.AtLeast("social_glance_s", social_glance_s, 0);
+  check.Require(social_direction.azimuth_rad >= -M_PI && social_direction.azimuth_rad <= M_PI,
+                "social_direction.azimuth_rad", social_direction.azimuth_rad, "in [-pi, pi]");
+  check.Require(social_direction.elevation_rad >= -M_PI / 2 && social_direction.elevation_rad <= M_PI / 2,
+                "social_direction.elevation_rad", social_direction.elevation_rad, "in [-pi/2, pi/2]");
+  check.Positive("social_distance_m", social_distance_m);
+  check.Positive("face_width_m", face_width_m);
+  check.Positive("person_search_s", person_search_s);
+  return check.Done(error);  // follow_attention: either way
+}
 
-HeadCommand GazeLoop::Control(const HeadState& state) {
-  now_ = state;
-  return controller_.Update(state);
+GazeLoop::GazeLoop(const Options& options, const HeadState& start, Egomap* egomap, GazeLink* link)
+    : options_(Checked(options)), attention_(options.attention), tracker_(options.tracker),
+      controller_(options.controller, start, link), egomap_(egomap), last_glance_s_(start.time_s) {
+  controller_.Sync();
 }
 
 void GazeLoop::SetHoldingDirection(bool holding) {
@@ -50,27 +75,27 @@ void GazeLoop::Abandon(const std::string& why, LoopResult* result) {
   tracker_.Release();
   target_.clear();
   SetHoldingDirection(false);
-  controller_.Hold(now_);
+  controller_.Hold();
 }
 
 bool GazeLoop::SaccadeOrAbandon(const Eigen::Vector3d& p_Torso, LoopResult* result) {
-  if (!controller_.Reachable(now_.q, p_Torso)) {
+  if (!controller_.Reachable(now().q, p_Torso)) {
     Abandon("out of reach", result);
     return false;
   }
-  controller_.Saccade(now_, p_Torso);
+  controller_.Saccade(p_Torso);
   return true;
 }
 
 Eigen::Vector3d GazeLoop::PointAt(const JointAngles& q, const Eigen::Vector2d& uv,
                                   const std::optional<Eigen::Vector3d>& stereo) const {
   if (stereo) return *stereo;
-  const GazeController::Options& c = options_.controller;
+  const GazeController::Options& c = controller_.options();
   return X_TorsoEye(c.geometry, q, Side::kLeft) * (c.default_distance_m * c.camera.Ray(uv));
 }
 
 std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const {
-  const GazeController::Options& c = options_.controller;
+  const GazeController::Options& c = controller_.options();
   const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
   const Eigen::Isometry3d X_R = X_TorsoEye(c.geometry, frame.head.q, Side::kRight);
   const Eigen::Vector2d uv(left_uv.x, left_uv.y);
@@ -91,55 +116,61 @@ std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const 
 }
 
 void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
+  controller_.Sync();
   refixating_.reset();
   seeking_person_.reset();
   const bool textured = CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
   // Stereo matches the tracker's template, so a featureless patch has no depth either.
   const std::optional<Eigen::Vector3d> stereo =
       textured ? Stereo(last_, cv::Point2d(uv.x(), uv.y())) : std::optional<Eigen::Vector3d>();
-  controller_.Saccade(now_, PointAt(last_.head.q, uv, stereo));
+  controller_.Saccade(PointAt(last_.head.q, uv, stereo));
   // Nothing to track there: hold the place itself, as for a requested direction.
   if (!textured) SetHoldingDirection(true);
 }
 
 void GazeLoop::LookAtDirection(const GazeDirection& direction) {
+  controller_.Sync();
   refixating_.reset();
   seeking_person_.reset();
   tracker_.Release();
   target_.clear();
-  const GazeController::Options& c = options_.controller;
-  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
-  controller_.Saccade(now_, eye + kDirectionDistanceM * UnitVector(direction));
+  const GazeController::Options& c = controller_.options();
+  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now().q, Side::kLeft).translation();
+  controller_.Saccade(eye + kDirectionDistanceM * UnitVector(direction));
   SetHoldingDirection(true);
 }
 
 void GazeLoop::Refixate(const EgomapEntry& entry) {
+  controller_.Sync();
   seeking_person_.reset();
   SetHoldingDirection(false);
   tracker_.Release();
   refixating_ = entry;
   target_ = entry.target;
-  search_since_s_ = now_.time_s;
+  search_since_s_ = now().time_s;
   const Eigen::Vector3d origin = egomap_ ? egomap_->options().origin_Torso : Egomap::Options().origin_Torso;
-  controller_.Saccade(now_, entry.Point(origin));
+  controller_.Saccade(entry.Point(origin));
 }
 
-void GazeLoop::LookAtPerson() { LookForPerson(TargetSource::kRequest); }
+void GazeLoop::LookAtPerson() {
+  controller_.Sync();
+  LookForPerson(TargetSource::kRequest);
+}
 
 void GazeLoop::LookForPerson(TargetSource source) {
   refixating_.reset();
   tracker_.Release();
   target_.clear();
   seeking_person_ = source;
-  search_since_s_ = last_glance_s_ = now_.time_s;
-  controller_.Saccade(now_, PersonPoint());
+  search_since_s_ = last_glance_s_ = now().time_s;
+  controller_.Saccade(PersonPoint());
   SetHoldingDirection(true);  // hold the place, not a target, while a face is looked for
 }
 
 Eigen::Vector3d GazeLoop::PersonPoint() const {
   if (person_) return person_->p_Torso;
-  const GazeController::Options& c = options_.controller;
-  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now_.q, Side::kLeft).translation();
+  const GazeController::Options& c = controller_.options();
+  const Eigen::Vector3d eye = X_TorsoEye(c.geometry, now().q, Side::kLeft).translation();
   return eye + options_.social_distance_m * UnitVector(options_.social_direction);
 }
 
@@ -147,7 +178,7 @@ void GazeLoop::SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& f
   if (faces.empty()) return;
   const cv::Rect face = *std::max_element(faces.begin(), faces.end(),
                                           [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
-  const GazeController::Options& c = options_.controller;
+  const GazeController::Options& c = controller_.options();
   const Eigen::Vector2d uv = Centre(face);
   const double distance = c.camera.fx * options_.face_width_m / face.width;
   person_ = Sighting{X_TorsoEye(c.geometry, frame.head.q, Side::kLeft) * (distance * c.camera.Ray(uv)),
@@ -156,7 +187,7 @@ void GazeLoop::SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& f
 }
 
 void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
-  const GazeController::Options& c = options_.controller;
+  const GazeController::Options& c = controller_.options();
   const TargetSource source = *seeking_person_;
   std::vector<cv::Rect> faces = result->attention.faces;
   const cv::Rect middle(c.camera.width / 6, c.camera.height / 6, c.camera.width * 2 / 3, c.camera.height * 2 / 3);
@@ -187,7 +218,7 @@ void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
 }
 
 void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
-  const GazeController::Options& c = options_.controller;
+  const GazeController::Options& c = controller_.options();
   const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
   const Eigen::Vector2d expected = PointToPixel(c.camera, X_L, controller_.fixation_point()).value_or(c.camera.centre());
   const int r = options_.search_radius_px;
@@ -208,13 +239,14 @@ void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
   if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
   tracker_.Release();
   target_.clear();
-  controller_.Hold(now_);
+  controller_.Hold();
   result->refixation = Refixation::kAbsent;
   refixating_.reset();
 }
 
 LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
-  const GazeController::Options& c = options_.controller;
+  controller_.Sync();
+  const GazeController::Options& c = controller_.options();
   const bool first = last_.left_rgb.empty();
   const Eigen::Isometry3d X_now = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
   const Eigen::Isometry3d X_before = first ? X_now : X_TorsoEye(c.geometry, last_.head.q, Side::kLeft);
@@ -293,7 +325,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
     if (controller_.mode() != GazeMode::kSaccade && (new_target || catch_up)) {
       result.saccade_started = SaccadeOrAbandon(PointAt(frame.head.q, uv, result.target_Torso), &result);
     } else if (controller_.mode() == GazeMode::kHold) {
-      controller_.Fixate(now_);
+      controller_.Fixate();
     }
     if (egomap_ != nullptr && !recorded_ && !target_.empty() && controller_.mode() == GazeMode::kFixate &&
         controller_.eyes_done()) {
@@ -304,7 +336,7 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
       recorded_ = true;
     }
   } else if (!refixating_ && !holding_direction_ && controller_.mode() == GazeMode::kFixate) {
-    controller_.Hold(now_);
+    controller_.Hold();
   }
   controller_.OnFrame(feedback);
   result.target = target_;

@@ -10,7 +10,9 @@
 
 #include "tracking/attention.h"
 #include "tracking/egomap.h"
+#include "tracking/controller_mirror.h"
 #include "tracking/gaze_controller.h"
+#include "tracking/gaze_link.h"
 #include "tracking/tracker.h"
 
 namespace gazed::tracking {
@@ -43,45 +45,50 @@ struct LoopResult {
 
 /// Options of GazeLoop.
 struct GazeLoopOptions {
-  GazeController::Options controller;
-  Attention::Options attention;
-  Tracker::Options tracker;
+  GazeController::Options controller;         ///< see GazeControllerOptions::IsValid
+  Attention::Options attention;               ///< see AttentionOptions::IsValid
+  Tracker::Options tracker;                   ///< see TrackerOptions::IsValid
   bool follow_attention = true;               ///< saccade to the attention locus when it switches
-  double catch_up_saccade_rad = 6 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade
-  double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long
-  double present_similarity = 0.5;            ///< histogram match that counts as "still there"
-  int search_radius_px = 60;                  ///< local search after a refixation saccade
+  double catch_up_saccade_rad = 6 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade, > 0
+  double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long, >= 0
+  double present_similarity = 0.5;            ///< histogram match that counts as "still there", [0, 1]
+  int search_radius_px = 60;                  ///< local search after a refixation saccade, > 0
   /// Social gaze (thesis 8.3): with no face seen for this long, attention's gaze glances
-  /// where the person was last seen; 0 never glances.
+  /// where the person was last seen; 0 never glances. >= 0.
   double social_glance_s = 20;
   /// Where a person is expected before one has been seen: across the table, near eye level
-  /// (torso frame, from the left eye, this far away).
+  /// (torso frame, from the left eye, social_distance_m away, > 0). Azimuth in [-pi, pi],
+  /// elevation in [-pi/2, pi/2].
   GazeDirection social_direction{0, 0};
   double social_distance_m = 1.5;
-  double face_width_m = 0.15;                 ///< a detected face's width in the world gives its distance
-  /// A look for the person waits this long for a frontal face (a head turned aside hides it).
+  double face_width_m = 0.15;                 ///< a detected face's width in the world gives its distance, > 0
+  /// A look for the person waits this long for a frontal face (a head turned aside hides it); > 0.
   double person_search_s = 3;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
-/// The perception loop of figure 8-1 at frame rate: attention, then the tracker (which
-/// every gaze influence goes through), stereo for depth and vergence, then the gaze
-/// controller; sightings go into the egomap. Run Control() at the control rate between
-/// frames. Not thread-safe.
+/// The perception half of figure 8-1's loop at frame rate: attention, then the tracker
+/// (which every gaze influence goes through), stereo for depth and vergence, then what the
+/// gaze controller is to do, posted on a GazeLink to the controller half (GazeControl,
+/// at the control rate, on its own thread if need be); sightings go into the egomap.
+/// Not thread-safe: one perception thread.
 class GazeLoop {
  public:
   using Options = GazeLoopOptions;
 
-  /// `egomap` may be null (no spatial memory); it must outlive the loop.
-  GazeLoop(const Options& options, const HeadState& start, Egomap* egomap);
+  /// `egomap` may be null (no spatial memory); it and `link` must outlive the loop.
+  /// Make the GazeControl on `link` first. @throws std::invalid_argument if !options.IsValid().
+  GazeLoop(const Options& options, const HeadState& start, Egomap* egomap, GazeLink* link);
 
   /// One frame: returns what attention, the tracker and the controller did with it.
   /// @throws EgomapError if a sighting cannot be written to the egomap.
   LoopResult OnFrame(const StereoFrame& frame);
-  /// One control tick: the head joint commands.
-  HeadCommand Control(const HeadState& state);
 
   /// Requests (the one entry point with attention: all go through the tracker).
-  /// Requests start from the head state of the last Control() tick.
+  /// Requests start from the head state of the controller's last tick.
   /// Look at pixel `uv` of the last left frame. @pre a frame has been seen.
   void LookAtPixel(const Eigen::Vector2d& uv);
   /// Look along a torso-frame direction (a point 20 m away: as good as at infinity).
@@ -103,7 +110,8 @@ class GazeLoop {
   Tracker& tracker() { return tracker_; }
   /// Whether attention may steer the gaze (off while a request is carried out).
   void set_follow_attention(bool follow) { options_.follow_attention = follow; }
-  GazeController& controller() { return controller_; }
+  /// The controller as this half sees it; its setters post to the controller half.
+  ControllerMirror& controller() { return controller_; }
   const std::string& target() const { return target_; }
 
  private:
@@ -127,14 +135,15 @@ class GazeLoop {
   void SeeFaces(const StereoFrame& frame, const std::vector<cv::Rect>& faces);
   /// Turns to PersonPoint() and holds there while a face is looked for.
   void LookForPerson(TargetSource source);
+  /// The head at the controller's last tick.
+  const HeadState& now() const { return controller_.head(); }
 
   Options options_;
   Attention attention_;
   Tracker tracker_;
-  GazeController controller_;
+  ControllerMirror controller_;
   Egomap* egomap_;
   StereoFrame last_;
-  HeadState now_;
   cv::Mat last_grey_;
   bool recorded_ = false;          // the current target's sighting is in the egomap
   int next_target_ = 1;

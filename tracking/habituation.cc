@@ -2,8 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
+
+bool HabituationOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Require(radius_rad > 0 && radius_rad < M_PI / 2, "radius_rad", radius_rad, "in (0, pi/2)");
+  check.Positive("build_time_s", build_time_s);
+  check.Positive("decay_time_s", decay_time_s);
+  return check.Done(error);
+}
+
+Habituation::Habituation(const Options& options) : options_(options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("habituation options: " + error);
+}
 
 void Habituation::Update(double dt_s, const GazeDirection& fixation) {
   const double decay = std::exp(-dt_s / options_.decay_time_s);

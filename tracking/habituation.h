@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -11,9 +12,14 @@ namespace gazed::tracking {
 
 /// Options of Habituation.
 struct HabituationOptions {
-  double radius_rad = 0.18;   ///< angular radius (1 sigma) of the inhibition: a whole toy at arm's length
-  double build_time_s = 3;    ///< of continuous fixation to reach full inhibition
-  double decay_time_s = 6;    ///< time constant of the decay once the gaze has left
+  /// Angular radius (1 sigma) of the inhibition: a whole toy at arm's length; (0, pi/2).
+  double radius_rad = 0.18;
+  double build_time_s = 3;    ///< of continuous fixation to reach full inhibition, > 0
+  double decay_time_s = 6;    ///< time constant of the decay once the gaze has left, > 0
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Habituation (thesis 8.4, after Breazeal and Scassellati): an inhibition that builds up
@@ -24,7 +30,8 @@ class Habituation {
  public:
   using Options = HabituationOptions;
 
-  explicit Habituation(const Options& options = {}) : options_(options) {}
+  /// @throws std::invalid_argument if !options.IsValid().
+  explicit Habituation(const Options& options = {});
 
   /// `dt_s` more seconds looking along `fixation`: inhibition grows there, decays elsewhere.
   void Update(double dt_s, const GazeDirection& fixation);

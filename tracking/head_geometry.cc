@@ -2,7 +2,21 @@
 
 #include <cmath>
 
+#include "tracking/option_checks.h"
+
 namespace gazed::tracking {
+
+bool HeadGeometry::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Finite("neck_pan_at", neck_pan_at);
+  check.Finite("neck_tilt_at", neck_tilt_at);
+  check.Finite("head_tilt_at", head_tilt_at);
+  check.Finite("head_roll_at", head_roll_at);
+  check.Finite("eye_tilt_at", eye_tilt_at);
+  check.Finite("left_eye_pan_at", left_eye_pan_at);
+  return check.Done(error);
+}
+
 namespace {
 
 Eigen::Isometry3d Link(const Eigen::Vector3d& at, const Eigen::Vector3d& axis, double angle) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -23,7 +24,8 @@ enum class Side { kLeft, kRight };
 /// Link offsets of the head, metres: where each joint axis sits in its parent link's frame
 /// (the torso frame for neck pan). The torso frame is z up, x forward, y left. Each link
 /// frame is its parent's, moved to the joint and turned by the joint angle about the axis
-/// (pan: z, tilt: y, roll: x). The defaults are the simulated robot's.
+/// (pan: z, tilt: y, roll: x). The defaults are the simulated robot's. Every offset is
+/// finite.
 struct HeadGeometry {
   Eigen::Vector3d neck_pan_at{0, 0, 1.20};
   Eigen::Vector3d neck_tilt_at{0, 0, 0.04};
@@ -32,6 +34,10 @@ struct HeadGeometry {
   Eigen::Vector3d eye_tilt_at{0.09, 0, 0.04};
   /// The left eye's pan axis in the eye-tilt link; the right eye's is mirrored in y.
   Eigen::Vector3d left_eye_pan_at{0.01, 0.035, 0};
+
+  /// True if every offset is finite; else false naming each offending one in `error`
+  /// (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Head link (the one carrying the gyro, after head roll) in the torso frame.

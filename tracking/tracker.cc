@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <stdexcept>
+
 #include <opencv2/imgproc.hpp>
+
+#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
 
@@ -25,6 +29,21 @@ const char* TrackLossName(TrackLoss loss) {
     case TrackLoss::kFeatureless: return "featureless";
   }
   return "?";
+}
+
+bool TrackerOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Require(template_px >= 3 && template_px % 2 == 1, "template_px", template_px, "odd and >= 3");
+  check.Positive("search_radius_px", search_radius_px);
+  check.InRange("slip_correlation", slip_correlation, -1.0, 1.0);
+  check.Positive("frames_to_lose", frames_to_lose);
+  check.InRange("template_update", template_update, 0.0, 1.0);
+  check.AtLeast("min_contrast", min_contrast, 0);
+  return check.Done(error);
+}
+
+Tracker::Tracker(const Options& options) : options_(options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("tracker options: " + error);
 }
 
 bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {

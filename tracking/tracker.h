@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include <opencv2/core.hpp>
 
 namespace gazed::tracking {
@@ -39,14 +41,19 @@ struct TrackResult {
 
 /// Options of Tracker.
 struct TrackerOptions {
-  int template_px = 21;          ///< odd side of the square template
-  int search_radius_px = 32;     ///< the largest per-frame displacement searched
-  double slip_correlation = 0.7; ///< below this the target is slipping
-  int frames_to_lose = 3;        ///< consecutive slipping frames before it is lost
-  double template_update = 0.05; ///< blend of a good match into the template (drift vs change)
+  int template_px = 21;          ///< side of the square template, px: odd, >= 3
+  int search_radius_px = 32;     ///< the largest per-frame displacement searched, px, > 0
+  double slip_correlation = 0.7; ///< below this the target is slipping, [-1, 1]
+  int frames_to_lose = 3;        ///< consecutive slipping frames before it is lost, > 0
+  /// Blend of a good match into the template (drift vs change), [0, 1].
+  double template_update = 0.05;
   /// Standard deviation of the template's grey levels (0-255) below which a patch is
   /// featureless: normalised correlation of flat patches is ~1 anywhere. >= 0.
   double min_contrast = 4.0;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// The 30 Hz tracker (thesis 8.5): commits to a target and follows it from frame to frame
@@ -57,7 +64,8 @@ class Tracker {
  public:
   using Options = TrackerOptions;
 
-  explicit Tracker(const Options& options = {}) : options_(options) {}
+  /// @throws std::invalid_argument if !options.IsValid().
+  explicit Tracker(const Options& options = {});
 
   /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now.
   /// Clamped into the image so the template fits. Returns false, and the state is lost

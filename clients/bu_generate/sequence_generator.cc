@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "headpose/option_checks.h"
 #include "robot_sim/render/renderer.h"
 
 namespace gazed::bu_generate {
@@ -36,6 +37,11 @@ cv::Mat ClutterTexture(std::mt19937& rng) {
   return wall;
 }
 
+const SequenceOptions& Checked(const SequenceOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("sequence options: " + error);
+  return options;
+}
+
 Eigen::Isometry3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   x.linear() = rotation;
@@ -44,6 +50,27 @@ Eigen::Isometry3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& p
 }
 
 }  // namespace
+
+bool SequenceOptions::IsValid(std::string* error) const {
+  headpose::OptionChecks check;  // the clients use the headpose library's
+  check.Positive("frames", frames);
+  check.Positive("size.width", size.width);
+  check.Positive("size.height", size.height);
+  check.Require(horizontal_fov_deg > 0 && horizontal_fov_deg < 180, "horizontal_fov_deg", horizontal_fov_deg,
+                "in (0, 180)");
+  check.Positive("fps", fps);
+  check.Positive("distance_m", distance_m);
+  check.InRange("max_yaw_deg", max_yaw_deg, 0, 90);
+  check.InRange("max_pitch_deg", max_pitch_deg, 0, 90);
+  check.InRange("max_roll_deg", max_roll_deg, 0, 90);
+  check.AtLeast("max_shift_m", max_shift_m, 0);
+  check.Require(max_depth_change_m >= 0 && max_depth_change_m < distance_m, "max_depth_change_m", max_depth_change_m,
+                "in [0, distance_m " + headpose::OptionChecks::Text(distance_m) + ")");
+  check.AtLeast("noise_sigma", noise_sigma, 0);
+  check.InRange("light_azimuth_deg", light_azimuth_deg, -180, 180);
+  check.InRange("ambient", ambient, 0.0, 1.0);
+  return check.Done(error);  // clutter: either way; seed: any
+}
 
 Eigen::Matrix3d CameraFromModel(const headpose::EulerDeg& angles) {
   // Model axes in the zero-pose head frame: +x (through the face) looks back along the
@@ -55,7 +82,8 @@ Eigen::Matrix3d CameraFromModel(const headpose::EulerDeg& angles) {
   return headpose::RotationFromEuler(angles) * head_from_model;
 }
 
-std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& o) {
+std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& options) {
+  const SequenceOptions& o = Checked(options);
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> major(0.75, 1.0), minor(0.1, 0.35), freq(0.12, 0.3), sign(-1, 1);
   const int dominant = static_cast<int>(o.seed % 5);  // yaw, pitch, roll, translation, all
@@ -90,7 +118,7 @@ SequenceRenderer::SequenceRenderer(const SequenceOptions& options, const render:
                                    const cv::Mat& head_texture)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.options = options;
+  m.options = Checked(options);
   m.noise = cv::RNG(options.seed * 7919u + 1u);
   m.camera = render::CameraModel::FromFieldOfView(options.size.width, options.size.height,
                                                   options.horizontal_fov_deg * kPi / 180);

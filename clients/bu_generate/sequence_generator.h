@@ -19,31 +19,39 @@ namespace gazed::bu_generate {
 /// motion ranges: 200 frames of 320x240 at 30 Hz, yaw to +-40 deg, pitch and roll to
 /// +-25 deg, with translation and a change of scale (distance).
 struct SequenceOptions {
-  int frames = 200;
-  cv::Size size{320, 240};
-  double horizontal_fov_deg = 50;
-  double fps = 30;
-  double distance_m = 0.75;        ///< of the head centre at rest
+  int frames = 200;                ///< > 0
+  cv::Size size{320, 240};         ///< px, each side > 0
+  double horizontal_fov_deg = 50;  ///< (0, 180)
+  double fps = 30;                 ///< > 0
+  double distance_m = 0.75;        ///< of the head centre at rest, > 0
+  /// Largest excursions from the frontal pose, each in [0, 90] (beyond, the camera sees
+  /// the back of the head).
   double max_yaw_deg = 40, max_pitch_deg = 25, max_roll_deg = 25;
-  double max_shift_m = 0.06;       ///< sideways and up-down
-  double max_depth_change_m = 0.12;
-  double noise_sigma = 2.0;        ///< sensor noise, grey levels (0 for none)
+  double max_shift_m = 0.06;       ///< sideways and up-down, >= 0
+  double max_depth_change_m = 0.12;  ///< towards and away from the camera, in [0, distance_m)
+  double noise_sigma = 2.0;        ///< sensor noise, grey levels (0 for none), >= 0
   bool clutter = true;             ///< a cluttered wall behind the person, else a plain one
-  double light_azimuth_deg = 20;   ///< where the light comes from, left (-) or right (+)
-  double ambient = 0.4;
-  uint32_t seed = 1;
+  double light_azimuth_deg = 20;   ///< where the light comes from, left (-) or right (+), [-180, 180]
+  double ambient = 0.4;            ///< light intensity everywhere, [0, 1]; the light's own is 1 - ambient
+  uint32_t seed = 1;               ///< any: the same seed gives the same sequence
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Pose of the head in the camera frame at every frame: angles in the head_pose.h
 /// convention, position of the head centre in metres. Starts frontal at rest (as a BU
 /// subject does); each sequence has a dominant motion chosen by the seed, the others
 /// smaller, all smooth (sums of sinusoids).
+/// @throws std::invalid_argument if !options.IsValid().
 std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& options);
 
 /// Renders one frame per trajectory row: the head model wearing `head_texture` (from
 /// render::LoadHeadTexture), on a torso, before the wall, lit and noised. BGR frames.
 class SequenceRenderer {
  public:
+  /// @throws std::invalid_argument if !options.IsValid().
   SequenceRenderer(const SequenceOptions& options, const render::HeadModel& model, const cv::Mat& head_texture);
   ~SequenceRenderer();
   SequenceRenderer(const SequenceRenderer&) = delete;
@@ -59,6 +67,7 @@ class SequenceRenderer {
 };
 
 /// Writes DIR/NAME.avi (MJPG) and DIR/NAME.dat; `progress(frame)` after each frame.
+/// @throws std::invalid_argument if !options.IsValid().
 /// @throws std::runtime_error if the video or truth cannot be written.
 void WriteSequence(const std::string& dir, const std::string& name, const SequenceOptions& options,
                    const render::HeadModel& model, const cv::Mat& head_texture,

@@ -16,6 +16,7 @@
 #include "clients/flattrack_eval/pose_plot.h"
 #include "clients/flattrack_eval/tracker_runs.h"
 #include "headpose/bu_dataset.h"
+#include "headpose/option_checks.h"
 #include "headpose/pose_evaluation.h"
 #include "clients/tools/progress_bar.h"
 
@@ -102,21 +103,32 @@ cv::Mat SnapshotSheet(const std::vector<const TrackerRun*>& runs) {
 
 }  // namespace
 
+bool EvaluationOptions::IsValid(std::string* error) const {
+  headpose::OptionChecks check;  // the clients use the headpose library's
+  check.Require(!data_dir.empty(), "data_dir", "''", "a directory");
+  check.Require(!out_dir.empty(), "out_dir", "''", "a directory");
+  for (const std::string& name : sequences) check.Require(!name.empty(), "sequences", "''", "a sequence name");
+  check.AtLeast("loop_iterations", loop_iterations, 1);
+  check.Positive("focal_px", focal_px);
+  if (!run_flat_track && !run_landmarks) check.Add("run_flat_track and run_landmarks are both false: no tracker to run");
+  return check.Done(error);  // reinitialise: either way
+}
+
 int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
   namespace fs = std::filesystem;
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("evaluation options: " + error);
   const std::vector<headpose::BuSequence> sequences = ChosenSequences(options);
   fs::create_directories(options.out_dir);  // once the dataset is known to be there
 
-  headpose::FlatTrackParams flat_params;
+  headpose::FlatTrackOptions flat_params;
   flat_params.focal_px = options.focal_px;
   flat_params.reinitialise = options.reinitialise;
-  headpose::LandmarkBaselineParams landmark_params;
+  headpose::LandmarkBaselineOptions landmark_params;
   landmark_params.focal_px = options.focal_px;
 
   std::vector<TrackerTotals> totals;
   if (options.run_flat_track) totals.push_back({"flat-track", cv::Scalar(200, 80, 0), {}, 0, 0, 0, 0, {}});
   if (options.run_landmarks) totals.push_back({"landmarks", cv::Scalar(0, 0, 220), {}, 0, 0, 0, 0, {}});
-  if (totals.empty()) throw std::runtime_error("no tracker chosen");
   for (TrackerTotals& t : totals) t.per_iteration.resize(static_cast<size_t>(options.loop_iterations));
 
   std::ofstream summary(options.out_dir + "/summary.csv");

@@ -57,7 +57,7 @@ int Run(const gazed::tools::Flags& flags) {
     video.out_dir = out_dir;
     video.max_frames = flags.Int("frames", 0, 0, 10'000'000);
     std::filesystem::create_directories(video.out_dir);
-    headpose::FlatTrackParams params;
+    headpose::FlatTrackOptions params;
     params.focal_px = flags.Double("focal", params.focal_px, 1, 100000);
     flattrack_eval::RunVideoHold(video, params, std::cout);
     std::cout << "flattrack-eval: PNGs in " << out_dir << "\n";

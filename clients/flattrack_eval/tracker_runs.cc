@@ -62,7 +62,7 @@ std::vector<cv::Mat> ReadVideo(const std::string& path) {
 }
 
 TrackerRun RunFlatTrack(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
-                        const headpose::FlatTrackParams& params, const std::set<int>& snapshot_at,
+                        const headpose::FlatTrackOptions& params, const std::set<int>& snapshot_at,
                         const std::function<void(int)>& progress) {
   headpose::FlatTrack tracker(params);
   return Run(
@@ -75,7 +75,7 @@ TrackerRun RunFlatTrack(const std::vector<cv::Mat>& frames, const std::vector<in
 }
 
 TrackerRun RunLandmarks(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
-                        const headpose::LandmarkBaselineParams& params, const std::set<int>& snapshot_at,
+                        const headpose::LandmarkBaselineOptions& params, const std::set<int>& snapshot_at,
                         const std::function<void(int)>& progress) {
   headpose::LandmarkBaseline tracker(params);
   headpose::LandmarkPose pose;

@@ -31,12 +31,12 @@ std::vector<cv::Mat> ReadVideo(const std::string& path);
 /// Runs flat-track over frames[order[0]], frames[order[1]], ...; draws DrawFlatTrack on
 /// the frames whose run index is in `snapshot_at`; `progress(frames done)` after each.
 TrackerRun RunFlatTrack(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
-                        const headpose::FlatTrackParams& params, const std::set<int>& snapshot_at = {},
+                        const headpose::FlatTrackOptions& params, const std::set<int>& snapshot_at = {},
                         const std::function<void(int)>& progress = {});
 
 /// The same for the landmark baseline.
 TrackerRun RunLandmarks(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
-                        const headpose::LandmarkBaselineParams& params, const std::set<int>& snapshot_at = {},
+                        const headpose::LandmarkBaselineOptions& params, const std::set<int>& snapshot_at = {},
                         const std::function<void(int)>& progress = {});
 
 }  // namespace gazed::flattrack_eval

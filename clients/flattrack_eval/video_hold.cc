@@ -13,11 +13,23 @@
 
 #include "clients/flattrack_eval/pose_plot.h"
 #include "headpose/draw_flat_track.h"
+#include "headpose/option_checks.h"
 #include "clients/tools/progress_bar.h"
 
 namespace gazed::flattrack_eval {
 
-VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrackParams params, std::ostream& out) {
+bool VideoHoldOptions::IsValid(std::string* error) const {
+  headpose::OptionChecks check;  // the clients use the headpose library's
+  check.Require(!video_path.empty(), "video_path", "''", "a file");
+  check.Require(!out_dir.empty(), "out_dir", "''", "a directory");
+  check.AtLeast("max_frames", max_frames, 0);
+  check.InRange("width", width, 16, 4096);
+  check.Positive("check_every", check_every);
+  return check.Done(error);
+}
+
+VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrackOptions params, std::ostream& out) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("video hold options: " + error);
   cv::VideoCapture video(options.video_path, cv::CAP_FFMPEG);
   if (!video.isOpened()) throw std::runtime_error("cannot open video '" + options.video_path + "'");
   const int total = static_cast<int>(video.get(cv::CAP_PROP_FRAME_COUNT));

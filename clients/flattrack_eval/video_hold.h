@@ -26,17 +26,22 @@ struct VideoHoldReport {
 };
 
 struct VideoHoldOptions {
-  std::string video_path;
-  std::string out_dir;
-  int max_frames = 0;      ///< 0: the whole video
-  int width = 320;         ///< frames are scaled to this width (flat-track's tuning)
-  int check_every = 5;
+  std::string video_path;  ///< not empty
+  std::string out_dir;     ///< not empty
+  int max_frames = 0;      ///< 0: the whole video; >= 0
+  int width = 320;         ///< frames are scaled to this width (flat-track's tuning), px, [16, 4096]
+  int check_every = 5;     ///< frames between the detector's checks, > 0
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 /// Plays the video through flat-track, prints the report to `out`, writes
 /// OUT/video_timeline.png (confidence and on-face checks against the frame) and
-/// OUT/video_frames.png (tracked frames drawn). @throws std::runtime_error for an
-/// unreadable video or an unwritable output.
-VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrackParams params, std::ostream& out);
+/// OUT/video_frames.png (tracked frames drawn). @throws std::invalid_argument if
+/// !options.IsValid() or !params.IsValid(); std::runtime_error for an unreadable video or
+/// an unwritable output.
+VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrackOptions params, std::ostream& out);
 
 }  // namespace gazed::flattrack_eval

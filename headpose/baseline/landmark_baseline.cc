@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "headpose/baseline/generic_face.h"
+#include "headpose/option_checks.h"
 
 namespace gazed::headpose {
 namespace {
@@ -59,14 +60,14 @@ double Overlap(const dlib::rectangle& a, const dlib::rectangle& b) {
 }  // namespace
 
 struct LandmarkBaseline::Impl {
-  explicit Impl(const LandmarkBaselineParams& p) : params(p), predictor(LoadPredictor(p.model_path)) {}
+  explicit Impl(const LandmarkBaselineOptions& p) : options(p), predictor(LoadPredictor(p.model_path)) {}
 
   std::optional<dlib::rectangle> Detect(const cv::Mat& gray, const std::optional<dlib::rectangle>& near) {
-    const double scale = std::ldexp(1.0, params.detect_upsample);
+    const double scale = std::ldexp(1.0, options.detect_upsample);
     cv::Mat scaled = gray;
-    if (params.detect_upsample > 0) cv::resize(gray, scaled, {}, scale, scale, cv::INTER_LINEAR);
+    if (options.detect_upsample > 0) cv::resize(gray, scaled, {}, scale, scale, cv::INTER_LINEAR);
     std::vector<dlib::rect_detection> detections;
-    detector(dlib::cv_image<unsigned char>(scaled), detections, near ? params.redetect_threshold : 0.0);
+    detector(dlib::cv_image<unsigned char>(scaled), detections, near ? options.redetect_threshold : 0.0);
     // Acquiring: the strongest face. Tracking: the detection that overlaps the tracked face most.
     std::optional<dlib::rectangle> best;
     double best_score = near ? 0.0 : -std::numeric_limits<double>::infinity();
@@ -101,9 +102,9 @@ struct LandmarkBaseline::Impl {
 
   // Fits the generic face; returns the RMS reprojection error in pixels.
   double FitPose(const std::vector<cv::Point2f>& landmarks, const cv::Size& image_size, bool from_previous) {
-    const double f = params.focal_px.value_or(image_size.width);
+    const double f = options.focal_px.value_or(image_size.width);
     // Pixel centres run 0..w-1, so the centre is at (w-1)/2 (a mirrored image mirrors the pose).
-    const cv::Point2d c = params.principal_point.value_or(
+    const cv::Point2d c = options.principal_point.value_or(
         cv::Point2d((image_size.width - 1) * 0.5, (image_size.height - 1) * 0.5));
     const cv::Matx33d camera(f, 0, c.x, 0, f, c.y, 0, 0, 1);
     std::vector<cv::Point3d> model;
@@ -128,7 +129,7 @@ struct LandmarkBaseline::Impl {
     return std::sqrt(squares / static_cast<double>(image.size()));
   }
 
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions options;
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
   dlib::shape_predictor predictor;
   bool tracking = false;
@@ -140,7 +141,22 @@ struct LandmarkBaseline::Impl {
   cv::Vec3d tvec;
 };
 
-LandmarkBaseline::LandmarkBaseline(const LandmarkBaselineParams& params) : impl_(std::make_unique<Impl>(params)) {}
+bool LandmarkBaselineOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.Require(!model_path.empty(), "model_path", "''", "a file");
+  if (focal_px) check.Positive("focal_px", *focal_px);
+  if (principal_point) check.Finite("principal_point", *principal_point);
+  check.AtLeast("redetect_every", redetect_every, 0);
+  check.InRange("detect_upsample", detect_upsample, 0, 4);
+  check.Finite("redetect_threshold", redetect_threshold);
+  check.Positive("max_reprojection_error", max_reprojection_error);
+  return check.Done(error);
+}
+
+LandmarkBaseline::LandmarkBaseline(const LandmarkBaselineOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("landmark baseline options: " + error);
+  impl_ = std::make_unique<Impl>(options);
+}
 LandmarkBaseline::~LandmarkBaseline() = default;
 LandmarkBaseline::LandmarkBaseline(LandmarkBaseline&&) noexcept = default;
 LandmarkBaseline& LandmarkBaseline::operator=(LandmarkBaseline&&) noexcept = default;
@@ -161,7 +177,7 @@ LandmarkPose LandmarkBaseline::Track(const cv::Mat& bgr) {
   std::optional<dlib::rectangle> box;
   if (s.tracking) box = s.BoxFromLandmarks(s.previous_landmarks);
   LandmarkPose pose;
-  if (!s.tracking || (s.params.redetect_every > 0 && ++s.frames_since_detection >= s.params.redetect_every)) {
+  if (!s.tracking || (s.options.redetect_every > 0 && ++s.frames_since_detection >= s.options.redetect_every)) {
     box = s.Detect(gray, box);
     pose.detected = box.has_value();
     s.frames_since_detection = 0;
@@ -181,7 +197,7 @@ LandmarkPose LandmarkBaseline::Track(const cv::Mat& bgr) {
 
   const double rms = s.FitPose(pose.landmarks, gray.size(), s.tracking);
   const double eyes_px = cv::norm(pose.landmarks[kLeftEyeOuter] - pose.landmarks[kRightEyeOuter]);
-  const double error = rms / std::max(1.0, eyes_px) / s.params.max_reprojection_error;
+  const double error = rms / std::max(1.0, eyes_px) / s.options.max_reprojection_error;
   const cv::Point2d centre = FrameOf(pose.landmarks).centre;
   if (error >= 1 || s.tvec[2] <= 0 || !cv::Rect(cv::Point(), gray.size()).contains(centre)) {
     Reset();

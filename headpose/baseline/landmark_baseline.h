@@ -12,20 +12,26 @@
 
 namespace gazed::headpose {
 
-struct LandmarkBaselineParams {
+/// Options of LandmarkBaseline.
+struct LandmarkBaselineOptions {
+  /// dlib's 68-point shape predictor, not empty (the constructor finds out whether it loads).
   std::string model_path = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
-  std::optional<double> focal_px;              // default: the image width (53 deg across)
-  std::optional<cv::Point2d> principal_point;  // default: the image centre
-  /// Frames between detector runs while tracking; 0 runs it only to (re)acquire a face.
+  std::optional<double> focal_px;              ///< px, > 0; default: the image width (53 deg across)
+  std::optional<cv::Point2d> principal_point;  ///< px, finite; default: the image centre
+  /// Frames between detector runs while tracking; 0 runs it only to (re)acquire a face. >= 0.
   int redetect_every = 30;
-  /// Image doublings before detection: the detector finds faces of 80 px and up.
+  /// Image doublings before detection: the detector finds faces of 80 px and up. [0, 4].
   int detect_upsample = 0;
   /// A redetection accepts weaker detections than an acquisition (dlib's score offset):
-  /// the frontal detector's score falls as the head turns.
+  /// the frontal detector's score falls as the head turns. Finite.
   double redetect_threshold = -0.5;
   /// RMS reprojection error of the generic face, as a fraction of the outer eye-corner
-  /// distance, above which the fit is rejected and tracking lost.
+  /// distance, above which the fit is rejected and tracking lost; > 0.
   double max_reprojection_error = 0.1;
+
+  /// True if every field is in range; else false naming each offending field, its value
+  /// and its range in `error` (if not null).
+  bool IsValid(std::string* error) const;
 };
 
 struct LandmarkPose {
@@ -47,8 +53,9 @@ struct LandmarkPose {
 class LandmarkBaseline {
  public:
   /// Loads the landmark model; std::runtime_error naming the path and the Debian package
-  /// (libdlib-data) when it is missing or unreadable.
-  explicit LandmarkBaseline(const LandmarkBaselineParams& params = {});
+  /// (libdlib-data) when it is missing or unreadable. @throws std::invalid_argument if
+  /// !options.IsValid().
+  explicit LandmarkBaseline(const LandmarkBaselineOptions& options = {});
   ~LandmarkBaseline();
   LandmarkBaseline(LandmarkBaseline&&) noexcept;
   LandmarkBaseline& operator=(LandmarkBaseline&&) noexcept;

@@ -231,7 +231,8 @@ void ApplyConfigFile(Config* config, const std::string& path) {
 
 void ValidateConfig(const Config& config) {
   std::string error;
-  if (!config.camera.IsValid(&error) || !config.sim.IsValid(&error)) throw ConfigError(error);
+  if (!config.camera.IsValid(&error) || !config.sim.IsValid(&error) || !config.dds.IsValid(&error))
+    throw ConfigError(error);
 }
 
 std::string FormatConfig(const Config& config) {

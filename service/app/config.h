@@ -9,7 +9,7 @@
 #include "service/base/log.h"
 #include "service/camera/camera_options.h"
 #include "service/dds/dds_participant.h"
-#include "service/robot/sim_options.h"
+#include "service/robot/sim_robot_options.h"
 
 namespace gazed {
 
@@ -21,7 +21,7 @@ struct Config {
   std::string grpc_address = "127.0.0.1:50051";
   DdsOptions dds;
   CameraOptions camera;
-  SimOptions sim;
+  SimRobotOptions sim;
   std::string headpose_camera;  ///< a camera's name, "" for the first, "none"
   std::string egomap_path;      ///< "" for the XDG state directory's egomap.sqlite
   double status_rate_hz = 1.0;

@@ -67,6 +67,8 @@ void GazedApp::MakeGaze(const Config& config) {
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }
+  arbiter_ = std::make_unique<Arbiter>();
+  look_ = std::make_unique<LookBehaviour>(*gaze_, *arbiter_);
   board_->SetModule("gaze", ModuleState::kRunning, "attention, tracker and gaze control on both eyes; egomap " +
                                                        gaze_->egomap().path());
 }
@@ -107,7 +109,7 @@ GazedApp::GazedApp(const Config& config) {
   }
 
   gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
-                                                head_pose_.get(), gaze_.get());
+                                                head_pose_.get(), gaze_.get(), look_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -124,6 +126,7 @@ GazedApp::~GazedApp() { Shutdown(); }
 
 void GazedApp::Shutdown() {
   if (grpc_server_ == nullptr) return;  // already shut down
+  if (look_ != nullptr) look_->Stop();  // the server waits for the replies of calls in flight
   // Calls in flight get this long to finish; an idle client connection also holds the
   // server until the deadline, so it bounds every shutdown.
   grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
@@ -131,7 +134,16 @@ void GazedApp::Shutdown() {
   GAZED_LOG(Debug) << "gRPC stopped";
   frame_loops_.clear();
   GAZED_LOG(Debug) << "frame loops stopped";
+  look_.reset();  // ends the looks on their way
+  if (gaze_ != nullptr) robot_->SetHeadControl({});  // no tick runs after: its counters can be read
+  if (gaze_ != nullptr) {
+    const LockWaitMeter& locks = gaze_->control_waits();
+    GAZED_LOG(Info) << "control tick: longest on a lock " << locks.longest_ms() << " ms over " << locks.tries()
+                    << " tries (it never waits: " << locks.deferred() << " handed over a tick later, and "
+                    << gaze_->control_deferred() << " exchanges with perception)";
+  }
   gaze_.reset();  // takes its controller off the robot
+  arbiter_.reset();
   heartbeat_.reset();
   frame_publishers_.clear();
   head_pose_.reset();

@@ -54,6 +54,8 @@ class GazedApp {
   std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
   std::unique_ptr<HeadPoseStage> head_pose_;
   std::unique_ptr<GazeStage> gaze_;  // with a robot
+  std::unique_ptr<Arbiter> arbiter_;
+  std::unique_ptr<LookBehaviour> look_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kStateRateHz = 500;
 
-// Serves `robot` on `dds` until destroyed: eye frames, state at 100 Hz, joint commands.
+// Serves `robot` on `dds` until destroyed: eye frames, state at kStateRateHz, joint commands.
 class RobotServer {
  public:
   RobotServer(gazed::SimRobot& robot, gazed::DdsParticipant& dds, const gazed::Config& config)

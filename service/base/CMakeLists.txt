@@ -1,6 +1,6 @@
 # Log, clocks, pacer, rates, addresses, signals, the status board.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 add_library(gazed_base STATIC
-  log.cc net_address.cc pacer.cc rate_meter.cc shutdown_signals.cc status_board.cc)
+  demand.cc log.cc net_address.cc pacer.cc rate_meter.cc shutdown_signals.cc status_board.cc)
 gazed_warnings(gazed_base)
 target_link_libraries(gazed_base PUBLIC Threads::Threads)

@@ -1,9 +1,9 @@
 #include "service/base/pacer.h"
 
-#include <cassert>
 #include <condition_variable>
 #include <mutex>
 
+#include "service/base/demand.h"
 #include "service/base/wall_clock.h"
 
 namespace gazed {
@@ -11,7 +11,7 @@ namespace gazed {
 Pacer::Pacer(double rate_hz)
     : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(1.0 / rate_hz))) {
-  assert(rate_hz > 0);
+  GAZED_THROW_UNLESS(rate_hz > 0 && rate_hz <= 1e6, "rate_hz " << rate_hz);
 }
 
 std::optional<int64_t> Pacer::WaitNextTick(const std::stop_token& stop) {

@@ -1,7 +1,8 @@
 #include "service/base/status_board.h"
 
-#include <cassert>
 #include <utility>
+
+#include "service/base/demand.h"
 
 namespace gazed {
 namespace {
@@ -21,7 +22,7 @@ StatusBoard::StatusBoard(std::vector<CameraReport> cameras, int dds_domain, std:
       robot_source_(std::move(robot_source)),
       cameras_(std::move(cameras)),
       frame_rates_(cameras_.size()) {
-  assert(!cameras_.empty());
+  GAZED_THROW_UNLESS(!cameras_.empty(), "no cameras");
 }
 
 void StatusBoard::SetModule(const std::string& name, ModuleState state,

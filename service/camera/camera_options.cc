@@ -1,4 +1,5 @@
 #include "service/camera/camera_options.h"
+#include "service/base/units.h"
 
 #include <cmath>
 #include <sstream>
@@ -41,7 +42,7 @@ tracking::Pinhole PinholeOf(const CameraOptions& camera, cv::Size size) {
   tracking::Pinhole pinhole;
   pinhole.width = size.width;
   pinhole.height = size.height;
-  pinhole.fx = pinhole.fy = 0.5 * size.width / std::tan(0.5 * camera.fov_deg * M_PI / 180);
+  pinhole.fx = pinhole.fy = 0.5 * size.width / std::tan(0.5 * Rad(camera.fov_deg));
   pinhole.cx = 0.5 * (size.width - 1);
   pinhole.cy = 0.5 * (size.height - 1);
   return pinhole;

@@ -1,9 +1,10 @@
 #include "service/camera/test_scene.h"
 
-#include <cassert>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
+
+#include "service/base/demand.h"
 
 namespace gazed {
 namespace {
@@ -29,7 +30,7 @@ cv::Mat MakeBackground(cv::Size size) {
 }  // namespace
 
 TestScene::TestScene(cv::Size size) : background_(MakeBackground(size)) {
-  assert(size.width >= 16 && size.height >= 16);
+  GAZED_THROW_UNLESS(size.width >= 16 && size.height >= 16, size.width << "x" << size.height);
 }
 
 cv::Mat TestScene::Render(double t) const {

@@ -1,8 +1,8 @@
 #include "service/dds/dds_messages.h"
 
-#include <cassert>
 #include <chrono>
 
+#include "service/base/demand.h"
 #include "service/base/version.h"
 
 namespace gazed {
@@ -26,7 +26,7 @@ int64_t FromStamp(const builtin_interfaces::msg::Time& stamp) {
 
 void ToImageMessage(const Frame& frame, const std::string& frame_id,
                     sensor_msgs::msg::Image* image) {
-  assert(frame.rgb.type() == CV_8UC3);
+  GAZED_DEMAND(frame.rgb.type() == CV_8UC3);  // frames are RGB from every source
   image->header().stamp(ToStamp(frame.stamp_ns));
   image->header().frame_id(frame_id);
   image->height(static_cast<uint32_t>(frame.rgb.rows));

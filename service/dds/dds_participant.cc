@@ -2,6 +2,7 @@
 
 #include <sys/statvfs.h>
 
+#include <sstream>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -9,7 +10,9 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "service/base/config_error.h"
 #include "service/base/log.h"
+#include "service/base/net_address.h"
 
 namespace gazed {
 namespace dds = eprosima::fastdds::dds;
@@ -45,7 +48,22 @@ Locator_t PeerLocator(const std::string& address) {
 
 }  // namespace
 
+bool DdsOptions::IsValid(std::string* error) const {
+  std::ostringstream out;
+  if (domain < 0 || domain > 232) out << "dds.domain " << domain << " is not in [0, 232]; ";
+  if (interface != "any" && !IsIpv4Address(interface)) out << "dds.interface '" << interface << "' is not an IPv4 address or any; ";
+  for (const std::string& peer : peers)
+    if (!IsIpv4Address(peer)) out << "dds.peers: '" << peer << "' is not an IPv4 address; ";
+  if (shm_segment_mib < 1 || shm_segment_mib > 256) out << "dds.shm_segment_mib " << shm_segment_mib << " is not in [1, 256]; ";
+  if (name.empty()) out << "the participant's name is empty; ";
+  std::string text = out.str();
+  if (text.empty()) return true;
+  if (error != nullptr) *error = text.substr(0, text.size() - 2);
+  return false;
+}
+
 DdsParticipant::DdsParticipant(const DdsOptions& options) {
+  if (std::string why; !options.IsValid(&why)) throw ConfigError(why);
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(options.name);
   qos.transport().use_builtin_transports = false;

@@ -18,6 +18,9 @@ struct DdsOptions {
   bool shared_memory = true;              ///< SHM between local processes, if /dev/shm allows
   int shm_segment_mib = 8;                ///< SHM segment, MiB: holds whole frames
   std::string name = "gazed";             ///< participant name other tools show
+
+  /// True if every field is in range; else false naming the offending key and value.
+  bool IsValid(std::string* error) const;
 };
 
 /// One DomainParticipant with gazed's transport setup (UDPv4 with 4 MiB socket buffers on
@@ -25,7 +28,8 @@ struct DdsOptions {
 /// one subscriber. Entities made from it must be deleted before it is destroyed.
 class DdsParticipant {
  public:
-  /// @throws std::runtime_error if the participant cannot be created, saying why.
+  /// @throws ConfigError for options that are not valid, std::runtime_error if the
+  /// participant cannot be created, saying why.
   explicit DdsParticipant(const DdsOptions& options);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;

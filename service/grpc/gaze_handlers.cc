@@ -5,18 +5,17 @@
 
 #include <google/protobuf/util/time_util.h>
 
+#include "service/base/units.h"
 #include "service/grpc/gaze_service.h"
 #include "service/grpc/poll_stream.h"
 #include "service/grpc/snapshot_images.h"
+#include "service/grpc/status_mapping.h"
 
 namespace gazed {
 namespace {
 
 constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
 constexpr auto kReplyMargin = std::chrono::milliseconds(100);  // at least; a twentieth of a long deadline
-
-double Deg(double rad) { return rad * 180 / M_PI; }
-double Rad(double deg) { return deg * M_PI / 180; }
 
 const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
                             "no gaze: there is no robot (camera.source = sim or remote has one)");
@@ -48,142 +47,150 @@ void ToGazeStateProto(const GazeSnapshot& s, gaze::v1::GazeState* out) {
   ToParamsProto(s, out->mutable_params());
 }
 
-grpc::StatusCode CodeOf(GazeRequestError::Code code) {
-  switch (code) {
-    case GazeRequestError::Code::kInvalid: return grpc::StatusCode::INVALID_ARGUMENT;
-    case GazeRequestError::Code::kUnreachable: return grpc::StatusCode::OUT_OF_RANGE;
-    case GazeRequestError::Code::kUnknownTarget: return grpc::StatusCode::NOT_FOUND;
-    case GazeRequestError::Code::kNotReady: return grpc::StatusCode::FAILED_PRECONDITION;
-    case GazeRequestError::Code::kDeadline: return grpc::StatusCode::DEADLINE_EXCEEDED;
-  }
-  return grpc::StatusCode::UNKNOWN;
-}
-
 }  // namespace
 
-grpc::Status GazeService::LookAt(grpc::ServerContext* context, const gaze::v1::LookAtRequest* request,
-                                 gaze::v1::GazeState* response) {
-  if (gaze_ == nullptr) return kNoRobot;
-  LookTarget target;
-  switch (request->target_case()) {
-    case gaze::v1::LookAtRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
-    case gaze::v1::LookAtRequest::kDirection:
-      target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
-      break;
-    case gaze::v1::LookAtRequest::kEgomapTarget: target = request->egomap_target(); break;
-    case gaze::v1::LookAtRequest::kPerson:
-      if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
-      target = PersonTarget{};
-      break;
-    default:
-      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
-  }
-  // The call's own deadline, less the time to get the answer back on a loaded machine (so
-  // the client hears why); kDefaultLookDeadline for a call without one.
-  std::chrono::system_clock::duration wait = kDefaultLookDeadline;
-  if (context->deadline() != std::chrono::system_clock::time_point::max()) {
-    const auto left = context->deadline() - std::chrono::system_clock::now();
-    wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
-  }
-  try {
-    ToGazeStateProto(gaze_->LookAt(target, std::chrono::steady_clock::now() + wait), response);
+grpc::ServerUnaryReactor* GazeService::LookAt(grpc::CallbackServerContext* context,
+                                              const gaze::v1::LookAtRequest* request, gaze::v1::GazeState* response) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  const grpc::Status refused = Guarded([&]() -> grpc::Status {
+    if (look_ == nullptr) return kNoRobot;
+    LookTarget target;
+    switch (request->target_case()) {
+      case gaze::v1::LookAtRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
+      case gaze::v1::LookAtRequest::kDirection:
+        target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
+        break;
+      case gaze::v1::LookAtRequest::kEgomapTarget: target = request->egomap_target(); break;
+      case gaze::v1::LookAtRequest::kPerson:
+        if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
+        target = PersonTarget{};
+        break;
+      default:
+        return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
+    }
+    // The call's own deadline, less the time to get the answer back on a loaded machine (so
+    // the client hears why); kDefaultLookDeadline for a call without one.
+    std::chrono::system_clock::duration wait = kDefaultLookDeadline;
+    if (context->deadline() != std::chrono::system_clock::time_point::max()) {
+      const auto left = context->deadline() - std::chrono::system_clock::now();
+      wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
+    }
+    // No server thread waits for the look: the reply goes out from the behaviour's thread.
+    look_->Look(target, std::chrono::steady_clock::now() + wait, [reactor, response](const LookBehaviour::Result& result) {
+      if (const auto* snapshot = std::get_if<GazeSnapshot>(&result)) {
+        ToGazeStateProto(*snapshot, response);
+        reactor->Finish(grpc::Status::OK);
+      } else {
+        reactor->Finish(Guarded([&]() -> grpc::Status { throw std::get<GazeRequestError>(result); }));
+      }
+    });
     return grpc::Status::OK;
-  } catch (const GazeRequestError& error) {
-    return {CodeOf(error.code()), error.what()};
-  }
+  });
+  if (!refused.ok()) reactor->Finish(refused);
+  return reactor;
 }
 
 grpc::Status GazeService::StreamGazeEvents(grpc::ServerContext* context,
                                            const gaze::v1::StreamGazeEventsRequest* request,
                                            grpc::ServerWriter<gaze::v1::GazeEvent>* writer) {
-  if (gaze_ == nullptr) return kNoRobot;
-  uint64_t last = gaze_->event_count();
-  return PollStream(context, writer, request->max_events(),
-                    [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::GazeEvent> {
-                      const auto event = gaze_->WaitEvent(last, deadline);
-                      if (!event) return std::nullopt;
-                      last = event->count;
-                      gaze::v1::GazeEvent out;
-                      out.set_time_s(event->time_s);
-                      out.set_kind(event->kind);
-                      out.set_detail(event->detail);
-                      return out;
-                    });
+  return Guarded([&]() -> grpc::Status {
+    if (gaze_ == nullptr) return kNoRobot;
+    uint64_t last = gaze_->events().count();
+    return PollStream(context, writer, request->max_events(),
+                      [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::GazeEvent> {
+                        const auto event = gaze_->events().WaitAfter(last, deadline);
+                        if (!event) return std::nullopt;
+                        last = event->count;
+                        gaze::v1::GazeEvent out;
+                        out.set_time_s(event->time_s);
+                        out.set_kind(event->kind);
+                        out.set_detail(event->detail);
+                        return out;
+                      });
+  });
 }
 
 grpc::Status GazeService::GetGazeState(grpc::ServerContext*, const gaze::v1::GetGazeStateRequest*,
                                        gaze::v1::GazeState* response) {
-  if (gaze_ == nullptr) return kNoRobot;
-  ToGazeStateProto(gaze_->Snapshot(), response);
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    if (gaze_ == nullptr) return kNoRobot;
+    ToGazeStateProto(gaze_->Snapshot(), response);
+    return grpc::Status::OK;
+  });
 }
 
 grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest*,
                                     gaze::v1::Egomap* response) {
-  if (gaze_ == nullptr) return kNoRobot;
-  response->set_path(gaze_->egomap().path());
-  response->set_bin_deg(Deg(gaze_->egomap().options().bin_rad));
-  const Eigen::Vector3d& origin = gaze_->egomap().options().origin_Torso;
-  response->set_origin_x(origin.x());
-  response->set_origin_y(origin.y());
-  response->set_origin_z(origin.z());
-  for (const tracking::EgomapEntry& e : gaze_->EgomapEntries()) {
-    gaze::v1::EgomapEntry* out = response->add_entries();
-    out->set_target(e.target);
-    out->set_azimuth_deg(Deg(e.direction.azimuth_rad));
-    out->set_elevation_deg(Deg(e.direction.elevation_rad));
-    out->set_distance_m(e.distance_m);
-    out->set_azimuth_bin(e.azimuth_bin);
-    out->set_elevation_bin(e.elevation_bin);
-    out->set_seen_unix_s(e.seen_unix_s);
-    out->set_seen_s(e.seen_s);
-    out->set_present(e.present);
-  }
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    if (gaze_ == nullptr) return kNoRobot;
+    response->set_path(gaze_->egomap().path());
+    response->set_bin_deg(Deg(gaze_->egomap().options().bin_rad));
+    const Eigen::Vector3d& origin = gaze_->egomap().options().origin_Torso;
+    response->set_origin_x(origin.x());
+    response->set_origin_y(origin.y());
+    response->set_origin_z(origin.z());
+    for (const tracking::EgomapEntry& e : gaze_->EgomapEntries()) {
+      gaze::v1::EgomapEntry* out = response->add_entries();
+      out->set_target(e.target);
+      out->set_azimuth_deg(Deg(e.direction.azimuth_rad));
+      out->set_elevation_deg(Deg(e.direction.elevation_rad));
+      out->set_distance_m(e.distance_m);
+      out->set_azimuth_bin(e.azimuth_bin);
+      out->set_elevation_bin(e.elevation_bin);
+      out->set_seen_unix_s(e.seen_unix_s);
+      out->set_seen_s(e.seen_s);
+      out->set_present(e.present);
+    }
+    return grpc::Status::OK;
+  });
 }
 
 grpc::Status GazeService::SetGazeParams(grpc::ServerContext*, const gaze::v1::GazeParams* request,
                                         gaze::v1::GazeParams* response) {
-  if (gaze_ == nullptr) return kNoRobot;
-  auto field = [](bool has, double value) { return has ? std::optional<double>(value) : std::nullopt; };
-  try {
-    gaze_->SetParams(field(request->has_eye_trajectory_s(), request->eye_trajectory_s()),
-                     field(request->has_neck_trajectory_s(), request->neck_trajectory_s()),
-                     field(request->has_vor_gain(), request->vor_gain()));
-  } catch (const std::invalid_argument& error) {
-    return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
-  }
-  ToParamsProto(gaze_->Snapshot(), response);
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    if (gaze_ == nullptr) return kNoRobot;
+    auto field = [](bool has, double value) { return has ? std::optional<double>(value) : std::nullopt; };
+    try {
+      gaze_->SetParams(field(request->has_eye_trajectory_s(), request->eye_trajectory_s()),
+                       field(request->has_neck_trajectory_s(), request->neck_trajectory_s()),
+                       field(request->has_vor_gain(), request->vor_gain()));
+    } catch (const std::invalid_argument& error) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+    }
+    ToParamsProto(gaze_->Snapshot(), response);
+    return grpc::Status::OK;
+  });
 }
 
 grpc::Status GazeService::GetSnapshot(grpc::ServerContext*, const gaze::v1::GetSnapshotRequest*,
                                       gaze::v1::Snapshot* response) {
-  if (gaze_ == nullptr) return kNoRobot;
-  const std::optional<GazeView> view = gaze_->LatestView();
-  if (!view) {
-    return {grpc::StatusCode::FAILED_PRECONDITION,
-            "no stereo pair seen yet (since the start or the last sim reset): if the simulation is paused, "
-            "gazectl sim step --frames 1 takes one"};
-  }
-  response->set_time_s(view->time_s);
-  *response->mutable_stamp() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(view->stamp_ns);
-  response->set_frame_sequence(view->sequence);
-  response->set_width(static_cast<uint32_t>(view->left_rgb.cols));
-  response->set_height(static_cast<uint32_t>(view->left_rgb.rows));
-  response->set_target(view->target);
-  response->set_tracker_state(tracking::TrackerStateName(view->tracker_state));
-  response->set_target_u(view->target_px.x);
-  response->set_target_v(view->target_px.y);
-  try {
-    response->set_left_png(EncodePng(view->left_rgb));
-    response->set_right_png(EncodePng(view->right_rgb));
-    if (!view->attention_rgb.empty()) response->set_attention_png(EncodePng(view->attention_rgb));
-    response->set_target_png(EncodePng(MarkTarget(*view)));
-  } catch (const std::exception& error) {
-    return {grpc::StatusCode::INTERNAL, std::string("cannot encode the snapshot: ") + error.what()};
-  }
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    if (gaze_ == nullptr) return kNoRobot;
+    const std::optional<GazeView> view = gaze_->LatestView();
+    if (!view) {
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              "no stereo pair seen yet (since the start or the last sim reset): if the simulation is paused, "
+              "gazectl sim step --frames 1 takes one"};
+    }
+    response->set_time_s(view->time_s);
+    *response->mutable_stamp() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(view->stamp_ns);
+    response->set_frame_sequence(view->sequence);
+    response->set_width(static_cast<uint32_t>(view->left_rgb.cols));
+    response->set_height(static_cast<uint32_t>(view->left_rgb.rows));
+    response->set_target(view->target);
+    response->set_tracker_state(tracking::TrackerStateName(view->tracker_state));
+    response->set_target_u(view->target_px.x);
+    response->set_target_v(view->target_px.y);
+    try {
+      response->set_left_png(EncodePng(view->left_rgb));
+      response->set_right_png(EncodePng(view->right_rgb));
+      if (!view->attention_rgb.empty()) response->set_attention_png(EncodePng(view->attention_rgb));
+      response->set_target_png(EncodePng(MarkTarget(*view)));
+    } catch (const std::exception& error) {
+      return {grpc::StatusCode::INTERNAL, std::string("cannot encode the snapshot: ") + error.what()};
+    }
+    return grpc::Status::OK;
+  });
 }
 
 }  // namespace gazed

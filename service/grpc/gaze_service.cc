@@ -1,4 +1,5 @@
 #include "service/grpc/gaze_service.h"
+#include "service/grpc/status_mapping.h"
 
 #include <google/protobuf/util/time_util.h>
 
@@ -54,8 +55,10 @@ void ToStatusProto(const StatusSnapshot& snapshot, gaze::v1::Status* status) {
 grpc::Status GazeService::GetStatus(grpc::ServerContext* /*context*/,
                                     const gaze::v1::GetStatusRequest* /*request*/,
                                     gaze::v1::Status* response) {
-  ToStatusProto(board_.Snapshot(), response);
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    ToStatusProto(board_.Snapshot(), response);
+    return grpc::Status::OK;
+  });
 }
 
 grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimClock&)>& action,
@@ -73,42 +76,48 @@ grpc::Status GazeService::WithSim(const std::function<SimClockReport(SimClock&)>
     response->set_mode(clock.mode);
     response->set_real_time_factor(clock.real_time_factor);
     return grpc::Status::OK;
-  } catch (const SimStateError& error) {
-    return {grpc::StatusCode::FAILED_PRECONDITION, error.what()};
-  } catch (const std::invalid_argument& error) {
-    return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
-  } catch (const std::exception& error) {
-    return {grpc::StatusCode::INTERNAL, error.what()};
+  } catch (...) {
+    return StatusOfCurrentException();
   }
 }
 
 grpc::Status GazeService::GetSimClock(grpc::ServerContext*, const gaze::v1::GetSimClockRequest*,
                                       gaze::v1::SimClock* response) {
-  return WithSim([](SimClock& sim) { return sim.Clock(); }, response);
+  return Guarded([&]() -> grpc::Status {
+    return WithSim([](SimClock& sim) { return sim.Clock(); }, response);
+  });
 }
 
 grpc::Status GazeService::PauseSim(grpc::ServerContext*, const gaze::v1::PauseSimRequest*,
                                    gaze::v1::SimClock* response) {
-  return WithSim([](SimClock& sim) { return sim.Pause(); }, response);
+  return Guarded([&]() -> grpc::Status {
+    return WithSim([](SimClock& sim) { return sim.Pause(); }, response);
+  });
 }
 
 grpc::Status GazeService::ResumeSim(grpc::ServerContext*, const gaze::v1::ResumeSimRequest*,
                                     gaze::v1::SimClock* response) {
-  return WithSim([](SimClock& sim) { return sim.Resume(); }, response);
+  return Guarded([&]() -> grpc::Status {
+    return WithSim([](SimClock& sim) { return sim.Resume(); }, response);
+  });
 }
 
 grpc::Status GazeService::StepSim(grpc::ServerContext*, const gaze::v1::StepSimRequest* request,
                                   gaze::v1::SimClock* response) {
-  return WithSim([request](SimClock& sim) { return sim.Step(request->steps()); }, response);
+  return Guarded([&]() -> grpc::Status {
+    return WithSim([request](SimClock& sim) { return sim.Step(request->steps()); }, response);
+  });
 }
 
 grpc::Status GazeService::ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*,
                                    gaze::v1::SimClock* response) {
-  return WithSim([this](SimClock& sim) {
-    const SimClockReport clock = sim.Reset();
-    if (gaze_ != nullptr) gaze_->Reset();  // its clock, targets and motions were the old world's
-    return clock;
-  }, response);
+  return Guarded([&]() -> grpc::Status {
+    return WithSim([this](SimClock& sim) {
+      const SimClockReport clock = sim.Reset();
+      if (gaze_ != nullptr) gaze_->Reset();  // its clock, targets and motions were the old world's
+      return clock;
+    }, response);
+  });
 }
 
 }  // namespace gazed

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "service/behaviour/look_behaviour.h"
 #include "service/stages/gaze_stage.h"
 #include "service/stages/head_pose_stage.h"
 #include "service/robot/robot.h"
@@ -8,14 +9,17 @@
 
 namespace gazed {
 
-/// The gaze.v1.Gaze gRPC service. Handlers validate, read the core state and map the
-/// result; they never touch vision state directly. Thread-safe (sync server pool).
-class GazeService final : public gaze::v1::Gaze::Service {
+/// The gaze.v1.Gaze gRPC service. Handlers validate, call a core and map the result; no
+/// exception escapes one (every one becomes a canonical status, status_mapping.h). Short
+/// calls run on the sync server pool; LookAt is a callback method that holds no thread
+/// while the head moves. Thread-safe.
+class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::Service> {
  public:
   /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
-  /// flat-track does not run) and `gaze` (null without a robot) must outlive the service.
-  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze)
-      : board_(board), sim_(sim), head_pose_(head_pose), gaze_(gaze) {}
+  /// flat-track does not run), `gaze` and `look` (null without a robot) must outlive the service.
+  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
+              LookBehaviour* look)
+      : board_(board), sim_(sim), head_pose_(head_pose), gaze_(gaze), look_(look) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -33,8 +37,9 @@ class GazeService final : public gaze::v1::Gaze::Service {
                            gaze::v1::HeadPose* response) override;
   grpc::Status StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
                               grpc::ServerWriter<gaze::v1::HeadPose>* writer) override;
-  grpc::Status LookAt(grpc::ServerContext* context, const gaze::v1::LookAtRequest* request,
-                      gaze::v1::GazeState* response) override;
+  using WithCallbackMethod_LookAt::LookAt;  // the sync one it replaces, hidden otherwise
+  grpc::ServerUnaryReactor* LookAt(grpc::CallbackServerContext* context, const gaze::v1::LookAtRequest* request,
+                                   gaze::v1::GazeState* response) override;
   grpc::Status StreamGazeEvents(grpc::ServerContext* context, const gaze::v1::StreamGazeEventsRequest* request,
                                 grpc::ServerWriter<gaze::v1::GazeEvent>* writer) override;
   grpc::Status GetGazeState(grpc::ServerContext* context, const gaze::v1::GetGazeStateRequest* request,
@@ -57,6 +62,7 @@ class GazeService final : public gaze::v1::Gaze::Service {
   SimClock* sim_;
   const HeadPoseStage* head_pose_;
   GazeStage* gaze_;
+  LookBehaviour* look_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -2,6 +2,7 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "service/grpc/gaze_service.h"
+#include "service/grpc/status_mapping.h"
 #include "service/grpc/poll_stream.h"
 
 namespace gazed {
@@ -42,29 +43,33 @@ grpc::Status GazeService::FindHeadPose(const std::string& camera, const HeadPose
 
 grpc::Status GazeService::GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
                                       gaze::v1::HeadPose* response) {
-  const HeadPoseStage* stage = nullptr;
-  if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
-  const std::optional<HeadPoseSample> sample = stage->Latest();
-  if (!sample)
-    return {grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet"};
-  ToHeadPoseProto(stage->camera(), *sample, response);
-  return grpc::Status::OK;
+  return Guarded([&]() -> grpc::Status {
+    const HeadPoseStage* stage = nullptr;
+    if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+    const std::optional<HeadPoseSample> sample = stage->Latest();
+    if (!sample)
+      return {grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet"};
+    ToHeadPoseProto(stage->camera(), *sample, response);
+    return grpc::Status::OK;
+  });
 }
 
 grpc::Status GazeService::StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
                                          grpc::ServerWriter<gaze::v1::HeadPose>* writer) {
-  const HeadPoseStage* stage = nullptr;
-  if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
-  uint64_t last = stage->Latest() ? stage->Latest()->count : 0;
-  return PollStream(context, writer, request->max_poses(),
-                    [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::HeadPose> {
-                      const auto sample = stage->WaitNewer(last, deadline);
-                      if (!sample) return std::nullopt;
-                      last = sample->count;
-                      gaze::v1::HeadPose pose;
-                      ToHeadPoseProto(stage->camera(), *sample, &pose);
-                      return pose;
-                    });
+  return Guarded([&]() -> grpc::Status {
+    const HeadPoseStage* stage = nullptr;
+    if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+    uint64_t last = stage->Latest() ? stage->Latest()->count : 0;
+    return PollStream(context, writer, request->max_poses(),
+                      [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::HeadPose> {
+                        const auto sample = stage->WaitNewer(last, deadline);
+                        if (!sample) return std::nullopt;
+                        last = sample->count;
+                        gaze::v1::HeadPose pose;
+                        ToHeadPoseProto(stage->camera(), *sample, &pose);
+                        return pose;
+                      });
+  });
 }
 
 }  // namespace gazed

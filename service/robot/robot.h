@@ -55,8 +55,9 @@ class SimClock {
 };
 
 /// The robot as the service sees it: a head with a camera in each eye and a gyro, and two
-/// series-elastic arms (thesis ch. 2). The service talks to the robot only through this;
-/// the in-process simulator implements it, a robot in another process or host next.
+/// series-elastic arms (thesis ch. 2). The service talks to the robot only through this:
+/// SimRobot is the in-process simulator, DdsRobot a robot in another process or on another
+/// host (robot-sim, or real hardware behind the same topics).
 /// Thread-safe.
 class Robot {
  public:
@@ -81,11 +82,12 @@ class Robot {
   using HeadPositions = std::array<double, sim::kHeadJointCount>;
   /// A head controller: called at every control tick with the state, returns the head's
   /// position references, or nullopt to leave the head as it is. It runs on the robot's
-  /// control thread and must not call back into the Robot.
+  /// control thread and must not call back into the Robot, nor wait on a lock that
+  /// perception holds for long (DESIGN.md, "the stage contract").
   using HeadControl = std::function<std::optional<HeadPositions>(const RobotState&)>;
   /// Installs `control` (empty: none), replacing any earlier one. The simulator runs it
   /// at every physics step (1 kHz of sim time, so lock-step and fast modes keep it);
-  /// a robot over DDS at `control_rate_hz` of wall time. A reference outside a joint's
+  /// a robot over DDS at 200 Hz of wall time. A reference outside a joint's
   /// range is clamped to it; a NaN is ignored.
   virtual void SetHeadControl(HeadControl control) = 0;
 

@@ -10,6 +10,7 @@
 #include "service/base/config_error.h"
 #include "service/base/log.h"
 #include "service/base/rate_meter.h"
+#include "service/base/units.h"
 #include "robot_sim/scene.h"
 #include "robot_sim/sim_cameras.h"
 #include "robot_sim/sim_world.h"
@@ -57,7 +58,7 @@ void Push(sim::SimWorld& world, uint64_t n) {
   const double direction = static_cast<double>(n) * kGoldenAngle;
   world.Push(object.id, kSpeed * Eigen::Vector3d(std::cos(direction), std::sin(direction), 0));
   GAZED_LOG(Info) << "sim: scripted poke " << n << ": '" << object.id << "' struck to " << kSpeed << " m/s toward "
-                  << std::lround(std::remainder(direction, 2 * M_PI) * 180 / M_PI) << " deg";
+                  << std::lround(Deg(std::remainder(direction, 2 * M_PI))) << " deg";
 }
 
 }  // namespace
@@ -107,7 +108,7 @@ class EyeSource final : public FrameSource {
 
 }  // namespace
 
-SimRobot::SimRobot(const SimOptions& sim, const CameraOptions& camera)
+SimRobot::SimRobot(const SimRobotOptions& sim, const CameraOptions& camera)
     : sim_(sim), camera_(camera), state_(std::make_shared<Shared>()) {
   if (std::string why; !sim.IsValid(&why) || !camera.IsValid(&why)) throw ConfigError(why);
   try {
@@ -122,7 +123,7 @@ SimRobot::SimRobot(const SimOptions& sim, const CameraOptions& camera)
     std::optional<sim::SimCameras> cameras;
     try {
       sim::SimCameras::Options camera_options;
-      camera_options.camera = render::CameraModel::FromFieldOfView(camera_.width, camera_.height, camera_.fov_deg * M_PI / 180);
+      camera_options.camera = render::CameraModel::FromFieldOfView(camera_.width, camera_.height, Rad(camera_.fov_deg));
       cameras.emplace(*state_->world, camera_options);
       started.set_value();
     } catch (...) {

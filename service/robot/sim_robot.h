@@ -9,7 +9,7 @@
 
 #include "service/camera/camera_options.h"
 #include "service/robot/robot.h"
-#include "service/robot/sim_options.h"
+#include "service/robot/sim_robot_options.h"
 
 namespace gazed {
 
@@ -24,7 +24,7 @@ class SimRobot final : public Robot, public SimClock {
   /// Loads the scene and starts the thread (which makes the GL context).
   /// The eyes take `camera`'s size, rate and field of view. @throws ConfigError for
   /// options that are not valid or a bad scene file, std::runtime_error if rendering fails.
-  SimRobot(const SimOptions& sim, const CameraOptions& camera);
+  SimRobot(const SimRobotOptions& sim, const CameraOptions& camera);
   ~SimRobot() override;  // stops the thread
 
   std::string description() const override { return "sim:" + sim_.scene_path; }
@@ -47,7 +47,7 @@ class SimRobot final : public Robot, public SimClock {
   struct Shared;  // state shared with the eye sources
 
  private:
-  SimOptions sim_;
+  SimRobotOptions sim_;
   CameraOptions camera_;
   std::shared_ptr<Shared> state_;
   std::jthread thread_;

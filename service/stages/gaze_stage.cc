@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <iomanip>
+#include <future>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
+#include "service/base/units.h"
 #include "service/dds/dds_messages.h"
 #include "service/base/log.h"
 #include "service/dds/topics.h"
@@ -19,9 +21,6 @@ using tracking::GazeMode;
 using tracking::TrackerState;
 
 constexpr size_t kHistoryTicks = 2000;  // 2 s of 1 kHz control ticks
-constexpr size_t kKeptEvents = 1000;
-constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
-constexpr double kRequestHoldS = 2.0;   // after a request, attention waits this long before steering again
 
 tracking::HeadState HeadStateOf(const RobotState& state) {
   tracking::HeadState head;
@@ -36,30 +35,6 @@ tracking::GazeLoop::Options LoopOptions(const tracking::Pinhole& camera) {
   options.controller.camera = camera;
   options.attention.camera = camera;
   return options;
-}
-
-double Deg(double rad) { return rad * 180 / M_PI; }
-
-// The number at the end of an id ("target-12" -> 12), or -1.
-long IdNumber(const std::string& id) {
-  const size_t digits = id.find_last_not_of("0123456789") + 1;
-  return digits < id.size() && id.size() - digits <= 9 ? std::stol(id.substr(digits)) : -1;
-}
-
-/// NOT_FOUND for an egomap id: names the few known ids nearest it, not all of them.
-std::string UnknownEntryMessage(const std::string& id, const std::vector<tracking::EgomapEntry>& entries) {
-  constexpr size_t kNamed = 5;
-  if (entries.empty()) return "no egomap entry '" + id + "' (the egomap is empty: nothing has been fixated yet)";
-  std::vector<std::string> ids;
-  for (const auto& e : entries) ids.push_back(e.target);
-  const long wanted = IdNumber(id);
-  std::sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
-    return std::make_pair(std::labs(IdNumber(a) - wanted), IdNumber(a)) < std::make_pair(std::labs(IdNumber(b) - wanted), IdNumber(b));
-  });
-  std::string named;
-  for (size_t i = 0; i < std::min(kNamed, ids.size()); ++i) named += (i > 0 ? ", " : "") + ids[i];
-  return "no egomap entry '" + id + "' (" + std::to_string(entries.size()) + " entries; nearest: " + named +
-         "; gazectl egomap lists them all)";
 }
 
 gaze_msgs::msg::GazeState ToGazeStateMessage(const GazeSnapshot& s, int64_t stamp_ns) {
@@ -98,69 +73,115 @@ cv::Mat HeatMap(const cv::Mat& salience) {
 
 }  // namespace
 
+bool GazeStage::Options::IsValid(std::string* error) const {
+  std::ostringstream out;
+  if (camera.width < 1 || camera.height < 1) out << "camera size " << camera.width << "x" << camera.height << " is empty; ";
+  if (!(camera.fx > 0 && camera.fy > 0 && std::isfinite(camera.fx) && std::isfinite(camera.fy)))
+    out << "camera focal lengths " << camera.fx << ", " << camera.fy << " are not positive; ";
+  if (!std::isfinite(camera.cx) || !std::isfinite(camera.cy)) out << "camera principal point is not finite; ";
+  if (egomap_path.empty()) out << "egomap_path is empty (a file, or :memory:); ";
+  std::string text = out.str();
+  if (text.empty()) return true;
+  if (error != nullptr) *error = text.substr(0, text.size() - 2);
+  return false;
+}
+
+namespace {
+
+const GazeStage::Options& Checked(const GazeStage::Options& options) {
+  if (std::string why; !options.IsValid(&why)) throw std::invalid_argument("GazeStage: " + why);
+  return options;
+}
+
+}  // namespace
+
 GazeStage::GazeStage(Robot& robot, DdsParticipant& dds, const Options& options)
     : robot_(robot),
-      options_(options),
+      options_(Checked(options)),
+      loop_options_(LoopOptions(options.camera)),
       egomap_(std::make_unique<tracking::Egomap>(options.egomap_path)),
       state_writer_(dds, kGazeStateTopic, FrameWriterQos()),
-      attention_publisher_(dds, ImageTopic(kAttentionCamera), OpticalFrameId("left_eye")),
-      now_(HeadStateOf(robot.State())) {
-  loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options.camera), now_, egomap_.get());
-  worker_ = std::jthread([this](const std::stop_token& stop) {
-    while (true) {
-      std::pair<tracking::StereoFrame, int64_t> pair;
-      {
-        std::unique_lock lock(mutex_);
-        if (!changed_.wait(lock, stop, [&] { return next_pair_.has_value(); })) return;
-        pair = std::move(*next_pair_);
-        next_pair_.reset();
-      }
-      RunLoop(pair.first, pair.second);
-    }
-  });
+      attention_publisher_(dds, ImageTopic(kAttentionCamera), OpticalFrameId("left_eye")) {
+  const tracking::HeadState start = HeadStateOf(robot.State());
+  history_.push_back(start);
+  control_ = std::make_unique<tracking::GazeControl>(loop_options_.controller, start, &link_);
+  eye_s_ = loop_options_.controller.eye_trajectory_s;
+  neck_s_ = loop_options_.controller.neck_trajectory_s;
+  vor_gain_ = loop_options_.controller.vor_gain;
+  loop_ = std::make_unique<tracking::GazeLoop>(loop_options_, start, egomap_.get(), &link_);
+  worker_ = std::make_unique<LatestWorker<Pair>>([this](Pair& pair) { Perceive(pair); });
   robot_.SetHeadControl([this](const RobotState& state) { return Control(state); });
 }
 
 GazeStage::~GazeStage() {
   robot_.SetHeadControl({});
-  worker_ = {};  // stops and joins
+  worker_.reset();  // stops and joins
 }
 
 std::optional<Robot::HeadPositions> GazeStage::Control(const RobotState& state) {
-  const std::lock_guard lock(mutex_);
-  now_ = HeadStateOf(state);
-  history_.push_back(now_);
-  if (history_.size() > kHistoryTicks) history_.pop_front();
-  const tracking::HeadCommand command = loop_->Control(now_);
-  ++ticks_;
-  if (now_.time_s >= attention_resumes_s_) {
-    loop_->set_follow_attention(true);
-    attention_resumes_s_ = std::numeric_limits<double>::infinity();
+  // Nothing here waits: each shared thing is tried, and what could not be handed over
+  // this tick goes at a later one (DESIGN.md, "the stage contract").
+  const tracking::HeadState now = HeadStateOf(state);
+  unflushed_history_.push_back(now);
+  if (const auto lock = control_waits_.TryLock(history_mutex_); lock.owns_lock()) {
+    history_.insert(history_.end(), unflushed_history_.begin(), unflushed_history_.end());
+    while (history_.size() > kHistoryTicks) history_.pop_front();
+    unflushed_history_.clear();
   }
-  const tracking::GazeController& c = loop_->controller();
+  const tracking::HeadCommand command = control_->Tick(now);
+  const uint64_t ticks = ++ticks_;
+  if (reset_control_.exchange(false)) moving_ = eyes_moving_ = false;
+  if (restart_motion_.exchange(false)) moving_ = false;  // a request's motion is reported even mid-motion
+  if (!attention_held_ && now.time_s >= attention_resumes_s_) {
+    attention_resumes_s_ = std::numeric_limits<double>::infinity();
+    resume_attention_ = true;  // the worker lets attention steer at its next frame
+  }
+  const bool changed = ReportMotion(control_->controller(), now.time_s);
+  if (!unflushed_events_.empty()) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool added = events_.TryAdd(&unflushed_events_);
+    control_waits_.Record(std::chrono::steady_clock::now() - start, !added);
+  }
+  if (changed || ticks % 10 == 0) Notify();
+  return command.position;
+}
+
+bool GazeStage::ReportMotion(const tracking::GazeController& c, double time_s) {
   const bool done = c.eyes_done() && c.neck_done();
   if (!eyes_moving_ && c.mode() == GazeMode::kSaccade && !c.eyes_done()) {
     eyes_moving_ = true;
-    AddEvent(now_.time_s, "saccade_onset");
+    unflushed_events_.push_back({0, time_s, "saccade_onset", ""});
   } else if (eyes_moving_ && c.eyes_done()) {
     eyes_moving_ = false;
-    AddEvent(now_.time_s, "saccade_done");
+    unflushed_events_.push_back({0, time_s, "saccade_done", ""});
   }
   if (!moving_ && !done) {
-    moving_ = true;
-    AddEvent(now_.time_s, "motion_onset");
-  } else if (moving_ && done) {
-    moving_ = false;
-    ++motions_done_;
-    AddEvent(now_.time_s, "motion_done");
+    moving_ = moving_now_ = true;
+    unflushed_events_.push_back({0, time_s, "motion_onset", ""});
+    return true;
   }
-  changed_.notify_all();  // LookAt counts ticks
-  return command.position;
+  if (moving_ && done) {
+    moving_ = moving_now_ = false;
+    ++motions_done_;
+    unflushed_events_.push_back({0, time_s, "motion_done", ""});
+    return true;
+  }
+  return false;
+}
+
+void GazeStage::set_on_progress(std::function<void()> on_progress) {
+  const std::lock_guard lock(progress_mutex_);
+  on_progress_ = std::move(on_progress);
+}
+
+void GazeStage::Notify() {
+  // Only ever held long by set_on_progress(); a missed wake-up is made good by the next.
+  if (const auto lock = control_waits_.TryLock(progress_mutex_); lock.owns_lock() && on_progress_) on_progress_();
 }
 
 tracking::HeadState GazeStage::HeadAt(double time_s) const {
   // The control tick nearest the frame's stamp: joints as they were when it was taken.
-  if (history_.empty()) return now_;
+  const std::lock_guard lock(history_mutex_);
   const auto later = std::lower_bound(history_.begin(), history_.end(), time_s,
                                       [](const tracking::HeadState& h, double t) { return h.time_s < t; });
   if (later == history_.end()) return history_.back();
@@ -169,212 +190,158 @@ tracking::HeadState GazeStage::HeadAt(double time_s) const {
   return time_s - earlier->time_s < later->time_s - time_s ? *earlier : *later;
 }
 
+tracking::HeadState GazeStage::Now() const {
+  const std::lock_guard lock(history_mutex_);
+  return history_.back();
+}
+
 void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
   constexpr size_t kPendingFrames = 4;  // the eyes' loops may drift a few frames apart
-  const std::lock_guard lock(mutex_);
-  const auto e = static_cast<size_t>(eye);
-  pending_[e].push_back(frame);
-  if (pending_[e].size() > kPendingFrames) pending_[e].pop_front();
-  std::deque<Frame>& other = pending_[1 - e];
-  const auto match = std::find_if(other.begin(), other.end(), [&](const Frame& f) { return f.stamp_ns == frame.stamp_ns; });
-  if (match == other.end()) return;  // wait for the other eye
-  tracking::StereoFrame stereo;
-  stereo.left_rgb = (e == 0 ? frame : *match).rgb;
-  stereo.right_rgb = (e == 0 ? *match : frame).rgb;
-  stereo.head = HeadAt(static_cast<double>(frame.stamp_ns) * 1e-9);
-  other.erase(other.begin(), std::next(match));
-  pending_[e].clear();
-  next_pair_.emplace(std::move(stereo), frame.stamp_ns);
-  changed_.notify_all();
-}
-
-void GazeStage::RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns) {
-  GazeSnapshot snapshot;
-  cv::Mat salience;
-  uint64_t sequence = 0;
+  Pair pair;
   {
-    const std::lock_guard lock(mutex_);
-    const std::string target = loop_->target();
-    tracking::LoopResult result;
-    try {
-      result = loop_->OnFrame(frame);
-    } catch (const tracking::EgomapError& error) {
-      // A full disk or a lost file costs the sighting, not the gaze.
-      if (egomap_failures_++ % 100 == 0) {
-        GAZED_LOG(Error) << error.what() << " (" << egomap_failures_ << " sightings lost so far)";
-      }
-      return;
-    }
-    const double t = frame.head.time_s;
-    if (result.lost) {
-      const auto& [id, why] = *result.lost;
-      AddEvent(t, "target_lost", id.empty() ? why : id + ": " + why);
-    }
-    if (result.track.reacquired) AddEvent(t, "target_reacquired", result.target);
-    if (result.refixation == tracking::Refixation::kFound) AddEvent(t, "refixation_found", result.target);
-    if (result.refixation == tracking::Refixation::kAbsent) AddEvent(t, "refixation_absent", target);
-    if (result.social_glance) AddEvent(t, "social_glance", "no face seen for a while: looking for the person");
-    if (result.person == tracking::Refixation::kFound) AddEvent(t, "person_found", "a face, tracked as 'person'");
-    if (result.person == tracking::Refixation::kAbsent) AddEvent(t, "person_absent", "no face where the person was expected");
-    const auto ended = [](tracking::Refixation r) {
-      return r == tracking::Refixation::kFound || r == tracking::Refixation::kAbsent;
-    };
-    if (ended(result.refixation) || ended(result.person)) ++searches_done_;
-    sequence = frames_++;
-    snapshot = SnapshotLocked();
-    salience = result.attention.map;
-    // For LatestView(): the sources give each frame pixels of its own, so sharing them is safe.
-    view_ = GazeView{t, stamp_ns, sequence, frame.left_rgb, frame.right_rgb, {},
-                     snapshot.target, snapshot.tracker_state, snapshot.target_px};
-    view_salience_ = salience;
+    const std::lock_guard lock(pair_mutex_);
+    const auto e = static_cast<size_t>(eye);
+    pending_[e].push_back(frame);
+    if (pending_[e].size() > kPendingFrames) pending_[e].pop_front();
+    std::deque<Frame>& other = pending_[1 - e];
+    const auto match = std::find_if(other.begin(), other.end(), [&](const Frame& f) { return f.stamp_ns == frame.stamp_ns; });
+    if (match == other.end()) return;  // wait for the other eye
+    pair.frame.left_rgb = (e == 0 ? frame : *match).rgb;
+    pair.frame.right_rgb = (e == 0 ? *match : frame).rgb;
+    pair.stamp_ns = frame.stamp_ns;
+    other.erase(other.begin(), std::next(match));
+    pending_[e].clear();
   }
-  gaze_msgs::msg::GazeState message = ToGazeStateMessage(snapshot, stamp_ns);
-  state_writer_.Write(message);
-  // Drawn outside mutex_: the control tick waits on it.
-  if (!salience.empty()) attention_publisher_.Publish(Frame{HeatMap(salience), stamp_ns, sequence, std::nullopt});
+  pair.frame.head = HeadAt(static_cast<double>(pair.stamp_ns) * 1e-9);
+  worker_->Post(std::move(pair));
 }
 
-GazeSnapshot GazeStage::LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline) {
-  using Code = GazeRequestError::Code;
-  std::unique_lock lock(mutex_);
-  const tracking::GazeController::Options& c = loop_->controller().options();
-  if (const auto* uv = std::get_if<Eigen::Vector2d>(&target)) {
-    if (!uv->allFinite() || uv->x() < 0 || uv->y() < 0 || uv->x() > c.camera.width - 1 || uv->y() > c.camera.height - 1) {
-      std::ostringstream message;
-      message << "pixel (" << uv->x() << ", " << uv->y() << ") is not in the " << c.camera.width << "x"
-              << c.camera.height << " image";
-      throw GazeRequestError(Code::kInvalid, message.str());
+void GazeStage::Perceive(Pair& pair) {
+  if (resume_attention_.exchange(false) && !attention_held_) loop_->set_follow_attention(true);
+  const tracking::StereoFrame& frame = pair.frame;
+  const std::string target = loop_->target();
+  tracking::LoopResult result;
+  try {
+    result = loop_->OnFrame(frame);
+  } catch (const tracking::EgomapError& error) {
+    // A full disk or a lost file costs the sighting, not the gaze.
+    if (egomap_failures_++ % 100 == 0) {
+      GAZED_LOG(Error) << error.what() << " (" << egomap_failures_ << " sightings lost so far)";
     }
-    if (frames_ == 0) throw GazeRequestError(Code::kNotReady, "no frame seen yet: a pixel has nothing to refer to");
-    loop_->LookAtPixel(*uv);
-    loop_->set_follow_attention(false);
-  } else if (const auto* d = std::get_if<tracking::GazeDirection>(&target)) {
-    if (!std::isfinite(d->azimuth_rad) || !std::isfinite(d->elevation_rad))
-      throw GazeRequestError(Code::kInvalid, "azimuth and elevation must be finite numbers of degrees");
-    const Eigen::Vector3d eye = tracking::X_TorsoEye(c.geometry, now_.q, tracking::Side::kLeft).translation();
-    if (!loop_->controller().Reachable(now_.q, eye + 20.0 * tracking::UnitVector(*d))) {
-      // Elevation is positive up, tilt positive down; the head's own tilt is fixed.
-      const double head_tilt = now_.q[static_cast<size_t>(tracking::Joint::kHeadTilt)];
-      std::ostringstream message;
-      message << std::fixed << std::setprecision(1) << "direction (azimuth " << Deg(d->azimuth_rad) << ", elevation "
-              << Deg(d->elevation_rad) << " deg) is out of the head's reach: azimuth within about +-"
-              << Deg(c.neck_pan_limit_rad + c.eye_limit_rad) << ", elevation from about "
-              << -Deg(c.neck_tilt_limit_rad + head_tilt + c.eye_limit_rad) << " to "
-              << Deg(c.neck_tilt_limit_rad - head_tilt + c.eye_limit_rad) << " deg (neck and eyes together)";
-      throw GazeRequestError(Code::kUnreachable, message.str());
-    }
-    loop_->set_follow_attention(false);
-    loop_->LookAtDirection(*d);
-  } else if (const auto* id = std::get_if<std::string>(&target)) {
-    const std::optional<tracking::EgomapEntry> entry = egomap_->Find(*id);
-    if (!entry) throw GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(*id, egomap_->entries()));
-    loop_->set_follow_attention(false);
-    loop_->Refixate(*entry);
-  } else {
-    if (frames_ == 0) throw GazeRequestError(Code::kNotReady, "no frame seen yet: nothing to look for a face in");
-    loop_->set_follow_attention(false);
-    loop_->LookAtPerson();
+    return;
   }
-  // A look for something is over once the search found it or not, and the head is still.
-  const bool searches = std::holds_alternative<std::string>(target) || std::holds_alternative<PersonTarget>(target);
-  moving_ = false;  // a request starts a motion of its own: its onset is reported even mid-motion
-  const uint64_t before = motions_done_, requested_at = ticks_, searched = searches_done_;
-  attention_resumes_s_ = std::numeric_limits<double>::infinity();
-  const bool reached = changed_.wait_until(lock, deadline, [&] {
-    if (searches) return searches_done_ > searched && !moving_ && ticks_ > requested_at + kSettleTicks;
-    return motions_done_ > before || (!moving_ && ticks_ > requested_at + kSettleTicks);
-  });
-  attention_resumes_s_ = now_.time_s + kRequestHoldS;
-  if (!reached)
-    throw GazeRequestError(Code::kDeadline, "fixation not reached before the deadline (is the simulation paused? "
-                                            "gazectl sim resume)");
-  return SnapshotLocked();
+  const double t = frame.head.time_s;
+  if (result.lost) {
+    const auto& [id, why] = *result.lost;
+    events_.Add(t, "target_lost", id.empty() ? why : id + ": " + why);
+  }
+  if (result.track.reacquired) events_.Add(t, "target_reacquired", result.target);
+  if (result.refixation == tracking::Refixation::kFound) events_.Add(t, "refixation_found", result.target);
+  if (result.refixation == tracking::Refixation::kAbsent) events_.Add(t, "refixation_absent", target);
+  if (result.social_glance) events_.Add(t, "social_glance", "no face seen for a while: looking for the person");
+  if (result.person == tracking::Refixation::kFound) events_.Add(t, "person_found", "a face, tracked as 'person'");
+  if (result.person == tracking::Refixation::kAbsent) events_.Add(t, "person_absent", "no face where the person was expected");
+  const auto ended = [](tracking::Refixation r) {
+    return r == tracking::Refixation::kFound || r == tracking::Refixation::kAbsent;
+  };
+  const uint64_t sequence = frames_++;
+  const Seen seen{loop_->target(), loop_->tracker().state(), loop_->tracker().pixel()};
+  {
+    const std::lock_guard lock(seen_mutex_);
+    seen_ = seen;
+    // For LatestView(): the sources give each frame pixels of its own, so sharing them is safe.
+    view_ = GazeView{t, pair.stamp_ns, sequence, frame.left_rgb, frame.right_rgb, {},
+                     seen.target, seen.tracker_state, seen.target_px};
+    view_salience_ = result.attention.map;
+  }
+  if (ended(result.refixation) || ended(result.person)) {
+    ++searches_done_;
+    Notify();
+  }
+  gaze_msgs::msg::GazeState message = ToGazeStateMessage(SnapshotOf(link_.Status(nullptr), seen), pair.stamp_ns);
+  state_writer_.Write(message);
+  if (!result.attention.map.empty())
+    attention_publisher_.Publish(Frame{HeatMap(result.attention.map), pair.stamp_ns, sequence, std::nullopt});
 }
 
 void GazeStage::Reset() {
-  const tracking::HeadState start = HeadStateOf(robot_.State());  // before mutex_: Control() holds the robot's lock
-  const std::lock_guard lock(mutex_);
-  now_ = start;
-  history_.clear();
-  for (auto& frames : pending_) frames.clear();
-  next_pair_.reset();
-  view_.reset();  // the pairs before the reset show a world that is gone
-  view_salience_.release();
-  loop_ = std::make_unique<tracking::GazeLoop>(LoopOptions(options_.camera), now_, egomap_.get());
-  moving_ = eyes_moving_ = false;
+  const tracking::HeadState start = HeadStateOf(robot_.State());
+  {
+    const std::lock_guard lock(history_mutex_);
+    history_.assign(1, start);
+  }
+  {
+    const std::lock_guard lock(pair_mutex_);
+    for (auto& frames : pending_) frames.clear();
+  }
+  std::promise<void> done;
+  worker_->Run([&] {
+    loop_ = std::make_unique<tracking::GazeLoop>(loop_options_, start, egomap_.get(), &link_);
+    loop_->controller().Reset();  // the controller half starts afresh at its next tick
+    // Until then (a paused sim has no tick) the gaze reads as the fresh controller's.
+    const tracking::GazeController fresh(loop_options_.controller, start);
+    link_.Report(tracking::GazeControl::StatusOf(fresh, start, link_.Status(nullptr).applied));
+    {
+      const std::lock_guard lock(seen_mutex_);
+      seen_ = {};
+      view_.reset();  // the pairs before the reset show a world that is gone
+      view_salience_.release();
+    }
+    done.set_value();
+  });
+  done.get_future().wait();  // the worker is between frames: a few milliseconds at most
+  reset_control_ = true;
+  {
+    const tracking::GazeControllerOptions first = loop_options_.controller;
+    const std::lock_guard lock(seen_mutex_);
+    eye_s_ = first.eye_trajectory_s;
+    neck_s_ = first.neck_trajectory_s;
+    vor_gain_ = first.vor_gain;
+  }
+  attention_held_ = false;
   attention_resumes_s_ = std::numeric_limits<double>::infinity();
-  AddEvent(now_.time_s, "gaze_reset", "the simulation was reset");
+  events_.Add(start.time_s, "gaze_reset", "the simulation was reset");
 }
 
-GazeSnapshot GazeStage::SnapshotLocked() const {
-  const tracking::GazeController& c = loop_->controller();
+GazeSnapshot GazeStage::SnapshotOf(const tracking::ControllerStatus& status, const Seen& seen) const {
+  const tracking::GazeControllerOptions c = loop_options_.controller;
   GazeSnapshot s;
-  s.time_s = now_.time_s;
-  s.q = now_.q;
-  s.mode = c.mode();
-  s.eyes_done = c.eyes_done();
-  s.neck_done = c.neck_done();
-  s.fixation_Torso = c.fixation_point();
-  s.gaze = tracking::DirectionOf(
-      tracking::X_TorsoEye(c.options().geometry, now_.q, tracking::Side::kLeft).linear().col(2));
-  s.target = loop_->target();
-  s.tracker_state = loop_->tracker().state();
-  s.target_px = loop_->tracker().pixel();
-  s.eye_trajectory_s = c.options().eye_trajectory_s;
-  s.neck_trajectory_s = c.options().neck_trajectory_s;
-  s.vor_gain = c.options().vor_gain;
+  s.time_s = status.head.time_s;
+  s.q = status.head.q;
+  s.mode = status.mode;
+  s.eyes_done = status.eyes_done;
+  s.neck_done = status.neck_done;
+  s.fixation_Torso = status.fixation_point;
+  s.gaze = tracking::DirectionOf(tracking::X_TorsoEye(c.geometry, status.head.q, tracking::Side::kLeft).linear().col(2));
+  s.target = seen.target;
+  s.tracker_state = seen.tracker_state;
+  s.target_px = seen.target_px;
+  const std::lock_guard lock(seen_mutex_);
+  s.eye_trajectory_s = eye_s_;
+  s.neck_trajectory_s = neck_s_;
+  s.vor_gain = vor_gain_;
   return s;
 }
 
 GazeSnapshot GazeStage::Snapshot() const {
-  const std::lock_guard lock(mutex_);
-  return SnapshotLocked();
+  Seen seen;
+  {
+    const std::lock_guard lock(seen_mutex_);
+    seen = seen_;
+  }
+  return SnapshotOf(link_.Status(nullptr), seen);
 }
 
 std::optional<GazeView> GazeStage::LatestView() const {
   std::optional<GazeView> view;
   cv::Mat salience;
   {
-    const std::lock_guard lock(mutex_);
+    const std::lock_guard lock(seen_mutex_);
     view = view_;
     salience = view_salience_;
   }
-  if (view && !salience.empty()) view->attention_rgb = HeatMap(salience);  // drawn outside mutex_
+  if (view && !salience.empty()) view->attention_rgb = HeatMap(salience);  // drawn outside the lock
   return view;
-}
-
-std::vector<tracking::EgomapEntry> GazeStage::EgomapEntries() const {
-  const std::lock_guard lock(mutex_);
-  return egomap_->entries();
-}
-
-void GazeStage::SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain) {
-  const std::lock_guard lock(mutex_);
-  tracking::GazeController& c = loop_->controller();
-  if (eye_s || neck_s) c.SetTrajectoryTimes(eye_s.value_or(c.options().eye_trajectory_s),
-                                            neck_s.value_or(c.options().neck_trajectory_s));
-  if (vor_gain) c.SetVorGain(*vor_gain);
-}
-
-void GazeStage::AddEvent(double time_s, std::string kind, std::string detail) {
-  events_.push_back({++event_count_, time_s, std::move(kind), std::move(detail)});
-  if (events_.size() > kKeptEvents) events_.pop_front();
-  changed_.notify_all();
-}
-
-uint64_t GazeStage::event_count() const {
-  const std::lock_guard lock(mutex_);
-  return event_count_;
-}
-
-std::optional<GazeEvent> GazeStage::WaitEvent(uint64_t after, std::chrono::steady_clock::time_point deadline) const {
-  std::unique_lock lock(mutex_);
-  changed_.wait_until(lock, deadline, [&] { return event_count_ > after; });
-  if (event_count_ <= after) return std::nullopt;
-  // The oldest kept event after `after` (a slow reader may have missed some).
-  for (const GazeEvent& e : events_)
-    if (e.count > after) return e;
-  return std::nullopt;
 }
 
 }  // namespace gazed

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <functional>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -19,6 +21,9 @@
 #include "gaze_msgs/msg/GazeStatePubSubTypes.h"
 #include "service/dds/publishers.h"
 #include "service/robot/robot.h"
+#include "service/base/latest_worker.h"
+#include "service/base/lock_wait_meter.h"
+#include "service/stages/gaze_events.h"
 #include "tracking/egomap.h"
 #include "tracking/gaze_loop.h"
 
@@ -27,20 +32,12 @@ namespace gazed {
 /// A request to LookAt that cannot be carried out as asked; `code` says why.
 class GazeRequestError : public std::runtime_error {
  public:
-  enum class Code { kInvalid, kUnreachable, kUnknownTarget, kNotReady, kDeadline };
+  enum class Code { kInvalid, kUnreachable, kUnknownTarget, kNotReady, kDeadline, kSuperseded, kShuttingDown };
   GazeRequestError(Code code, const std::string& message) : std::runtime_error(message), code_(code) {}
   Code code() const { return code_; }
 
  private:
   Code code_;
-};
-
-/// Something the gaze did, for the event stream.
-struct GazeEvent {
-  uint64_t count = 0;  ///< 1, 2, 3... in order
-  double time_s = 0;   ///< robot clock
-  std::string kind;    ///< motion_onset, motion_done, saccade_onset, saccade_done, target_lost, ...
-  std::string detail;
 };
 
 /// The gaze now: joints, controller and tracker.
@@ -74,40 +71,71 @@ struct PersonTarget {};
 /// What to look at: a left-eye pixel, a torso-frame direction, an egomap entry's id, or the person.
 using LookTarget = std::variant<Eigen::Vector2d, tracking::GazeDirection, std::string, PersonTarget>;
 
-/// The gaze of thesis figure 8-1 in the service: the perception loop (attention, tracker,
-/// egomap) on both eyes' frames, the gaze controller on the robot's control loop, and the
-/// requests that steer it. Publishes the gaze state (rt/gazed/gaze_state) and the
+/// Where a request stands, for judging when it is done: counters that only grow.
+struct LookProgress {
+  uint64_t ticks = 0;          ///< control ticks
+  uint64_t motions_done = 0;   ///< motions that came to rest
+  uint64_t searches_done = 0;  ///< looks for an egomap entry or the person that ended
+  bool moving = false;         ///< the head is in motion now
+};
+
+/// The gaze of thesis figure 8-1 in the service, in two halves (DESIGN.md, "the stage
+/// contract"): the perception half (attention, tracker, egomap) on the stage's own worker
+/// for each stereo pair, and the controller half on the robot's control tick, which meet
+/// only through a tracking::GazeLink. No lock is held across perception, so a control
+/// tick never waits on a frame. Publishes the gaze state (rt/gazed/gaze_state) and the
 /// attention map (rt/gazed/attention/image_raw, a heat map of the left eye) per frame.
-/// Thread-safe: frames, control ticks and requests come from different threads.
+/// Requests (StartLook) run on the worker between frames; when they are done is for the
+/// caller to judge from Progress(). Thread-safe.
 class GazeStage {
  public:
   struct Options {
-    tracking::Pinhole camera;
-    std::string egomap_path;
+    tracking::Pinhole camera;  ///< the left eye's (both eyes are alike)
+    std::string egomap_path;   ///< a file, or ":memory:"
+
+    /// True if every field is in range; else false naming the offending ones.
+    bool IsValid(std::string* error) const;
   };
 
   /// Installs the head controller on `robot` (removed again on destruction); both must
-  /// outlive the stage. @throws tracking::EgomapError for an unusable egomap file and
+  /// outlive the stage. @throws std::invalid_argument if !options.IsValid(),
+  /// tracking::EgomapError for an unusable egomap file and
   /// std::runtime_error if a DDS writer or the face cascade cannot be made.
   GazeStage(Robot& robot, DdsParticipant& dds, const Options& options);
   ~GazeStage();
 
-  /// Frame-loop sink of one eye: a pair with the same stamp goes to the perception loop,
-  /// which runs on the stage's own thread (a pair it has no time for gives way to the next).
+  /// Frame-loop sink of one eye: a pair with the same stamp goes to the worker (a pair it
+  /// has no time for gives way to the next). Returns at once.
   void OnEyeFrame(sim::Eye eye, const Frame& frame);
 
-  /// Turns the gaze to `target` and waits until the eyes are on it and the neck has
-  /// settled, or `deadline`. @throws GazeRequestError.
-  GazeSnapshot LookAt(const LookTarget& target, std::chrono::steady_clock::time_point deadline);
+  /// @throws GazeRequestError for a target that is malformed or out of the head's reach.
+  void CheckLook(const LookTarget& target) const;
+  /// Turns the gaze to `target` (checked) from the worker. `issued` runs there once the
+  /// request is under way, with the progress at that moment (to compare with later), or
+  /// with the error that stopped it (not ready, unknown egomap entry).
+  using Issued = std::function<void(const std::optional<GazeRequestError>& error, const LookProgress& at)>;
+  void StartLook(const LookTarget& target, Issued issued);
+  LookProgress Progress() const;
+  /// Called from the control tick when a motion starts or ends and every 10 ticks, and
+  /// from the worker when a search ends: it must only wake someone. Empty: none.
+  void set_on_progress(std::function<void()> on_progress);
+
+  /// Attention steers the gaze unless held (by a behaviour that owns the head); a release
+  /// lets it steer again after `after_s` of robot time.
+  void HoldAttention();
+  void ResumeAttentionAfter(double after_s);
 
   GazeSnapshot Snapshot() const;
   /// The latest pair the perception loop processed; none before the first (or since Reset()).
   std::optional<GazeView> LatestView() const;
-  std::vector<tracking::EgomapEntry> EgomapEntries() const;
+  std::vector<tracking::EgomapEntry> EgomapEntries() const { return egomap_->entries(); }
   const tracking::Egomap& egomap() const { return *egomap_; }
-  /// The first event with count > `after`, waiting until `deadline` at most.
-  std::optional<GazeEvent> WaitEvent(uint64_t after, std::chrono::steady_clock::time_point deadline) const;
-  uint64_t event_count() const;
+  const GazeEvents& events() const { return events_; }
+  /// What the control tick spent on the stage's locks (it only ever tries them).
+  const LockWaitMeter& control_waits() const { return control_waits_; }
+  /// Control ticks whose exchange with the perception half waited for a later tick.
+  /// Read it from the control thread or once the robot no longer ticks.
+  uint64_t control_deferred() const { return control_->deferred(); }
 
   /// Starts the gaze afresh from the robot's head as it is now (after a sim reset): no
   /// target, no motion, the attention and the tracker new; the egomap is kept.
@@ -117,35 +145,63 @@ class GazeStage {
   void SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain);
 
  private:
+  struct Pair {
+    tracking::StereoFrame frame;
+    int64_t stamp_ns = 0;
+  };
+  /// What the perception half last made of the target, for snapshots.
+  struct Seen {
+    std::string target;
+    tracking::TrackerState tracker_state = tracking::TrackerState::kIdle;
+    cv::Point2d target_px;
+  };
   std::optional<Robot::HeadPositions> Control(const RobotState& state);
-  void RunLoop(const tracking::StereoFrame& frame, int64_t stamp_ns);
-  void AddEvent(double time_s, std::string kind, std::string detail = "");
+  /// Events of the controller's motion, for the control tick to hand over; true when a
+  /// motion began or ended.
+  bool ReportMotion(const tracking::GazeController& c, double time_s);
+  void Perceive(Pair& pair);
+  void Issue(const LookTarget& target, const Issued& issued);
   tracking::HeadState HeadAt(double time_s) const;
-  GazeSnapshot SnapshotLocked() const;
+  tracking::HeadState Now() const;
+  GazeSnapshot SnapshotOf(const tracking::ControllerStatus& status, const Seen& seen) const;
+  void Notify();
 
   Robot& robot_;
   Options options_;
+  tracking::GazeLoop::Options loop_options_;  // of every GazeLoop the stage makes
   std::unique_ptr<tracking::Egomap> egomap_;
-  std::unique_ptr<tracking::GazeLoop> loop_;
   TypedWriter<gaze_msgs::msg::GazeStatePubSubType> state_writer_;
   FramePublisher attention_publisher_;
+  GazeEvents events_;
+  LockWaitMeter control_waits_;
+  mutable std::mutex progress_mutex_;
+  std::function<void()> on_progress_;
 
-  mutable std::mutex mutex_;
-  mutable std::condition_variable_any changed_;
-  tracking::HeadState now_;
-  std::deque<tracking::HeadState> history_;  // the last 2 s of control ticks
-  std::deque<Frame> pending_[2];             // each eye's latest frames, waiting for their pair
-  std::optional<std::pair<tracking::StereoFrame, int64_t>> next_pair_;  // for the worker, with its stamp
-  std::deque<GazeEvent> events_;
-  std::optional<GazeView> view_;  // the latest pair, for LatestView(), without its heat map
-  cv::Mat view_salience_;         // its attention map, drawn as a heat map only when asked for
-  uint64_t event_count_ = 0;
+  tracking::GazeLink link_;  // the one place the two halves meet
+  // Control tick only.
+  std::unique_ptr<tracking::GazeControl> control_;
   bool moving_ = false, eyes_moving_ = false;
-  uint64_t motions_done_ = 0, ticks_ = 0, frames_ = 0;
-  uint64_t searches_done_ = 0;  // looks for an egomap entry or the person that found it or not
+  std::vector<tracking::HeadState> unflushed_history_;  // ticks not yet in history_
+  std::vector<GazeEvent> unflushed_events_;              // events not yet in events_
+  // Worker only.
+  std::unique_ptr<tracking::GazeLoop> loop_;
   uint64_t egomap_failures_ = 0;
-  double attention_resumes_s_ = std::numeric_limits<double>::infinity();  // a request holds attention off until this robot time
-  std::jthread worker_;  // last: stopped first
+
+  // Shared, each behind a short critical section or atomic.
+  mutable std::mutex history_mutex_;
+  std::deque<tracking::HeadState> history_;  // the last 2 s of control ticks
+  std::mutex pair_mutex_;
+  std::deque<Frame> pending_[2];  // each eye's latest frames, waiting for their pair
+  mutable std::mutex seen_mutex_;
+  Seen seen_;
+  double eye_s_ = 0, neck_s_ = 0, vor_gain_ = 0;  // as set, before the control tick has them
+  std::optional<GazeView> view_;  // the latest pair, without its heat map
+  cv::Mat view_salience_;         // its attention map, drawn as a heat map only when asked for
+  std::atomic<uint64_t> ticks_{0}, motions_done_{0}, searches_done_{0}, frames_{0};
+  std::atomic<bool> moving_now_{false}, restart_motion_{false}, reset_control_{false};
+  std::atomic<bool> attention_held_{false}, resume_attention_{false};
+  std::atomic<double> attention_resumes_s_{std::numeric_limits<double>::infinity()};
+  std::unique_ptr<LatestWorker<Pair>> worker_;  // last: stopped first
 };
 
 }  // namespace gazed

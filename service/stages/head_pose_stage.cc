@@ -10,8 +10,8 @@
 namespace gazed {
 namespace {
 
-headpose::FlatTrackParams ParamsFor(double focal_px) {
-  headpose::FlatTrackParams params;
+headpose::FlatTrackOptions ParamsFor(double focal_px) {
+  headpose::FlatTrackOptions params;
   params.focal_px = focal_px;
   return params;
 }
@@ -22,33 +22,34 @@ HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, double foc
     : camera_(std::move(camera)),
       frame_id_(OpticalFrameId(camera_)),
       tracker_(ParamsFor(focal_px)),
-      writer_(dds, HeadPoseTopic(camera_), FrameWriterQos()) {}
+      writer_(dds, HeadPoseTopic(camera_), FrameWriterQos()),
+      worker_([this](Frame& frame) { Track(frame); }) {}
 
-void HeadPoseStage::OnFrame(const Frame& frame) {
+void HeadPoseStage::Track(const Frame& frame) {
   cv::Mat bgr;
   cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
   HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_.Track(bgr)};
   gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
   writer_.Write(message);
-  {
-    const std::lock_guard lock(mutex_);
-    sample.count = latest_ ? latest_->count + 1 : 1;
-    latest_ = sample;
-  }
-  updated_.notify_all();
+  latest_.Put(sample);
 }
 
-std::optional<HeadPoseSample> HeadPoseStage::Latest() const {
-  const std::lock_guard lock(mutex_);
-  return latest_;
+namespace {
+
+std::optional<HeadPoseSample> Numbered(const std::optional<Mailbox<HeadPoseSample>::Mail>& mail) {
+  if (!mail) return std::nullopt;
+  HeadPoseSample sample = mail->value;
+  sample.count = mail->number;
+  return sample;
 }
+
+}  // namespace
+
+std::optional<HeadPoseSample> HeadPoseStage::Latest() const { return Numbered(latest_.Latest()); }
 
 std::optional<HeadPoseSample> HeadPoseStage::WaitNewer(uint64_t after,
                                                        std::chrono::steady_clock::time_point deadline) const {
-  std::unique_lock lock(mutex_);
-  updated_.wait_until(lock, deadline, [&] { return latest_ && latest_->count > after; });
-  if (latest_ && latest_->count > after) return latest_;
-  return std::nullopt;
+  return Numbered(latest_.WaitNewer(after, deadline));
 }
 
 }  // namespace gazed

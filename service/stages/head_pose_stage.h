@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "service/base/latest_worker.h"
+#include "service/base/mailbox.h"
 #include "service/dds/dds_endpoint.h"
 #include "service/camera/frame.h"
 #include "gaze_msgs/msg/HeadPosePubSubTypes.h"
@@ -23,17 +25,19 @@ struct HeadPoseSample {
   headpose::HeadPoseEstimate estimate;
 };
 
-/// Runs flat-track (thesis 8.7) on every frame of one camera, as a frame-loop sink, and
-/// publishes each estimate as gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. gRPC
-/// handlers read the latest estimate or wait for the next one from any thread.
+/// Runs flat-track (thesis 8.7) on the frames of one camera, on the stage's own worker
+/// (a frame it has no time for gives way to the next), and publishes each estimate as
+/// gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. gRPC handlers read the latest
+/// estimate or wait for the next one from any thread.
 class HeadPoseStage {
  public:
   /// `focal_px` of the camera's frames. @throws std::runtime_error if the DDS writer
   /// cannot be made or flat-track cannot start (e.g. the face cascade is missing).
   HeadPoseStage(DdsParticipant& dds, std::string camera, double focal_px);
 
-  /// The frame-loop sink: tracks, publishes, wakes waiting readers.
-  void OnFrame(const Frame& frame);
+  /// The frame-loop sink: hands the frame to the worker, which tracks, publishes and wakes
+  /// waiting readers. Returns at once.
+  void OnFrame(const Frame& frame) { worker_.Post(frame); }
 
   const std::string& camera() const { return camera_; }
   std::optional<HeadPoseSample> Latest() const;
@@ -41,13 +45,14 @@ class HeadPoseStage {
   std::optional<HeadPoseSample> WaitNewer(uint64_t after, std::chrono::steady_clock::time_point deadline) const;
 
  private:
+  void Track(const Frame& frame);
+
   std::string camera_;
   std::string frame_id_;
-  headpose::FlatTrack tracker_;
+  headpose::FlatTrack tracker_;  // worker only
   TypedWriter<gaze_msgs::msg::HeadPosePubSubType> writer_;
-  mutable std::mutex mutex_;
-  mutable std::condition_variable updated_;
-  std::optional<HeadPoseSample> latest_;
+  Mailbox<HeadPoseSample> latest_;
+  LatestWorker<Frame> worker_;  // last: stopped first
 };
 
 }  // namespace gazed

@@ -46,7 +46,7 @@ void Play(benchmark::State& state, const std::function<Tracker()>& make, Valid v
 
 void BM_FlatTrack(benchmark::State& state) {
   Play<headpose::FlatTrack>(
-      state, [] { return headpose::FlatTrack(headpose::FlatTrackParams{}); },
+      state, [] { return headpose::FlatTrack(headpose::FlatTrackOptions{}); },
       [](const headpose::HeadPoseEstimate& e) { return e.tracked && e.oriented; });
 }
 
@@ -54,8 +54,8 @@ void BM_LandmarkBaseline(benchmark::State& state) {
   Play<headpose::LandmarkBaseline>(
       state,
       [] {
-        headpose::LandmarkBaselineParams params;
-        params.focal_px = headpose::FlatTrackParams{}.focal_px;
+        headpose::LandmarkBaselineOptions params;
+        params.focal_px = headpose::FlatTrackOptions{}.focal_px;
         return headpose::LandmarkBaseline(params);
       },
       [](const headpose::LandmarkPose& p) { return p.found; });

@@ -17,7 +17,7 @@
 namespace {
 
 using gazed::headpose::LandmarkBaseline;
-using gazed::headpose::LandmarkBaselineParams;
+using gazed::headpose::LandmarkBaselineOptions;
 
 const cv::Mat& Frame() {
   static const cv::Mat frame = [] {
@@ -36,7 +36,7 @@ void Report(benchmark::State& state, int frames, int found) {
 }
 
 void BM_TrackDetecting(benchmark::State& state) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.detect_upsample = static_cast<int>(state.range(0));
   LandmarkBaseline baseline(params);
   int frames = 0;
@@ -51,7 +51,7 @@ void BM_TrackDetecting(benchmark::State& state) {
 BENCHMARK(BM_TrackDetecting)->ArgName("upsample")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_TrackTracking(benchmark::State& state) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.redetect_every = 0;
   LandmarkBaseline baseline(params);
   if (!baseline.Track(Frame()).found) throw std::runtime_error("no face in the benchmark frame");

@@ -28,7 +28,9 @@ const std::vector<StereoFrame>& Frames() {
 void BM_PerceptionLoop(benchmark::State& state, bool faces) {
   const std::vector<StereoFrame>& frames = Frames();
   GazeLoop::Options options;
-  GazeLoop loop(options, frames.front().head, nullptr);
+  GazeLink link;
+  GazeControl control(options.controller, frames.front().head, &link);
+  GazeLoop loop(options, frames.front().head, nullptr, &link);
   AttentionWeights weights;
   if (!faces) weights.face = 0;
   loop.attention().set_weights(weights);
@@ -39,7 +41,7 @@ void BM_PerceptionLoop(benchmark::State& state, bool faces) {
     HeadState tick = frame.head;
     for (int s = 0; s < ClosedLoop::kStepsPerFrame; ++s) {  // the control ticks until the next frame
       tick.time_s += 0.001;
-      benchmark::DoNotOptimize(loop.Control(tick));
+      benchmark::DoNotOptimize(control.Tick(tick));
     }
   }
   state.SetLabel(faces ? "with the face detector" : "without the face detector");

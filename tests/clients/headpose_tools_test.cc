@@ -3,10 +3,14 @@
 // promise; and the flags the three share.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "clients/bu_generate/sequence_generator.h"
+#include "clients/flattrack_eval/evaluation_report.h"
+#include "clients/flattrack_eval/video_hold.h"
 #include "headpose/bu_dataset.h"
 #include "tests/support/subprocess.h"
 
@@ -48,6 +52,50 @@ TEST(SequenceGeneratorTest, TrajectoryStartsFrontalStaysInRangeAndIsDeterministi
     }
     EXPECT_EQ(bu_generate::MakeTrajectory(options)[77].angles.roll, rows[77].angles.roll);
   }
+}
+
+TEST(SequenceGeneratorTest, OptionsNameEachFieldOutOfRange) {
+  bu_generate::SequenceOptions options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.frames = 0;
+  options.horizontal_fov_deg = 180;
+  options.max_depth_change_m = 0.75;
+  options.ambient = 1.2;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "frames 0 is not > 0; horizontal_fov_deg 180 is not in (0, 180); "
+                   "max_depth_change_m 0.75 is not in [0, distance_m 0.75); ambient 1.2 is not in [0, 1]");
+  EXPECT_THROW(bu_generate::MakeTrajectory(options), std::invalid_argument);
+}
+
+TEST(FlattrackEvalTest, OptionsNameEachFieldOutOfRange) {
+  std::ostringstream out;
+  flattrack_eval::EvaluationOptions evaluation;  // the defaults name no data, output or tracker
+  std::string error;
+  EXPECT_FALSE(evaluation.IsValid(&error));
+  EXPECT_EQ(error, "data_dir '' is not a directory; out_dir '' is not a directory; "
+                   "run_flat_track and run_landmarks are both false: no tracker to run");
+  evaluation.data_dir = "data";
+  evaluation.out_dir = "out";
+  evaluation.run_landmarks = true;
+  EXPECT_TRUE(evaluation.IsValid(&error)) << error;
+  evaluation.loop_iterations = 0;
+  evaluation.focal_px = -1;
+  EXPECT_FALSE(evaluation.IsValid(&error));
+  EXPECT_EQ(error, "loop_iterations 0 is not >= 1; focal_px -1 is not > 0");
+  EXPECT_THROW(flattrack_eval::RunEvaluation(evaluation, out), std::invalid_argument);
+
+  flattrack_eval::VideoHoldOptions video;  // the defaults name no video or output
+  EXPECT_FALSE(video.IsValid(&error));
+  EXPECT_EQ(error, "video_path '' is not a file; out_dir '' is not a directory");
+  video.video_path = "talking_face.mp4";
+  video.out_dir = "out";
+  EXPECT_TRUE(video.IsValid(&error)) << error;
+  video.width = 8;
+  video.check_every = 0;
+  EXPECT_FALSE(video.IsValid(&error));
+  EXPECT_EQ(error, "width 8 is not in [16, 4096]; check_every 0 is not > 0");
+  EXPECT_THROW(flattrack_eval::RunVideoHold(video, {}, out), std::invalid_argument);
 }
 
 TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {

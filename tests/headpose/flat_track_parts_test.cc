@@ -1,6 +1,8 @@
 // Unit tests of the flat-track pieces on synthetic images.
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -32,7 +34,7 @@ double IoU(const cv::Mat& a, const cv::Mat& b) {
 TEST(TwoLayerModelTest, SeparatesMovingTexturedDiscFromStaticTexturedBackground) {
   const cv::Mat background = Texture({320, 240}, 40, 220, 1.5, 1);
   const cv::Mat disc_texture = Texture({320, 240}, 40, 220, 1.5, 2);
-  TwoLayerModel model(TwoLayerParams{});
+  TwoLayerModel model(TwoLayerOptions{});
   cv::Mat truth;
   for (int f = 0; f < 14; ++f) {
     const cv::Point centre(100 + 3 * f, 120);
@@ -53,7 +55,7 @@ TEST(TwoLayerModelTest, SeparatesMovingTexturedDiscFromStaticTexturedBackground)
 
 TEST(TwoLayerModelTest, NoBodyWithoutMotion) {
   const cv::Mat background = Texture({160, 120}, 40, 220, 1.5, 3);
-  TwoLayerModel model(TwoLayerParams{});
+  TwoLayerModel model(TwoLayerOptions{});
   for (int f = 0; f < 5; ++f) model.Update(background);
   EXPECT_FALSE(model.has_body());
   EXPECT_EQ(cv::countNonZero(model.body_mask()), 0);
@@ -71,7 +73,7 @@ cv::Mat BodyMask(const cv::RotatedRect& head) {
 TEST(HeadOutlineTest, EllipseFitRecoversTheDrawnHead) {
   for (const float tilt : {0.f, 15.f, -12.f}) {
     const cv::RotatedRect head({160, 80}, {56, 72}, tilt);
-    const HeadOutline o = FindHeadOutline(BodyMask(head), HeadOutlineParams{});
+    const HeadOutline o = FindHeadOutline(BodyMask(head), HeadOutlineOptions{});
     ASSERT_TRUE(o.valid) << "tilt " << tilt;
     EXPECT_NEAR(o.ellipse.center.x, 160, 3) << "tilt " << tilt;
     EXPECT_NEAR(o.ellipse.center.y, 80, 4) << "tilt " << tilt;
@@ -135,7 +137,7 @@ DarkBlobs TwoDarkBlobs() {
 
 TEST(EyePathsTest, ViterbiPathsAvoidTwoDarkBlobsAndLocateThem) {
   const DarkBlobs d = TwoDarkBlobs();
-  const EyePathsResult r = FindEyes(d.cost, d.mask, {4, 16, 56, 30}, EyePathsParams{});
+  const EyePathsResult r = FindEyes(d.cost, d.mask, {4, 16, 56, 30}, EyePathsOptions{});
   ASSERT_FALSE(r.paths.empty());
   for (const auto& path : r.paths) {
     for (size_t k = 1; k < path.size(); ++k) {
@@ -153,7 +155,7 @@ TEST(EyePathsTest, ViterbiPathsAvoidTwoDarkBlobsAndLocateThem) {
 
 TEST(EyePathsTest, NoEyesOnPlainSkin) {
   const cv::Mat cost(80, 64, CV_8UC1, cv::Scalar(55));
-  const EyePathsResult r = FindEyes(cost, cv::Mat(80, 64, CV_8UC1, cv::Scalar(255)), {4, 16, 56, 30}, EyePathsParams{});
+  const EyePathsResult r = FindEyes(cost, cv::Mat(80, 64, CV_8UC1, cv::Scalar(255)), {4, 16, 56, 30}, EyePathsOptions{});
   EXPECT_FALSE(r.eyes.found);
 }
 
@@ -172,11 +174,11 @@ cv::Mat FacePatch(double feature_shift, bool blotch) {
 EyePair EyesOf(const cv::Mat& face) {
   cv::Mat mask = cv::Mat::zeros(face.size(), CV_8UC1);
   cv::ellipse(mask, cv::RotatedRect({32, 40}, {57.6f, 72}, 0), cv::Scalar(255), cv::FILLED);
-  return FindEyes(EyePathCost(face, {}, 1), mask, {5, 17, 53, 32}, EyePathsParams{}).eyes;
+  return FindEyes(EyePathCost(face, {}, 1), mask, {5, 17, 53, 32}, EyePathsOptions{}).eyes;
 }
 
 TEST(FrontalDetectorTest, FiresOnAFrontalFace) {
-  FrontalDetector detector(FrontalParams{});
+  FrontalDetector detector(FrontalOptions{});
   const cv::Mat face = FacePatch(0, false);
   const EyePair eyes = EyesOf(face);
   ASSERT_TRUE(eyes.found);
@@ -187,7 +189,7 @@ TEST(FrontalDetectorTest, FiresOnAFrontalFace) {
 }
 
 TEST(FrontalDetectorTest, RejectsATurnedFace) {
-  FrontalDetector detector(FrontalParams{});
+  FrontalDetector detector(FrontalOptions{});
   const cv::Mat face = FacePatch(0.3, false);
   const FrontalResult r = detector.Detect(face, EyesOf(face));
   EXPECT_FALSE(r.frontal);
@@ -195,7 +197,7 @@ TEST(FrontalDetectorTest, RejectsATurnedFace) {
 }
 
 TEST(FrontalDetectorTest, RejectsAnAsymmetricFace) {
-  FrontalDetector detector(FrontalParams{});
+  FrontalDetector detector(FrontalOptions{});
   const cv::Mat face = FacePatch(0, true);
   const EyePair eyes = EyesOf(face);
   ASSERT_TRUE(eyes.found);
@@ -205,7 +207,7 @@ TEST(FrontalDetectorTest, RejectsAnAsymmetricFace) {
 }
 
 TEST(FrontalDetectorTest, MissingCascadeIsAnError) {
-  FrontalParams p;
+  FrontalOptions p;
   p.cascade_path = "/nonexistent/cascade.xml";
   try {
     FrontalDetector detector(p);
@@ -220,7 +222,7 @@ TEST(FrontalDetectorTest, MissingCascadeIsAnError) {
 // With a cascade, the frontal test needs the caller's face box centred on the outline's
 // axis with both eyes inside it (the box is given, so no cascade runs on the cartoon).
 TEST(FrontalDetectorTest, WithACascadeTheFaceBoxMustBeCentredAndHoldTheEyes) {
-  FrontalDetector detector(DefaultFrontalParams());
+  FrontalDetector detector(DefaultFrontalOptions());
   const cv::Mat face = FacePatch(0, false);
   const EyePair eyes = EyesOf(face);
   ASSERT_TRUE(eyes.found);
@@ -246,7 +248,7 @@ TEST(FrontalDetectorTest, TheFaceBoxPlacesTheEyesWhenThePathsFindNone) {
   EXPECT_NEAR((eyes.left.x + eyes.right.x) / 2, box.x + box.width / 2.0, 0.5);
   EXPECT_TRUE(box.contains(cv::Point(eyes.left)) && box.contains(cv::Point(eyes.right)));
   EXPECT_LT(eyes.left.y, box.y + box.height / 2.0) << "above the middle of the box";
-  FrontalDetector detector(DefaultFrontalParams());
+  FrontalDetector detector(DefaultFrontalOptions());
   EXPECT_TRUE(detector.Detect(FacePatch(0, false), eyes, box).frontal);
   EXPECT_FALSE(detector.Detect(FacePatch(0, true), eyes, box).frontal) << "asymmetric";
 }
@@ -261,7 +263,7 @@ TEST(FrontalDetectorTest, AMarginRoundThePatchKeepsTheBoxInPatchCoordinates) {
   FaceCascade cascade(kFrontalFaceCascade);
   const std::optional<cv::Rect> found = cascade.Find(wide, (wide.cols - 24) * 2 / 5, {wide.cols / 2.f, wide.rows / 2.f});
   ASSERT_TRUE(found);
-  FrontalDetector detector(DefaultFrontalParams());
+  FrontalDetector detector(DefaultFrontalOptions());
   const std::optional<cv::Rect> inner = detector.FindFace(wide, 12);
   ASSERT_TRUE(inner);
   EXPECT_EQ(*inner, *found - cv::Point(12, 12));
@@ -327,7 +329,7 @@ TEST(TrackerMeshTest, RecoversAKnownSimilarity) {
   m.at<double>(1, 2) -= 1.5;
   cv::Mat b;
   cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  TrackerMesh mesh(TrackerMeshParams{});
+  TrackerMesh mesh(TrackerMeshOptions{});
   mesh.Populate(a, outline);
   const size_t placed = mesh.nodes().size();
   ASSERT_GT(placed, 80u);
@@ -361,7 +363,7 @@ TEST(TrackerMeshTest, DestroysTrackersThatMisbehave) {
   const cv::Mat base = Texture({320, 240}, 30, 230, 1.5, 7);
   const cv::RotatedRect outline({160, 120}, {100, 120}, 0);
   const cv::Rect patch(150, 110, 24, 24);
-  TrackerMesh mesh(TrackerMeshParams{});
+  TrackerMesh mesh(TrackerMeshOptions{});
   mesh.Populate(base, outline);
   cv::Mat prev = base;
   for (int f = 1; f <= 3; ++f) {
@@ -394,11 +396,11 @@ TEST(ParallelRegionTest, FollowsThePeakOfRotationFlowAfterOutlineTranslation) {
       prev.push_back(p);
       cur.push_back(p + cv::Point2f(3.f + rotation, 0));  // the outline moved 3 px too
     }
-  ParallelRegionParams params;
+  ParallelRegionOptions params;
   params.max_offset = 0.5;  // the thesis' flow-peak placement, off by default
   ParallelRegion region(params);
   for (int i = 0; i < 40; ++i) region.Update(prev, cur, before, after);
-  ParallelRegion centred(ParallelRegionParams{});
+  ParallelRegion centred(ParallelRegionOptions{});
   for (int i = 0; i < 40; ++i) centred.Update(prev, cur, before, after);
   EXPECT_EQ(centred.Centre(after), after.center);
   const cv::Point2f c = region.Centre(after);
@@ -413,7 +415,7 @@ TEST(ParallelRegionTest, PureTranslationCarriesNoEvidence) {
   const cv::RotatedRect before({160, 120}, {80, 100}, 0), after({165, 118}, {80, 100}, 0);
   std::vector<cv::Point2f> prev{{150, 110}, {170, 130}, {160, 140}}, cur;
   for (const auto& p : prev) cur.push_back(p + cv::Point2f(5, -2));
-  ParallelRegionParams params;
+  ParallelRegionOptions params;
   params.max_offset = 0.5;  // the flow-peak placement, which this evidence would move
   ParallelRegion region(params);
   region.Update(prev, cur, before, after);
@@ -453,6 +455,56 @@ TEST(EllipsoidPoseTest, SignsFollowTheImage) {
   EXPECT_LT(ViewFromEuler(head, {0, 20, 0}, ahead).s.y, -0.2);
   // Clockwise roll turns the surface's x axis clockwise in the image.
   EXPECT_NEAR(ViewFromEuler(head, {0, 0, 12}, ahead).theta, 12 * CV_PI / 180, 1e-9);
+}
+
+
+TEST(PartOptionsTest, EachPartNamesItsFieldsOutOfRange) {
+  std::string error;
+  TwoLayerOptions two_layer;
+  EXPECT_TRUE(two_layer.IsValid(&error)) << error;
+  two_layer.diff_threshold = 300;
+  two_layer.detect_span = 0;
+  EXPECT_FALSE(two_layer.IsValid(&error));
+  EXPECT_EQ(error, "diff_threshold 300 is not in [0, 255]; detect_span 0 is not > 0");
+  EXPECT_THROW(TwoLayerModel{two_layer}, std::invalid_argument);
+
+  HeadOutlineOptions outline;
+  EXPECT_TRUE(outline.IsValid(&error)) << error;
+  outline.num_probes = 4;
+  outline.max_aspect = 0.5;
+  EXPECT_FALSE(outline.IsValid(&error));
+  EXPECT_EQ(error, "num_probes 4 is not >= 5; max_aspect 0.5 is not >= 1");
+
+  EyePathsOptions eyes;
+  EXPECT_TRUE(eyes.IsValid(&error)) << error;
+  eyes.max_separation = 0.2;
+  eyes.max_tilt_deg = 90;
+  EXPECT_FALSE(eyes.IsValid(&error));
+  EXPECT_EQ(error, "max_separation 0.2 is not in [min_separation 0.3, 1]; max_tilt_deg 90 is not in [0, 90)");
+
+  FrontalOptions frontal;
+  EXPECT_TRUE(frontal.IsValid(&error)) << error;
+  frontal.min_symmetry = std::numeric_limits<double>::quiet_NaN();
+  frontal.max_eye_tilt_deg = -5;
+  EXPECT_FALSE(frontal.IsValid(&error));
+  EXPECT_EQ(error, "min_symmetry nan is not finite; max_eye_tilt_deg -5 is not in [0, 90]");
+  EXPECT_THROW(FrontalDetector{frontal}, std::invalid_argument);
+
+  TrackerMeshOptions mesh;
+  EXPECT_TRUE(mesh.IsValid(&error)) << error;
+  mesh.patch_px = 2;
+  mesh.outline_margin = 1.5;
+  EXPECT_FALSE(mesh.IsValid(&error));
+  EXPECT_EQ(error, "patch_px 2 is not >= 3; outline_margin 1.5 is not in (0, 1]");
+  EXPECT_THROW(TrackerMesh{mesh}, std::invalid_argument);
+
+  ParallelRegionOptions region;
+  EXPECT_TRUE(region.IsValid(&error)) << error;
+  region.extent = 0;
+  region.smoothing = 2;
+  EXPECT_FALSE(region.IsValid(&error));
+  EXPECT_EQ(error, "extent 0 is not in (0, 1]; smoothing 2 is not in [0, 1]");
+  EXPECT_THROW(ParallelRegion{region}, std::invalid_argument);
 }
 
 }  // namespace

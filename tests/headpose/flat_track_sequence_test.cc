@@ -25,7 +25,7 @@ cv::Mat GraceHopper(const render::HeadModel& model) {
 struct RenderedSequence {
   std::vector<cv::Mat> frames;
   std::vector<EulerDeg> truth;
-  FlatTrackParams params;  // with the renderer's focal length
+  FlatTrackOptions params;  // with the renderer's focal length
 };
 
 RenderedSequence RenderSeed3(int frames) {
@@ -73,7 +73,7 @@ TEST(FlatTrackSequenceTest, AStillFrontalHeadIsFoundAndOriented) {
   bu_generate::SequenceOptions options;
   options.frames = 10;
   bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
-  FlatTrackParams params;
+  FlatTrackOptions params;
   params.focal_px = renderer.focal_px();
   FlatTrack tracker(params);
   const cv::Mat frame = renderer.Render(bu_generate::MakeTrajectory(options).front());
@@ -98,7 +98,7 @@ TEST(FlatTrackSequenceTest, WeighingFrontalDetectionsBeatsTakingEachWhole) {
   const RenderedSequence sequence = RenderSeed3(150);
   double mean[2] = {0, 0};
   for (const bool weighed : {false, true}) {
-    FlatTrackParams params = sequence.params;
+    FlatTrackOptions params = sequence.params;
     if (!weighed) params.frontal_weight_frames = 0;
     FlatTrack tracker(params);
     std::vector<EulerDeg> estimate;
@@ -112,7 +112,7 @@ TEST(FlatTrackSequenceTest, WeighingFrontalDetectionsBeatsTakingEachWhole) {
   RecordProperty("whole_mean_mae", std::to_string(mean[false]));
   RecordProperty("weighed_mean_mae", std::to_string(mean[true]));
   EXPECT_LT(mean[true], mean[false]);  // measured 0.61 against 1.52
-  FlatTrackParams bad;
+  FlatTrackOptions bad;
   bad.frontal_weight_frames = -1;
   EXPECT_THROW(FlatTrack{bad}, std::invalid_argument);
 }
@@ -122,7 +122,7 @@ TEST(FlatTrackSequenceTest, WithoutReinitialisationOnlyTheFirstFrontalPoseCounts
   const RenderedSequence sequence = RenderSeed3(60);
   int counts[2] = {0, 0};
   for (const bool reinitialise : {true, false}) {
-    FlatTrackParams params = sequence.params;
+    FlatTrackOptions params = sequence.params;
     params.reinitialise = reinitialise;
     FlatTrack tracker(params);
     for (const cv::Mat& frame : sequence.frames) counts[reinitialise] += tracker.Track(frame).reinitialised;

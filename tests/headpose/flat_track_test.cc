@@ -19,8 +19,8 @@ using testing::FaceSprite;
 using testing::PersonFrame;
 using testing::Texture;
 
-FlatTrackParams SymmetryOnly() {
-  FlatTrackParams p;
+FlatTrackOptions SymmetryOnly() {
+  FlatTrackOptions p;
   p.frontal.cascade_path.clear();  // a cartoon face is not for Viola-Jones
   return p;
 }
@@ -88,7 +88,7 @@ TEST(FlatTrackTest, AHeadNeverOrientedIsSearchedForAgain) {
   const SyntheticPerson person;
   int oldest[2] = {0, 0};
   for (const int hold : {3, 1000}) {
-    FlatTrackParams p = SymmetryOnly();
+    FlatTrackOptions p = SymmetryOnly();
     p.frontal.min_symmetry = 2;  // never frontal
     p.hold_frames = hold;
     FlatTrack tracker(p);
@@ -119,9 +119,25 @@ TEST(FlatTrackTest, InvalidInputIsRefused) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "FlatTrack::Track: expected a CV_8UC3 BGR image, got type 0 with 1 channels");
   }
-  FlatTrackParams bad = SymmetryOnly();
+  FlatTrackOptions bad = SymmetryOnly();
   bad.focal_px = 0;
   EXPECT_THROW(FlatTrack{bad}, std::invalid_argument);
+}
+
+
+TEST(FlatTrackTest, OptionsNameEachFieldOutOfRangeAfterItsPart) {
+  FlatTrackOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  options.focal_px = 0;
+  options.head.b = -1;
+  options.darkness_weight = 1.5;
+  options.outline.num_probes = 2;
+  options.frontal.max_box_offset = -0.1;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "focal_px 0 is not > 0; head.b -1 is not > 0; darkness_weight 1.5 is not in [0, 1]; "
+                   "outline.num_probes 2 is not >= 5; frontal.max_box_offset -0.1 is not >= 0");
+  EXPECT_THROW(FlatTrack{options}, std::invalid_argument);
 }
 
 }  // namespace

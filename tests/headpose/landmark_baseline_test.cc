@@ -114,7 +114,7 @@ TEST(LandmarkBaselineTest, UsesTheGivenCameraIntrinsics) {
   const cv::Mat photo = Photo();
   const LandmarkPose standard = LandmarkBaseline().Track(photo);
   ASSERT_TRUE(standard.found);
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.focal_px = 2.0 * photo.cols;
   params.principal_point = cv::Point2d(standard.landmarks[30]);  // the nose tip, the face's origin
   const LandmarkPose pose = LandmarkBaseline(params).Track(photo);
@@ -128,7 +128,7 @@ TEST(LandmarkBaselineTest, UsesTheGivenCameraIntrinsics) {
 }
 
 TEST(LandmarkBaselineTest, TracksFromThePreviousLandmarksBetweenDetections) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.redetect_every = 3;
   LandmarkBaseline baseline(params);
   const cv::Mat photo = Photo();
@@ -149,7 +149,7 @@ TEST(LandmarkBaselineTest, TracksFromThePreviousLandmarksBetweenDetections) {
 }
 
 TEST(LandmarkBaselineTest, FollowsAFaceThatMovesBetweenFrames) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.redetect_every = 0;
   LandmarkBaseline baseline(params);
   const cv::Mat photo = Photo();
@@ -170,14 +170,14 @@ TEST(LandmarkBaselineTest, UpsamplingFindsFacesBelowTheDetectorsSize) {
   cv::resize(Photo(), small, {}, 0.25, 0.25, cv::INTER_AREA);  // the face is about 50 px
   LandmarkBaseline plain;
   EXPECT_FALSE(plain.Track(small).found);
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.detect_upsample = 1;
   LandmarkBaseline upsampled(params);
   EXPECT_TRUE(upsampled.Track(small).found);
 }
 
 TEST(LandmarkBaselineTest, NoFaceIsNotFoundAndAFaceThatLeavesIsLost) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.redetect_every = 2;
   LandmarkBaseline baseline(params);
   const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(128, 128, 128));
@@ -201,7 +201,7 @@ TEST(LandmarkBaselineTest, RejectsEmptyAndNonBgrImages) {
 }
 
 TEST(LandmarkBaselineTest, MissingOrCorruptModelNamesThePathAndThePackage) {
-  LandmarkBaselineParams params;
+  LandmarkBaselineOptions params;
   params.model_path = "/nonexistent/shape_predictor_68_face_landmarks.dat";
   try {
     LandmarkBaseline baseline(params);
@@ -234,6 +234,21 @@ TEST(LandmarkBaselineTest, DrawsTheLandmarksOnTheFaceOnly) {
   EXPECT_GT(cv::countNonZero(changed(around & cv::Rect(cv::Point(), photo.size()))), 200);
   changed(around & cv::Rect(cv::Point(), photo.size())).setTo(0);
   EXPECT_EQ(cv::countNonZero(changed), 0);
+}
+
+
+TEST(LandmarkBaselineTest, OptionsNameEachFieldOutOfRange) {
+  LandmarkBaselineOptions options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.model_path.clear();
+  options.focal_px = -300;
+  options.detect_upsample = 5;
+  options.max_reprojection_error = 0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "model_path '' is not a file; focal_px -300 is not > 0; detect_upsample 5 is not in [0, 4]; "
+                   "max_reprojection_error 0 is not > 0");
+  EXPECT_THROW(LandmarkBaseline{options}, std::invalid_argument);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "service/base/units.h"
 #include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
@@ -124,7 +125,7 @@ class GazeSoakTest : public ::testing::Test {
       ++figures.samples;
       figures.sim_s = s.time_s() - start;
       for (int j = 0; j < 7 && j < s.joint_position_rad_size(); ++j) {
-        const bool at = kLimitDeg[j] > 0 && std::abs(s.joint_position_rad(j)) * 180 / M_PI >= kLimitDeg[j] - kAtLimitDeg;
+        const bool at = kLimitDeg[j] > 0 && Deg(std::abs(s.joint_position_rad(j))) >= kLimitDeg[j] - kAtLimitDeg;
         if (!at) at_limit_since[j] = -1;
         if (at && at_limit_since[j] < 0) at_limit_since[j] = s.time_s();
         if (at && s.time_s() - at_limit_since[j] > figures.longest_at_limit_s) {
@@ -210,7 +211,7 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   for (const gaze::v1::EgomapEntry& entry : map.entries()) {
     if (std::abs(entry.azimuth_deg()) > kReachAzimuthDeg || !entry.present()) continue;
     ++in_reach;
-    const double az = entry.azimuth_deg() * M_PI / 180, el = entry.elevation_deg() * M_PI / 180;
+    const double az = Rad(entry.azimuth_deg()), el = Rad(entry.elevation_deg());
     const Eigen::Vector3d point = Eigen::Vector3d(map.origin_x(), map.origin_y(), map.origin_z()) +
                                   entry.distance_m() * Eigen::Vector3d(std::cos(el) * std::cos(az),
                                                                        std::cos(el) * std::sin(az), std::sin(el));

@@ -3,6 +3,7 @@
 // are refused without changing anything.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -36,7 +37,7 @@ double SettleHead(SimWorld& world, HeadJoint joint, double target, double tolera
 
 TEST(HeadControlTest, StepsSettleWithinLimitsAndEyesAreFasterThanTheNeck) {
   SimWorld world(EmptyTable());
-  const double limit = HeadJointParams(HeadJoint::kNeckPan).max_rad;
+  const double limit = HeadJointOptions(HeadJoint::kNeckPan).max_rad;
   world.SetHeadPosition(HeadJoint::kNeckPan, limit);  // a step right to the limit
   double peak = 0;
   const double neck_time = SettleHead(world, HeadJoint::kNeckPan, limit, 0.01, &peak);
@@ -59,14 +60,14 @@ TEST(HeadControlTest, VelocityControlStopsAtTheLimitAndTheGyroSeesIt) {
   EXPECT_NEAR(gyro.y(), 0, 0.05);
   world.Step(3000);
   const double q = world.head_joint(HeadJoint::kNeckPan).q_rad;
-  EXPECT_NEAR(q, HeadJointParams(HeadJoint::kNeckPan).max_rad, 0.02);
+  EXPECT_NEAR(q, HeadJointOptions(HeadJoint::kNeckPan).max_rad, 0.02);
   EXPECT_NEAR(world.gyro_rad_s().norm(), 0, 0.05);
 }
 
 TEST(ArmControlTest, SpringDeflectionTracksCommandedTorque) {
   SimWorld world(EmptyTable());
   // Force control alone, the forearm pressed against its end stop so it holds still.
-  const double stiffness = ArmJointParams(ArmJoint::kElbowPitch).spring_nm_per_rad;
+  const double stiffness = ArmJointOptions(ArmJoint::kElbowPitch).spring_nm_per_rad;
   for (double torque : {-2.0, -5.0, -10.0}) {
     world.SetArmTorque(Arm::kLeft, ArmJoint::kElbowPitch, torque);
     world.Step(1000);
@@ -115,13 +116,13 @@ TEST(RobotCommandTest, TorqueAndJointLimitsHoldWhateverIsCommanded) {
   // Everything to its extremes at once, then reversed.
   for (double sign : {1.0, -1.0}) {
     for (int j = 0; j < kArmJointCount; ++j) {
-      const auto& p = ArmJointParams(static_cast<ArmJoint>(j));
+      const auto& p = ArmJointOptions(static_cast<ArmJoint>(j));
       world.SetArmPosition(Arm::kRight, static_cast<ArmJoint>(j), sign > 0 ? p.max_rad : p.min_rad);
     }
     for (int step = 0; step < 1500; step += 10) {
       world.Step(10);
       for (int j = 0; j < kArmJointCount; ++j) {
-        const auto& p = ArmJointParams(static_cast<ArmJoint>(j));
+        const auto& p = ArmJointOptions(static_cast<ArmJoint>(j));
         const ArmJointState joint = world.arm_joint(Arm::kRight, static_cast<ArmJoint>(j));
         ASSERT_LE(std::abs(joint.torque_nm), p.max_torque_nm + 1e-9) << ArmJointName(static_cast<ArmJoint>(j));
         ASSERT_GE(joint.q_rad, p.min_rad - 0.05) << ArmJointName(static_cast<ArmJoint>(j));
@@ -129,6 +130,33 @@ TEST(RobotCommandTest, TorqueAndJointLimitsHoldWhateverIsCommanded) {
       }
     }
   }
+}
+
+
+TEST(JointOptionsTest, TheRobotsJointsAreValidAndBadFieldsAreNamed) {
+  std::string error;
+  for (int j = 0; j < kHeadJointCount; ++j)
+    EXPECT_TRUE(HeadJointOptions(static_cast<HeadJoint>(j)).IsValid(&error)) << error;
+  for (int j = 0; j < kArmJointCount; ++j)
+    EXPECT_TRUE(ArmJointOptions(static_cast<ArmJoint>(j)).IsValid(&error)) << error;
+
+  JointServo::Options servo;
+  EXPECT_TRUE(servo.IsValid(&error)) << error;
+  servo.max_rad = -2;
+  servo.max_torque_nm = 0;
+  servo.kd = -0.1;
+  EXPECT_FALSE(servo.IsValid(&error));
+  EXPECT_EQ(error, "max_rad -2 is not finite and > min_rad -1; max_torque_nm 0 is not > 0; kd -0.1 is not >= 0");
+  EXPECT_THROW(JointServo{servo}, std::invalid_argument);
+
+  SeaJoint::Options sea;
+  EXPECT_TRUE(sea.IsValid(&error)) << error;
+  sea.spring_nm_per_rad = 0;
+  sea.force_gain = std::numeric_limits<double>::quiet_NaN();
+  sea.min_rad = 2;
+  EXPECT_FALSE(sea.IsValid(&error));
+  EXPECT_EQ(error, "spring_nm_per_rad 0 is not > 0; force_gain nan is not > 0; max_rad 1 is not finite and > min_rad 2");
+  EXPECT_THROW(SeaJoint{sea}, std::invalid_argument);
 }
 
 }  // namespace

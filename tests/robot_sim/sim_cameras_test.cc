@@ -145,5 +145,20 @@ TEST(SceneFaceTest, UnknownFaceIsAClearError) {
   }
 }
 
+
+TEST(SimCamerasOptionsTest, NameEachFieldOutOfRange) {
+  SimCameras::Options options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.camera.fy = 0;
+  options.light.direction_W.setZero();
+  options.light.ambient = -0.5;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "camera: focal lengths fx = 277.1, fy = 0 must be finite and > 0; "
+                   "light.direction_W (0, 0, 0) is not a finite, non-zero vector; light.ambient -0.5 is not >= 0");
+  const SimWorld world(ParseScene("{}", "empty"));
+  EXPECT_THROW(SimCameras(world, options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gazed::sim

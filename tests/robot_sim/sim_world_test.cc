@@ -1,6 +1,7 @@
 #include "robot_sim/sim_world.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +110,18 @@ TEST(SimWorldTest, SameSceneAndCommandsGiveTheSameWorld) {
   for (size_t i = 0; i < first.size(); ++i) {
     EXPECT_TRUE(first[i].X_WorldObject.isApprox(second[i].X_WorldObject, 0)) << first[i].id;
   }
+}
+
+
+TEST(SimWorldTest, OptionsNameEachFieldOutOfRange) {
+  SimOptions options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.physics_step_s = 0;
+  options.accuracy = 1;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "physics_step_s 0 is not > 0; accuracy 1 is not in (0, 1)");
+  EXPECT_THROW(SimWorld(ParseScene("{}", "empty"), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ class SimRobotTest : public ::testing::Test {
  protected:
   void SetUp() override {
     setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
-    robot_ = std::make_unique<SimRobot>(SimOptions{GAZED_SCENE_DIR "/four_objects.json", SimMode::kPaused}, CameraOptions{});
+    robot_ = std::make_unique<SimRobot>(SimRobotOptions{GAZED_SCENE_DIR "/four_objects.json", SimMode::kPaused}, CameraOptions{});
   }
   std::unique_ptr<SimRobot> robot_;
 };
@@ -61,7 +61,7 @@ TEST_F(SimRobotTest, BadRequestsAreRefused) {
 
 TEST(SimRobotBehindRealTimeTest, StateAndFramesStillComeOut) {
   setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
-  SimRobot robot(SimOptions{GAZED_SCENE_DIR "/four_objects.json", SimMode::kRealtime}, CameraOptions{});
+  SimRobot robot(SimRobotOptions{GAZED_SCENE_DIR "/four_objects.json", SimMode::kRealtime}, CameraOptions{});
   // A head controller slower than the physics step keeps the simulation behind real time
   // for good, as a loaded machine does: the stepping loop never has to wait.
   robot.SetHeadControl([](const RobotState&) -> std::optional<Robot::HeadPositions> {

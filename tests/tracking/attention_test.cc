@@ -1,6 +1,8 @@
 // Feature maps, their weighted sum, habituation and persistence on synthetic images.
 #include "tracking/attention.h"
 
+#include <stdexcept>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -130,6 +132,22 @@ TEST(AttentionTest, HabituationMakesTheRobotLookAway) {
   }
   EXPECT_TRUE(looked_away) << "habituation never let the dimmer disc win";
   EXPECT_GT(attention.habituation().Level({0, 0}), 0.3);
+}
+
+
+TEST(AttentionTest, OptionsNameEachFieldOutOfRange) {
+  Attention::Options options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.camera.width = 0;
+  options.persistence = -1;
+  options.surround_px = 60;
+  options.habituation.radius_rad = 2;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "camera.width 0 is not > 0; persistence -1 is not >= 0; surround_px 60 is not odd and >= 1; "
+                   "habituation.radius_rad 2 is not in (0, pi/2)");
+  EXPECT_THROW(Attention{options}, std::invalid_argument);
+  EXPECT_THROW(Habituation{options.habituation}, std::invalid_argument);
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ ClosedLoop::ClosedLoop(const GazeLoop::Options& options, const JointAngles& star
   }
   for (int j = 0; j < kJointCount; ++j) world_.SetHeadPosition(static_cast<sim::HeadJoint>(j), start[j]);
   world_.Step(1500);
-  loop_ = std::make_unique<GazeLoop>(options, HeadStateOf(world_), egomap);
+  control_ = std::make_unique<GazeControl>(options.controller, HeadStateOf(world_), &link_);
+  loop_ = std::make_unique<GazeLoop>(options, HeadStateOf(world_), egomap, &link_);
 }
 
 void ClosedLoop::Override(int object_index, const Eigen::Isometry3d& X_WorldObject) {
@@ -92,7 +93,7 @@ void ClosedLoop::Render(sim::Eye eye, cv::Mat* rgb, cv::Mat* ids) {
 
 void ClosedLoop::Tick() {
   world_.Step(1);
-  const HeadCommand command = loop_->Control(HeadStateOf(world_));
+  const HeadCommand command = control_->Tick(HeadStateOf(world_));
   for (int j = 0; j < kJointCount; ++j) world_.SetHeadPosition(static_cast<sim::HeadJoint>(j), command.position[j]);
   if (neck_script_) world_.SetHeadPosition(sim::HeadJoint::kNeckPan, neck_script_(world_.time_s()));
 }

@@ -11,6 +11,7 @@
 
 #include "robot_sim/render/renderer.h"
 #include "robot_sim/sim_world.h"
+#include "tracking/gaze_link.h"
 #include "tracking/gaze_loop.h"
 
 namespace gazed::tracking {
@@ -50,7 +51,9 @@ class ClosedLoop {
   uint16_t TruthIdAtCentre();
 
   sim::SimWorld& world() { return world_; }
+  /// The perception half (frames and requests) and the controller half (every step).
   GazeLoop& loop() { return *loop_; }
+  const GazeControl& control() const { return *control_; }
   const Pinhole& camera() const { return camera_; }
 
  private:
@@ -62,6 +65,8 @@ class ClosedLoop {
   std::unique_ptr<render::Renderer> renderer_;
   std::vector<render::Instance> instances_;
   std::map<int, Eigen::Isometry3d> overrides_;  // by object index
+  GazeLink link_;
+  std::unique_ptr<GazeControl> control_;  // before loop_: it reports the start on link_
   std::unique_ptr<GazeLoop> loop_;
   std::function<double(double)> neck_script_;
   int latency_steps_ = 0;

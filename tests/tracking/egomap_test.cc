@@ -10,6 +10,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
@@ -163,6 +165,20 @@ TEST_F(EgomapTest, AKilledProcessLosesNoCommittedSighting) {
   ASSERT_TRUE(WIFSIGNALED(status));
   Egomap map(path);
   EXPECT_EQ(map.entries().size(), 50u);
+}
+
+
+TEST(EgomapOptionsTest, NameEachFieldOutOfRange) {
+  Egomap::Options options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.bin_rad = 0;
+  options.origin_Torso.z() = std::numeric_limits<double>::infinity();
+  options.same_similarity = -0.1;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "bin_rad 0 is not in (0, pi]; origin_Torso (0, 0, inf) is not finite; "
+                   "same_similarity -0.1 is not in [0, 1]");
+  EXPECT_THROW(Egomap(":memory:", options), std::invalid_argument);
 }
 
 }  // namespace

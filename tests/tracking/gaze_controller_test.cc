@@ -2,8 +2,11 @@
 // sign and gain on a synthetic gyro.
 #include "tracking/gaze_controller.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
+#include "tracking/gaze_loop.h"
 #include "tracking/minimum_jerk.h"
 
 namespace gazed::tracking {
@@ -27,7 +30,7 @@ TEST(GazeControllerTest, RefusesBadSettingsNamingThem) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& error) {
     EXPECT_EQ(std::string(error.what()),
-              "trajectory times: neck_trajectory_s 0.2 must be >= eye_trajectory_s 0.5; ");
+              "trajectory times: neck_trajectory_s 0.2 is not >= eye_trajectory_s 0.5");
   }
   EXPECT_THROW(controller.SetVorGain(-1), std::invalid_argument);
   controller.SetVorGain(0.8);
@@ -145,6 +148,43 @@ TEST(GazeControllerTest, TheNeckKeepsOffItsLimitsWhileTheEyesCanMakeUpTheRest) {
   }
   EXPECT_LE(At(state.q, Joint::kNeckTilt), options.neck_tilt_limit_rad - options.comfort_margin_rad + 1e-3);
   EXPECT_EQ(controller.failure(), GazeFailure::kNone);
+}
+
+
+TEST(GazeControllerTest, OptionsNameEachFieldOutOfRange) {
+  GazeController::Options options;
+  std::string error = "untouched";
+  EXPECT_TRUE(options.IsValid(&error));
+  EXPECT_EQ(error, "untouched");
+  options.geometry.neck_pan_at.x() = std::numeric_limits<double>::quiet_NaN();
+  options.camera.fx = 0;
+  options.eye_trajectory_s = -1;
+  options.vor_gain = 2;
+  options.comfort_margin_rad = 1;  // past eye_limit_rad
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error,
+            "geometry.neck_pan_at (nan, 0, 1.2) is not finite; camera.fx 0 is not > 0; eye_trajectory_s -1 is not > 0; "
+            "vor_gain 2 is not in [0, 1.5]; comfort_margin_rad 1 is not in [0, eye_limit_rad 0.698132)");
+  EXPECT_FALSE(options.IsValid(nullptr));
+  EXPECT_THROW(GazeController(options, {}), std::invalid_argument);
+}
+
+TEST(GazeLoopTest, OptionsNameNestedFieldsAfterTheirPart) {
+  GazeLoop::Options options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.controller.okr_gain = -0.5;
+  options.attention.habituation.build_time_s = 0;
+  options.tracker.template_px = 20;
+  options.present_similarity = 1.5;
+  options.social_direction.elevation_rad = 2;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error,
+            "controller.okr_gain -0.5 is not in [0, 1]; attention.habituation.build_time_s 0 is not > 0; "
+            "tracker.template_px 20 is not odd and >= 3; present_similarity 1.5 is not in [0, 1]; "
+            "social_direction.elevation_rad 2 is not in [-pi/2, pi/2]");
+  GazeLink link;
+  EXPECT_THROW(GazeLoop(options, {}, nullptr, &link), std::invalid_argument);
 }
 
 }  // namespace

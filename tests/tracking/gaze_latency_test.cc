@@ -27,7 +27,7 @@ Soak LeaveAlone(double latency_s, double seconds) {
   At(start, Joint::kNeckTilt) = 20 * kDeg;  // looking at the table, as the robot starts
   ClosedLoop sim(GazeLoop::Options{}, start, &egomap);
   sim.set_frame_latency(latency_s);
-  const GazeControllerOptions& o = sim.loop().controller().options();
+  const GazeControllerOptions& o = sim.control().controller().options();
   const std::map<sim::HeadJoint, double> limits = {
       {sim::HeadJoint::kNeckPan, o.neck_pan_limit_rad}, {sim::HeadJoint::kNeckTilt, o.neck_tilt_limit_rad},
       {sim::HeadJoint::kEyeTilt, o.eye_limit_rad},      {sim::HeadJoint::kLeftEyePan, o.eye_limit_rad},
@@ -50,7 +50,7 @@ Soak LeaveAlone(double latency_s, double seconds) {
     }
     // The thing it took is nowhere in the image it was given, yet it says "tracking".
     if (cv::countNonZero(ids == target_truth) == 0) ++soak.tracking_out_of_view_frames;
-    const GazeController& c = sim.loop().controller();
+    const GazeController& c = sim.control().controller();
     if (c.mode() != GazeMode::kFixate || !c.eyes_done()) return;
     const uint16_t fovea = ids.at<uint16_t>(ids.rows / 2, ids.cols / 2);
     const bool object = fovea >= 1 && fovea <= 4;
@@ -66,7 +66,7 @@ Soak LeaveAlone(double latency_s, double seconds) {
         soak.longest_at_limit_s = std::max(soak.longest_at_limit_s, t - since);
       }
     }
-    if (sim.loop().controller().mode() != GazeMode::kSaccade) {
+    if (sim.control().controller().mode() != GazeMode::kSaccade) {
       saccade_since = -1;
     } else {
       if (saccade_since < 0) saccade_since = t;

@@ -54,7 +54,7 @@ TEST(GazeSimTest, AttentionAndHabituationLeadTheGazeFromObjectToObject) {
   int fixating = 0, saccades = 0;
   sim.Run(15.0, [&](const LoopResult& result) {
     saccades += result.saccade_started;
-    const GazeController& c = sim.loop().controller();
+    const GazeController& c = sim.control().controller();
     if (c.mode() != GazeMode::kFixate || !c.eyes_done() || result.track.state != TrackerState::kTracking) return;
     ++fixating;
     ++settled_frames[sim.TruthIdAtCentre()];
@@ -115,7 +115,7 @@ TEST(GazeSimTest, SaccadeToATargetTwentyDegreesAway) {
   double eyes_on_target = -1, eyes_done = -1, neck_done = -1;
   sim.Run(1.5, {}, [&] {
     const double t = sim.world().time_s() - t0;
-    const GazeController& c = sim.loop().controller();
+    const GazeController& c = sim.control().controller();
     if (eyes_on_target < 0 && GazeError(sim.world(), sim.ObjectCentre(index)) < 1 * kDeg) eyes_on_target = t;
     if (eyes_done < 0 && c.eyes_done()) eyes_done = t;
     if (neck_done < 0 && c.neck_done()) neck_done = t;
@@ -246,8 +246,8 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
   sim.Run(1.5);
   const double away = GazeError(sim.world(), sim.ObjectCentre(index));
   EXPECT_GT(away, 25 * kDeg);
-  EXPECT_TRUE(sim.loop().controller().eyes_done());
-  EXPECT_TRUE(sim.loop().controller().neck_done()) << "the neck finishes its move with no target to fixate";
+  EXPECT_TRUE(sim.control().controller().eyes_done());
+  EXPECT_TRUE(sim.control().controller().neck_done()) << "the neck finishes its move with no target to fixate";
 
   sim.loop().Refixate(*entry);
   const double t0 = sim.world().time_s();

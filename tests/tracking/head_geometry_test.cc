@@ -18,7 +18,7 @@ TEST(HeadGeometryTest, EyePosesMatchTheSimulatorForRandomJointAngles) {
   for (int trial = 0; trial < 6; ++trial) {
     JointAngles q{};
     for (int j = 0; j < kJointCount; ++j) {
-      const sim::JointServo::Params& p = sim::HeadJointParams(static_cast<sim::HeadJoint>(j));
+      const sim::JointServo::Options& p = sim::HeadJointOptions(static_cast<sim::HeadJoint>(j));
       q[j] = std::uniform_real_distribution<double>(0.8 * p.min_rad, 0.8 * p.max_rad)(random);
       world.SetHeadPosition(static_cast<sim::HeadJoint>(j), q[j]);
     }

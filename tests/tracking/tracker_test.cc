@@ -84,5 +84,20 @@ TEST(TrackerTest, AFeaturelessPatchIsNotATarget) {
   EXPECT_TRUE(tracker.Commit(Frame(locus), locus, TargetSource::kAttention));
 }
 
+
+TEST(TrackerTest, OptionsNameEachFieldOutOfRange) {
+  Tracker::Options options;
+  EXPECT_TRUE(options.IsValid(nullptr));
+  options.template_px = 1;
+  options.slip_correlation = 1.5;
+  options.frames_to_lose = 0;
+  options.min_contrast = -1;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "template_px 1 is not odd and >= 3; slip_correlation 1.5 is not in [-1, 1]; "
+                   "frames_to_lose 0 is not > 0; min_contrast -1 is not >= 0");
+  EXPECT_THROW(Tracker{options}, std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gazed::tracking

@@ -19,7 +19,7 @@ std::optional<SimMode> ParseSimMode(std::string_view name);
 
 /// The simulation section of the configuration (keys robot.scene and sim.*; documented
 /// once, in the key table of service/app/config.cc). The eyes take camera.*.
-struct SimOptions {
+struct SimRobotOptions {
   std::string scene_path = GAZED_SCENE_DIR "/four_objects.json";
   SimMode mode = SimMode::kRealtime;
   /// A scripted poke every this many sim seconds (soak tests, until the arms poke of

@@ -1,4 +1,4 @@
-#include "service/robot/sim_options.h"
+#include "service/robot/sim_robot_options.h"
 
 #include <sstream>
 
@@ -19,7 +19,7 @@ std::optional<SimMode> ParseSimMode(std::string_view name) {
   return std::nullopt;
 }
 
-bool SimOptions::IsValid(std::string* error) const {
+bool SimRobotOptions::IsValid(std::string* error) const {
   std::ostringstream out;
   if (scene_path.empty()) out << "robot.scene is empty: a scene file path is needed; ";
   if (!(push_every_s >= 0 && push_every_s <= 3600)) out << "sim.push_every_s " << push_every_s << " is not in [0, 3600]; ";
