@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "gaze/v1/gaze.grpc.pb.h"
 #include "clients/grpc_call.h"
 #include "clients/natural_order.h"
 #include "clients/verbs.h"
+#include "gaze/v1/gaze.grpc.pb.h"
 #include "service/base/units.h"
 
 namespace gazectl {

@@ -4,10 +4,10 @@
 #include <google/protobuf/util/time_util.h>
 #include <grpcpp/grpcpp.h>
 
-#include "gaze/v1/gaze.grpc.pb.h"
-#include "grpc/health/v1/health.grpc.pb.h"
 #include "clients/grpc_call.h"
 #include "clients/verbs.h"
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "grpc/health/v1/health.grpc.pb.h"
 
 namespace gazectl {
 

@@ -9,9 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "clients/tools/flags.h"
 #include "robot_sim/scene.h"
 #include "robot_sim/sim_cameras.h"
-#include "clients/tools/flags.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaze/v1/gaze.grpc.pb.h"
 #include "clients/grpc_call.h"
 #include "clients/verbs.h"
+#include "gaze/v1/gaze.grpc.pb.h"
 
 namespace gazectl {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <system_error>
 
-#include "gaze/v1/gaze.grpc.pb.h"
 #include "clients/grpc_call.h"
 #include "clients/verbs.h"
+#include "gaze/v1/gaze.grpc.pb.h"
 
 namespace gazectl {
 namespace {

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "clients/latency_stats.h"
+#include "clients/verbs.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/base/wall_clock.h"
 #include "service/dds/dds_endpoint.h"
 #include "service/dds/dds_messages.h"
-#include "clients/latency_stats.h"
-#include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/dds/topics.h"
-#include "clients/verbs.h"
-#include "service/base/wall_clock.h"
 
 namespace gazectl {
 namespace {

@@ -15,10 +15,10 @@
 
 #include "clients/flattrack_eval/pose_plot.h"
 #include "clients/flattrack_eval/tracker_runs.h"
+#include "clients/tools/progress_bar.h"
 #include "headpose/bu_dataset.h"
 #include "headpose/option_checks.h"
 #include "headpose/pose_evaluation.h"
-#include "clients/tools/progress_bar.h"
 
 namespace gazed::flattrack_eval {
 namespace {

@@ -12,9 +12,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "clients/flattrack_eval/pose_plot.h"
+#include "clients/tools/progress_bar.h"
 #include "headpose/draw_flat_track.h"
 #include "headpose/option_checks.h"
-#include "clients/tools/progress_bar.h"
 
 namespace gazed::flattrack_eval {
 

@@ -6,10 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "service/robot/dds_robot.h"
 #include "service/base/log.h"
-#include "service/robot/sim_robot.h"
 #include "service/dds/topics.h"
+#include "service/robot/dds_robot.h"
+#include "service/robot/sim_robot.h"
+#include "service/stages/camera_pinhole.h"
 
 namespace gazed {
 
@@ -138,9 +139,10 @@ void GazedApp::Shutdown() {
   if (gaze_ != nullptr) robot_->SetHeadControl({});  // no tick runs after: its counters can be read
   if (gaze_ != nullptr) {
     const LockWaitMeter& locks = gaze_->control_waits();
-    GAZED_LOG(Info) << "control tick: longest on a lock " << locks.longest_ms() << " ms over " << locks.tries()
-                    << " tries (it never waits: " << locks.deferred() << " handed over a tick later, and "
-                    << gaze_->control_deferred() << " exchanges with perception)";
+    GAZED_LOG(Info) << "control tick: " << locks.tries() << " tries of a lock, the longest " << locks.longest_ms()
+                    << " ms, " << locks.slow() << " over 0.1 ms; it never waits: " << locks.deferred()
+                    << " found the lock held and handed over a tick later, as did " << gaze_->control_deferred()
+                    << " exchanges with perception";
   }
   gaze_.reset();  // takes its controller off the robot
   arbiter_.reset();

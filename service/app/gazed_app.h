@@ -3,15 +3,15 @@
 #include <memory>
 
 #include "service/app/config.h"
-#include "service/dds/dds_participant.h"
-#include "service/camera/frame_loop.h"
-#include "service/grpc/gaze_service.h"
-#include "service/stages/gaze_stage.h"
-#include "service/grpc/grpc_server.h"
-#include "service/stages/head_pose_stage.h"
-#include "service/dds/publishers.h"
-#include "service/robot/robot.h"
 #include "service/base/status_board.h"
+#include "service/camera/frame_loop.h"
+#include "service/dds/dds_participant.h"
+#include "service/dds/publishers.h"
+#include "service/grpc/gaze_service.h"
+#include "service/grpc/grpc_server.h"
+#include "service/robot/robot.h"
+#include "service/stages/gaze_stage.h"
+#include "service/stages/head_pose_stage.h"
 
 namespace gazed {
 

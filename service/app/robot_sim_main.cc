@@ -5,19 +5,19 @@
 #include <cstdio>
 #include <thread>
 
-#include "service/app/command_line.h"
-#include "service/dds/dds_participant.h"
-#include "service/dds/dds_endpoint.h"
-#include "service/camera/frame_loop.h"
 #include "gaze_msgs/msg/JointCommandPubSubTypes.h"
 #include "gaze_msgs/msg/RobotStatePubSubTypes.h"
+#include "service/app/command_line.h"
 #include "service/base/log.h"
 #include "service/base/pacer.h"
-#include "service/dds/publishers.h"
-#include "service/robot/robot_messages.h"
 #include "service/base/shutdown_signals.h"
-#include "service/robot/sim_robot.h"
+#include "service/camera/frame_loop.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/dds_participant.h"
+#include "service/dds/publishers.h"
 #include "service/dds/topics.h"
+#include "service/robot/robot_messages.h"
+#include "service/robot/sim_robot.h"
 
 namespace {
 

@@ -29,15 +29,19 @@ class LockWaitMeter {
     }
     tries_.fetch_add(1, std::memory_order_relaxed);
     if (missed) deferred_.fetch_add(1, std::memory_order_relaxed);
+    if (ns > 100'000) slow_.fetch_add(1, std::memory_order_relaxed);
   }
 
   double longest_ms() const { return static_cast<double>(longest_ns_.load(std::memory_order_relaxed)) * 1e-6; }
   uint64_t tries() const { return tries_.load(std::memory_order_relaxed); }
   uint64_t deferred() const { return deferred_.load(std::memory_order_relaxed); }
+  /// Tries that took over 0.1 ms: a try cannot wait, so these are the thread descheduled
+  /// by the OS in the middle of one (a loaded machine), not a lock held against it.
+  uint64_t slow() const { return slow_.load(std::memory_order_relaxed); }
 
  private:
   std::atomic<int64_t> longest_ns_{0};
-  std::atomic<uint64_t> tries_{0}, deferred_{0};
+  std::atomic<uint64_t> tries_{0}, deferred_{0}, slow_{0};
 };
 
 }  // namespace gazed

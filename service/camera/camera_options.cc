@@ -1,7 +1,5 @@
 #include "service/camera/camera_options.h"
-#include "service/base/units.h"
 
-#include <cmath>
 #include <sstream>
 
 namespace gazed {
@@ -36,16 +34,6 @@ bool CameraOptions::IsValid(std::string* error) const {
   if (text.empty()) return true;
   if (error != nullptr) *error = text.substr(0, text.size() - 2);
   return false;
-}
-
-tracking::Pinhole PinholeOf(const CameraOptions& camera, cv::Size size) {
-  tracking::Pinhole pinhole;
-  pinhole.width = size.width;
-  pinhole.height = size.height;
-  pinhole.fx = pinhole.fy = 0.5 * size.width / std::tan(0.5 * Rad(camera.fov_deg));
-  pinhole.cx = 0.5 * (size.width - 1);
-  pinhole.cy = 0.5 * (size.height - 1);
-  return pinhole;
 }
 
 }  // namespace gazed

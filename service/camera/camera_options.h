@@ -4,10 +4,6 @@
 #include <string>
 #include <string_view>
 
-#include <opencv2/core/types.hpp>
-
-#include "tracking/gaze_geometry.h"
-
 namespace gazed {
 
 /// Where the service's frames come from (key camera.source).
@@ -37,10 +33,5 @@ struct CameraOptions {
   /// the offending key and value in `error`.
   bool IsValid(std::string* error) const;
 };
-
-/// The service's one pinhole model of a camera: frames of `size` (a video's own, else
-/// camera.width x camera.height) across camera.fov_deg, square pixels, the principal
-/// point at the image centre (as the simulated eyes render).
-tracking::Pinhole PinholeOf(const CameraOptions& camera, cv::Size size);
 
 }  // namespace gazed

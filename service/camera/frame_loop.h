@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "service/camera/frame_source.h"
 #include "service/base/status_board.h"
+#include "service/camera/frame_source.h"
 
 namespace gazed {
 

@@ -7,8 +7,8 @@
 
 #include <opencv2/core/types.hpp>
 
+#include "service/base/frame.h"
 #include "service/camera/camera_options.h"
-#include "service/camera/frame.h"
 
 namespace gazed {
 

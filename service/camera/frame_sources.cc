@@ -4,9 +4,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "service/camera/frame_source.h"
 #include "service/base/config_error.h"
 #include "service/base/pacer.h"
+#include "service/camera/frame_source.h"
 #include "service/camera/test_scene.h"
 
 namespace gazed {

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "builtin_interfaces/msg/Time.h"
-#include "service/camera/frame.h"
 #include "gaze_msgs/msg/HeadPose.h"
 #include "gaze_msgs/msg/Status.h"
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "headpose/flat_track.h"
 #include "sensor_msgs/msg/Image.h"
+#include "service/base/frame.h"
 #include "service/base/status_board.h"
 
 namespace gazed {

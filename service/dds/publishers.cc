@@ -1,8 +1,8 @@
 #include "service/dds/publishers.h"
 
-#include "service/dds/dds_messages.h"
 #include "service/base/log.h"
 #include "service/base/pacer.h"
+#include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
 
 namespace gazed {

@@ -5,12 +5,12 @@
 #include <string>
 #include <thread>
 
-#include "service/dds/dds_endpoint.h"
-#include "service/camera/frame.h"
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/base/frame.h"
 #include "service/base/status_board.h"
+#include "service/dds/dds_endpoint.h"
 
 namespace gazed {
 

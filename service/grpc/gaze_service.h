@@ -1,11 +1,11 @@
 #pragma once
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "service/base/status_board.h"
 #include "service/behaviour/look_behaviour.h"
+#include "service/robot/robot.h"
 #include "service/stages/gaze_stage.h"
 #include "service/stages/head_pose_stage.h"
-#include "service/robot/robot.h"
-#include "service/base/status_board.h"
 
 namespace gazed {
 

@@ -2,8 +2,8 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "service/grpc/gaze_service.h"
-#include "service/grpc/status_mapping.h"
 #include "service/grpc/poll_stream.h"
+#include "service/grpc/status_mapping.h"
 
 namespace gazed {
 namespace {

@@ -4,13 +4,13 @@
 #include <deque>
 #include <stdexcept>
 
-#include "service/dds/dds_messages.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/base/log.h"
 #include "service/base/pacer.h"
-#include "service/robot/robot_messages.h"
-#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
+#include "service/robot/robot_messages.h"
 
 namespace gazed {
 namespace {

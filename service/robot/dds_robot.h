@@ -5,9 +5,9 @@
 #include <string>
 #include <thread>
 
-#include "service/dds/dds_endpoint.h"
 #include "gaze_msgs/msg/JointCommandPubSubTypes.h"
 #include "gaze_msgs/msg/RobotStatePubSubTypes.h"
+#include "service/dds/dds_endpoint.h"
 #include "service/robot/robot.h"
 #include "service/robot/robot_messages.h"
 

@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "service/camera/frame_source.h"
 #include "robot_sim/robot_model.h"
 #include "robot_sim/sim_world.h"
+#include "service/camera/frame_source.h"
 
 namespace gazed {
 

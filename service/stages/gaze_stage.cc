@@ -9,9 +9,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "service/base/log.h"
 #include "service/base/units.h"
 #include "service/dds/dds_messages.h"
-#include "service/base/log.h"
 #include "service/dds/topics.h"
 
 namespace gazed {

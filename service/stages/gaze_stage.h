@@ -16,13 +16,13 @@
 #include <variant>
 #include <vector>
 
-#include "service/dds/dds_endpoint.h"
-#include "service/camera/frame.h"
 #include "gaze_msgs/msg/GazeStatePubSubTypes.h"
-#include "service/dds/publishers.h"
-#include "service/robot/robot.h"
+#include "service/base/frame.h"
 #include "service/base/latest_worker.h"
 #include "service/base/lock_wait_meter.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/publishers.h"
+#include "service/robot/robot.h"
 #include "service/stages/gaze_events.h"
 #include "tracking/egomap.h"
 #include "tracking/gaze_loop.h"

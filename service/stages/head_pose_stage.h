@@ -7,13 +7,13 @@
 #include <optional>
 #include <string>
 
-#include "service/base/latest_worker.h"
-#include "service/base/mailbox.h"
-#include "service/dds/dds_endpoint.h"
-#include "service/camera/frame.h"
 #include "gaze_msgs/msg/HeadPosePubSubTypes.h"
 #include "headpose/flat_track.h"
+#include "service/base/frame.h"
+#include "service/base/latest_worker.h"
+#include "service/base/mailbox.h"
 #include "service/base/status_board.h"
+#include "service/dds/dds_endpoint.h"
 
 namespace gazed {
 

@@ -11,15 +11,15 @@
 #include <string>
 #include <thread>
 
+#include "clients/latency_stats.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/base/pacer.h"
+#include "service/base/wall_clock.h"
+#include "service/camera/test_scene.h"
 #include "service/dds/dds_endpoint.h"
 #include "service/dds/dds_messages.h"
-#include "clients/latency_stats.h"
-#include "service/base/pacer.h"
 #include "service/dds/publishers.h"
-#include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "service/camera/test_scene.h"
 #include "service/dds/topics.h"
-#include "service/base/wall_clock.h"
 
 namespace {
 

@@ -10,11 +10,11 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "gaze/v1/gaze.grpc.pb.h"
-#include "service/grpc/gaze_service.h"
-#include "grpc/health/v1/health.grpc.pb.h"
-#include "service/grpc/grpc_server.h"
 #include "clients/latency_stats.h"
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "service/grpc/gaze_service.h"
+#include "service/grpc/grpc_server.h"
 
 namespace {
 

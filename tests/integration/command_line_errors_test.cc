@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/integration/gazed_fixture.h"
 #include "service/base/version.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

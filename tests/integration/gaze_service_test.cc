@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "service/dds/dds_endpoint.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/GazeStatePubSubTypes.h"
-#include "tests/integration/gazed_fixture.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/dds/dds_endpoint.h"
 #include "service/dds/topics.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "clients/bu_generate/sequence_generator.h"
-#include "service/dds/dds_endpoint.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/HeadPosePubSubTypes.h"
-#include "tests/integration/gazed_fixture.h"
+#include "service/dds/dds_endpoint.h"
 #include "service/dds/topics.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

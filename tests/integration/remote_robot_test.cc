@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "service/robot/dds_robot.h"
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "tests/integration/gazed_fixture.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/dds/topics.h"
+#include "service/robot/dds_robot.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

@@ -4,17 +4,17 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
-#include "service/dds/dds_endpoint.h"
-#include "service/dds/dds_messages.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
-#include "tests/integration/gazed_fixture.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "tests/integration/socket_addresses.h"
-#include "service/dds/topics.h"
 #include "service/base/version.h"
 #include "service/base/wall_clock.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/dds_messages.h"
+#include "service/dds/topics.h"
+#include "tests/integration/gazed_fixture.h"
+#include "tests/integration/socket_addresses.h"
 
 namespace gazed::testing {
 namespace {

@@ -2,13 +2,13 @@
 // with sim time, and clients drive the clock in lock-step over gRPC.
 #include <gtest/gtest.h>
 
-#include "service/dds/dds_endpoint.h"
-#include "service/dds/dds_messages.h"
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "tests/integration/gazed_fixture.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
+#include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {
 namespace {

@@ -7,8 +7,8 @@
 #include "gaze_msgs/msg/StatusPubSubTypes.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-#include "service/dds/topics.h"
 #include "service/base/version.h"
+#include "service/dds/topics.h"
 
 namespace gazed {
 namespace {

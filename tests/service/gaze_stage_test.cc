@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "robot_sim/render/camera_model.h"
 #include "service/base/units.h"
 #include "service/behaviour/look_behaviour.h"
 #include "service/camera/camera_options.h"
+#include "service/stages/camera_pinhole.h"
 #include "service/stages/head_pose_stage.h"
 #include "tests/support/expect_throws.h"
 #include "tests/support/fake_robot.h"
@@ -171,6 +173,19 @@ TEST_F(GazeStageTest, RunTimeSettingsAreCheckedThenShown) {
   EXPECT_DOUBLE_EQ(s.eye_trajectory_s, 0.3);
   EXPECT_DOUBLE_EQ(s.neck_trajectory_s, 0.9);
   EXPECT_DOUBLE_EQ(s.vor_gain, 0.5);
+}
+
+TEST(CameraPinholeTest, IsTheModelTheSimulatedEyesRenderWith) {
+  CameraOptions camera;
+  camera.fov_deg = 50;
+  const tracking::Pinhole pinhole = PinholeOf(camera, cv::Size(640, 480));
+  const render::CameraModel eye = render::CameraModel::FromFieldOfView(640, 480, Rad(50));
+  EXPECT_EQ(pinhole.width, eye.width);
+  EXPECT_EQ(pinhole.height, eye.height);
+  EXPECT_DOUBLE_EQ(pinhole.fx, eye.fx);
+  EXPECT_DOUBLE_EQ(pinhole.fy, eye.fy);
+  EXPECT_DOUBLE_EQ(pinhole.cx, eye.cx);
+  EXPECT_DOUBLE_EQ(pinhole.cy, eye.cy);
 }
 
 TEST(HeadPoseStageTest, EstimatesEachFrameOnItsWorkerAndNumbersThem) {
