@@ -69,14 +69,33 @@ EyeAngles FixateEyes(const HeadGeometry& g, const JointAngles& q, const Eigen::V
   return eyes;
 }
 
-std::array<double, 2> OrientNeck(const HeadGeometry& g, const JointAngles& q, const Eigen::Vector3d& p_Torso) {
-  JointAngles x = q;
-  At(x, Joint::kEyeTilt) = At(x, Joint::kLeftEyePan) = At(x, Joint::kRightEyePan) = 0;
+namespace {
+
+// Aims the point between the eyes at the target from `x`: passes of the pan and tilt that
+// zero the eyes' angles. Returns how far off the last pass left them, rad.
+double AimNeck(const HeadGeometry& g, JointAngles& x, const Eigen::Vector3d& p_Torso) {
+  EyeAngles eyes{};
   for (int pass = 0; pass < 8; ++pass) {
-    // Aim the point between the eyes at the target: the pan/tilt that zero its angles.
-    const EyeAngles eyes = FixateEyes(g, x, p_Torso);
+    eyes = FixateEyes(g, x, p_Torso);
     At(x, Joint::kNeckPan) += 0.5 * (eyes.left_pan + eyes.right_pan);
     At(x, Joint::kNeckTilt) += eyes.tilt;
+  }
+  return std::abs(0.5 * (eyes.left_pan + eyes.right_pan)) + std::abs(eyes.tilt);
+}
+
+}  // namespace
+
+std::array<double, 2> OrientNeck(const HeadGeometry& g, const JointAngles& q, const Eigen::Vector3d& p_Torso) {
+  constexpr double kAimedRad = 1e-3;
+  JointAngles x = q;
+  At(x, Joint::kEyeTilt) = At(x, Joint::kLeftEyePan) = At(x, Joint::kRightEyePan) = 0;
+  const JointAngles start = x;
+  if (AimNeck(g, x, p_Torso) > kAimedRad || std::abs(At(x, Joint::kNeckTilt)) > M_PI / 2) {
+    // From a head turned far the other way the eyes' angles pass 90 deg and the passes
+    // miss the target or aim the head over backwards: start again panned towards it.
+    x = start;
+    At(x, Joint::kNeckPan) = std::atan2(p_Torso.y(), p_Torso.x());
+    AimNeck(g, x, p_Torso);
   }
   return {At(x, Joint::kNeckPan), At(x, Joint::kNeckTilt)};
 }

@@ -119,6 +119,20 @@ TEST(GazeControllerTest, ReachIsNeckAndEyesTogether) {
   EXPECT_FALSE(controller.Reachable(rest, Eigen::Vector3d(eye - Eigen::Vector3d(1, 0, 0)))) << "behind the head";
 }
 
+TEST(GazeControllerTest, ReachDoesNotDependOnWhereTheHeadIsTurnedNow) {
+  const GazeController controller({}, {});
+  JointAngles turned{};  // as gazed's head is after a look at (45, -20) deg
+  At(turned, Joint::kNeckPan) = 44.92 * M_PI / 180;
+  At(turned, Joint::kNeckTilt) = -5.61 * M_PI / 180;
+  At(turned, Joint::kHeadTilt) = 25.78 * M_PI / 180;
+  const Eigen::Vector3d eye = X_TorsoEye(HeadGeometry(), turned, Side::kLeft).translation();
+  for (const double azimuth_deg : {-60.0, -100.0, 120.0}) {
+    GazeDirection direction;
+    direction.azimuth_rad = azimuth_deg * M_PI / 180;
+    EXPECT_TRUE(controller.Reachable(turned, eye + 20.0 * UnitVector(direction))) << azimuth_deg << " deg";
+  }
+}
+
 TEST(GazeControllerTest, AFixationThatWantsTheEyesPastTheirLimitsIsGivenUp) {
   GazeController::Options options;
   HeadState state;
