@@ -10,6 +10,8 @@ namespace {
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
 constexpr double kAttentionHoldS = 2.0;  // after a look, attention waits this long before steering again
 
+GazeRequestError ShuttingDown() { return {GazeRequestError::Code::kShuttingDown, "gazed is shutting down"}; }
+
 }  // namespace
 
 struct LookBehaviour::Call {
@@ -39,7 +41,7 @@ void LookBehaviour::Stop() {
 
 void LookBehaviour::Look(const LookTarget& target, std::chrono::steady_clock::time_point deadline, Done done) {
   gaze_.CheckLook(target);  // throws before anything moves or is taken
-  if (stopping_) throw GazeRequestError(GazeRequestError::Code::kShuttingDown, "gazed is shutting down");
+  if (stopping_) throw ShuttingDown();
   auto call = std::make_shared<Call>();
   call->searches = std::holds_alternative<std::string>(target) || std::holds_alternative<PersonTarget>(target);
   call->deadline = deadline;
@@ -80,14 +82,12 @@ void LookBehaviour::Issued(const std::shared_ptr<Call>& call, const std::optiona
         return End(call, GazeRequestError(Code::kDeadline, "fixation not reached before the deadline (is the simulation "
                                                            "paused? gazectl sim resume)"));
       case PendingCalls::Outcome::kCancelled:
-        return End(call, stopping_ ? GazeRequestError(Code::kShuttingDown, "gazed is shutting down") : superseded);
+        return End(call, stopping_ ? ShuttingDown() : superseded);
     }
   };
   const std::lock_guard lock(call->mutex);
-  if (call->preempted || stopping_) {
-    End(call, superseded);
-    return;
-  }
+  if (call->preempted) return End(call, superseded);
+  if (stopping_) return End(call, ShuttingDown());
   call->pending = calls_.Add(call->deadline, ready, finish);
 }
 

@@ -6,7 +6,7 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "service/base/units.h"
-#include "service/grpc/gaze_service.h"
+#include "service/grpc/gaze_handlers.h"
 #include "service/grpc/poll_stream.h"
 #include "service/grpc/snapshot_images.h"
 #include "service/grpc/status_mapping.h"
@@ -49,7 +49,7 @@ void ToGazeStateProto(const GazeSnapshot& s, gaze::v1::GazeState* out) {
 
 }  // namespace
 
-grpc::ServerUnaryReactor* GazeService::LookAt(grpc::CallbackServerContext* context,
+grpc::ServerUnaryReactor* GazeHandlers::LookAt(grpc::CallbackServerContext* context,
                                               const gaze::v1::LookAtRequest* request, gaze::v1::GazeState* response) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   const grpc::Status refused = Guarded([&]() -> grpc::Status {
@@ -90,7 +90,7 @@ grpc::ServerUnaryReactor* GazeService::LookAt(grpc::CallbackServerContext* conte
   return reactor;
 }
 
-grpc::Status GazeService::StreamGazeEvents(grpc::ServerContext* context,
+grpc::Status GazeHandlers::StreamGazeEvents(grpc::ServerContext* context,
                                            const gaze::v1::StreamGazeEventsRequest* request,
                                            grpc::ServerWriter<gaze::v1::GazeEvent>* writer) {
   return Guarded([&]() -> grpc::Status {
@@ -110,8 +110,7 @@ grpc::Status GazeService::StreamGazeEvents(grpc::ServerContext* context,
   });
 }
 
-grpc::Status GazeService::GetGazeState(grpc::ServerContext*, const gaze::v1::GetGazeStateRequest*,
-                                       gaze::v1::GazeState* response) {
+grpc::Status GazeHandlers::GetGazeState(const gaze::v1::GetGazeStateRequest*, gaze::v1::GazeState* response) {
   return Guarded([&]() -> grpc::Status {
     if (gaze_ == nullptr) return kNoRobot;
     ToGazeStateProto(gaze_->Snapshot(), response);
@@ -119,8 +118,7 @@ grpc::Status GazeService::GetGazeState(grpc::ServerContext*, const gaze::v1::Get
   });
 }
 
-grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest*,
-                                    gaze::v1::Egomap* response) {
+grpc::Status GazeHandlers::GetEgomap(const gaze::v1::GetEgomapRequest*, gaze::v1::Egomap* response) {
   return Guarded([&]() -> grpc::Status {
     if (gaze_ == nullptr) return kNoRobot;
     response->set_path(gaze_->egomap().path());
@@ -145,8 +143,7 @@ grpc::Status GazeService::GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgo
   });
 }
 
-grpc::Status GazeService::SetGazeParams(grpc::ServerContext*, const gaze::v1::GazeParams* request,
-                                        gaze::v1::GazeParams* response) {
+grpc::Status GazeHandlers::SetGazeParams(const gaze::v1::GazeParams* request, gaze::v1::GazeParams* response) {
   return Guarded([&]() -> grpc::Status {
     if (gaze_ == nullptr) return kNoRobot;
     auto field = [](bool has, double value) { return has ? std::optional<double>(value) : std::nullopt; };
@@ -162,8 +159,7 @@ grpc::Status GazeService::SetGazeParams(grpc::ServerContext*, const gaze::v1::Ga
   });
 }
 
-grpc::Status GazeService::GetSnapshot(grpc::ServerContext*, const gaze::v1::GetSnapshotRequest*,
-                                      gaze::v1::Snapshot* response) {
+grpc::Status GazeHandlers::GetSnapshot(const gaze::v1::GetSnapshotRequest*, gaze::v1::Snapshot* response) {
   return Guarded([&]() -> grpc::Status {
     if (gaze_ == nullptr) return kNoRobot;
     const std::optional<GazeView> view = gaze_->LatestView();

@@ -2,67 +2,87 @@
 
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "service/base/status_board.h"
-#include "service/behaviour/look_behaviour.h"
+#include "service/grpc/gaze_handlers.h"
+#include "service/grpc/head_pose_handlers.h"
+#include "service/grpc/sim_handlers.h"
 #include "service/robot/robot.h"
 #include "service/stages/gaze_stage.h"
 #include "service/stages/head_pose_stage.h"
 
 namespace gazed {
 
-/// The gaze.v1.Gaze gRPC service. Handlers validate, call a core and map the result; no
-/// exception escapes one (every one becomes a canonical status, status_mapping.h). Short
-/// calls run on the sync server pool; LookAt is a callback method that holds no thread
-/// while the head moves. Thread-safe.
+/// The gaze.v1.Gaze gRPC service: one handler class per area (status here, the sim clock,
+/// head pose, gaze; poking, recognition and naming next) behind the one service, each
+/// call forwarded to its area. Handlers validate, call a core and map the result; no
+/// exception escapes one (status_mapping.h). Short calls run on the sync server pool;
+/// LookAt is a callback method that holds no thread while the head moves. Thread-safe.
 class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::Service> {
  public:
   /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
   /// flat-track does not run), `gaze` and `look` (null without a robot) must outlive the service.
   GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
               LookBehaviour* look)
-      : board_(board), sim_(sim), head_pose_(head_pose), gaze_(gaze), look_(look) {}
+      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
-  grpc::Status GetSimClock(grpc::ServerContext* context, const gaze::v1::GetSimClockRequest* request,
-                           gaze::v1::SimClock* response) override;
-  grpc::Status PauseSim(grpc::ServerContext* context, const gaze::v1::PauseSimRequest* request,
-                        gaze::v1::SimClock* response) override;
-  grpc::Status ResumeSim(grpc::ServerContext* context, const gaze::v1::ResumeSimRequest* request,
-                         gaze::v1::SimClock* response) override;
-  grpc::Status StepSim(grpc::ServerContext* context, const gaze::v1::StepSimRequest* request,
-                       gaze::v1::SimClock* response) override;
-  grpc::Status ResetSim(grpc::ServerContext* context, const gaze::v1::ResetSimRequest* request,
-                        gaze::v1::SimClock* response) override;
-  grpc::Status GetHeadPose(grpc::ServerContext* context, const gaze::v1::GetHeadPoseRequest* request,
-                           gaze::v1::HeadPose* response) override;
+
+  grpc::Status GetSimClock(grpc::ServerContext*, const gaze::v1::GetSimClockRequest*, gaze::v1::SimClock* response) override {
+    return sim_.GetSimClock(response);
+  }
+  grpc::Status PauseSim(grpc::ServerContext*, const gaze::v1::PauseSimRequest*, gaze::v1::SimClock* response) override {
+    return sim_.PauseSim(response);
+  }
+  grpc::Status ResumeSim(grpc::ServerContext*, const gaze::v1::ResumeSimRequest*, gaze::v1::SimClock* response) override {
+    return sim_.ResumeSim(response);
+  }
+  grpc::Status StepSim(grpc::ServerContext*, const gaze::v1::StepSimRequest* request, gaze::v1::SimClock* response) override {
+    return sim_.StepSim(request, response);
+  }
+  grpc::Status ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*, gaze::v1::SimClock* response) override {
+    return sim_.ResetSim(response);
+  }
+
+  grpc::Status GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
+                           gaze::v1::HeadPose* response) override {
+    return head_pose_.GetHeadPose(request, response);
+  }
   grpc::Status StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
-                              grpc::ServerWriter<gaze::v1::HeadPose>* writer) override;
+                              grpc::ServerWriter<gaze::v1::HeadPose>* writer) override {
+    return head_pose_.StreamHeadPose(context, request, writer);
+  }
+
   using WithCallbackMethod_LookAt::LookAt;  // the sync one it replaces, hidden otherwise
   grpc::ServerUnaryReactor* LookAt(grpc::CallbackServerContext* context, const gaze::v1::LookAtRequest* request,
-                                   gaze::v1::GazeState* response) override;
+                                   gaze::v1::GazeState* response) override {
+    return gaze_.LookAt(context, request, response);
+  }
   grpc::Status StreamGazeEvents(grpc::ServerContext* context, const gaze::v1::StreamGazeEventsRequest* request,
-                                grpc::ServerWriter<gaze::v1::GazeEvent>* writer) override;
-  grpc::Status GetGazeState(grpc::ServerContext* context, const gaze::v1::GetGazeStateRequest* request,
-                            gaze::v1::GazeState* response) override;
-  grpc::Status GetEgomap(grpc::ServerContext* context, const gaze::v1::GetEgomapRequest* request,
-                         gaze::v1::Egomap* response) override;
-  grpc::Status SetGazeParams(grpc::ServerContext* context, const gaze::v1::GazeParams* request,
-                             gaze::v1::GazeParams* response) override;
-  grpc::Status GetSnapshot(grpc::ServerContext* context, const gaze::v1::GetSnapshotRequest* request,
-                           gaze::v1::Snapshot* response) override;
+                                grpc::ServerWriter<gaze::v1::GazeEvent>* writer) override {
+    return gaze_.StreamGazeEvents(context, request, writer);
+  }
+  grpc::Status GetGazeState(grpc::ServerContext*, const gaze::v1::GetGazeStateRequest* request,
+                            gaze::v1::GazeState* response) override {
+    return gaze_.GetGazeState(request, response);
+  }
+  grpc::Status GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest* request,
+                         gaze::v1::Egomap* response) override {
+    return gaze_.GetEgomap(request, response);
+  }
+  grpc::Status SetGazeParams(grpc::ServerContext*, const gaze::v1::GazeParams* request,
+                             gaze::v1::GazeParams* response) override {
+    return gaze_.SetGazeParams(request, response);
+  }
+  grpc::Status GetSnapshot(grpc::ServerContext*, const gaze::v1::GetSnapshotRequest* request,
+                           gaze::v1::Snapshot* response) override {
+    return gaze_.GetSnapshot(request, response);
+  }
 
  private:
-  /// The head-pose stage for `camera` ("" is flat-track's own), or NOT_FOUND.
-  grpc::Status FindHeadPose(const std::string& camera, const HeadPoseStage** stage) const;
-  /// Runs `action` on the sim and maps its errors to status codes.
-  grpc::Status WithSim(const std::function<SimClockReport(SimClock&)>& action,
-                       gaze::v1::SimClock* response);
-
   const StatusBoard& board_;
-  SimClock* sim_;
-  const HeadPoseStage* head_pose_;
-  GazeStage* gaze_;
-  LookBehaviour* look_;
+  SimHandlers sim_;
+  HeadPoseHandlers head_pose_;
+  GazeHandlers gaze_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

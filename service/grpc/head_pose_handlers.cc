@@ -1,7 +1,7 @@
 // gaze.v1.Gaze's head-pose calls: flat-track's estimates, latest or streamed.
 #include <google/protobuf/util/time_util.h>
 
-#include "service/grpc/gaze_service.h"
+#include "service/grpc/head_pose_handlers.h"
 #include "service/grpc/poll_stream.h"
 #include "service/grpc/status_mapping.h"
 
@@ -31,7 +31,7 @@ void ToHeadPoseProto(const std::string& camera, const HeadPoseSample& sample, ga
 
 }  // namespace
 
-grpc::Status GazeService::FindHeadPose(const std::string& camera, const HeadPoseStage** stage) const {
+grpc::Status HeadPoseHandlers::Find(const std::string& camera, const HeadPoseStage** stage) const {
   if (head_pose_ == nullptr)
     return {grpc::StatusCode::NOT_FOUND, "flat-track runs on no camera (headpose.camera = none)"};
   if (!camera.empty() && camera != head_pose_->camera())
@@ -41,11 +41,10 @@ grpc::Status GazeService::FindHeadPose(const std::string& camera, const HeadPose
   return grpc::Status::OK;
 }
 
-grpc::Status GazeService::GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
-                                      gaze::v1::HeadPose* response) {
+grpc::Status HeadPoseHandlers::GetHeadPose(const gaze::v1::GetHeadPoseRequest* request, gaze::v1::HeadPose* response) {
   return Guarded([&]() -> grpc::Status {
     const HeadPoseStage* stage = nullptr;
-    if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+    if (grpc::Status found = Find(request->camera(), &stage); !found.ok()) return found;
     const std::optional<HeadPoseSample> sample = stage->Latest();
     if (!sample)
       return {grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet"};
@@ -54,11 +53,11 @@ grpc::Status GazeService::GetHeadPose(grpc::ServerContext*, const gaze::v1::GetH
   });
 }
 
-grpc::Status GazeService::StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
+grpc::Status HeadPoseHandlers::StreamHeadPose(grpc::ServerContext* context, const gaze::v1::StreamHeadPoseRequest* request,
                                          grpc::ServerWriter<gaze::v1::HeadPose>* writer) {
   return Guarded([&]() -> grpc::Status {
     const HeadPoseStage* stage = nullptr;
-    if (grpc::Status found = FindHeadPose(request->camera(), &stage); !found.ok()) return found;
+    if (grpc::Status found = Find(request->camera(), &stage); !found.ok()) return found;
     uint64_t last = stage->Latest() ? stage->Latest()->count : 0;
     return PollStream(context, writer, request->max_poses(),
                       [&](std::chrono::steady_clock::time_point deadline) -> std::optional<gaze::v1::HeadPose> {
