@@ -64,7 +64,8 @@ void GazedApp::MakeGaze(const Config& config) {
   if (robot_ == nullptr) return;
   const tracking::Pinhole camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
   try {
-    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, EgomapPath(config)});
+    const bool in_step = config.camera.source == CameraSource::kSim && config.sim.mode != SimMode::kRealtime;
+    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, EgomapPath(config), in_step});
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }

@@ -16,14 +16,15 @@ namespace gazed {
 /// newest input posted, where an input not yet taken gives way to a newer one, and runs
 /// the tasks posted in between (requests that touch the worker's state), oldest first,
 /// before the next input. Nothing is locked while work or a task runs, so posting never
-/// waits on perception. Thread-safe.
+/// waits on perception, unless the worker runs in step: then Post() waits until the input
+/// before has been worked, and none is dropped. Thread-safe.
 template <typename Input>
 class LatestWorker {
  public:
   using Work = std::function<void(Input&)>;
 
-  /// Starts the thread.
-  explicit LatestWorker(Work work) : work_(std::move(work)) {
+  /// Starts the thread. `in_step`: every input is worked, Post() waiting for the one before.
+  explicit LatestWorker(Work work, bool in_step = false) : work_(std::move(work)), in_step_(in_step) {
     thread_ = std::jthread([this](const std::stop_token& stop) { Run(stop); });
   }
   /// Stops and joins; what was posted and not yet run is dropped.
@@ -37,7 +38,8 @@ class LatestWorker {
   /// Hands `input` over; returns at once.
   void Post(Input input) {
     {
-      const std::lock_guard lock(mutex_);
+      std::unique_lock lock(mutex_);
+      if (in_step_) idle_.wait(lock, [&] { return !input_ && !working_; });
       if (input_) ++dropped_;
       input_.emplace(std::move(input));
     }
@@ -70,19 +72,28 @@ class LatestWorker {
           tasks_.pop_front();
         } else {
           input.swap(input_);
+          working_ = true;
         }
       }
       if (task) {
         task();
-      } else {
-        work_(*input);
+        continue;
       }
+      work_(*input);
+      {
+        const std::lock_guard lock(mutex_);
+        working_ = false;
+      }
+      idle_.notify_all();
     }
   }
 
   Work work_;
   mutable std::mutex mutex_;
   std::condition_variable_any wake_;
+  std::condition_variable_any idle_;  // in step: the input before has been worked
+  const bool in_step_;
+  bool working_ = false;
   std::optional<Input> input_;
   std::deque<std::function<void()>> tasks_;
   uint64_t dropped_ = 0;

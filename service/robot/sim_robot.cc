@@ -19,8 +19,9 @@ namespace gazed {
 namespace {
 
 constexpr uint32_t kMaxSteps = 100000;
-// Frames queued per eye. In realtime mode a slow consumer loses the oldest, as with a
-// camera; in fast and paused mode the simulation waits for it, so lock-step loses none.
+// Frames queued per eye in realtime mode, where a slow consumer loses the oldest, as with
+// a camera; in fast and paused mode the simulation draws the next frame only once the last
+// has been taken, so lock-step loses none.
 constexpr size_t kQueuedFrames = 2;
 
 using Clock = std::chrono::steady_clock;
@@ -179,7 +180,8 @@ SimRobot::SimRobot(const SimRobotOptions& sim, const CameraOptions& camera)
           auto& queue = state_->eye_frames[e];
           if (sim_.mode != SimMode::kRealtime) {
             // A reset wins over waiting: with nobody taking frames it would wait forever.
-            state_->changed.wait(lock, stop, [&] { return queue.size() < kQueuedFrames || state_->reset_requested; });
+            // Lock-step: the next frame is drawn once the last has been taken.
+            state_->changed.wait(lock, stop, [&] { return queue.empty() || state_->reset_requested; });
             if (state_->reset_requested) break;
           }
           if (queue.size() >= kQueuedFrames) queue.pop_front();

@@ -109,7 +109,7 @@ GazeStage::GazeStage(Robot& robot, DdsParticipant& dds, const Options& options)
   neck_s_ = loop_options_.controller.neck_trajectory_s;
   vor_gain_ = loop_options_.controller.vor_gain;
   loop_ = std::make_unique<tracking::GazeLoop>(loop_options_, start, egomap_.get(), &link_);
-  worker_ = std::make_unique<LatestWorker<Pair>>([this](Pair& pair) { Perceive(pair); });
+  worker_ = std::make_unique<LatestWorker<Pair>>([this](Pair& pair) { Perceive(pair); }, options.in_step);
   robot_.SetHeadControl([this](const RobotState& state) { return Control(state); });
 }
 

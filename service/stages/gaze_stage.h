@@ -92,6 +92,11 @@ class GazeStage {
   struct Options {
     tracking::Pinhole camera;  ///< the left eye's (both eyes are alike)
     std::string egomap_path;   ///< a file, or ":memory:"
+    /// Perceive every pair, OnEyeFrame() waiting while the one before is perceived: for a
+    /// sim in fast or paused mode, whose clock waits for its frames to be taken, so sim
+    /// time waits for perception as it would not on a real robot (realtime: pairs perception
+    /// has no time for give way to newer ones).
+    bool in_step = false;
 
     /// True if every field is in range; else false naming the offending ones.
     bool IsValid(std::string* error) const;
@@ -105,7 +110,7 @@ class GazeStage {
   ~GazeStage();
 
   /// Frame-loop sink of one eye: a pair with the same stamp goes to the worker (a pair it
-  /// has no time for gives way to the next). Returns at once.
+  /// has no time for gives way to the next). Returns at once, unless Options::in_step.
   void OnEyeFrame(sim::Eye eye, const Frame& frame);
 
   /// @throws GazeRequestError for a target that is malformed or out of the head's reach.

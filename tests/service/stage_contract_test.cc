@@ -55,6 +55,46 @@ TEST(LatestWorkerTest, ANewerInputReplacesOneNotYetTakenAndTasksRunBetweenInOrde
   EXPECT_EQ(worker.dropped(), 1u);
 }
 
+TEST(LatestWorkerTest, InStepEveryInputIsWorkedAndPostWaitsForTheOneBefore) {
+  std::promise<void> started, release;
+  std::shared_future<void> released = release.get_future().share();
+  std::atomic<bool> first{true};
+  std::vector<int> seen;
+  std::mutex seen_mutex;
+  LatestWorker<int> worker(
+      [&](int& input) {
+        if (first.exchange(false)) {
+          started.set_value();
+          released.wait();
+        }
+        const std::lock_guard lock(seen_mutex);
+        seen.push_back(input);
+      },
+      /*in_step=*/true);
+  worker.Post(1);
+  started.get_future().wait();
+  std::atomic<bool> second_posted{false};
+  std::thread poster([&] {
+    worker.Post(2);
+    second_posted = true;
+    worker.Post(3);
+  });
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(second_posted) << "Post waits while the input before is being worked";
+  release.set_value();
+  poster.join();
+  for (int i = 0; i < 10000; ++i) {
+    {
+      const std::lock_guard lock(seen_mutex);
+      if (seen.size() >= 3) break;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  const std::lock_guard lock(seen_mutex);
+  EXPECT_EQ(seen, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(worker.dropped(), 0u);
+}
+
 TEST(MailboxTest, NumbersResultsAndWaitsForANewerOne) {
   Mailbox<std::string> box;
   EXPECT_FALSE(box.Latest().has_value());
