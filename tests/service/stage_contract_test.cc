@@ -19,6 +19,17 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// Waits (10 s at most) until the worker has put `size` inputs into `seen`.
+void WaitForSize(const std::vector<int>& seen, std::mutex& mutex, size_t size) {
+  for (int i = 0; i < 10000; ++i) {
+    {
+      const std::lock_guard lock(mutex);
+      if (seen.size() >= size) return;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+}
+
 TEST(LatestWorkerTest, ANewerInputReplacesOneNotYetTakenAndTasksRunBetweenInOrder) {
   std::promise<void> started, release;
   std::shared_future<void> released = release.get_future().share();
@@ -43,13 +54,7 @@ TEST(LatestWorkerTest, ANewerInputReplacesOneNotYetTakenAndTasksRunBetweenInOrde
     seen.push_back(-1);
   });
   release.set_value();
-  for (int i = 0; i < 10000; ++i) {
-    {
-      const std::lock_guard lock(seen_mutex);
-      if (seen.size() >= 3) break;
-    }
-    std::this_thread::sleep_for(1ms);
-  }
+  WaitForSize(seen, seen_mutex, 3);
   const std::lock_guard lock(seen_mutex);
   EXPECT_EQ(seen, (std::vector<int>{1, -1, 3})) << "the task waits for no input; 2 gave way to 3, the newest";
   EXPECT_EQ(worker.dropped(), 1u);
@@ -83,13 +88,7 @@ TEST(LatestWorkerTest, InStepEveryInputIsWorkedAndPostWaitsForTheOneBefore) {
   EXPECT_FALSE(second_posted) << "Post waits while the input before is being worked";
   release.set_value();
   poster.join();
-  for (int i = 0; i < 10000; ++i) {
-    {
-      const std::lock_guard lock(seen_mutex);
-      if (seen.size() >= 3) break;
-    }
-    std::this_thread::sleep_for(1ms);
-  }
+  WaitForSize(seen, seen_mutex, 3);
   const std::lock_guard lock(seen_mutex);
   EXPECT_EQ(seen, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(worker.dropped(), 0u);
