@@ -31,6 +31,7 @@ find_package(benchmark REQUIRED)
 
 enable_testing()
 
+add_subdirectory(common)
 add_subdirectory(proto)
 add_subdirectory(robot_sim)
 add_subdirectory(tracking)

@@ -9,8 +9,8 @@
 #include "clients/grpc_call.h"
 #include "clients/natural_order.h"
 #include "clients/verbs.h"
+#include "common/units.h"
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "service/base/units.h"
 
 namespace gazectl {
 namespace {

@@ -19,6 +19,6 @@ add_library(gazed_headpose STATIC
   draw_flat_track.cc)
 gazed_warnings(gazed_headpose)
 target_include_directories(gazed_headpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(gazed_headpose PUBLIC opencv_core opencv_imgproc opencv_video opencv_calib3d opencv_objdetect Eigen3::Eigen Ceres::ceres)
+target_link_libraries(gazed_headpose PUBLIC gazed_common opencv_core opencv_imgproc opencv_video opencv_calib3d opencv_objdetect Eigen3::Eigen Ceres::ceres)
 
 add_subdirectory(baseline)

@@ -6,7 +6,8 @@
 #include <ceres/ceres.h>
 #include <Eigen/Geometry>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 
@@ -15,12 +16,10 @@ bool EllipsoidHead::IsValid(std::string* error) const {
   check.Positive("a", a);
   check.Positive("b", b);
   check.Positive("c", c);
-  check.Finite("bridge", bridge);
+  check.FiniteAll("bridge", {bridge.x, bridge.y});
   return check.Done(error);
 }
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 // Integral of the support distance hypot(p cos x, q sin x) from 0 to t (Simpson's rule).
 double Support(double p, double q, double t) {
@@ -122,7 +121,7 @@ EulerDeg EulerFromView(const EllipsoidHead& head, const FlatTrackView& view, con
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  return {e[0] / kDeg, e[1] / kDeg, std::remainder(e[2], 2 * M_PI) / kDeg};
+  return {Deg(e[0]), Deg(e[1]), Deg(std::remainder(e[2], 2 * M_PI))};
 }
 
 }  // namespace gazed::headpose

@@ -6,7 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 namespace {
@@ -138,7 +139,7 @@ EyePathsResult FindEyes(const cv::Mat& cost, const cv::Mat& face_mask, const cv:
       ++r.cells;
     }
   const double width = clipped.width;
-  const double max_slope = std::tan(options.max_tilt_deg * CV_PI / 180);
+  const double max_slope = std::tan(Rad(options.max_tilt_deg));
   double best = -1;
   for (int a = 1; a < n; ++a)
     for (int b = 1; b < n; ++b) {

@@ -8,7 +8,8 @@
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 namespace {
@@ -36,7 +37,7 @@ cv::RotatedRect Moved(const cv::RotatedRect& e, const Similarity& m) {
   cv::RotatedRect out = e;
   out.center = cv::Point2f(m.Apply(e.center));
   out.size = cv::Size2f(static_cast<float>(e.size.width * m.scale), static_cast<float>(e.size.height * m.scale));
-  out.angle = static_cast<float>(e.angle + m.theta * 180 / CV_PI);
+  out.angle = static_cast<float>(e.angle + Deg(m.theta));
   return out;
 }
 
@@ -64,7 +65,7 @@ cv::RotatedRect Blend(const cv::RotatedRect& a, const cv::RotatedRect& b, double
 
 // Maps face-patch pixels to the image: the outline becomes the patch's inscribed ellipse.
 cv::Mat PatchToImage(const cv::RotatedRect& e) {
-  const double a = e.angle * CV_PI / 180, sx = e.size.width / kPatchW, sy = e.size.height / kPatchH;
+  const double a = Rad(e.angle), sx = e.size.width / kPatchW, sy = e.size.height / kPatchH;
   const double c = std::cos(a), s = std::sin(a);
   return (cv::Mat_<double>(2, 3) << c * sx, -s * sy, e.center.x - c * sx * kPatchW / 2 + s * sy * kPatchH / 2,
           s * sx, c * sy, e.center.y - s * sx * kPatchW / 2 - c * sy * kPatchH / 2);
@@ -139,14 +140,14 @@ void FlatTrack::Lose() {
   state_ = FlatTrackState{};
 }
 
-HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
-  if (bgr.empty()) throw std::invalid_argument("FlatTrack::Track: empty image");
-  if (bgr.type() != CV_8UC3)
-    throw std::invalid_argument("FlatTrack::Track: expected a CV_8UC3 BGR image, got type " +
-                                std::to_string(bgr.type()) + " with " + std::to_string(bgr.channels()) + " channels");
-  if (!prev_gray_.empty() && prev_gray_.size() != bgr.size()) Reset();
+HeadPoseEstimate FlatTrack::Track(const cv::Mat& rgb) {
+  if (rgb.empty()) throw std::invalid_argument("FlatTrack::Track: empty image");
+  if (rgb.type() != CV_8UC3)
+    throw std::invalid_argument("FlatTrack::Track: expected a CV_8UC3 RGB image, got type " +
+                                std::to_string(rgb.type()) + " with " + std::to_string(rgb.channels()) + " channels");
+  if (!prev_gray_.empty() && prev_gray_.size() != rgb.size()) Reset();
   cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
   two_layer_.Update(gray);
   state_.estimate.reinitialised = false;
   if (head_ && unoriented_run_ > options_.hold_frames) {
@@ -154,17 +155,17 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& bgr) {
     Lose();
   }
   if (!head_) {
-    Detect(bgr, gray);
+    Detect(rgb, gray);
   } else {
-    Follow(bgr, gray);
+    Follow(rgb, gray);
   }
   prev_gray_ = gray;
   state_.focal_px = options_.focal_px;
-  state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
+  state_.principal_point = {(rgb.cols - 1) / 2.0, (rgb.rows - 1) / 2.0};
   return state_.estimate;
 }
 
-void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
+void FlatTrack::Detect(const cv::Mat& rgb, const cv::Mat& gray) {
   HeadOutline found;
   if (two_layer_.has_body()) found = FindHeadOutline(two_layer_.body_mask(), options_.outline);
   // A head that has not moved (or only rolled in place) gives no body or part of one:
@@ -175,7 +176,7 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
     const cv::RotatedRect seed = OutlineFromFaceBox(*face);
     const cv::Point2f centre(static_cast<float>(face->x + face->width / 2.0), static_cast<float>(face->y + face->height / 2.0));
     if (!found.valid || EllipseRadius(found.ellipse, centre) > 0.5 || found.ellipse.size.width < 0.8 * seed.size.width) {
-      skin_.Initialise(bgr, seed, options_.skin_inner_fraction);
+      skin_.Initialise(rgb, seed, options_.skin_inner_fraction);
       found.valid = true;
       found.ellipse = seed;
       found.fit_error = kGoodFit;
@@ -183,10 +184,10 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
     }
   }
   if (!found.valid) return;
-  if (found.fit_error <= kGoodFit) skin_.Initialise(bgr, found.ellipse, options_.skin_inner_fraction);
+  if (found.fit_error <= kGoodFit) skin_.Initialise(rgb, found.ellipse, options_.skin_inner_fraction);
   // A moving blob is often only part of the head: let the outline grow onto skin now.
   for (int i = 0; i < kDetectionRefinements; ++i) {
-    const HeadOutline grown = RefineHeadOutline(OutlineMask(bgr, found.ellipse), found.ellipse, kMaxDeviation,
+    const HeadOutline grown = RefineHeadOutline(OutlineMask(rgb, found.ellipse), found.ellipse, kMaxDeviation,
                                                 options_.outline);
     if (!grown.valid) break;
     const float tilt = found.ellipse.angle;
@@ -200,36 +201,36 @@ void FlatTrack::Detect(const cv::Mat& bgr, const cv::Mat& gray) {
   region_.Reset();
   mesh_.Clear();
   mesh_.Populate(gray, found.ellipse);
-  state_.principal_point = {(bgr.cols - 1) / 2.0, (bgr.rows - 1) / 2.0};
+  state_.principal_point = {(rgb.cols - 1) / 2.0, (rgb.rows - 1) / 2.0};
   // Someone walking in often faces the camera: look for a frontal pose at once.
-  LocateEyes(bgr, gray, face);
-  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
+  LocateEyes(rgb, gray, face);
+  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(rgb);
   Estimate(found.fit_error);
 }
 
-cv::Mat FlatTrack::OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const {
+cv::Mat FlatTrack::OutlineMask(const cv::Mat& rgb, const cv::RotatedRect& around) const {
   // The outline is probed on the body layer until the skin colour is known, then on skin
   // alone: the body layer keeps background the head has just uncovered (where neither
   // layer predicts a flat area better, a pixel keeps its layer) and holds the outline back.
   if (!skin_.initialised()) return two_layer_.body_mask().clone();
-  cv::Mat mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
+  cv::Mat mask = cv::Mat::zeros(rgb.size(), CV_8UC1);
   const cv::RotatedRect reach(around.center, around.size * 1.4f, around.angle);  // the probes' reach
-  const cv::Rect roi = cv::Rect(reach.boundingRect()) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect roi = cv::Rect(reach.boundingRect()) & cv::Rect(0, 0, rgb.cols, rgb.rows);
   if (roi.area() == 0) return mask;
   cv::Mat skin;
-  cv::threshold(skin_.Likelihood(bgr(roi)), skin, 128, 255, cv::THRESH_BINARY);
+  cv::threshold(skin_.Likelihood(rgb(roi)), skin, 128, 255, cv::THRESH_BINARY);
   cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
   skin.copyTo(mask(roi));
   return mask;
 }
 
-void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
+void FlatTrack::Follow(const cv::Mat& rgb, const cv::Mat& gray) {
   const cv::RotatedRect before = state_.outline;
   const std::optional<Similarity> motion = mesh_.Track(prev_gray_, gray);
   const cv::Point body = two_layer_.body_motion();
   const Similarity m = motion.value_or(Similarity{1, 0, {static_cast<double>(body.x), static_cast<double>(body.y)}});
   const cv::RotatedRect predicted = Moved(before, m);
-  const cv::Mat mask = OutlineMask(bgr, predicted);
+  const cv::Mat mask = OutlineMask(rgb, predicted);
   HeadOutline probed = RefineHeadOutline(mask, predicted, kMaxDeviation, options_.outline);
   if (!probed.valid && skin_.initialised() && two_layer_.has_body()) {
     // Skin alone gave no head (its colour has drifted, or the light changed): the body layer
@@ -240,14 +241,14 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
   if (probed.valid) {
     state_.outline = Blend(predicted, probed.ellipse, kOutlineBlend);
     missed_ = 0;
-    if (probed.fit_error <= kGoodFit) skin_.Initialise(bgr, probed.ellipse, options_.skin_inner_fraction);
+    if (probed.fit_error <= kGoodFit) skin_.Initialise(rgb, probed.ellipse, options_.skin_inner_fraction);
   } else {
     state_.outline = predicted;
     ++missed_;
   }
-  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect frame(0, 0, rgb.cols, rgb.rows);
   if (missed_ > options_.lost_after_frames || !frame.contains(cv::Point(state_.outline.center)) ||
-      state_.outline.size.width < 2 * options_.outline.min_semi_axis_px || state_.outline.size.height > bgr.rows) {
+      state_.outline.size.width < 2 * options_.outline.min_semi_axis_px || state_.outline.size.height > rgb.rows) {
     Lose();
     return;
   }
@@ -261,8 +262,8 @@ void FlatTrack::Follow(const cv::Mat& bgr, const cv::Mat& gray) {
     return;
   }
   if (oriented_) UpdateSurface(motion);
-  LocateEyes(bgr, gray);
-  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(bgr);
+  LocateEyes(rgb, gray);
+  if (state_.frontal.frontal && MayReinitialise()) Reinitialise(rgb);
   ++frames_since_reinit_;
   Estimate(probed.valid ? probed.fit_error : options_.outline.max_fit_error);
 }
@@ -286,16 +287,16 @@ void FlatTrack::UpdateSurface(const std::optional<Similarity>& motion) {
     }
 }
 
-void FlatTrack::LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::optional<cv::Rect>& image_face) {
+void FlatTrack::LocateEyes(const cv::Mat& rgb, const cv::Mat& gray, const std::optional<cv::Rect>& image_face) {
   const cv::Mat to_image = PatchToImage(state_.outline);
-  cv::Mat face, face_bgr;
+  cv::Mat face, face_rgb;
   cv::warpAffine(gray, face, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_REPLICATE);
   cv::Mat skin;
   if (skin_.initialised()) {
-    cv::warpAffine(bgr, face_bgr, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+    cv::warpAffine(rgb, face_rgb, to_image, {kPatchW, kPatchH}, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                    cv::BORDER_REPLICATE);
-    skin = skin_.Likelihood(face_bgr);
+    skin = skin_.Likelihood(face_rgb);
   }
   cv::Mat mask = cv::Mat::zeros(kPatchH, kPatchW, CV_8UC1);
   cv::ellipse(mask, {{kPatchW / 2.f, kPatchH / 2.f}, {kPatchW * 0.9f, kPatchH * 0.9f}, 0}, cv::Scalar(255),
@@ -362,7 +363,7 @@ bool FlatTrack::MayReinitialise() const {
   return !oriented_ || frontal_run_ >= options_.persistent_frontal_frames || !FarFromFrontal();
 }
 
-void FlatTrack::Reinitialise(const cv::Mat& bgr) {
+void FlatTrack::Reinitialise(const cv::Mat& rgb) {
   const cv::Point2f bridge = (state_.eyes.left + state_.eyes.right) * 0.5f;
   const cv::Point2f eye_line = state_.eyes.right - state_.eyes.left;
   const Similarity measured{state_.outline.size.width / 2.0, std::atan2(eye_line.y, eye_line.x), cv::Point2d(bridge)};
@@ -378,7 +379,7 @@ void FlatTrack::Reinitialise(const cv::Mat& bgr) {
     n.has_surface = region_.Contains(state_.outline, n.p);
     n.s = image_to_surface.Apply(n.p);
   }
-  skin_.Initialise(bgr, state_.outline, options_.skin_inner_fraction);
+  skin_.Initialise(rgb, state_.outline, options_.skin_inner_fraction);
   oriented_ = true;
   initialised_ = true;
   frames_since_reinit_ = 0;
@@ -402,7 +403,7 @@ void FlatTrack::Estimate(double fit_error) {
                                   .normalized();
   if (!oriented_) {
     // Before a frontal pose only the outline's tilt is known.
-    e.coords = {o.center.x, o.center.y, o.size.width / 2.0, o.angle * CV_PI / 180, 0, 0};
+    e.coords = {o.center.x, o.center.y, o.size.width / 2.0, Rad(o.angle), 0, 0};
     e.euler = {0, 0, o.angle};
     e.position = ray * (options_.focal_px / e.coords.z / ray.z());
     e.confidence = 0.2 * quality;

@@ -116,23 +116,23 @@ class FlatTrack {
   /// @throws std::invalid_argument if !options.IsValid() or the cascade does not load.
   explicit FlatTrack(const FlatTrackOptions& options);
 
-  /// Processes the next frame (CV_8UC3 BGR, any size; a change of size resets).
+  /// Processes the next frame (CV_8UC3 RGB, any size; a change of size resets).
   /// @throws std::invalid_argument on an empty image or another type.
-  HeadPoseEstimate Track(const cv::Mat& bgr);
+  HeadPoseEstimate Track(const cv::Mat& rgb);
   /// Forgets the head and the history of frames.
   void Reset();
 
   const FlatTrackState& state() const { return state_; }
 
  private:
-  void Detect(const cv::Mat& bgr, const cv::Mat& gray);
-  void Follow(const cv::Mat& bgr, const cv::Mat& gray);
+  void Detect(const cv::Mat& rgb, const cv::Mat& gray);
+  void Follow(const cv::Mat& rgb, const cv::Mat& gray);
   void Lose();
   /// Body layer until the skin model exists, then skin around `around`.
-  cv::Mat OutlineMask(const cv::Mat& bgr, const cv::RotatedRect& around) const;
+  cv::Mat OutlineMask(const cv::Mat& rgb, const cv::RotatedRect& around) const;
   void UpdateSurface(const std::optional<Similarity>& motion);
   /// `image_face`: a face the full-frame cascade found, for when the patch's cascade finds none.
-  void LocateEyes(const cv::Mat& bgr, const cv::Mat& gray, const std::optional<cv::Rect>& image_face = std::nullopt);
+  void LocateEyes(const cv::Mat& rgb, const cv::Mat& gray, const std::optional<cv::Rect>& image_face = std::nullopt);
   /// The cascade's face on the face patch (`to_image` maps patch to image pixels), seen with
   /// a margin of context; else `image_face` (image pixels) if given; none off the patch's middle.
   std::optional<cv::Rect> FaceBox(const cv::Mat& gray, const cv::Mat& to_image, const std::optional<cv::Rect>& image_face);
@@ -143,7 +143,7 @@ class FlatTrack {
   bool FarFromFrontal() const;
   /// Whether this frame's frontal detection may set the surface frame.
   bool MayReinitialise() const;
-  void Reinitialise(const cv::Mat& bgr);
+  void Reinitialise(const cv::Mat& rgb);
   void Estimate(double fit_error);
 
   FlatTrackOptions options_;

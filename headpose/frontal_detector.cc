@@ -6,7 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 namespace {
@@ -57,7 +58,7 @@ EyePair EyesFromFaceBox(const cv::Rect& box) {
 double MirrorSymmetry(const cv::Mat& face, const EyePair& eyes, int top, int bottom, int half) {
   // Level the eye line, then compare the left half with the mirrored right half.
   const cv::Point2f bridge = (eyes.left + eyes.right) * 0.5f;
-  const double tilt = std::atan2(eyes.right.y - eyes.left.y, eyes.right.x - eyes.left.x) * 180 / CV_PI;
+  const double tilt = Deg(std::atan2(eyes.right.y - eyes.left.y, eyes.right.x - eyes.left.x));
   // Smoothed, so that the features count and skin texture does not.
   cv::Mat smooth, level;
   cv::GaussianBlur(face, smooth, cv::Size(0, 0), 1.5);
@@ -77,7 +78,7 @@ double MirrorSymmetry(const cv::Mat& face, const EyePair& eyes, int top, int bot
 FrontalResult FrontalDetector::Detect(const cv::Mat& face, const EyePair& eyes, const std::optional<cv::Rect>& face_box) {
   FrontalResult r;
   if (!eyes.found) return r;
-  const double tilt = std::atan2(eyes.right.y - eyes.left.y, eyes.right.x - eyes.left.x) * 180 / CV_PI;
+  const double tilt = Deg(std::atan2(eyes.right.y - eyes.left.y, eyes.right.x - eyes.left.x));
   const double bridge_x = (eyes.left.x + eyes.right.x) / 2;
   r.bridge_offset = std::abs(bridge_x - face.cols / 2.0) / face.cols;
   const double eye_distance = eyes.right.x - eyes.left.x;

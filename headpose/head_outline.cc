@@ -5,12 +5,11 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Probe {
   cv::Point2f hit;
@@ -98,7 +97,7 @@ std::vector<cv::Point2f> DropWanderers(const std::vector<Probe>& probes, double 
 }  // namespace
 
 double EllipseRadius(const cv::RotatedRect& e, const cv::Point2f& p) {
-  const double a = e.angle * kPi / 180;
+  const double a = Rad(e.angle);
   const double dx = p.x - e.center.x, dy = p.y - e.center.y;
   const double u = std::cos(a) * dx + std::sin(a) * dy;
   const double v = -std::sin(a) * dx + std::cos(a) * dy;
@@ -121,7 +120,7 @@ cv::RotatedRect HeadShaped(const cv::RotatedRect& e, double max_aspect) {
   const float height = static_cast<float>(max_aspect) * e.size.width;
   if (e.size.height <= height) return e;
   // Move the centre up the head's axis (the top stays) by half the height cut.
-  const double a = e.angle * CV_PI / 180, cut = (e.size.height - height) / 2;
+  const double a = Rad(e.angle), cut = (e.size.height - height) / 2;
   const cv::Point2f centre(static_cast<float>(e.center.x + std::sin(a) * cut), static_cast<float>(e.center.y - std::cos(a) * cut));
   return {centre, cv::Size2f(e.size.width, height), e.angle};
 }
@@ -161,13 +160,13 @@ HeadOutline FindHeadOutline(const cv::Mat& body_mask, const HeadOutlineOptions& 
 
 HeadOutline RefineHeadOutline(const cv::Mat& mask, const cv::RotatedRect& predicted, double max_deviation,
                               const HeadOutlineOptions& options) {
-  const double down = (predicted.angle + 90) * kPi / 180;  // the head's axis towards the body
+  const double down = Rad(predicted.angle + 90);  // the head's axis towards the body
   std::vector<Probe> probes;
   std::vector<double> ratios;
   for (const auto& probe : SendProbes(mask, predicted.center, options, &predicted, 1 + max_deviation)) {
     const double ratio = EllipseRadius(predicted, probe.hit);
     // Probes below the head that run long have wandered onto the body.
-    const bool towards_body = std::cos(probe.angle - down) > std::cos(50 * kPi / 180);
+    const bool towards_body = std::cos(probe.angle - down) > std::cos(Rad(50));
     if (std::abs(ratio - 1) > max_deviation || (towards_body && ratio > 1.05)) continue;
     probes.push_back(probe);
     ratios.push_back(ratio);

@@ -3,18 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.h"
+
 namespace gazed::headpose {
-namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
-
-}  // namespace
 
 Eigen::Matrix3d RotationFromEuler(const EulerDeg& e) {
   using Eigen::AngleAxisd;
   using Eigen::Vector3d;
-  return (AngleAxisd(e.yaw * kDegToRad, Vector3d::UnitY()) * AngleAxisd(e.pitch * kDegToRad, Vector3d::UnitX()) *
-          AngleAxisd(e.roll * kDegToRad, Vector3d::UnitZ()))
+  return (AngleAxisd(Rad(e.yaw), Vector3d::UnitY()) * AngleAxisd(Rad(e.pitch), Vector3d::UnitX()) *
+          AngleAxisd(Rad(e.roll), Vector3d::UnitZ()))
       .toRotationMatrix();
 }
 
@@ -24,7 +21,7 @@ EulerDeg EulerFromRotation(const Eigen::Matrix3d& r) {
   const double pitch = std::asin(std::clamp(-r(1, 2), -1.0, 1.0));
   const double yaw = std::atan2(r(0, 2), r(2, 2));
   const double roll = std::atan2(r(1, 0), r(1, 1));
-  return {yaw / kDegToRad, pitch / kDegToRad, roll / kDegToRad};
+  return {Deg(yaw), Deg(pitch), Deg(roll)};
 }
 
 }  // namespace gazed::headpose

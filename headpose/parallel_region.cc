@@ -3,20 +3,21 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 
 namespace gazed::headpose {
 namespace {
 
 cv::Point2d ToOutline(const cv::RotatedRect& e, const cv::Point2d& p) {
-  const double a = e.angle * CV_PI / 180;
+  const double a = Rad(e.angle);
   const double dx = p.x - e.center.x, dy = p.y - e.center.y;
   return {(std::cos(a) * dx + std::sin(a) * dy) / (e.size.width / 2.0),
           (-std::sin(a) * dx + std::cos(a) * dy) / (e.size.height / 2.0)};
 }
 
 cv::Point2d FromOutline(const cv::RotatedRect& e, const cv::Point2d& q) {
-  const double a = e.angle * CV_PI / 180;
+  const double a = Rad(e.angle);
   const double u = q.x * e.size.width / 2.0, v = q.y * e.size.height / 2.0;
   return {e.center.x + std::cos(a) * u - std::sin(a) * v, e.center.y + std::sin(a) * u + std::cos(a) * v};
 }

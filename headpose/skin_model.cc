@@ -17,10 +17,10 @@ const int kChannels[] = {0, 1};
 
 }  // namespace
 
-void SkinModel::Initialise(const cv::Mat& bgr, const cv::RotatedRect& outline, double inner_fraction) {
+void SkinModel::Initialise(const cv::Mat& rgb, const cv::RotatedRect& outline, double inner_fraction) {
   cv::Mat hsv;
-  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
-  cv::Mat mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::Mat mask = cv::Mat::zeros(rgb.size(), CV_8UC1);
   cv::RotatedRect inner = outline;
   inner.size.width *= static_cast<float>(inner_fraction);
   inner.size.height *= static_cast<float>(inner_fraction);
@@ -47,10 +47,10 @@ void SkinModel::Initialise(const cv::Mat& bgr, const cv::RotatedRect& outline, d
   hist_ = hist * (255.0 / std::max<int>(1, values[values.size() / 4]));
 }
 
-cv::Mat SkinModel::Likelihood(const cv::Mat& bgr) const {
-  if (hist_.empty()) return cv::Mat::zeros(bgr.size(), CV_8UC1);
+cv::Mat SkinModel::Likelihood(const cv::Mat& rgb) const {
+  if (hist_.empty()) return cv::Mat::zeros(rgb.size(), CV_8UC1);
   cv::Mat hsv, out;
-  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
   cv::calcBackProject(&hsv, 1, kChannels, hist_, out, kRanges);
   return out;
 }

@@ -9,15 +9,15 @@ namespace gazed::headpose {
 /// of caution: hair and background near the rim stay out of it.
 class SkinModel {
  public:
-  /// Builds the histogram from `bgr` (CV_8UC3) inside `outline` scaled by
+  /// Builds the histogram from `rgb` (CV_8UC3) inside `outline` scaled by
   /// `inner_fraction` in (0, 1].
-  void Initialise(const cv::Mat& bgr, const cv::RotatedRect& outline, double inner_fraction);
+  void Initialise(const cv::Mat& rgb, const cv::RotatedRect& outline, double inner_fraction);
   void Reset() { hist_.release(); }
   bool initialised() const { return !hist_.empty(); }
 
   /// Per-pixel likelihood of skin, CV_8UC1, 255 = the most common face colour; all
   /// zero before Initialise().
-  cv::Mat Likelihood(const cv::Mat& bgr) const;
+  cv::Mat Likelihood(const cv::Mat& rgb) const;
 
  private:
   cv::Mat hist_;

@@ -6,8 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "common/option_checks.h"
 #include "headpose/head_outline.h"
-#include "headpose/option_checks.h"
 
 namespace gazed::headpose {
 

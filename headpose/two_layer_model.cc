@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::headpose {
 namespace {

@@ -22,7 +22,7 @@ gazed_warnings(gazed_robot_sim)
 target_include_directories(gazed_robot_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_include_directories(gazed_robot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gazed_robot_sim
-  PUBLIC Eigen3::Eigen gazed_render opencv_core
+  PUBLIC gazed_common Eigen3::Eigen gazed_render opencv_core
   PRIVATE ${Simbody_LIBRARIES} nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(gazed_robot_sim PUBLIC
   GAZED_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/units.h"
+
 namespace gazed::sim {
 namespace {
 
@@ -12,13 +14,12 @@ double Wave(double amplitude, double t_s, double period_s, double frequency_rati
 }  // namespace
 
 Eigen::Isometry3d PersonHeadPose(const PersonSpec& person, double t_s) {
-  constexpr double kDeg = M_PI / 180;
   const Eigen::Vector3d& r = person.rotation_amplitude_deg;
   const Eigen::Vector3d& p = person.translation_amplitude_m;
   const double period = person.period_s;
-  const double yaw = Wave(r.x() * kDeg, t_s, period, 1.0, 0.0);
-  const double pitch = Wave(r.y() * kDeg, t_s, period, 1.3, 0.5);
-  const double roll = Wave(r.z() * kDeg, t_s, period, 1.7, 1.0);
+  const double yaw = Wave(Rad(r.x()), t_s, period, 1.0, 0.0);
+  const double pitch = Wave(Rad(r.y()), t_s, period, 1.3, 0.5);
+  const double roll = Wave(Rad(r.z()), t_s, period, 1.7, 1.0);
   Eigen::Isometry3d X_WorldHead = Eigen::Isometry3d::Identity();
   X_WorldHead.translation() =
       person.head_position + Eigen::Vector3d(Wave(p.x(), t_s, period, 0.7, 0.0),

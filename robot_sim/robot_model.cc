@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/units.h"
+
 namespace gazed::sim {
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 // PD gains come from each joint's inertia for the bandwidth it should have.
 JointServo::Options Servo(double limit_deg, double velocity_deg_s, double torque_nm, double inertia,
@@ -15,16 +15,16 @@ JointServo::Options Servo(double limit_deg, double velocity_deg_s, double torque
   const double omega = 2 * M_PI * bandwidth_hz;
   // Full speed after two thirds of a bandwidth period (eyes ~35 ms, neck ~170 ms), so
   // the PD loop can follow the profile without overshoot.
-  return {-limit_deg * kDeg, limit_deg * kDeg, velocity_deg_s * kDeg,
-          velocity_deg_s * kDeg * bandwidth_hz * 1.5, torque_nm, inertia * omega * omega,
+  return {-Rad(limit_deg), Rad(limit_deg), Rad(velocity_deg_s),
+          Rad(velocity_deg_s) * bandwidth_hz * 1.5, torque_nm, inertia * omega * omega,
           2 * 0.9 * inertia * omega};
 }
 
 SeaJoint::Options Sea(double min_deg, double max_deg, double stiffness, double torque_nm, double kp,
                      double kd) {
   SeaJoint::Options options;
-  options.min_rad = min_deg * kDeg;
-  options.max_rad = max_deg * kDeg;
+  options.min_rad = Rad(min_deg);
+  options.max_rad = Rad(max_deg);
   options.spring_nm_per_rad = stiffness;
   options.max_torque_nm = torque_nm;
   options.kp = kp;

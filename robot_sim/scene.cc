@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/units.h"
+
 namespace gazed::sim {
 namespace {
 
@@ -159,7 +161,7 @@ SceneSpec ParseScene(const std::string& json_text, const std::string& origin) {
     if ((object.size.array() <= 0).any()) reader.Fail(where + ".size", "sizes must be positive");
     object.mass_kg = reader.Positive(node, "mass", where, object.mass_kg);
     object.position_xy = reader.Vector<2>(node, "position", where, object.position_xy);
-    object.yaw_rad = reader.Number(node, "yaw_deg", where, 0) * M_PI / 180;
+    object.yaw_rad = Rad(reader.Number(node, "yaw_deg", where, 0));
     object.rgb = reader.Colour(node, where, object.rgb);
     object.texture = reader.String(node, "texture", where, "");
     const auto& xy = object.position_xy;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robot_sim/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::sim {
 

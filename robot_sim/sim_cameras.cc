@@ -5,7 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "robot_sim/option_checks.h"
+#include "common/option_checks.h"
 #include "robot_sim/render/head_model.h"
 #include "robot_sim/render/mesh.h"
 

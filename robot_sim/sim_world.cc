@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "robot_sim/option_checks.h"
+#include "common/option_checks.h"
 #include "robot_sim/person.h"
 #include "robot_sim/sim_world_impl.h"
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reads every #include "..." in the repository and fails on an arrow against the layering
 # (DESIGN.md, "Layout"), written down once, here:
+#   - common/ (units, options checks) includes nothing of ours; every folder may include it;
 #   - the libraries (robot_sim, tracking, segmentation, recognition, headpose) include
 #     only themselves: never service/, clients/, each other, gRPC or DDS;
 #   - inside service/, each folder includes only itself and the folders before it:
@@ -36,10 +37,14 @@ while IFS= read -r file; do
           complain "$file" "$included" "clients use service/base and service/dds only, never the daemon"
         fi ;;
       tests) ;;
+      common)
+        [[ $included == common/* ]] || complain "$file" "$included" "common/ includes nothing but itself" ;;
       *)
         if [[ " ${libraries[*]} " == *" $top "* ]]; then
           other=${included%%/*}
-          if [[ $other == service || $other == clients || $other == tests ]]; then
+          if [[ $other == common ]]; then
+            :
+          elif [[ $other == service || $other == clients || $other == tests ]]; then
             complain "$file" "$included" "a library never includes $other"
           elif [[ $included =~ $middleware ]]; then
             complain "$file" "$included" "a library knows nothing of gRPC or DDS"

@@ -70,7 +70,7 @@ target_compile_definitions(gazed_test_support PRIVATE GAZED_BINARY="$<TARGET_FIL
 # The stages, the behaviours and the stage contract in-process, on a FakeRobot, with real
 # DDS participants (hence the lock).
 gazed_test(service_stage_test SOURCES service/stage_contract_test.cc service/gaze_stage_test.cc
-          service/status_mapping_test.cc
+          service/status_mapping_test.cc service/gaze_state_mapping_test.cc
   LIBS gazed_test_support LOCK dds)
 
 # Service-level tests start the real binaries; they hold the "dds" lock so two never

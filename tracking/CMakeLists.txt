@@ -17,4 +17,4 @@ add_library(gazed_tracking STATIC
 gazed_warnings(gazed_tracking)
 target_include_directories(gazed_tracking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gazed_tracking
-  PUBLIC opencv_core opencv_imgproc opencv_video opencv_objdetect Eigen3::Eigen SQLite::SQLite3)
+  PUBLIC gazed_common opencv_core opencv_imgproc opencv_video opencv_objdetect Eigen3::Eigen SQLite::SQLite3)

@@ -7,7 +7,7 @@
 
 #include <sqlite3.h>
 
-#include "tracking/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::tracking {
 namespace {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "common/units.h"
 #include "tracking/colour_histogram.h"
 #include "tracking/gaze_geometry.h"
 
@@ -43,7 +44,7 @@ struct EgomapEntry {
 
 /// Options of Egomap.
 struct EgomapOptions {
-  double bin_rad = 5 * M_PI / 180;               ///< bin size in azimuth and elevation, (0, pi]
+  double bin_rad = Rad(5);               ///< bin size in azimuth and elevation, (0, pi]
   Eigen::Vector3d origin_Torso{0, 0, 1.20};      ///< the point directions are taken from, finite
   /// A new target this like an entry (ColourHistogram::Similarity) within a bin of it is
   /// that entry seen again; [0, 1].

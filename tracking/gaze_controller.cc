@@ -4,14 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/option_checks.h"
+#include "common/units.h"
 #include "tracking/minimum_jerk.h"
-#include "tracking/option_checks.h"
 
 namespace gazed::tracking {
 namespace {
 
 // Reachable() allows this much past a limit: a direction at the edge of reach is in it.
-constexpr double kReachToleranceRad = 0.1 * M_PI / 180;
+constexpr double kReachToleranceRad = Rad(0.1);
 constexpr double kGoalHistoryS = 0.5;  // frames later than this are compared with the oldest goal
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/units.h"
 #include "tracking/gaze_geometry.h"
 #include "tracking/head_geometry.h"
 
@@ -66,15 +67,15 @@ struct GazeControllerOptions {
   double fixation_rate_per_s = 25;  ///< how fast the eyes close on the filtered target, > 0
   double vergence_rate_per_s = 10;  ///< how fast vergence closes on the target's depth, > 0
   /// A saccade is done when the eyes (neck) are this near their goal, > 0.
-  double eyes_done_rad = 0.1 * M_PI / 180, neck_done_rad = 0.5 * M_PI / 180;
+  double eyes_done_rad = Rad(0.1), neck_done_rad = Rad(0.5);
   double default_distance_m = 0.8;  ///< assumed depth when stereo has none, > 0
   bool drive_neck = true;           ///< false: the caller moves the neck (VOR tests)
   /// The joint ranges the gaze may use (inside the robot's own), > 0.
-  double eye_limit_rad = 40 * M_PI / 180, neck_pan_limit_rad = 85 * M_PI / 180,
-         neck_tilt_limit_rad = 35 * M_PI / 180;
+  double eye_limit_rad = Rad(40), neck_pan_limit_rad = Rad(85),
+         neck_tilt_limit_rad = Rad(35);
   /// The neck and the eyes keep this far inside their ranges, and the neck goes nearer
   /// its limits only when the eyes cannot make up the rest; in [0, eye_limit_rad).
-  double comfort_margin_rad = 5 * M_PI / 180;
+  double comfort_margin_rad = Rad(5);
   /// After the neck's trajectory, how long the eyes may take to land before the saccade
   /// is given up (kSaccadeMissed), > 0.
   double saccade_late_s = 0.5;

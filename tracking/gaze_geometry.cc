@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tracking/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::tracking {
 

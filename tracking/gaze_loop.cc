@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "tracking/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::tracking {
 namespace {

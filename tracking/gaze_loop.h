@@ -8,9 +8,10 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "common/units.h"
 #include "tracking/attention.h"
-#include "tracking/egomap.h"
 #include "tracking/controller_mirror.h"
+#include "tracking/egomap.h"
 #include "tracking/gaze_controller.h"
 #include "tracking/gaze_link.h"
 #include "tracking/tracker.h"
@@ -49,7 +50,7 @@ struct GazeLoopOptions {
   Attention::Options attention;               ///< see AttentionOptions::IsValid
   Tracker::Options tracker;                   ///< see TrackerOptions::IsValid
   bool follow_attention = true;               ///< saccade to the attention locus when it switches
-  double catch_up_saccade_rad = 6 * M_PI / 180; ///< pursuit errors beyond this trigger a saccade, > 0
+  double catch_up_saccade_rad = Rad(6); ///< pursuit errors beyond this trigger a saccade, > 0
   double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long, >= 0
   double present_similarity = 0.5;            ///< histogram match that counts as "still there", [0, 1]
   int search_radius_px = 60;                  ///< local search after a refixation saccade, > 0

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "tracking/option_checks.h"
+#include "common/option_checks.h"
 
 namespace gazed::tracking {
 

@@ -3,17 +3,17 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "headpose/option_checks.h"
+#include "common/option_checks.h"
+#include "common/units.h"
 #include "robot_sim/render/renderer.h"
 
 namespace gazed::bu_generate {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// A smooth excursion of amplitude up to `amplitude` that starts at 0: two sinusoids.
 struct Excursion {
@@ -52,7 +52,7 @@ Eigen::Isometry3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& p
 }  // namespace
 
 bool SequenceOptions::IsValid(std::string* error) const {
-  headpose::OptionChecks check;  // the clients use the headpose library's
+  OptionChecks check;
   check.Positive("frames", frames);
   check.Positive("size.width", size.width);
   check.Positive("size.height", size.height);
@@ -65,7 +65,7 @@ bool SequenceOptions::IsValid(std::string* error) const {
   check.InRange("max_roll_deg", max_roll_deg, 0, 90);
   check.AtLeast("max_shift_m", max_shift_m, 0);
   check.Require(max_depth_change_m >= 0 && max_depth_change_m < distance_m, "max_depth_change_m", max_depth_change_m,
-                "in [0, distance_m " + headpose::OptionChecks::Text(distance_m) + ")");
+                "in [0, distance_m " + OptionChecks::Text(distance_m) + ")");
   check.AtLeast("noise_sigma", noise_sigma, 0);
   check.InRange("light_azimuth_deg", light_azimuth_deg, -180, 180);
   check.InRange("ambient", ambient, 0.0, 1.0);
@@ -121,7 +121,7 @@ SequenceRenderer::SequenceRenderer(const SequenceOptions& options, const render:
   m.options = Checked(options);
   m.noise = cv::RNG(options.seed * 7919u + 1u);
   m.camera = render::CameraModel::FromFieldOfView(options.size.width, options.size.height,
-                                                  options.horizontal_fov_deg * kPi / 180);
+                                                  Rad(options.horizontal_fov_deg));
   m.renderer = render::Renderer::Create();
   std::mt19937 rng(options.seed ^ 0x9e3779b9u);
   render::Material skin;
@@ -155,22 +155,23 @@ cv::Mat SequenceRenderer::Render(const headpose::BuPoseRow& pose) {
       {m.torso, Pose(upright, pose.position + Eigen::Vector3d(0, 0.33, 0.04)), 2},
       {m.wall, Pose(upright, Eigen::Vector3d(0, 0.2, m.options.distance_m + 1.0)), 0}};
   render::Light light;
-  const double az = m.options.light_azimuth_deg * kPi / 180;
+  const double az = Rad(m.options.light_azimuth_deg);
   light.direction_W = Eigen::Vector3d(-std::sin(az), 0.6, std::cos(az));
   light.ambient = m.options.ambient;
   light.diffuse = 1 - m.options.ambient;
-  cv::Mat rgb, bgr;
+  cv::Mat rgb;
   m.renderer->Render(m.camera, Eigen::Isometry3d::Identity(), scene, light, &rgb, nullptr);
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   if (m.options.noise_sigma > 0) {
-    cv::Mat noise(bgr.size(), CV_16SC3);
-    m.noise.fill(noise, cv::RNG::NORMAL, 0, m.options.noise_sigma);
+    cv::Mat noise_bgr(rgb.size(), CV_16SC3), noise(rgb.size(), CV_16SC3);
+    m.noise.fill(noise_bgr, cv::RNG::NORMAL, 0, m.options.noise_sigma);
+    // Drawn in B, G, R order as the sets were first generated, so a seed still makes the same video.
+    cv::mixChannels(&noise_bgr, 1, &noise, 1, std::vector<int>{0, 2, 1, 1, 2, 0}.data(), 3);
     cv::Mat noisy;
-    bgr.convertTo(noisy, CV_16SC3);
+    rgb.convertTo(noisy, CV_16SC3);
     noisy += noise;
-    noisy.convertTo(bgr, CV_8UC3);
+    noisy.convertTo(rgb, CV_8UC3);
   }
-  return bgr;
+  return rgb;
 }
 
 void WriteSequence(const std::string& dir, const std::string& name, const SequenceOptions& options,
@@ -183,7 +184,9 @@ void WriteSequence(const std::string& dir, const std::string& name, const Sequen
                         options.size);
   if (!video.isOpened()) throw std::runtime_error("cannot write video '" + video_path + "'");
   for (size_t i = 0; i < trajectory.size(); ++i) {
-    video.write(renderer.Render(trajectory[i]));
+    cv::Mat bgr;
+    cv::cvtColor(renderer.Render(trajectory[i]), bgr, cv::COLOR_RGB2BGR);  // the writer takes OpenCV's order
+    video.write(bgr);
     if (progress) progress(static_cast<int>(i) + 1);
   }
   video.release();

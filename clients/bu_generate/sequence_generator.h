@@ -48,7 +48,7 @@ struct SequenceOptions {
 std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& options);
 
 /// Renders one frame per trajectory row: the head model wearing `head_texture` (from
-/// render::LoadHeadTexture), on a torso, before the wall, lit and noised. BGR frames.
+/// render::LoadHeadTexture), on a torso, before the wall, lit and noised. RGB frames.
 class SequenceRenderer {
  public:
   /// @throws std::invalid_argument if !options.IsValid().

@@ -16,8 +16,8 @@
 #include "clients/flattrack_eval/pose_plot.h"
 #include "clients/flattrack_eval/tracker_runs.h"
 #include "clients/tools/progress_bar.h"
+#include "common/option_checks.h"
 #include "headpose/bu_dataset.h"
-#include "headpose/option_checks.h"
 #include "headpose/pose_evaluation.h"
 
 namespace gazed::flattrack_eval {
@@ -87,7 +87,7 @@ void WriteImage(const std::string& path, const cv::Mat& image) {
   if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-/// Tracked frames, a row per tracker.
+/// Tracked frames, a row per tracker, BGR for imwrite.
 cv::Mat SnapshotSheet(const std::vector<const TrackerRun*>& runs) {
   std::vector<cv::Mat> rows;
   for (const TrackerRun* run : runs) {
@@ -98,13 +98,14 @@ cv::Mat SnapshotSheet(const std::vector<const TrackerRun*>& runs) {
   }
   cv::Mat sheet;
   if (!rows.empty()) cv::vconcat(rows, sheet);
+  if (!sheet.empty()) cv::cvtColor(sheet, sheet, cv::COLOR_RGB2BGR);  // imwrite takes OpenCV's order
   return sheet;
 }
 
 }  // namespace
 
 bool EvaluationOptions::IsValid(std::string* error) const {
-  headpose::OptionChecks check;  // the clients use the headpose library's
+  OptionChecks check;
   check.Require(!data_dir.empty(), "data_dir", "''", "a directory");
   check.Require(!out_dir.empty(), "out_dir", "''", "a directory");
   for (const std::string& name : sequences) check.Require(!name.empty(), "sequences", "''", "a sequence name");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "headpose/baseline/draw_landmarks.h"
@@ -56,7 +57,11 @@ std::vector<cv::Mat> ReadVideo(const std::string& path) {
   cv::VideoCapture video(path, cv::CAP_FFMPEG);
   if (!video.isOpened()) throw std::runtime_error("cannot open video '" + path + "'");
   std::vector<cv::Mat> frames;
-  for (cv::Mat frame; video.read(frame);) frames.push_back(frame.clone());
+  for (cv::Mat frame; video.read(frame);) {
+    cv::Mat rgb;
+    cv::cvtColor(frame, rgb, cv::COLOR_BGR2RGB);
+    frames.push_back(rgb);
+  }
   if (frames.empty()) throw std::runtime_error("video '" + path + "' has no frame OpenCV can decode");
   return frames;
 }

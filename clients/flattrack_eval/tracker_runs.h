@@ -24,7 +24,7 @@ struct TrackerRun {
   int Reinitialisations() const;
 };
 
-/// All frames of a video, BGR. @throws std::runtime_error naming the file if it cannot be
+/// All frames of a video, RGB (the trackers' order; OpenCV decodes BGR). @throws std::runtime_error naming the file if it cannot be
 /// opened or holds no frame.
 std::vector<cv::Mat> ReadVideo(const std::string& path);
 

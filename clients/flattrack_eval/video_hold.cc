@@ -13,13 +13,13 @@
 
 #include "clients/flattrack_eval/pose_plot.h"
 #include "clients/tools/progress_bar.h"
+#include "common/option_checks.h"
 #include "headpose/draw_flat_track.h"
-#include "headpose/option_checks.h"
 
 namespace gazed::flattrack_eval {
 
 bool VideoHoldOptions::IsValid(std::string* error) const {
-  headpose::OptionChecks check;  // the clients use the headpose library's
+  OptionChecks check;
   check.Require(!video_path.empty(), "video_path", "''", "a file");
   check.Require(!out_dir.empty(), "out_dir", "''", "a directory");
   check.AtLeast("max_frames", max_frames, 0);
@@ -45,8 +45,9 @@ VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrac
   tools::ProgressBar bar("flat-track on " + options.video_path, frames);
   int run = 0;
   bool was_tracked = false;
-  for (cv::Mat raw, frame; (frames <= 0 || report.frames < frames) && video.read(raw);) {
-    cv::resize(raw, frame, cv::Size(options.width, raw.rows * options.width / raw.cols), 0, 0, cv::INTER_AREA);
+  for (cv::Mat raw, small, frame; (frames <= 0 || report.frames < frames) && video.read(raw);) {
+    cv::resize(raw, small, cv::Size(options.width, raw.rows * options.width / raw.cols), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, frame, cv::COLOR_BGR2RGB);
     const auto start = std::chrono::steady_clock::now();
     const headpose::HeadPoseEstimate e = tracker.Track(frame);
     report.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -61,7 +62,7 @@ VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrac
     double mark = std::numeric_limits<double>::quiet_NaN();
     if (report.frames % options.check_every == 0) {
       cv::Mat grey;
-      cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(frame, grey, cv::COLOR_RGB2GRAY);
       std::vector<cv::Rect> found;
       faces.detectMultiScale(grey, found, 1.1, 5, 0, cv::Size(40, 40));
       if (!found.empty()) {
@@ -109,6 +110,7 @@ VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrac
   if (!snapshots.empty()) {
     cv::Mat sheet;
     cv::hconcat(snapshots, sheet);
+    cv::cvtColor(sheet, sheet, cv::COLOR_RGB2BGR);  // imwrite takes OpenCV's order
     if (!cv::imwrite(options.out_dir + "/video_frames.png", sheet))
       throw std::runtime_error("cannot write '" + options.out_dir + "/video_frames.png'");
   }

@@ -6,8 +6,8 @@
 
 namespace gazed::headpose {
 
-/// Draws the face box and the 68 landmarks of `pose` on `bgr` (CV_8UC3); the points the
+/// Draws the face box and the 68 landmarks of `pose` on `rgb` (CV_8UC3); the points the
 /// pose is fitted to are drawn larger. Draws nothing when no landmarks were found.
-void DrawLandmarks(cv::Mat& bgr, const LandmarkPose& pose);
+void DrawLandmarks(cv::Mat& rgb, const LandmarkPose& pose);
 
 }  // namespace gazed::headpose

@@ -12,8 +12,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/option_checks.h"
 #include "headpose/baseline/generic_face.h"
-#include "headpose/option_checks.h"
 
 namespace gazed::headpose {
 namespace {
@@ -145,7 +145,7 @@ bool LandmarkBaselineOptions::IsValid(std::string* error) const {
   OptionChecks check;
   check.Require(!model_path.empty(), "model_path", "''", "a file");
   if (focal_px) check.Positive("focal_px", *focal_px);
-  if (principal_point) check.Finite("principal_point", *principal_point);
+  if (principal_point) check.FiniteAll("principal_point", {principal_point->x, principal_point->y});
   check.AtLeast("redetect_every", redetect_every, 0);
   check.InRange("detect_upsample", detect_upsample, 0, 4);
   check.Finite("redetect_threshold", redetect_threshold);
@@ -166,13 +166,13 @@ void LandmarkBaseline::Reset() {
   impl_->previous_landmarks.clear();
 }
 
-LandmarkPose LandmarkBaseline::Track(const cv::Mat& bgr) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) {
-    throw std::invalid_argument("LandmarkBaseline::Track: needs a non-empty 8-bit BGR image (CV_8UC3)");
+LandmarkPose LandmarkBaseline::Track(const cv::Mat& rgb) {
+  if (rgb.empty() || rgb.type() != CV_8UC3) {
+    throw std::invalid_argument("LandmarkBaseline::Track: needs a non-empty 8-bit RGB image (CV_8UC3)");
   }
   Impl& s = *impl_;
   cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
 
   std::optional<dlib::rectangle> box;
   if (s.tracking) box = s.BoxFromLandmarks(s.previous_landmarks);

@@ -60,8 +60,8 @@ class LandmarkBaseline {
   LandmarkBaseline(LandmarkBaseline&&) noexcept;
   LandmarkBaseline& operator=(LandmarkBaseline&&) noexcept;
 
-  /// `bgr` is CV_8UC3; std::invalid_argument otherwise.
-  LandmarkPose Track(const cv::Mat& bgr);
+  /// `rgb` is CV_8UC3; std::invalid_argument otherwise.
+  LandmarkPose Track(const cv::Mat& rgb);
   /// Forgets the tracked face: the next frame runs the detector.
   void Reset();
 

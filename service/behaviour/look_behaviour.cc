@@ -36,7 +36,7 @@ LookBehaviour::~LookBehaviour() {
 
 void LookBehaviour::Stop() {
   stopping_ = true;
-  calls_.CancelAll();
+  calls_.Close();
 }
 
 void LookBehaviour::Look(const LookTarget& target, std::chrono::steady_clock::time_point deadline, Done done) {

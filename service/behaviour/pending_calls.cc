@@ -19,7 +19,7 @@ PendingCalls::~PendingCalls() {
   stopping_ = true;
   wake_.notify_one();
   thread_.join();
-  CancelAll();
+  Close();
 }
 
 void PendingCalls::End(Call& call, Outcome outcome) {
@@ -34,8 +34,14 @@ uint64_t PendingCalls::Add(std::chrono::steady_clock::time_point deadline, Ready
   uint64_t id = 0;
   {
     const std::lock_guard lock(mutex_);
-    id = next_id_++;
-    calls_.emplace(id, std::move(call));
+    if (!closed_) {
+      id = next_id_++;
+      calls_.emplace(id, call);
+    }
+  }
+  if (id == 0) {
+    End(*call, Outcome::kCancelled);
+    return 0;
   }
   Notify();
   return id;
@@ -55,10 +61,11 @@ bool PendingCalls::Cancel(uint64_t id) {
   return true;
 }
 
-void PendingCalls::CancelAll() {
+void PendingCalls::Close() {
   std::map<uint64_t, std::shared_ptr<Call>> calls;
   {
     const std::lock_guard lock(mutex_);
+    closed_ = true;
     calls.swap(calls_);
   }
   for (auto& [id, call] : calls) End(*call, Outcome::kCancelled);

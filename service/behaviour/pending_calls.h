@@ -23,16 +23,18 @@ class PendingCalls {
   using Finish = std::function<void(Outcome)>;
 
   PendingCalls();
-  /// Finishes the calls still pending as kCancelled, then stops the thread.
+  /// Closes, then stops the thread.
   ~PendingCalls();
 
   /// Adds a call; `ready` and `finish` run on the calls' thread (`finish` also on the
-  /// thread that cancels it). Returns its id.
+  /// thread that cancels it). Returns its id; once closed, finishes it at once as
+  /// kCancelled, on this thread, and returns 0.
   uint64_t Add(std::chrono::steady_clock::time_point deadline, Ready ready, Finish finish);
   /// Finishes call `id` as kCancelled; false if it was already finished.
   bool Cancel(uint64_t id);
-  /// Finishes every pending call as kCancelled.
-  void CancelAll();
+  /// Finishes every pending call, and every call added from now on, as kCancelled: a call
+  /// added while a shutdown closes it cannot outlive the shutdown.
+  void Close();
   /// Something a condition reads has changed. Lock-free: the control tick calls it.
   void Notify();
 
@@ -49,6 +51,7 @@ class PendingCalls {
   std::mutex mutex_;
   std::condition_variable wake_;  // not _any: its notify takes a lock, and the control tick notifies
   std::atomic<bool> notified_{false}, stopping_{false};
+  bool closed_ = false;
   std::map<uint64_t, std::shared_ptr<Call>> calls_;
   uint64_t next_id_ = 1;
   std::thread thread_;  // last

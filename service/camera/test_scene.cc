@@ -4,12 +4,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/units.h"
 #include "service/base/demand.h"
 
 namespace gazed {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 cv::Mat MakeBackground(cv::Size size) {
   cv::Mat background(size, CV_8UC3);

@@ -7,13 +7,13 @@
 #include <future>
 #include <optional>
 
+#include "common/units.h"
 #include "robot_sim/scene.h"
 #include "robot_sim/sim_cameras.h"
 #include "robot_sim/sim_world.h"
 #include "service/base/config_error.h"
 #include "service/base/log.h"
 #include "service/base/rate_meter.h"
-#include "service/base/units.h"
 
 namespace gazed {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "service/base/units.h"
+#include "common/units.h"
 
 namespace gazed {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "service/base/units.h"
+#include "common/units.h"
 #include "service/stages/gaze_stage.h"
 
 namespace gazed {

@@ -24,6 +24,7 @@
 #include "service/dds/publishers.h"
 #include "service/robot/robot.h"
 #include "service/stages/gaze_events.h"
+#include "service/stages/gaze_snapshot.h"
 #include "tracking/egomap.h"
 #include "tracking/gaze_loop.h"
 
@@ -38,20 +39,6 @@ class GazeRequestError : public std::runtime_error {
 
  private:
   Code code_;
-};
-
-/// The gaze now: joints, controller and tracker.
-struct GazeSnapshot {
-  double time_s = 0;
-  tracking::JointAngles q{};
-  tracking::GazeMode mode = tracking::GazeMode::kHold;
-  bool eyes_done = true, neck_done = true;
-  Eigen::Vector3d fixation_Torso = Eigen::Vector3d::Zero();
-  tracking::GazeDirection gaze;  ///< the left eye's optical axis
-  std::string target;
-  tracking::TrackerState tracker_state = tracking::TrackerState::kIdle;
-  cv::Point2d target_px;
-  double eye_trajectory_s = 0, neck_trajectory_s = 0, vor_gain = 0;
 };
 
 /// The latest stereo pair the perception loop processed and what it made of it.

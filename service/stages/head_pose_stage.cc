@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 #include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
 
@@ -26,9 +24,7 @@ HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, double foc
       worker_([this](Frame& frame) { Track(frame); }) {}
 
 void HeadPoseStage::Track(const Frame& frame) {
-  cv::Mat bgr;
-  cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
-  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_.Track(bgr)};
+  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_.Track(frame.rgb)};
   gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
   writer_.Write(message);
   latest_.Put(sample);

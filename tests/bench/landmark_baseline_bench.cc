@@ -23,9 +23,10 @@ const cv::Mat& Frame() {
   static const cv::Mat frame = [] {
     const cv::Mat photo = cv::imread("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg", cv::IMREAD_COLOR);
     if (photo.empty()) throw std::runtime_error("grace_hopper.jpg not found (install python-matplotlib-data)");
-    cv::Mat f;
+    cv::Mat f, rgb;
     cv::resize(photo(cv::Rect(0, 20, 512, 384)), f, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
-    return f;
+    cv::cvtColor(f, rgb, cv::COLOR_BGR2RGB);  // the trackers take RGB
+    return rgb;
   }();
   return frame;
 }

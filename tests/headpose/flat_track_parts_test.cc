@@ -109,7 +109,7 @@ TEST(HeadOutlineTest, ATallFitIsCutFromTheBottom) {
 TEST(SkinModelTest, InnerHistogramPrefersFaceColour) {
   cv::Mat face_mask;
   const cv::Mat face = FaceSprite(30, 0, face_mask, 4);
-  cv::Mat frame(200, 200, CV_8UC3, cv::Scalar(200, 120, 40));  // blue surroundings
+  cv::Mat frame(200, 200, CV_8UC3, cv::Scalar(40, 120, 200));  // blue surroundings
   face.copyTo(frame(cv::Rect(70, 60, face.cols, face.rows)), face_mask);
   SkinModel skin;
   EXPECT_FALSE(skin.initialised());
@@ -162,9 +162,9 @@ TEST(EyePathsTest, NoEyesOnPlainSkin) {
 // The upright face patch as flat-track makes it: the face filling 64x80.
 cv::Mat FacePatch(double feature_shift, bool blotch) {
   cv::Mat mask;
-  const cv::Mat bgr = FaceSprite(32, feature_shift, mask, 5);
+  const cv::Mat rgb = FaceSprite(32, feature_shift, mask, 5);
   cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
   gray.setTo(cv::Scalar(70), ~mask);
   if (blotch) cv::circle(gray, {44, 58}, 9, cv::Scalar(60), cv::FILLED);
   cv::resize(gray, gray, {64, 80});

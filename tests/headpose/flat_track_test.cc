@@ -28,9 +28,9 @@ FlatTrackOptions SymmetryOnly() {
 class SyntheticPerson {
  public:
   SyntheticPerson() {
-    cv::cvtColor(Texture({320, 240}, 50, 200, 2.0, 11), background_, cv::COLOR_GRAY2BGR);
+    cv::cvtColor(Texture({320, 240}, 50, 200, 2.0, 11), background_, cv::COLOR_GRAY2RGB);
     cv::Mat shirt = Texture({160, 120}, 20, 120, 2.0, 12);
-    cv::merge(std::vector<cv::Mat>{shirt * 1.6, shirt, shirt * 0.5}, shirt_);
+    cv::merge(std::vector<cv::Mat>{shirt * 0.5, shirt, shirt * 1.6}, shirt_);
     face_ = FaceSprite(30, 0, face_mask_, 13);
   }
   cv::Mat Frame(cv::Point2f head, double roll_deg) const {
@@ -117,7 +117,7 @@ TEST(FlatTrackTest, InvalidInputIsRefused) {
     tracker.Track(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)));
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "FlatTrack::Track: expected a CV_8UC3 BGR image, got type 0 with 1 channels");
+    EXPECT_STREQ(e.what(), "FlatTrack::Track: expected a CV_8UC3 RGB image, got type 0 with 1 channels");
   }
   FlatTrackOptions bad = SymmetryOnly();
   bad.focal_px = 0;

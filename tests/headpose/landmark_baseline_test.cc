@@ -20,8 +20,10 @@ namespace {
 const char* const kPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
 
 cv::Mat Photo() {
-  cv::Mat photo = cv::imread(kPhoto, cv::IMREAD_COLOR);
-  if (photo.empty()) throw std::runtime_error(std::string("cannot read ") + kPhoto + " (python-matplotlib-data)");
+  const cv::Mat bgr = cv::imread(kPhoto, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error(std::string("cannot read ") + kPhoto + " (python-matplotlib-data)");
+  cv::Mat photo;
+  cv::cvtColor(bgr, photo, cv::COLOR_BGR2RGB);  // the trackers take RGB
   return photo;
 }
 
@@ -193,7 +195,7 @@ TEST(LandmarkBaselineTest, NoFaceIsNotFoundAndAFaceThatLeavesIsLost) {
   EXPECT_FALSE(baseline.Track(empty_room).found);
 }
 
-TEST(LandmarkBaselineTest, RejectsEmptyAndNonBgrImages) {
+TEST(LandmarkBaselineTest, RejectsEmptyAndNonRgbImages) {
   LandmarkBaseline baseline;
   EXPECT_THROW(baseline.Track(cv::Mat()), std::invalid_argument);
   EXPECT_THROW(baseline.Track(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0))), std::invalid_argument);
@@ -229,7 +231,7 @@ TEST(LandmarkBaselineTest, DrawsTheLandmarksOnTheFaceOnly) {
   cv::Mat drawn = photo.clone();
   DrawLandmarks(drawn, pose);
   cv::Mat changed;
-  cv::cvtColor(cv::abs(drawn - photo) + cv::abs(photo - drawn), changed, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(cv::abs(drawn - photo) + cv::abs(photo - drawn), changed, cv::COLOR_RGB2GRAY);
   const cv::Rect around(pose.face_box.x - 20, pose.face_box.y - 20, pose.face_box.width + 40, pose.face_box.height + 40);
   EXPECT_GT(cv::countNonZero(changed(around & cv::Rect(cv::Point(), photo.size()))), 200);
   changed(around & cv::Rect(cv::Point(), photo.size())).setTo(0);

@@ -20,7 +20,7 @@ inline cv::Mat Texture(cv::Size size, int lo, int hi, double blur, uint64_t seed
 /// A cartoon face, upright, `half_width` px across: skin ellipse with mild texture, two
 /// dark eyes at 0.42 of the height, brows, a nose line and a mouth. `feature_shift` moves
 /// the features sideways by that fraction of the half-width (as a turned head would).
-/// Returns BGR; `mask` gets the face ellipse.
+/// Returns RGB; `mask` gets the face ellipse.
 inline cv::Mat FaceSprite(int half_width, double feature_shift, cv::Mat& mask, uint64_t seed) {
   const int w = 2 * half_width, h = static_cast<int>(2.6 * half_width);
   const cv::Point2f c(w / 2.f, h / 2.f);
@@ -36,11 +36,11 @@ inline cv::Mat FaceSprite(int half_width, double feature_shift, cv::Mat& mask, u
   cv::line(grey, cv::Point2f(c.x + dx, eye_y + 0.1f * h), cv::Point2f(c.x + dx, eye_y + 0.25f * h), cv::Scalar(120), 2);
   cv::ellipse(grey, cv::Point2f(c.x + dx, 0.76f * h), cv::Size(half_width / 3, half_width / 12), 0, 0, 360,
               cv::Scalar(90), cv::FILLED);
-  cv::Mat bgr;
-  cv::merge(std::vector<cv::Mat>{grey * 0.62, grey * 0.8, grey}, bgr);  // skin tone
+  cv::Mat rgb;
+  cv::merge(std::vector<cv::Mat>{grey, grey * 0.8, grey * 0.62}, rgb);  // skin tone
   mask = cv::Mat::zeros(h, w, CV_8UC1);
   cv::ellipse(mask, cv::RotatedRect(c, cv::Size2f(w - 2.f, h - 2.f), 0), cv::Scalar(255), cv::FILLED);
-  return bgr;
+  return rgb;
 }
 
 /// Pastes `sprite` (with `mask`) into `frame` centred at `centre`, rotated clockwise by
@@ -65,7 +65,7 @@ inline cv::Mat PersonFrame(const cv::Mat& background, const cv::Mat& shirt, cons
   shirt(cv::Rect(0, 0, torso.width, torso.height)).copyTo(frame(torso));
   const cv::Rect neck(static_cast<int>(head_centre.x - 0.4 * hw), static_cast<int>(head_centre.y + 0.3 * face.rows),
                       static_cast<int>(0.8 * hw), static_cast<int>(0.35 * face.rows));
-  frame(neck & cv::Rect(0, 0, frame.cols, frame.rows)).setTo(cv::Scalar(100, 130, 170));
+  frame(neck & cv::Rect(0, 0, frame.cols, frame.rows)).setTo(cv::Scalar(170, 130, 100));
   Paste(frame, face, face_mask, head_centre, roll_deg);
   return frame;
 }

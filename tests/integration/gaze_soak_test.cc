@@ -18,8 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "gaze/v1/gaze.grpc.pb.h"
-#include "service/base/units.h"
 #include "tests/integration/gazed_fixture.h"
 
 namespace gazed::testing {

@@ -1,3 +1,4 @@
+#include "common/units.h"
 #include "robot_sim/scene.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ TEST(SceneTest, ShippedScenesLoad) {
   EXPECT_EQ(four.objects[1].id, "car");
   EXPECT_EQ(four.objects[1].kind, ObjectKind::kCar);
   const SceneSpec yellow = LoadScene(std::string(GAZED_SCENE_DIR) + "/yellow_on_yellow.json");
-  EXPECT_NEAR(yellow.objects[0].yaw_rad, 20 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(yellow.objects[0].yaw_rad, Rad(20), 1e-12);
   EXPECT_NEAR((yellow.table.rgb - yellow.objects[0].rgb).norm(), 0.1, 0.01) << "yellow on yellow";
 }
 

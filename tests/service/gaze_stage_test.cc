@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "robot_sim/render/camera_model.h"
-#include "service/base/units.h"
 #include "service/behaviour/look_behaviour.h"
 #include "service/camera/camera_options.h"
 #include "service/stages/camera_pinhole.h"

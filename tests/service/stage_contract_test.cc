@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,23 @@ TEST(PendingCallsTest, EachCallEndsOnceByItsConditionItsDeadlineOrACancel) {
   EXPECT_EQ(f2.get(), PendingCalls::Outcome::kDeadline);
   EXPECT_EQ(f3.get(), PendingCalls::Outcome::kCancelled);
   EXPECT_EQ(finishes, 3);
+}
+
+// The shutdown race: a call added just after Close() (a look issued while gazed stops)
+// must end then, not at its deadline after the server that waits for it has gone.
+TEST(PendingCallsTest, ACallAddedOnceClosedEndsAtOnceAsCancelled) {
+  PendingCalls calls;
+  std::atomic<int> before{0};
+  calls.Add(std::chrono::steady_clock::now() + 60s, [] { return false; },
+            [&](PendingCalls::Outcome o) { before = o == PendingCalls::Outcome::kCancelled ? 1 : 2; });
+  calls.Close();
+  EXPECT_EQ(before, 1);
+  std::optional<PendingCalls::Outcome> after;
+  EXPECT_EQ(calls.Add(std::chrono::steady_clock::now() + 60s, [] { return true; },
+                      [&](PendingCalls::Outcome o) { after = o; }),
+            0u);
+  ASSERT_TRUE(after.has_value()) << "finished on the adding thread, before Add returned";
+  EXPECT_EQ(*after, PendingCalls::Outcome::kCancelled);
 }
 
 TEST(ArbiterTest, TheNewestRequestTakesTheResourceAndTheHolderIsTold) {

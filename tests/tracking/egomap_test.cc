@@ -1,4 +1,5 @@
 // The egomap's bins, its SQLite file, and what it does with bad files and killed processes.
+#include "common/units.h"
 #include "tracking/egomap.h"
 
 #include <sys/wait.h>
@@ -59,7 +60,7 @@ TEST_F(EgomapTest, RecordsBinsAndReadsBackAfterReopening) {
   EXPECT_TRUE(entry->present);
   EXPECT_NEAR(entry->histogram.Similarity(Blue()), 1.0, 1e-6);
   const auto [az, el] = map.BinOf(entry->direction);
-  EXPECT_EQ(az, static_cast<int>(std::floor(std::atan2(0.2, 0.5) / (5 * M_PI / 180))));
+  EXPECT_EQ(az, static_cast<int>(std::floor(std::atan2(0.2, 0.5) / (Rad(5)))));
   ASSERT_EQ(map.InBin(az, el).size(), 1u);
   EXPECT_EQ(map.InBin(az, el)[0].target, "target-1");
   EXPECT_EQ(map.entries().size(), 2u);

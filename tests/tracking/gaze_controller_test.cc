@@ -1,5 +1,6 @@
 // The gaze controller without the simulator: minimum-jerk profiles, option checks, VOR
 // sign and gain on a synthetic gyro.
+#include "common/units.h"
 #include "tracking/gaze_controller.h"
 
 #include <limits>
@@ -122,9 +123,9 @@ TEST(GazeControllerTest, ReachIsNeckAndEyesTogether) {
 TEST(GazeControllerTest, ReachDoesNotDependOnWhereTheHeadIsTurnedNow) {
   const GazeController controller({}, {});
   JointAngles turned{};  // as gazed's head is after a look at (45, -20) deg
-  At(turned, Joint::kNeckPan) = 44.92 * M_PI / 180;
-  At(turned, Joint::kNeckTilt) = -5.61 * M_PI / 180;
-  At(turned, Joint::kHeadTilt) = 25.78 * M_PI / 180;
+  At(turned, Joint::kNeckPan) = Rad(44.92);
+  At(turned, Joint::kNeckTilt) = -Rad(5.61);
+  At(turned, Joint::kHeadTilt) = Rad(25.78);
   const Eigen::Vector3d eye = X_TorsoEye(HeadGeometry(), turned, Side::kLeft).translation();
   for (const double azimuth_deg : {-60.0, -100.0, 120.0}) {
     GazeDirection direction;

@@ -2,19 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 
-#include <opencv2/core/types.hpp>
+namespace gazed {
 
-namespace gazed::headpose {
+/// True for a vector of numbers with size() and [i], as Eigen's are (not a string). C++17:
+/// the files that include Simbody build as C++17 (robot_sim/CMakeLists.txt).
+template <class V, class = void>
+struct IsIndexableVector : std::false_type {};
+template <class V>
+struct IsIndexableVector<V, std::void_t<decltype(std::declval<const V&>().size()),
+                                        decltype(static_cast<double>(std::declval<const V&>()[0]))>>
+    : std::bool_constant<!std::is_convertible_v<const V&, std::string_view>> {};
 
 /// Builds what an options struct's IsValid() reports (the rule, after Ceres: every options
 /// struct checks every field): one complaint per offending field, "name value is not
 /// range", joined by "; ", e.g. "eye_trajectory_s -1 is not > 0; vor_gain 2 is not in
 /// [0, 1.5]". NaN fails every check; infinity fails all but Require().
-/// (The libraries do not include each other, scripts/check_layering.sh: tracking/,
-/// headpose/ and robot_sim/ each keep this same class.)
 class OptionChecks {
  public:
   /// Finite and > 0.
@@ -43,8 +52,22 @@ class OptionChecks {
   void Finite(const char* name, double value) {
     if (!std::isfinite(value)) Complain(name, value, "finite");
   }
-  void Finite(const char* name, const cv::Point2d& p) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) Complain(name, Text(p), "finite");
+  /// Every component finite: a vector or point given as its components, e.g. {p.x, p.y}.
+  void FiniteAll(const char* name, std::initializer_list<double> components) {
+    for (const double c : components) {
+      if (std::isfinite(c)) continue;
+      Complain(name, Text(components), "finite");
+      return;
+    }
+  }
+  /// Every component of an indexable vector (an Eigen vector) finite.
+  template <class V, std::enable_if_t<IsIndexableVector<V>::value, int> = 0>
+  void Finite(const char* name, const V& v) {
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) {
+      if (std::isfinite(static_cast<double>(v[i]))) continue;
+      Complain(name, Text(v), "finite");
+      return;
+    }
   }
   /// "name value is not `range`" unless `ok`: for the ranges the checks above do not cover.
   template <class T>
@@ -72,13 +95,24 @@ class OptionChecks {
   }
 
   /// How a value appears in a complaint.
-  template <class T>
+  template <class T, std::enable_if_t<!IsIndexableVector<T>::value, int> = 0>
   static std::string Text(const T& value) {
     std::ostringstream out;
     out << value;
     return out.str();
   }
-  static std::string Text(const cv::Point2d& p) { return "(" + Text(p.x) + ", " + Text(p.y) + ")"; }
+  /// A vector or point by its components: "(x, y, z)".
+  static std::string Text(std::initializer_list<double> components) {
+    std::string text;
+    for (const double c : components) text += (text.empty() ? "(" : ", ") + Text(c);
+    return text + ")";
+  }
+  template <class V, std::enable_if_t<IsIndexableVector<V>::value, int> = 0>
+  static std::string Text(const V& v) {
+    std::string text;
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) text += (text.empty() ? "(" : ", ") + Text(static_cast<double>(v[i]));
+    return text + ")";
+  }
 
  private:
   template <class T>
@@ -89,4 +123,4 @@ class OptionChecks {
   std::string text_;
 };
 
-}  // namespace gazed::headpose
+}  // namespace gazed
