@@ -1,5 +1,13 @@
-# gazed_segmentation: motion models, contact detection, graph-cut figure/ground (thesis ch. 3, 6).
-# No sources yet: an interface target that carries the module's dependencies, so code
-# and tests link against it from the start. It becomes a static library with its first .cc.
-add_library(gazed_segmentation INTERFACE)
-target_link_libraries(gazed_segmentation INTERFACE opencv_core opencv_imgproc opencv_video)
+# gazed_segmentation: apparent motion, first contact, minimum-cut figure/ground, active and
+# manipulator segmentation (thesis ch. 3, 6). OpenCV only: no service, middleware or simulator.
+add_library(gazed_segmentation STATIC
+  apparent_motion.cc
+  contact_detector.cc
+  manipulator_segmentation.cc
+  min_cut.cc
+  motion_alignment.cc
+  poke_segmentation.cc
+  region_features.cc)
+gazed_warnings(gazed_segmentation)
+target_include_directories(gazed_segmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gazed_segmentation PUBLIC gazed_common opencv_core opencv_imgproc)

@@ -137,6 +137,7 @@ endif()
 
 add_subdirectory(robot_sim)
 add_subdirectory(tracking)
+add_subdirectory(segmentation)
 
 # The include layering (scripts/check_layering.sh holds the rules): the repository keeps to
 # it, and the check catches each kind of wrong arrow.

@@ -1,0 +1,92 @@
+#include "segmentation/poke_segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include "segmentation/apparent_motion.h"
+#include "segmentation/manipulator_segmentation.h"
+#include "tests/segmentation/synthetic_poke.h"
+
+namespace gazed::segmentation {
+namespace {
+
+using testing::IoU;
+using testing::SyntheticPoke;
+
+struct Played {
+  std::vector<cv::Mat> frames, motion;
+};
+
+Played Play(const SyntheticPoke& poke) {
+  Played p;
+  p.frames = poke.Render();
+  ApparentMotion model;
+  for (const cv::Mat& f : p.frames) p.motion.push_back(model.Update(f));
+  return p;
+}
+
+PokeSegmentation SegmentAtContact(const SyntheticPoke& poke) {
+  const Played p = Play(poke);
+  const auto c = static_cast<size_t>(poke.ContactFrame());
+  return SegmentPoke({{p.motion[c - 2], p.motion[c - 1]}, {p.motion[c], p.motion[c + 1]}, p.frames[c - 1]});
+}
+
+// IoU with the object as it is at contact, and how much of the figure is arm.
+void ExpectCutOut(const SyntheticPoke& poke, double min_iou) {
+  const PokeSegmentation s = SegmentAtContact(poke);
+  ASSERT_EQ(s.refused, "");
+  const int c = poke.ContactFrame();
+  EXPECT_GT(IoU(s.mask, poke.ObjectMask(c)), min_iou);
+  EXPECT_LT(cv::countNonZero(s.mask & poke.ArmMask(c - 1)), 0.05 * cv::countNonZero(s.mask));
+}
+
+TEST(PokeSegmentationTest, ThePushedObjectIsCutOutWithoutTheArm) { ExpectCutOut(SyntheticPoke{}, 0.8); }
+
+TEST(PokeSegmentationTest, AnObjectTheColourOfTheTableIsCutOutToo) {
+  SyntheticPoke poke;
+  poke.object_colour = poke.background + cv::Scalar(14, 14, 14);  // camouflaged: colour alone cannot tell it
+  ExpectCutOut(poke, 0.75);
+}
+
+TEST(PokeSegmentationTest, OnATexturedBackgroundTheFigureStaysOnTheObject) {
+  SyntheticPoke poke;
+  poke.textured_background = true;
+  ExpectCutOut(poke, 0.75);
+}
+
+TEST(PokeSegmentationTest, APokeThatMovesNothingIsRefusedWithAReason) {
+  SyntheticPoke poke;
+  poke.with_object = false;
+  const PokeSegmentation s = SegmentAtContact(poke);
+  EXPECT_TRUE(s.mask.empty());
+  EXPECT_EQ(s.refused, "no motion after contact but the arm's: the poke did not move anything");
+}
+
+TEST(PokeSegmentationTest, TheArmIsSegmentedFromTheFramesBeforeContact) {
+  SyntheticPoke poke;
+  poke.textured_background = true;
+  const Played p = Play(poke);
+  const auto c = static_cast<size_t>(poke.ContactFrame());
+  const ManipulatorSegmentation arm =
+      SegmentManipulator({p.frames[c - 3], p.frames[c - 2], p.frames[c - 1]});
+  ASSERT_EQ(arm.refused, "");
+  EXPECT_EQ(arm.velocity_px, cv::Point(poke.speed_px, 0));
+  EXPECT_GT(IoU(arm.mask, poke.ArmMask(static_cast<int>(c) - 1)), 0.6);
+  EXPECT_LT(cv::countNonZero(arm.mask & poke.ObjectMask(static_cast<int>(c) - 1)), 0.05 * cv::countNonZero(arm.mask));
+}
+
+TEST(PokeSegmentationTest, MismatchedInputsAndBadOptionsAreRefused) {
+  const cv::Mat motion = cv::Mat::zeros(240, 320, CV_32FC1), rgb(240, 320, CV_8UC3);
+  EXPECT_THROW(SegmentPoke({{motion, motion}, {cv::Mat::zeros(10, 10, CV_32FC1)}, rgb}), std::invalid_argument);
+  EXPECT_THROW(SegmentPoke({{motion, motion}, {motion}, cv::Mat(240, 320, CV_8UC1)}), std::invalid_argument);
+  EXPECT_THROW(SegmentPoke({{motion}, {motion}, rgb}), std::invalid_argument) << "two frames before contact";
+  PokeSegmentationOptions options;
+  options.cut.assigned_factor = 0;
+  options.max_area_fraction = 2;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "max_area_fraction 2 is not in (0, 1]; cut.assigned_factor 0 is not >= 1");
+  EXPECT_THROW(SegmentManipulator({rgb, rgb}), std::invalid_argument) << "three frames";
+}
+
+}  // namespace
+}  // namespace gazed::segmentation
