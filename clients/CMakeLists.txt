@@ -45,3 +45,15 @@ target_link_libraries(gazed_flattrack_eval
 add_executable(flattrack-eval flattrack_eval/flattrack_eval_main.cc)
 gazed_warnings(flattrack-eval)
 target_link_libraries(flattrack-eval PRIVATE gazed_flattrack_eval)
+
+# poke-eval: active segmentation by poking on the simulated robot, against GrabCut.
+add_library(gazed_poke_eval STATIC
+  poke_eval/poke_recording.cc poke_eval/poke_scenes.cc poke_eval/poke_scoring.cc poke_eval/shape_classes.cc)
+gazed_warnings(gazed_poke_eval)
+target_link_libraries(gazed_poke_eval
+  PUBLIC gazed_segmentation gazed_robot_sim gazed_tracking
+  PRIVATE opencv_imgcodecs opencv_imgproc)
+
+add_executable(poke-eval poke_eval/poke_eval_main.cc)
+gazed_warnings(poke-eval)
+target_link_libraries(poke-eval PRIVATE gazed_poke_eval gazed_client_tools opencv_imgcodecs)

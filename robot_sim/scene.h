@@ -35,7 +35,7 @@ struct ObjectSpec {
   Eigen::Vector2d position_xy{0.5, 0.0};   ///< on the table top, world x, y
   double yaw_rad = 0;                      ///< rotation about world z
   Eigen::Vector3f rgb{0.8f, 0.2f, 0.2f};   ///< colour, 0..1 each
-  std::string texture;                     ///< optional image file, relative to the scene
+  std::string texture;                     ///< optional image file, relative to the scene unless absolute
 };
 
 /// The table the robot sits at. Its top is a plane of contact; its extent is for drawing.

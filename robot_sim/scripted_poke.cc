@@ -17,7 +17,8 @@ ObjectTruth Truth(const SimWorld& world, const std::string& id) {
 // Steps the world in 10 ms pieces, adding the object's motion along and across its axis.
 class PathRecorder {
  public:
-  PathRecorder(SimWorld& world, std::string id) : world_(world), id_(std::move(id)), last_(Truth(world_, id_)) {}
+  PathRecorder(SimWorld& world, std::string id, const std::function<void()>& every_10ms)
+      : world_(world), id_(std::move(id)), every_10ms_(every_10ms), last_(Truth(world_, id_)) {}
 
   void Step(int milliseconds, PokeOutcome* outcome) {
     for (int done = 0; done < milliseconds; done += 10) {
@@ -28,6 +29,7 @@ class PathRecorder {
       outcome->path_along_m += std::abs(moved.dot(axis));
       outcome->path_across_m += std::abs(moved.dot(Eigen::Vector2d(-axis.y(), axis.x())));
       last_ = now;
+      if (every_10ms_) every_10ms_();
     }
   }
   double speed() const { return last_.velocity_W.norm(); }
@@ -35,6 +37,7 @@ class PathRecorder {
  private:
   SimWorld& world_;
   std::string id_;
+  const std::function<void()>& every_10ms_;
   ObjectTruth last_;
 };
 
@@ -55,7 +58,8 @@ void MoveHand(SimWorld& world, Arm arm, const Eigen::Vector3d& target_W, double 
 
 }  // namespace
 
-PokeOutcome ScriptedPoke(SimWorld& world, Arm arm, const std::string& object_id, double direction_rad) {
+PokeOutcome ScriptedPoke(SimWorld& world, Arm arm, const std::string& object_id, double direction_rad,
+                         const std::function<void()>& every_10ms) {
   const double start_s = world.time_s();
   const Eigen::Vector3d p0 = Truth(world, object_id).X_WorldObject.translation();
   const Eigen::Vector3d d(std::cos(direction_rad), std::sin(direction_rad), 0);
@@ -63,7 +67,7 @@ PokeOutcome ScriptedPoke(SimWorld& world, Arm arm, const std::string& object_id,
   const Eigen::Vector3d approach(p0.x() - 0.13 * d.x(), p0.y() - 0.13 * d.y(), strike_z);
   const Eigen::Vector3d lift(0, 0, 0.12);
   PokeOutcome outcome;
-  PathRecorder recorder(world, object_id);
+  PathRecorder recorder(world, object_id, every_10ms);
   MoveHand(world, arm, approach + lift, 1.0, recorder, &outcome);
   MoveHand(world, arm, approach, 0.4, recorder, &outcome);
   MoveHand(world, arm, p0 + 0.08 * d + Eigen::Vector3d(0, 0, strike_z - p0.z()), 0.8, recorder, &outcome);

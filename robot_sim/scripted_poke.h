@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <Eigen/Core>
@@ -21,8 +22,10 @@ struct PokeOutcome {
 /// A side-tap for tests and rolling statistics (thesis 7.3): the flipper comes down beside
 /// the object, opposite `direction_rad` (world, about z), sweeps slowly through where the
 /// object is, then withdraws; returns once the object is still again. Aims with the
-/// simulator's truth: a test tool, never for perception. @throws std::invalid_argument
-/// for an unknown object id.
-PokeOutcome ScriptedPoke(SimWorld& world, Arm arm, const std::string& object_id, double direction_rad);
+/// simulator's truth: a test tool, never for perception. `every_10ms`, if given, runs
+/// after each 10 ms of sim time (to render frames of the poke). @throws
+/// std::invalid_argument for an unknown object id.
+PokeOutcome ScriptedPoke(SimWorld& world, Arm arm, const std::string& object_id, double direction_rad,
+                         const std::function<void()>& every_10ms = {});
 
 }  // namespace gazed::sim

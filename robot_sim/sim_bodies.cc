@@ -40,6 +40,12 @@ Visual Shape(Visual::Shape shape, const Vec3& size, const Eigen::Vector3f& rgb, 
   return Visual{shape, Eigen::Vector3d(size[0], size[1], size[2]), rgb, texture, id, std::nullopt};
 }
 
+// A scene's texture file: relative to the scene file's directory unless absolute.
+std::string TexturePath(const SceneSpec& scene, const std::string& texture) {
+  if (texture.empty() || texture.front() == '/') return texture;
+  return scene.directory + "/" + texture;
+}
+
 // Turns a visual's z (a cylinder's axis) onto the body's x or y.
 const Rotation kZToX(M_PI / 2, SimTK::YAxis), kZToY(-M_PI / 2, SimTK::XAxis);
 
@@ -61,7 +67,7 @@ void SimWorld::Impl::AddTable() {
   matter.Ground().updBody().addContactSurface(X_GroundTop, top);
   const TableSpec& t = scene.table;
   const double thickness = 0.04;
-  const std::string texture = t.texture.empty() ? "" : scene.directory + "/" + t.texture;
+  const std::string texture = TexturePath(scene, t.texture);
   AddVisual(matter.Ground(),
             Transform(Vec3((t.x_range[0] + t.x_range[1]) / 2, 0, t.height_m - thickness / 2)),
             Shape(Visual::Shape::kBox, Vec3(t.x_range[1] - t.x_range[0], 2 * t.half_width_m, thickness),
@@ -81,7 +87,7 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
   };
   double rest_height = size[2] / 2;
   const uint16_t truth_id = static_cast<uint16_t>(objects.size() + 1);
-  const std::string texture = spec.texture.empty() ? "" : scene.directory + "/" + spec.texture;
+  const std::string texture = TexturePath(scene, spec.texture);
   Visual visual = Shape(Visual::Shape::kBox, size, spec.rgb, truth_id, texture);
   Transform X_BodyVisual;
   SimTK::Body::Rigid body;

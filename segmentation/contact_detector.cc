@@ -44,15 +44,16 @@ std::optional<Contact> ContactDetector::Update(const cv::Mat& significance, cons
     };
     const cv::Mat fresh = moving & ~grown(options_.arm_reach_bins) & grown(options_.spread_bins);
     int count = 0;
+    bool meets = near.empty();
     cv::Rect box;
     for (int y = 0; y < moving.rows; ++y) {
       for (int x = 0; x < moving.cols; ++x) {
         if (!fresh.at<uchar>(y, x)) continue;
         const cv::Rect bin(x * options_.bin_px, y * options_.bin_px, options_.bin_px, options_.bin_px);
         box = count++ == 0 ? bin : (box | bin);
+        meets = meets || (bin & near).area() > 0;
       }
     }
-    const bool meets = near.empty() || (box & near).area() > 0;
     if (count >= options_.min_new_bins && meets) {
       contact = Contact{box, {box.x + box.width / 2.f, box.y + box.height / 2.f}, count};
     }

@@ -44,8 +44,9 @@ class ContactDetector {
   explicit ContactDetector(const ContactOptions& options = {});
 
   /// Feeds one frame's apparent motion (CV_32FC1, ApparentMotion::Update). Returns the
-  /// contact if this frame holds one whose new motion meets `near` (image pixels; empty:
-  /// anywhere), such as a box around the fixated target.
+  /// contact if this frame holds one with new motion in `near` (image pixels; empty:
+  /// anywhere): a box on the fixated target, so the arm coming into view beside it is not
+  /// taken for the target starting to move.
   /// @throws std::invalid_argument for an empty or non-CV_32FC1 map.
   std::optional<Contact> Update(const cv::Mat& significance, const cv::Rect& near = {});
   /// The moving bins of the last frame (CV_8UC1, 255 moving), for figures.

@@ -51,6 +51,7 @@ bool PokeSegmentationOptions::IsValid(std::string* error) const {
   check.AtLeast("texture_weight", texture_weight, 0.0f);
   check.AtLeast("min_texture", min_texture, 0.0);
   check.InRange("roi_margin_px", roi_margin_px, 1, 256);
+  check.InRange("shrink_px", shrink_px, 0, 8);
   check.AtLeast("min_area_px", min_area_px, 1);
   check.Require(max_area_fraction > 0 && max_area_fraction <= 1, "max_area_fraction", max_area_fraction, "in (0, 1]");
   check.Nested("cut", cut);
@@ -119,7 +120,11 @@ PokeSegmentation SegmentPoke(const PokeMotion& motion, const PokeSegmentationOpt
   const cv::Mat figure = MinCutFigureGround(foreground, background, options.cut);
 
   cv::Mat mask = cv::Mat::zeros(prior.size(), CV_8UC1);
-  LargestSeededRegion(figure, out.object_evidence(roi)).copyTo(mask(roi));
+  cv::Mat region = LargestSeededRegion(figure, out.object_evidence(roi));
+  if (options.shrink_px > 0) {
+    cv::erode(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * options.shrink_px + 1, 2 * options.shrink_px + 1}));
+  }
+  region.copyTo(mask(roi));
   const int area = cv::countNonZero(mask);
   const cv::Rect box = cv::boundingRect(mask);
   if (area < options.min_area_px) {

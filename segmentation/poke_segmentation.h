@@ -24,6 +24,10 @@ struct PokeSegmentationOptions {
   float texture_weight = 20.0f;
   double min_texture = 0.05;  ///< weaker texture counts for nothing, >= 0
   int roi_margin_px = 24;    ///< the cut runs on the evidence's box widened by this, [1, 256]
+  /// The figure is shrunk by this much at the end, [0, 8]: motion at an edge spreads either
+  /// side of it (the edge's travel between frames, blur, JPEG), so the cut encloses a rim
+  /// of ground that wide.
+  int shrink_px = 2;
   int min_area_px = 40;      ///< a smaller figure is refused, >= 1
   double max_area_fraction = 0.25;  ///< of the image; a larger figure is refused, (0, 1]
   MinCutOptions cut;

@@ -27,7 +27,9 @@ Played Play(const SyntheticPoke& poke) {
 PokeSegmentation SegmentAtContact(const SyntheticPoke& poke) {
   const Played p = Play(poke);
   const auto c = static_cast<size_t>(poke.ContactFrame());
-  return SegmentPoke({{p.motion[c - 2], p.motion[c - 1]}, {p.motion[c], p.motion[c + 1]}, p.frames[c - 1]});
+  PokeSegmentationOptions options;
+  options.shrink_px = 0;  // drawn frames have no blur or JPEG to spread the motion past an edge
+  return SegmentPoke({{p.motion[c - 2], p.motion[c - 1]}, {p.motion[c], p.motion[c + 1]}, p.frames[c - 1]}, options);
 }
 
 // IoU with the object as it is at contact, and how much of the figure is arm.

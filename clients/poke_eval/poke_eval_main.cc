@@ -1,0 +1,127 @@
+// poke-eval: active segmentation by poking, scored on the simulated robot. Records pokes
+// of each scene type, runs first contact and active segmentation on what the left eye saw,
+// and GrabCut on the frame before contact as the baseline; prints IoU, failures, contact
+// precision and recall, timing and the figure 3-13 shape features. See `poke-eval --help`.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "clients/poke_eval/poke_recording.h"
+#include "clients/poke_eval/poke_scoring.h"
+#include "clients/poke_eval/shape_classes.h"
+#include "clients/tools/flags.h"
+#include "clients/tools/progress_bar.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: poke-eval [--scenes LIST] [--pokes N] [--split dev|held-out] [--out DIR]
+
+Pokes objects on the simulated robot and scores active segmentation (thesis ch. 3)
+against GrabCut seeded with the fixation's box, on the same pokes. The head fixates the
+target and holds still; the arm on its side strikes it with push-away, side-tap left or
+side-tap right in turn. Frames are noised and JPEG-compressed as a camera's are.
+
+  --scenes LIST   plain,yellow,camouflage,clutter (default all four)
+  --pokes N       pokes per scene type, 1..10000 (default 100)
+  --split S       dev (seeds from 0: tune on these) or held-out (seeds from 100000:
+                  report these) (default held-out)
+  --out DIR       per-poke CSV and a figure 3-11 strip per object (default ./poke-eval)
+  --significance S  apparent motion above S standard deviations is motion (default 5)
+  --shrink PX     the cut's figure is shrunk by PX at the end, 0..8 (default 2)
+)";
+
+using gazed::poke_eval::PokeScore;
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+}
+
+void WritePng(const std::string& path, const cv::Mat& rgb) {
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(path, bgr)) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+int Run(const gazed::tools::Flags& flags) {
+  using namespace gazed::poke_eval;
+  const int pokes = flags.Int("pokes", 100, 1, 10000);
+  const std::string split = flags.String("split", "held-out");
+  if (split != "dev" && split != "held-out") throw gazed::tools::UsageError("--split is dev or held-out, not '" + split + "'");
+  const uint32_t first_seed = split == "dev" ? 0 : 100000;
+  const std::string out = flags.String("out", "poke-eval");
+  std::filesystem::create_directories(out);
+  std::ofstream csv(out + "/pokes.csv");
+  csv << "scene,seed,target,action,truth_contact,found_contact,contact_right,active_iou,grabcut_iou,arm_fraction,"
+         "failure,segment_ms,grabcut_ms,area_px,hu2\n";
+  const RecordingOptions recording;
+  ScoringOptions scoring;
+  scoring.contact.significance = scoring.segmentation.significance =
+      flags.Double("significance", scoring.segmentation.significance, 0.5, 50);
+  scoring.segmentation.shrink_px = flags.Int("shrink", scoring.segmentation.shrink_px, 0, 8);
+  std::vector<ShapeSample> shapes;
+  std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %7s %7s %6s\n", "scene", "pokes", "active med/p10",
+              "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "ms/mask", "/grabct", "sim s");
+  for (const std::string& name : flags.List("scenes", {"plain", "yellow", "camouflage", "clutter"})) {
+    const SceneType type = ParseSceneType(name);
+    std::vector<double> active, grabcut, ms, grabcut_ms, sim_s;
+    std::map<std::string, int> failures;
+    int true_positive = 0, false_positive = 0, truth_contacts = 0;
+    std::map<std::string, bool> strip_written;
+    gazed::tools::ProgressBar bar(name, pokes, "pokes");
+    for (int i = 0; i < pokes; ++i) {
+      const uint32_t seed = first_seed + static_cast<uint32_t>(i);
+      const PokeScene scene = MakePokeScene(type, seed);
+      const auto action = static_cast<PokeAction>(seed / 4 % kPokeActions);  // every object meets every action
+      const RecordedPoke poke = RecordPoke(scene, action, recording, seed);
+      const PokeScore s = ScorePoke(poke, scoring);
+      active.push_back(s.active_iou);
+      grabcut.push_back(s.grabcut_iou);
+      sim_s.push_back(poke.sim_s);
+      if (s.segment_ms > 0) ms.push_back(s.segment_ms);
+      if (s.grabcut_ms > 0) grabcut_ms.push_back(s.grabcut_ms);
+      if (!s.failure.empty()) ++failures[s.failure.substr(0, s.failure.find(':'))];
+      truth_contacts += s.truth_contact >= 0;
+      true_positive += s.contact_right;
+      false_positive += s.found_contact >= 0 && !s.contact_right;
+      if (s.failure.empty()) shapes.push_back({scene.target, s.features.area_px, s.features.hu[1]});
+      if (!s.strip.empty() && s.failure.empty() && !strip_written[scene.target]) {
+        WritePng(out + "/" + name + "_" + scene.target + "_strip.png", s.strip);
+        strip_written[scene.target] = true;
+      }
+      csv << name << ',' << seed << ',' << scene.target << ',' << PokeActionName(action) << ',' << s.truth_contact << ','
+          << s.found_contact << ',' << s.contact_right << ',' << s.active_iou << ',' << s.grabcut_iou << ','
+          << s.arm_fraction << ",\"" << s.failure << "\"," << s.segment_ms << ',' << s.grabcut_ms << ',' << s.features.area_px << ','
+          << s.features.hu[1] << '\n';
+      bar.Update(i + 1);
+    }
+    bar.Finish();
+    const double precision = true_positive + false_positive > 0 ? 1.0 * true_positive / (true_positive + false_positive) : 0;
+    const double recall = truth_contacts > 0 ? 1.0 * true_positive / truth_contacts : 0;
+    const double median_ms = Quantile(ms, 0.5), median_grabcut = Quantile(grabcut_ms, 0.5);
+    std::printf("%-11s %5d | %5.3f  %5.3f  | %5.3f  %5.3f  | %5d %5d %5d %5d | %9.2f %5.2f | %7.1f %7.2f %6.2f\n",
+                name.c_str(), pokes, Quantile(active, 0.5), Quantile(active, 0.1), Quantile(grabcut, 0.5),
+                Quantile(grabcut, 0.1), failures["no contact"], failures["arm in mask"], failures["out of view"],
+                failures["refused"], precision, recall, median_ms, median_grabcut > 0 ? median_ms / median_grabcut : 0,
+                Quantile(sim_s, 0.5));
+    std::fflush(stdout);
+  }
+  PrintShapeClasses(shapes);
+  std::printf("poke-eval: per-poke CSV and strips in %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "split", "out", "significance", "shrink"}, {}, Run);
+}

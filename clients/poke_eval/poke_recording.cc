@@ -1,0 +1,107 @@
+#include "clients/poke_eval/poke_recording.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "robot_sim/scripted_poke.h"
+#include "robot_sim/sim_cameras.h"
+#include "robot_sim/sim_world.h"
+#include "tracking/head_geometry.h"
+
+namespace gazed::poke_eval {
+namespace {
+
+sim::ObjectTruth Target(const sim::SimWorld& world, const std::string& id) {
+  for (const sim::ObjectTruth& o : world.objects()) {
+    if (o.id == id) return o;
+  }
+  throw std::runtime_error("no object '" + id + "' in the poke scene");
+}
+
+constexpr double kNeckTiltReach = 0.65;  // rad: inside the neck's 40 deg
+
+// Neck and eyes turned so both eyes fixate `p_World` (the torso frame is the world's).
+void Fixate(sim::SimWorld& world, const Eigen::Vector3d& p_World) {
+  const tracking::HeadGeometry geometry;
+  tracking::JointAngles q{};
+  const auto neck = tracking::OrientNeck(geometry, q, p_World);
+  At(q, tracking::Joint::kNeckPan) = neck[0];
+  At(q, tracking::Joint::kNeckTilt) = std::min(neck[1], kNeckTiltReach);  // the eyes tilt the rest of the way
+  const tracking::EyeAngles eyes = tracking::FixateEyes(geometry, q, p_World);
+  At(q, tracking::Joint::kEyeTilt) = eyes.tilt;
+  At(q, tracking::Joint::kLeftEyePan) = eyes.left_pan;
+  At(q, tracking::Joint::kRightEyePan) = eyes.right_pan;
+  for (int j = 0; j < sim::kHeadJointCount; ++j) world.SetHeadPosition(static_cast<sim::HeadJoint>(j), q[static_cast<size_t>(j)]);
+}
+
+double Direction(PokeAction action) {
+  switch (action) {
+    case PokeAction::kPushAway: return 0;
+    case PokeAction::kSideTapLeft: return M_PI / 2;
+    case PokeAction::kSideTapRight: return -M_PI / 2;
+  }
+  return 0;
+}
+
+// What a camera adds: noise, and JPEG's blocks (cv::theRNG, seeded per poke).
+cv::Mat Camera(const cv::Mat& rgb, const RecordingOptions& options) {
+  cv::Mat noise(rgb.size(), CV_16SC3), noisy, out;
+  cv::randn(noise, 0, options.noise_sigma);
+  rgb.convertTo(noisy, CV_16SC3);
+  noisy += noise;
+  noisy.convertTo(out, CV_8UC3);
+  if (options.jpeg_quality > 0) {
+    std::vector<uchar> bytes;
+    cv::imencode(".jpg", out, bytes, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality});  // the channel order round-trips
+    out = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* PokeActionName(PokeAction action) {
+  switch (action) {
+    case PokeAction::kPushAway: return "push-away";
+    case PokeAction::kSideTapLeft: return "side-tap-left";
+    case PokeAction::kSideTapRight: return "side-tap-right";
+  }
+  return "?";
+}
+
+RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, const RecordingOptions& options, uint32_t seed) {
+  sim::SimWorld world(scene.scene);
+  sim::SimCameras cameras(world, {});
+  cv::theRNG().state = seed;
+  const sim::ObjectTruth start = Target(world, scene.target);
+  Fixate(world, start.X_WorldObject.translation());
+  world.Step(static_cast<int>(options.settle_s * 1000));
+
+  RecordedPoke out;
+  out.action = action;
+  for (size_t i = 0; i < scene.scene.objects.size(); ++i) {
+    if (scene.scene.objects[i].id == scene.target) out.target_id = static_cast<uint16_t>(i + 1);
+  }
+  const sim::Arm arm = start.X_WorldObject.translation().y() >= 0 ? sim::Arm::kLeft : sim::Arm::kRight;
+  out.arm_id = arm == sim::Arm::kLeft ? sim::kLeftArmTruthId : sim::kRightArmTruthId;
+  const Eigen::Vector3d rest = Target(world, scene.target).X_WorldObject.translation();
+  const double t0 = world.time_s();
+  double next_frame = t0;
+  const auto frame = [&] {
+    if (world.time_s() + 1e-9 < next_frame) return;
+    next_frame += options.frame_period_s;
+    const sim::EyeImage image = cameras.Render(sim::Eye::kLeft);
+    out.rgb.push_back(Camera(image.rgb, options));
+    out.truth_ids.push_back(image.truth_ids);
+    const bool moved = (Target(world, scene.target).X_WorldObject.translation() - rest).norm() > 0.001;
+    if (moved && out.truth_contact < 0) out.truth_contact = static_cast<int>(out.rgb.size()) - 1;
+  };
+  sim::ScriptedPoke(world, arm, scene.target, Direction(action), frame);
+  out.sim_s = world.time_s() - t0;
+  return out;
+}
+
+}  // namespace gazed::poke_eval

@@ -1,0 +1,92 @@
+#include "clients/poke_eval/poke_scoring.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "segmentation/apparent_motion.h"
+
+namespace gazed::poke_eval {
+namespace {
+
+double IoU(const cv::Mat& a, const cv::Mat& b) {
+  const int either = cv::countNonZero(a | b);
+  return either == 0 ? 0 : static_cast<double>(cv::countNonZero(a & b)) / either;
+}
+
+cv::Rect Centred(cv::Size image, int side) {
+  return cv::Rect(image.width / 2 - side / 2, image.height / 2 - side / 2, side, side) & cv::Rect({}, image);
+}
+
+cv::Mat GrabCutMask(const cv::Mat& rgb, const cv::Rect& box) {
+  cv::Mat labels, background_model, foreground_model, bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::grabCut(bgr, labels, box, background_model, foreground_model, 5, cv::GC_INIT_WITH_RECT);
+  return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
+}
+
+cv::Mat Strip(const cv::Mat& contact_rgb, const segmentation::PokeSegmentation& s) {
+  cv::Mat evidence(contact_rgb.size(), CV_8UC3, cv::Scalar(0, 0, 0)), masked = contact_rgb * 0.3, strip;
+  evidence.setTo(cv::Scalar(255, 255, 255), s.object_evidence);
+  evidence.setTo(cv::Scalar(255, 60, 60), s.arm_evidence);
+  if (!s.mask.empty()) contact_rgb.copyTo(masked, s.mask);
+  cv::hconcat(std::vector<cv::Mat>{contact_rgb, evidence, masked}, strip);
+  return strip;
+}
+
+}  // namespace
+
+PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
+  PokeScore score;
+  score.truth_contact = poke.truth_contact;
+  const int frames = static_cast<int>(poke.rgb.size());
+  const cv::Size size = poke.rgb.front().size();
+  if (poke.truth_contact >= 1) {
+    const cv::Mat truth = poke.truth_ids[static_cast<size_t>(poke.truth_contact - 1)] == poke.target_id;
+    const auto start = std::chrono::steady_clock::now();
+    const cv::Mat mask = GrabCutMask(poke.rgb[static_cast<size_t>(poke.truth_contact - 1)], Centred(size, options.grabcut_box_px));
+    score.grabcut_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    score.grabcut_iou = IoU(mask, truth);
+  }
+
+  segmentation::ApparentMotion model;
+  segmentation::ContactDetector detector(options.contact);
+  std::vector<cv::Mat> motion;
+  for (int f = 0; f < frames; ++f) {
+    motion.push_back(model.Update(poke.rgb[static_cast<size_t>(f)]));
+    if (score.found_contact < 0 && f >= 2 && detector.Update(motion.back(), Centred(size, options.watch_px))) {
+      score.found_contact = f;
+    }
+    if (score.found_contact >= 0 && f == score.found_contact + 1) break;
+  }
+  score.contact_right = score.found_contact >= 0 && poke.truth_contact >= 0 &&
+                        std::abs(score.found_contact - poke.truth_contact) <= options.contact_tolerance_frames;
+  if (score.found_contact < 0 || score.found_contact + 1 >= frames) {
+    score.failure = "no contact";
+    return score;
+  }
+  const auto c = static_cast<size_t>(score.found_contact);
+  const auto start = std::chrono::steady_clock::now();
+  const segmentation::PokeSegmentation s =
+      segmentation::SegmentPoke({{motion[c - 2], motion[c - 1]}, {motion[c], motion[c + 1]}, poke.rgb[c - 1]},
+                                options.segmentation);
+  score.segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  score.strip = Strip(poke.rgb[c], s);
+  const cv::Mat target = poke.truth_ids[c] == poke.target_id;
+  if (cv::countNonZero(target) < 0.5 * cv::countNonZero(poke.truth_ids[c - 1] == poke.target_id)) {
+    score.failure = "out of view";
+  } else if (!s.refused.empty()) {
+    score.failure = "refused: " + s.refused;
+  }
+  if (s.mask.empty()) return score;
+  score.active_iou = IoU(s.mask, target);
+  score.arm_fraction = static_cast<double>(cv::countNonZero(s.mask & (poke.truth_ids[c] == poke.arm_id))) /
+                       cv::countNonZero(s.mask);
+  if (score.failure.empty() && score.arm_fraction > 0.1) score.failure = "arm in mask";
+  score.features = segmentation::DescribeRegion(s.mask, poke.rgb[c]);
+  return score;
+}
+
+}  // namespace gazed::poke_eval
