@@ -145,3 +145,8 @@ add_test(NAME LayeringTest.EveryIncludeKeepsToTheLayering
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME LayeringTest.WrongArrowsFailByName
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/wrong_arrows_fail.sh ${PROJECT_SOURCE_DIR})
+
+# The poke evaluation end to end on the simulated robot (a few seconds a poke).
+gazed_test(poke_eval_test SOURCES clients/poke_eval_test.cc LIBS gazed_poke_eval)
+target_compile_definitions(poke_eval_test PRIVATE
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
