@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "common/units.h"
 #include "robot_sim/scene.h"
 #include "robot_sim/scripted_poke.h"
 #include "robot_sim/sim_cameras.h"
@@ -74,8 +75,8 @@ int main(int argc, char** argv) {
               R"(", "position": [0.45, 0.15], "yaw_deg": )" + std::to_string(yaw(random)) + "}]}",
           "bench"));
       world.Step(200);
-      const auto poke = gazed::sim::ScriptedPoke(world, Arm::kLeft, "it", direction(random) * M_PI / 180);
-      const double angle = std::atan2(poke.path_across_m, poke.path_along_m) * 180 / M_PI;
+      const auto poke = gazed::sim::ScriptedPoke(world, Arm::kLeft, "it", gazed::Rad(direction(random)));
+      const double angle = gazed::Deg(std::atan2(poke.path_across_m, poke.path_along_m));
       ++bins[std::min(5, static_cast<int>(angle / 15))];
       moved += poke.displacement_W.norm();
       std::fprintf(stderr, "\r%s %d/%d", kind, i + 1, pokes);

@@ -1,3 +1,4 @@
+#include "common/units.h"
 #include "headpose/baseline/landmark_baseline.h"
 
 #include <gtest/gtest.h>
@@ -70,7 +71,7 @@ TEST(LandmarkBaselineTest, NearFrontalPhotographHasSmallAnglesAndAPlausibleDista
   // (tipped down) in the camera frame; the rest is her pose and the generic face's misfit
   // on one person, which leaves a fixed pitch offset of about 10 deg (a longer focal
   // length gives 10-13 deg). The bounds leave a few degrees over those.
-  const double line_of_sight_pitch = std::atan2(-pose.translation_m.y(), pose.translation_m.z()) * 180 / M_PI;
+  const double line_of_sight_pitch = Deg(std::atan2(-pose.translation_m.y(), pose.translation_m.z()));
   EXPECT_LT(std::abs(pose.euler.yaw), 6);
   EXPECT_LT(std::abs(pose.euler.pitch - line_of_sight_pitch), 12);
   EXPECT_LT(std::abs(pose.euler.roll), 6);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/GazeStatePubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
@@ -154,8 +155,8 @@ TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRef
   ASSERT_TRUE(status.ok()) << status.error_message();
   // The entry's direction is taken from the egomap's origin; the left eye sees the same point from a few cm
   // aside, which at table distance is several degrees of parallax, so the fixation point is what is compared.
-  const double fixation_azimuth_deg = std::atan2(state.fixation_y() - map.origin_y(),
-                                                 state.fixation_x() - map.origin_x()) * 180.0 / M_PI;
+  const double fixation_azimuth_deg =
+      Deg(std::atan2(state.fixation_y() - map.origin_y(), state.fixation_x() - map.origin_x()));
   EXPECT_NEAR(fixation_azimuth_deg, map.entries(0).azimuth_deg(), 5) << "back where it was seen";
   EXPECT_NEAR(state.gaze_azimuth_deg(), map.entries(0).azimuth_deg(), 15) << "the eyes went there too";
 

@@ -156,7 +156,7 @@ TEST_F(EgomapTest, AKilledProcessLosesNoCommittedSighting) {
   if (child == 0) {
     Egomap map(path);
     for (int i = 0; i < 50; ++i) {  // 6 deg apart: each its own entry
-      const double azimuth = (-147 + 6 * i) * M_PI / 180;
+      const double azimuth = Rad(-147 + 6 * i);
       map.Record("target-" + std::to_string(i), {0.6 * std::cos(azimuth), 0.6 * std::sin(azimuth), 1}, i, Blue());
     }
     raise(SIGKILL);  // no destructor, no close

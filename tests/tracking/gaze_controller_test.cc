@@ -111,7 +111,7 @@ TEST(GazeControllerTest, ReachIsNeckAndEyesTogether) {
   const Eigen::Vector3d eye = X_TorsoLeftEye.translation();
   auto far = [&](double azimuth_deg) {
     GazeDirection direction;
-    direction.azimuth_rad = azimuth_deg * M_PI / 180;
+    direction.azimuth_rad = Rad(azimuth_deg);
     return Eigen::Vector3d(eye + 20.0 * UnitVector(direction));
   };
   EXPECT_TRUE(controller.Reachable(rest, far(0)));
@@ -129,7 +129,7 @@ TEST(GazeControllerTest, ReachDoesNotDependOnWhereTheHeadIsTurnedNow) {
   const Eigen::Vector3d eye = X_TorsoEye(HeadGeometry(), turned, Side::kLeft).translation();
   for (const double azimuth_deg : {-60.0, -100.0, 120.0}) {
     GazeDirection direction;
-    direction.azimuth_rad = azimuth_deg * M_PI / 180;
+    direction.azimuth_rad = Rad(azimuth_deg);
     EXPECT_TRUE(controller.Reachable(turned, eye + 20.0 * UnitVector(direction))) << azimuth_deg << " deg";
   }
 }

@@ -6,12 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "tests/tracking/closed_loop.h"
 
 namespace gazed::tracking {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = Rad(1);
 constexpr double kAtLimitRad = 0.5 * kDeg;  // a joint this near a limit is at it
 
 struct Soak {

@@ -9,12 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "tests/tracking/closed_loop.h"
 
 namespace gazed::tracking {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = Rad(1);
 
 GazeLoop::Options RequestsOnly() {
   GazeLoop::Options options;

@@ -5,12 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/units.h"
 #include "tests/tracking/closed_loop.h"
 
 namespace gazed::tracking {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = Rad(1);
 
 // Down at the table and to the side, the person out of view.
 JointAngles LookingAtTheTable() {
