@@ -9,7 +9,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "common/units.h"
 #include "service/base/log.h"
 #include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
