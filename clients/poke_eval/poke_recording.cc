@@ -55,7 +55,9 @@ cv::Mat Camera(const cv::Mat& rgb, const RecordingOptions& options) {
   noisy.convertTo(out, CV_8UC3);
   if (options.jpeg_quality > 0) {
     std::vector<uchar> bytes;
-    cv::imencode(".jpg", out, bytes, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality});  // the channel order round-trips
+    // Encoded as if BGR: the order round-trips, but chroma is subsampled on swapped
+    // channels, a small difference from a real camera's JPEG.
+    cv::imencode(".jpg", out, bytes, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality});
     out = cv::imdecode(bytes, cv::IMREAD_COLOR);
   }
   return out;
