@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/units.h"
 #include "headpose/ellipsoid_pose.h"
 #include "headpose/eye_paths.h"
 #include "headpose/face_cascade.h"
@@ -98,7 +99,7 @@ TEST(HeadOutlineTest, ATallFitIsCutFromTheBottom) {
   EXPECT_FLOAT_EQ(cut.angle, 10);
   // The top of the head, up the tilted axis, stays where it was.
   const auto top = [](const cv::RotatedRect& e) {
-    const double a = e.angle * CV_PI / 180;
+    const double a = Rad(e.angle);
     return cv::Point2d(e.center.x + std::sin(a) * e.size.height / 2, e.center.y - std::cos(a) * e.size.height / 2);
   };
   EXPECT_NEAR(cv::norm(top(cut) - top(tall)), 0, 1e-3);
@@ -323,7 +324,7 @@ TEST(OrientationHoldTest, HoldsTheLastOrientationWithFallingConfidenceThenLetsGo
 TEST(TrackerMeshTest, RecoversAKnownSimilarity) {
   const cv::Mat a = Texture({320, 240}, 30, 230, 1.5, 6);
   const cv::RotatedRect outline({160, 120}, {90, 110}, 0);
-  const double scale = 1.04, theta = 3 * CV_PI / 180;
+  const double scale = 1.04, theta = Rad(3);
   cv::Mat m = cv::getRotationMatrix2D({160, 120}, -3, scale);
   m.at<double>(0, 2) += 2.5;
   m.at<double>(1, 2) -= 1.5;
@@ -454,7 +455,7 @@ TEST(EllipsoidPoseTest, SignsFollowTheImage) {
   // Face tipped down: the camera faces the forehead, above the front point.
   EXPECT_LT(ViewFromEuler(head, {0, 20, 0}, ahead).s.y, -0.2);
   // Clockwise roll turns the surface's x axis clockwise in the image.
-  EXPECT_NEAR(ViewFromEuler(head, {0, 0, 12}, ahead).theta, 12 * CV_PI / 180, 1e-9);
+  EXPECT_NEAR(ViewFromEuler(head, {0, 0, 12}, ahead).theta, Rad(12), 1e-9);
 }
 
 
