@@ -37,17 +37,17 @@ void ApparentMotion::Check(const cv::Mat& rgb) const {
 }
 
 cv::Mat ApparentMotion::Update(const cv::Mat& rgb) {
-  cv::Mat significance = Significance(rgb);
-  Learn(rgb);
+  Check(rgb);
+  cv::Mat frame;
+  rgb.convertTo(frame, CV_64FC3);
+  cv::Mat significance = Significance(frame);
+  Learn(frame);
   return significance;
 }
 
-cv::Mat ApparentMotion::Significance(const cv::Mat& rgb) const {
-  Check(rgb);
-  cv::Mat significance = cv::Mat::zeros(rgb.size(), CV_32FC1);
+cv::Mat ApparentMotion::Significance(const cv::Mat& frame) const {
+  cv::Mat significance = cv::Mat::zeros(frame.size(), CV_32FC1);
   if (frames_.size() < 2) return significance;
-  cv::Mat frame;
-  rgb.convertTo(frame, CV_64FC3);
   const double n = static_cast<double>(frames_.size());
   const cv::Mat mean = sum_ / n;
   cv::Mat variance = sum_sq_ / n - mean.mul(mean);
@@ -61,13 +61,10 @@ cv::Mat ApparentMotion::Significance(const cv::Mat& rgb) const {
   return significance;
 }
 
-void ApparentMotion::Learn(const cv::Mat& rgb) {
-  Check(rgb);
-  cv::Mat frame;
-  rgb.convertTo(frame, CV_64FC3);
+void ApparentMotion::Learn(const cv::Mat& frame) {
   if (frames_.empty()) {
-    sum_ = cv::Mat::zeros(rgb.size(), CV_64FC3);
-    sum_sq_ = cv::Mat::zeros(rgb.size(), CV_64FC3);
+    sum_ = cv::Mat::zeros(frame.size(), CV_64FC3);
+    sum_sq_ = cv::Mat::zeros(frame.size(), CV_64FC3);
   }
   sum_ += frame;
   sum_sq_ += frame.mul(frame);

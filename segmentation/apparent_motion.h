@@ -38,8 +38,8 @@ class ApparentMotion {
 
  private:
   void Check(const cv::Mat& rgb) const;
-  cv::Mat Significance(const cv::Mat& rgb) const;
-  void Learn(const cv::Mat& rgb);
+  cv::Mat Significance(const cv::Mat& frame) const;  // frame: CV_64FC3
+  void Learn(const cv::Mat& frame);
 
   ApparentMotionOptions options_;
   std::deque<cv::Mat> frames_;  // CV_64FC3

@@ -49,9 +49,8 @@ cv::Mat MinCutFigureGround(const cv::Mat& foreground, const cv::Mat& background,
       graph.addTermWeights(y * cols + x, fg[x], options.border_is_background && border ? kCertain : bg[x]);
     }
   }
-  const auto assigned = [&](int x, int y) {
-    return foreground.at<float>(y, x) > 0 || background.at<float>(y, x) > 0;
-  };
+  const cv::Mat evidence = (foreground > 0) | (background > 0);
+  const auto assigned = [&](int x, int y) { return evidence.at<uchar>(y, x) != 0; };
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < cols; ++x) {
       for (const auto& [dx, dy] : kOffsets) {

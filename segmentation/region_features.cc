@@ -6,6 +6,11 @@
 
 namespace gazed::segmentation {
 
+double MaskIoU(const cv::Mat& a, const cv::Mat& b) {
+  const int either = cv::countNonZero(a | b);
+  return either == 0 ? 0 : static_cast<double>(cv::countNonZero(a & b)) / either;
+}
+
 RegionFeatures DescribeRegion(const cv::Mat& mask, const cv::Mat& rgb) {
   if (mask.type() != CV_8UC1 || rgb.type() != CV_8UC3 || mask.size() != rgb.size() || mask.empty()) {
     throw std::invalid_argument("DescribeRegion: needs a CV_8UC1 mask and a CV_8UC3 image of one size");

@@ -21,6 +21,10 @@ struct RegionFeatures {
   std::array<float, kHueBins * kSaturationBins> histogram{};
 };
 
+/// Intersection over union of two masks (CV_8UC1, non-zero inside, one size); 0 if both
+/// are empty. For scoring a segmentation against the truth.
+double MaskIoU(const cv::Mat& a, const cv::Mat& b);
+
 /// The features of `mask` (CV_8UC1, non-zero inside) on `rgb` (CV_8UC3, the same size).
 /// @throws std::invalid_argument for mismatched or mistyped inputs.
 RegionFeatures DescribeRegion(const cv::Mat& mask, const cv::Mat& rgb);

@@ -11,11 +11,6 @@
 namespace gazed::poke_eval {
 namespace {
 
-double IoU(const cv::Mat& a, const cv::Mat& b) {
-  const int either = cv::countNonZero(a | b);
-  return either == 0 ? 0 : static_cast<double>(cv::countNonZero(a & b)) / either;
-}
-
 cv::Rect Centred(cv::Size image, int side) {
   return cv::Rect(image.width / 2 - side / 2, image.height / 2 - side / 2, side, side) & cv::Rect({}, image);
 }
@@ -48,7 +43,7 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const cv::Mat mask = GrabCutMask(poke.rgb[static_cast<size_t>(poke.truth_contact - 1)], Centred(size, options.grabcut_box_px));
     score.grabcut_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    score.grabcut_iou = IoU(mask, truth);
+    score.grabcut_iou = segmentation::MaskIoU(mask, truth);
   }
 
   segmentation::ApparentMotion model;
@@ -81,7 +76,7 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
     score.failure = "refused: " + s.refused;
   }
   if (s.mask.empty()) return score;
-  score.active_iou = IoU(s.mask, target);
+  score.active_iou = segmentation::MaskIoU(s.mask, target);
   score.arm_fraction = static_cast<double>(cv::countNonZero(s.mask & (poke.truth_ids[c] == poke.arm_id))) /
                        cv::countNonZero(s.mask);
   if (score.failure.empty() && score.arm_fraction > 0.1) score.failure = "arm in mask";

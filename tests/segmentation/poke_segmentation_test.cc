@@ -9,7 +9,6 @@
 namespace gazed::segmentation {
 namespace {
 
-using testing::IoU;
 using testing::SyntheticPoke;
 
 struct Played {
@@ -37,7 +36,7 @@ void ExpectCutOut(const SyntheticPoke& poke, double min_iou) {
   const PokeSegmentation s = SegmentAtContact(poke);
   ASSERT_EQ(s.refused, "");
   const int c = poke.ContactFrame();
-  EXPECT_GT(IoU(s.mask, poke.ObjectMask(c)), min_iou);
+  EXPECT_GT(MaskIoU(s.mask, poke.ObjectMask(c)), min_iou);
   EXPECT_LT(cv::countNonZero(s.mask & poke.ArmMask(c - 1)), 0.05 * cv::countNonZero(s.mask));
 }
 
@@ -72,7 +71,7 @@ TEST(PokeSegmentationTest, TheArmIsSegmentedFromTheFramesBeforeContact) {
       SegmentManipulator({p.frames[c - 3], p.frames[c - 2], p.frames[c - 1]});
   ASSERT_EQ(arm.refused, "");
   EXPECT_EQ(arm.velocity_px, cv::Point(poke.speed_px, 0));
-  EXPECT_GT(IoU(arm.mask, poke.ArmMask(static_cast<int>(c) - 1)), 0.6);
+  EXPECT_GT(MaskIoU(arm.mask, poke.ArmMask(static_cast<int>(c) - 1)), 0.6);
   EXPECT_LT(cv::countNonZero(arm.mask & poke.ObjectMask(static_cast<int>(c) - 1)), 0.05 * cv::countNonZero(arm.mask));
 }
 

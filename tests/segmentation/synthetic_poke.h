@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/region_features.h"
+
 namespace gazed::segmentation::testing {
 
 struct SyntheticPoke {
@@ -90,10 +92,5 @@ struct SyntheticPoke {
     return mask;
   }
 };
-
-inline double IoU(const cv::Mat& a, const cv::Mat& b) {
-  const int both = cv::countNonZero(a & b), either = cv::countNonZero(a | b);
-  return either == 0 ? 0 : static_cast<double>(both) / either;
-}
 
 }  // namespace gazed::segmentation::testing
