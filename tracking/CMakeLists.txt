@@ -1,6 +1,7 @@
 # gazed_tracking: attention, tracker, gaze controller, kinematics, egomap (thesis 8.1-8.6).
 # Depends on OpenCV, Eigen and SQLite only: no service, middleware or simulator headers.
 add_library(gazed_tracking STATIC
+  arm_geometry.cc
   attention.cc
   colour_histogram.cc
   egomap.cc

@@ -3,7 +3,7 @@
 set(GAZED_MESA_SHADER_CACHE_DIR ${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache)
 
 gazed_test(tracking_test
-  SOURCES head_geometry_test.cc gaze_geometry_test.cc attention_test.cc tracker_test.cc
+  SOURCES arm_geometry_test.cc head_geometry_test.cc gaze_geometry_test.cc attention_test.cc tracker_test.cc
           egomap_test.cc gaze_controller_test.cc
   LIBS gazed_tracking gazed_robot_sim opencv_imgcodecs)
 
