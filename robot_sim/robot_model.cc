@@ -63,6 +63,11 @@ void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad) {
                p.min_rad, p.max_rad, "rad");
 }
 
+double ClampArmPosition(ArmJoint joint, double q_rad) {
+  const auto& p = ArmJointOptions(joint);
+  return std::clamp(q_rad, p.min_rad, p.max_rad);
+}
+
 void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm) {
   const double limit = ArmJointOptions(joint).max_torque_nm;
   CheckCommand(std::string(ArmName(arm)) + " arm " + ArmJointName(joint) + " torque", torque_nm,

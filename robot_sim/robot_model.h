@@ -47,6 +47,8 @@ void CheckHeadVelocity(HeadJoint joint, double v_rad_s);
 /// run a little past a limit.
 double ClampHeadPosition(HeadJoint joint, double q_rad);
 void CheckArmPosition(Arm arm, ArmJoint joint, double q_rad);
+/// `q_rad` (finite) moved into the arm joint's range.
+double ClampArmPosition(ArmJoint joint, double q_rad);
 void CheckArmTorque(Arm arm, ArmJoint joint, double torque_nm);
 
 /// Dimensions of the robot, metres, in the world frame (z up, x forward, torso at origin).

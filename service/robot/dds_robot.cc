@@ -84,6 +84,10 @@ DdsRobot::DdsRobot(DdsParticipant& dds, double wait_s, cv::Size eye_size)
                              " s: start robot-sim on the same DDS domain");
   }
   latest_ = FromRobotStateMessage(message);
+  control_thread_ = std::jthread([this](const std::stop_token& stop) {
+    Pacer pacer(200);
+    while (pacer.WaitNextTick(stop)) Tick();
+  });
 }
 
 std::unique_ptr<FrameSource> DdsRobot::EyeSource(sim::Eye eye) {
@@ -120,29 +124,48 @@ RobotState DdsRobot::State() const {
 }
 
 void DdsRobot::SetHeadControl(HeadControl control) {
-  control_thread_ = {};  // stops and joins the previous one
-  if (!control) return;
-  control_thread_ = std::jthread([this, control = std::move(control)](const std::stop_token& stop) {
-    Pacer pacer(200);
-    uint64_t refused = 0;
-    while (pacer.WaitNextTick(stop)) {
-      const std::optional<HeadPositions> positions = control(State());
-      if (!positions) continue;
-      for (int j = 0; j < sim::kHeadJointCount; ++j) {
-        const auto joint = static_cast<sim::HeadJoint>(j);
-        const double q = (*positions)[static_cast<size_t>(j)];
-        if (!std::isfinite(q)) continue;
-        try {
-          SetHeadPosition(joint, sim::ClampHeadPosition(joint, q));
-        } catch (const std::exception& error) {
-          // A full writer queue loses this tick's reference, not the service: the next follows in 5 ms.
-          if (refused++ % 1000 == 0) {
-            GAZED_LOG(Warn) << error.what() << " (" << refused << " so far)";
-          }
+  const std::lock_guard<std::mutex> lock(control_mutex_);
+  head_control_ = std::move(control);
+}
+
+void DdsRobot::SetArmControl(ArmControl control) {
+  const std::lock_guard<std::mutex> lock(control_mutex_);
+  arm_control_ = std::move(control);
+}
+
+void DdsRobot::SendReference(const std::string& joint, double q_rad) {
+  try {
+    Send(joint, CommandMode::kPosition, q_rad);
+  } catch (const std::exception& error) {
+    // A full writer queue loses this tick's reference, not the service: the next follows in 5 ms.
+    if (refused_++ % 1000 == 0) {
+      GAZED_LOG(Warn) << error.what() << " (" << refused_ << " so far)";
+    }
+  }
+}
+
+void DdsRobot::Tick() {
+  const std::lock_guard<std::mutex> lock(control_mutex_);
+  if (!head_control_ && !arm_control_) return;
+  const RobotState state = State();
+  if (const std::optional<HeadPositions> head = head_control_ ? head_control_(state) : std::nullopt) {
+    for (int j = 0; j < sim::kHeadJointCount; ++j) {
+      const auto joint = static_cast<sim::HeadJoint>(j);
+      const double q = (*head)[static_cast<size_t>(j)];
+      if (std::isfinite(q)) SendReference(std::string("head/") + sim::HeadJointName(joint), sim::ClampHeadPosition(joint, q));
+    }
+  }
+  if (const std::optional<ArmPositions> arms = arm_control_ ? arm_control_(state) : std::nullopt) {
+    for (sim::Arm arm : {sim::Arm::kLeft, sim::Arm::kRight}) {
+      for (int j = 0; j < sim::kArmJointCount; ++j) {
+        const auto joint = static_cast<sim::ArmJoint>(j);
+        const double q = (*arms)[static_cast<size_t>(arm)][static_cast<size_t>(j)];
+        if (std::isfinite(q)) {
+          SendReference(std::string(sim::ArmName(arm)) + "_arm/" + sim::ArmJointName(joint), sim::ClampArmPosition(joint, q));
         }
       }
     }
-  });
+  }
 }
 
 }  // namespace gazed

@@ -31,14 +31,20 @@ class DdsRobot final : public Robot {
   void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) override;
   /// The latest state the robot published.
   RobotState State() const override;
-  /// Runs `control` at 200 Hz of wall time on a thread of its own, sending what it
+  /// Runs `control` at 200 Hz of wall time on the robot's control thread, sending what it
   /// returns as position commands.
   void SetHeadControl(HeadControl control) override;
+  /// Runs beside the head's control, on the same thread and tick.
+  void SetArmControl(ArmControl control) override;
   /// Not offered over DDS: the remote robot keeps its own clock.
   SimClock* sim_clock() override { return nullptr; }
 
  private:
   void Send(const std::string& joint, CommandMode mode, double value);
+  /// One control tick: both controls, their references sent.
+  void Tick();
+  /// Sends a reference, counting (and now and then logging) what DDS refuses.
+  void SendReference(const std::string& joint, double q_rad);
 
   DdsParticipant& dds_;
   std::string description_;
@@ -47,6 +53,10 @@ class DdsRobot final : public Robot {
   mutable TypedReader<gaze_msgs::msg::RobotStatePubSubType> state_reader_;
   TypedWriter<gaze_msgs::msg::JointCommandPubSubType> command_writer_;
   mutable RobotState latest_;
+  std::mutex control_mutex_;  // held through a tick: a control replaced is not called again
+  HeadControl head_control_;
+  ArmControl arm_control_;
+  uint64_t refused_ = 0;          // control thread only
   std::jthread control_thread_;  // last: stopped before the rest goes
 };
 

@@ -91,6 +91,18 @@ class Robot {
   /// range is clamped to it; a NaN is ignored.
   virtual void SetHeadControl(HeadControl control) = 0;
 
+  /// Arm joint position references, by sim::Arm, then sim::ArmJoint.
+  using ArmPositions = std::array<std::array<double, sim::kArmJointCount>, 2>;
+  /// An arm controller, as HeadControl is for the head: called at every control tick,
+  /// returns both arms' position references (a NaN leaves that joint's reference as it
+  /// was), or nullopt to leave the arms as they are. The same rules hold: it runs on the
+  /// robot's control thread, must not call back into the Robot nor wait on perception.
+  using ArmControl = std::function<std::optional<ArmPositions>(const RobotState&)>;
+  /// Installs `control` (empty: none), replacing any earlier one, at the rate of
+  /// SetHeadControl's; once it returns, the old one is not called again. A reference
+  /// outside a joint's range is clamped to it.
+  virtual void SetArmControl(ArmControl control) = 0;
+
   /// The clock of a simulated robot; nullptr for one that runs in real time only.
   virtual SimClock* sim_clock() = 0;
 };

@@ -49,6 +49,18 @@ void ApplyHeadControl(const Robot::HeadControl& control, sim::SimWorld& world) {
   }
 }
 
+void ApplyArmControl(const Robot::ArmControl& control, sim::SimWorld& world) {
+  const std::optional<Robot::ArmPositions> positions = control(StateOf(world));
+  if (!positions) return;
+  for (sim::Arm arm : {sim::Arm::kLeft, sim::Arm::kRight}) {
+    for (int j = 0; j < sim::kArmJointCount; ++j) {
+      const auto joint = static_cast<sim::ArmJoint>(j);
+      const double q = (*positions)[static_cast<size_t>(arm)][static_cast<size_t>(j)];
+      if (std::isfinite(q)) world.SetArmPosition(arm, joint, sim::ClampArmPosition(joint, q));  // NaN: kept
+    }
+  }
+}
+
 // The `n`th scripted poke (SimRobot::Options::push_every_s): objects in turn, the
 // direction turning by the golden angle so no two pokes push the same way.
 void Push(sim::SimWorld& world, uint64_t n) {
@@ -75,6 +87,7 @@ struct SimRobot::Shared {
   std::deque<Frame> eye_frames[2];
   uint64_t eye_sequence[2] = {0, 0};
   Robot::HeadControl head_control;
+  Robot::ArmControl arm_control;
 
   SimClockReport Report(const std::string& mode) const {
     return {world->time_s(), steps, 0.001, paused, mode, real_time_factor};
@@ -162,6 +175,7 @@ SimRobot::SimRobot(const SimRobotOptions& sim, const CameraOptions& camera)
         }
       }
       if (state_->head_control) ApplyHeadControl(state_->head_control, *state_->world);
+      if (state_->arm_control) ApplyArmControl(state_->arm_control, *state_->world);
       state_->world->Step(1);
       ++state_->steps;
       if (steps_per_push > 0 && state_->steps % steps_per_push == 0) Push(*state_->world, state_->steps / steps_per_push);
@@ -230,6 +244,11 @@ RobotState SimRobot::State() const {
 void SimRobot::SetHeadControl(HeadControl control) {
   std::lock_guard<std::mutex> lock(state_->mutex);
   state_->head_control = std::move(control);
+}
+
+void SimRobot::SetArmControl(ArmControl control) {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->arm_control = std::move(control);
 }
 
 std::unique_ptr<FrameSource> SimRobot::EyeSource(sim::Eye eye) {

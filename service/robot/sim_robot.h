@@ -36,6 +36,7 @@ class SimRobot final : public Robot, public SimClock {
   void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) override;
   RobotState State() const override;
   void SetHeadControl(HeadControl control) override;
+  void SetArmControl(ArmControl control) override;
   SimClock* sim_clock() override { return this; }
 
   SimClockReport Clock() const override;

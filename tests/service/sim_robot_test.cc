@@ -1,6 +1,7 @@
 // The simulated robot through the Robot interface the service uses.
 #include "service/robot/sim_robot.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -57,6 +58,38 @@ TEST_F(SimRobotTest, BadRequestsAreRefused) {
   const SimClockReport paused = robot.sim_clock()->Pause();
   EXPECT_TRUE(paused.paused);
   EXPECT_EQ(robot.sim_clock()->Reset().physics_steps, 0u);
+}
+
+TEST(SimRobotArmTest, ArmControlRunsEveryPhysicsStepUntilRemoved) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  SimRobot robot(SimRobotOptions{GAZED_SCENE_DIR "/four_objects.json", SimMode::kPaused}, CameraOptions{});
+  std::atomic<int> calls{0};
+  robot.SetArmControl([&](const RobotState&) -> std::optional<Robot::ArmPositions> {
+    ++calls;
+    Robot::ArmPositions q;
+    for (auto& arm : q) arm.fill(std::nan(""));  // NaN: left as it is
+    q[static_cast<size_t>(sim::Arm::kLeft)][static_cast<size_t>(sim::ArmJoint::kShoulderPitch)] = 0.5;
+    q[static_cast<size_t>(sim::Arm::kRight)][static_cast<size_t>(sim::ArmJoint::kElbowPitch)] = 9;  // clamped
+    return q;
+  });
+  auto left = robot.EyeSource(sim::Eye::kLeft), right = robot.EyeSource(sim::Eye::kRight);
+  std::jthread reader([&](const std::stop_token& stop) {  // lock-step waits for its frames to be taken
+    while (left->Next(stop) && right->Next(stop)) {
+    }
+  });
+  robot.sim_clock()->Step(1500);
+  EXPECT_EQ(calls.load(), 1500);
+  const RobotState state = robot.State();
+  const auto& left_arm = state.arms[static_cast<size_t>(sim::Arm::kLeft)];
+  const auto& right_arm = state.arms[static_cast<size_t>(sim::Arm::kRight)];
+  EXPECT_NEAR(left_arm[static_cast<size_t>(sim::ArmJoint::kShoulderPitch)].q_rad, 0.5, 0.05);
+  EXPECT_NEAR(left_arm[static_cast<size_t>(sim::ArmJoint::kElbowPitch)].q_rad, 0, 0.05) << "NaN kept its reference";
+  EXPECT_NEAR(right_arm[static_cast<size_t>(sim::ArmJoint::kElbowPitch)].q_rad,
+              sim::ArmJointOptions(sim::ArmJoint::kElbowPitch).max_rad, 0.1);
+  robot.SetArmControl({});
+  robot.sim_clock()->Step(10);
+  EXPECT_EQ(calls.load(), 1500) << "a removed control is not called again";
+  reader.request_stop();
 }
 
 TEST(SimRobotBehindRealTimeTest, StateAndFramesStillComeOut) {

@@ -47,10 +47,24 @@ void FakeRobot::SetHeadControl(HeadControl control) {
   shared_->control = std::move(control);
 }
 
+void FakeRobot::SetArmControl(ArmControl control) {
+  const std::lock_guard lock(shared_->mutex);
+  shared_->arm_control = std::move(control);
+}
+
 void FakeRobot::Tick(int ticks) {
   const std::lock_guard lock(shared_->mutex);  // as the simulator runs its controller: under its own lock
   for (int i = 0; i < ticks; ++i) {
     shared_->state.time_s += 0.001;
+    if (shared_->arm_control) {
+      if (const std::optional<ArmPositions> arms = shared_->arm_control(shared_->state)) {
+        for (size_t a = 0; a < arms->size(); ++a) {
+          for (size_t j = 0; j < (*arms)[a].size(); ++j) {
+            if (std::isfinite((*arms)[a][j])) shared_->state.arms[a][j].q_rad = (*arms)[a][j];
+          }
+        }
+      }
+    }
     if (!shared_->control) continue;
     const std::optional<HeadPositions> q = shared_->control(shared_->state);
     if (!q) continue;

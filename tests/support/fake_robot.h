@@ -25,6 +25,8 @@ class FakeRobot final : public Robot {
   void SetArmTorque(sim::Arm arm, sim::ArmJoint joint, double torque_nm) override;
   RobotState State() const override;
   void SetHeadControl(HeadControl control) override;
+  /// Arm joints, too, go exactly where the arm controller asks.
+  void SetArmControl(ArmControl control) override;
   SimClock* sim_clock() override { return nullptr; }
 
   /// Runs `ticks` control ticks of 1 ms of robot time.
@@ -37,6 +39,7 @@ class FakeRobot final : public Robot {
     std::condition_variable_any pushed;
     RobotState state;
     HeadControl control;
+    ArmControl arm_control;
     std::array<std::deque<Frame>, 2> frames;
   };
   std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
