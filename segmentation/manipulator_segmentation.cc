@@ -46,7 +46,16 @@ ManipulatorSegmentation SegmentManipulator(const std::vector<cv::Mat>& frames, c
   }
   cv::Mat foreground = cv::Mat::zeros(last.size(), CV_32FC1);
   foreground.setTo(options.object_weight, seeds);
-  const cv::Mat background = StillTextureAllegiance(frames.back(), last | previous, options);
+  cv::Mat background = StillTextureAllegiance(frames.back(), last | previous, options);
+  // On plain ground, with no texture and no border to anchor it, nothing would stop the
+  // figure filling the view: pixels well away from any motion lean a little to the ground,
+  // less than the perimeter across an arm's width costs, so the arm's plain middle (which
+  // does not change from frame to frame) is still enclosed.
+  constexpr float kStillAllegiance = 1.0f;
+  cv::Mat far_from_motion;
+  cv::dilate(last | previous, far_from_motion, cv::Mat(), cv::Point(-1, -1), options.max_shift_px);
+  const cv::Mat leaning = cv::max(background, kStillAllegiance);
+  leaning.copyTo(background, far_from_motion == 0);
   MinCutOptions cut = options.cut;
   cut.border_is_background = false;  // the arm comes in from the edge of the view
   const cv::Mat figure = MinCutFigureGround(foreground, background, cut);

@@ -65,9 +65,9 @@ int Run(const gazed::tools::Flags& flags) {
          "failure,segment_ms,grabcut_ms,area_px,hu2\n";
   const RecordingOptions recording;
   ScoringOptions scoring;
-  scoring.contact.significance = scoring.segmentation.significance =
-      flags.Double("significance", scoring.segmentation.significance, 0.5, 50);
-  scoring.segmentation.shrink_px = flags.Int("shrink", scoring.segmentation.shrink_px, 0, 8);
+  scoring.watch.contact.significance = scoring.watch.segmentation.significance =
+      flags.Double("significance", scoring.watch.segmentation.significance, 0.5, 50);
+  scoring.watch.segmentation.shrink_px = flags.Int("shrink", scoring.watch.segmentation.shrink_px, 0, 8);
   std::vector<ShapeSample> shapes;
   std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %7s %7s %6s\n", "scene", "pokes", "active med/p10",
               "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "ms/mask", "/grabct", "sim s");

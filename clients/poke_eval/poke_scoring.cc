@@ -6,7 +6,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "segmentation/apparent_motion.h"
 
 namespace gazed::poke_eval {
 namespace {
@@ -46,28 +45,24 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
     score.grabcut_iou = segmentation::MaskIoU(mask, truth);
   }
 
-  segmentation::ApparentMotion model;
-  segmentation::ContactDetector detector(options.contact);
-  std::vector<cv::Mat> motion;
-  for (int f = 0; f < frames; ++f) {
-    motion.push_back(model.Update(poke.rgb[static_cast<size_t>(f)]));
-    if (score.found_contact < 0 && f >= 2 && detector.Update(motion.back(), Centred(size, options.watch_px))) {
-      score.found_contact = f;
-    }
-    if (score.found_contact >= 0 && f == score.found_contact + 1) break;
+  segmentation::PokeWatcher watcher(options.watch);
+  std::optional<segmentation::PokeWatchResult> watched;
+  double segment_ms = 0;
+  for (int f = 0; f < frames && !watched; ++f) {
+    const auto start = std::chrono::steady_clock::now();
+    watched = watcher.Add(poke.rgb[static_cast<size_t>(f)]);
+    segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
+  score.found_contact = watcher.contact_frame().value_or(-1);
   score.contact_right = score.found_contact >= 0 && poke.truth_contact >= 0 &&
                         std::abs(score.found_contact - poke.truth_contact) <= options.contact_tolerance_frames;
-  if (score.found_contact < 0 || score.found_contact + 1 >= frames) {
+  if (!watched) {
     score.failure = "no contact";
     return score;
   }
   const auto c = static_cast<size_t>(score.found_contact);
-  const auto start = std::chrono::steady_clock::now();
-  const segmentation::PokeSegmentation s =
-      segmentation::SegmentPoke({{motion[c - 2], motion[c - 1]}, {motion[c], motion[c + 1]}, poke.rgb[c - 1]},
-                                options.segmentation);
-  score.segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  score.segment_ms = segment_ms;  // the frame after contact: its motion, then the segmentation
+  const segmentation::PokeSegmentation& s = watched->object;
   score.strip = Strip(poke.rgb[c], s);
   const cv::Mat target = poke.truth_ids[c] == poke.target_id;
   if (cv::countNonZero(target) < 0.5 * cv::countNonZero(poke.truth_ids[c - 1] == poke.target_id)) {

@@ -5,17 +5,13 @@
 #include <opencv2/core/mat.hpp>
 
 #include "clients/poke_eval/poke_recording.h"
-#include "segmentation/contact_detector.h"
-#include "segmentation/poke_segmentation.h"
+#include "segmentation/poke_watcher.h"
 #include "segmentation/region_features.h"
 
 namespace gazed::poke_eval {
 
 struct ScoringOptions {
-  segmentation::ContactOptions contact;
-  segmentation::PokeSegmentationOptions segmentation;
-  /// New motion must reach this box on the fixation (the image centre) to be a contact, px.
-  int watch_px = 32;
+  segmentation::PokeWatchOptions watch;  ///< as the service watches its pokes
   /// GrabCut's box, centred on the fixation: what a user without poking would draw, px.
   int grabcut_box_px = 96;
   int contact_tolerance_frames = 2;  ///< a detection this near the truth is right

@@ -2,5 +2,5 @@
 # striking a square), no simulator.
 gazed_test(segmentation_test
   SOURCES min_cut_test.cc apparent_motion_test.cc contact_detector_test.cc poke_segmentation_test.cc
-          region_features_test.cc
+          poke_watcher_test.cc region_features_test.cc
   LIBS gazed_segmentation)

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+#include "segmentation/apparent_motion.h"
+#include "segmentation/contact_detector.h"
+#include "segmentation/manipulator_segmentation.h"
+#include "segmentation/poke_segmentation.h"
+
+namespace gazed::segmentation {
+
+struct PokeWatchOptions {
+  ContactOptions contact;
+  PokeSegmentationOptions segmentation;
+  /// New motion must reach this box on the image centre (the fixation) to be a contact,
+  /// px, [4, 256]: the arm coming into view beside the target is not the target moving.
+  int watch_px = 32;
+
+  /// True if every field is in range; else false naming each offending field.
+  bool IsValid(std::string* error) const;
+};
+
+/// What a watched poke made of the scene, once the frame after contact has been seen.
+struct PokeWatchResult {
+  int contact_frame = 0;  ///< frames added before the contact frame
+  Contact contact;
+  PokeSegmentation object;          ///< active segmentation (SegmentPoke)
+  ManipulatorSegmentation manipulator;  ///< whose arm or hand it was (SegmentManipulator)
+  cv::Mat before_rgb, contact_rgb;  ///< the frame before contact and the contact frame
+};
+
+/// Watches a poke frame by frame as it happens, from a still camera fixating the target:
+/// apparent motion, first contact near the fixation (3.4), then on the frame after contact
+/// the object's and the manipulator's figure/ground (3.5, 3.6, 6.4). Knows nothing of who
+/// pokes, so a person's hand striking the target is found the same way. Not thread-safe.
+class PokeWatcher {
+ public:
+  /// @throws std::invalid_argument if !options.IsValid().
+  explicit PokeWatcher(const PokeWatchOptions& options = {});
+
+  /// Feeds the next frame (CV_8UC3 RGB, all of one size). Returns the result on the frame
+  /// after contact, and nullopt before it and after it (later frames are ignored).
+  /// @throws std::invalid_argument for an empty frame or one of another size or type.
+  std::optional<PokeWatchResult> Add(const cv::Mat& rgb);
+
+  int frames() const { return frames_; }
+  /// The contact frame, once found.
+  std::optional<int> contact_frame() const { return contact_frame_; }
+  bool done() const { return done_; }
+
+ private:
+  PokeWatchOptions options_;
+  ApparentMotion model_;
+  ContactDetector detector_;
+  std::deque<cv::Mat> motion_, rgb_;  // the last few frames' motion and frames
+  std::optional<Contact> contact_;
+  std::optional<int> contact_frame_;
+  int frames_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace gazed::segmentation
