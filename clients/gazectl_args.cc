@@ -141,6 +141,52 @@ SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest) {
   return snapshot;
 }
 
+PokeArgs ParsePokeArgs(const std::vector<std::string>& rest) {
+  const std::string usage =
+      "poke needs --pixel U V, --azimuth DEG --elevation DEG or --object ID (and may take --action A, --out DIR), "
+      "or --cancel ID";
+  PokeArgs poke;
+  std::vector<std::string> options;
+  bool has_target = false;
+  for (size_t i = 0; i < rest.size(); ++i) {
+    if (rest[i] != "--pixel") {
+      options.push_back(rest[i]);
+      continue;
+    }
+    if (i + 2 >= rest.size()) throw UsageError("--pixel needs U and V");
+    poke.target.kind = LookArgs::Kind::kPixel;
+    poke.target.a = gazed::tools::ParseDouble("--pixel", rest[i + 1], -1e6, 1e6);
+    poke.target.b = gazed::tools::ParseDouble("--pixel", rest[i + 2], -1e6, 1e6);
+    has_target = true;
+    i += 2;
+  }
+  const Flags flags = VerbFlags(options, 0, {"azimuth", "elevation", "object", "action", "out", "cancel"});
+  poke.cancel = flags.String("cancel", "");
+  poke.action = flags.String("action", "");
+  poke.out = flags.String("out", "");
+  if (flags.Has("object")) {
+    poke.target.kind = LookArgs::Kind::kObject;
+    poke.target.object = flags.String("object", "");
+    has_target = true;
+  } else if (flags.Has("azimuth") || flags.Has("elevation")) {
+    if (!flags.Has("azimuth") || !flags.Has("elevation")) throw UsageError("--azimuth and --elevation go together");
+    poke.target.kind = LookArgs::Kind::kDirection;
+    poke.target.a = flags.Double("azimuth", 0, -360.0, 360.0);
+    poke.target.b = flags.Double("elevation", 0, -360.0, 360.0);
+    has_target = true;
+  }
+  if (!poke.cancel.empty() ? has_target : !has_target) throw UsageError(usage);
+  const std::set<std::string> actions = {"", "side-tap", "back-slap", "pull-in", "push-away"};
+  if (!actions.count(poke.action)) {
+    throw UsageError("--action '" + poke.action + "': side-tap, back-slap, pull-in or push-away");
+  }
+  return poke;
+}
+
+int ParsePokesLimit(const std::vector<std::string>& rest) {
+  return static_cast<int>(VerbFlags(rest, 0, {"limit"}).Int("limit", 20, 0, 1000));
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -179,6 +225,16 @@ std::string Usage() {
          "                                          left.png, right.png (the eyes), attention.png\n"
          "                                          (the attention map's heat map), target.png\n"
          "                                          (the left eye, the tracker's target marked)\n"
+         "  poke --object ID | --pixel U V | --azimuth DEG --elevation DEG\n"
+         "       [--action side-tap|back-slap|pull-in|push-away] [--out DIR]\n"
+         "                                          strike the target and cut it out of the\n"
+         "                                          scene (thesis ch. 3): shows each stage,\n"
+         "                                          prints the result; with --out writes\n"
+         "                                          mask.png, strip.png (figure 3-11) and the\n"
+         "                                          frames; waits up to 120 s (or --timeout,\n"
+         "                                          if longer); Ctrl-C leaves the poke running\n"
+         "  poke --cancel ID                        stop a poke in flight: the arm retracts\n"
+         "  pokes [--limit N]                       the last N finished pokes (20; 0: all)\n"
          "\n"
          "exit codes: 0 ok; 1 gazed unreachable, failing, or not done within --timeout;\n"
          "            2 bad command line\n";

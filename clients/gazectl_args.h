@@ -90,6 +90,21 @@ struct SnapshotArgs {
 /// Parses the arguments after "snapshot". @throws UsageError.
 SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest);
 
+/// `poke [--pixel U V | --azimuth DEG --elevation DEG | --object ID] [--action A] [--out DIR]`
+/// or `poke --cancel ID`.
+struct PokeArgs {
+  LookArgs target;             ///< kind kPerson is not a poke target
+  std::string action;          ///< side-tap, back-slap, pull-in, push-away; "" for side-tap
+  std::string out;             ///< where to write the result's PNGs; "" for none
+  std::string cancel;          ///< a poke id to cancel instead
+};
+
+/// Parses the arguments after "poke". @throws UsageError.
+PokeArgs ParsePokeArgs(const std::vector<std::string>& rest);
+
+/// `pokes [--limit N]`: the last N finished pokes (all if 0).
+int ParsePokesLimit(const std::vector<std::string>& rest);
+
 /// What `gazectl --help` prints.
 std::string Usage();
 

@@ -15,6 +15,8 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "gaze") return gazectl::RunGaze(args);
   if (args.verb == "headpose") return gazectl::RunHeadPose(args);
   if (args.verb == "snapshot") return gazectl::RunSnapshot(args);
+  if (args.verb == "poke") return gazectl::RunPoke(args);
+  if (args.verb == "pokes") return gazectl::RunPokes(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

@@ -31,4 +31,10 @@ int RunSnapshot(const Args& args);
 /// frames within --timeout. @throws UsageError.
 int RunWatchFrames(const Args& args);
 
+/// `poke ...`: Poke over gRPC, followed with WatchPoke to the end; or CancelPoke.
+/// @throws UsageError.
+int RunPoke(const Args& args);
+/// `pokes [--limit N]`: ListPokes. @throws UsageError.
+int RunPokes(const Args& args);
+
 }  // namespace gazectl

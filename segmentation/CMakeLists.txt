@@ -7,6 +7,7 @@ add_library(gazed_segmentation STATIC
   min_cut.cc
   motion_alignment.cc
   poke_segmentation.cc
+  poke_strip.cc
   poke_watcher.cc
   region_features.cc)
 gazed_warnings(gazed_segmentation)

@@ -14,6 +14,7 @@ add_library(gazed_tracking STATIC
   habituation.cc
   head_geometry.cc
   minimum_jerk.cc
+  stereo_point.cc
   tracker.cc)
 gazed_warnings(gazed_tracking)
 target_include_directories(gazed_tracking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -55,21 +55,6 @@ Eigen::Isometry3d X_TorsoEye(const HeadGeometry& g, const JointAngles& q, Side s
   return X_TorsoEyeTilt(g, q) * Link(EyePanAt(g, side), Eigen::Vector3d::UnitZ(), pan) * X_EyeOptical;
 }
 
-std::optional<Eigen::Vector3d> FixatedPoint(const HeadGeometry& g, const JointAngles& q, double* gap_m) {
-  const Eigen::Isometry3d left = X_TorsoEye(g, q, Side::kLeft), right = X_TorsoEye(g, q, Side::kRight);
-  const Eigen::Vector3d p = left.translation(), u = left.linear().col(2);
-  const Eigen::Vector3d r = right.translation(), v = right.linear().col(2);
-  // Closest points p + s u and r + t v of the two rays.
-  const Eigen::Vector3d w = p - r;
-  const double b = u.dot(v), d = u.dot(w), e = v.dot(w), denominator = 1 - b * b;
-  if (denominator < 1e-8) return std::nullopt;  // parallel: looking at infinity
-  const double s = (b * e - d) / denominator, t = (e - b * d) / denominator;
-  if (s <= 0 || t <= 0) return std::nullopt;
-  const Eigen::Vector3d on_left = p + s * u, on_right = r + t * v;
-  if (gap_m != nullptr) *gap_m = (on_left - on_right).norm();
-  return 0.5 * (on_left + on_right);
-}
-
 EyeAngles FixateEyes(const HeadGeometry& g, const JointAngles& q, const Eigen::Vector3d& p_Torso) {
   JointAngles untilted = q;
   At(untilted, Joint::kEyeTilt) = 0;

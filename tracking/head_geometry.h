@@ -1,7 +1,6 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -57,12 +56,6 @@ struct EyeAngles {
 /// joints of `q` (its eye angles are ignored): conjunctive and vergence angles at once.
 /// @pre p_Torso is in front of the eyes.
 EyeAngles FixateEyes(const HeadGeometry& geometry, const JointAngles& q, const Eigen::Vector3d& p_Torso);
-
-/// The point both eyes look at, in the torso frame: the midpoint of the shortest segment
-/// between the two optical axes (stereo triangulation from the joint angles alone). nullopt
-/// if the axes are within a hair of parallel or meet behind the eyes. `gap_m` (if not
-/// null) gets that segment's length: near 0 when the eyes verge on one point.
-std::optional<Eigen::Vector3d> FixatedPoint(const HeadGeometry& geometry, const JointAngles& q, double* gap_m = nullptr);
 
 /// Neck pan and tilt that turn the head (eyes centred, head tilt and roll as in `q`)
 /// towards `p_Torso`, by fixed-point passes through the link offsets.

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/poke_strip.h"
 
 namespace gazed::poke_eval {
 namespace {
@@ -19,15 +20,6 @@ cv::Mat GrabCutMask(const cv::Mat& rgb, const cv::Rect& box) {
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   cv::grabCut(bgr, labels, box, background_model, foreground_model, 5, cv::GC_INIT_WITH_RECT);
   return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
-}
-
-cv::Mat Strip(const cv::Mat& contact_rgb, const segmentation::PokeSegmentation& s) {
-  cv::Mat evidence(contact_rgb.size(), CV_8UC3, cv::Scalar(0, 0, 0)), masked = contact_rgb * 0.3, strip;
-  evidence.setTo(cv::Scalar(255, 255, 255), s.object_evidence);
-  evidence.setTo(cv::Scalar(255, 60, 60), s.arm_evidence);
-  if (!s.mask.empty()) contact_rgb.copyTo(masked, s.mask);
-  cv::hconcat(std::vector<cv::Mat>{contact_rgb, evidence, masked}, strip);
-  return strip;
 }
 
 }  // namespace
@@ -63,7 +55,7 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
   const auto c = static_cast<size_t>(score.found_contact);
   score.segment_ms = segment_ms;  // the frame after contact: its motion, then the segmentation
   const segmentation::PokeSegmentation& s = watched->object;
-  score.strip = Strip(poke.rgb[c], s);
+  score.strip = segmentation::DrawPokeStrip(poke.rgb[c], s.object_evidence, s.arm_evidence, s.mask);
   const cv::Mat target = poke.truth_ids[c] == poke.target_id;
   if (cv::countNonZero(target) < 0.5 * cv::countNonZero(poke.truth_ids[c - 1] == poke.target_id)) {
     score.failure = "out of view";

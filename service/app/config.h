@@ -24,6 +24,7 @@ struct Config {
   SimRobotOptions sim;
   std::string headpose_camera;  ///< a camera's name, "" for the first, "none"
   std::string egomap_path;      ///< "" for the XDG state directory's egomap.sqlite
+  std::string pokes_path;       ///< "" for the XDG state directory's pokes.sqlite
   double status_rate_hz = 1.0;
   LogLevel log_level = LogLevel::kInfo;
 };

@@ -46,16 +46,16 @@ void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cam
 
 namespace {
 
-/// egomap.path, or the default under the XDG state directory (created if need be).
-std::string EgomapPath(const Config& config) {
-  if (!config.egomap_path.empty()) return config.egomap_path;
+/// `path`, or `file` under the XDG state directory (created if need be).
+std::string StatePath(const std::string& path, const std::string& file) {
+  if (!path.empty()) return path;
   const char* state = std::getenv("XDG_STATE_HOME");
   const char* home = std::getenv("HOME");
   const std::filesystem::path dir = state ? std::filesystem::path(state) / "gazed"
                                           : std::filesystem::path(home ? home : ".") / ".local/state/gazed";
   std::error_code error;
   std::filesystem::create_directories(dir, error);  // a failure shows when the file is opened
-  return (dir / "egomap.sqlite").string();
+  return (dir / file).string();
 }
 
 }  // namespace
@@ -65,7 +65,7 @@ void GazedApp::MakeGaze(const Config& config) {
   const tracking::Pinhole camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
   try {
     const bool in_step = config.camera.source == CameraSource::kSim && config.sim.mode != SimMode::kRealtime;
-    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, EgomapPath(config), in_step});
+    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step});
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }
@@ -73,6 +73,22 @@ void GazedApp::MakeGaze(const Config& config) {
   look_ = std::make_unique<LookBehaviour>(*gaze_, *arbiter_);
   board_->SetModule("gaze", ModuleState::kRunning, "attention, tracker and gaze control on both eyes; egomap " +
                                                        gaze_->egomap().path());
+}
+
+void GazedApp::MakePoke(const Config& config) {
+  if (robot_ == nullptr) return;
+  const bool in_step = config.camera.source == CameraSource::kSim && config.sim.mode != SimMode::kRealtime;
+  segmentation_ = std::make_unique<SegmentationStage>(segmentation::PokeWatchOptions{}, in_step);
+  try {
+    poke_store_ = std::make_unique<PokeStore>(StatePath(config.pokes_path, "pokes.sqlite"));
+  } catch (const PokeStoreError& error) {
+    throw ConfigError(std::string("pokes.path: ") + error.what());
+  }
+  PokeBehaviour::Options options;
+  options.camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
+  poke_ = std::make_unique<PokeBehaviour>(*robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options);
+  board_->SetModule("segmentation", ModuleState::kRunning,
+                    "active segmentation by poking on the left eye; pokes " + poke_store_->path());
 }
 
 GazedApp::GazedApp(const Config& config) {
@@ -92,6 +108,7 @@ GazedApp::GazedApp(const Config& config) {
   heartbeat_ = std::make_unique<HeartbeatPublisher>(*dds_, *board_, config.status_rate_hz);
   MakeHeadPose(config, cameras);
   MakeGaze(config);
+  MakePoke(config);
   for (size_t i = 0; i < cameras.size(); ++i) {
     auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
                                                       OpticalFrameId(cameras[i].name),
@@ -105,13 +122,17 @@ GazedApp::GazedApp(const Config& config) {
     if (gaze_ != nullptr) {
       const sim::Eye eye = cameras[i].name == "left_eye" ? sim::Eye::kLeft : sim::Eye::kRight;
       sinks.push_back([stage = gaze_.get(), eye](const Frame& frame) { stage->OnEyeFrame(eye, frame); });
+      if (eye == sim::Eye::kLeft) {
+        sinks.push_back([stage = segmentation_.get()](const Frame& frame) { stage->OnFrame(frame); });
+      }
     }
     frame_loops_.push_back(std::make_unique<FrameLoop>(cameras[i].name, i, std::move(cameras[i].source),
                                                        *board_, std::move(sinks)));
   }
 
   gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
-                                                head_pose_.get(), gaze_.get(), look_.get());
+                                                head_pose_.get(), gaze_.get(), look_.get(),
+                                                poke_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -129,12 +150,18 @@ GazedApp::~GazedApp() { Shutdown(); }
 void GazedApp::Shutdown() {
   if (grpc_server_ == nullptr) return;  // already shut down
   if (look_ != nullptr) look_->Stop();  // the server waits for the replies of calls in flight
+  if (poke_ != nullptr) poke_->Stop();
   // Calls in flight get this long to finish; an idle client connection also holds the
   // server until the deadline, so it bounds every shutdown.
   grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
   grpc_server_.reset();
   GAZED_LOG(Debug) << "gRPC stopped";
+  // The poke in flight retracts its arm and ends while frames still flow: a sim in step
+  // waits for its frames to be taken.
+  poke_.reset();
+  poke_store_.reset();
   frame_loops_.clear();
+  segmentation_.reset();
   GAZED_LOG(Debug) << "frame loops stopped";
   look_.reset();  // ends the looks on their way
   if (gaze_ != nullptr) robot_->SetHeadControl({});  // no tick runs after: its counters can be read

@@ -10,7 +10,9 @@
 #include "service/grpc/gaze_service.h"
 #include "service/grpc/grpc_server.h"
 #include "service/robot/robot.h"
+#include "service/behaviour/poke_behaviour.h"
 #include "service/stages/gaze_stage.h"
+#include "service/stages/segmentation_stage.h"
 #include "service/stages/head_pose_stage.h"
 
 namespace gazed {
@@ -45,6 +47,9 @@ class GazedApp {
   /// The gaze on a robot's eyes, its egomap at egomap.path. @throws ConfigError for an
   /// egomap file that cannot be used.
   void MakeGaze(const Config& config);
+  /// Active segmentation and poking on a robot, finished pokes at pokes.path. @throws
+  /// ConfigError for a poke store that cannot be used.
+  void MakePoke(const Config& config);
 
   std::unique_ptr<DdsParticipant> dds_;
   std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
@@ -56,6 +61,9 @@ class GazedApp {
   std::unique_ptr<GazeStage> gaze_;  // with a robot
   std::unique_ptr<Arbiter> arbiter_;
   std::unique_ptr<LookBehaviour> look_;
+  std::unique_ptr<SegmentationStage> segmentation_;  // with a robot
+  std::unique_ptr<PokeStore> poke_store_;
+  std::unique_ptr<PokeBehaviour> poke_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

@@ -1,5 +1,6 @@
 # Behaviours: the arbiter of the head and the arms, and the behaviours that take them
-# (looking now; poking and naming next).
-add_library(gazed_behaviour STATIC arbiter.cc look_behaviour.cc pending_calls.cc)
+# (looking, poking; naming next), with the poke store.
+add_library(gazed_behaviour STATIC arbiter.cc look_behaviour.cc pending_calls.cc poke_behaviour.cc poke_plan.cc
+                                   poke_record.cc poke_store.cc)
 gazed_warnings(gazed_behaviour)
-target_link_libraries(gazed_behaviour PUBLIC gazed_stages)
+target_link_libraries(gazed_behaviour PUBLIC gazed_stages PRIVATE opencv_imgcodecs SQLite::SQLite3)

@@ -4,6 +4,7 @@
 #include "service/base/status_board.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/head_pose_handlers.h"
+#include "service/grpc/poke_handlers.h"
 #include "service/grpc/sim_handlers.h"
 #include "service/robot/robot.h"
 #include "service/stages/gaze_stage.h"
@@ -21,8 +22,8 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
   /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
   /// flat-track does not run), `gaze` and `look` (null without a robot) must outlive the service.
   GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
-              LookBehaviour* look)
-      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look) {}
+              LookBehaviour* look, PokeBehaviour* poke)
+      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look), poke_(poke) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -78,11 +79,32 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
     return gaze_.GetSnapshot(request, response);
   }
 
+  grpc::Status Poke(grpc::ServerContext*, const gaze::v1::PokeRequest* request, gaze::v1::PokeOperation* response) override {
+    return poke_.Poke(request, response);
+  }
+  grpc::Status GetPoke(grpc::ServerContext*, const gaze::v1::GetPokeRequest* request,
+                       gaze::v1::PokeOperation* response) override {
+    return poke_.GetPoke(request, response);
+  }
+  grpc::Status ListPokes(grpc::ServerContext*, const gaze::v1::ListPokesRequest* request,
+                         gaze::v1::ListPokesResponse* response) override {
+    return poke_.ListPokes(request, response);
+  }
+  grpc::Status CancelPoke(grpc::ServerContext*, const gaze::v1::CancelPokeRequest* request,
+                          gaze::v1::PokeOperation* response) override {
+    return poke_.CancelPoke(request, response);
+  }
+  grpc::Status WatchPoke(grpc::ServerContext* context, const gaze::v1::WatchPokeRequest* request,
+                         grpc::ServerWriter<gaze::v1::PokeOperation>* writer) override {
+    return poke_.WatchPoke(context, request, writer);
+  }
+
  private:
   const StatusBoard& board_;
   SimHandlers sim_;
   HeadPoseHandlers head_pose_;
   GazeHandlers gaze_;
+  PokeHandlers poke_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "service/behaviour/poke_behaviour.h"
 #include "service/robot/robot.h"
 #include "service/stages/gaze_stage.h"
 #include "tracking/egomap.h"
@@ -30,6 +31,10 @@ grpc::Status StatusOfCurrentException() {
     throw;
   } catch (const GazeRequestError& error) {
     return {CodeOf(error.code()), error.what()};
+  } catch (const PokeBusy& error) {
+    return {grpc::StatusCode::FAILED_PRECONDITION, error.what()};
+  } catch (const PokeStoreError& error) {
+    return {grpc::StatusCode::UNAVAILABLE, std::string("the poke store cannot be used: ") + error.what()};
   } catch (const tracking::EgomapError& error) {
     return {grpc::StatusCode::UNAVAILABLE, std::string("the egomap cannot be used: ") + error.what()};
   } catch (const SimStateError& error) {

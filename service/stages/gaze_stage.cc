@@ -119,7 +119,12 @@ std::optional<Robot::HeadPositions> GazeStage::Control(const RobotState& state) 
     control_waits_.Record(std::chrono::steady_clock::now() - start, !added);
   }
   if (changed || ticks % 10 == 0) Notify();
-  return command.position;
+  if (!hold_still_) {
+    still_at_.reset();
+    return command.position;
+  }
+  if (!still_at_) still_at_ = command.position;
+  return *still_at_;
 }
 
 bool GazeStage::ReportMotion(const tracking::GazeController& c, double time_s) {

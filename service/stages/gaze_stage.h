@@ -117,6 +117,10 @@ class GazeStage {
   void HoldAttention();
   void ResumeAttentionAfter(double after_s);
 
+  /// While held, the head stays on the references it had when the hold began, whatever the
+  /// gaze controller asks: a poke's motion segmentation needs a still camera. Lock-free.
+  void HoldHeadStill(bool hold) { hold_still_ = hold; }
+
   GazeSnapshot Snapshot() const;
   /// The latest pair the perception loop processed; none before the first (or since Reset()).
   std::optional<GazeView> LatestView() const;
@@ -175,6 +179,7 @@ class GazeStage {
   bool moving_ = false, eyes_moving_ = false;
   std::vector<tracking::HeadState> unflushed_history_;  // ticks not yet in history_
   std::vector<GazeEvent> unflushed_events_;              // events not yet in events_
+  std::optional<tracking::JointAngles> still_at_;        // the references held still
   // Worker only.
   std::unique_ptr<tracking::GazeLoop> loop_;
   uint64_t egomap_failures_ = 0;
@@ -191,7 +196,7 @@ class GazeStage {
   cv::Mat view_salience_;         // its attention map, drawn as a heat map only when asked for
   std::atomic<uint64_t> ticks_{0}, motions_done_{0}, searches_done_{0}, frames_{0};
   std::atomic<bool> moving_now_{false}, restart_motion_{false}, reset_control_{false};
-  std::atomic<bool> attention_held_{false}, resume_attention_{false};
+  std::atomic<bool> attention_held_{false}, resume_attention_{false}, hold_still_{false};
   std::atomic<double> attention_resumes_s_{std::numeric_limits<double>::infinity()};
   std::unique_ptr<LatestWorker<Pair>> worker_;  // last: stopped first
 };

@@ -13,7 +13,8 @@ target_link_libraries(gazed_tracking_closed_loop PUBLIC gazed_tracking gazed_rob
 target_compile_definitions(gazed_tracking_closed_loop PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${GAZED_MESA_SHADER_CACHE_DIR}")
 
-gazed_test(tracking_sim_test SOURCES gaze_sim_test.cc gaze_latency_test.cc social_gaze_test.cc LIBS gazed_tracking_closed_loop)
+gazed_test(tracking_sim_test SOURCES stereo_point_test.cc gaze_sim_test.cc gaze_latency_test.cc social_gaze_test.cc LIBS gazed_tracking_closed_loop)
+target_compile_definitions(tracking_sim_test PRIVATE GAZED_MESA_SHADER_CACHE_DIR="${GAZED_MESA_SHADER_CACHE_DIR}")
 
 # The perception loop's per-frame cost: run by hand, never in ctest.
 add_executable(perception_loop_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/perception_loop_bench.cc)

@@ -55,20 +55,7 @@ TEST(HeadGeometryTest, FixatedEyesPutThePointOnBothOpticalAxes) {
       EXPECT_NEAR(p_C.y() / p_C.z(), 0, 1e-9);
     }
     EXPECT_LT(eyes.left_pan, eyes.right_pan) << "a near point makes the eyes converge";
-    double gap_m = 1;
-    const std::optional<Eigen::Vector3d> fixated = FixatedPoint(geometry, q, &gap_m);
-    ASSERT_TRUE(fixated.has_value()) << "trial " << trial;
-    EXPECT_LT((*fixated - p).norm(), 1e-6) << "trial " << trial << ": triangulated back to the point";
-    EXPECT_LT(gap_m, 1e-6);
   }
-}
-
-TEST(HeadGeometryTest, ParallelEyesFixateNoPoint) {
-  const HeadGeometry geometry;
-  EXPECT_FALSE(FixatedPoint(geometry, JointAngles{}).has_value()) << "both eyes straight ahead";
-  JointAngles diverged{};
-  At(diverged, Joint::kLeftEyePan) = 0.1;  // left eye turned left, right eye ahead: they part
-  EXPECT_FALSE(FixatedPoint(geometry, diverged).has_value());
 }
 
 TEST(HeadGeometryTest, OrientedNeckCentresTheEyes) {

@@ -1,0 +1,395 @@
+#include "service/behaviour/poke_behaviour.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "service/base/log.h"
+#include "tracking/stereo_point.h"
+
+namespace gazed {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
+
+tracking::JointAngles HeadAnglesOf(const RobotState& state) {
+  tracking::JointAngles q{};
+  for (size_t j = 0; j < q.size(); ++j) q[j] = state.head[j].q_rad;
+  return q;
+}
+
+tracking::ArmAngles ArmAnglesOf(const RobotState& state, tracking::ArmSide side) {
+  tracking::ArmAngles q{};
+  for (size_t j = 0; j < q.size(); ++j) q[j] = state.arms[static_cast<size_t>(side)][j].q_rad;
+  return q;
+}
+
+const char* SideName(tracking::ArmSide side) { return side == tracking::ArmSide::kLeft ? "left" : "right"; }
+
+int64_t UnixMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+struct PokeBehaviour::Running {
+  uint64_t number = 0;
+  LookTarget target;
+  PokeAction action = PokeAction::kSideTap;
+  Clock::time_point deadline;
+  // Behind PokeBehaviour::mutex_.
+  std::string cancelled;  // why, once cancelled
+  bool issued = false;
+  std::optional<GazeRequestError> issue_error;
+  LookProgress issued_at;
+  std::optional<WatchedPoke> watched;
+  // The arm's path, on the control tick.
+  std::atomic<bool> path_done{false};
+  tracking::ArmSide side = tracking::ArmSide::kLeft;
+  tracking::ArmAngles rest{};
+  std::string failure;  // why it stopped, for WaitUntil's callers
+};
+
+PokeBehaviour::PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter,
+                             PokeStore& store, const Options& options)
+    : robot_(robot), gaze_(gaze), segmentation_(segmentation), arbiter_(arbiter), store_(store), options_(options) {
+  thread_ = std::jthread([this](const std::stop_token& stop) { Loop(stop); });
+}
+
+PokeBehaviour::~PokeBehaviour() {
+  Stop();
+  thread_.request_stop();
+  changed_.notify_all();
+  thread_.join();
+}
+
+void PokeBehaviour::Stop() {
+  const std::lock_guard lock(mutex_);
+  stopping_ = true;
+  if (running_ && running_->cancelled.empty()) running_->cancelled = "gazed is shutting down";
+  changed_.notify_all();
+}
+
+PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action) {
+  gaze_.CheckLook(target);  // throws before anything moves or is taken
+  const double now_s = robot_.State().time_s;
+  const std::lock_guard lock(mutex_);
+  if (stopping_) throw PokeBusy("gazed is shutting down");
+  if (running_) {
+    throw PokeBusy(current_->id() + " is in flight (" + PokeStageName(current_->stage) +
+                   "): wait for it to finish or cancel it (gazectl poke --cancel " + current_->id() + ")");
+  }
+  PokeRecord record;
+  record.number = store_.NextNumber();
+  record.action = action;
+  record.message = "turning to the target";
+  record.started_s = now_s;
+  record.created_unix_ms = UnixMs();
+  current_ = record;
+  ++version_;
+  running_ = std::make_shared<Running>();
+  running_->number = record.number;
+  running_->target = target;
+  running_->action = action;
+  running_->deadline = Clock::now() + std::chrono::milliseconds(std::llround(options_.timeout_s * 1000));
+  changed_.notify_all();
+  return record;
+}
+
+std::optional<PokeRecord> PokeBehaviour::Get(uint64_t number, bool with_images) const {
+  {
+    const std::lock_guard lock(mutex_);
+    if (current_ && current_->number == number) return current_;
+  }
+  return store_.Get(number, with_images);
+}
+
+std::vector<PokeRecord> PokeBehaviour::List(uint64_t before, int limit) const { return store_.List(before, limit); }
+
+std::optional<PokeRecord> PokeBehaviour::Cancel(uint64_t number) {
+  std::unique_lock lock(mutex_);
+  if (!current_ || current_->number != number) {
+    lock.unlock();
+    return store_.Get(number);
+  }
+  if (running_ && running_->number == number && running_->cancelled.empty()) {
+    running_->cancelled = "cancelled by request";
+    changed_.notify_all();
+  }
+  changed_.wait_for(lock, std::chrono::seconds(10), [&] { return IsFinal(current_->stage); });
+  return current_;
+}
+
+std::optional<PokeRecord> PokeBehaviour::WaitChange(uint64_t number, uint64_t* version, Clock::time_point deadline) const {
+  std::unique_lock lock(mutex_);
+  if (!current_ || current_->number != number) {
+    lock.unlock();
+    std::optional<PokeRecord> stored = store_.Get(number);
+    if (stored) *version = 1;
+    return stored;
+  }
+  changed_.wait_until(lock, deadline, [&] {
+    return current_->number != number || version_ != *version || IsFinal(current_->stage);
+  });
+  if (current_->number != number) return store_.Get(number);
+  *version = version_;
+  return current_;
+}
+
+void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
+  {
+    const std::lock_guard lock(mutex_);
+    current_->stage = stage;
+    current_->message = message;
+    ++version_;
+  }
+  changed_.notify_all();
+}
+
+void PokeBehaviour::Loop(const std::stop_token& stop) {
+  while (true) {
+    std::shared_ptr<Running> run;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stop.stop_requested() || running_ != nullptr; });
+      if (stop.stop_requested()) return;
+      run = running_;
+    }
+    Run(*run);
+    const std::lock_guard lock(mutex_);
+    running_.reset();
+  }
+}
+
+bool PokeBehaviour::WaitUntil(Running& run, const std::function<bool()>& ready) {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    if (!run.cancelled.empty()) {
+      run.failure = run.cancelled;
+      return false;
+    }
+    if (Clock::now() > run.deadline) {
+      run.failure = "timed out after " + std::to_string(static_cast<int>(options_.timeout_s)) +
+                    " s (is the simulation paused? gazectl sim resume)";
+      return false;
+    }
+    lock.unlock();
+    const bool done = ready();
+    lock.lock();
+    if (done) return true;
+    changed_.wait_for(lock, std::chrono::milliseconds(5));
+  }
+}
+
+bool PokeBehaviour::WaitRobotSeconds(Running& run, double seconds) {
+  const double until_s = robot_.State().time_s + seconds;
+  return WaitUntil(run, [&] { return robot_.State().time_s >= until_s; });
+}
+
+void PokeBehaviour::Follow(Running& run, ArmPath path) {
+  run.path_done = false;
+  auto shared = std::make_shared<const ArmPath>(std::move(path));
+  robot_.SetArmControl([shared, start_s = std::optional<double>(), &run](const RobotState& state) mutable {
+    if (!start_s) start_s = state.time_s;
+    const double t = state.time_s - *start_s;
+    if (t >= shared->duration_s()) run.path_done = true;
+    Robot::ArmPositions q;
+    for (auto& arm : q) arm.fill(std::nan(""));  // the other arm keeps its references
+    const tracking::ArmAngles at = shared->At(t);
+    std::copy(at.begin(), at.end(), q[static_cast<size_t>(shared->side)].begin());
+    return std::optional<Robot::ArmPositions>(q);
+  });
+}
+
+void PokeBehaviour::Run(Running& run) {
+  const auto preempted = [this, &run](const char* what) {
+    return [this, &run, what] {
+      const std::lock_guard lock(mutex_);
+      if (run.cancelled.empty()) run.cancelled = std::string("superseded: ") + what + " was taken by a newer request";
+      changed_.notify_all();
+    };
+  };
+  const uint64_t head_grant = arbiter_.Acquire(Resource::kHead, "poke", preempted("the head"));
+  const uint64_t arms_grant = arbiter_.Acquire(Resource::kArms, "poke", preempted("the arms"));
+  gaze_.HoldAttention();
+  bool arm_moved = false;
+  const auto end = [&](PokeStage stage, const std::string& message) {
+    segmentation_.StopWatch();
+    if (arm_moved && stage != PokeStage::kDone && !run.path_done) {
+      // Back to rest, whatever stopped the poke; a retract is not cancelled.
+      Follow(run, PlanRetract(options_.arm, run.side, ArmAnglesOf(robot_.State(), run.side), run.rest));
+      const auto retract_deadline = Clock::now() + std::chrono::seconds(10);
+      while (!run.path_done && Clock::now() < retract_deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    robot_.SetArmControl({});  // the arm keeps its last references: at rest
+    gaze_.HoldHeadStill(false);
+    const bool head_back = arbiter_.Release(Resource::kHead, head_grant);
+    arbiter_.Release(Resource::kArms, arms_grant);
+    if (head_back) gaze_.ResumeAttentionAfter(options_.attention_hold_s);
+    Finish(run, stage, message);
+  };
+  const auto stopped = [&] {
+    const bool cancelled = run.failure == run.cancelled && !run.cancelled.empty();
+    end(cancelled ? PokeStage::kCancelled : PokeStage::kFailed, run.failure);
+  };
+
+  // Fixate the target, as LookAt does, then hold the head still.
+  gaze_.StartLook(run.target, [this, &run](const std::optional<GazeRequestError>& error, const LookProgress& at) {
+    const std::lock_guard lock(mutex_);
+    run.issued = true;
+    run.issue_error = error;
+    run.issued_at = at;
+    changed_.notify_all();
+  });
+  if (!WaitUntil(run, [&] {
+        const std::lock_guard lock(mutex_);
+        return run.issued;
+      })) {
+    return stopped();
+  }
+  if (run.issue_error) return end(PokeStage::kFailed, std::string("cannot look at the target: ") + run.issue_error->what());
+  const LookProgress at = run.issued_at;
+  const bool searches = std::holds_alternative<std::string>(run.target);
+  if (!WaitUntil(run, [&] {
+        const LookProgress now = gaze_.Progress();
+        const bool settled = !now.moving && now.ticks > at.ticks + kSettleTicks;
+        return searches ? now.searches_done > at.searches_done && settled : now.motions_done > at.motions_done || settled;
+      }) ||
+      !WaitRobotSeconds(run, options_.settle_s)) {
+    return stopped();
+  }
+  gaze_.HoldHeadStill(true);
+
+  // Where the target is: the fixated point, matched in the right eye and triangulated.
+  const double held_s = robot_.State().time_s;
+  std::optional<GazeView> view;
+  if (!WaitUntil(run, [&] {
+        view = gaze_.LatestView();
+        return view && view->time_s > held_s + options_.still_s;
+      })) {
+    return stopped();
+  }
+  const RobotState state = robot_.State();
+  const bool tracking = view->tracker_state == tracking::TrackerState::kTracking;
+  const Eigen::Vector2d uv = tracking ? Eigen::Vector2d(view->target_px.x, view->target_px.y) : options_.camera.centre();
+  std::string why;
+  const std::optional<tracking::StereoPoint> seen = tracking::StereoPointAt(
+      options_.camera, options_.head, HeadAnglesOf(state), view->left_rgb, view->right_rgb, uv, options_.stereo, &why);
+  if (!seen) return end(PokeStage::kFailed, "cannot tell how far the target is: " + why);
+  const Eigen::Vector3d& target = seen->p_Torso;
+  {
+    const std::lock_guard lock(mutex_);
+    current_->target_Torso = target;
+  }
+  ArmPath path;
+  try {
+    path = PlanPoke(options_.arm, target, run.action, ArmAnglesOf(state, tracking::ArmSide::kLeft),
+                    ArmAnglesOf(state, tracking::ArmSide::kRight));
+  } catch (const PokeUnreachable& error) {
+    return end(PokeStage::kFailed, error.what());
+  }
+  run.side = path.side;
+  run.rest = path.q.front();
+  {
+    const std::lock_guard lock(mutex_);
+    current_->arm = SideName(path.side);
+  }
+
+  // Strike, watching for contact.
+  segmentation_.StartWatch({[this](double contact_s) {
+                              {
+                                const std::lock_guard lock(mutex_);
+                                current_->contact_s = contact_s;
+                              }
+                              Update(PokeStage::kContact, "contact: cutting the object out");
+                            },
+                            [this, &run](const WatchedPoke& watched) {
+                              const std::lock_guard lock(mutex_);
+                              run.watched = watched;
+                              changed_.notify_all();
+                            }});
+  {
+    std::ostringstream what;
+    what.precision(3);
+    what << std::fixed << "the " << SideName(path.side) << " arm is on its way to (" << target.x() << ", "
+         << target.y() << ", " << target.z() << ") m";
+    Update(PokeStage::kReaching, what.str());
+  }
+  arm_moved = true;
+  Follow(run, std::move(path));
+  bool segmenting = false;
+  if (!WaitUntil(run, [&] {
+        bool watched = false;
+        {
+          const std::lock_guard lock(mutex_);
+          watched = run.watched.has_value();
+        }
+        if (watched && !segmenting) {
+          segmenting = true;
+          Update(PokeStage::kSegmenting, "segmented: the arm retracts");
+        }
+        return run.path_done.load();
+      })) {
+    return stopped();
+  }
+  std::optional<WatchedPoke> watched;
+  {
+    const std::lock_guard lock(mutex_);
+    watched = std::move(run.watched);
+  }
+  if (!watched) {
+    return end(PokeStage::kFailed, "no contact: the flipper swept through the target and nothing near the fixation moved");
+  }
+  const segmentation::PokeSegmentation& object = watched->result.object;
+  {
+    const std::lock_guard lock(mutex_);
+    PokeRecord& r = *current_;  // the frames and the evidence are kept even if the cut is refused
+    r.contact_s = watched->contact_s;
+    r.before_rgb = watched->result.before_rgb;
+    r.contact_rgb = watched->result.contact_rgb;
+    r.evidence = cv::Mat::zeros(watched->result.contact_rgb.size(), CV_8UC1);
+    if (!object.arm_evidence.empty()) r.evidence.setTo(128, object.arm_evidence);
+    if (!object.object_evidence.empty()) r.evidence.setTo(255, object.object_evidence);
+    r.segment_ms = watched->segment_ms;
+    if (!object.mask.empty()) {
+      r.features = segmentation::DescribeRegion(object.mask, watched->result.contact_rgb);
+      r.mask = object.mask;
+      r.manipulator_mask = watched->result.manipulator.mask;
+    }
+  }
+  if (object.mask.empty()) return end(PokeStage::kFailed, "the object could not be separated: " + object.refused);
+  end(PokeStage::kDone, "done: " + std::to_string(cv::countNonZero(object.mask)) + " px of object");
+}
+
+void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& message) {
+  PokeRecord record;
+  {
+    const std::lock_guard lock(mutex_);
+    current_->stage = stage;
+    current_->message = message;
+    current_->finished_s = robot_.State().time_s;
+    current_->cycle_s = current_->finished_s - current_->started_s;
+    record = *current_;
+  }
+  std::string stored;
+  try {
+    store_.Save(record);
+  } catch (const PokeStoreError& error) {
+    stored = std::string(" (not stored: ") + error.what() + ")";
+    GAZED_LOG(Warn) << record.id() << ": " << error.what();
+  }
+  GAZED_LOG(Info) << record.id() << " " << PokeActionName(record.action) << ": " << PokeStageName(stage) << ", "
+                  << message << stored << " (" << record.cycle_s << " s of robot time)";
+  {
+    const std::lock_guard lock(mutex_);
+    current_->message += stored;
+    ++version_;
+    run.failure.clear();
+  }
+  changed_.notify_all();
+}
+
+}  // namespace gazed

@@ -1,0 +1,107 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "service/behaviour/arbiter.h"
+#include "service/behaviour/poke_plan.h"
+#include "service/behaviour/poke_record.h"
+#include "service/behaviour/poke_store.h"
+#include "service/robot/robot.h"
+#include "service/stages/gaze_stage.h"
+#include "service/stages/segmentation_stage.h"
+#include "tracking/arm_geometry.h"
+#include "tracking/head_geometry.h"
+#include "tracking/stereo_point.h"
+
+namespace gazed {
+
+/// A poke that cannot start now: another is in flight, or the service is stopping.
+class PokeBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Poking (thesis 3.3, 7.3) as the arbiter's second client: takes the head and the arms,
+/// fixates the target and holds the head still, finds how far it is from both eyes'
+/// vergence, sweeps the flipper through it while SegmentationStage watches for the
+/// contact and cuts the object out, then retracts and stores the record. One poke at a
+/// time, each on the behaviour's own thread; callers follow it by id (a long-running
+/// operation). Thread-safe.
+class PokeBehaviour {
+ public:
+  struct Options {
+    tracking::Pinhole camera;  ///< the left eye's (both eyes are alike)
+    tracking::HeadGeometry head;
+    tracking::ArmGeometry arm;
+    tracking::StereoPointOptions stereo;  ///< for the target's distance
+    double settle_s = 0.6;  ///< robot time the fixation settles before the head is held, > 0
+    double still_s = 0.2;   ///< and the held head before its frames are used, > 0
+    double timeout_s = 120;       ///< wall time a poke may take (a paused sim takes forever), > 0
+    double attention_hold_s = 2;  ///< after a poke, attention waits this long, robot time, >= 0
+  };
+
+  /// Everything must outlive it.
+  PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter, PokeStore& store,
+                const Options& options);
+  /// Stop(), then joins the poke's thread.
+  ~PokeBehaviour();
+
+  /// Cancels the poke in flight (the arm retracts) and refuses new ones.
+  void Stop();
+
+  /// Starts a poke at `target` with `action`; returns it as it starts (kFixating).
+  /// @throws GazeRequestError for a target that is malformed or out of the head's reach,
+  /// PokeBusy while another is in flight (naming it), PokeStoreError if the store fails.
+  PokeRecord Start(const LookTarget& target, PokeAction action);
+  /// Poke `number`, in flight or finished; nullopt if there is none.
+  std::optional<PokeRecord> Get(uint64_t number, bool with_images = true) const;
+  /// Finished pokes, newest first, numbered below `before` (0: any), without images.
+  std::vector<PokeRecord> List(uint64_t before, int limit) const;
+  /// Cancels `number` if in flight and waits (up to 10 s) for it to end; returns it as it
+  /// is then; nullopt if there is no such poke.
+  std::optional<PokeRecord> Cancel(uint64_t number);
+  /// Poke `number` once it has changed since `*version` (0 at first) or is final, waiting
+  /// until `deadline`; updates `*version`. nullopt if there is no such poke.
+  std::optional<PokeRecord> WaitChange(uint64_t number, uint64_t* version,
+                                       std::chrono::steady_clock::time_point deadline) const;
+
+ private:
+  struct Running;
+  void Loop(const std::stop_token& stop);
+  void Run(Running& run);
+  /// Waits until `ready`, polling; false if the poke was cancelled or timed out meanwhile.
+  bool WaitUntil(Running& run, const std::function<bool()>& ready);
+  bool WaitRobotSeconds(Running& run, double seconds);
+  void Update(PokeStage stage, const std::string& message);
+  /// Moves the arm along `path` on the control tick; Running::path_done tells when it is over.
+  void Follow(Running& run, ArmPath path);
+  void Finish(Running& run, PokeStage stage, const std::string& message);
+
+  Robot& robot_;
+  GazeStage& gaze_;
+  SegmentationStage& segmentation_;
+  Arbiter& arbiter_;
+  PokeStore& store_;
+  Options options_;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::optional<PokeRecord> current_;  // in flight, or the last to finish
+  uint64_t version_ = 0;               // bumped at every change of current_
+  std::shared_ptr<Running> running_;   // the one in flight
+  bool stopping_ = false;
+  std::jthread thread_;  // last
+};
+
+}  // namespace gazed

@@ -1,0 +1,113 @@
+#include "service/behaviour/poke_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gazed {
+namespace {
+
+constexpr double kWaypointS = 0.02;
+constexpr double kSettleS = 0.2;    // the series-elastic arm catches up with its last waypoint
+constexpr double kBehindM = 0.13;   // the flipper comes down this far before the target
+constexpr double kThroughM = 0.08;  // and sweeps on this far past it
+constexpr double kLiftM = 0.12;     // above the strike, coming and going
+constexpr double kBelowFixationM = 0.015;  // the strike runs this far below the fixated point
+constexpr double kReachToleranceM = 0.01;
+
+class PathBuilder {
+ public:
+  PathBuilder(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& start)
+      : geometry_(geometry) {
+    path_.side = side;
+    path_.time_s.push_back(0);
+    path_.q.push_back(start);
+  }
+  /// The tip along a straight line to `target` in `seconds`, then held kSettleS.
+  void Line(const Eigen::Vector3d& target, double seconds, bool must_reach) {
+    const Eigen::Vector3d start = tracking::FlipperTip(geometry_, path_.side, path_.q.back());
+    const int waypoints = std::max(1, static_cast<int>(std::lround(seconds / kWaypointS)));
+    for (int i = 1; i <= waypoints; ++i) {
+      const Eigen::Vector3d p = start + (target - start) * i / waypoints;
+      double error_m = 0;
+      const tracking::ArmAngles q = tracking::SolveReach(geometry_, path_.side, p, path_.q.back(), &error_m);
+      if (must_reach && error_m > kReachToleranceM) {
+        std::ostringstream why;
+        why.precision(2);
+        why << std::fixed << "the " << (path_.side == tracking::ArmSide::kLeft ? "left" : "right")
+            << " arm cannot reach (" << p.x() << ", " << p.y() << ", " << p.z() << ") m in the torso frame: "
+            << "it stays " << error_m * 100 << " cm short";
+        throw PokeUnreachable(why.str());
+      }
+      Add(path_.time_s.back() + seconds / waypoints, q);
+    }
+    Add(path_.time_s.back() + kSettleS, path_.q.back());
+  }
+  void Joints(const tracking::ArmAngles& q, double seconds) { Add(path_.time_s.back() + seconds, q); }
+  double now_s() const { return path_.time_s.back(); }
+  ArmPath& path() { return path_; }
+
+ private:
+  void Add(double t, const tracking::ArmAngles& q) {
+    path_.time_s.push_back(t);
+    path_.q.push_back(q);
+  }
+  const tracking::ArmGeometry& geometry_;
+  ArmPath path_;
+};
+
+// The direction the flipper sweeps, in the torso frame, for the arm on side `s` (+1 left).
+Eigen::Vector3d SweepDirection(PokeAction action, double s) {
+  switch (action) {
+    case PokeAction::kSideTap: return {0, -s, 0};  // towards the midline
+    case PokeAction::kBackSlap: return {0, s, 0};  // outwards
+    case PokeAction::kPullIn: return {-1, 0, 0};
+    case PokeAction::kPushAway: return {1, 0, 0};
+  }
+  return {0, -s, 0};
+}
+
+}  // namespace
+
+tracking::ArmAngles ArmPath::At(double t_s) const {
+  if (q.empty()) return {};
+  if (t_s <= 0) return q.front();
+  const auto after = std::upper_bound(time_s.begin(), time_s.end(), t_s);
+  if (after == time_s.end()) return q.back();
+  const size_t i = static_cast<size_t>(after - time_s.begin());
+  const double w = (t_s - time_s[i - 1]) / (time_s[i] - time_s[i - 1]);
+  tracking::ArmAngles out;
+  for (size_t j = 0; j < out.size(); ++j) out[j] = q[i - 1][j] + w * (q[i][j] - q[i - 1][j]);
+  return out;
+}
+
+ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
+                 const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right) {
+  const bool left = target_Torso.y() >= 0;
+  const tracking::ArmSide side = left ? tracking::ArmSide::kLeft : tracking::ArmSide::kRight;
+  const tracking::ArmAngles& rest = left ? rest_left : rest_right;
+  const Eigen::Vector3d d = SweepDirection(action, left ? 1 : -1);
+  const Eigen::Vector3d strike(target_Torso.x(), target_Torso.y(), target_Torso.z() - kBelowFixationM);
+  const Eigen::Vector3d before = strike - kBehindM * d, through = strike + kThroughM * d, lift(0, 0, kLiftM);
+  PathBuilder b(geometry, side, rest);
+  b.Line(before + lift, 1.0, true);
+  b.Line(before, 0.4, true);
+  b.path().sweep_start_s = b.now_s();
+  b.Line(through, 0.8, true);
+  b.path().sweep_end_s = b.now_s();
+  b.Line(through + lift, 0.4, false);
+  b.Line(tracking::FlipperTip(geometry, side, rest), 1.0, false);
+  b.Joints(rest, 0.3);  // the last of the way in joints: the rest pose exactly
+  return std::move(b.path());
+}
+
+ArmPath PlanRetract(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& now,
+                    const tracking::ArmAngles& rest) {
+  PathBuilder b(geometry, side, now);
+  b.Line(tracking::FlipperTip(geometry, side, now) + Eigen::Vector3d(0, 0, kLiftM), 0.4, false);
+  b.Line(tracking::FlipperTip(geometry, side, rest), 1.0, false);
+  b.Joints(rest, 0.3);
+  return std::move(b.path());
+}
+
+}  // namespace gazed

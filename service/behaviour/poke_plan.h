@@ -1,0 +1,44 @@
+#pragma once
+
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "service/behaviour/poke_record.h"
+#include "tracking/arm_geometry.h"
+
+namespace gazed {
+
+/// A poke the arm cannot make, with the point it cannot reach and by how much.
+class PokeUnreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One arm's joint references over time, planned before the arm moves.
+struct ArmPath {
+  tracking::ArmSide side = tracking::ArmSide::kLeft;
+  std::vector<double> time_s;             ///< from the start, increasing, the first 0
+  std::vector<tracking::ArmAngles> q;     ///< the references at those times
+  double sweep_start_s = 0, sweep_end_s = 0;  ///< the flipper goes through the target
+
+  /// The references at `t_s` from the start: linear between waypoints, the last after the end.
+  tracking::ArmAngles At(double t_s) const;
+  double duration_s() const { return time_s.empty() ? 0 : time_s.back(); }
+};
+
+/// The sweep of `action` through `target_Torso` (the fixated point), as thesis 7.3's
+/// poking: by the arm on the target's side, the flipper comes down beside the target,
+/// sweeps slowly through where it is, lifts and goes back to `rest` (that arm's angles
+/// now). Straight lines of the flipper's tip, 20 ms waypoints of reaching.
+/// @throws PokeUnreachable if a point of the approach or the sweep is out of the arm's
+/// reach (more than 1 cm off): nothing has moved then.
+ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
+                 const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right);
+
+/// Back to `rest` from `now`: the flipper lifts, then goes straight to where it rests.
+ArmPath PlanRetract(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& now,
+                    const tracking::ArmAngles& rest);
+
+}  // namespace gazed

@@ -1,0 +1,246 @@
+#include "service/behaviour/poke_store.h"
+
+#include <cstring>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sqlite3.h>
+
+namespace gazed {
+namespace {
+
+// Finalises a statement however the scope ends.
+struct Statement {
+  sqlite3_stmt* s = nullptr;
+  ~Statement() { sqlite3_finalize(s); }
+};
+
+constexpr const char* kColumns =
+    "number, stage, message, action, who, started_s, finished_s, created_unix_ms, target_x, target_y, target_z,"
+    " arm, contact_s, box_x, box_y, box_width, box_height, area_px, centroid_x, centroid_y, hu, histogram,"
+    " segment_ms, cycle_s";
+constexpr const char* kImageColumns = "mask_png, manipulator_png, before_png, contact_png, evidence_png";
+constexpr int kImageCount = 5;
+constexpr int kColumnCount = 24;
+
+std::vector<uchar> Png(const cv::Mat& image) {
+  std::vector<uchar> png;
+  if (image.empty()) return png;
+  cv::Mat bgr = image;
+  if (image.channels() == 3) cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
+  cv::imencode(".png", bgr, png);
+  return png;
+}
+
+cv::Mat FromPng(sqlite3_stmt* s, int column) {
+  const auto* data = static_cast<const uchar*>(sqlite3_column_blob(s, column));
+  const int bytes = sqlite3_column_bytes(s, column);
+  if (data == nullptr || bytes == 0) return {};
+  cv::Mat image = cv::imdecode(cv::Mat(1, bytes, CV_8UC1, const_cast<uchar*>(data)), cv::IMREAD_UNCHANGED);
+  if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2RGB);
+  return image;
+}
+
+template <typename T, size_t N>
+void BindArray(sqlite3_stmt* s, int column, const std::array<T, N>& values) {
+  sqlite3_bind_blob(s, column, values.data(), static_cast<int>(sizeof(T) * N), SQLITE_TRANSIENT);
+}
+
+template <typename T, size_t N>
+void ReadArray(sqlite3_stmt* s, int column, std::array<T, N>* values) {
+  if (sqlite3_column_bytes(s, column) == static_cast<int>(sizeof(T) * N)) {
+    std::memcpy(values->data(), sqlite3_column_blob(s, column), sizeof(T) * N);
+  }
+}
+
+std::string Text(sqlite3_stmt* s, int column) {
+  const unsigned char* text = sqlite3_column_text(s, column);
+  return text != nullptr ? reinterpret_cast<const char*>(text) : "";
+}
+
+PokeRecord RecordOf(sqlite3_stmt* s, bool with_images) {
+  PokeRecord r;
+  r.number = static_cast<uint64_t>(sqlite3_column_int64(s, 0));
+  r.stage = ParsePokeStage(Text(s, 1)).value_or(PokeStage::kFailed);
+  r.message = Text(s, 2);
+  r.action = ParsePokeAction(Text(s, 3)).value_or(PokeAction::kSideTap);
+  r.who = Text(s, 4);
+  r.started_s = sqlite3_column_double(s, 5);
+  r.finished_s = sqlite3_column_double(s, 6);
+  r.created_unix_ms = sqlite3_column_int64(s, 7);
+  r.target_Torso = {sqlite3_column_double(s, 8), sqlite3_column_double(s, 9), sqlite3_column_double(s, 10)};
+  r.arm = Text(s, 11);
+  r.contact_s = sqlite3_column_double(s, 12);
+  r.features.box = {sqlite3_column_int(s, 13), sqlite3_column_int(s, 14), sqlite3_column_int(s, 15),
+                    sqlite3_column_int(s, 16)};
+  r.features.area_px = sqlite3_column_int(s, 17);
+  r.features.centroid = {sqlite3_column_double(s, 18), sqlite3_column_double(s, 19)};
+  ReadArray(s, 20, &r.features.hu);
+  ReadArray(s, 21, &r.features.histogram);
+  r.segment_ms = sqlite3_column_double(s, 22);
+  r.cycle_s = sqlite3_column_double(s, 23);
+  if (with_images) {
+    r.mask = FromPng(s, kColumnCount);
+    r.manipulator_mask = FromPng(s, kColumnCount + 1);
+    r.before_rgb = FromPng(s, kColumnCount + 2);
+    r.contact_rgb = FromPng(s, kColumnCount + 3);
+    r.evidence = FromPng(s, kColumnCount + 4);
+  }
+  return r;
+}
+
+}  // namespace
+
+PokeStore::PokeStore(const std::string& path) : path_(path) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string reason = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw PokeStoreError("cannot open the poke store '" + path + "': " + reason +
+                         " (check that its directory exists and is writable)");
+  }
+  sqlite3_busy_timeout(db_, 1000);
+  try {
+    if (sqlite3_db_readonly(db_, "main") == 1) {
+      throw PokeStoreError("poke store '" + path + "': the file is not writable: fix the permissions or choose another path");
+    }
+    Execute("PRAGMA quick_check");  // finds a file that is not a database, or damage
+    Execute("PRAGMA journal_mode = WAL");
+    Execute("PRAGMA synchronous = FULL");
+    Execute(std::string("CREATE TABLE IF NOT EXISTS pokes (number INTEGER PRIMARY KEY, stage TEXT NOT NULL,"
+                        " message TEXT NOT NULL, action TEXT NOT NULL, who TEXT NOT NULL, started_s REAL, finished_s REAL,"
+                        " created_unix_ms INTEGER, target_x REAL, target_y REAL, target_z REAL, arm TEXT, contact_s REAL,"
+                        " box_x INTEGER, box_y INTEGER, box_width INTEGER, box_height INTEGER, area_px INTEGER,"
+                        " centroid_x REAL, centroid_y REAL, hu BLOB, histogram BLOB, segment_ms REAL, cycle_s REAL,"
+                        " mask_png BLOB, manipulator_png BLOB, before_png BLOB, contact_png BLOB, evidence_png BLOB)"));
+    // The numbers handed out, so one given to a poke lost in a crash is not reused.
+    Execute("CREATE TABLE IF NOT EXISTS poke_numbers (last INTEGER NOT NULL)");
+    Execute("INSERT INTO poke_numbers SELECT 0 WHERE NOT EXISTS (SELECT 1 FROM poke_numbers)");
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+PokeStore::~PokeStore() { sqlite3_close(db_); }
+
+void PokeStore::Fail(const std::string& what) const {
+  const int code = sqlite3_extended_errcode(db_) & 0xff;
+  std::string advice;
+  if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
+    advice = " (the file is not a poke store or is corrupt: move it aside to start a new one)";
+  } else if (code == SQLITE_FULL) {
+    advice = " (the disk is full: free some space; the poke was not stored)";
+  } else if (code == SQLITE_READONLY || code == SQLITE_CANTOPEN || code == SQLITE_PERM) {
+    advice = " (the file or its directory is not writable: fix the permissions or choose another path)";
+  }
+  throw PokeStoreError("poke store '" + path_ + "': " + what + ": " + sqlite3_errmsg(db_) + advice);
+}
+
+void PokeStore::Execute(const std::string& sql) const {
+  char* message = nullptr;
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message);
+  sqlite3_free(message);
+  if (rc != SQLITE_OK) Fail("'" + sql.substr(0, 40) + "' failed");
+}
+
+uint64_t PokeStore::NextNumber() {
+  const std::lock_guard lock(mutex_);
+  // The highest stored number too: a store from before poke_numbers, or copied pokes.
+  Execute("UPDATE poke_numbers SET last = MAX(last, (SELECT COALESCE(MAX(number), 0) FROM pokes)) + 1");
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "SELECT last FROM poke_numbers", -1, &st.s, nullptr) != SQLITE_OK ||
+      sqlite3_step(st.s) != SQLITE_ROW) {
+    Fail("cannot read the last poke number");
+  }
+  return static_cast<uint64_t>(sqlite3_column_int64(st.s, 0));
+}
+
+void PokeStore::Save(const PokeRecord& r) {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  const std::string sql = std::string("INSERT OR REPLACE INTO pokes (") + kColumns + ", " + kImageColumns +
+                          ") VALUES (" + [] {
+                            std::string marks;
+                            for (int i = 1; i <= kColumnCount + kImageCount; ++i) marks += (i > 1 ? ", ?" : "?") + std::to_string(i);
+                            return marks;
+                          }() + ")";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot prepare the insert");
+  sqlite3_bind_int64(st.s, 1, static_cast<sqlite3_int64>(r.number));
+  sqlite3_bind_text(st.s, 2, PokeStageName(r.stage), -1, SQLITE_STATIC);
+  sqlite3_bind_text(st.s, 3, r.message.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st.s, 4, PokeActionName(r.action), -1, SQLITE_STATIC);
+  sqlite3_bind_text(st.s, 5, r.who.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_double(st.s, 6, r.started_s);
+  sqlite3_bind_double(st.s, 7, r.finished_s);
+  sqlite3_bind_int64(st.s, 8, r.created_unix_ms);
+  for (int i = 0; i < 3; ++i) sqlite3_bind_double(st.s, 9 + i, r.target_Torso[i]);
+  sqlite3_bind_text(st.s, 12, r.arm.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_double(st.s, 13, r.contact_s);
+  const cv::Rect& box = r.features.box;
+  sqlite3_bind_int(st.s, 14, box.x);
+  sqlite3_bind_int(st.s, 15, box.y);
+  sqlite3_bind_int(st.s, 16, box.width);
+  sqlite3_bind_int(st.s, 17, box.height);
+  sqlite3_bind_int(st.s, 18, r.features.area_px);
+  sqlite3_bind_double(st.s, 19, r.features.centroid.x);
+  sqlite3_bind_double(st.s, 20, r.features.centroid.y);
+  BindArray(st.s, 21, r.features.hu);
+  BindArray(st.s, 22, r.features.histogram);
+  sqlite3_bind_double(st.s, 23, r.segment_ms);
+  sqlite3_bind_double(st.s, 24, r.cycle_s);
+  const cv::Mat* images[kImageCount] = {&r.mask, &r.manipulator_mask, &r.before_rgb, &r.contact_rgb, &r.evidence};
+  for (int i = 0; i < kImageCount; ++i) {
+    const std::vector<uchar> png = Png(*images[i]);
+    if (png.empty()) {
+      sqlite3_bind_null(st.s, kColumnCount + 1 + i);
+    } else {
+      sqlite3_bind_blob(st.s, kColumnCount + 1 + i, png.data(), static_cast<int>(png.size()), SQLITE_TRANSIENT);
+    }
+  }
+  // One statement is one transaction: all of the poke is stored, or none of it.
+  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot store " + r.id());
+}
+
+std::optional<PokeRecord> PokeStore::Get(uint64_t number, bool with_images) const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  const std::string sql = std::string("SELECT ") + kColumns + (with_images ? std::string(", ") + kImageColumns : "") +
+                          " FROM pokes WHERE number = ?1";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot read the pokes");
+  sqlite3_bind_int64(st.s, 1, static_cast<sqlite3_int64>(number));
+  const int rc = sqlite3_step(st.s);
+  if (rc == SQLITE_DONE) return std::nullopt;
+  if (rc != SQLITE_ROW) Fail("cannot read pokes/" + std::to_string(number));
+  return RecordOf(st.s, with_images);
+}
+
+std::vector<PokeRecord> PokeStore::List(uint64_t before, int limit) const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  const std::string sql = std::string("SELECT ") + kColumns + " FROM pokes WHERE ?1 = 0 OR number < ?1 ORDER BY number DESC LIMIT ?2";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot list the pokes");
+  sqlite3_bind_int64(st.s, 1, static_cast<sqlite3_int64>(before));
+  sqlite3_bind_int(st.s, 2, limit);
+  std::vector<PokeRecord> records;
+  int rc;
+  while ((rc = sqlite3_step(st.s)) == SQLITE_ROW) records.push_back(RecordOf(st.s, false));
+  if (rc != SQLITE_DONE) Fail("cannot list the pokes");
+  return records;
+}
+
+int64_t PokeStore::StoredBytes(uint64_t number) const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT COALESCE(LENGTH(mask_png), 0) + COALESCE(LENGTH(manipulator_png), 0) +"
+                         " COALESCE(LENGTH(before_png), 0) + COALESCE(LENGTH(contact_png), 0) + COALESCE(LENGTH(evidence_png), 0) +"
+                         " COALESCE(LENGTH(hu), 0) + COALESCE(LENGTH(histogram), 0) FROM pokes WHERE number = ?1",
+                         -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot size the pokes");
+  }
+  sqlite3_bind_int64(st.s, 1, static_cast<sqlite3_int64>(number));
+  return sqlite3_step(st.s) == SQLITE_ROW ? sqlite3_column_int64(st.s, 0) : 0;
+}
+
+}  // namespace gazed

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "service/behaviour/poke_record.h"
+
+struct sqlite3;
+
+namespace gazed {
+
+/// The store cannot do what was asked (unwritable or corrupt file, full disk), saying
+/// what to do about it.
+class PokeStoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Finished pokes in an SQLite file (WAL), each with its images as PNG, written in one
+/// transaction: a killed process loses at most the poke in flight. Thread-safe.
+class PokeStore {
+ public:
+  /// Opens or creates the store at `path` (a file, or ":memory:"). @throws PokeStoreError
+  /// for a file that cannot be opened, written, or is not a poke store.
+  explicit PokeStore(const std::string& path);
+  ~PokeStore();
+  PokeStore(const PokeStore&) = delete;
+  PokeStore& operator=(const PokeStore&) = delete;
+
+  /// A number no poke had, kept across restarts. @throws PokeStoreError.
+  uint64_t NextNumber();
+  /// Stores a finished poke (IsFinal(record.stage)), replacing one of the same number.
+  /// @throws PokeStoreError (e.g. the disk is full); then nothing of it is stored.
+  void Save(const PokeRecord& record);
+  /// The poke `number`, with its images if `with_images`; nullopt if none.
+  std::optional<PokeRecord> Get(uint64_t number, bool with_images = true) const;
+  /// Up to `limit` pokes numbered below `before` (0: any), newest first, without images.
+  std::vector<PokeRecord> List(uint64_t before, int limit) const;
+  /// Bytes held for `number`'s images and features; 0 if there is no such poke.
+  int64_t StoredBytes(uint64_t number) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void Fail(const std::string& what) const;
+  void Execute(const std::string& sql) const;
+
+  std::string path_;
+  mutable std::mutex mutex_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace gazed

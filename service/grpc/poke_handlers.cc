@@ -1,0 +1,179 @@
+#include "service/grpc/poke_handlers.h"
+
+#include <chrono>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/units.h"
+#include "segmentation/poke_strip.h"
+#include "service/grpc/status_mapping.h"
+
+namespace gazed {
+namespace {
+
+constexpr int kDefaultPageSize = 50, kMaxPageSize = 1000;
+
+const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
+                            "poking needs a robot: start gazed with camera.source = sim or remote");
+
+std::string Png(const cv::Mat& image) {
+  if (image.empty()) return "";
+  cv::Mat bgr = image;
+  if (image.channels() == 3) cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
+  std::vector<uchar> png;
+  cv::imencode(".png", bgr, png);
+  return std::string(png.begin(), png.end());
+}
+
+gaze::v1::PokeAction ActionProto(PokeAction action) {
+  return static_cast<gaze::v1::PokeAction>(static_cast<int>(action) + 1);
+}
+
+gaze::v1::PokeStage StageProto(PokeStage stage) { return static_cast<gaze::v1::PokeStage>(static_cast<int>(stage) + 1); }
+
+// The poke named `id`, or NOT_FOUND / INVALID_ARGUMENT saying what an id looks like.
+grpc::Status Number(const std::string& id, uint64_t* number) {
+  const std::optional<uint64_t> parsed = ParsePokeId(id);
+  if (!parsed) return {grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not a poke id: ids are pokes/<n>, e.g. pokes/1"};
+  *number = *parsed;
+  return grpc::Status::OK;
+}
+
+grpc::Status NotFound(const std::string& id) {
+  return {grpc::StatusCode::NOT_FOUND, "no poke " + id + " (gazectl pokes lists them)"};
+}
+
+}  // namespace
+
+void ToPokeOperation(const PokeRecord& r, bool with_images, gaze::v1::PokeOperation* op) {
+  op->set_id(r.id());
+  op->set_stage(StageProto(r.stage));
+  op->set_done(IsFinal(r.stage));
+  op->set_message(r.message);
+  op->set_action(ActionProto(r.action));
+  op->set_who(r.who);
+  op->set_started_s(r.started_s);
+  op->set_finished_s(r.finished_s);
+  op->mutable_created()->set_seconds(r.created_unix_ms / 1000);
+  op->mutable_created()->set_nanos(static_cast<int32_t>(r.created_unix_ms % 1000) * 1000000);
+  if (r.stage != PokeStage::kDone && r.contact_rgb.empty()) return;
+  gaze::v1::PokeResult* result = op->mutable_result();  // a refused cut keeps its frames
+  result->set_target_x(r.target_Torso.x());
+  result->set_target_y(r.target_Torso.y());
+  result->set_target_z(r.target_Torso.z());
+  result->set_arm(r.arm);
+  result->set_contact_s(r.contact_s);
+  result->set_box_x(r.features.box.x);
+  result->set_box_y(r.features.box.y);
+  result->set_box_width(r.features.box.width);
+  result->set_box_height(r.features.box.height);
+  result->set_area_px(r.features.area_px);
+  for (double hu : r.features.hu) result->add_hu_moments(hu);
+  for (float bin : r.features.histogram) result->add_colour_histogram(bin);
+  result->set_segment_ms(r.segment_ms);
+  result->set_cycle_s(r.cycle_s);
+  if (!with_images) return;
+  result->set_mask_png(Png(r.mask));
+  result->set_manipulator_mask_png(Png(r.manipulator_mask));
+  result->set_before_png(Png(r.before_rgb));
+  result->set_contact_png(Png(r.contact_rgb));
+  result->set_evidence_png(Png(r.evidence));
+  if (!r.contact_rgb.empty() && !r.evidence.empty()) {
+    result->set_strip_png(Png(segmentation::DrawPokeStrip(r.contact_rgb, r.evidence == 255, r.evidence == 128, r.mask)));
+  }
+}
+
+grpc::Status PokeHandlers::Poke(const gaze::v1::PokeRequest* request, gaze::v1::PokeOperation* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (poke_ == nullptr) return kNoRobot;
+    LookTarget target;
+    switch (request->target_case()) {
+      case gaze::v1::PokeRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
+      case gaze::v1::PokeRequest::kDirection:
+        target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
+        break;
+      case gaze::v1::PokeRequest::kEgomapTarget: target = request->egomap_target(); break;
+      default: return {grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target"};
+    }
+    const int action = request->action();
+    if (action < 0 || action > gaze::v1::PUSH_AWAY) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "unknown action " + std::to_string(action) +
+                                                      ": SIDE_TAP, BACK_SLAP, PULL_IN or PUSH_AWAY"};
+    }
+    const PokeAction chosen = action == 0 ? PokeAction::kSideTap : static_cast<PokeAction>(action - 1);
+    ToPokeOperation(poke_->Start(target, chosen), false, response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status PokeHandlers::GetPoke(const gaze::v1::GetPokeRequest* request, gaze::v1::PokeOperation* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (poke_ == nullptr) return kNoRobot;
+    uint64_t number = 0;
+    if (grpc::Status bad = Number(request->id(), &number); !bad.ok()) return bad;
+    const std::optional<PokeRecord> record = poke_->Get(number);
+    if (!record) return NotFound(request->id());
+    ToPokeOperation(*record, true, response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status PokeHandlers::ListPokes(const gaze::v1::ListPokesRequest* request, gaze::v1::ListPokesResponse* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (poke_ == nullptr) return kNoRobot;
+    const int size = request->page_size() == 0 ? kDefaultPageSize : request->page_size();
+    if (size < 0 || size > kMaxPageSize) {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              "page_size " + std::to_string(request->page_size()) + " is outside [0, " + std::to_string(kMaxPageSize) + "]"};
+    }
+    uint64_t before = 0;
+    if (!request->page_token().empty()) {
+      const std::optional<uint64_t> token = ParsePokeId(request->page_token());
+      if (!token) return {grpc::StatusCode::INVALID_ARGUMENT, "page_token '" + request->page_token() + "' is not one ListPokes gave"};
+      before = *token;
+    }
+    const std::vector<PokeRecord> records = poke_->List(before, size + 1);  // one more: is there a next page?
+    for (size_t i = 0; i < records.size() && static_cast<int>(i) < size; ++i) {
+      ToPokeOperation(records[i], false, response->add_pokes());
+    }
+    if (static_cast<int>(records.size()) > size) response->set_next_page_token(records[static_cast<size_t>(size) - 1].id());
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status PokeHandlers::CancelPoke(const gaze::v1::CancelPokeRequest* request, gaze::v1::PokeOperation* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (poke_ == nullptr) return kNoRobot;
+    uint64_t number = 0;
+    if (grpc::Status bad = Number(request->id(), &number); !bad.ok()) return bad;
+    const std::optional<PokeRecord> record = poke_->Cancel(number);
+    if (!record) return NotFound(request->id());
+    ToPokeOperation(*record, false, response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status PokeHandlers::WatchPoke(grpc::ServerContext* context, const gaze::v1::WatchPokeRequest* request,
+                                     grpc::ServerWriter<gaze::v1::PokeOperation>* writer) {
+  return Guarded([&]() -> grpc::Status {
+    if (poke_ == nullptr) return kNoRobot;
+    uint64_t number = 0;
+    if (grpc::Status bad = Number(request->id(), &number); !bad.ok()) return bad;
+    uint64_t version = 0;
+    while (!context->IsCancelled()) {
+      const uint64_t seen = version;
+      const std::optional<PokeRecord> record =
+          poke_->WaitChange(number, &version, std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
+      if (!record) return NotFound(request->id());
+      if (version == seen && !IsFinal(record->stage)) continue;  // nothing new yet: check for a cancelled call
+      gaze::v1::PokeOperation operation;
+      ToPokeOperation(*record, IsFinal(record->stage), &operation);
+      if (!writer->Write(operation)) return grpc::Status::OK;  // the client went away
+      if (IsFinal(record->stage)) return grpc::Status::OK;
+    }
+    return grpc::Status::OK;
+  });
+}
+
+}  // namespace gazed

@@ -1,0 +1,75 @@
+// Stereo on the simulated robot's own eyes: the point at the left eye's centre, found by
+// matching along the right eye's epipolar band, lies on the fixated object.
+#include "tracking/stereo_point.h"
+
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "robot_sim/scene.h"
+#include "robot_sim/sim_cameras.h"
+#include "robot_sim/sim_world.h"
+
+namespace gazed::tracking {
+namespace {
+
+// The head turned so both eyes fixate `p` (the torso frame is the world's); its angles.
+JointAngles Fixate(sim::SimWorld& world, const Eigen::Vector3d& p) {
+  const HeadGeometry geometry;
+  JointAngles q{};
+  const auto neck = OrientNeck(geometry, q, p);
+  At(q, Joint::kNeckPan) = neck[0];
+  At(q, Joint::kNeckTilt) = std::min(neck[1], 0.65);  // the eyes tilt the rest of the way
+  const EyeAngles eyes = FixateEyes(geometry, q, p);
+  At(q, Joint::kEyeTilt) = eyes.tilt;
+  // A vergence off by a few degrees, as a gaze that has not converged: stereo must not care.
+  At(q, Joint::kLeftEyePan) = eyes.left_pan;
+  At(q, Joint::kRightEyePan) = eyes.right_pan + 0.05;
+  for (int j = 0; j < sim::kHeadJointCount; ++j) world.SetHeadPosition(static_cast<sim::HeadJoint>(j), q[static_cast<size_t>(j)]);
+  world.Step(1200);
+  for (int j = 0; j < sim::kHeadJointCount; ++j) q[static_cast<size_t>(j)] = world.head_joint(static_cast<sim::HeadJoint>(j)).q_rad;
+  return q;
+}
+
+TEST(StereoPointTest, ThePointAtTheLeftFoveaLiesOnTheFixatedObject) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  sim::SimWorld world(sim::LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  sim::SimCameras cameras(world, {});
+  const Pinhole camera;
+  for (const sim::ObjectTruth& object : world.objects()) {
+    if (object.id != "cube" && object.id != "car" && object.id != "ball") continue;
+    const Eigen::Vector3d centre = object.X_WorldObject.translation();
+    const JointAngles q = Fixate(world, centre);
+    const cv::Mat left = cameras.Render(sim::Eye::kLeft).rgb, right = cameras.Render(sim::Eye::kRight).rgb;
+    std::string why;
+    const std::optional<StereoPoint> point =
+        StereoPointAt(camera, HeadGeometry{}, q, left, right, camera.centre(), StereoPointOptions{}, &why);
+    ASSERT_TRUE(point.has_value()) << object.id << ": " << why;
+    // On the object's visible surface: within its half-size (3.5 cm) and a margin of its centre.
+    EXPECT_LT((point->p_Torso - centre).norm(), 0.06) << object.id << " at " << point->p_Torso.transpose();
+    EXPECT_GT(point->correlation, 0.8);
+  }
+}
+
+TEST(StereoPointTest, AFeaturelessPatchHasNoDepthAndBadOptionsAreNamed) {
+  const Pinhole camera;
+  const cv::Mat flat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  std::string why;
+  JointAngles q{};
+  At(q, Joint::kNeckTilt) = 0.5;
+  EXPECT_FALSE(StereoPointAt(camera, HeadGeometry{}, q, flat, flat, camera.centre(), StereoPointOptions{}, &why));
+  EXPECT_NE(why.find("featureless"), std::string::npos) << why;
+  EXPECT_FALSE(StereoPointAt(camera, HeadGeometry{}, q, flat, flat, Eigen::Vector2d(2, 2), StereoPointOptions{}, &why));
+  EXPECT_NE(why.find("edge"), std::string::npos) << why;
+  StereoPointOptions bad;
+  bad.far_m = 0.1;
+  try {
+    StereoPointAt(camera, HeadGeometry{}, q, flat, flat, camera.centre(), bad);
+    FAIL() << "bad options were taken";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("far_m"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace gazed::tracking

@@ -1,0 +1,92 @@
+#include "tracking/stereo_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/option_checks.h"
+
+namespace gazed::tracking {
+namespace {
+
+std::nullopt_t Refuse(std::string* why, const std::string& reason) {
+  if (why != nullptr) *why = reason;
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool StereoPointOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.InRange("half_px", half_px, 3, 40);
+  check.InRange("across_px", across_px, 0, 20);
+  check.Require(near_m > 0 && far_m > near_m, "near_m, far_m", near_m, "0 < near_m < far_m");
+  check.Require(min_correlation > 0 && min_correlation <= 1, "min_correlation", min_correlation, "in (0, 1]");
+  check.AtLeast("min_contrast", min_contrast, 0.0);
+  return check.Done(error);
+}
+
+std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeometry& geometry, const JointAngles& q,
+                                         const cv::Mat& left_rgb, const cv::Mat& right_rgb, const Eigen::Vector2d& uv,
+                                         const StereoPointOptions& options, std::string* why) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("StereoPointOptions: " + error);
+  // A plain object's face has no texture of its own: the patch grows until it takes in
+  // the object's edges, up to three times its size.
+  const cv::Rect image({}, left_rgb.size());
+  int h = options.half_px;
+  cv::Rect patch;
+  for (int grow = 1;; ++grow) {
+    h = options.half_px * grow;
+    patch = cv::Rect(static_cast<int>(std::lround(uv.x())) - h, static_cast<int>(std::lround(uv.y())) - h, 2 * h + 1,
+                     2 * h + 1);
+    if ((patch & image) != patch) return Refuse(why, "the point is too near the edge of the view to match");
+    cv::Mat grey;
+    cv::cvtColor(left_rgb(patch), grey, cv::COLOR_RGB2GRAY);
+    cv::Scalar mean, deviation;
+    cv::meanStdDev(grey, mean, deviation);
+    if (deviation[0] >= options.min_contrast) break;
+    if (grow == 3) return Refuse(why, "the patch there is featureless: nothing to match");
+  }
+
+  const Eigen::Isometry3d X_L = X_TorsoEye(geometry, q, Side::kLeft), X_R = X_TorsoEye(geometry, q, Side::kRight);
+  const Eigen::Vector3d ray = X_L.linear() * camera.Ray(uv);
+  const auto near_uv = PointToPixel(camera, X_R, X_L.translation() + options.near_m * ray);
+  const auto far_uv = PointToPixel(camera, X_R, X_L.translation() + options.far_m * ray);
+  if (!near_uv || !far_uv) return Refuse(why, "the right eye cannot see along that ray");
+  // The band the match may lie in: the epipolar segment, widened by the patch and across_px.
+  const int margin = h + options.across_px;
+  const cv::Rect band(cv::Point(static_cast<int>(std::floor(std::min(near_uv->x(), far_uv->x()))) - margin,
+                                static_cast<int>(std::floor(std::min(near_uv->y(), far_uv->y()))) - margin),
+                      cv::Point(static_cast<int>(std::ceil(std::max(near_uv->x(), far_uv->x()))) + margin + 1,
+                                static_cast<int>(std::ceil(std::max(near_uv->y(), far_uv->y()))) + margin + 1));
+  const cv::Rect window = band & cv::Rect({}, right_rgb.size());
+  if (window.width <= 2 * h || window.height <= 2 * h) return Refuse(why, "the right eye does not see that point");
+  cv::Mat scores;
+  cv::matchTemplate(right_rgb(window), left_rgb(patch), scores, cv::TM_CCOEFF_NORMED);
+  // Only positions near the epipolar line count: the band's box is wider for a slanted line.
+  const Eigen::Vector2d a = *near_uv, d = (*far_uv - *near_uv).normalized();
+  double best = -2;
+  cv::Point at;
+  for (int y = 0; y < scores.rows; ++y) {
+    for (int x = 0; x < scores.cols; ++x) {
+      const Eigen::Vector2d centre(window.x + x + h, window.y + y + h);
+      const Eigen::Vector2d off = centre - a;
+      if (std::abs(off.x() * d.y() - off.y() * d.x()) > options.across_px + 0.5) continue;
+      const float score = scores.at<float>(y, x);
+      if (score > best) best = score, at = cv::Point(x, y);
+    }
+  }
+  if (best < options.min_correlation) {
+    return Refuse(why, "the right eye has no good match for it (best correlation " + std::to_string(best).substr(0, 4) + ")");
+  }
+  const Eigen::Vector2d right_uv(window.x + at.x + h, window.y + at.y + h);
+  const std::optional<Eigen::Vector3d> p = Triangulate(camera, X_L, uv, X_R, right_uv);
+  if (!p) return Refuse(why, "the two eyes' rays do not meet in front of them");
+  const double distance = (*p - X_L.translation()).norm();
+  if (distance < options.near_m || distance > options.far_m) return Refuse(why, "the match lies off the near-far range");
+  return StereoPoint{*p, right_uv, best};
+}
+
+}  // namespace gazed::tracking

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "tracking/gaze_geometry.h"
+#include "tracking/head_geometry.h"
+
+namespace gazed::tracking {
+
+struct StereoPointOptions {
+  /// The matched patch is 2 half_px + 1 square, [3, 40]; twice or three times that if it
+  /// has too little contrast.
+  int half_px = 10;
+  int across_px = 4;            ///< search this far either side of the epipolar line, [0, 20]
+  double near_m = 0.25, far_m = 1.6;  ///< along the left eye's ray, 0 < near < far
+  double min_correlation = 0.8;  ///< normalised correlation of an accepted match, (0, 1]
+  double min_contrast = 4.0;     ///< grey-level standard deviation of a patch worth matching, >= 0
+
+  /// True if every field is in range; else false naming each offending field.
+  bool IsValid(std::string* error) const;
+};
+
+struct StereoPoint {
+  Eigen::Vector3d p_Torso;   ///< the point, torso frame, m
+  Eigen::Vector2d right_uv;  ///< where the right eye sees it, px
+  double correlation = 0;
+};
+
+/// Where the point seen at the left eye's pixel `uv` is: the patch around it matched along
+/// the right eye's epipolar band (the left ray's points from near_m to far_m, seen by the
+/// right eye), then both rays triangulated. Eye poses come from the head's own geometry
+/// and joint angles `q` at the frames' moment. nullopt, with the reason in `why` (if not
+/// null), for a featureless patch, no good match, or a point off the near-far range.
+/// Frames are CV_8UC3 of `camera`'s size. @throws std::invalid_argument for bad options.
+std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeometry& geometry, const JointAngles& q,
+                                         const cv::Mat& left_rgb, const cv::Mat& right_rgb, const Eigen::Vector2d& uv,
+                                         const StereoPointOptions& options, std::string* why = nullptr);
+
+}  // namespace gazed::tracking
