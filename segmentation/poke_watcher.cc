@@ -45,7 +45,8 @@ std::optional<PokeWatchResult> PokeWatcher::Add(const cv::Mat& rgb) {
   if (!contact_) {
     // Two frames of motion before contact are needed to follow the arm into it.
     if (frame < 2) return std::nullopt;
-    contact_ = detector_.Update(motion_.back(), Centred(rgb.size(), options_.watch_px));
+    const cv::Rect watch = options_.watch_box.empty() ? Centred(rgb.size(), options_.watch_px) : options_.watch_box;
+    contact_ = detector_.Update(motion_.back(), watch);
     if (contact_) contact_frame_ = frame;
     return std::nullopt;
   }

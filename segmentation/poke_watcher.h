@@ -5,6 +5,7 @@
 #include <string>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include "segmentation/apparent_motion.h"
 #include "segmentation/contact_detector.h"
@@ -19,6 +20,9 @@ struct PokeWatchOptions {
   /// New motion must reach this box on the image centre (the fixation) to be a contact,
   /// px, [4, 256]: the arm coming into view beside the target is not the target moving.
   int watch_px = 32;
+  /// Where to watch instead, image pixels (e.g. where the flipper's sweep will pass);
+  /// empty: the watch_px square on the image centre.
+  cv::Rect watch_box;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;

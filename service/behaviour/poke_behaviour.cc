@@ -13,6 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
+constexpr int kWatchMarginPx = 16;      // about half an object: contact is watched for this far off the sweep
+constexpr double kMaxOnArm = 0.3;       // a figure more on the arm than this is the arm
+constexpr double kWatchLeadS = 0.5;     // 15 frames at 30 Hz: enough for the apparent-motion model
 
 tracking::JointAngles HeadAnglesOf(const RobotState& state) {
   tracking::JointAngles q{};
@@ -33,6 +36,25 @@ int64_t UnixMs() {
       .count();
 }
 
+// The robot's own arm as the left eye sees it, from its joint encoders and its model
+// (self-knowledge): each link a thick line as wide as the arm.
+cv::Mat ArmSilhouette(const tracking::Pinhole& camera, const Eigen::Isometry3d& X_TorsoLeft,
+                      const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& q) {
+  constexpr double kArmWidthM = 0.06;
+  cv::Mat silhouette = cv::Mat::zeros(camera.height, camera.width, CV_8UC1);
+  const auto points = tracking::ArmPolyline(geometry, side, q);
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    const auto a = tracking::PointToPixel(camera, X_TorsoLeft, points[i]);
+    const auto b = tracking::PointToPixel(camera, X_TorsoLeft, points[i + 1]);
+    if (!a || !b) continue;
+    const double depth = (X_TorsoLeft.inverse() * points[i + 1]).z();
+    const int width = std::max(2, static_cast<int>(camera.fx * kArmWidthM / std::max(depth, 0.1)));
+    cv::line(silhouette, cv::Point(static_cast<int>(a->x()), static_cast<int>(a->y())),
+             cv::Point(static_cast<int>(b->x()), static_cast<int>(b->y())), cv::Scalar(255), width);
+  }
+  return silhouette;
+}
+
 }  // namespace
 
 struct PokeBehaviour::Running {
@@ -48,6 +70,7 @@ struct PokeBehaviour::Running {
   std::optional<WatchedPoke> watched;
   // The arm's path, on the control tick.
   std::atomic<bool> path_done{false};
+  std::atomic<double> path_s{0};  // how far along it is
   tracking::ArmSide side = tracking::ArmSide::kLeft;
   tracking::ArmAngles rest{};
   std::string failure;  // why it stopped, for WaitUntil's callers
@@ -191,10 +214,12 @@ bool PokeBehaviour::WaitRobotSeconds(Running& run, double seconds) {
 
 void PokeBehaviour::Follow(Running& run, ArmPath path) {
   run.path_done = false;
+  run.path_s = 0;
   auto shared = std::make_shared<const ArmPath>(std::move(path));
   robot_.SetArmControl([shared, start_s = std::optional<double>(), &run](const RobotState& state) mutable {
     if (!start_s) start_s = state.time_s;
     const double t = state.time_s - *start_s;
+    run.path_s = t;
     if (t >= shared->duration_s()) run.path_done = true;
     Robot::ArmPositions q;
     for (auto& arm : q) arm.fill(std::nan(""));  // the other arm keeps its references
@@ -298,19 +323,34 @@ void PokeBehaviour::Run(Running& run) {
     current_->arm = SideName(path.side);
   }
 
-  // Strike, watching for contact.
-  segmentation_.StartWatch({[this](double contact_s) {
-                              {
-                                const std::lock_guard lock(mutex_);
-                                current_->contact_s = contact_s;
-                              }
-                              Update(PokeStage::kContact, "contact: cutting the object out");
-                            },
-                            [this, &run](const WatchedPoke& watched) {
-                              const std::lock_guard lock(mutex_);
-                              run.watched = watched;
-                              changed_.notify_all();
-                            }});
+  // Strike, watching for contact where the sweep passes.
+  const Eigen::Isometry3d X_TorsoLeft = tracking::X_TorsoEye(options_.head, HeadAnglesOf(state), tracking::Side::kLeft);
+  cv::Rect watch_box;
+  for (const Eigen::Vector3d& p : {target, path.sweep_to}) {  // from the target on: not where the flipper comes down
+    if (const auto px = tracking::PointToPixel(options_.camera, X_TorsoLeft, p)) {
+      const cv::Rect around(static_cast<int>(px->x()) - kWatchMarginPx, static_cast<int>(px->y()) - kWatchMarginPx,
+                            2 * kWatchMarginPx, 2 * kWatchMarginPx);
+      watch_box = watch_box.empty() ? around : (watch_box | around);
+    }
+  }
+  watch_box &= cv::Rect(0, 0, options_.camera.width, options_.camera.height);
+  const SegmentationStage::Watch watch{[this](double contact_s) {
+                                         {
+                                           const std::lock_guard lock(mutex_);
+                                           current_->contact_s = contact_s;
+                                         }
+                                         Update(PokeStage::kContact, "contact: cutting the object out");
+                                       },
+                                       [this, &run](const WatchedPoke& watched) {
+                                         const std::lock_guard lock(mutex_);
+                                         run.watched = watched;
+                                         changed_.notify_all();
+                                       },
+                                       watch_box};
+  // The watch begins once the flipper is down beside the target, still, a moment before
+  // it sweeps: the apparent-motion model learns the scene with the arm in it, and the
+  // arm's descent into view is not taken for a contact.
+  const double watch_from_s = path.sweep_start_s - kWatchLeadS;
   {
     std::ostringstream what;
     what.precision(3);
@@ -320,8 +360,12 @@ void PokeBehaviour::Run(Running& run) {
   }
   arm_moved = true;
   Follow(run, std::move(path));
-  bool segmenting = false;
+  bool segmenting = false, watching = false;
   if (!WaitUntil(run, [&] {
+        if (!watching && run.path_s.load() >= watch_from_s) {
+          watching = true;
+          segmentation_.StartWatch(watch);
+        }
         bool watched = false;
         {
           const std::lock_guard lock(mutex_);
@@ -361,6 +405,20 @@ void PokeBehaviour::Run(Running& run) {
     }
   }
   if (object.mask.empty()) return end(PokeStage::kFailed, "the object could not be separated: " + object.refused);
+  // A figure that is mostly where the arm is, is the arm: the strike moved nothing else.
+  const cv::Mat arm = ArmSilhouette(options_.camera, X_TorsoLeft, options_.arm, run.side,
+                                    ArmAnglesOf(robot_.State(), run.side));
+  const double on_arm = static_cast<double>(cv::countNonZero(object.mask & arm)) / cv::countNonZero(object.mask);
+  if (on_arm > kMaxOnArm) {
+    {
+      const std::lock_guard lock(mutex_);
+      current_->mask.release();
+      current_->manipulator_mask.release();
+      current_->features = {};
+    }
+    return end(PokeStage::kFailed, "the moving figure is the robot's own arm (" + std::to_string(std::lround(100 * on_arm)) +
+                                       "% of it): the strike moved nothing else");
+  }
   end(PokeStage::kDone, "done: " + std::to_string(cv::countNonZero(object.mask)) + " px of object");
 }
 

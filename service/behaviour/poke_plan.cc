@@ -14,6 +14,7 @@ constexpr double kThroughM = 0.08;  // and sweeps on this far past it
 constexpr double kLiftM = 0.12;     // above the strike, coming and going
 constexpr double kBelowFixationM = 0.015;  // the strike runs this far below the fixated point
 constexpr double kReachToleranceM = 0.01;
+constexpr double kReadyForwardM = 0.15;  // in front of the shoulder, short of where a table begins
 
 class PathBuilder {
  public:
@@ -89,14 +90,22 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
   const Eigen::Vector3d d = SweepDirection(action, left ? 1 : -1);
   const Eigen::Vector3d strike(target_Torso.x(), target_Torso.y(), target_Torso.z() - kBelowFixationM);
   const Eigen::Vector3d before = strike - kBehindM * d, through = strike + kThroughM * d, lift(0, 0, kLiftM);
+  // Up in front of the shoulder first, short of the table's near edge: a straight line from
+  // the hanging arm to above the target would rise through what stands between.
+  const Eigen::Vector3d ready(kReadyForwardM, (left ? 1 : -1) * geometry.shoulder_offset_m, before.z() + kLiftM);
   PathBuilder b(geometry, side, rest);
-  b.Line(before + lift, 1.0, true);
+  b.Line(ready, 0.6, true);
+  b.Line(before + lift, 0.6, true);
   b.Line(before, 0.4, true);
+  b.Joints(b.path().q.back(), 0.3);  // still beside the target: the eye learns the scene with the arm in it
   b.path().sweep_start_s = b.now_s();
+  b.path().sweep_from = before;
+  b.path().sweep_to = through;
   b.Line(through, 0.8, true);
   b.path().sweep_end_s = b.now_s();
   b.Line(through + lift, 0.4, false);
-  b.Line(tracking::FlipperTip(geometry, side, rest), 1.0, false);
+  b.Line(ready, 0.6, false);
+  b.Line(tracking::FlipperTip(geometry, side, rest), 0.6, false);
   b.Joints(rest, 0.3);  // the last of the way in joints: the rest pose exactly
   return std::move(b.path());
 }

@@ -22,6 +22,7 @@ struct ArmPath {
   std::vector<double> time_s;             ///< from the start, increasing, the first 0
   std::vector<tracking::ArmAngles> q;     ///< the references at those times
   double sweep_start_s = 0, sweep_end_s = 0;  ///< the flipper goes through the target
+  Eigen::Vector3d sweep_from = Eigen::Vector3d::Zero(), sweep_to = Eigen::Vector3d::Zero();  ///< its tip, torso frame
 
   /// The references at `t_s` from the start: linear between waypoints, the last after the end.
   tracking::ArmAngles At(double t_s) const;

@@ -35,7 +35,9 @@ void SegmentationStage::Work(const Frame& frame) {
   {
     const std::lock_guard lock(mutex_);
     if (next_) {
-      watching_ = std::make_unique<Watching>(Watching{generation_, segmentation::PokeWatcher(options_), std::move(*next_)});
+      segmentation::PokeWatchOptions options = options_;
+      options.watch_box = next_->watch_box;
+      watching_ = std::make_unique<Watching>(Watching{generation_, segmentation::PokeWatcher(options), std::move(*next_)});
       next_.reset();
     }
     if (watching_ != nullptr && watching_->generation != generation_) watching_.reset();  // stopped
