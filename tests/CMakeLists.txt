@@ -89,6 +89,9 @@ target_compile_definitions(head_pose_service_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 add_dependencies(head_pose_service_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
+gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
+  LIBS gazed_test_support gazed_tracking gazed_base LOCK dds)
+add_dependencies(poke_service_test gazed)
 gazed_test(snapshot_service_test SOURCES integration/snapshot_service_test.cc
   LIBS gazed_test_support opencv_imgcodecs LOCK dds)
 add_dependencies(snapshot_service_test gazed gazectl)

@@ -3,4 +3,4 @@
 add_library(gazed_behaviour STATIC arbiter.cc look_behaviour.cc pending_calls.cc poke_behaviour.cc poke_plan.cc
                                    poke_record.cc poke_store.cc)
 gazed_warnings(gazed_behaviour)
-target_link_libraries(gazed_behaviour PUBLIC gazed_stages PRIVATE opencv_imgcodecs SQLite::SQLite3)
+target_link_libraries(gazed_behaviour PUBLIC gazed_stages PRIVATE SQLite::SQLite3)

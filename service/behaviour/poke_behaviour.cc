@@ -1,5 +1,6 @@
 #include "service/behaviour/poke_behaviour.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -98,6 +99,13 @@ void PokeBehaviour::Stop() {
 
 PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action) {
   gaze_.CheckLook(target);  // throws before anything moves or is taken
+  if (const auto* id = std::get_if<std::string>(&target)) {
+    const std::vector<tracking::EgomapEntry> entries = gaze_.EgomapEntries();
+    if (std::none_of(entries.begin(), entries.end(), [&](const tracking::EgomapEntry& e) { return e.target == *id; })) {
+      throw GazeRequestError(GazeRequestError::Code::kUnknownTarget,
+                             "no egomap entry '" + *id + "' (gazectl egomap lists them)");
+    }
+  }
   const double now_s = robot_.State().time_s;
   const std::lock_guard lock(mutex_);
   if (stopping_) throw PokeBusy("gazed is shutting down");

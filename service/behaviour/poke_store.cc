@@ -2,9 +2,9 @@
 
 #include <cstring>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sqlite3.h>
+
+#include "service/base/png.h"
 
 namespace gazed {
 namespace {
@@ -23,22 +23,8 @@ constexpr const char* kImageColumns = "mask_png, manipulator_png, before_png, co
 constexpr int kImageCount = 5;
 constexpr int kColumnCount = 24;
 
-std::vector<uchar> Png(const cv::Mat& image) {
-  std::vector<uchar> png;
-  if (image.empty()) return png;
-  cv::Mat bgr = image;
-  if (image.channels() == 3) cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
-  cv::imencode(".png", bgr, png);
-  return png;
-}
-
 cv::Mat FromPng(sqlite3_stmt* s, int column) {
-  const auto* data = static_cast<const uchar*>(sqlite3_column_blob(s, column));
-  const int bytes = sqlite3_column_bytes(s, column);
-  if (data == nullptr || bytes == 0) return {};
-  cv::Mat image = cv::imdecode(cv::Mat(1, bytes, CV_8UC1, const_cast<uchar*>(data)), cv::IMREAD_UNCHANGED);
-  if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2RGB);
-  return image;
+  return DecodePng(sqlite3_column_blob(s, column), static_cast<size_t>(sqlite3_column_bytes(s, column)));
 }
 
 template <typename T, size_t N>
@@ -191,7 +177,7 @@ void PokeStore::Save(const PokeRecord& r) {
   sqlite3_bind_double(st.s, 24, r.cycle_s);
   const cv::Mat* images[kImageCount] = {&r.mask, &r.manipulator_mask, &r.before_rgb, &r.contact_rgb, &r.evidence};
   for (int i = 0; i < kImageCount; ++i) {
-    const std::vector<uchar> png = Png(*images[i]);
+    const std::string png = EncodePng(*images[i]);
     if (png.empty()) {
       sqlite3_bind_null(st.s, kColumnCount + 1 + i);
     } else {

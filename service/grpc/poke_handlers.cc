@@ -2,11 +2,10 @@
 
 #include <chrono>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "common/units.h"
 #include "segmentation/poke_strip.h"
+#include "service/base/png.h"
 #include "service/grpc/status_mapping.h"
 
 namespace gazed {
@@ -16,15 +15,6 @@ constexpr int kDefaultPageSize = 50, kMaxPageSize = 1000;
 
 const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
                             "poking needs a robot: start gazed with camera.source = sim or remote");
-
-std::string Png(const cv::Mat& image) {
-  if (image.empty()) return "";
-  cv::Mat bgr = image;
-  if (image.channels() == 3) cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
-  std::vector<uchar> png;
-  cv::imencode(".png", bgr, png);
-  return std::string(png.begin(), png.end());
-}
 
 gaze::v1::PokeAction ActionProto(PokeAction action) {
   return static_cast<gaze::v1::PokeAction>(static_cast<int>(action) + 1);
@@ -74,13 +64,13 @@ void ToPokeOperation(const PokeRecord& r, bool with_images, gaze::v1::PokeOperat
   result->set_segment_ms(r.segment_ms);
   result->set_cycle_s(r.cycle_s);
   if (!with_images) return;
-  result->set_mask_png(Png(r.mask));
-  result->set_manipulator_mask_png(Png(r.manipulator_mask));
-  result->set_before_png(Png(r.before_rgb));
-  result->set_contact_png(Png(r.contact_rgb));
-  result->set_evidence_png(Png(r.evidence));
+  result->set_mask_png(EncodePng(r.mask));
+  result->set_manipulator_mask_png(EncodePng(r.manipulator_mask));
+  result->set_before_png(EncodePng(r.before_rgb));
+  result->set_contact_png(EncodePng(r.contact_rgb));
+  result->set_evidence_png(EncodePng(r.evidence));
   if (!r.contact_rgb.empty() && !r.evidence.empty()) {
-    result->set_strip_png(Png(segmentation::DrawPokeStrip(r.contact_rgb, r.evidence == 255, r.evidence == 128, r.mask)));
+    result->set_strip_png(EncodePng(segmentation::DrawPokeStrip(r.contact_rgb, r.evidence == 255, r.evidence == 128, r.mask)));
   }
 }
 

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace gazed {
@@ -44,14 +43,6 @@ cv::Mat MarkTarget(const GazeView& view) {
     Label(image, "no target", cv::Point(4, 14));
   }
   return image;
-}
-
-std::string EncodePng(const cv::Mat& rgb) {
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // imencode takes OpenCV's own order
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("OpenCV could not encode a PNG");
-  return std::string(png.begin(), png.end());
 }
 
 }  // namespace gazed

@@ -4,6 +4,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "service/base/png.h"
 #include "service/stages/gaze_stage.h"
 
 namespace gazed {
@@ -13,8 +14,5 @@ namespace gazed {
 /// lost, "no target" without one. RGB, a new image.
 cv::Mat MarkTarget(const GazeView& view);
 
-/// `rgb` (CV_8UC3, RGB) as the bytes of a PNG file. @throws std::runtime_error if OpenCV
-/// cannot encode it.
-std::string EncodePng(const cv::Mat& rgb);
 
 }  // namespace gazed

@@ -1,0 +1,226 @@
+// Poking through gazed's real gRPC API on the simulated robot: a poke as a long-running
+// operation from request to mask, one at a time, cancelled, killed mid-way, and its
+// record read back after a restart from the SQLite store.
+#include <csignal>
+#include <filesystem>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "service/base/png.h"
+#include "tests/integration/gazed_fixture.h"
+#include "tracking/gaze_geometry.h"
+#include "tracking/head_geometry.h"
+
+namespace gazed::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using gaze::v1::Gaze;
+
+// The car of four_objects.json, where the scene puts it (the truth: for aiming the test).
+const Eigen::Vector3d kCar(0.5, -0.05, 0.775);
+
+uint64_t ParseNumber(const std::string& id) { return std::stoull(id.substr(id.find('/') + 1)); }
+
+class PokeServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    store_ = fs::temp_directory_path() / ("poke_service_test_" + std::to_string(getpid()) + ".sqlite");
+    fs::remove(store_);
+  }
+  void TearDown() override {
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(store_.string() + suffix);
+  }
+  std::unique_ptr<GazedProcess> Start() {
+    auto gazed = std::make_unique<GazedProcess>(std::vector<std::string>{
+        "--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
+        "pokes.path=" + store_.string()});
+    EXPECT_TRUE(gazed->serving()) << gazed->process().Stderr();
+    return gazed;
+  }
+  static grpc::ClientContext* Deadline(grpc::ClientContext* context, int seconds = 30) {
+    context->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(seconds));
+    return context;
+  }
+  // The car's pixel in the left eye, from the head's joints now (the torso frame is the world's).
+  static gaze::v1::PokeRequest AimAtCar(Gaze::Stub& stub) {
+    gaze::v1::LookAtRequest look;
+    const Eigen::Vector3d from(0.1, 0, 1.4);  // about where the eyes are
+    const tracking::GazeDirection d = tracking::DirectionOf(kCar - from);
+    look.mutable_direction()->set_azimuth_deg(d.azimuth_rad * 180 / M_PI);
+    look.mutable_direction()->set_elevation_deg(d.elevation_rad * 180 / M_PI);
+    gaze::v1::GazeState state;
+    grpc::ClientContext context;
+    EXPECT_TRUE(stub.LookAt(Deadline(&context), look, &state).ok());
+    tracking::JointAngles q{};
+    for (int j = 0; j < state.joint_position_rad_size() && j < tracking::kJointCount; ++j) {
+      q[static_cast<size_t>(j)] = state.joint_position_rad(j);
+    }
+    const auto uv = tracking::PointToPixel(tracking::Pinhole{}, tracking::X_TorsoEye({}, q, tracking::Side::kLeft), kCar);
+    gaze::v1::PokeRequest poke;
+    poke.mutable_pixel()->set_u(uv ? uv->x() : 160);
+    poke.mutable_pixel()->set_v(uv ? uv->y() : 120);
+    poke.set_action(gaze::v1::SIDE_TAP);
+    return poke;
+  }
+  // Follows `id` to its end; the stages seen on the way.
+  static std::vector<gaze::v1::PokeStage> Watch(Gaze::Stub& stub, const std::string& id, gaze::v1::PokeOperation* last) {
+    grpc::ClientContext context;
+    gaze::v1::WatchPokeRequest request;
+    request.set_id(id);
+    auto reader = stub.WatchPoke(Deadline(&context, 240), request);
+    std::vector<gaze::v1::PokeStage> stages;
+    while (reader->Read(last)) {
+      if (stages.empty() || stages.back() != last->stage()) stages.push_back(last->stage());
+    }
+    EXPECT_TRUE(reader->Finish().ok());
+    return stages;
+  }
+
+  fs::path store_;
+};
+
+TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
+  std::string id;
+  int area = 0;
+  {
+    auto gazed = Start();
+    auto stub = Gaze::NewStub(gazed->channel());
+    const gaze::v1::PokeRequest request = AimAtCar(*stub);
+    gaze::v1::PokeOperation op;
+    grpc::ClientContext context;
+    ASSERT_TRUE(stub->Poke(Deadline(&context), request, &op).ok());
+    EXPECT_EQ(op.stage(), gaze::v1::FIXATING) << "Poke returns at once, as the operation starts";
+    EXPECT_FALSE(op.done());
+    id = op.id();
+    EXPECT_EQ(id, "pokes/1");
+    const std::vector<gaze::v1::PokeStage> stages = Watch(*stub, id, &op);
+    ASSERT_EQ(op.stage(), gaze::v1::DONE) << op.message() << "\n" << gazed->process().Stderr();
+    EXPECT_TRUE(std::is_sorted(stages.begin(), stages.end())) << "stages only go forward";
+    EXPECT_NE(std::find(stages.begin(), stages.end(), gaze::v1::REACHING), stages.end());
+    const gaze::v1::PokeResult& r = op.result();
+    area = r.area_px();
+    EXPECT_GT(area, 200);
+    EXPECT_LT(area, 6000);
+    EXPECT_EQ(r.hu_moments_size(), 7);
+    EXPECT_EQ(r.colour_histogram_size(), 32);
+    EXPECT_NEAR((Eigen::Vector3d(r.target_x(), r.target_y(), r.target_z()) - kCar).norm(), 0, 0.08)
+        << "stereo put the target where the car is";
+    const cv::Mat mask = DecodePng(r.mask_png().data(), r.mask_png().size());
+    const cv::Mat contact = DecodePng(r.contact_png().data(), r.contact_png().size());
+    ASSERT_EQ(mask.type(), CV_8UC1);
+    ASSERT_EQ(contact.size(), mask.size());
+    EXPECT_EQ(cv::countNonZero(mask), area);
+    // The car is red: most of the mask is too.
+    std::vector<cv::Mat> rgb;
+    cv::split(contact, rgb);
+    const cv::Mat red = (rgb[0] > rgb[1] + 60) & (rgb[0] > rgb[2] + 60);
+    EXPECT_GT(cv::countNonZero(red & mask), area / 2) << "the mask is on the car";
+    EXPECT_FALSE(r.strip_png().empty());
+    // Read twice, the images are the same: encoding leaves the record as it was.
+    gaze::v1::GetPokeRequest get;
+    get.set_id(id);
+    gaze::v1::PokeOperation again;
+    grpc::ClientContext get_context;
+    ASSERT_TRUE(stub->GetPoke(Deadline(&get_context), get, &again).ok());
+    EXPECT_EQ(again.result().contact_png(), r.contact_png());
+
+  }
+  auto gazed = Start();  // a new gazed on the same store
+  auto stub = Gaze::NewStub(gazed->channel());
+  gaze::v1::GetPokeRequest get;
+  get.set_id(id);
+  gaze::v1::PokeOperation op;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub->GetPoke(Deadline(&context), get, &op).ok());
+  EXPECT_EQ(op.stage(), gaze::v1::DONE);
+  EXPECT_EQ(op.result().area_px(), area);
+  EXPECT_FALSE(op.result().mask_png().empty());
+  gaze::v1::ListPokesResponse list;
+  grpc::ClientContext list_context;
+  ASSERT_TRUE(stub->ListPokes(Deadline(&list_context), {}, &list).ok());
+  ASSERT_EQ(list.pokes_size(), 1);
+  EXPECT_EQ(list.pokes(0).id(), id);
+  EXPECT_TRUE(list.pokes(0).result().mask_png().empty()) << "lists carry no images";
+}
+
+TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
+  std::string killed;
+  {
+    auto gazed = Start();
+    auto stub = Gaze::NewStub(gazed->channel());
+    const gaze::v1::PokeRequest request = AimAtCar(*stub);
+    gaze::v1::PokeOperation first, second;
+    grpc::ClientContext c1, c2;
+    ASSERT_TRUE(stub->Poke(Deadline(&c1), request, &first).ok());
+    const grpc::Status busy = stub->Poke(Deadline(&c2), request, &second);
+    EXPECT_EQ(busy.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+    EXPECT_NE(busy.error_message().find(first.id() + " is in flight"), std::string::npos) << busy.error_message();
+
+    gaze::v1::CancelPokeRequest cancel;
+    cancel.set_id(first.id());
+    gaze::v1::PokeOperation cancelled;
+    grpc::ClientContext c3;
+    ASSERT_TRUE(stub->CancelPoke(Deadline(&c3), cancel, &cancelled).ok());
+    EXPECT_EQ(cancelled.stage(), gaze::v1::CANCELLED) << cancelled.message();
+    EXPECT_TRUE(cancelled.done());
+
+    const auto expect = [&](const gaze::v1::PokeRequest& bad, grpc::StatusCode code, const std::string& says) {
+      gaze::v1::PokeOperation op;
+      grpc::ClientContext context;
+      const grpc::Status status = stub->Poke(Deadline(&context), bad, &op);
+      EXPECT_EQ(status.error_code(), code) << status.error_message();
+      EXPECT_NE(status.error_message().find(says), std::string::npos) << status.error_message();
+    };
+    gaze::v1::PokeRequest nan;
+    nan.mutable_pixel()->set_u(std::nan(""));
+    expect(nan, grpc::StatusCode::INVALID_ARGUMENT, "is not in the 320x240 image");
+    gaze::v1::PokeRequest unknown;
+    unknown.set_egomap_target("target-999");
+    expect(unknown, grpc::StatusCode::NOT_FOUND, "no egomap entry 'target-999'");
+    expect({}, grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target");
+    gaze::v1::PokeRequest action = request;
+    action.set_action(static_cast<gaze::v1::PokeAction>(99));
+    expect(action, grpc::StatusCode::INVALID_ARGUMENT, "unknown action 99");
+    for (const auto& [bad_id, code] : std::vector<std::pair<std::string, grpc::StatusCode>>{
+             {"pokes/999", grpc::StatusCode::NOT_FOUND}, {"poke-1", grpc::StatusCode::INVALID_ARGUMENT}}) {
+      gaze::v1::GetPokeRequest get;
+      get.set_id(bad_id);
+      gaze::v1::PokeOperation op;
+      grpc::ClientContext context;
+      EXPECT_EQ(stub->GetPoke(Deadline(&context), get, &op).error_code(), code) << bad_id;
+    }
+
+    // A poke in flight when gazed is killed outright.
+    gaze::v1::PokeOperation third;
+    grpc::ClientContext c4;
+    ASSERT_TRUE(stub->Poke(Deadline(&c4), request, &third).ok());
+    killed = third.id();
+    gaze::v1::WatchPokeRequest watch;
+    watch.set_id(killed);
+    grpc::ClientContext c5;
+    auto reader = stub->WatchPoke(Deadline(&c5, 120), watch);
+    for (gaze::v1::PokeOperation op; reader->Read(&op) && op.stage() < gaze::v1::REACHING;) {
+    }
+    gazed->process().Signal(SIGKILL);
+    gazed->process().Wait(std::chrono::seconds(10));
+  }
+  auto gazed = Start();  // the store after a kill -9 opens and holds what was committed
+  auto stub = Gaze::NewStub(gazed->channel());
+  gaze::v1::ListPokesResponse list;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub->ListPokes(Deadline(&context), {}, &list).ok());
+  ASSERT_EQ(list.pokes_size(), 1) << "the cancelled poke; the killed one was lost in flight";
+  EXPECT_EQ(list.pokes(0).stage(), gaze::v1::CANCELLED);
+  const gaze::v1::PokeRequest request = AimAtCar(*stub);
+  gaze::v1::PokeOperation next;
+  grpc::ClientContext c6;
+  ASSERT_TRUE(stub->Poke(Deadline(&c6), request, &next).ok());
+  EXPECT_GT(ParseNumber(next.id()), ParseNumber(killed)) << "a killed poke's id is not handed out again";
+}
+
+}  // namespace
+}  // namespace gazed::testing
