@@ -86,7 +86,13 @@ void GazedApp::MakePoke(const Config& config) {
   }
   PokeBehaviour::Options options;
   options.camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
-  poke_ = std::make_unique<PokeBehaviour>(*robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options);
+  poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
+  poke_ = std::make_unique<PokeBehaviour>(
+      *robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options, [publisher = poke_publisher_.get()](const PokeRecord& r) {
+        if (!publisher->Publish(r)) {
+          GAZED_LOG(Warn) << r.id() << ": DDS refused its segmentation record";
+        }
+      });
   board_->SetModule("segmentation", ModuleState::kRunning,
                     "active segmentation by poking on the left eye; pokes " + poke_store_->path());
 }
@@ -159,6 +165,7 @@ void GazedApp::Shutdown() {
   // The poke in flight retracts its arm and ends while frames still flow: a sim in step
   // waits for its frames to be taken.
   poke_.reset();
+  poke_publisher_.reset();
   poke_store_.reset();
   frame_loops_.clear();
   segmentation_.reset();

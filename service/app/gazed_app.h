@@ -11,6 +11,7 @@
 #include "service/grpc/grpc_server.h"
 #include "service/robot/robot.h"
 #include "service/behaviour/poke_behaviour.h"
+#include "service/behaviour/poke_publisher.h"
 #include "service/stages/gaze_stage.h"
 #include "service/stages/segmentation_stage.h"
 #include "service/stages/head_pose_stage.h"
@@ -63,6 +64,7 @@ class GazedApp {
   std::unique_ptr<LookBehaviour> look_;
   std::unique_ptr<SegmentationStage> segmentation_;  // with a robot
   std::unique_ptr<PokeStore> poke_store_;
+  std::unique_ptr<PokePublisher> poke_publisher_;
   std::unique_ptr<PokeBehaviour> poke_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;

@@ -78,8 +78,14 @@ struct PokeBehaviour::Running {
 };
 
 PokeBehaviour::PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter,
-                             PokeStore& store, const Options& options)
-    : robot_(robot), gaze_(gaze), segmentation_(segmentation), arbiter_(arbiter), store_(store), options_(options) {
+                             PokeStore& store, const Options& options, Finished on_finished)
+    : robot_(robot),
+      gaze_(gaze),
+      segmentation_(segmentation),
+      arbiter_(arbiter),
+      store_(store),
+      options_(options),
+      on_finished_(std::move(on_finished)) {
   thread_ = std::jthread([this](const std::stop_token& stop) { Loop(stop); });
 }
 
@@ -452,9 +458,11 @@ void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& mes
   {
     const std::lock_guard lock(mutex_);
     current_->message += stored;
+    record.message = current_->message;
     ++version_;
     run.failure.clear();
   }
+  if (on_finished_) on_finished_(record);
   changed_.notify_all();
 }
 

@@ -51,9 +51,11 @@ class PokeBehaviour {
     double attention_hold_s = 2;  ///< after a poke, attention waits this long, robot time, >= 0
   };
 
+  /// Called with each poke once it has finished and been stored, on the poke's thread.
+  using Finished = std::function<void(const PokeRecord&)>;
   /// Everything must outlive it.
   PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter, PokeStore& store,
-                const Options& options);
+                const Options& options, Finished on_finished = {});
   /// Stop(), then joins the poke's thread.
   ~PokeBehaviour();
 
@@ -94,6 +96,7 @@ class PokeBehaviour {
   Arbiter& arbiter_;
   PokeStore& store_;
   Options options_;
+  Finished on_finished_;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;

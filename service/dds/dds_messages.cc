@@ -24,21 +24,21 @@ int64_t FromStamp(const builtin_interfaces::msg::Time& stamp) {
   return static_cast<int64_t>(stamp.sec()) * 1'000'000'000 + stamp.nanosec();
 }
 
-void ToImageMessage(const Frame& frame, const std::string& frame_id,
-                    sensor_msgs::msg::Image* image) {
-  GAZED_DEMAND(frame.rgb.type() == CV_8UC3);  // frames are RGB from every source
-  image->header().stamp(ToStamp(frame.stamp_ns));
-  image->header().frame_id(frame_id);
-  image->height(static_cast<uint32_t>(frame.rgb.rows));
-  image->width(static_cast<uint32_t>(frame.rgb.cols));
-  image->encoding("rgb8");
-  image->is_bigendian(0);
-  const size_t step = static_cast<size_t>(frame.rgb.cols) * 3;
-  image->step(static_cast<uint32_t>(step));
-  std::vector<uint8_t>& data = image->data();
-  data.resize(step * static_cast<size_t>(frame.rgb.rows));
-  for (int row = 0; row < frame.rgb.rows; ++row) {
-    const uint8_t* source = frame.rgb.ptr<uint8_t>(row);
+void ToImageMessage(const cv::Mat& image, int64_t stamp_ns, const std::string& frame_id,
+                    sensor_msgs::msg::Image* message) {
+  GAZED_DEMAND(image.type() == CV_8UC3 || image.type() == CV_8UC1);
+  message->header().stamp(ToStamp(stamp_ns));
+  message->header().frame_id(frame_id);
+  message->height(static_cast<uint32_t>(image.rows));
+  message->width(static_cast<uint32_t>(image.cols));
+  message->encoding(image.channels() == 3 ? "rgb8" : "mono8");
+  message->is_bigendian(0);
+  const size_t step = static_cast<size_t>(image.cols) * static_cast<size_t>(image.channels());
+  message->step(static_cast<uint32_t>(step));
+  std::vector<uint8_t>& data = message->data();
+  data.resize(step * static_cast<size_t>(image.rows));
+  for (int row = 0; row < image.rows; ++row) {
+    const uint8_t* source = image.ptr<uint8_t>(row);
     std::copy(source, source + step, data.data() + step * static_cast<size_t>(row));
   }
 }

@@ -18,10 +18,14 @@ namespace gazed {
 builtin_interfaces::msg::Time ToStamp(int64_t ns);
 int64_t FromStamp(const builtin_interfaces::msg::Time& stamp);
 
-/// Fills `image` (rgb8, header stamp = frame capture time) from `frame`, reusing its
-/// buffers. @pre frame.rgb is CV_8UC3.
-void ToImageMessage(const Frame& frame, const std::string& frame_id,
-                    sensor_msgs::msg::Image* image);
+/// Fills `message` (rgb8 for CV_8UC3 RGB, mono8 for CV_8UC1) from `image`, reusing its
+/// buffers. @pre image is CV_8UC3 or CV_8UC1.
+void ToImageMessage(const cv::Mat& image, int64_t stamp_ns, const std::string& frame_id,
+                    sensor_msgs::msg::Image* message);
+/// The same for a frame (rgb8, header stamp = its capture time).
+inline void ToImageMessage(const Frame& frame, const std::string& frame_id, sensor_msgs::msg::Image* image) {
+  ToImageMessage(frame.rgb, frame.stamp_ns, frame_id, image);
+}
 
 /// A pose (X_ParentChild) stamped `stamp_ns` in frame `parent`.
 geometry_msgs::msg::PoseStamped ToPoseMessage(const Eigen::Isometry3d& X, int64_t stamp_ns,

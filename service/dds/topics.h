@@ -26,6 +26,10 @@ inline constexpr const char* kGazeStateTopic = "rt/gazed/gaze_state";
 /// The attention map of the left eye as a heat-map image (sensor_msgs/Image, rgb8):
 /// ImageTopic(kAttentionCamera) = "rt/gazed/attention/image_raw".
 inline constexpr const char* kAttentionCamera = "attention";
+/// Each finished poke, gaze_msgs/Segmentation, and its object's mask (sensor_msgs/Image,
+/// mono8); reliable, the last one kept for late joiners (StatusWriterQos).
+inline constexpr const char* kSegmentationTopic = "rt/gazed/segmentation";
+inline constexpr const char* kSegmentationMaskTopic = "rt/gazed/segmentation/mask";
 /// Heartbeat, gaze_msgs/msg/Status.
 inline constexpr const char* kStatusTopic = "rt/gazed/status";
 

@@ -9,7 +9,11 @@
 #include <opencv2/core.hpp>
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "gaze_msgs/msg/SegmentationPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/base/png.h"
+#include "service/dds/dds_endpoint.h"
+#include "service/dds/topics.h"
 #include "tests/integration/gazed_fixture.h"
 #include "tracking/gaze_geometry.h"
 #include "tracking/head_geometry.h"
@@ -89,6 +93,12 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
   {
     auto gazed = Start();
     auto stub = Gaze::NewStub(gazed->channel());
+    DdsOptions dds_options;
+    dds_options.domain = gazed->domain();
+    dds_options.name = "poke_service_test";
+    DdsParticipant dds(dds_options);
+    TypedReader<gaze_msgs::msg::SegmentationPubSubType> records(dds, kSegmentationTopic, StatusReaderQos());
+    TypedReader<sensor_msgs::msg::ImagePubSubType> masks(dds, kSegmentationMaskTopic, StatusReaderQos());
     const gaze::v1::PokeRequest request = AimAtCar(*stub);
     gaze::v1::PokeOperation op;
     grpc::ClientContext context;
@@ -127,6 +137,20 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     grpc::ClientContext get_context;
     ASSERT_TRUE(stub->GetPoke(Deadline(&get_context), get, &again).ok());
     EXPECT_EQ(again.result().contact_png(), r.contact_png());
+
+    // The same record and mask on DDS, for subscribers that do not ask.
+    gaze_msgs::msg::Segmentation record;
+    ASSERT_TRUE(records.Take(10, &record)) << "no record on " << kSegmentationTopic;
+    EXPECT_EQ(record.id(), id);
+    EXPECT_EQ(record.stage(), "done");
+    EXPECT_EQ(record.area_px(), area);
+    EXPECT_EQ(record.hu_moments().size(), 7u);
+    sensor_msgs::msg::Image dds_mask;
+    ASSERT_TRUE(masks.Take(10, &dds_mask)) << "no mask on " << kSegmentationMaskTopic;
+    EXPECT_EQ(dds_mask.encoding(), "mono8");
+    EXPECT_EQ(dds_mask.width(), 320u);
+    EXPECT_EQ(dds_mask.header().stamp().sec(), record.header().stamp().sec());
+    EXPECT_EQ(std::count(dds_mask.data().begin(), dds_mask.data().end(), 255), area);
 
   }
   auto gazed = Start();  // a new gazed on the same store

@@ -1,0 +1,73 @@
+// The sweep a poke plans, against the arm's own model: it passes through the target in the
+// action's direction, stays within the joints' ranges and ends where it began.
+#include "service/behaviour/poke_plan.h"
+
+#include <gtest/gtest.h>
+
+namespace gazed {
+namespace {
+
+TEST(PokePlanTest, EachActionSweepsThroughTheTargetAndReturnsToRest) {
+  const tracking::ArmGeometry geometry;
+  const Eigen::Vector3d target(0.45, 0.15, 0.78);
+  const tracking::ArmAngles rest{};
+  const struct {
+    PokeAction action;
+    Eigen::Vector3d direction;  // for the left arm, the target being on the left
+  } cases[] = {{PokeAction::kSideTap, {0, -1, 0}}, {PokeAction::kBackSlap, {0, 1, 0}},
+               {PokeAction::kPullIn, {-1, 0, 0}}, {PokeAction::kPushAway, {1, 0, 0}}};
+  for (const auto& c : cases) {
+    const ArmPath path = PlanPoke(geometry, target, c.action, rest, rest);
+    EXPECT_EQ(path.side, tracking::ArmSide::kLeft) << "the arm on the target's side";
+    const Eigen::Vector3d sweep = path.sweep_to - path.sweep_from;
+    EXPECT_GT(sweep.normalized().dot(c.direction), 0.99) << PokeActionName(c.action);
+    // The tip passes within a centimetre of the target's strike point during the sweep.
+    double nearest = 1;
+    for (double t = path.sweep_start_s; t <= path.sweep_end_s; t += 0.01) {
+      const Eigen::Vector3d tip = tracking::FlipperTip(geometry, path.side, path.At(t));
+      nearest = std::min(nearest, (tip.head<2>() - target.head<2>()).norm());
+    }
+    EXPECT_LT(nearest, 0.01) << PokeActionName(c.action);
+    for (const tracking::ArmAngles& q : path.q) {
+      for (int j = 0; j < tracking::kArmJointCount; ++j) {
+        EXPECT_GE(q[j], geometry.min_rad[j]);
+        EXPECT_LE(q[j], geometry.max_rad[j]);
+      }
+    }
+    EXPECT_EQ(path.At(path.duration_s() + 1), rest) << "back at rest, and held there";
+    EXPECT_EQ(path.At(0), rest);
+  }
+}
+
+TEST(PokePlanTest, ATargetOutOfReachIsRefusedBeforeAnythingMoves) {
+  try {
+    PlanPoke(tracking::ArmGeometry{}, Eigen::Vector3d(0.95, -0.2, 0.78), PokeAction::kPushAway, {}, {});
+    FAIL() << "a target 1 m away was planned";
+  } catch (const PokeUnreachable& error) {
+    EXPECT_NE(std::string(error.what()).find("the right arm cannot reach"), std::string::npos) << error.what();
+  }
+}
+
+TEST(PokePlanTest, PathsInterpolateBetweenWaypoints) {
+  ArmPath path;
+  path.time_s = {0, 1};
+  path.q = {tracking::ArmAngles{}, tracking::ArmAngles{1, 2, 3, 4, 5, 6}};
+  EXPECT_DOUBLE_EQ(path.At(0.25)[1], 0.5);
+  EXPECT_DOUBLE_EQ(path.At(-1)[5], 0);
+  EXPECT_DOUBLE_EQ(path.At(2)[5], 6);
+}
+
+TEST(PokeRecordTest, IdsAndNamesRoundTrip) {
+  EXPECT_EQ(ParsePokeId("pokes/12"), 12u);
+  for (const char* bad : {"pokes/", "pokes/0", "pokes/1x", "poke/1", "", "pokes/-3"}) {
+    EXPECT_FALSE(ParsePokeId(bad).has_value()) << bad;
+  }
+  for (PokeAction a : {PokeAction::kSideTap, PokeAction::kBackSlap, PokeAction::kPullIn, PokeAction::kPushAway}) {
+    EXPECT_EQ(ParsePokeAction(PokeActionName(a)), a);
+  }
+  EXPECT_EQ(ParsePokeStage("cancelled"), PokeStage::kCancelled);
+  EXPECT_FALSE(ParsePokeStage("resting").has_value());
+}
+
+}  // namespace
+}  // namespace gazed
