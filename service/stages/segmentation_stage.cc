@@ -48,6 +48,10 @@ void SegmentationStage::Work(const Frame& frame) {
   std::optional<segmentation::PokeWatchResult> result = watching_->watcher.Add(frame.rgb);
   const double segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const double stamp_s = static_cast<double>(frame.stamp_ns) * 1e-9;
+  // Callbacks run under the lock, for a watch not stopped meanwhile: once StopWatch() has
+  // returned, the old watch's owner hears nothing more.
+  const std::lock_guard lock(mutex_);
+  if (watching_->generation != generation_) return;
   if (!had_contact && watching_->watcher.contact_frame()) {
     watching_->contact_s = stamp_s;
     if (watching_->callbacks.on_contact) watching_->callbacks.on_contact(stamp_s);

@@ -37,10 +37,10 @@ class SegmentationStage {
 
   /// Frame-loop sink of the left eye. Returns at once unless watching in step.
   void OnFrame(const Frame& frame);
-  /// Watches from the next frame on, replacing any watch: from that frame on, the old
-  /// watch's callbacks are not called.
+  /// Watches from the next frame on, replacing any watch, whose callbacks are not called
+  /// once this returns. Callbacks must not call back into the stage.
   void StartWatch(Watch watch);
-  /// Ends the watch from the next frame on.
+  /// Ends the watch; its callbacks are not called once this returns.
   void StopWatch();
   bool watching() const;
 
