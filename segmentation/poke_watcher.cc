@@ -8,7 +8,7 @@ namespace gazed::segmentation {
 namespace {
 
 // Kept: the motion of two frames before contact (the arm's), the contact frame and the
-// next; the frames, one more before: SegmentManipulator takes the three before contact.
+// next; the frames, one more before, for the manipulator's three before contact.
 constexpr size_t kMotionKept = 4, kFramesKept = 5;
 
 cv::Rect Centred(cv::Size image, int side) {
@@ -57,11 +57,7 @@ std::optional<PokeWatchResult> PokeWatcher::Add(const cv::Mat& rgb) {
   result.contact = *contact_;
   const size_t c = rgb_.size() - 2;  // the contact frame
   result.object = SegmentPoke({{motion_[0], motion_[1]}, {motion_[2], motion_[3]}, rgb_[c - 1]}, options_.segmentation);
-  if (c >= 3) {
-    result.manipulator = SegmentManipulator({rgb_[c - 3], rgb_[c - 2], rgb_[c - 1]}, options_.segmentation);
-  } else {
-    result.manipulator.refused = "contact came too soon: fewer than three frames before it";
-  }
+  result.frames_before.assign(rgb_.begin() + static_cast<long>(c >= 3 ? c - 3 : 0), rgb_.begin() + static_cast<long>(c));
   result.before_rgb = rgb_[c - 1];
   result.contact_rgb = rgb_[c];
   return result;

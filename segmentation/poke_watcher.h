@@ -3,13 +3,13 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
 #include "segmentation/apparent_motion.h"
 #include "segmentation/contact_detector.h"
-#include "segmentation/manipulator_segmentation.h"
 #include "segmentation/poke_segmentation.h"
 
 namespace gazed::segmentation {
@@ -33,13 +33,15 @@ struct PokeWatchResult {
   int contact_frame = 0;  ///< frames added before the contact frame
   Contact contact;
   PokeSegmentation object;          ///< active segmentation (SegmentPoke)
-  ManipulatorSegmentation manipulator;  ///< whose arm or hand it was (SegmentManipulator)
   cv::Mat before_rgb, contact_rgb;  ///< the frame before contact and the contact frame
+  /// The last frames before contact, oldest first, up to three: for SegmentManipulator,
+  /// whose arm or hand it was, which can wait until the object's mask is out.
+  std::vector<cv::Mat> frames_before;
 };
 
 /// Watches a poke frame by frame as it happens, from a still camera fixating the target:
 /// apparent motion, first contact near the fixation (3.4), then on the frame after contact
-/// the object's and the manipulator's figure/ground (3.5, 3.6, 6.4). Knows nothing of who
+/// the object's figure/ground (3.5, 3.6) and the frames the manipulator's needs (6.4). Knows nothing of who
 /// pokes, so a person's hand striking the target is found the same way. Not thread-safe.
 class PokeWatcher {
  public:

@@ -53,7 +53,7 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
     return score;
   }
   const auto c = static_cast<size_t>(score.found_contact);
-  score.segment_ms = segment_ms;  // the frame after contact: its motion, then the segmentation
+  score.segment_ms = segment_ms;  // the frame after contact: its motion, then the object's mask
   const segmentation::PokeSegmentation& s = watched->object;
   score.strip = segmentation::DrawPokeStrip(poke.rgb[c], s.object_evidence, s.arm_evidence, s.mask);
   const cv::Mat target = poke.truth_ids[c] == poke.target_id;

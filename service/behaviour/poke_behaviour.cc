@@ -415,7 +415,7 @@ void PokeBehaviour::Run(Running& run) {
     if (!object.mask.empty()) {
       r.features = segmentation::DescribeRegion(object.mask, watched->result.contact_rgb);
       r.mask = object.mask;
-      r.manipulator_mask = watched->result.manipulator.mask;
+      r.manipulator_mask = watched->manipulator.mask;
     }
   }
   if (object.mask.empty()) return end(PokeStage::kFailed, "the object could not be separated: " + object.refused);

@@ -48,6 +48,12 @@ void SegmentationStage::Work(const Frame& frame) {
   std::optional<segmentation::PokeWatchResult> result = watching_->watcher.Add(frame.rgb);
   const double segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const double stamp_s = static_cast<double>(frame.stamp_ns) * 1e-9;
+  segmentation::ManipulatorSegmentation manipulator;  // after the timing: the object's mask comes first
+  if (result && result->frames_before.size() >= 3) {
+    manipulator = segmentation::SegmentManipulator(result->frames_before, options_.segmentation);
+  } else if (result) {
+    manipulator.refused = "contact came too soon: fewer than three frames before it";
+  }
   // Callbacks run under the lock, for a watch not stopped meanwhile: once StopWatch() has
   // returned, the old watch's owner hears nothing more.
   const std::lock_guard lock(mutex_);
@@ -57,7 +63,7 @@ void SegmentationStage::Work(const Frame& frame) {
     if (watching_->callbacks.on_contact) watching_->callbacks.on_contact(stamp_s);
   }
   if (result && watching_->callbacks.on_result) {
-    watching_->callbacks.on_result(WatchedPoke{std::move(*result), watching_->contact_s, segment_ms});
+    watching_->callbacks.on_result(WatchedPoke{std::move(*result), std::move(manipulator), watching_->contact_s, segment_ms});
   }
 }
 

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 
+#include "segmentation/manipulator_segmentation.h"
 #include "segmentation/poke_watcher.h"
 #include "service/base/frame.h"
 #include "service/base/latest_worker.h"
@@ -16,8 +17,9 @@ namespace gazed {
 /// What the stage made of one watched poke.
 struct WatchedPoke {
   segmentation::PokeWatchResult result;
+  segmentation::ManipulatorSegmentation manipulator;  ///< whose arm or hand struck
   double contact_s = 0;   ///< the contact frame's stamp, s of the robot clock
-  double segment_ms = 0;  ///< wall time from the frame after contact to the masks
+  double segment_ms = 0;  ///< wall time from the frame after contact to the object's mask
 };
 
 /// Active segmentation on the left eye's frames (thesis ch. 3, 6), on the stage's own

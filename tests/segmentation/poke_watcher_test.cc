@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "segmentation/manipulator_segmentation.h"
 #include "tests/segmentation/synthetic_poke.h"
 
 namespace gazed::segmentation {
@@ -38,8 +39,10 @@ TEST(PokeWatcherTest, FramesAsTheyComeGiveTheContactTheObjectAndTheArm) {
   EXPECT_TRUE(watcher.done());
   ASSERT_EQ(result->object.refused, "");
   EXPECT_GT(MaskIoU(result->object.mask, poke.ObjectMask(result->contact_frame)), 0.7);
-  ASSERT_EQ(result->manipulator.refused, "");
-  EXPECT_GT(MaskIoU(result->manipulator.mask, poke.ArmMask(result->contact_frame - 1)), 0.5);
+  ASSERT_EQ(result->frames_before.size(), 3u);
+  const ManipulatorSegmentation arm = SegmentManipulator(result->frames_before, DrawnFrames().segmentation);
+  ASSERT_EQ(arm.refused, "");
+  EXPECT_GT(MaskIoU(arm.mask, poke.ArmMask(result->contact_frame - 1)), 0.5);
   EXPECT_EQ(cv::norm(result->contact_rgb, frames[static_cast<size_t>(result->contact_frame)], cv::NORM_INF), 0);
 }
 
