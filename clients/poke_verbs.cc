@@ -40,7 +40,7 @@ gaze::v1::PokeAction ActionOf(const std::string& name) {
 
 void PrintResult(const gaze::v1::PokeOperation& op) {
   const gaze::v1::PokeResult& r = op.result();
-  std::printf("%s done: %s by the %s arm at (%.3f, %.3f, %.3f) m (torso frame, from both eyes' vergence)\n",
+  std::printf("%s done: %s by the %s arm at (%.3f, %.3f, %.3f) m (torso frame, by stereo)\n",
               op.id().c_str(), ActionName(op.action()).c_str(), r.arm().c_str(), r.target_x(), r.target_y(),
               r.target_z());
   std::printf("  contact at %.3f s robot time; object %d px, box (%d, %d) %dx%d px; Hu phi2 %.5f\n", r.contact_s(),

@@ -1,6 +1,6 @@
 # Behaviours: the arbiter of the head and the arms, and the behaviours that take them
 # (looking, poking; naming next), with the poke store.
-add_library(gazed_behaviour STATIC arbiter.cc look_behaviour.cc pending_calls.cc poke_behaviour.cc poke_plan.cc poke_publisher.cc
+add_library(gazed_behaviour STATIC arbiter.cc look_behaviour.cc pending_calls.cc poke_behaviour.cc poke_plan.cc poke_publisher.cc poke_run.cc
                                    poke_record.cc poke_store.cc)
 gazed_warnings(gazed_behaviour)
 target_link_libraries(gazed_behaviour PUBLIC gazed_stages PRIVATE SQLite::SQLite3)

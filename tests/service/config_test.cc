@@ -1,5 +1,6 @@
 #include "service/app/config.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 
@@ -19,7 +20,8 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(ConfigTest, EveryKeyIsDocumentedWithItsDefault) {
   const auto docs = ConfigKeyDocs();
-  ASSERT_EQ(docs.size(), 21u);
+  ASSERT_EQ(docs.size(), 22u);
+  EXPECT_TRUE(std::any_of(docs.begin(), docs.end(), [](const auto& d) { return d.key == "pokes.path"; }));
   EXPECT_EQ(docs[0].key, "grpc.address");
   EXPECT_EQ(docs[0].default_value, "127.0.0.1:50051");
   for (const auto& doc : docs) EXPECT_FALSE(doc.help.empty()) << doc.key;

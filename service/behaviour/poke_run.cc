@@ -1,0 +1,323 @@
+// The poke in flight, phase by phase: fixate, locate, strike, collect, retract.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "service/base/log.h"
+#include "service/behaviour/poke_behaviour.h"
+#include "service/behaviour/poke_running.h"
+#include "tracking/stereo_point.h"
+
+namespace gazed {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
+constexpr int kWatchMarginPx = 16;      // about half an object: contact is watched for this far off the sweep
+constexpr double kMaxOnArm = 0.3;       // a figure more on the arm than this is the arm
+constexpr double kWatchLeadS = 0.5;     // 15 frames at 30 Hz: enough for the apparent-motion model
+
+tracking::JointAngles HeadAnglesOf(const RobotState& state) {
+  tracking::JointAngles q{};
+  for (size_t j = 0; j < q.size(); ++j) q[j] = state.head[j].q_rad;
+  return q;
+}
+
+tracking::ArmAngles ArmAnglesOf(const RobotState& state, tracking::ArmSide side) {
+  tracking::ArmAngles q{};
+  for (size_t j = 0; j < q.size(); ++j) q[j] = state.arms[static_cast<size_t>(side)][j].q_rad;
+  return q;
+}
+
+const char* SideName(tracking::ArmSide side) { return side == tracking::ArmSide::kLeft ? "left" : "right"; }
+
+
+// The robot's own arm as the left eye sees it, from its joint encoders and its model
+// (self-knowledge): each link a thick line as wide as the arm.
+cv::Mat ArmSilhouette(const tracking::Pinhole& camera, const Eigen::Isometry3d& X_TorsoLeft,
+                      const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& q) {
+  constexpr double kArmWidthM = 0.06;
+  cv::Mat silhouette = cv::Mat::zeros(camera.height, camera.width, CV_8UC1);
+  const auto points = tracking::ArmPolyline(geometry, side, q);
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    const auto a = tracking::PointToPixel(camera, X_TorsoLeft, points[i]);
+    const auto b = tracking::PointToPixel(camera, X_TorsoLeft, points[i + 1]);
+    if (!a || !b) continue;
+    const double depth = (X_TorsoLeft.inverse() * points[i + 1]).z();
+    const int width = std::max(2, static_cast<int>(camera.fx * kArmWidthM / std::max(depth, 0.1)));
+    cv::line(silhouette, cv::Point(static_cast<int>(a->x()), static_cast<int>(a->y())),
+             cv::Point(static_cast<int>(b->x()), static_cast<int>(b->y())), cv::Scalar(255), width);
+  }
+  return silhouette;
+}
+
+}  // namespace
+
+bool PokeBehaviour::WaitUntil(Running& run, const std::function<bool()>& ready) {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    if (!run.cancelled.empty()) {
+      run.failure = run.cancelled;
+      return false;
+    }
+    if (Clock::now() > run.deadline) {
+      run.failure = "timed out after " + std::to_string(static_cast<int>(options_.timeout_s)) +
+                    " s (is the simulation paused? gazectl sim resume)";
+      return false;
+    }
+    lock.unlock();
+    const bool done = ready();
+    lock.lock();
+    if (done) return true;
+    changed_.wait_for(lock, std::chrono::milliseconds(5));
+  }
+}
+
+bool PokeBehaviour::WaitRobotSeconds(Running& run, double seconds) {
+  const double until_s = robot_.State().time_s + seconds;
+  return WaitUntil(run, [&] { return robot_.State().time_s >= until_s; });
+}
+
+void PokeBehaviour::Follow(Running& run, ArmPath path) {
+  run.path_done = false;
+  run.path_s = 0;
+  auto shared = std::make_shared<const ArmPath>(std::move(path));
+  robot_.SetArmControl([shared, start_s = std::optional<double>(), &run](const RobotState& state) mutable {
+    if (!start_s) start_s = state.time_s;
+    const double t = state.time_s - *start_s;
+    run.path_s = t;
+    if (t >= shared->duration_s()) run.path_done = true;
+    Robot::ArmPositions q;
+    for (auto& arm : q) arm.fill(std::nan(""));  // the other arm keeps its references
+    const tracking::ArmAngles at = shared->At(t);
+    std::copy(at.begin(), at.end(), q[static_cast<size_t>(shared->side)].begin());
+    return std::optional<Robot::ArmPositions>(q);
+  });
+}
+
+void PokeBehaviour::Run(Running& run) {
+  const auto preempted = [this, &run](const char* what) {
+    return [this, &run, what] {
+      const std::lock_guard lock(mutex_);
+      if (run.cancelled.empty()) run.cancelled = std::string("superseded: ") + what + " was taken by a newer request";
+      changed_.notify_all();
+    };
+  };
+  const uint64_t head_grant = arbiter_.Acquire(Resource::kHead, "poke", preempted("the head"));
+  const uint64_t arms_grant = arbiter_.Acquire(Resource::kArms, "poke", preempted("the arms"));
+  gaze_.HoldAttention();
+  bool arm_moved = false;
+  const auto end = [&](PokeStage stage, const std::string& message) {
+    segmentation_.StopWatch();
+    if (arm_moved && stage != PokeStage::kDone && !run.path_done) {
+      // Back to rest, whatever stopped the poke; a retract is not cancelled.
+      Follow(run, PlanRetract(options_.arm, run.side, ArmAnglesOf(robot_.State(), run.side), run.rest));
+      const auto retract_deadline = Clock::now() + std::chrono::seconds(10);
+      while (!run.path_done && Clock::now() < retract_deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    robot_.SetArmControl({});  // the arm keeps its last references: at rest
+    gaze_.HoldHeadStill(false);
+    const bool head_back = arbiter_.Release(Resource::kHead, head_grant);
+    arbiter_.Release(Resource::kArms, arms_grant);
+    if (head_back) gaze_.ResumeAttentionAfter(options_.attention_hold_s);
+    Finish(run, stage, message);
+  };
+  const auto stopped = [&] {
+    const bool cancelled = run.failure == run.cancelled && !run.cancelled.empty();
+    end(cancelled ? PokeStage::kCancelled : PokeStage::kFailed, run.failure);
+  };
+
+  // Fixate the target, as LookAt does, then hold the head still.
+  gaze_.StartLook(run.target, [this, &run](const std::optional<GazeRequestError>& error, const LookProgress& at) {
+    const std::lock_guard lock(mutex_);
+    run.issued = true;
+    run.issue_error = error;
+    run.issued_at = at;
+    changed_.notify_all();
+  });
+  if (!WaitUntil(run, [&] {
+        const std::lock_guard lock(mutex_);
+        return run.issued;
+      })) {
+    return stopped();
+  }
+  if (run.issue_error) return end(PokeStage::kFailed, std::string("cannot look at the target: ") + run.issue_error->what());
+  const LookProgress at = run.issued_at;
+  const bool searches = std::holds_alternative<std::string>(run.target);
+  if (!WaitUntil(run, [&] {
+        const LookProgress now = gaze_.Progress();
+        const bool settled = !now.moving && now.ticks > at.ticks + kSettleTicks;
+        return searches ? now.searches_done > at.searches_done && settled : now.motions_done > at.motions_done || settled;
+      }) ||
+      !WaitRobotSeconds(run, options_.settle_s)) {
+    return stopped();
+  }
+  gaze_.HoldHeadStill(true);
+
+  // Where the target is: the fixated point, matched in the right eye and triangulated.
+  const double held_s = robot_.State().time_s;
+  std::optional<GazeView> view;
+  if (!WaitUntil(run, [&] {
+        view = gaze_.LatestView();
+        return view && view->time_s > held_s + options_.still_s;
+      })) {
+    return stopped();
+  }
+  const RobotState state = robot_.State();
+  const bool tracking = view->tracker_state == tracking::TrackerState::kTracking;
+  const Eigen::Vector2d uv = tracking ? Eigen::Vector2d(view->target_px.x, view->target_px.y) : options_.camera.centre();
+  std::string why;
+  const std::optional<tracking::StereoPoint> seen = tracking::StereoPointAt(
+      options_.camera, options_.head, HeadAnglesOf(state), view->left_rgb, view->right_rgb, uv, options_.stereo, &why);
+  if (!seen) return end(PokeStage::kFailed, "cannot tell how far the target is: " + why);
+  const Eigen::Vector3d& target = seen->p_Torso;
+  {
+    const std::lock_guard lock(mutex_);
+    current_->target_Torso = target;
+  }
+  ArmPath path;
+  try {
+    path = PlanPoke(options_.arm, target, run.action, ArmAnglesOf(state, tracking::ArmSide::kLeft),
+                    ArmAnglesOf(state, tracking::ArmSide::kRight));
+  } catch (const PokeUnreachable& error) {
+    return end(PokeStage::kFailed, error.what());
+  }
+  run.side = path.side;
+  run.rest = path.q.front();
+  {
+    const std::lock_guard lock(mutex_);
+    current_->arm = SideName(path.side);
+  }
+
+  // Strike, watching for contact where the sweep passes.
+  const Eigen::Isometry3d X_TorsoLeft = tracking::X_TorsoEye(options_.head, HeadAnglesOf(state), tracking::Side::kLeft);
+  cv::Rect watch_box;
+  for (const Eigen::Vector3d& p : {target, path.sweep_to}) {  // from the target on: not where the flipper comes down
+    if (const auto px = tracking::PointToPixel(options_.camera, X_TorsoLeft, p)) {
+      const cv::Rect around(static_cast<int>(px->x()) - kWatchMarginPx, static_cast<int>(px->y()) - kWatchMarginPx,
+                            2 * kWatchMarginPx, 2 * kWatchMarginPx);
+      watch_box = watch_box.empty() ? around : (watch_box | around);
+    }
+  }
+  watch_box &= cv::Rect(0, 0, options_.camera.width, options_.camera.height);
+  const SegmentationStage::Watch watch{[this](double contact_s) {
+                                         {
+                                           const std::lock_guard lock(mutex_);
+                                           current_->contact_s = contact_s;
+                                         }
+                                         Update(PokeStage::kContact, "contact: cutting the object out");
+                                       },
+                                       [this, &run](const WatchedPoke& watched) {
+                                         const std::lock_guard lock(mutex_);
+                                         run.watched = watched;
+                                         changed_.notify_all();
+                                       },
+                                       watch_box};
+  // The watch begins once the flipper is down beside the target, still, a moment before
+  // it sweeps: the apparent-motion model learns the scene with the arm in it, and the
+  // arm's descent into view is not taken for a contact.
+  const double watch_from_s = path.sweep_start_s - kWatchLeadS;
+  {
+    std::ostringstream what;
+    what.precision(3);
+    what << std::fixed << "the " << SideName(path.side) << " arm is on its way to (" << target.x() << ", "
+         << target.y() << ", " << target.z() << ") m";
+    Update(PokeStage::kReaching, what.str());
+  }
+  arm_moved = true;
+  Follow(run, std::move(path));
+  bool segmenting = false, watching = false;
+  if (!WaitUntil(run, [&] {
+        if (!watching && run.path_s.load() >= watch_from_s) {
+          watching = true;
+          segmentation_.StartWatch(watch);
+        }
+        bool watched = false;
+        {
+          const std::lock_guard lock(mutex_);
+          watched = run.watched.has_value();
+        }
+        if (watched && !segmenting) {
+          segmenting = true;
+          Update(PokeStage::kSegmenting, "segmented: the arm retracts");
+        }
+        return run.path_done.load();
+      })) {
+    return stopped();
+  }
+  std::optional<WatchedPoke> watched;
+  {
+    const std::lock_guard lock(mutex_);
+    watched = std::move(run.watched);
+  }
+  if (!watched) {
+    return end(PokeStage::kFailed, "no contact: the flipper swept through the target and nothing near the fixation moved");
+  }
+  const segmentation::PokeSegmentation& object = watched->result.object;
+  {
+    const std::lock_guard lock(mutex_);
+    PokeRecord& r = *current_;  // the frames and the evidence are kept even if the cut is refused
+    r.contact_s = watched->contact_s;
+    r.before_rgb = watched->result.before_rgb;
+    r.contact_rgb = watched->result.contact_rgb;
+    r.evidence = cv::Mat::zeros(watched->result.contact_rgb.size(), CV_8UC1);
+    if (!object.arm_evidence.empty()) r.evidence.setTo(128, object.arm_evidence);
+    if (!object.object_evidence.empty()) r.evidence.setTo(255, object.object_evidence);
+    r.segment_ms = watched->segment_ms;
+    if (!object.mask.empty()) {
+      r.features = segmentation::DescribeRegion(object.mask, watched->result.contact_rgb);
+      r.mask = object.mask;
+      r.manipulator_mask = watched->manipulator.mask;
+    }
+  }
+  if (object.mask.empty()) return end(PokeStage::kFailed, "the object could not be separated: " + object.refused);
+  // A figure that is mostly where the arm is, is the arm: the strike moved nothing else.
+  const cv::Mat arm = ArmSilhouette(options_.camera, X_TorsoLeft, options_.arm, run.side,
+                                    ArmAnglesOf(robot_.State(), run.side));
+  const double on_arm = static_cast<double>(cv::countNonZero(object.mask & arm)) / cv::countNonZero(object.mask);
+  if (on_arm > kMaxOnArm) {
+    {
+      const std::lock_guard lock(mutex_);
+      current_->mask.release();
+      current_->manipulator_mask.release();
+      current_->features = {};
+    }
+    return end(PokeStage::kFailed, "the moving figure is the robot's own arm (" + std::to_string(std::lround(100 * on_arm)) +
+                                       "% of it): the strike moved nothing else");
+  }
+  end(PokeStage::kDone, "done: " + std::to_string(cv::countNonZero(object.mask)) + " px of object");
+}
+
+void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& message) {
+  PokeRecord record;
+  {
+    const std::lock_guard lock(mutex_);
+    current_->stage = stage;
+    current_->message = message;
+    current_->finished_s = robot_.State().time_s;
+    current_->cycle_s = current_->finished_s - current_->started_s;
+    record = *current_;
+  }
+  std::string stored;
+  try {
+    store_.Save(record);
+  } catch (const PokeStoreError& error) {
+    stored = std::string(" (not stored: ") + error.what() + ")";
+    GAZED_LOG(Warn) << record.id() << ": " << error.what();
+  }
+  GAZED_LOG(Info) << record.id() << " " << PokeActionName(record.action) << ": " << PokeStageName(stage) << ", "
+                  << message << stored << " (" << record.cycle_s << " s of robot time)";
+  {
+    const std::lock_guard lock(mutex_);
+    current_->message += stored;
+    record.message = current_->message;
+    ++version_;
+    run.failure.clear();
+  }
+  if (on_finished_) on_finished_(record);
+  changed_.notify_all();
+}
+
+}  // namespace gazed
