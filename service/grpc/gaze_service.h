@@ -20,7 +20,7 @@ namespace gazed {
 class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::Service> {
  public:
   /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
-  /// flat-track does not run), `gaze` and `look` (null without a robot) must outlive the service.
+  /// flat-track does not run), `gaze`, `look` and `poke` (null without a robot) must outlive the service.
   GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
               LookBehaviour* look, PokeBehaviour* poke)
       : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look), poke_(poke) {}
