@@ -3,11 +3,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <stdexcept>
 #include <string>
-#include <system_error>
 
 #include "clients/grpc_call.h"
+#include "clients/out_dir.h"
 #include "clients/verbs.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 
@@ -67,11 +67,10 @@ bool WriteImages(const gaze::v1::PokeResult& r, const fs::path& dir) {
   for (const auto& file : files) {
     if (file.png.empty()) continue;
     const fs::path path = dir / file.name;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(file.png.data(), static_cast<std::streamsize>(file.png.size()));
-    out.close();
-    if (!out) {
-      std::fprintf(stderr, "gazectl: cannot write '%s'\n", path.c_str());
+    try {
+      WriteFile(path, file.png);
+    } catch (const std::runtime_error& error) {
+      std::fprintf(stderr, "gazectl: %s\n", error.what());
       return false;
     }
     std::printf("  %s  %s\n", path.c_str(), file.what);
@@ -98,15 +97,10 @@ int RunPoke(const Args& args) {
   const PokeArgs poke = ParsePokeArgs(args.rest);
   if (!poke.cancel.empty()) return Cancel(args, poke.cancel);
   fs::path dir;
-  if (!poke.out.empty()) {  // the directory first: a bad --out fails before anything moves
-    std::error_code error;
-    fs::create_directories(poke.out, error);
-    if (error || !fs::is_directory(poke.out)) {
-      std::fprintf(stderr, "gazectl: cannot create the --out directory '%s': %s\n", poke.out.c_str(),
-                   error ? error.message().c_str() : "it is not a directory");
-      return 1;
-    }
-    dir = fs::absolute(poke.out).lexically_normal();
+  if (!poke.out.empty()) {  // before anything moves
+    const std::optional<fs::path> out = MakeOutDir(poke.out);
+    if (!out) return 1;
+    dir = *out;
   }
   gaze::v1::PokeRequest request;
   switch (poke.target.kind) {

@@ -1,12 +1,11 @@
 // The snapshot verb: what the running gazed sees, written as PNG files.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 
 #include "clients/grpc_call.h"
+#include "clients/out_dir.h"
 #include "clients/verbs.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 
@@ -15,27 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `bytes` as the file `path`. @throws std::runtime_error naming it.
-void WriteFile(const fs::path& path, const std::string& bytes) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  file.close();
-  if (!file) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
 
 }  // namespace
 
 int RunSnapshot(const Args& args) {
   const SnapshotArgs options = ParseSnapshotArgs(args.rest);
-  // The directory first: a bad --out fails before gazed is asked.
-  std::error_code error;
-  fs::create_directories(options.out, error);
-  if (error || !fs::is_directory(options.out)) {
-    std::fprintf(stderr, "gazectl: cannot create the --out directory '%s': %s\n", options.out.c_str(),
-                 error ? error.message().c_str() : "it is not a directory");
-    return 1;
-  }
-  const fs::path dir = fs::absolute(options.out).lexically_normal();
+  const std::optional<fs::path> out = MakeOutDir(options.out);
+  if (!out) return 1;
+  const fs::path& dir = *out;
 
   const auto channel = Connect(args);
   grpc::ClientContext context;

@@ -8,6 +8,7 @@
 #include "common/units.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/gaze_state_proto.h"
+#include "service/grpc/look_target_proto.h"
 #include "service/grpc/poll_stream.h"
 #include "service/grpc/snapshot_images.h"
 #include "service/grpc/status_mapping.h"
@@ -29,18 +30,13 @@ grpc::ServerUnaryReactor* GazeHandlers::LookAt(grpc::CallbackServerContext* cont
   const grpc::Status refused = Guarded([&]() -> grpc::Status {
     if (look_ == nullptr) return kNoRobot;
     LookTarget target;
-    switch (request->target_case()) {
-      case gaze::v1::LookAtRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
-      case gaze::v1::LookAtRequest::kDirection:
-        target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
-        break;
-      case gaze::v1::LookAtRequest::kEgomapTarget: target = request->egomap_target(); break;
-      case gaze::v1::LookAtRequest::kPerson:
-        if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
-        target = PersonTarget{};
-        break;
-      default:
-        return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
+    if (const std::optional<LookTarget> named = LookTargetOf(*request)) {
+      target = *named;
+    } else if (request->target_case() == gaze::v1::LookAtRequest::kPerson) {
+      if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
+      target = PersonTarget{};
+    } else {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
     }
     // The call's own deadline, less the time to get the answer back on a loaded machine (so
     // the client hears why); kDefaultLookDeadline for a call without one.

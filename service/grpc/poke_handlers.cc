@@ -3,9 +3,9 @@
 #include <chrono>
 
 
-#include "common/units.h"
 #include "segmentation/poke_strip.h"
 #include "service/base/png.h"
+#include "service/grpc/look_target_proto.h"
 #include "service/grpc/status_mapping.h"
 
 namespace gazed {
@@ -77,22 +77,15 @@ void ToPokeOperation(const PokeRecord& r, bool with_images, gaze::v1::PokeOperat
 grpc::Status PokeHandlers::Poke(const gaze::v1::PokeRequest* request, gaze::v1::PokeOperation* response) {
   return Guarded([&]() -> grpc::Status {
     if (poke_ == nullptr) return kNoRobot;
-    LookTarget target;
-    switch (request->target_case()) {
-      case gaze::v1::PokeRequest::kPixel: target = Eigen::Vector2d(request->pixel().u(), request->pixel().v()); break;
-      case gaze::v1::PokeRequest::kDirection:
-        target = tracking::GazeDirection{Rad(request->direction().azimuth_deg()), Rad(request->direction().elevation_deg())};
-        break;
-      case gaze::v1::PokeRequest::kEgomapTarget: target = request->egomap_target(); break;
-      default: return {grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target"};
-    }
+    const std::optional<LookTarget> target = LookTargetOf(*request);
+    if (!target) return {grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target"};
     const int action = request->action();
     if (action < 0 || action > gaze::v1::PUSH_AWAY) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "unknown action " + std::to_string(action) +
                                                       ": SIDE_TAP, BACK_SLAP, PULL_IN or PUSH_AWAY"};
     }
     const PokeAction chosen = action == 0 ? PokeAction::kSideTap : static_cast<PokeAction>(action - 1);
-    ToPokeOperation(poke_->Start(target, chosen), false, response);
+    ToPokeOperation(poke_->Start(*target, chosen), false, response);
     return grpc::Status::OK;
   });
 }
