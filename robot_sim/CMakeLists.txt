@@ -8,6 +8,7 @@ add_library(gazed_robot_sim STATIC
   arm_reach.cc
   joint_servo.cc
   person.cc
+  person_hand.cc
   robot_model.cc
   scene.cc
   scripted_poke.cc

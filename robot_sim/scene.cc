@@ -1,5 +1,6 @@
 #include "robot_sim/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -90,6 +91,26 @@ Eigen::Vector3d DefaultSize(ObjectKind kind) {
   return {0.06, 0.06, 0.06};
 }
 
+// person.pokes, once the objects they name are known.
+void ParsePersonPokes(const Reader& reader, const json& person, SceneSpec* scene) {
+  const json pokes = person.value("pokes", json::array());
+  if (!pokes.is_array()) reader.Fail("person.pokes", "must be an array");
+  double last_s = 0;
+  for (size_t i = 0; i < pokes.size(); ++i) {
+    const std::string where = "person.pokes[" + std::to_string(i) + "]";
+    PersonPokeSpec poke;
+    poke.object = reader.String(pokes[i], "object", where, "");
+    const bool known = std::any_of(scene->objects.begin(), scene->objects.end(),
+                                   [&](const ObjectSpec& object) { return object.id == poke.object; });
+    if (!known) reader.Fail(where + ".object", "'" + poke.object + "' is not an object of the scene");
+    poke.at_s = reader.Number(pokes[i], "at_s", where, 0);
+    if (poke.at_s < last_s) reader.Fail(where + ".at_s", "pokes must be in time order, from 0");
+    last_s = poke.at_s;
+    poke.direction_deg = reader.Number(pokes[i], "direction_deg", where, poke.direction_deg);
+    scene->person.pokes.push_back(poke);
+  }
+}
+
 }  // namespace
 
 const char* ObjectKindName(ObjectKind kind) {
@@ -171,6 +192,7 @@ SceneSpec ParseScene(const std::string& json_text, const std::string& origin) {
     }
     scene.objects.push_back(object);
   }
+  if (root.contains("person")) ParsePersonPokes(reader, root.at("person"), &scene);
   return scene;
 }
 

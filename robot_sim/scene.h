@@ -47,8 +47,18 @@ struct TableSpec {
   std::string texture;
 };
 
+/// A poke by the person's hand (thesis 6.4), scripted: at `at_s` of sim time the hand
+/// reaches out and sweeps through `object` towards `direction_deg` (world, about z: 0 away
+/// from the robot, 180 towards it).
+struct PersonPokeSpec {
+  std::string object;
+  double at_s = 0;
+  double direction_deg = 180;
+};
+
 /// A person across the table from the robot (thesis 8.7): a head with a face texture on
-/// a torso. The head follows a scripted 6-DOF trajectory: sinusoids about a rest pose.
+/// a torso, and a right arm whose hand can poke the objects. The head follows a scripted
+/// 6-DOF trajectory: sinusoids about a rest pose.
 struct PersonSpec {
   bool present = false;
   Eigen::Vector3d head_position{1.35, 0.0, 1.25};  ///< rest position of the head centre, world
@@ -61,6 +71,7 @@ struct PersonSpec {
   Eigen::Vector3d rotation_amplitude_deg{30, 15, 10};
   Eigen::Vector3d translation_amplitude_m{0.05, 0.08, 0.03};
   double period_s = 12;  ///< of the slowest component; the others are faster by 1.3, 1.7...
+  std::vector<PersonPokeSpec> pokes;  ///< in time order; a poke due while the hand is busy waits
 };
 
 /// Everything a scene file holds.

@@ -64,6 +64,7 @@ void SimWorld::Impl::AddTable() {
   // clique with it: they strike objects but pass through the table.
   SimTK::ContactSurface top(SimTK::ContactGeometry::HalfSpace(), Material(scene.friction));
   for (SimTK::ContactCliqueId clique : arm_cliques) top.joinClique(clique);
+  top.joinClique(person_clique);  // so does the person's hand, which rests below it
   matter.Ground().updBody().addContactSurface(X_GroundTop, top);
   const TableSpec& t = scene.table;
   const double thickness = 0.04;
@@ -200,6 +201,21 @@ void SimWorld::Impl::AddPerson() {
   person_torso_visual = static_cast<int>(visuals.size());
   AddVisual(matter.Ground(), Transform(),
             Shape(Visual::Shape::kBox, Vec3(0.22, 0.40, 0.50), person.shirt_rgb, kPersonTorsoTruthId));
+  // The right arm: a sleeve and a forearm drawn between the shoulder, the elbow and the
+  // hand; the hand is a body that strikes objects.
+  using A = PersonArmGeometry;
+  person_upper_arm_visual = static_cast<int>(visuals.size());
+  AddVisual(matter.Ground(), Transform(), Shape(Visual::Shape::kCylinder, Vec3(0.08, 0.08, A::kUpperArm), person.shirt_rgb, kPersonArmTruthId));
+  person_forearm_visual = static_cast<int>(visuals.size());
+  AddVisual(matter.Ground(), Transform(), Shape(Visual::Shape::kCylinder, Vec3(0.055, 0.055, A::kForearm - 0.04), person.skin_rgb, kPersonArmTruthId));
+  person_hand_rest = PersonHandRest(person);
+  SimTK::Body::Rigid hand(MassProperties(A::kHandMass, Vec3(0), A::kHandMass * SimTK::UnitInertia::sphere(A::kHandRadius)));
+  SimTK::ContactSurface palm(SimTK::ContactGeometry::Sphere(A::kHandRadius), Material(0.8));
+  palm.joinClique(person_clique);
+  hand.addContactSurface(Transform(), palm);
+  const Eigen::Vector3d& rest = person_hand_rest;
+  person_hand = SimTK::MobilizedBody::Translation(matter.Ground(), Transform(Vec3(rest.x(), rest.y(), rest.z())), hand, Transform());
+  AddVisual(person_hand, Transform(), Shape(Visual::Shape::kEllipsoid, Vec3(0.10, 0.085, 0.06), person.skin_rgb, kPersonArmTruthId));
 }
 
 void SimWorld::Impl::AddArm(Arm arm) {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "common/option_checks.h"
+#include "common/units.h"
 #include "robot_sim/person.h"
 #include "robot_sim/sim_world_impl.h"
 
@@ -73,6 +74,42 @@ void SimWorld::Impl::Control(SimTK::State& s) {
       actuation.setOneMobilityForce(s, joint.body, SimTK::MobilizerUIndex(0), joint.torque);
     }
   }
+  if (has_person_hand()) ControlPersonHand(s);
+}
+
+void SimWorld::Impl::ControlPersonHand(SimTK::State& s) {
+  constexpr double kStiffness = 400, kDamping = 25;  // N/m, N s/m: about 2 mm behind when pushing an object
+  Eigen::Vector3d p, v;
+  person_hand_path.At(s.getTime(), &p, &v);
+  if (person_hand_path.empty()) p = person_hand_rest;
+  const SimTK::Vector q = person_hand.getQAsVector(s), u = person_hand.getUAsVector(s);
+  for (int i = 0; i < 3; ++i) {
+    const double at = person_hand_rest[i] + q[i];
+    const double weight = i == 2 ? PersonArmGeometry::kHandMass * 9.81 : 0;
+    actuation.setOneMobilityForce(s, person_hand, SimTK::MobilizerUIndex(i), kStiffness * (p[i] - at) + kDamping * (v[i] - u[i]) + weight);
+  }
+}
+
+void SimWorld::Impl::StartPersonPoke(const ObjectBody& object, double direction_rad) {
+  system.realize(state(), SimTK::Stage::Position);
+  const SimTK::Vec3 at = object.body.getBodyOriginLocation(state());
+  person_hand_path = PlanPersonPoke(PersonHandPosition(), person_hand_rest, Eigen::Vector3d(at[0], at[1], at[2]),
+                                    direction_rad, scene.table.height_m, state().getTime());
+}
+
+void SimWorld::Impl::StartScriptedPokes() {
+  const std::vector<PersonPokeSpec>& pokes = scene.person.pokes;
+  const double t = state().getTime();
+  if (next_person_poke >= pokes.size() || pokes[next_person_poke].at_s > t || t < person_hand_path.end_s()) return;
+  const PersonPokeSpec& poke = pokes[next_person_poke++];
+  for (const ObjectBody& object : objects) {
+    if (object.spec.id == poke.object) StartPersonPoke(object, Rad(poke.direction_deg));
+  }
+}
+
+Eigen::Vector3d SimWorld::Impl::PersonHandPosition() const {
+  const SimTK::Vector q = person_hand.getQAsVector(state());
+  return person_hand_rest + Eigen::Vector3d(q[0], q[1], q[2]);
 }
 
 SimWorld::SimWorld(const SceneSpec& scene, const SimOptions& options)
@@ -89,11 +126,14 @@ void SimWorld::Reset() {
   for (auto& arm : impl_->arms) {
     for (ArmActuator& joint : arm) joint.sea.Reset(joint.body.getOneQ(s, 0));
   }
+  impl_->person_hand_path = {};
+  impl_->next_person_poke = 0;
 }
 
 void SimWorld::Step(int steps) {
   SimTK::Integrator& integrator = *impl_->integrator;
   for (int i = 0; i < steps; ++i) {
+    if (impl_->has_person_hand()) impl_->StartScriptedPokes();
     impl_->Control(integrator.updAdvancedState());
     integrator.reinitialize(SimTK::Stage::Dynamics, false);  // torques changed
     const double until = integrator.getTime() + impl_->options.physics_step_s;
@@ -199,9 +239,36 @@ std::vector<Eigen::Isometry3d> SimWorld::visual_poses() const {
     const PersonSpec& person = impl_->scene.person;
     Eigen::Isometry3d X_WorldTorso = Eigen::Isometry3d::Identity();
     X_WorldTorso.translation() = person.head_position - Eigen::Vector3d(0, 0, person.head_radii.z() + 0.24);  // shoulders under the chin
+    const PersonArmPose arm = PosePersonArm(PersonShoulder(person), impl_->PersonHandPosition());
+    X_WorldTorso.translation() += arm.shoulder - PersonShoulder(person);  // leaning in to reach
     poses[impl_->person_torso_visual] = X_WorldTorso;
+    const auto segment = [](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {  // a cylinder along z
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to - from).toRotationMatrix();
+      X.translation() = (from + to) / 2;
+      return X;
+    };
+    poses[impl_->person_upper_arm_visual] = segment(arm.shoulder, arm.elbow);
+    // The forearm ends at the wrist, short of the hand's centre.
+    poses[impl_->person_forearm_visual] = segment(arm.elbow, arm.hand + (arm.elbow - arm.hand).normalized() * 0.04);
   }
   return poses;
+}
+
+void SimWorld::PersonPoke(const std::string& object_id, double direction_rad) {
+  if (!impl_->has_person_hand()) throw std::invalid_argument("the scene has no person to poke '" + object_id + "'");
+  if (!std::isfinite(direction_rad)) throw std::invalid_argument("a person's poke needs a finite direction");
+  if (person_poking()) throw std::invalid_argument("the person's hand is still on its last poke");
+  for (const ObjectBody& object : impl_->objects) {
+    if (object.spec.id == object_id) return impl_->StartPersonPoke(object, direction_rad);
+  }
+  throw std::invalid_argument("no object '" + object_id + "' for the person to poke");
+}
+
+bool SimWorld::person_poking() const { return time_s() < impl_->person_hand_path.end_s(); }
+
+Eigen::Vector3d SimWorld::person_hand_position() const {
+  return impl_->has_person_hand() ? impl_->PersonHandPosition() : Eigen::Vector3d::Zero();
 }
 
 Eigen::Isometry3d SimWorld::X_WorldPersonHead() const {

@@ -61,7 +61,8 @@ struct Visual {
 
 /// Ground-truth ids: the scene's object i is i + 1; these mark the rest.
 inline constexpr uint16_t kLeftArmTruthId = 101, kRightArmTruthId = 102,
-                          kPersonHeadTruthId = 150, kPersonTorsoTruthId = 151, kTableTruthId = 200;
+                          kPersonHeadTruthId = 150, kPersonTorsoTruthId = 151, kPersonArmTruthId = 152,
+                          kTableTruthId = 200;
 
 /// The simulated robot at its table: a Simbody world with the 7-joint head, two 6-joint
 /// series-elastic arms, the table and the scene's objects in compliant contact. Time only
@@ -114,6 +115,16 @@ class SimWorld {
   /// Simulator truth: the person's head frame (x through the face, z up) in the world now;
   /// identity if the scene has no person.
   Eigen::Isometry3d X_WorldPersonHead() const;
+
+  /// A poke by the person's hand (thesis 6.4): it reaches out and sweeps through object
+  /// `object_id` towards `direction_rad` (world, about z: 0 away from the robot, pi towards
+  /// it), as a scene's person.pokes do at their times. @throws std::invalid_argument for an
+  /// unknown object, a scene without a person, or a hand still on its last poke.
+  void PersonPoke(const std::string& object_id, double direction_rad);
+  /// True while the person's hand is on a poke.
+  bool person_poking() const;
+  /// Simulator truth: the centre of the person's hand in the world; zero without a person.
+  Eigen::Vector3d person_hand_position() const;
 
   /// Simulator truth about every object, in scene order.
   std::vector<ObjectTruth> objects() const;

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "robot_sim/person_hand.h"
 #include "robot_sim/sim_world.h"
 
 namespace gazed::sim {
@@ -48,10 +49,16 @@ struct SimWorld::Impl {
   std::vector<ObjectBody> objects;
   std::array<SimTK::ContactCliqueId, 2> arm_cliques{SimTK::ContactSurface::createNewContactClique(),
                                                     SimTK::ContactSurface::createNewContactClique()};
+  SimTK::ContactCliqueId person_clique = SimTK::ContactSurface::createNewContactClique();
 
   std::vector<Visual> visuals;
   std::vector<std::pair<SimTK::MobilizedBody, SimTK::Transform>> visual_frames;  // X_BodyVisual
   int person_head_visual = -1, person_torso_visual = -1;  // posed by the script, not Simbody
+  int person_upper_arm_visual = -1, person_forearm_visual = -1;  // posed from where the hand is
+  SimTK::MobilizedBody person_hand;  // a translation from its rest; invalid without a person
+  Eigen::Vector3d person_hand_rest = Eigen::Vector3d::Zero();
+  HandPath person_hand_path;         // the poke it is on, if any
+  size_t next_person_poke = 0;       // of scene.person.pokes
 
   SimTK::State initial_state;
   std::unique_ptr<SimTK::Integrator> integrator;
@@ -68,6 +75,13 @@ struct SimWorld::Impl {
 
   /// Runs every controller for one period on `state` and stores the torques in it.
   void Control(SimTK::State& state);
+  /// The person's hand: follows its path (a stiff PD servo with gravity compensation).
+  void ControlPersonHand(SimTK::State& state);
+  /// Starts the scene's scripted person pokes that are due.
+  void StartScriptedPokes();
+  void StartPersonPoke(const ObjectBody& object, double direction_rad);
+  Eigen::Vector3d PersonHandPosition() const;
+  bool has_person_hand() const { return !person_hand.isEmptyHandle(); }
   const SimTK::State& state() const { return integrator->getState(); }
 };
 

@@ -9,7 +9,7 @@ target_compile_definitions(renderer_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${GAZED_MESA_SHADER_CACHE_DIR}")
 
 gazed_test(robot_sim_test
-  SOURCES sim_world_test.cc robot_control_test.cc scene_test.cc sim_cameras_test.cc
+  SOURCES sim_world_test.cc robot_control_test.cc scene_test.cc sim_cameras_test.cc person_poke_test.cc
   LIBS gazed_robot_sim opencv_imgproc)
 target_compile_definitions(robot_sim_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${GAZED_MESA_SHADER_CACHE_DIR}")
