@@ -22,7 +22,7 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: poke-eval [--scenes LIST] [--pokes N] [--split dev|held-out] [--out DIR]
+constexpr const char* kUsage = R"(usage: poke-eval [--scenes LIST] [--pokes N] [--poker robot|person] [--split dev|held-out] [--out DIR]
 
 Pokes objects on the simulated robot and scores active segmentation (thesis ch. 3)
 against GrabCut seeded with the fixation's box, on the same pokes. The head fixates the
@@ -31,6 +31,8 @@ side-tap right in turn. Frames are noised and JPEG-compressed as a camera's are.
 
   --scenes LIST   plain,yellow,camouflage,clutter (default all four)
   --pokes N       pokes per scene type, 1..10000 (default 100)
+  --poker P       robot (its arm) or person (the person's hand across the table, thesis
+                  6.4: found by vision alone, as the robot's) (default robot)
   --split S       dev (seeds from 0: tune on these) or held-out (seeds from 100000:
                   report these) (default held-out)
   --out DIR       per-poke CSV and a figure 3-11 strip per object (default ./poke-eval)
@@ -58,22 +60,24 @@ int Run(const gazed::tools::Flags& flags) {
   const std::string split = flags.String("split", "held-out");
   if (split != "dev" && split != "held-out") throw gazed::tools::UsageError("--split is dev or held-out, not '" + split + "'");
   const uint32_t first_seed = split == "dev" ? 0 : 100000;
+  const Poker poker = ParsePoker(flags.String("poker", "robot"));
   const std::string out = flags.String("out", "poke-eval");
   std::filesystem::create_directories(out);
   std::ofstream csv(out + "/pokes.csv");
-  csv << "scene,seed,target,action,truth_contact,found_contact,contact_right,active_iou,grabcut_iou,arm_fraction,"
-         "failure,segment_ms,grabcut_ms,area_px,hu2\n";
+  csv << "scene,poker,seed,target,action,truth_contact,found_contact,contact_right,active_iou,grabcut_iou,arm_fraction,"
+         "manipulator_iou,failure,segment_ms,grabcut_ms,area_px,hu2\n";
   const RecordingOptions recording;
   ScoringOptions scoring;
   scoring.watch.contact.significance = scoring.watch.segmentation.significance =
       flags.Double("significance", scoring.watch.segmentation.significance, 0.5, 50);
   scoring.watch.segmentation.shrink_px = flags.Int("shrink", scoring.watch.segmentation.shrink_px, 0, 8);
   std::vector<ShapeSample> shapes;
-  std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %7s %7s %6s\n", "scene", "pokes", "active med/p10",
-              "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "ms/mask", "/grabct", "sim s");
+  std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %5s | %7s %7s %6s\n", "scene", "pokes",
+              "active med/p10", "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "manip", "ms/mask",
+              "/grabct", "sim s");
   for (const std::string& name : flags.List("scenes", {"plain", "yellow", "camouflage", "clutter"})) {
     const SceneType type = ParseSceneType(name);
-    std::vector<double> active, grabcut, ms, grabcut_ms, sim_s;
+    std::vector<double> active, grabcut, ms, grabcut_ms, sim_s, manipulator;
     std::map<std::string, int> failures;
     int true_positive = 0, false_positive = 0, truth_contacts = 0;
     std::map<std::string, bool> strip_written;
@@ -82,8 +86,9 @@ int Run(const gazed::tools::Flags& flags) {
       const uint32_t seed = first_seed + static_cast<uint32_t>(i);
       const PokeScene scene = MakePokeScene(type, seed);
       const auto action = static_cast<PokeAction>(seed / 4 % kPokeActions);  // every object meets every action
-      const RecordedPoke poke = RecordPoke(scene, action, recording, seed);
+      const RecordedPoke poke = RecordPoke(scene, action, poker, recording, seed);
       const PokeScore s = ScorePoke(poke, scoring);
+      if (s.found_contact >= 0) manipulator.push_back(std::max(0.0, s.manipulator_iou));  // refused counts 0
       active.push_back(s.active_iou);
       grabcut.push_back(s.grabcut_iou);
       sim_s.push_back(poke.sim_s);
@@ -95,12 +100,12 @@ int Run(const gazed::tools::Flags& flags) {
       false_positive += s.found_contact >= 0 && !s.contact_right;
       if (s.failure.empty()) shapes.push_back({scene.target, s.features.area_px, s.features.hu[1]});
       if (!s.strip.empty() && s.failure.empty() && !strip_written[scene.target]) {
-        WritePng(out + "/" + name + "_" + scene.target + "_strip.png", s.strip);
+        WritePng(out + "/" + (poker == Poker::kPerson ? "person_" : "") + name + "_" + scene.target + "_strip.png", s.strip);
         strip_written[scene.target] = true;
       }
-      csv << name << ',' << seed << ',' << scene.target << ',' << PokeActionName(action) << ',' << s.truth_contact << ','
+      csv << name << ',' << PokerName(poker) << ',' << seed << ',' << scene.target << ',' << PokeActionName(action) << ',' << s.truth_contact << ','
           << s.found_contact << ',' << s.contact_right << ',' << s.active_iou << ',' << s.grabcut_iou << ','
-          << s.arm_fraction << ",\"" << s.failure << "\"," << s.segment_ms << ',' << s.grabcut_ms << ',' << s.features.area_px << ','
+          << s.arm_fraction << ',' << s.manipulator_iou << ",\"" << s.failure << "\"," << s.segment_ms << ',' << s.grabcut_ms << ',' << s.features.area_px << ','
           << s.features.hu[1] << '\n';
       bar.Update(i + 1);
     }
@@ -108,10 +113,10 @@ int Run(const gazed::tools::Flags& flags) {
     const double precision = true_positive + false_positive > 0 ? 1.0 * true_positive / (true_positive + false_positive) : 0;
     const double recall = truth_contacts > 0 ? 1.0 * true_positive / truth_contacts : 0;
     const double median_ms = Quantile(ms, 0.5), median_grabcut = Quantile(grabcut_ms, 0.5);
-    std::printf("%-11s %5d | %5.3f  %5.3f  | %5.3f  %5.3f  | %5d %5d %5d %5d | %9.2f %5.2f | %7.1f %7.2f %6.2f\n",
+    std::printf("%-11s %5d | %5.3f  %5.3f  | %5.3f  %5.3f  | %5d %5d %5d %5d | %9.2f %5.2f | %5.3f | %7.1f %7.2f %6.2f\n",
                 name.c_str(), pokes, Quantile(active, 0.5), Quantile(active, 0.1), Quantile(grabcut, 0.5),
                 Quantile(grabcut, 0.1), failures["no contact"], failures["arm in mask"], failures["out of view"],
-                failures["refused"], precision, recall, median_ms, median_grabcut > 0 ? median_ms / median_grabcut : 0,
+                failures["refused"], precision, recall, Quantile(manipulator, 0.5), median_ms, median_grabcut > 0 ? median_ms / median_grabcut : 0,
                 Quantile(sim_s, 0.5));
     std::fflush(stdout);
   }
@@ -123,5 +128,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "split", "out", "significance", "shrink"}, {}, Run);
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "shrink"}, {}, Run);
 }

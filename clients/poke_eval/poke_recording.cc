@@ -65,6 +65,15 @@ cv::Mat Camera(const cv::Mat& rgb, const RecordingOptions& options) {
 
 }  // namespace
 
+const char* PokerName(Poker poker) { return poker == Poker::kRobot ? "robot" : "person"; }
+
+Poker ParsePoker(const std::string& name) {
+  for (Poker poker : {Poker::kRobot, Poker::kPerson}) {
+    if (name == PokerName(poker)) return poker;
+  }
+  throw std::invalid_argument("unknown poker '" + name + "' (robot, person)");
+}
+
 const char* PokeActionName(PokeAction action) {
   switch (action) {
     case PokeAction::kPushAway: return "push-away";
@@ -74,7 +83,8 @@ const char* PokeActionName(PokeAction action) {
   return "?";
 }
 
-RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, const RecordingOptions& options, uint32_t seed) {
+RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, Poker poker, const RecordingOptions& options,
+                        uint32_t seed) {
   sim::SimWorld world(scene.scene);
   sim::SimCameras cameras(world, {});
   cv::theRNG().state = seed;
@@ -88,7 +98,9 @@ RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, const Recordi
     if (scene.scene.objects[i].id == scene.target) out.target_id = static_cast<uint16_t>(i + 1);
   }
   const sim::Arm arm = start.X_WorldObject.translation().y() >= 0 ? sim::Arm::kLeft : sim::Arm::kRight;
-  out.arm_id = arm == sim::Arm::kLeft ? sim::kLeftArmTruthId : sim::kRightArmTruthId;
+  out.arm_id = poker == Poker::kPerson ? sim::kPersonArmTruthId
+               : arm == sim::Arm::kLeft ? sim::kLeftArmTruthId
+                                        : sim::kRightArmTruthId;
   const Eigen::Vector3d rest = Target(world, scene.target).X_WorldObject.translation();
   const double t0 = world.time_s();
   double next_frame = t0;
@@ -101,7 +113,16 @@ RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, const Recordi
     const bool moved = (Target(world, scene.target).X_WorldObject.translation() - rest).norm() > 0.001;
     if (moved && out.truth_contact < 0) out.truth_contact = static_cast<int>(out.rgb.size()) - 1;
   };
-  sim::ScriptedPoke(world, arm, scene.target, Direction(action), frame);
+  if (poker == Poker::kRobot) {
+    sim::ScriptedPoke(world, arm, scene.target, Direction(action), frame);
+  } else {
+    // The person pushes towards the robot; its side-taps go the robot's ways.
+    world.PersonPoke(scene.target, action == PokeAction::kPushAway ? M_PI : Direction(action));
+    for (int step = 0; step < 1000 && (world.person_poking() || step < 50); ++step) {  // then 0.5 s to settle
+      world.Step(10);
+      frame();
+    }
+  }
   out.sim_s = world.time_s() - t0;
   return out;
 }

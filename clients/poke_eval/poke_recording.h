@@ -17,6 +17,13 @@ enum class PokeAction { kPushAway, kSideTapLeft, kSideTapRight };
 inline constexpr int kPokeActions = 3;
 const char* PokeActionName(PokeAction action);
 
+/// Who strikes: the robot's arm on the target's side, or the person's hand across the table
+/// (thesis 6.4), which sweeps the same three ways (its push is towards the robot).
+enum class Poker { kRobot, kPerson };
+const char* PokerName(Poker poker);
+/// @throws std::invalid_argument naming the choices.
+Poker ParsePoker(const std::string& name);
+
 struct RecordingOptions {
   double frame_period_s = 0.03;  ///< the left eye is rendered this often
   double noise_sigma = 2.0;      ///< camera noise, grey levels per channel
@@ -31,16 +38,18 @@ struct RecordedPoke {
   std::vector<cv::Mat> truth_ids;  ///< CV_16UC1 per frame: scoring only
   /// The first frame in which the target has moved (scoring only); -1 if it never did.
   int truth_contact = -1;
-  uint16_t target_id = 0, arm_id = 0;  ///< truth ids of the target and the poking arm
+  uint16_t target_id = 0, arm_id = 0;  ///< truth ids of the target and the poking arm or hand
   double sim_s = 0;                    ///< sim time the poke took
 };
 
 /// Runs poke `scene` with `action` on a fresh simulated world: the head turns to fixate the
 /// target (from the simulator's truth and the robot's head model: the evaluation stands in
 /// for the attention and tracking that bring the target to the fovea in the service), is
-/// held still, and the arm on the target's side strikes it (sim::ScriptedPoke); the left
-/// eye is rendered every frame_period_s.
+/// held still, and the arm on the target's side strikes it (sim::ScriptedPoke), or the
+/// person's hand does (sim::SimWorld::PersonPoke); the left eye is rendered every
+/// frame_period_s.
 /// @throws sim::SceneError or std::runtime_error if the world or the cameras cannot be made.
-RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, const RecordingOptions& options, uint32_t seed);
+RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, Poker poker, const RecordingOptions& options,
+                        uint32_t seed);
 
 }  // namespace gazed::poke_eval

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/manipulator_segmentation.h"
 #include "segmentation/poke_strip.h"
 
 namespace gazed::poke_eval {
@@ -56,6 +57,9 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
   score.segment_ms = segment_ms;  // the frame after contact: its motion, then the object's mask
   const segmentation::PokeSegmentation& s = watched->object;
   score.strip = segmentation::DrawPokeStrip(poke.rgb[c], s.object_evidence, s.arm_evidence, s.mask);
+  const segmentation::ManipulatorSegmentation manipulator =
+      segmentation::SegmentManipulator(watched->frames_before, options.watch.segmentation);
+  if (!manipulator.mask.empty()) score.manipulator_iou = segmentation::MaskIoU(manipulator.mask, poke.truth_ids[c - 1] == poke.arm_id);
   const cv::Mat target = poke.truth_ids[c] == poke.target_id;
   if (cv::countNonZero(target) < 0.5 * cv::countNonZero(poke.truth_ids[c - 1] == poke.target_id)) {
     score.failure = "out of view";

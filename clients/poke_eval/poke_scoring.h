@@ -25,6 +25,9 @@ struct PokeScore {
   double active_iou = 0;       ///< of the active mask against the target at the found contact
   double grabcut_iou = 0;      ///< of GrabCut on the frame before the true contact
   double arm_fraction = 0;     ///< of the active mask that is the poking arm
+  /// Of the manipulator's mask (SegmentManipulator) against the poking arm or hand on the
+  /// frame before contact; -1 if it was refused or there was no contact.
+  double manipulator_iou = -1;
   /// "" for a mask; else "no contact", "out of view", "refused: ...", or "arm in mask".
   std::string failure;
   double segment_ms = 0;  ///< contact to mask, wall time

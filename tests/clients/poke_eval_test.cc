@@ -25,7 +25,7 @@ TEST_P(PokeEvalTest, APokedCubeIsFoundAtContactAndCutOutWithoutTheArm) {
   const auto seed = static_cast<uint32_t>(4 * static_cast<int>(GetParam()));
   const PokeScene scene = MakePokeScene(SceneType::kPlain, seed);
   ASSERT_EQ(scene.target, "cube");
-  const RecordedPoke poke = RecordPoke(scene, GetParam(), {}, seed);
+  const RecordedPoke poke = RecordPoke(scene, GetParam(), Poker::kRobot, {}, seed);
   ASSERT_GT(poke.truth_contact, 10) << "the cube moved before the strike";
   const PokeScore score = ScorePoke(poke, {});
   EXPECT_TRUE(score.contact_right) << "found " << score.found_contact << ", truth " << score.truth_contact;
@@ -43,6 +43,23 @@ INSTANTIATE_TEST_SUITE_P(EachAction, PokeEvalTest,
                            std::erase(name, '-');
                            return name;
                          });
+
+// The person's hand strikes the car (dev seed 1): the same watcher, knowing nothing of who
+// pokes, finds the contact and cuts out both the car and the hand (thesis 6.4).
+TEST(PersonPokeEvalTest, APersonsPokeIsFoundByVisionAloneAndTheHandIsSegmented) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  const PokeScene scene = MakePokeScene(SceneType::kPlain, 1);
+  ASSERT_EQ(scene.target, "car");
+  const RecordedPoke poke = RecordPoke(scene, PokeAction::kPushAway, Poker::kPerson, {}, 1);
+  ASSERT_GT(poke.truth_contact, 10) << "the car moved before the hand came";
+  const PokeScore score = ScorePoke(poke, {});
+  EXPECT_TRUE(score.contact_right) << "found " << score.found_contact << ", truth " << score.truth_contact;
+  EXPECT_EQ(score.failure, "");
+  EXPECT_GT(score.active_iou, 0.6);
+  EXPECT_GT(score.manipulator_iou, 0.4) << "the hand and forearm, from the frames before contact";
+  EXPECT_EQ(ParsePoker(PokerName(Poker::kPerson)), Poker::kPerson);
+  EXPECT_THROW(ParsePoker("dog"), std::invalid_argument);
+}
 
 TEST(ShapeClassesTest, LeaveOneOutNearestNeighbourCountsEachSampleAgainstTheOthers) {
   const std::vector<ShapeSample> two_clusters = {{"cube", 1400, 0.0005}, {"cube", 1450, 0.0006},
