@@ -71,7 +71,15 @@ SimArgs ParseSimArgs(const std::vector<std::string>& rest) {
     sim.frames = static_cast<uint32_t>(gazed::tools::ParseInt("sim step --frames", rest[2], 1, kMaxSimSteps));
     return sim;
   }
-  throw UsageError("sim needs one of: time, pause, resume, reset, step N (physics steps), step --frames N");
+  if (sim.action == "person-poke" && rest.size() >= 2 && rest[1].rfind("--", 0) != 0) {
+    sim.object = rest[1];
+    const Flags flags = VerbFlags(rest, 2, {"direction"});
+    if (flags.Has("direction")) sim.direction_deg = flags.Double("direction", 180, -360, 360);
+    return sim;
+  }
+  throw UsageError(
+      "sim needs one of: time, pause, resume, reset, step N (physics steps), step --frames N, "
+      "person-poke OBJECT [--direction DEG]");
 }
 
 WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
@@ -143,8 +151,8 @@ SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest) {
 
 PokeArgs ParsePokeArgs(const std::vector<std::string>& rest) {
   const std::string usage =
-      "poke needs --pixel U V, --azimuth DEG --elevation DEG or --object ID (and may take --action A, --out DIR), "
-      "or --cancel ID";
+      "poke needs --pixel U V, --azimuth DEG --elevation DEG or --object ID (and may take --action A, "
+      "--watch-for S, --out DIR), or --cancel ID";
   PokeArgs poke;
   std::vector<std::string> options;
   bool has_target = false;
@@ -160,7 +168,7 @@ PokeArgs ParsePokeArgs(const std::vector<std::string>& rest) {
     has_target = true;
     i += 2;
   }
-  const Flags flags = VerbFlags(options, 0, {"azimuth", "elevation", "object", "action", "out", "cancel"});
+  const Flags flags = VerbFlags(options, 0, {"azimuth", "elevation", "object", "action", "watch-for", "out", "cancel"});
   poke.cancel = flags.String("cancel", "");
   poke.action = flags.String("action", "");
   poke.out = flags.String("out", "");
@@ -176,9 +184,13 @@ PokeArgs ParsePokeArgs(const std::vector<std::string>& rest) {
     has_target = true;
   }
   if (!poke.cancel.empty() ? has_target : !has_target) throw UsageError(usage);
-  const std::set<std::string> actions = {"", "side-tap", "back-slap", "pull-in", "push-away"};
+  const std::set<std::string> actions = {"", "side-tap", "back-slap", "pull-in", "push-away", "watch"};
   if (!actions.count(poke.action)) {
-    throw UsageError("--action '" + poke.action + "': side-tap, back-slap, pull-in or push-away");
+    throw UsageError("--action '" + poke.action + "': side-tap, back-slap, pull-in, push-away or watch");
+  }
+  if (flags.Has("watch-for")) {
+    if (poke.action != "watch") throw UsageError("--watch-for goes with --action watch");
+    poke.watch_for_s = flags.Double("watch-for", 0, 1, 600);
   }
   return poke;
 }
@@ -206,6 +218,11 @@ std::string Usage() {
          "                                          (1 ms each), not frames\n"
          "  sim step --frames N                     ... by N camera frames (N x the steps per\n"
          "                                          frame, from the cameras' rate)\n"
+         "  sim person-poke OBJECT [--direction DEG]\n"
+         "                                          the simulated person's hand strikes a\n"
+         "                                          scene object (e.g. car) towards DEG (0\n"
+         "                                          away from the robot; default 180, towards\n"
+         "                                          it): see poke --action watch\n"
          "  watch frames [--count N] [--camera NAME]\n"
          "                                          receive frames over DDS, print rate,\n"
          "                                          latency and drops each second; exit 0\n"
@@ -233,6 +250,9 @@ std::string Usage() {
          "                                          mask.png, strip.png (figure 3-11) and the\n"
          "                                          frames; waits up to 120 s (or --timeout,\n"
          "                                          if longer); Ctrl-C leaves the poke running\n"
+         "       --action watch [--watch-for S]     strike nothing: fixate the target, hold\n"
+         "                                          still and cut it out when someone else\n"
+         "                                          pokes it (thesis 6.4; up to S s, default 30)\n"
          "  poke --cancel ID                        stop a poke in flight: the arm retracts\n"
          "  pokes [--limit N]                       the last N finished pokes (20; 0: all)\n"
          "\n"

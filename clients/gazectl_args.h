@@ -38,6 +38,8 @@ struct SimArgs {
   std::string action;   ///< time, pause, resume, reset or step
   uint32_t steps = 0;   ///< step N: physics steps
   uint32_t frames = 0;  ///< step --frames N: camera frames
+  std::string object;   ///< person-poke: the scene object the person's hand strikes
+  std::optional<double> direction_deg;  ///< person-poke --direction; unset: towards the robot
 };
 
 /// Parses the arguments after "sim". @throws UsageError.
@@ -94,7 +96,8 @@ SnapshotArgs ParseSnapshotArgs(const std::vector<std::string>& rest);
 /// or `poke --cancel ID`.
 struct PokeArgs {
   LookArgs target;             ///< kind kPerson is not a poke target
-  std::string action;          ///< side-tap, back-slap, pull-in, push-away; "" for side-tap
+  std::string action;          ///< side-tap, back-slap, pull-in, push-away, watch; "" for side-tap
+  double watch_for_s = 0;      ///< watch: how long to wait for someone else's poke; 0 for gazed's default
   std::string out;             ///< where to write the result's PNGs; "" for none
   std::string cancel;          ///< a poke id to cancel instead
 };

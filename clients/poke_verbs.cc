@@ -35,19 +35,20 @@ gaze::v1::PokeAction ActionOf(const std::string& name) {
   if (name == "back-slap") return gaze::v1::BACK_SLAP;
   if (name == "pull-in") return gaze::v1::PULL_IN;
   if (name == "push-away") return gaze::v1::PUSH_AWAY;
+  if (name == "watch") return gaze::v1::WATCH;
   return gaze::v1::SIDE_TAP;
 }
 
 void PrintResult(const gaze::v1::PokeOperation& op) {
   const gaze::v1::PokeResult& r = op.result();
-  std::printf("%s done: %s by the %s arm at (%.3f, %.3f, %.3f) m (torso frame, by stereo)\n",
-              op.id().c_str(), ActionName(op.action()).c_str(), r.arm().c_str(), r.target_x(), r.target_y(),
-              r.target_z());
+  const std::string by = op.who() == "robot" ? "by the " + r.arm() + " arm" : "by someone else (" + op.who() + ")";
+  std::printf("%s done: %s, struck %s at (%.3f, %.3f, %.3f) m (torso frame, by stereo)\n", op.id().c_str(),
+              ActionName(op.action()).c_str(), by.c_str(), r.target_x(), r.target_y(), r.target_z());
   std::printf("  contact at %.3f s robot time; object %d px, box (%d, %d) %dx%d px; Hu phi2 %.5f\n", r.contact_s(),
               r.area_px(), r.box_x(), r.box_y(), r.box_width(), r.box_height(),
               r.hu_moments_size() > 1 ? r.hu_moments(1) : 0.0);
   std::printf("  contact to mask %.1f ms; the whole poke %.2f s of robot time%s\n", r.segment_ms(), r.cycle_s(),
-              r.manipulator_mask_png().empty() ? "; the arm could not be segmented" : "");
+              r.manipulator_mask_png().empty() ? "; the manipulator could not be segmented" : "");
 }
 
 // The result's images into `dir`: false (having said why) if one cannot be written.
@@ -115,6 +116,7 @@ int RunPoke(const Args& args) {
     default: request.set_egomap_target(poke.target.object); break;
   }
   request.set_action(ActionOf(poke.action));
+  request.set_watch_s(poke.watch_for_s);
   const auto channel = Connect(args);
   auto stub = gaze::v1::Gaze::NewStub(channel);
   gaze::v1::PokeOperation op;
@@ -129,7 +131,7 @@ int RunPoke(const Args& args) {
   std::fflush(stdout);
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() +
-                       std::chrono::milliseconds(static_cast<int64_t>(std::max(args.timeout_s, kPokeWaitS) * 1000)));
+                       std::chrono::milliseconds(static_cast<int64_t>(std::max(args.timeout_s, kPokeWaitS + poke.watch_for_s) * 1000)));
   gaze::v1::WatchPokeRequest watch;
   watch.set_id(op.id());
   auto reader = stub->WatchPoke(&context, watch);

@@ -69,6 +69,13 @@ int RunSim(const Args& args) {
   else if (sim.action == "pause") result = stub->PauseSim(&context, {}, &clock);
   else if (sim.action == "resume") result = stub->ResumeSim(&context, {}, &clock);
   else if (sim.action == "reset") result = stub->ResetSim(&context, {}, &clock);
+  else if (sim.action == "person-poke") {
+    gaze::v1::PersonPokeRequest poke;
+    poke.set_object(sim.object);
+    if (sim.direction_deg) poke.set_direction_deg(*sim.direction_deg);
+    result = stub->PersonPoke(&context, poke, &clock);
+    if (result.ok()) std::printf("the person pokes %s\n", sim.object.c_str());
+  }
   else result = stub->StepSim(&context, step, &clock);
   if (!result.ok()) return ReportFailure(args, result, *channel);
   std::printf("sim time %.3f s, %llu steps of %g s, %s\n", clock.sim_time_s(),

@@ -44,7 +44,7 @@ void PokeBehaviour::Stop() {
   changed_.notify_all();
 }
 
-PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action) {
+PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, double watch_s) {
   gaze_.CheckLook(target);  // throws before anything moves or is taken
   if (const auto* id = std::get_if<std::string>(&target)) {
     const std::vector<tracking::EgomapEntry> entries = gaze_.EgomapEntries();
@@ -72,7 +72,8 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action) {
   running_->number = record.number;
   running_->target = target;
   running_->action = action;
-  running_->deadline = Clock::now() + std::chrono::milliseconds(std::llround(options_.timeout_s * 1000));
+  running_->watch_s = action != PokeAction::kWatch ? 0 : watch_s > 0 ? watch_s : options_.watch_s;
+  running_->deadline = Clock::now() + std::chrono::milliseconds(std::llround((options_.timeout_s + running_->watch_s) * 1000));
   changed_.notify_all();
   return record;
 }

@@ -33,11 +33,12 @@ class PokeBusy : public std::runtime_error {
 };
 
 /// Poking (thesis 3.3, 7.3) as the arbiter's second client: takes the head and the arms,
-/// fixates the target and holds the head still, finds how far it is from both eyes'
-/// vergence, sweeps the flipper through it while SegmentationStage watches for the
-/// contact and cuts the object out, then retracts and stores the record. One poke at a
-/// time, each on the behaviour's own thread; callers follow it by id (a long-running
-/// operation). Thread-safe.
+/// fixates the target and holds the head still, finds how far it is by stereo, sweeps the
+/// flipper through it while SegmentationStage watches for the contact and cuts the object
+/// out, then retracts and stores the record. Or it strikes nothing and watches the
+/// fixated target until someone else pokes it (6.4). A contact before the robot's sweep
+/// began is someone else's too. One poke at a time, each on the behaviour's own thread;
+/// callers follow it by id (a long-running operation). Thread-safe.
 class PokeBehaviour {
  public:
   struct Options {
@@ -49,6 +50,7 @@ class PokeBehaviour {
     double still_s = 0.2;   ///< and the held head before its frames are used, > 0
     double timeout_s = 120;       ///< wall time a poke may take (a paused sim takes forever), > 0
     double attention_hold_s = 2;  ///< after a poke, attention waits this long, robot time, >= 0
+    double watch_s = 30;          ///< kWatch waits this long for someone else's poke, robot time, > 0
   };
 
   /// Called with each poke once it has finished and been stored, on the poke's thread.
@@ -63,9 +65,10 @@ class PokeBehaviour {
   void Stop();
 
   /// Starts a poke at `target` with `action`; returns it as it starts (kFixating).
+  /// `watch_s`: how long kWatch waits (0: Options::watch_s).
   /// @throws GazeRequestError for a target that is malformed or out of the head's reach,
   /// PokeBusy while another is in flight (naming it), PokeStoreError if the store fails.
-  PokeRecord Start(const LookTarget& target, PokeAction action);
+  PokeRecord Start(const LookTarget& target, PokeAction action, double watch_s = 0);
   /// Poke `number`, in flight or finished; nullopt if there is none.
   std::optional<PokeRecord> Get(uint64_t number, bool with_images = true) const;
   /// Finished pokes, newest first, numbered below `before` (0: any), without images.
@@ -82,6 +85,24 @@ class PokeBehaviour {
   struct Running;
   void Loop(const std::stop_token& stop);
   void Run(Running& run);
+  // Run's phases, in order. Each returns false once the poke has to end, with the outcome
+  // in `run`.
+  bool Fixate(Running& run);
+  void Locate(Running& run);
+  bool Strike(Running& run);
+  bool WatchForPoke(Running& run);
+  bool Collect(Running& run);
+  /// Ends `run` as its outcome says: retracts the arm if it is out, gives back the head
+  /// and the arms, stores the record.
+  void End(Running& run);
+  /// Records `stage` and `message` as how `run` ends; returns false for the phases.
+  static bool Outcome(Running& run, PokeStage stage, const std::string& message);
+  /// The outcome of a WaitUntil that gave up: cancelled, or failed.
+  static bool Stopped(Running& run);
+  /// Where the target is in the held view: the tracker's target, or the centre.
+  Eigen::Vector2d FixatedPixel(const Running& run) const;
+  /// A watch on `box` (left image px) that reports into `run`.
+  SegmentationStage::Watch WatchFor(Running& run, const cv::Rect& box);
   /// Waits until `ready`, polling; false if the poke was cancelled or timed out meanwhile.
   bool WaitUntil(Running& run, const std::function<bool()>& ready);
   bool WaitRobotSeconds(Running& run, double seconds);

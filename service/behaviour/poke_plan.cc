@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace gazed {
 namespace {
@@ -64,6 +65,7 @@ Eigen::Vector3d SweepDirection(PokeAction action, double s) {
     case PokeAction::kBackSlap: return {0, s, 0};  // outwards
     case PokeAction::kPullIn: return {-1, 0, 0};
     case PokeAction::kPushAway: return {1, 0, 0};
+    case PokeAction::kWatch: throw std::invalid_argument("PlanPoke: watching strikes nothing");
   }
   return {0, -s, 0};
 }

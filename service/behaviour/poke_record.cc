@@ -6,9 +6,9 @@
 namespace gazed {
 namespace {
 
-constexpr std::array<const char*, 4> kActions = {"side-tap", "back-slap", "pull-in", "push-away"};
-constexpr std::array<const char*, 7> kStages = {"fixating", "reaching", "contact", "segmenting",
-                                                "done",     "failed",   "cancelled"};
+constexpr std::array<const char*, 5> kActions = {"side-tap", "back-slap", "pull-in", "push-away", "watch"};
+constexpr std::array<const char*, 8> kStages = {"fixating", "reaching", "watching", "contact",
+                                                "segmenting", "done", "failed", "cancelled"};
 
 }  // namespace
 

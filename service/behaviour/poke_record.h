@@ -11,12 +11,13 @@
 
 namespace gazed {
 
-/// The poking actions of thesis 7.3, by how the flipper sweeps through the target.
-enum class PokeAction { kSideTap, kBackSlap, kPullIn, kPushAway };
+/// The poking actions of thesis 7.3, by how the flipper sweeps through the target; and
+/// watching, where the robot strikes nothing and waits for someone else to (6.4).
+enum class PokeAction { kSideTap, kBackSlap, kPullIn, kPushAway, kWatch };
 /// Where a poke is; the last three are final.
-enum class PokeStage { kFixating, kReaching, kContact, kSegmenting, kDone, kFailed, kCancelled };
+enum class PokeStage { kFixating, kReaching, kWatching, kContact, kSegmenting, kDone, kFailed, kCancelled };
 
-/// "side-tap", "back-slap", "pull-in", "push-away".
+/// "side-tap", "back-slap", "pull-in", "push-away", "watch".
 const char* PokeActionName(PokeAction action);
 /// "fixating" ... "cancelled".
 const char* PokeStageName(PokeStage stage);
@@ -31,12 +32,14 @@ struct PokeRecord {
   PokeStage stage = PokeStage::kFixating;
   std::string message;  ///< what it is doing, or why it failed
   PokeAction action = PokeAction::kSideTap;
+  /// "robot", or "other": a manipulator the robot did not move (a person's hand), told by
+  /// whether the robot was sweeping its arm at the time of contact.
   std::string who = "robot";
   double started_s = 0, finished_s = 0;  ///< robot clock; finished 0 while in flight
   int64_t created_unix_ms = 0;           ///< wall clock of the request
 
   Eigen::Vector3d target_Torso = Eigen::Vector3d::Zero();  ///< the fixated point, m
-  std::string arm;      ///< "left" or "right"
+  std::string arm;      ///< "left" or "right": the robot's arm that struck; empty if it did not
   double contact_s = 0;  ///< robot clock of the contact frame
   segmentation::RegionFeatures features;  ///< of the mask
   cv::Mat mask, manipulator_mask;   ///< CV_8UC1, 255 inside; the manipulator's may be empty

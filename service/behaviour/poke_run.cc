@@ -1,4 +1,4 @@
-// The poke in flight, phase by phase: fixate, locate, strike, collect, retract.
+// The poke in flight, phase by phase: fixate, locate, strike (or watch), collect, retract.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -18,6 +18,7 @@ constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done a
 constexpr int kWatchMarginPx = 16;      // about half an object: contact is watched for this far off the sweep
 constexpr double kMaxOnArm = 0.3;       // a figure more on the arm than this is the arm
 constexpr double kWatchLeadS = 0.5;     // 15 frames at 30 Hz: enough for the apparent-motion model
+constexpr int kWatchedTargetPx = 32;    // a watched target's contact may come from any side: about an object
 
 tracking::JointAngles HeadAnglesOf(const RobotState& state) {
   tracking::JointAngles q{};
@@ -85,7 +86,10 @@ void PokeBehaviour::Follow(Running& run, ArmPath path) {
   run.path_s = 0;
   auto shared = std::make_shared<const ArmPath>(std::move(path));
   robot_.SetArmControl([shared, start_s = std::optional<double>(), &run](const RobotState& state) mutable {
-    if (!start_s) start_s = state.time_s;
+    if (!start_s) {
+      start_s = state.time_s;
+      run.path_started_s = state.time_s;
+    }
     const double t = state.time_s - *start_s;
     run.path_s = t;
     if (t >= shared->duration_s()) run.path_done = true;
@@ -97,6 +101,17 @@ void PokeBehaviour::Follow(Running& run, ArmPath path) {
   });
 }
 
+bool PokeBehaviour::Outcome(Running& run, PokeStage stage, const std::string& message) {
+  run.end_stage = stage;
+  run.end_message = message;
+  return false;
+}
+
+bool PokeBehaviour::Stopped(Running& run) {
+  const bool cancelled = run.failure == run.cancelled && !run.cancelled.empty();
+  return Outcome(run, cancelled ? PokeStage::kCancelled : PokeStage::kFailed, run.failure);
+}
+
 void PokeBehaviour::Run(Running& run) {
   const auto preempted = [this, &run](const char* what) {
     return [this, &run, what] {
@@ -105,31 +120,18 @@ void PokeBehaviour::Run(Running& run) {
       changed_.notify_all();
     };
   };
-  const uint64_t head_grant = arbiter_.Acquire(Resource::kHead, "poke", preempted("the head"));
-  const uint64_t arms_grant = arbiter_.Acquire(Resource::kArms, "poke", preempted("the arms"));
+  run.head_grant = arbiter_.Acquire(Resource::kHead, "poke", preempted("the head"));
+  run.arms_grant = arbiter_.Acquire(Resource::kArms, "poke", preempted("the arms"));
   gaze_.HoldAttention();
-  bool arm_moved = false;
-  const auto end = [&](PokeStage stage, const std::string& message) {
-    segmentation_.StopWatch();
-    if (arm_moved && stage != PokeStage::kDone && !run.path_done) {
-      // Back to rest, whatever stopped the poke; a retract is not cancelled.
-      Follow(run, PlanRetract(options_.arm, run.side, ArmAnglesOf(robot_.State(), run.side), run.rest));
-      const auto retract_deadline = Clock::now() + std::chrono::seconds(10);
-      while (!run.path_done && Clock::now() < retract_deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    robot_.SetArmControl({});  // the arm keeps its last references: at rest
-    gaze_.HoldHeadStill(false);
-    const bool head_back = arbiter_.Release(Resource::kHead, head_grant);
-    arbiter_.Release(Resource::kArms, arms_grant);
-    if (head_back) gaze_.ResumeAttentionAfter(options_.attention_hold_s);
-    Finish(run, stage, message);
-  };
-  const auto stopped = [&] {
-    const bool cancelled = run.failure == run.cancelled && !run.cancelled.empty();
-    end(cancelled ? PokeStage::kCancelled : PokeStage::kFailed, run.failure);
-  };
+  if (Fixate(run)) {
+    Locate(run);
+    if (run.action == PokeAction::kWatch ? WatchForPoke(run) : Strike(run)) Collect(run);
+  }
+  End(run);
+}
 
-  // Fixate the target, as LookAt does, then hold the head still.
+// Fixates the target as LookAt does, then holds the head still and takes a view of it.
+bool PokeBehaviour::Fixate(Running& run) {
   gaze_.StartLook(run.target, [this, &run](const std::optional<GazeRequestError>& error, const LookProgress& at) {
     const std::lock_guard lock(mutex_);
     run.issued = true;
@@ -141,9 +143,9 @@ void PokeBehaviour::Run(Running& run) {
         const std::lock_guard lock(mutex_);
         return run.issued;
       })) {
-    return stopped();
+    return Stopped(run);
   }
-  if (run.issue_error) return end(PokeStage::kFailed, std::string("cannot look at the target: ") + run.issue_error->what());
+  if (run.issue_error) return Outcome(run, PokeStage::kFailed, std::string("cannot look at the target: ") + run.issue_error->what());
   const LookProgress at = run.issued_at;
   const bool searches = std::holds_alternative<std::string>(run.target);
   if (!WaitUntil(run, [&] {
@@ -152,69 +154,80 @@ void PokeBehaviour::Run(Running& run) {
         return searches ? now.searches_done > at.searches_done && settled : now.motions_done > at.motions_done || settled;
       }) ||
       !WaitRobotSeconds(run, options_.settle_s)) {
-    return stopped();
+    return Stopped(run);
   }
   gaze_.HoldHeadStill(true);
-
-  // Where the target is: the fixated point, matched in the right eye and triangulated.
   const double held_s = robot_.State().time_s;
-  std::optional<GazeView> view;
   if (!WaitUntil(run, [&] {
-        view = gaze_.LatestView();
-        return view && view->time_s > held_s + options_.still_s;
+        run.view = gaze_.LatestView();
+        return run.view && run.view->time_s > held_s + options_.still_s;
       })) {
-    return stopped();
+    return Stopped(run);
   }
-  const RobotState state = robot_.State();
-  const bool tracking = view->tracker_state == tracking::TrackerState::kTracking;
-  const Eigen::Vector2d uv = tracking ? Eigen::Vector2d(view->target_px.x, view->target_px.y) : options_.camera.centre();
-  std::string why;
+  run.held = robot_.State();
+  run.X_TorsoLeft = tracking::X_TorsoEye(options_.head, HeadAnglesOf(run.held), tracking::Side::kLeft);
+  return true;
+}
+
+// Where the fixated point is: matched in the right eye and triangulated.
+void PokeBehaviour::Locate(Running& run) {
   const std::optional<tracking::StereoPoint> seen = tracking::StereoPointAt(
-      options_.camera, options_.head, HeadAnglesOf(state), view->left_rgb, view->right_rgb, uv, options_.stereo, &why);
-  if (!seen) return end(PokeStage::kFailed, "cannot tell how far the target is: " + why);
-  const Eigen::Vector3d& target = seen->p_Torso;
-  {
-    const std::lock_guard lock(mutex_);
-    current_->target_Torso = target;
-  }
+      options_.camera, options_.head, HeadAnglesOf(run.held), run.view->left_rgb, run.view->right_rgb, FixatedPixel(run),
+      options_.stereo, &run.locate_failure);
+  if (!seen) return;
+  run.target_Torso = seen->p_Torso;
+  const std::lock_guard lock(mutex_);
+  current_->target_Torso = seen->p_Torso;
+}
+
+Eigen::Vector2d PokeBehaviour::FixatedPixel(const Running& run) const {
+  const bool tracking = run.view->tracker_state == tracking::TrackerState::kTracking;
+  return tracking ? Eigen::Vector2d(run.view->target_px.x, run.view->target_px.y) : options_.camera.centre();
+}
+
+SegmentationStage::Watch PokeBehaviour::WatchFor(Running& run, const cv::Rect& box) {
+  return {[this, &run](double contact_s) {
+            {
+              const std::lock_guard lock(mutex_);
+              current_->contact_s = contact_s;
+            }
+            Update(PokeStage::kContact, "contact: cutting the object out");
+          },
+          [this, &run](const WatchedPoke& watched) {
+            const std::lock_guard lock(mutex_);
+            run.watched = watched;
+            changed_.notify_all();
+          },
+          box & cv::Rect(0, 0, options_.camera.width, options_.camera.height)};
+}
+
+// Plans the sweep and strikes, watching for contact where the sweep passes.
+bool PokeBehaviour::Strike(Running& run) {
+  if (!run.target_Torso) return Outcome(run, PokeStage::kFailed, "cannot tell how far the target is: " + run.locate_failure);
+  const Eigen::Vector3d target = *run.target_Torso;
   ArmPath path;
   try {
-    path = PlanPoke(options_.arm, target, run.action, ArmAnglesOf(state, tracking::ArmSide::kLeft),
-                    ArmAnglesOf(state, tracking::ArmSide::kRight));
+    path = PlanPoke(options_.arm, target, run.action, ArmAnglesOf(run.held, tracking::ArmSide::kLeft),
+                    ArmAnglesOf(run.held, tracking::ArmSide::kRight));
   } catch (const PokeUnreachable& error) {
-    return end(PokeStage::kFailed, error.what());
+    return Outcome(run, PokeStage::kFailed, error.what());
   }
   run.side = path.side;
   run.rest = path.q.front();
+  run.sweep_start_s = path.sweep_start_s;
   {
     const std::lock_guard lock(mutex_);
     current_->arm = SideName(path.side);
   }
-
-  // Strike, watching for contact where the sweep passes.
-  const Eigen::Isometry3d X_TorsoLeft = tracking::X_TorsoEye(options_.head, HeadAnglesOf(state), tracking::Side::kLeft);
-  cv::Rect watch_box;
+  cv::Rect box;
   for (const Eigen::Vector3d& p : {target, path.sweep_to}) {  // from the target on: not where the flipper comes down
-    if (const auto px = tracking::PointToPixel(options_.camera, X_TorsoLeft, p)) {
+    if (const auto px = tracking::PointToPixel(options_.camera, run.X_TorsoLeft, p)) {
       const cv::Rect around(static_cast<int>(px->x()) - kWatchMarginPx, static_cast<int>(px->y()) - kWatchMarginPx,
                             2 * kWatchMarginPx, 2 * kWatchMarginPx);
-      watch_box = watch_box.empty() ? around : (watch_box | around);
+      box = box.empty() ? around : (box | around);
     }
   }
-  watch_box &= cv::Rect(0, 0, options_.camera.width, options_.camera.height);
-  const SegmentationStage::Watch watch{[this](double contact_s) {
-                                         {
-                                           const std::lock_guard lock(mutex_);
-                                           current_->contact_s = contact_s;
-                                         }
-                                         Update(PokeStage::kContact, "contact: cutting the object out");
-                                       },
-                                       [this, &run](const WatchedPoke& watched) {
-                                         const std::lock_guard lock(mutex_);
-                                         run.watched = watched;
-                                         changed_.notify_all();
-                                       },
-                                       watch_box};
+  const SegmentationStage::Watch watch = WatchFor(run, box);
   // The watch begins once the flipper is down beside the target, still, a moment before
   // it sweeps: the apparent-motion model learns the scene with the arm in it, and the
   // arm's descent into view is not taken for a contact.
@@ -226,7 +239,7 @@ void PokeBehaviour::Run(Running& run) {
          << target.y() << ", " << target.z() << ") m";
     Update(PokeStage::kReaching, what.str());
   }
-  arm_moved = true;
+  run.arm_moved = true;
   Follow(run, std::move(path));
   bool segmenting = false, watching = false;
   if (!WaitUntil(run, [&] {
@@ -245,20 +258,52 @@ void PokeBehaviour::Run(Running& run) {
         }
         return run.path_done.load();
       })) {
-    return stopped();
+    return Stopped(run);
   }
+  const std::lock_guard lock(mutex_);
+  if (!run.watched) {
+    return Outcome(run, PokeStage::kFailed, "no contact: the flipper swept through the target and nothing near the fixation moved");
+  }
+  return true;
+}
+
+// Strikes nothing: holds still on the target until someone else pokes it (thesis 6.4).
+bool PokeBehaviour::WatchForPoke(Running& run) {
+  const Eigen::Vector2d at = FixatedPixel(run);
+  segmentation_.StartWatch(WatchFor(run, cv::Rect(static_cast<int>(at.x()) - kWatchedTargetPx, static_cast<int>(at.y()) - kWatchedTargetPx,
+                                                  2 * kWatchedTargetPx, 2 * kWatchedTargetPx)));
+  const std::string waiting = std::to_string(std::lround(run.watch_s)) + " s of robot time";
+  Update(PokeStage::kWatching, "holding still: watching for someone else to poke the target (up to " + waiting + ")");
+  const double until_s = robot_.State().time_s + run.watch_s;
+  if (!WaitUntil(run, [&] {
+        {
+          const std::lock_guard lock(mutex_);
+          if (run.watched) return true;
+        }
+        return robot_.State().time_s >= until_s;
+      })) {
+    return Stopped(run);
+  }
+  const std::lock_guard lock(mutex_);
+  if (!run.watched) return Outcome(run, PokeStage::kFailed, "no contact: nobody poked the target in " + waiting + " of watching");
+  return true;
+}
+
+// What the watch saw, into the record: the robot's, or someone else's if the robot's arm
+// was not sweeping at the time.
+bool PokeBehaviour::Collect(Running& run) {
   std::optional<WatchedPoke> watched;
   {
     const std::lock_guard lock(mutex_);
     watched = std::move(run.watched);
   }
-  if (!watched) {
-    return end(PokeStage::kFailed, "no contact: the flipper swept through the target and nothing near the fixation moved");
-  }
+  const bool theirs = run.action == PokeAction::kWatch || watched->contact_s < run.path_started_s + run.sweep_start_s;
   const segmentation::PokeSegmentation& object = watched->result.object;
   {
     const std::lock_guard lock(mutex_);
     PokeRecord& r = *current_;  // the frames and the evidence are kept even if the cut is refused
+    r.who = theirs ? "other" : "robot";
+    if (theirs) r.arm.clear();
     r.contact_s = watched->contact_s;
     r.before_rgb = watched->result.before_rgb;
     r.contact_rgb = watched->result.contact_rgb;
@@ -272,9 +317,11 @@ void PokeBehaviour::Run(Running& run) {
       r.manipulator_mask = watched->manipulator.mask;
     }
   }
-  if (object.mask.empty()) return end(PokeStage::kFailed, "the object could not be separated: " + object.refused);
+  if (object.mask.empty()) return Outcome(run, PokeStage::kFailed, "the object could not be separated: " + object.refused);
+  const std::string area = std::to_string(cv::countNonZero(object.mask)) + " px of object";
+  if (theirs) return Outcome(run, PokeStage::kDone, "done: " + area + ", struck by someone else");
   // A figure that is mostly where the arm is, is the arm: the strike moved nothing else.
-  const cv::Mat arm = ArmSilhouette(options_.camera, X_TorsoLeft, options_.arm, run.side,
+  const cv::Mat arm = ArmSilhouette(options_.camera, run.X_TorsoLeft, options_.arm, run.side,
                                     ArmAnglesOf(robot_.State(), run.side));
   const double on_arm = static_cast<double>(cv::countNonZero(object.mask & arm)) / cv::countNonZero(object.mask);
   if (on_arm > kMaxOnArm) {
@@ -284,10 +331,26 @@ void PokeBehaviour::Run(Running& run) {
       current_->manipulator_mask.release();
       current_->features = {};
     }
-    return end(PokeStage::kFailed, "the moving figure is the robot's own arm (" + std::to_string(std::lround(100 * on_arm)) +
-                                       "% of it): the strike moved nothing else");
+    return Outcome(run, PokeStage::kFailed, "the moving figure is the robot's own arm (" +
+                                                std::to_string(std::lround(100 * on_arm)) + "% of it): the strike moved nothing else");
   }
-  end(PokeStage::kDone, "done: " + std::to_string(cv::countNonZero(object.mask)) + " px of object");
+  return Outcome(run, PokeStage::kDone, "done: " + area);
+}
+
+void PokeBehaviour::End(Running& run) {
+  segmentation_.StopWatch();
+  if (run.arm_moved && run.end_stage != PokeStage::kDone && !run.path_done) {
+    // Back to rest, whatever stopped the poke; a retract is not cancelled.
+    Follow(run, PlanRetract(options_.arm, run.side, ArmAnglesOf(robot_.State(), run.side), run.rest));
+    const auto retract_deadline = Clock::now() + std::chrono::seconds(10);
+    while (!run.path_done && Clock::now() < retract_deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  robot_.SetArmControl({});  // the arm keeps its last references: at rest
+  gaze_.HoldHeadStill(false);
+  const bool head_back = arbiter_.Release(Resource::kHead, run.head_grant);
+  arbiter_.Release(Resource::kArms, run.arms_grant);
+  if (head_back) gaze_.ResumeAttentionAfter(options_.attention_hold_s);
+  Finish(run, run.end_stage, run.end_message);
 }
 
 void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& message) {

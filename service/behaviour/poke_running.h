@@ -14,7 +14,17 @@ struct PokeBehaviour::Running {
   uint64_t number = 0;
   LookTarget target;
   PokeAction action = PokeAction::kSideTap;
+  double watch_s = 0;  // kWatch: robot seconds to wait
   std::chrono::steady_clock::time_point deadline;
+  uint64_t head_grant = 0, arms_grant = 0;
+  PokeStage end_stage = PokeStage::kFailed;  // how it ends, once a phase says so
+  std::string end_message;
+  // Set by Fixate and Locate: the held head's view and pose, and where the target is.
+  std::optional<GazeView> view;
+  RobotState held;
+  Eigen::Isometry3d X_TorsoLeft = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::Vector3d> target_Torso;
+  std::string locate_failure;
   // Behind PokeBehaviour::mutex_.
   std::string cancelled;  // why, once cancelled
   bool issued = false;
@@ -24,8 +34,11 @@ struct PokeBehaviour::Running {
   // The arm's path, on the control tick.
   std::atomic<bool> path_done{false};
   std::atomic<double> path_s{0};  // how far along it is
+  std::atomic<double> path_started_s{0};  // robot clock
   tracking::ArmSide side = tracking::ArmSide::kLeft;
   tracking::ArmAngles rest{};
+  bool arm_moved = false;
+  double sweep_start_s = 0;  // along the path
   std::string failure;  // why it stopped, for WaitUntil's callers
 };
 

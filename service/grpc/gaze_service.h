@@ -43,6 +43,10 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
   grpc::Status ResetSim(grpc::ServerContext*, const gaze::v1::ResetSimRequest*, gaze::v1::SimClock* response) override {
     return sim_.ResetSim(response);
   }
+  grpc::Status PersonPoke(grpc::ServerContext*, const gaze::v1::PersonPokeRequest* request,
+                          gaze::v1::SimClock* response) override {
+    return sim_.PersonPoke(request, response);
+  }
 
   grpc::Status GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
                            gaze::v1::HeadPose* response) override {

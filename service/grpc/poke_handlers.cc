@@ -12,6 +12,7 @@ namespace gazed {
 namespace {
 
 constexpr int kDefaultPageSize = 50, kMaxPageSize = 1000;
+constexpr double kMaxWatchS = 600;
 
 const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
                             "poking needs a robot: start gazed with camera.source = sim or remote");
@@ -20,7 +21,19 @@ gaze::v1::PokeAction ActionProto(PokeAction action) {
   return static_cast<gaze::v1::PokeAction>(static_cast<int>(action) + 1);
 }
 
-gaze::v1::PokeStage StageProto(PokeStage stage) { return static_cast<gaze::v1::PokeStage>(static_cast<int>(stage) + 1); }
+gaze::v1::PokeStage StageProto(PokeStage stage) {
+  switch (stage) {
+    case PokeStage::kFixating: return gaze::v1::FIXATING;
+    case PokeStage::kReaching: return gaze::v1::REACHING;
+    case PokeStage::kWatching: return gaze::v1::WATCHING;
+    case PokeStage::kContact: return gaze::v1::CONTACT;
+    case PokeStage::kSegmenting: return gaze::v1::SEGMENTING;
+    case PokeStage::kDone: return gaze::v1::DONE;
+    case PokeStage::kFailed: return gaze::v1::FAILED;
+    case PokeStage::kCancelled: return gaze::v1::CANCELLED;
+  }
+  return gaze::v1::POKE_STAGE_UNSPECIFIED;
+}
 
 // The poke named `id`, or NOT_FOUND / INVALID_ARGUMENT saying what an id looks like.
 grpc::Status Number(const std::string& id, uint64_t* number) {
@@ -80,12 +93,20 @@ grpc::Status PokeHandlers::Poke(const gaze::v1::PokeRequest* request, gaze::v1::
     const std::optional<LookTarget> target = LookTargetOf(*request);
     if (!target) return {grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target"};
     const int action = request->action();
-    if (action < 0 || action > gaze::v1::PUSH_AWAY) {
+    if (action < 0 || action > gaze::v1::WATCH) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "unknown action " + std::to_string(action) +
-                                                      ": SIDE_TAP, BACK_SLAP, PULL_IN or PUSH_AWAY"};
+                                                      ": SIDE_TAP, BACK_SLAP, PULL_IN, PUSH_AWAY or WATCH"};
     }
     const PokeAction chosen = action == 0 ? PokeAction::kSideTap : static_cast<PokeAction>(action - 1);
-    ToPokeOperation(poke_->Start(*target, chosen), false, response);
+    const double watch_s = request->watch_s();
+    if (!(watch_s >= 0 && watch_s <= kMaxWatchS)) {  // NaN too
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              "watch_s " + std::to_string(watch_s) + " is outside [0, " + std::to_string(static_cast<int>(kMaxWatchS)) + "] s"};
+    }
+    if (watch_s > 0 && chosen != PokeAction::kWatch) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "watch_s goes with action WATCH"};
+    }
+    ToPokeOperation(poke_->Start(*target, chosen, watch_s), false, response);
     return grpc::Status::OK;
   });
 }

@@ -1,6 +1,8 @@
 // gaze.v1.Gaze's sim-clock calls.
 #include "service/grpc/sim_handlers.h"
 
+#include <cmath>
+
 #include "service/grpc/status_mapping.h"
 
 namespace gazed {
@@ -56,6 +58,13 @@ grpc::Status SimHandlers::ResetSim(gaze::v1::SimClock* response) {
       if (gaze_ != nullptr) gaze_->Reset();  // its clock, targets and motions were the old world's
       return clock;
     }, response);
+  });
+}
+
+grpc::Status SimHandlers::PersonPoke(const gaze::v1::PersonPokeRequest* request, gaze::v1::SimClock* response) {
+  return Guarded([&]() -> grpc::Status {
+    const double direction_deg = request->has_direction_deg() ? request->direction_deg() : 180;
+    return WithSim([&](SimClock& sim) { return sim.PersonPoke(request->object(), direction_deg * M_PI / 180); }, response);
   });
 }
 

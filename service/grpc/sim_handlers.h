@@ -21,6 +21,7 @@ class SimHandlers {
   grpc::Status ResumeSim(gaze::v1::SimClock* response);
   grpc::Status StepSim(const gaze::v1::StepSimRequest* request, gaze::v1::SimClock* response);
   grpc::Status ResetSim(gaze::v1::SimClock* response);
+  grpc::Status PersonPoke(const gaze::v1::PersonPokeRequest* request, gaze::v1::SimClock* response);
 
  private:
   /// Runs `action` on the sim and maps its errors to status codes.

@@ -39,6 +39,8 @@ grpc::Status StatusOfCurrentException() {
     return {grpc::StatusCode::UNAVAILABLE, std::string("the egomap cannot be used: ") + error.what()};
   } catch (const SimStateError& error) {
     return {grpc::StatusCode::FAILED_PRECONDITION, error.what()};
+  } catch (const SimNotFound& error) {
+    return {grpc::StatusCode::NOT_FOUND, error.what()};
   } catch (const std::invalid_argument& error) {
     return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
   } catch (const std::out_of_range& error) {

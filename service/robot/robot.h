@@ -29,6 +29,12 @@ class SimStateError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Something the simulated world does not have (an object id).
+class SimNotFound : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The simulation clock as clients see it.
 struct SimClockReport {
   double sim_time_s = 0;
@@ -52,6 +58,10 @@ class SimClock {
   virtual SimClockReport Step(uint32_t steps) = 0;
   /// Puts the scene back as it was at t = 0, keeping the mode.
   virtual SimClockReport Reset() = 0;
+  /// The simulated person's hand pokes `object_id` towards `direction_rad` (world, about
+  /// z). @throws SimNotFound for an unknown object, std::invalid_argument for a
+  /// non-finite direction, SimStateError without a person or while the hand is busy.
+  virtual SimClockReport PersonPoke(const std::string& object_id, double direction_rad) = 0;
 };
 
 /// The robot as the service sees it: a head with a camera in each eye and a gyro, and two

@@ -44,6 +44,7 @@ class SimRobot final : public Robot, public SimClock {
   SimClockReport Resume() override;
   SimClockReport Step(uint32_t steps) override;
   SimClockReport Reset() override;
+  SimClockReport PersonPoke(const std::string& object_id, double direction_rad) override;
 
   struct Shared;  // state shared with the eye sources
 

@@ -246,5 +246,76 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
   EXPECT_GT(ParseNumber(next.id()), ParseNumber(killed)) << "a killed poke's id is not handed out again";
 }
 
+// Thesis 6.4: the robot fixates the car and holds still; the simulated person's hand
+// strikes it; the same watcher finds the contact by vision alone and cuts the car out, and
+// the record says someone else struck it.
+TEST_F(PokeServiceTest, WatchingTheRobotCutsOutWhatThePersonPokes) {
+  auto gazed = Start();
+  auto stub = Gaze::NewStub(gazed->channel());
+  const auto person_poke = [&](const std::string& object, double direction_deg) {
+    gaze::v1::PersonPokeRequest request;
+    request.set_object(object);
+    request.set_direction_deg(direction_deg);
+    gaze::v1::SimClock clock;
+    grpc::ClientContext context;
+    return stub->PersonPoke(Deadline(&context), request, &clock);
+  };
+  EXPECT_EQ(person_poke("unicorn", 180).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(person_poke("car", std::nan("")).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+
+  gaze::v1::PokeRequest request = AimAtCar(*stub);
+  request.set_action(gaze::v1::WATCH);
+  request.set_watch_s(60);
+  gaze::v1::PokeOperation op;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub->Poke(Deadline(&context), request, &op).ok());
+  grpc::ClientContext watch_context;
+  gaze::v1::WatchPokeRequest watch;
+  watch.set_id(op.id());
+  auto reader = stub->WatchPoke(Deadline(&watch_context, 240), watch);
+  std::vector<gaze::v1::PokeStage> stages;
+  while (reader->Read(&op)) {
+    if (!stages.empty() && stages.back() == op.stage()) continue;
+    stages.push_back(op.stage());
+    if (op.stage() == gaze::v1::WATCHING) {
+      ASSERT_TRUE(person_poke("car", 180).ok());  // towards the robot
+      EXPECT_EQ(person_poke("car", 180).error_code(), grpc::StatusCode::FAILED_PRECONDITION) << "the hand is busy";
+    }
+  }
+  EXPECT_TRUE(reader->Finish().ok());
+  ASSERT_EQ(op.stage(), gaze::v1::DONE) << op.message() << "\n" << gazed->process().Stderr();
+  EXPECT_EQ(std::find(stages.begin(), stages.end(), gaze::v1::REACHING), stages.end()) << "the arm stayed at rest";
+  EXPECT_NE(std::find(stages.begin(), stages.end(), gaze::v1::CONTACT), stages.end());
+  EXPECT_EQ(op.who(), "other");
+  EXPECT_EQ(op.action(), gaze::v1::WATCH);
+  const gaze::v1::PokeResult& r = op.result();
+  EXPECT_EQ(r.arm(), "");
+  const cv::Mat mask = DecodePng(r.mask_png().data(), r.mask_png().size());
+  const cv::Mat contact = DecodePng(r.contact_png().data(), r.contact_png().size());
+  ASSERT_EQ(contact.size(), mask.size());
+  std::vector<cv::Mat> rgb;
+  cv::split(contact, rgb);
+  const cv::Mat red = (rgb[0] > rgb[1] + 60) & (rgb[0] > rgb[2] + 60);
+  EXPECT_GT(cv::countNonZero(red & mask), cv::countNonZero(mask) / 2) << "the mask is on the car, not the hand";
+  EXPECT_FALSE(r.manipulator_mask_png().empty()) << "the hand, from the frames before contact";
+
+  // Nobody pokes: the watch ends with the reason; and bad watches are refused.
+  request.set_watch_s(1);
+  grpc::ClientContext again;
+  ASSERT_TRUE(stub->Poke(Deadline(&again), request, &op).ok());
+  Watch(*stub, op.id(), &op);
+  EXPECT_EQ(op.stage(), gaze::v1::FAILED);
+  EXPECT_NE(op.message().find("nobody poked the target in 1 s"), std::string::npos) << op.message();
+  for (const double bad : {-1.0, 601.0, std::nan("")}) {
+    request.set_watch_s(bad);
+    grpc::ClientContext c;
+    EXPECT_EQ(stub->Poke(Deadline(&c), request, &op).error_code(), grpc::StatusCode::INVALID_ARGUMENT) << bad;
+  }
+  request.set_action(gaze::v1::SIDE_TAP);
+  request.set_watch_s(5);
+  grpc::ClientContext c;
+  EXPECT_EQ(stub->Poke(Deadline(&c), request, &op).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
 }  // namespace
 }  // namespace gazed::testing
