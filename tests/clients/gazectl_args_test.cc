@@ -100,8 +100,33 @@ TEST(GazectlArgsTest, SimStepsOrFrames) {
   EXPECT_EQ(frames.frames, 3u);
   for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
            {}, {"fly"}, {"time", "now"}, {"step"}, {"step", "0"}, {"step", "100001"}, {"step", "1.5"},
-           {"step", "--frames"}, {"step", "--frames", "0"}, {"step", "--steps", "3"}}) {
+           {"step", "--frames"}, {"step", "--frames", "0"}, {"step", "--steps", "3"}, {"person-poke"},
+           {"person-poke", "--direction", "90"}, {"person-poke", "car", "--direction", "east"}}) {
     EXPECT_THROW(ParseSimArgs(bad), UsageError) << ::testing::PrintToString(bad);
+  }
+  const SimArgs person = ParseSimArgs({"person-poke", "car", "--direction", "90"});
+  EXPECT_EQ(person.action, "person-poke");
+  EXPECT_EQ(person.object, "car");
+  EXPECT_EQ(person.direction_deg, 90.0);
+  EXPECT_FALSE(ParseSimArgs({"person-poke", "ball"}).direction_deg.has_value()) << "gazed's default: towards the robot";
+}
+
+TEST(GazectlArgsTest, PokeTargetsActionsAndWatching) {
+  const PokeArgs pixel = ParsePokeArgs({"--pixel", "160", "120", "--action", "pull-in", "--out", "d"});
+  EXPECT_EQ(pixel.target.kind, LookArgs::Kind::kPixel);
+  EXPECT_EQ(pixel.target.a, 160);
+  EXPECT_EQ(pixel.action, "pull-in");
+  EXPECT_EQ(pixel.out, "d");
+  const PokeArgs watch = ParsePokeArgs({"--object", "target-2", "--action", "watch", "--watch-for", "20"});
+  EXPECT_EQ(watch.target.object, "target-2");
+  EXPECT_EQ(watch.action, "watch");
+  EXPECT_EQ(watch.watch_for_s, 20);
+  EXPECT_EQ(ParsePokeArgs({"--cancel", "pokes/3"}).cancel, "pokes/3");
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {}, {"--action", "watch"}, {"--object", "t", "--action", "kick"}, {"--object", "t", "--watch-for", "5"},
+           {"--object", "t", "--action", "watch", "--watch-for", "0"}, {"--azimuth", "3"}, {"--pixel", "1"},
+           {"--cancel", "pokes/1", "--object", "t"}}) {
+    EXPECT_THROW(ParsePokeArgs(bad), UsageError) << ::testing::PrintToString(bad);
   }
 }
 

@@ -16,6 +16,7 @@ namespace {
 class FakeGazed final : public gaze::v1::Gaze::Service {
  public:
   std::atomic<uint32_t> stepped{0};  ///< steps of the last StepSim
+  gaze::v1::PersonPokeRequest person_poke;  ///< the last PersonPoke
 
   grpc::Status GetStatus(grpc::ServerContext*, const gaze::v1::GetStatusRequest*, gaze::v1::Status* out) override {
     out->add_cameras()->set_target_rate_hz(30);
@@ -29,6 +30,12 @@ class FakeGazed final : public gaze::v1::Gaze::Service {
     stepped = request->steps();
     Clock(out);
     out->set_physics_steps(request->steps());
+    return grpc::Status::OK;
+  }
+  grpc::Status PersonPoke(grpc::ServerContext*, const gaze::v1::PersonPokeRequest* request, gaze::v1::SimClock* out) override {
+    person_poke = *request;
+    if (request->object() != "car") return {grpc::StatusCode::NOT_FOUND, "no object '" + request->object() + "' in the scene"};
+    Clock(out);
     return grpc::Status::OK;
   }
   grpc::Status LookAt(grpc::ServerContext*, const gaze::v1::LookAtRequest*, gaze::v1::GazeState*) override {
@@ -99,6 +106,18 @@ TEST_F(GazectlCallsTest, SimStepFramesStepsWhatTheCamerasRateMakesAFrame) {
   const Completed steps = Gazectl({"sim", "step", "5"});
   EXPECT_EQ(steps.exit_code, 0) << steps.err;
   EXPECT_EQ(gazed_.stepped.load(), 5u);
+}
+
+TEST_F(GazectlCallsTest, SimPersonPokeSendsTheObjectAndTheDirectionIfGiven) {
+  const Completed poke = Gazectl({"sim", "person-poke", "car", "--direction", "90"});
+  EXPECT_EQ(poke.exit_code, 0) << poke.err;
+  EXPECT_EQ(poke.out.rfind("the person pokes car\n", 0), 0u) << poke.out;
+  EXPECT_EQ(gazed_.person_poke.direction_deg(), 90);
+  EXPECT_EQ(Gazectl({"sim", "person-poke", "car"}).exit_code, 0);
+  EXPECT_FALSE(gazed_.person_poke.has_direction_deg()) << "gazed's default: towards the robot";
+  const Completed unknown = Gazectl({"sim", "person-poke", "unicorn"});
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.err.find("no object 'unicorn' in the scene"), std::string::npos) << unknown.err;
 }
 
 TEST_F(GazectlCallsTest, ATimeoutFromALiveGazedIsNotUnreachable) {
