@@ -207,7 +207,7 @@ void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
   const Eigen::Vector2d uv = Centre(face);
   const cv::Point2d pixel(uv.x(), uv.y());
   seeking_person_.reset();
-  if (!CommitTarget(pixel, source, "person")) {
+  if (!CommitTarget(pixel, source, kPersonTarget)) {
     result->person = Refixation::kAbsent;
     return;
   }

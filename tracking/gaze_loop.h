@@ -18,6 +18,9 @@
 
 namespace gazed::tracking {
 
+/// The target name of the person attention follows (LookAtPerson, the face found).
+inline constexpr const char* kPersonTarget = "person";
+
 /// Both eye images of one instant with the joint angles they were taken at.
 struct StereoFrame {
   cv::Mat left_rgb, right_rgb;  ///< CV_8UC3 RGB, the camera's size

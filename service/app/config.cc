@@ -170,6 +170,11 @@ const std::vector<KeySpec>& Keys() {
       {"pokes.path", "the SQLite file of finished pokes and their masks (thesis ch. 3): empty for $XDG_STATE_HOME/gazed/pokes.sqlite (~/.local/state/gazed/pokes.sqlite), :memory: for none kept",
        [](Config& c, std::string_view v) { c.pokes_path = v; },
        [](const Config& c) { return c.pokes_path; }},
+      {"pokes.idle_every_s", "idle poking (thesis 3.3): this many robot seconds after the last poke, with no client holding the head, poke what attention tracks; 0 never",
+       [](Config& c, std::string_view v) {
+         c.poke_idle_every_s = v == "0" ? 0 : ParsePositive("pokes.idle_every_s", v, 3600, "seconds (0 for never)");
+       },
+       [](const Config& c) { return FormatDouble(c.poke_idle_every_s); }},
       {"status.rate_hz", "heartbeat rate on rt/gazed/status, Hz, (0, 100]",
        [](Config& c, std::string_view v) { c.status_rate_hz = ParsePositive("status.rate_hz", v, 100, "a rate in Hz"); },
        [](const Config& c) { return FormatDouble(c.status_rate_hz); }},

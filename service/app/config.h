@@ -25,6 +25,7 @@ struct Config {
   std::string headpose_camera;  ///< a camera's name, "" for the first, "none"
   std::string egomap_path;      ///< "" for the XDG state directory's egomap.sqlite
   std::string pokes_path;       ///< "" for the XDG state directory's pokes.sqlite
+  double poke_idle_every_s = 0; ///< idle poking's period, robot s; 0 off
   double status_rate_hz = 1.0;
   LogLevel log_level = LogLevel::kInfo;
 };

@@ -86,6 +86,7 @@ void GazedApp::MakePoke(const Config& config) {
   }
   PokeBehaviour::Options options;
   options.camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
+  options.idle_every_s = config.poke_idle_every_s;
   poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
   poke_ = std::make_unique<PokeBehaviour>(
       *robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options, [publisher = poke_publisher_.get()](const PokeRecord& r) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "service/base/log.h"
 #include "service/behaviour/poke_running.h"
 
 namespace gazed {
@@ -44,7 +45,7 @@ void PokeBehaviour::Stop() {
   changed_.notify_all();
 }
 
-PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, double watch_s) {
+PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, double watch_s, bool idle) {
   gaze_.CheckLook(target);  // throws before anything moves or is taken
   if (const auto* id = std::get_if<std::string>(&target)) {
     const std::vector<tracking::EgomapEntry> entries = gaze_.EgomapEntries();
@@ -54,8 +55,13 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
     }
   }
   const double now_s = robot_.State().time_s;
-  const std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   if (stopping_) throw PokeBusy("gazed is shutting down");
+  if (running_ && running_->idle && !idle) {  // a request goes before idle poking
+    if (running_->cancelled.empty()) running_->cancelled = "superseded: a client asked for a poke";
+    changed_.notify_all();
+    changed_.wait_for(lock, std::chrono::seconds(10), [&] { return running_ == nullptr; });
+  }
   if (running_) {
     throw PokeBusy(current_->id() + " is in flight (" + PokeStageName(current_->stage) +
                    "): wait for it to finish or cancel it (gazectl poke --cancel " + current_->id() + ")");
@@ -63,7 +69,7 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
   PokeRecord record;
   record.number = store_.NextNumber();
   record.action = action;
-  record.message = "turning to the target";
+  record.message = idle ? "idle poking: turning to what attention fixates" : "turning to the target";
   record.started_s = now_s;
   record.created_unix_ms = UnixMs();
   current_ = record;
@@ -72,6 +78,7 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
   running_->number = record.number;
   running_->target = target;
   running_->action = action;
+  running_->idle = idle;
   running_->watch_s = action != PokeAction::kWatch ? 0 : watch_s > 0 ? watch_s : options_.watch_s;
   running_->deadline = Clock::now() + std::chrono::milliseconds(std::llround((options_.timeout_s + running_->watch_s) * 1000));
   changed_.notify_all();
@@ -128,18 +135,58 @@ void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
   changed_.notify_all();
 }
 
+void PokeBehaviour::StartIdlePoke() {
+  const double now_s = robot_.State().time_s;
+  {
+    const std::lock_guard lock(mutex_);
+    if (now_s < idle_after_s_ || stopping_ || running_) return;
+  }
+  if (!arbiter_.Holder(Resource::kHead).empty() || !arbiter_.Holder(Resource::kArms).empty()) return;
+  const std::optional<GazeView> view = gaze_.LatestView();
+  // The person attention follows is not something to strike.
+  if (!view || view->tracker_state != tracking::TrackerState::kTracking || view->target == tracking::kPersonTarget) return;
+  const auto action = static_cast<PokeAction>(idle_pokes_++ % 4);  // the four strikes, not kWatch
+  try {
+    const PokeRecord record = Start(Eigen::Vector2d(view->target_px.x, view->target_px.y), action, 0, true);
+    GAZED_LOG(Info) << record.id() << ": idle poking " << view->target << " with a " << PokeActionName(action);
+  } catch (const std::exception& error) {  // a request got there first, or the target left the view
+    GAZED_LOG(Debug) << "idle poking: " << error.what();
+    const std::lock_guard lock(mutex_);
+    idle_after_s_ = now_s + options_.idle_every_s;
+  }
+}
+
 void PokeBehaviour::Loop(const std::stop_token& stop) {
+  constexpr auto kIdlePoll = std::chrono::milliseconds(100);
+  {
+    const std::lock_guard lock(mutex_);
+    idle_after_s_ = options_.idle_every_s;
+  }
   while (true) {
     std::shared_ptr<Running> run;
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return stop.stop_requested() || running_ != nullptr; });
+      const auto ready = [&] { return stop.stop_requested() || running_ != nullptr; };
+      if (options_.idle_every_s > 0) {
+        changed_.wait_for(lock, kIdlePoll, ready);
+      } else {
+        changed_.wait(lock, ready);
+      }
       if (stop.stop_requested()) return;
       run = running_;
     }
+    if (!run) {
+      StartIdlePoke();
+      continue;
+    }
     Run(*run);
-    const std::lock_guard lock(mutex_);
-    running_.reset();
+    const double end_s = robot_.State().time_s;
+    {
+      const std::lock_guard lock(mutex_);
+      running_.reset();
+      idle_after_s_ = end_s + options_.idle_every_s;
+    }
+    changed_.notify_all();
   }
 }
 

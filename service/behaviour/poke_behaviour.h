@@ -51,6 +51,11 @@ class PokeBehaviour {
     double timeout_s = 120;       ///< wall time a poke may take (a paused sim takes forever), > 0
     double attention_hold_s = 2;  ///< after a poke, attention waits this long, robot time, >= 0
     double watch_s = 30;          ///< kWatch waits this long for someone else's poke, robot time, > 0
+    /// Idle poking (thesis 3.3): this long after the last poke (robot time), with nothing
+    /// holding the head or the arms and attention's tracker on a target, poke that target,
+    /// the four actions in turn. An idle poke that ends before the arm moves (out of
+    /// reach, no distance) is logged, not stored. 0: off.
+    double idle_every_s = 0;
   };
 
   /// Called with each poke once it has finished and been stored, on the poke's thread.
@@ -64,11 +69,14 @@ class PokeBehaviour {
   /// Cancels the poke in flight (the arm retracts) and refuses new ones.
   void Stop();
 
-  /// Starts a poke at `target` with `action`; returns it as it starts (kFixating).
+  /// Starts a poke at `target` with `action`; returns it as it starts (kFixating). An idle
+  /// poke in flight is cancelled first (waiting up to 10 s for its arm to retract).
   /// `watch_s`: how long kWatch waits (0: Options::watch_s).
   /// @throws GazeRequestError for a target that is malformed or out of the head's reach,
   /// PokeBusy while another is in flight (naming it), PokeStoreError if the store fails.
-  PokeRecord Start(const LookTarget& target, PokeAction action, double watch_s = 0);
+  PokeRecord Start(const LookTarget& target, PokeAction action, double watch_s = 0) {
+    return Start(target, action, watch_s, false);
+  }
   /// Poke `number`, in flight or finished; nullopt if there is none.
   std::optional<PokeRecord> Get(uint64_t number, bool with_images = true) const;
   /// Finished pokes, newest first, numbered below `before` (0: any), without images.
@@ -83,6 +91,9 @@ class PokeBehaviour {
 
  private:
   struct Running;
+  PokeRecord Start(const LookTarget& target, PokeAction action, double watch_s, bool idle);
+  /// Starts an idle poke at what attention fixates, if one is due and nothing else runs.
+  void StartIdlePoke();
   void Loop(const std::stop_token& stop);
   void Run(Running& run);
   // Run's phases, in order. Each returns false once the poke has to end, with the outcome
@@ -125,6 +136,8 @@ class PokeBehaviour {
   uint64_t version_ = 0;               // bumped at every change of current_
   std::shared_ptr<Running> running_;   // the one in flight
   bool stopping_ = false;
+  double idle_after_s_ = 0;  // robot time the next idle poke may start
+  uint64_t idle_pokes_ = 0;  // started, for the actions in turn
   std::jthread thread_;  // last
 };
 

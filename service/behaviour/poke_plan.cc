@@ -12,15 +12,18 @@ constexpr double kWaypointS = 0.02;
 constexpr double kSettleS = 0.2;    // the series-elastic arm catches up with its last waypoint
 constexpr double kBehindM = 0.13;   // the flipper comes down this far before the target
 constexpr double kThroughM = 0.08;  // and sweeps on this far past it
-constexpr double kLiftM = 0.12;     // above the strike, coming and going
+constexpr double kLiftM = 0.09;     // above the strike, coming and going: over a 7 cm object, not out of reach
 constexpr double kBelowFixationM = 0.015;  // the strike runs this far below the fixated point
-constexpr double kReachToleranceM = 0.01;
+// Where the tip must be: within 1 cm near the strike point; elsewhere (coming down
+// before the target, sweeping on past it) a few cm short still strikes the object.
+constexpr double kStrikeToleranceM = 0.01, kApproachToleranceM = 0.04, kStrikeZoneM = 0.03;
 constexpr double kReadyForwardM = 0.15;  // in front of the shoulder, short of where a table begins
 
 class PathBuilder {
  public:
-  PathBuilder(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& start)
-      : geometry_(geometry) {
+  PathBuilder(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& start,
+              const Eigen::Vector3d& strike)
+      : geometry_(geometry), strike_(strike) {
     path_.side = side;
     path_.time_s.push_back(0);
     path_.q.push_back(start);
@@ -33,7 +36,8 @@ class PathBuilder {
       const Eigen::Vector3d p = start + (target - start) * i / waypoints;
       double error_m = 0;
       const tracking::ArmAngles q = tracking::SolveReach(geometry_, path_.side, p, path_.q.back(), &error_m);
-      if (must_reach && error_m > kReachToleranceM) {
+      const double tolerance_m = (p - strike_).norm() < kStrikeZoneM ? kStrikeToleranceM : kApproachToleranceM;
+      if (must_reach && error_m > tolerance_m) {
         std::ostringstream why;
         why.precision(2);
         why << std::fixed << "the " << (path_.side == tracking::ArmSide::kLeft ? "left" : "right")
@@ -55,6 +59,7 @@ class PathBuilder {
     path_.q.push_back(q);
   }
   const tracking::ArmGeometry& geometry_;
+  Eigen::Vector3d strike_;
   ArmPath path_;
 };
 
@@ -95,7 +100,7 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
   // Up in front of the shoulder first, short of the table's near edge: a straight line from
   // the hanging arm to above the target would rise through what stands between.
   const Eigen::Vector3d ready(kReadyForwardM, (left ? 1 : -1) * geometry.shoulder_offset_m, before.z() + kLiftM);
-  PathBuilder b(geometry, side, rest);
+  PathBuilder b(geometry, side, rest, strike);
   b.Line(ready, 0.6, true);
   b.Line(before + lift, 0.6, true);
   b.Line(before, 0.4, true);
@@ -114,7 +119,7 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
 
 ArmPath PlanRetract(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& now,
                     const tracking::ArmAngles& rest) {
-  PathBuilder b(geometry, side, now);
+  PathBuilder b(geometry, side, now, tracking::FlipperTip(geometry, side, now));
   b.Line(tracking::FlipperTip(geometry, side, now) + Eigen::Vector3d(0, 0, kLiftM), 0.4, false);
   b.Line(tracking::FlipperTip(geometry, side, rest), 1.0, false);
   b.Joints(rest, 0.3);

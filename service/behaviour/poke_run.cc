@@ -363,6 +363,16 @@ void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& mes
     current_->cycle_s = current_->finished_s - current_->started_s;
     record = *current_;
   }
+  if (run.idle && !run.arm_moved && stage != PokeStage::kDone) {
+    GAZED_LOG(Info) << record.id() << " idle poke not made (not stored): " << message;
+    {
+      const std::lock_guard lock(mutex_);
+      ++version_;
+      run.failure.clear();
+    }
+    changed_.notify_all();
+    return;
+  }
   std::string stored;
   try {
     store_.Save(record);

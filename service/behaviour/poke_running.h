@@ -15,6 +15,7 @@ struct PokeBehaviour::Running {
   LookTarget target;
   PokeAction action = PokeAction::kSideTap;
   double watch_s = 0;  // kWatch: robot seconds to wait
+  bool idle = false;   // started by idle poking, not a request
   std::chrono::steady_clock::time_point deadline;
   uint64_t head_grant = 0, arms_grant = 0;
   PokeStage end_stage = PokeStage::kFailed;  // how it ends, once a phase says so

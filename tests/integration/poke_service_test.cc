@@ -3,6 +3,7 @@
 // record read back after a restart from the SQLite store.
 #include <csignal>
 #include <filesystem>
+#include <thread>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -38,10 +39,11 @@ class PokeServiceTest : public ::testing::Test {
   void TearDown() override {
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(store_.string() + suffix);
   }
-  std::unique_ptr<GazedProcess> Start() {
-    auto gazed = std::make_unique<GazedProcess>(std::vector<std::string>{
-        "--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
-        "pokes.path=" + store_.string()});
+  std::unique_ptr<GazedProcess> Start(const std::vector<std::string>& more = {}) {
+    std::vector<std::string> args{"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:",
+                                  "--set", "pokes.path=" + store_.string()};
+    args.insert(args.end(), more.begin(), more.end());
+    auto gazed = std::make_unique<GazedProcess>(args);
     EXPECT_TRUE(gazed->serving()) << gazed->process().Stderr();
     return gazed;
   }
@@ -315,6 +317,38 @@ TEST_F(PokeServiceTest, WatchingTheRobotCutsOutWhatThePersonPokes) {
   request.set_watch_s(5);
   grpc::ClientContext c;
   EXPECT_EQ(stub->Poke(Deadline(&c), request, &op).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
+// Idle poking (thesis 3.3): left alone, the robot pokes what attention tracks. Attempts out
+// of reach are logged and not stored; what is stored moved the arm; a client's request
+// takes the head from an idle poke at once.
+TEST_F(PokeServiceTest, LeftAloneTheRobotPokesWhatAttentionTracks) {
+  auto gazed = Start({"--set", "pokes.idle_every_s=2"});
+  auto stub = Gaze::NewStub(gazed->channel());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  gaze::v1::ListPokesResponse list;
+  while (std::chrono::steady_clock::now() < deadline) {
+    list.Clear();
+    grpc::ClientContext context;
+    ASSERT_TRUE(stub->ListPokes(Deadline(&context), {}, &list).ok());
+    if (list.pokes_size() > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  const std::string log = gazed->process().Stderr();
+  EXPECT_NE(log.find("idle poking"), std::string::npos) << log;
+  ASSERT_GT(list.pokes_size(), 0) << "no idle poke was made in 120 s\n" << log;
+  for (const gaze::v1::PokeOperation& op : list.pokes()) {
+    EXPECT_EQ(op.who(), "robot");
+    EXPECT_EQ(op.message().find("cannot reach"), std::string::npos) << op.id() << " never moved the arm: " << op.message();
+  }
+  const gaze::v1::PokeRequest request = AimAtCar(*stub);  // LookAt: the head is the client's now
+  gaze::v1::PokeOperation op;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub->Poke(Deadline(&context), request, &op).ok()) << "a request is not refused for an idle poke";
+  grpc::ClientContext cancel_context;
+  gaze::v1::CancelPokeRequest cancel;
+  cancel.set_id(op.id());
+  EXPECT_TRUE(stub->CancelPoke(Deadline(&cancel_context), cancel, &op).ok());
 }
 
 }  // namespace

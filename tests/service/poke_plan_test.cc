@@ -39,6 +39,21 @@ TEST(PokePlanTest, EachActionSweepsThroughTheTargetAndReturnsToRest) {
   }
 }
 
+// At the edge of the arm's reach: the flipper may come down a little short before the
+// target, but the sweep still passes through it.
+TEST(PokePlanTest, AtTheEdgeOfReachTheSweepStillPassesThroughTheTarget) {
+  const tracking::ArmGeometry geometry;
+  for (const auto& [action, target] : {std::pair{PokeAction::kSideTap, Eigen::Vector3d(0.61, 0.0, 0.79)},
+                                       std::pair{PokeAction::kBackSlap, Eigen::Vector3d(0.61, 0.1, 0.79)}}) {
+    const ArmPath path = PlanPoke(geometry, target, action, {}, {});
+    double nearest = 1;
+    for (double t = path.sweep_start_s; t <= path.sweep_end_s; t += 0.01) {
+      nearest = std::min(nearest, (tracking::FlipperTip(geometry, path.side, path.At(t)).head<2>() - target.head<2>()).norm());
+    }
+    EXPECT_LT(nearest, 0.015) << PokeActionName(action);
+  }
+}
+
 TEST(PokePlanTest, ATargetOutOfReachIsRefusedBeforeAnythingMoves) {
   try {
     PlanPoke(tracking::ArmGeometry{}, Eigen::Vector3d(0.95, -0.2, 0.78), PokeAction::kPushAway, {}, {});
