@@ -85,7 +85,9 @@ const char* PokeActionName(PokeAction action) {
 
 RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, Poker poker, const RecordingOptions& options,
                         uint32_t seed) {
-  sim::SimWorld world(scene.scene);
+  sim::SceneSpec spec = scene.scene;
+  spec.person.present |= poker == Poker::kPerson;  // someone across the table to poke, in every scene
+  sim::SimWorld world(spec);
   sim::SimCameras cameras(world, {});
   cv::theRNG().state = seed;
   const sim::ObjectTruth start = Target(world, scene.target);
