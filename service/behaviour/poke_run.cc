@@ -186,7 +186,7 @@ Eigen::Vector2d PokeBehaviour::FixatedPixel(const Running& run) const {
 }
 
 SegmentationStage::Watch PokeBehaviour::WatchFor(Running& run, const cv::Rect& box) {
-  return {[this, &run](double contact_s) {
+  return {[this](double contact_s) {
             {
               const std::lock_guard lock(mutex_);
               current_->contact_s = contact_s;
