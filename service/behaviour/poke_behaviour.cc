@@ -62,6 +62,10 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
     changed_.notify_all();
     changed_.wait_for(lock, std::chrono::seconds(10), [&] { return running_ == nullptr; });
   }
+  // A poke whose end a client has seen is over, though its thread may not have let go yet.
+  if (running_ && IsFinal(current_->stage)) {
+    changed_.wait_for(lock, std::chrono::seconds(10), [&] { return running_ == nullptr; });
+  }
   if (running_) {
     throw PokeBusy(current_->id() + " is in flight (" + PokeStageName(current_->stage) +
                    "): wait for it to finish or cancel it (gazectl poke --cancel " + current_->id() + ")");

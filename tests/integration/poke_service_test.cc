@@ -223,7 +223,8 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
     // A poke in flight when gazed is killed outright.
     gaze::v1::PokeOperation third;
     grpc::ClientContext c4;
-    ASSERT_TRUE(stub->Poke(Deadline(&c4), request, &third).ok());
+    const grpc::Status started = stub->Poke(Deadline(&c4), request, &third);
+    ASSERT_TRUE(started.ok()) << started.error_message();
     killed = third.id();
     gaze::v1::WatchPokeRequest watch;
     watch.set_id(killed);
