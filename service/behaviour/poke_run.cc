@@ -113,10 +113,10 @@ bool PokeBehaviour::Stopped(Running& run) {
 }
 
 void PokeBehaviour::Run(Running& run) {
-  const auto preempted = [this, &run](const char* what) {
-    return [this, &run, what] {
+  const auto preempted = [this, keep = run.shared_from_this()](const char* what) {
+    return [this, keep, what] {
       const std::lock_guard lock(mutex_);
-      if (run.cancelled.empty()) run.cancelled = std::string("superseded: ") + what + " was taken by a newer request";
+      if (keep->cancelled.empty()) keep->cancelled = std::string("superseded: ") + what + " was taken by a newer request";
       changed_.notify_all();
     };
   };
@@ -132,11 +132,12 @@ void PokeBehaviour::Run(Running& run) {
 
 // Fixates the target as LookAt does, then holds the head still and takes a view of it.
 bool PokeBehaviour::Fixate(Running& run) {
-  gaze_.StartLook(run.target, [this, &run](const std::optional<GazeRequestError>& error, const LookProgress& at) {
+  gaze_.StartLook(run.target, [this, keep = run.shared_from_this()](const std::optional<GazeRequestError>& error,
+                                                                   const LookProgress& at) {
     const std::lock_guard lock(mutex_);
-    run.issued = true;
-    run.issue_error = error;
-    run.issued_at = at;
+    keep->issued = true;
+    keep->issue_error = error;
+    keep->issued_at = at;
     changed_.notify_all();
   });
   if (!WaitUntil(run, [&] {

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -10,7 +11,9 @@
 
 namespace gazed {
 
-struct PokeBehaviour::Running {
+// Shared: callbacks that may come after the poke has ended (a look issued late, a
+// preemption racing the release) hold it alive.
+struct PokeBehaviour::Running : std::enable_shared_from_this<PokeBehaviour::Running> {
   uint64_t number = 0;
   LookTarget target;
   PokeAction action = PokeAction::kSideTap;
