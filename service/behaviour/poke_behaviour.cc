@@ -140,6 +140,7 @@ void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
 }
 
 void PokeBehaviour::StartIdlePoke() {
+  if (options_.idle_every_s <= 0) return;
   const double now_s = robot_.State().time_s;
   {
     const std::lock_guard lock(mutex_);
