@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -25,6 +26,7 @@ bool StereoPointOptions::IsValid(std::string* error) const {
   check.Require(near_m > 0 && far_m > near_m, "near_m, far_m", near_m, "0 < near_m < far_m");
   check.Require(min_correlation > 0 && min_correlation <= 1, "min_correlation", min_correlation, "in (0, 1]");
   check.AtLeast("min_contrast", min_contrast, 0.0);
+  check.Require(min_uniqueness >= 0 && min_uniqueness <= 1, "min_uniqueness", min_uniqueness, "in [0, 1]");
   return check.Done(error);
 }
 
@@ -67,26 +69,43 @@ std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeomet
   cv::matchTemplate(right_rgb(window), left_rgb(patch), scores, cv::TM_CCOEFF_NORMED);
   // Only positions near the epipolar line count: the band's box is wider for a slanted line.
   const Eigen::Vector2d a = *near_uv, d = (*far_uv - *near_uv).normalized();
-  double best = -2;
-  cv::Point at;
+  struct Candidate {
+    float score;
+    cv::Point at;
+    double along;  // px along the epipolar line from the near end
+  };
+  std::vector<Candidate> candidates;
   for (int y = 0; y < scores.rows; ++y) {
     for (int x = 0; x < scores.cols; ++x) {
-      const Eigen::Vector2d centre(window.x + x + h, window.y + y + h);
-      const Eigen::Vector2d off = centre - a;
+      const Eigen::Vector2d off = Eigen::Vector2d(window.x + x + h, window.y + y + h) - a;
       if (std::abs(off.x() * d.y() - off.y() * d.x()) > options.across_px + 0.5) continue;
-      const float score = scores.at<float>(y, x);
-      if (score > best) best = score, at = cv::Point(x, y);
+      candidates.push_back({scores.at<float>(y, x), cv::Point(x, y), off.dot(d)});
     }
   }
-  if (best < options.min_correlation) {
-    return Refuse(why, "the right eye has no good match for it (best correlation " + std::to_string(best).substr(0, 4) + ")");
+  const auto best = std::max_element(candidates.begin(), candidates.end(),
+                                     [](const Candidate& l, const Candidate& r) { return l.score < r.score; });
+  if (best == candidates.end() || best->score < options.min_correlation) {
+    const double score = best == candidates.end() ? -1 : best->score;
+    return Refuse(why, "the right eye has no good match for it (best correlation " + std::to_string(score).substr(0, 4) + ")");
   }
+  // A straight edge along the epipolar line, or a repeated texture, matches as well half a
+  // patch away: its depth is anyone's guess.
+  double rival = -1;
+  for (const Candidate& c : candidates) {
+    if (std::abs(c.along - best->along) > h) rival = std::max(rival, static_cast<double>(c.score));
+  }
+  if (best->score - rival < options.min_uniqueness) {
+    return Refuse(why, "the right eye matches it as well in two places (correlation " + std::to_string(best->score).substr(0, 4) +
+                           " and " + std::to_string(rival).substr(0, 4) + "): an edge along the line of sight, or a repeated texture");
+  }
+  const cv::Point at = best->at;
+  const double correlation = best->score;
   const Eigen::Vector2d right_uv(window.x + at.x + h, window.y + at.y + h);
   const std::optional<Eigen::Vector3d> p = Triangulate(camera, X_L, uv, X_R, right_uv);
   if (!p) return Refuse(why, "the two eyes' rays do not meet in front of them");
   const double distance = (*p - X_L.translation()).norm();
   if (distance < options.near_m || distance > options.far_m) return Refuse(why, "the match lies off the near-far range");
-  return StereoPoint{*p, right_uv, best};
+  return StereoPoint{*p, right_uv, correlation};
 }
 
 }  // namespace gazed::tracking

@@ -19,6 +19,9 @@ struct StereoPointOptions {
   double near_m = 0.25, far_m = 1.6;  ///< along the left eye's ray, 0 < near < far
   double min_correlation = 0.8;  ///< normalised correlation of an accepted match, (0, 1]
   double min_contrast = 4.0;     ///< grey-level standard deviation of a patch worth matching, >= 0
+  /// The match must beat every other along the line more than a half patch away by this
+  /// much of correlation, [0, 1]: else it is ambiguous.
+  double min_uniqueness = 0.05;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;
@@ -34,7 +37,8 @@ struct StereoPoint {
 /// the right eye's epipolar band (the left ray's points from near_m to far_m, seen by the
 /// right eye), then both rays triangulated. Eye poses come from the head's own geometry
 /// and joint angles `q` at the frames' moment. nullopt, with the reason in `why` (if not
-/// null), for a featureless patch, no good match, or a point off the near-far range.
+/// null), for a featureless patch, no good match, an ambiguous one (as good a match
+/// elsewhere on the line), or a point off the near-far range.
 /// Frames are CV_8UC3 of `camera`'s size. @throws std::invalid_argument for bad options.
 std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeometry& geometry, const JointAngles& q,
                                          const cv::Mat& left_rgb, const cv::Mat& right_rgb, const Eigen::Vector2d& uv,

@@ -12,6 +12,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kIdleRetryS = 1;  // robot time before idle poking looks again for something within reach
+constexpr double kIdleEntryRetryS = 60;  // robot time before idle poking turns again to an egomap entry it tried
+
 int64_t UnixMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
@@ -57,13 +60,13 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
   const double now_s = robot_.State().time_s;
   std::unique_lock lock(mutex_);
   if (stopping_) throw PokeBusy("gazed is shutting down");
-  if (running_ && running_->idle && !idle) {  // a request goes before idle poking
-    if (running_->cancelled.empty()) running_->cancelled = "superseded: a client asked for a poke";
+  const bool supersedes = running_ && running_->idle && !idle;  // a request goes before idle poking
+  if (supersedes && running_->cancelled.empty()) {
+    running_->cancelled = "superseded: a client asked for a poke";
     changed_.notify_all();
-    changed_.wait_for(lock, std::chrono::seconds(10), [&] { return running_ == nullptr; });
   }
-  // A poke whose end a client has seen is over, though its thread may not have let go yet.
-  if (running_ && IsFinal(current_->stage)) {
+  // Either way the poke is over (a client may have seen its end), though its thread may not have let go yet.
+  if (supersedes || (running_ && IsFinal(current_->stage))) {
     changed_.wait_for(lock, std::chrono::seconds(10), [&] { return running_ == nullptr; });
   }
   if (running_) {
@@ -139,6 +142,48 @@ void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
   changed_.notify_all();
 }
 
+// Thesis 3.3: a patch is poked if it "seems reachable (based on disparity and overall robot pose)".
+std::optional<PokeAction> PokeBehaviour::IdleActionFor(const Eigen::Vector3d& p_Torso) const {
+  const RobotState now = robot_.State();
+  for (uint64_t i = 0; i < 4; ++i) {
+    const auto action = static_cast<PokeAction>((idle_pokes_ + i) % 4);  // the four strikes, not kWatch
+    try {
+      PlanPoke(options_.arm, p_Torso, action, ArmAnglesOf(now, tracking::ArmSide::kLeft),
+               ArmAnglesOf(now, tracking::ArmSide::kRight));
+      return action;
+    } catch (const PokeUnreachable&) {
+    }
+  }
+  return std::nullopt;
+}
+
+// What attention fixates, if it seems within reach; else the egomap entry within reach
+// that idle poking tried longest ago (thesis 3.3: explore where an object is likely to be).
+std::optional<PokeBehaviour::IdleTarget> PokeBehaviour::ChooseIdleTarget(double now_s) const {
+  const GazeSnapshot gaze = gaze_.Snapshot();
+  // A saccade's fixation point is not the target's.
+  if (gaze.tracker_state == tracking::TrackerState::kTracking && gaze.target != tracking::kPersonTarget &&
+      gaze.mode == tracking::GazeMode::kFixate && gaze.eyes_done && gaze.fixation_Torso.allFinite()) {
+    if (const std::optional<PokeAction> action = IdleActionFor(gaze.fixation_Torso)) {
+      return IdleTarget{Eigen::Vector2d(gaze.target_px.x, gaze.target_px.y), gaze.target, *action};
+    }
+  }
+  const Eigen::Vector3d& origin = gaze_.egomap().options().origin_Torso;
+  std::optional<IdleTarget> oldest;
+  double oldest_s = now_s;
+  for (const tracking::EgomapEntry& entry : gaze_.EgomapEntries()) {
+    if (!entry.present || entry.target == tracking::kPersonTarget) continue;
+    const auto tried = idle_tried_s_.find(entry.target);
+    const double tried_s = tried == idle_tried_s_.end() ? -1 : tried->second;
+    if (tried_s > now_s - kIdleEntryRetryS || tried_s >= oldest_s) continue;
+    if (const std::optional<PokeAction> action = IdleActionFor(entry.Point(origin))) {
+      oldest = IdleTarget{entry.target, entry.target, *action};
+      oldest_s = tried_s;
+    }
+  }
+  return oldest;
+}
+
 void PokeBehaviour::StartIdlePoke() {
   if (options_.idle_every_s <= 0) return;
   const double now_s = robot_.State().time_s;
@@ -147,17 +192,17 @@ void PokeBehaviour::StartIdlePoke() {
     if (now_s < idle_after_s_ || stopping_ || running_) return;
   }
   if (!arbiter_.Holder(Resource::kHead).empty() || !arbiter_.Holder(Resource::kArms).empty()) return;
-  const std::optional<GazeView> view = gaze_.LatestView();
-  // The person attention follows is not something to strike.
-  if (!view || view->tracker_state != tracking::TrackerState::kTracking || view->target == tracking::kPersonTarget) return;
-  const auto action = static_cast<PokeAction>(idle_pokes_++ % 4);  // the four strikes, not kWatch
+  const std::optional<IdleTarget> chosen = ChooseIdleTarget(now_s);
   try {
-    const PokeRecord record = Start(Eigen::Vector2d(view->target_px.x, view->target_px.y), action, 0, true);
-    GAZED_LOG(Info) << record.id() << ": idle poking " << view->target << " with a " << PokeActionName(action);
-  } catch (const std::exception& error) {  // a request got there first, or the target left the view
+    if (!chosen) throw PokeUnreachable("nothing attention fixates or the egomap holds seems within reach");
+    const PokeRecord record = Start(chosen->look, chosen->action, 0, true);
+    idle_pokes_ = static_cast<uint64_t>(chosen->action) + 1;  // the next in turn after this one
+    idle_tried_s_[chosen->name] = now_s;
+    GAZED_LOG(Info) << record.id() << ": idle poking " << chosen->name << " with a " << PokeActionName(chosen->action);
+  } catch (const std::exception& error) {  // out of reach, or a request got there first
     GAZED_LOG(Debug) << "idle poking: " << error.what();
     const std::lock_guard lock(mutex_);
-    idle_after_s_ = now_s + options_.idle_every_s;
+    idle_after_s_ = now_s + std::min(options_.idle_every_s, kIdleRetryS);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -52,9 +53,10 @@ class PokeBehaviour {
     double attention_hold_s = 2;  ///< after a poke, attention waits this long, robot time, >= 0
     double watch_s = 30;          ///< kWatch waits this long for someone else's poke, robot time, > 0
     /// Idle poking (thesis 3.3): this long after the last poke (robot time), with nothing
-    /// holding the head or the arms and attention's tracker on a target, poke that target,
-    /// the four actions in turn. An idle poke that ends before the arm moves (out of
-    /// reach, no distance) is logged, not stored. 0: off.
+    /// holding the head or the arms, poke what attention fixates if it seems within reach
+    /// (where the eyes verge); else an egomap entry within reach, the one tried longest
+    /// ago; the four actions in turn. An idle poke that ends before the arm moves (out of
+    /// reach after all, no distance) is logged, not stored. 0: off.
     double idle_every_s = 0;
   };
 
@@ -92,8 +94,17 @@ class PokeBehaviour {
  private:
   struct Running;
   PokeRecord Start(const LookTarget& target, PokeAction action, double watch_s, bool idle);
-  /// Starts an idle poke at what attention fixates, if one is due and nothing else runs.
+  /// What an idle poke strikes: where to look, its name for the log, and how.
+  struct IdleTarget {
+    LookTarget look;
+    std::string name;
+    PokeAction action;
+  };
+  /// Starts an idle poke, if one is due, nothing else runs and something seems within reach.
   void StartIdlePoke();
+  std::optional<IdleTarget> ChooseIdleTarget(double now_s) const;
+  /// The first of the four strikes, in turn, that can reach `p_Torso` from the arms' pose now; none if out of reach.
+  std::optional<PokeAction> IdleActionFor(const Eigen::Vector3d& p_Torso) const;
   void Loop(const std::stop_token& stop);
   void Run(Running& run);
   // Run's phases, in order. Each returns false once the poke has to end, with the outcome
@@ -138,6 +149,7 @@ class PokeBehaviour {
   bool stopping_ = false;
   double idle_after_s_ = 0;  // robot time the next idle poke may start
   uint64_t idle_pokes_ = 0;  // started, for the actions in turn
+  std::map<std::string, double> idle_tried_s_;  // robot time idle poking last started at each target
   std::jthread thread_;  // last
 };
 

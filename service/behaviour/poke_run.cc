@@ -26,12 +26,6 @@ tracking::JointAngles HeadAnglesOf(const RobotState& state) {
   return q;
 }
 
-tracking::ArmAngles ArmAnglesOf(const RobotState& state, tracking::ArmSide side) {
-  tracking::ArmAngles q{};
-  for (size_t j = 0; j < q.size(); ++j) q[j] = state.arms[static_cast<size_t>(side)][j].q_rad;
-  return q;
-}
-
 const char* SideName(tracking::ArmSide side) { return side == tracking::ArmSide::kLeft ? "left" : "right"; }
 
 
@@ -55,6 +49,12 @@ cv::Mat ArmSilhouette(const tracking::Pinhole& camera, const Eigen::Isometry3d& 
 }
 
 }  // namespace
+
+tracking::ArmAngles ArmAnglesOf(const RobotState& state, tracking::ArmSide side) {
+  tracking::ArmAngles q{};
+  for (size_t j = 0; j < q.size(); ++j) q[j] = state.arms[static_cast<size_t>(side)][j].q_rad;
+  return q;
+}
 
 bool PokeBehaviour::WaitUntil(Running& run, const std::function<bool()>& ready) {
   std::unique_lock lock(mutex_);

@@ -11,6 +11,9 @@
 
 namespace gazed {
 
+/// One arm's joint angles in `state`.
+tracking::ArmAngles ArmAnglesOf(const RobotState& state, tracking::ArmSide side);
+
 // Shared: callbacks that may come after the poke has ended (a look issued late, a
 // preemption racing the release) hold it alive.
 struct PokeBehaviour::Running : std::enable_shared_from_this<PokeBehaviour::Running> {

@@ -320,24 +320,29 @@ TEST_F(PokeServiceTest, WatchingTheRobotCutsOutWhatThePersonPokes) {
   EXPECT_EQ(stub->Poke(Deadline(&c), request, &op).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
 }
 
-// Idle poking (thesis 3.3): left alone, the robot pokes what attention tracks. Attempts out
-// of reach are logged and not stored; what is stored moved the arm; a client's request
-// takes the head from an idle poke at once.
+// Idle poking (thesis 3.3): left alone, the robot pokes what attention tracks, or what the
+// egomap holds, if it seems within reach. Attempts out of reach after all are logged and
+// not stored; what is stored moved the arm; a client's request takes the head from an
+// idle poke at once.
 TEST_F(PokeServiceTest, LeftAloneTheRobotPokesWhatAttentionTracks) {
   auto gazed = Start({"--set", "pokes.idle_every_s=2"});
   auto stub = Gaze::NewStub(gazed->channel());
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  // Two minutes of the robot's time: a loaded machine runs the sim slower, not the robot.
+  constexpr double kRobotBudgetS = 120;
+  const auto wall_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(270);
   gaze::v1::ListPokesResponse list;
-  while (std::chrono::steady_clock::now() < deadline) {
+  gaze::v1::SimClock clock;
+  while (std::chrono::steady_clock::now() < wall_deadline) {
     list.Clear();
-    grpc::ClientContext context;
+    grpc::ClientContext context, clock_context;
     ASSERT_TRUE(stub->ListPokes(Deadline(&context), {}, &list).ok());
-    if (list.pokes_size() > 0) break;
+    ASSERT_TRUE(stub->GetSimClock(Deadline(&clock_context), {}, &clock).ok());
+    if (list.pokes_size() > 0 || clock.sim_time_s() > kRobotBudgetS) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   const std::string log = gazed->process().Stderr();
   EXPECT_NE(log.find("idle poking"), std::string::npos) << log;
-  ASSERT_GT(list.pokes_size(), 0) << "no idle poke was made in 120 s\n" << log;
+  ASSERT_GT(list.pokes_size(), 0) << "no idle poke was made in " << clock.sim_time_s() << " s of robot time\n" << log;
   for (const gaze::v1::PokeOperation& op : list.pokes()) {
     EXPECT_EQ(op.who(), "robot");
     EXPECT_EQ(op.message().find("cannot reach"), std::string::npos) << op.id() << " never moved the arm: " << op.message();

@@ -62,6 +62,8 @@ TEST(StereoPointTest, AFeaturelessPatchHasNoDepthAndBadOptionsAreNamed) {
   EXPECT_FALSE(StereoPointAt(camera, HeadGeometry{}, q, flat, flat, Eigen::Vector2d(2, 2), StereoPointOptions{}, &why));
   EXPECT_NE(why.find("edge"), std::string::npos) << why;
   StereoPointOptions bad;
+  bad.min_uniqueness = 2;
+  EXPECT_THROW(StereoPointAt(camera, HeadGeometry{}, q, flat, flat, camera.centre(), bad), std::invalid_argument);
   bad.far_m = 0.1;
   try {
     StereoPointAt(camera, HeadGeometry{}, q, flat, flat, camera.centre(), bad);
@@ -69,6 +71,24 @@ TEST(StereoPointTest, AFeaturelessPatchHasNoDepthAndBadOptionsAreNamed) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("far_m"), std::string::npos) << error.what();
   }
+}
+
+// Bars every 14 px, across the whole view: the patch matches as well a bar further along
+// the epipolar line, so no depth is given rather than a guess.
+TEST(StereoPointTest, ARepeatedTextureAlongTheLineIsAmbiguous) {
+  const Pinhole camera;
+  cv::Mat bars(240, 320, CV_8UC3);
+  for (int x = 0; x < bars.cols; ++x) bars.col(x).setTo(cv::Scalar::all(x % 14 < 7 ? 60 : 180));
+  JointAngles q{};
+  At(q, Joint::kNeckTilt) = 0.5;
+  std::string why;
+  EXPECT_FALSE(StereoPointAt(camera, HeadGeometry{}, q, bars, bars, camera.centre(), StereoPointOptions{}, &why));
+  EXPECT_NE(why.find("as well in two places"), std::string::npos) << why;
+  StereoPointOptions lenient;
+  lenient.min_uniqueness = 0;  // then the best of equals is taken
+  why.clear();
+  StereoPointAt(camera, HeadGeometry{}, q, bars, bars, camera.centre(), lenient, &why);
+  EXPECT_EQ(why.find("two places"), std::string::npos) << why;
 }
 
 }  // namespace
