@@ -102,9 +102,16 @@ void SimWorld::Impl::StartScriptedPokes() {
   const double t = state().getTime();
   if (next_person_poke >= pokes.size() || pokes[next_person_poke].at_s > t || t < person_hand_path.end_s()) return;
   const PersonPokeSpec& poke = pokes[next_person_poke++];
+  StartPersonPoke(Object(poke.object), Rad(poke.direction_deg));  // the scene's parser checked the id
+}
+
+const ObjectBody& SimWorld::Impl::Object(const std::string& id) const {
   for (const ObjectBody& object : objects) {
-    if (object.spec.id == poke.object) StartPersonPoke(object, Rad(poke.direction_deg));
+    if (object.spec.id == id) return object;
   }
+  std::string ids;
+  for (const ObjectBody& object : objects) ids += (ids.empty() ? "" : ", ") + object.spec.id;
+  throw NoSuchObject("no object '" + id + "' in the scene (it has: " + (ids.empty() ? "none" : ids) + ")");
 }
 
 Eigen::Vector3d SimWorld::Impl::PersonHandPosition() const {
@@ -212,15 +219,11 @@ std::vector<ObjectTruth> SimWorld::objects() const {
 
 void SimWorld::Push(const std::string& object_id, const Eigen::Vector3d& v_W) {
   if (!v_W.allFinite()) throw std::invalid_argument("a push needs a finite velocity");
-  for (const ObjectBody& object : impl_->objects) {
-    if (object.spec.id != object_id) continue;
-    SimTK::State& s = impl_->integrator->updAdvancedState();
-    impl_->system.realize(s, SimTK::Stage::Position);
-    object.body.setUToFitLinearVelocity(s, SimTK::Vec3(v_W.x(), v_W.y(), v_W.z()));
-    impl_->integrator->reinitialize(SimTK::Stage::Velocity, false);
-    return;
-  }
-  throw std::invalid_argument("no object '" + object_id + "' to push");
+  const ObjectBody& object = impl_->Object(object_id);
+  SimTK::State& s = impl_->integrator->updAdvancedState();
+  impl_->system.realize(s, SimTK::Stage::Position);
+  object.body.setUToFitLinearVelocity(s, SimTK::Vec3(v_W.x(), v_W.y(), v_W.z()));
+  impl_->integrator->reinitialize(SimTK::Stage::Velocity, false);
 }
 
 const std::vector<Visual>& SimWorld::visuals() const { return impl_->visuals; }
@@ -256,13 +259,11 @@ std::vector<Eigen::Isometry3d> SimWorld::visual_poses() const {
 }
 
 void SimWorld::PersonPoke(const std::string& object_id, double direction_rad) {
-  if (!impl_->has_person_hand()) throw std::invalid_argument("the scene has no person to poke '" + object_id + "'");
-  if (!std::isfinite(direction_rad)) throw std::invalid_argument("a person's poke needs a finite direction");
-  if (person_poking()) throw std::invalid_argument("the person's hand is still on its last poke");
-  for (const ObjectBody& object : impl_->objects) {
-    if (object.spec.id == object_id) return impl_->StartPersonPoke(object, direction_rad);
-  }
-  throw std::invalid_argument("no object '" + object_id + "' for the person to poke");
+  if (!std::isfinite(direction_rad)) throw std::invalid_argument("direction: a person's poke needs a finite direction");
+  if (!impl_->has_person_hand()) throw NotNow("the scene has no person to poke with (add \"person\" to the scene file)");
+  const ObjectBody& object = impl_->Object(object_id);
+  if (person_poking()) throw NotNow("the person's hand is still on its last poke: try again in a few seconds");
+  impl_->StartPersonPoke(object, direction_rad);
 }
 
 bool SimWorld::person_poking() const { return time_s() < impl_->person_hand_path.end_s(); }

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,17 @@
 #include "robot_sim/scene.h"
 
 namespace gazed::sim {
+
+/// A request names no object of the scene; the message lists the ones it has.
+class NoSuchObject : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+/// A request the world cannot take as it is now (no person in the scene, the hand busy).
+class NotNow : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 /// How the world is stepped.
 struct SimOptions {
@@ -118,8 +130,9 @@ class SimWorld {
 
   /// A poke by the person's hand (thesis 6.4): it reaches out and sweeps through object
   /// `object_id` towards `direction_rad` (world, about z: 0 away from the robot, pi towards
-  /// it), as a scene's person.pokes do at their times. @throws std::invalid_argument for an
-  /// unknown object, a scene without a person, or a hand still on its last poke.
+  /// it), as a scene's person.pokes do at their times. @throws NoSuchObject for an unknown
+  /// object, NotNow for a scene without a person or a hand still on its last poke, and
+  /// std::invalid_argument for a non-finite direction.
   void PersonPoke(const std::string& object_id, double direction_rad);
   /// True while the person's hand is on a poke.
   bool person_poking() const;
@@ -131,7 +144,7 @@ class SimWorld {
 
   /// Strikes object `object_id`: its centre moves at `v_W` (world, m/s) from now on, its
   /// spin unchanged. A stand-in for an arm's poke in soak tests. @throws
-  /// std::invalid_argument for an unknown id or a non-finite velocity.
+  /// NoSuchObject for an unknown id, std::invalid_argument for a non-finite velocity.
   void Push(const std::string& object_id, const Eigen::Vector3d& v_W);
 
   const SceneSpec& scene() const;

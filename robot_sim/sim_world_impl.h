@@ -80,6 +80,8 @@ struct SimWorld::Impl {
   /// Starts the scene's scripted person pokes that are due.
   void StartScriptedPokes();
   void StartPersonPoke(const ObjectBody& object, double direction_rad);
+  /// The object `id`. @throws NoSuchObject naming the scene's objects.
+  const ObjectBody& Object(const std::string& id) const;
   Eigen::Vector3d PersonHandPosition() const;
   bool has_person_hand() const { return !person_hand.isEmptyHandle(); }
   const SimTK::State& state() const { return integrator->getState(); }

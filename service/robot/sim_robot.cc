@@ -291,18 +291,14 @@ SimClockReport SimRobot::Step(uint32_t steps) {
 }
 
 SimClockReport SimRobot::PersonPoke(const std::string& object_id, double direction_rad) {
-  if (!std::isfinite(direction_rad)) throw std::invalid_argument("direction: a person's poke needs a finite direction");
   const std::lock_guard<std::mutex> lock(state_->mutex);
-  sim::SimWorld& world = *state_->world;
-  if (!world.scene().person.present) throw SimStateError("the scene has no person to poke with (add \"person\" to the scene file)");
-  if (world.person_poking()) throw SimStateError("the person's hand is still on its last poke: try again in a few seconds");
-  const auto& objects = world.scene().objects;
-  if (std::none_of(objects.begin(), objects.end(), [&](const sim::ObjectSpec& o) { return o.id == object_id; })) {
-    std::string ids;
-    for (const sim::ObjectSpec& o : objects) ids += (ids.empty() ? "" : ", ") + o.id;
-    throw SimNotFound("no object '" + object_id + "' in the scene (it has: " + ids + ")");
+  try {
+    state_->world->PersonPoke(object_id, direction_rad);
+  } catch (const sim::NoSuchObject& error) {  // the interface's types, for any robot's sim clock
+    throw SimNotFound(error.what());
+  } catch (const sim::NotNow& error) {
+    throw SimStateError(error.what());
   }
-  world.PersonPoke(object_id, direction_rad);
   GAZED_LOG(Info) << "sim: the person pokes '" << object_id << "' towards " << std::lround(Deg(direction_rad)) << " deg";
   return state_->Report(SimModeName(sim_.mode));
 }

@@ -80,12 +80,12 @@ TEST(PersonPokeTest, BadPokesAreClearErrors) {
   EXPECT_EQ(parse_error(R"({"object": "it"})"), "s.json: person.pokes: must be an array");
 
   SimWorld nobody(ParseScene(R"({"objects": [{"id": "it"}]})", "no person"));
-  EXPECT_THROW(nobody.PersonPoke("it", 0), std::invalid_argument);
+  EXPECT_THROW(nobody.PersonPoke("it", 0), NotNow);
   SimWorld world(FourObjects());
-  EXPECT_THROW(world.PersonPoke("nothing", 0), std::invalid_argument);
+  EXPECT_THROW(world.PersonPoke("nothing", 0), NoSuchObject);
   EXPECT_THROW(world.PersonPoke("cube", std::nan("")), std::invalid_argument);
   world.PersonPoke("cube", 0);
-  EXPECT_THROW(world.PersonPoke("car", 0), std::invalid_argument) << "one poke at a time";
+  EXPECT_THROW(world.PersonPoke("car", 0), NotNow) << "one poke at a time";
 }
 
 TEST(PersonPokeTest, TheArmBendsAtTheElbowAndLeansInBeyondItsReach) {

@@ -45,7 +45,7 @@ TEST(SimWorldTest, APushedBallRollsOffWhereItWasAndABadPushIsRefused) {
   const Eigen::Vector3d after = Find(world.objects(), id).X_WorldObject.translation();
   EXPECT_GT(after.y() - before.y(), 0.03) << "it rolled the way it was struck";
   EXPECT_LT(std::abs(after.x() - before.x()), after.y() - before.y());
-  EXPECT_THROW(world.Push("no-such-object", {0, 0.4, 0}), std::invalid_argument);
+  EXPECT_THROW(world.Push("no-such-object", {0, 0.4, 0}), NoSuchObject);
   EXPECT_THROW(world.Push(id, {std::nan(""), 0, 0}), std::invalid_argument);
 }
 
