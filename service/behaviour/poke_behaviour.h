@@ -148,7 +148,7 @@ class PokeBehaviour {
   std::shared_ptr<Running> running_;   // the one in flight
   bool stopping_ = false;
   double idle_after_s_ = 0;  // robot time the next idle poke may start
-  uint64_t idle_pokes_ = 0;  // started, for the actions in turn
+  uint64_t idle_pokes_ = 0;  // the action idle poking tries first next, of the four in turn
   std::map<std::string, double> idle_tried_s_;  // robot time idle poking last started at each target
   std::jthread thread_;  // last
 };
