@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "service/base/log.h"
 #include "service/behaviour/poke_running.h"
@@ -169,19 +171,21 @@ std::optional<PokeBehaviour::IdleTarget> PokeBehaviour::ChooseIdleTarget(double 
     }
   }
   const Eigen::Vector3d& origin = gaze_.egomap().options().origin_Torso;
-  std::optional<IdleTarget> oldest;
-  double oldest_s = now_s;
-  for (const tracking::EgomapEntry& entry : gaze_.EgomapEntries()) {
+  std::vector<std::pair<double, tracking::EgomapEntry>> untried;  // robot time last tried (-1: never), entry
+  for (tracking::EgomapEntry& entry : gaze_.EgomapEntries()) {
     if (!entry.present || entry.target == tracking::kPersonTarget) continue;
     const auto tried = idle_tried_s_.find(entry.target);
     const double tried_s = tried == idle_tried_s_.end() ? -1 : tried->second;
-    if (tried_s > now_s - kIdleEntryRetryS || tried_s >= oldest_s) continue;
+    if (tried_s <= now_s - kIdleEntryRetryS) untried.emplace_back(tried_s, std::move(entry));
+  }
+  // Oldest first, so the reach is planned only until one is found.
+  std::stable_sort(untried.begin(), untried.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  for (const auto& [tried_s, entry] : untried) {
     if (const std::optional<PokeAction> action = IdleActionFor(entry.Point(origin))) {
-      oldest = IdleTarget{entry.target, entry.target, *action};
-      oldest_s = tried_s;
+      return IdleTarget{entry.target, entry.target, *action};
     }
   }
-  return oldest;
+  return std::nullopt;
 }
 
 void PokeBehaviour::StartIdlePoke() {
