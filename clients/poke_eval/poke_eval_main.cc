@@ -26,14 +26,15 @@ constexpr const char* kUsage = R"(usage: poke-eval [--scenes LIST] [--pokes N] [
 
 Pokes objects on the simulated robot and scores active segmentation (thesis ch. 3)
 against GrabCut seeded with the fixation's box, on the same pokes. The head fixates the
-target and holds still; the arm on its side strikes it with push-away, side-tap left or
-side-tap right in turn. Frames are noised and JPEG-compressed as a camera's are.
+target and holds still; it is struck with push-away, side-tap left or side-tap right
+in turn, by the arm on the side the sweep comes from (for push-away, the
+target's). Frames are noised and JPEG-compressed as a camera's are.
 
   --scenes LIST   plain,yellow,camouflage,clutter (default all four)
   --pokes N       pokes per scene type, 1..10000 (default 100)
   --poker P       robot (its arm) or person (the person's hand across the table, thesis
                   6.4: found by vision alone, as the robot's) (default robot)
-  --split S       dev (seeds from 0: tune on these) or held-out (seeds from 100000:
+  --split S       dev (seeds from 0: tune on these) or held-out (seeds from 200000:
                   report these) (default held-out)
   --out DIR       per-poke CSV and a figure 3-11 strip per object (default ./poke-eval)
   --significance S  apparent motion above S standard deviations is motion (default 5)
@@ -59,7 +60,8 @@ int Run(const gazed::tools::Flags& flags) {
   const int pokes = flags.Int("pokes", 100, 1, 10000);
   const std::string split = flags.String("split", "held-out");
   if (split != "dev" && split != "held-out") throw gazed::tools::UsageError("--split is dev or held-out, not '" + split + "'");
-  const uint32_t first_seed = split == "dev" ? 0 : 100000;
+  // Seeds 100000 on were the held-out split until the arm choice was changed on what they showed.
+  const uint32_t first_seed = split == "dev" ? 0 : 200000;
   const Poker poker = ParsePoker(flags.String("poker", "robot"));
   const std::string out = flags.String("out", "poke-eval");
   std::filesystem::create_directories(out);

@@ -9,6 +9,7 @@
 #include "robot_sim/scripted_poke.h"
 #include "robot_sim/sim_cameras.h"
 #include "robot_sim/sim_world.h"
+#include "tracking/arm_geometry.h"
 #include "tracking/head_geometry.h"
 
 namespace gazed::poke_eval {
@@ -44,6 +45,26 @@ double Direction(PokeAction action) {
     case PokeAction::kSideTapRight: return -M_PI / 2;
   }
   return 0;
+}
+
+// The arm whose shoulder is on the side the flipper comes from, so that it does not reach
+// across the object and hide it from the eye; the other if that one falls short of the
+// end of the sweep (ScriptedPoke's: 8 cm past the object's centre) and the other less so.
+sim::Arm ArmFor(const Eigen::Vector3d& object_W, double direction_rad) {
+  const Eigen::Vector3d d(std::cos(direction_rad), std::sin(direction_rad), 0);
+  const tracking::ArmGeometry geometry;
+  const auto short_m = [&](tracking::ArmSide side) {
+    double error_m = 0;
+    tracking::SolveReach(geometry, side, object_W + 0.08 * d, tracking::ArmAngles{}, &error_m);
+    return error_m;
+  };
+  const bool left = std::abs(d.y()) > 0.5 ? d.y() < 0 : object_W.y() >= 0;
+  const tracking::ArmSide first = left ? tracking::ArmSide::kLeft : tracking::ArmSide::kRight;
+  const tracking::ArmSide other = left ? tracking::ArmSide::kRight : tracking::ArmSide::kLeft;
+  constexpr double kReachToleranceM = 0.01;
+  const double first_short_m = short_m(first);
+  const bool swap = first_short_m > kReachToleranceM && short_m(other) < first_short_m;
+  return (swap ? other : first) == tracking::ArmSide::kLeft ? sim::Arm::kLeft : sim::Arm::kRight;
 }
 
 // What a camera adds: noise, and JPEG's blocks (cv::theRNG, seeded per poke).
@@ -99,7 +120,7 @@ RecordedPoke RecordPoke(const PokeScene& scene, PokeAction action, Poker poker, 
   for (size_t i = 0; i < scene.scene.objects.size(); ++i) {
     if (scene.scene.objects[i].id == scene.target) out.target_id = static_cast<uint16_t>(i + 1);
   }
-  const sim::Arm arm = start.X_WorldObject.translation().y() >= 0 ? sim::Arm::kLeft : sim::Arm::kRight;
+  const sim::Arm arm = ArmFor(start.X_WorldObject.translation(), Direction(action));
   out.arm_id = poker == Poker::kPerson ? sim::kPersonArmTruthId
                : arm == sim::Arm::kLeft ? sim::kLeftArmTruthId
                                         : sim::kRightArmTruthId;

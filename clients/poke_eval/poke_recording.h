@@ -17,7 +17,7 @@ enum class PokeAction { kPushAway, kSideTapLeft, kSideTapRight };
 inline constexpr int kPokeActions = 3;
 const char* PokeActionName(PokeAction action);
 
-/// Who strikes: the robot's arm on the target's side, or the person's hand across the table
+/// Who strikes: one of the robot's arms, or the person's hand across the table
 /// (thesis 6.4), which sweeps the same three ways (its push is towards the robot).
 enum class Poker { kRobot, kPerson };
 const char* PokerName(Poker poker);
@@ -45,7 +45,7 @@ struct RecordedPoke {
 /// Runs poke `scene` with `action` on a fresh simulated world: the head turns to fixate the
 /// target (from the simulator's truth and the robot's head model: the evaluation stands in
 /// for the attention and tracking that bring the target to the fovea in the service), is
-/// held still, and the arm on the target's side strikes it (sim::ScriptedPoke), or the
+/// held still, and the arm on the side the sweep comes from strikes it (sim::ScriptedPoke), or the
 /// person's hand does (sim::SimWorld::PersonPoke); the left eye is rendered every
 /// frame_period_s.
 /// @throws sim::SceneError or std::runtime_error if the world or the cameras cannot be made.

@@ -11,6 +11,7 @@
 #include "clients/poke_eval/poke_scenes.h"
 #include "clients/poke_eval/poke_scoring.h"
 #include "clients/poke_eval/shape_classes.h"
+#include "robot_sim/sim_world.h"
 
 namespace gazed::poke_eval {
 namespace {
@@ -27,6 +28,8 @@ TEST_P(PokeEvalTest, APokedCubeIsFoundAtContactAndCutOutWithoutTheArm) {
   ASSERT_EQ(scene.target, "cube");
   const RecordedPoke poke = RecordPoke(scene, GetParam(), Poker::kRobot, {}, seed);
   ASSERT_GT(poke.truth_contact, 10) << "the cube moved before the strike";
+  // The cube is on the left, too far left for the right arm to sweep it leftwards.
+  EXPECT_EQ(poke.arm_id, sim::kLeftArmTruthId);
   const PokeScore score = ScorePoke(poke, {});
   EXPECT_TRUE(score.contact_right) << "found " << score.found_contact << ", truth " << score.truth_contact;
   EXPECT_EQ(score.failure, "");
@@ -43,6 +46,19 @@ INSTANTIATE_TEST_SUITE_P(EachAction, PokeEvalTest,
                            std::erase(name, '-');
                            return name;
                          });
+
+// The yellow cube near the midline, tapped to the left (dev seed 5): the right arm does it,
+// from the side the sweep starts on, not the left arm reaching across and hiding the cube.
+TEST(PokeEvalSideTest, ASideTapComesFromTheArmOnTheSideItStartsFrom) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  const PokeScene scene = MakePokeScene(SceneType::kYellow, 5);
+  const RecordedPoke poke = RecordPoke(scene, PokeAction::kSideTapLeft, Poker::kRobot, {}, 5);
+  EXPECT_EQ(poke.arm_id, sim::kRightArmTruthId);
+  const PokeScore score = ScorePoke(poke, {});
+  EXPECT_TRUE(score.contact_right) << "found " << score.found_contact << ", truth " << score.truth_contact;
+  EXPECT_GT(score.active_iou, 0.6);
+  EXPECT_LT(score.arm_fraction, 0.05);
+}
 
 // The person's hand strikes the car (dev seed 1): the same watcher, knowing nothing of who
 // pokes, finds the contact and cuts out both the car and the hand (thesis 6.4).
