@@ -36,7 +36,9 @@ one thread, measured in the same run.
 With --video, flat-track plays a video with no ground truth (e.g. franck.mp4, the FG-net
 talking face: scripts/fetch-faces.sh fetches it) scaled to 320 px wide, and reports how
 long it holds the face, how often it re-initialises, and how often it is on the face an
-independent Viola-Jones detector finds; --frames N stops after N frames.
+independent Viola-Jones detector finds. The landmark baseline runs beside it on the same
+frames: their agreement per axis (both re-based to the first frame both have a pose)
+stands in for the truth, and both are plotted; --frames N stops after N frames.
 )";
 
 // Out of the working tree: $XDG_CACHE_HOME/gazed/flattrack-eval, else under ~/.cache.

@@ -122,6 +122,20 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
   int lines = 0;
   for (std::string line; std::getline(per_frame, line);) ++lines;
   EXPECT_EQ(lines, 41) << "a header and a row per frame";
+
+  // The same video as one with no truth: the landmark baseline runs beside flat-track.
+  const fs::path video_out = dir_ / "video";
+  const testing::Completed video = testing::Run(
+      {FLATTRACK_EVAL_BINARY, "--video", sequences[0].video_path, "--out", video_out.string()}, std::chrono::seconds(240));
+  ASSERT_EQ(video.exit_code, 0) << video.err;
+  EXPECT_NE(video.out.find("agreement with the landmark baseline"), std::string::npos) << video.out;
+  EXPECT_NE(video.out.find("within the thesis' floor"), std::string::npos) << video.out;
+  for (const char* file : {"video_timeline.png", "video_poses.csv", "video_frames.png"})
+    EXPECT_TRUE(fs::exists(video_out / file)) << file;
+  std::ifstream poses(video_out / "video_poses.csv");
+  lines = 0;
+  for (std::string line; std::getline(poses, line);) ++lines;
+  EXPECT_EQ(lines, 41) << "a header and a row per frame";
 }
 
 TEST_F(HeadposeToolsTest, HelpPrintsUsageAndWritesNothing) {
