@@ -37,8 +37,8 @@ target_link_libraries(bu-generate PRIVATE gazed_sequence_generator gazed_client_
 
 # flattrack-eval: flat-track and the landmark baseline side by side on a BU-layout dataset.
 add_library(gazed_flattrack_eval STATIC
-  flattrack_eval/evaluation_report.cc flattrack_eval/pose_agreement.cc flattrack_eval/pose_plot.cc
-  flattrack_eval/tracker_runs.cc flattrack_eval/video_hold.cc)
+  flattrack_eval/evaluation_report.cc flattrack_eval/pose_agreement.cc flattrack_eval/pose_diagnostics.cc
+  flattrack_eval/pose_plot.cc flattrack_eval/tracker_runs.cc flattrack_eval/video_hold.cc)
 gazed_warnings(gazed_flattrack_eval)
 target_link_libraries(gazed_flattrack_eval
   PUBLIC gazed_headpose gazed_landmark_baseline gazed_client_tools

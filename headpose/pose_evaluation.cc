@@ -18,21 +18,29 @@ AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vecto
   return EvaluatePoses(estimate, truth, 0, truth.size());
 }
 
+std::vector<std::array<double, 3>> FrameErrors(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth) {
+  if (estimate.size() != truth.size() || estimate.empty())
+    throw std::invalid_argument("scoring poses: " + std::to_string(estimate.size()) + " estimates for " +
+                                std::to_string(truth.size()) + " ground-truth frames");
+  const std::vector<EulerDeg> e = RebaseToFirst(estimate), t = RebaseToFirst(truth);
+  std::vector<std::array<double, 3>> out;
+  out.reserve(e.size());
+  for (size_t i = 0; i < e.size(); ++i)
+    out.push_back({std::abs(e[i].yaw - t[i].yaw), std::abs(e[i].pitch - t[i].pitch), std::abs(e[i].roll - t[i].roll)});
+  return out;
+}
+
 AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth, size_t begin,
                          size_t end) {
-  if (estimate.size() != truth.size() || estimate.empty())
-    throw std::invalid_argument("EvaluatePoses: " + std::to_string(estimate.size()) + " estimates for " +
-                                std::to_string(truth.size()) + " ground-truth frames");
+  const std::vector<std::array<double, 3>> errors = FrameErrors(estimate, truth);
   if (begin >= end || end > truth.size())
-    throw std::invalid_argument("EvaluatePoses: frames [" + std::to_string(begin) + ", " + std::to_string(end) +
+    throw std::invalid_argument("scoring poses: frames [" + std::to_string(begin) + ", " + std::to_string(end) +
                                 ") of " + std::to_string(truth.size()));
-  const std::vector<EulerDeg> e = RebaseToFirst(estimate), t = RebaseToFirst(truth);
   ErrorAccumulator sum;
   AxisErrors one;
   one.frames = 1;
   for (size_t i = begin; i < end; ++i) {
-    const std::array<double, 3> d{e[i].yaw - t[i].yaw, e[i].pitch - t[i].pitch, e[i].roll - t[i].roll};
-    for (int a = 0; a < 3; ++a) one.mae[a] = one.rms[a] = std::abs(d[a]);
+    for (int a = 0; a < 3; ++a) one.mae[a] = one.rms[a] = errors[i][static_cast<size_t>(a)];
     sum.Add(one);
   }
   return sum.Total();

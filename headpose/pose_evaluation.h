@@ -21,6 +21,10 @@ struct AxisErrors {
 /// becomes R_0^T R_t, so a tracker is not charged for what it takes as frontal.
 std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses);
 
+/// |estimate - truth| per frame and axis (yaw, pitch, roll), both re-based to their first
+/// frame. @throws std::invalid_argument if the lengths differ or are zero.
+std::vector<std::array<double, 3>> FrameErrors(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth);
+
 /// Errors of `estimate` against `truth` frame by frame, both re-based to their first
 /// frame. @throws std::invalid_argument if the lengths differ or are zero.
 AxisErrors EvaluatePoses(const std::vector<EulerDeg>& estimate, const std::vector<EulerDeg>& truth);

@@ -55,6 +55,7 @@ gazed_test(headpose_dataset_test SOURCES headpose/bu_dataset_test.cc headpose/po
 
 # bu-generate, flattrack-eval and sim-snapshot, run as a user runs them.
 gazed_test(headpose_tools_test SOURCES clients/headpose_tools_test.cc clients/pose_agreement_test.cc
+  clients/pose_diagnostics_test.cc
   LIBS gazed_sequence_generator gazed_flattrack_eval gazed_test_support)
 target_compile_definitions(headpose_tools_test PRIVATE
   BU_GENERATE_BINARY="$<TARGET_FILE:bu-generate>" FLATTRACK_EVAL_BINARY="$<TARGET_FILE:flattrack-eval>"

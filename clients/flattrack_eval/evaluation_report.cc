@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "clients/flattrack_eval/pose_diagnostics.h"
 #include "clients/flattrack_eval/pose_plot.h"
 #include "clients/flattrack_eval/tracker_runs.h"
 #include "clients/tools/progress_bar.h"
@@ -36,6 +37,8 @@ struct TrackerTotals {
   long valid = 0;
   int reinitialisations = 0;
   std::vector<headpose::ErrorAccumulator> per_iteration;
+  FirstPoseErrors first_pose;
+  ErrorByConfidence by_confidence;
 };
 
 std::vector<headpose::BuSequence> ChosenSequences(const EvaluationOptions& options) {
@@ -128,8 +131,8 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
   landmark_params.focal_px = options.focal_px;
 
   std::vector<TrackerTotals> totals;
-  if (options.run_flat_track) totals.push_back({"flat-track", cv::Scalar(200, 80, 0), {}, 0, 0, 0, 0, {}});
-  if (options.run_landmarks) totals.push_back({"landmarks", cv::Scalar(0, 0, 220), {}, 0, 0, 0, 0, {}});
+  if (options.run_flat_track) totals.push_back({"flat-track", cv::Scalar(200, 80, 0), {}, 0, 0, 0, 0, {}, {}, ErrorByConfidence(4)});
+  if (options.run_landmarks) totals.push_back({"landmarks", cv::Scalar(0, 0, 220), {}, 0, 0, 0, 0, {}, {}, ErrorByConfidence(4)});
   for (TrackerTotals& t : totals) t.per_iteration.resize(static_cast<size_t>(options.loop_iterations));
 
   std::ofstream summary(options.out_dir + "/summary.csv");
@@ -174,6 +177,8 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
       t.frames += static_cast<long>(order.size());
       t.valid += std::lround(run.ValidFraction() * static_cast<double>(order.size()));
       t.reinitialisations += run.Reinitialisations();
+      t.first_pose.Add(run, truth);
+      t.by_confidence.Add(run, truth);
       if (options.loop_iterations > 1) {
         const auto spans = headpose::LoopIterationSpans(n, options.loop_iterations);
         for (size_t it = 0; it < spans.size(); ++it)
@@ -232,6 +237,13 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
         << ratio(static_cast<double>(totals[0].frames) / totals[0].seconds,
                  static_cast<double>(totals[1].frames) / totals[1].seconds)
         << "x\n";
+  }
+  out << "\nthe first pose, against the truth at its frame (not re-based: every later frame inherits its error)\n";
+  for (const TrackerTotals& t : totals) out << t.name << ": " << t.first_pose.Summary() << "\n";
+  out << "\nerror by the tracker's confidence (re-based, frames with a pose of its own)\n";
+  for (const TrackerTotals& t : totals) {
+    out << t.name << ":\n";
+    t.by_confidence.Print(out);
   }
   if (options.loop_iterations > 1) {
     out << "\nstability (thesis 8.7.2): mean error per forward-and-back iteration\n";

@@ -22,12 +22,13 @@ TrackerRun Run(const std::vector<cv::Mat>& frames, const std::vector<int>& order
   for (size_t i = 0; i < order.size(); ++i) {
     const cv::Mat& frame = frames.at(static_cast<size_t>(order[i]));
     const auto start = std::chrono::steady_clock::now();
-    const auto [valid, reinitialised, pose] = track(frame);
+    const auto [valid, reinitialised, pose, confidence] = track(frame);
     run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (valid) last = pose;
     run.poses.push_back(last);
     run.valid.push_back(valid);
     run.reinitialised.push_back(reinitialised);
+    run.confidence.push_back(confidence);
     if (snapshot_at.count(static_cast<int>(i))) {
       cv::Mat shown = frame.clone();
       draw(shown);
@@ -41,6 +42,7 @@ TrackerRun Run(const std::vector<cv::Mat>& frames, const std::vector<int>& order
 struct Step {
   bool valid, reinitialised;
   headpose::EulerDeg pose;
+  double confidence;
 };
 
 }  // namespace
@@ -74,7 +76,7 @@ TrackerRun RunFlatTrack(const std::vector<cv::Mat>& frames, const std::vector<in
       frames, order, snapshot_at, progress,
       [&](const cv::Mat& frame) {
         const headpose::HeadPoseEstimate e = tracker.Track(frame);
-        return Step{e.tracked && e.oriented, e.reinitialised, e.euler};
+        return Step{e.tracked && e.oriented, e.reinitialised, e.euler, e.confidence};
       },
       [&](cv::Mat& shown) { headpose::DrawFlatTrack(shown, tracker.state()); });
 }
@@ -88,7 +90,7 @@ TrackerRun RunLandmarks(const std::vector<cv::Mat>& frames, const std::vector<in
       frames, order, snapshot_at, progress,
       [&](const cv::Mat& frame) {
         pose = tracker.Track(frame);
-        return Step{pose.found, pose.detected, pose.euler};
+        return Step{pose.found, pose.detected, pose.euler, pose.confidence};
       },
       [&](cv::Mat& shown) { headpose::DrawLandmarks(shown, pose); });
 }

@@ -18,6 +18,7 @@ struct TrackerRun {
   std::vector<headpose::EulerDeg> poses;      ///< per frame of the run; the last pose held while lost
   std::vector<bool> valid;          ///< the tracker had a pose of its own at that frame
   std::vector<bool> reinitialised;  ///< it re-initialised (flat-track) or re-detected (landmarks)
+  std::vector<double> confidence;   ///< the tracker's own, [0, 1]
   double seconds = 0;               ///< spent in Track(), wall clock, one thread
   std::vector<cv::Mat> snapshots;   ///< frames at the requested indices with the tracker drawn
   double ValidFraction() const;

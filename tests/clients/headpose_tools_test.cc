@@ -116,6 +116,8 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
   EXPECT_NE(eval.out.find("jam1"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("overall"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("flat-track / landmarks"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("the first pose, against the truth"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("error by the tracker's confidence"), std::string::npos) << eval.out;
   for (const char* file : {"summary.csv", "jam1.csv", "jam1_pose.png", "jam1_frames.png", "jim1_pose.png"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   std::ifstream per_frame(out / "jam1.csv");
