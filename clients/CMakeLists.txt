@@ -41,7 +41,7 @@ add_library(gazed_flattrack_eval STATIC
   flattrack_eval/pose_plot.cc flattrack_eval/tracker_runs.cc flattrack_eval/video_hold.cc)
 gazed_warnings(gazed_flattrack_eval)
 target_link_libraries(gazed_flattrack_eval
-  PUBLIC gazed_headpose gazed_landmark_baseline gazed_client_tools
+  PUBLIC gazed_headpose gazed_landmark_baseline gazed_fused_head_pose gazed_client_tools
   PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc opencv_objdetect)
 
 add_executable(flattrack-eval flattrack_eval/flattrack_eval_main.cc)

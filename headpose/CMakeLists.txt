@@ -22,3 +22,4 @@ target_include_directories(gazed_headpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gazed_headpose PUBLIC gazed_common opencv_core opencv_imgproc opencv_video opencv_calib3d opencv_objdetect Eigen3::Eigen Ceres::ceres)
 
 add_subdirectory(baseline)
+add_subdirectory(fused)

@@ -114,7 +114,8 @@ bool EvaluationOptions::IsValid(std::string* error) const {
   for (const std::string& name : sequences) check.Require(!name.empty(), "sequences", "''", "a sequence name");
   check.AtLeast("loop_iterations", loop_iterations, 1);
   check.Positive("focal_px", focal_px);
-  if (!run_flat_track && !run_landmarks) check.Add("run_flat_track and run_landmarks are both false: no tracker to run");
+  if (!run_flat_track && !run_landmarks && !run_fused)
+    check.Add("run_flat_track, run_landmarks and run_fused are all false: no tracker to run");
   return check.Done(error);  // reinitialise: either way
 }
 
@@ -133,6 +134,10 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
   std::vector<TrackerTotals> totals;
   if (options.run_flat_track) totals.push_back({"flat-track", cv::Scalar(200, 80, 0), {}, 0, 0, 0, 0, {}, {}, ErrorByConfidence(4)});
   if (options.run_landmarks) totals.push_back({"landmarks", cv::Scalar(0, 0, 220), {}, 0, 0, 0, 0, {}, {}, ErrorByConfidence(4)});
+  if (options.run_fused) totals.push_back({"fused", cv::Scalar(0, 160, 0), {}, 0, 0, 0, 0, {}, {}, ErrorByConfidence(4)});
+  headpose::FusedHeadPoseOptions fused_params;
+  fused_params.flat_track = flat_params;
+  fused_params.landmarks = landmark_params;
   for (TrackerTotals& t : totals) t.per_iteration.resize(static_cast<size_t>(options.loop_iterations));
 
   std::ofstream summary(options.out_dir + "/summary.csv");
@@ -157,7 +162,8 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
       tools::ProgressBar bar(sequence.name + " " + t.name, static_cast<int>(order.size()));
       const auto progress = [&bar](int done) { bar.Update(done); };
       runs.push_back(t.name == "flat-track" ? RunFlatTrack(frames, order, flat_params, snapshot_at, progress)
-                                            : RunLandmarks(frames, order, landmark_params, snapshot_at, progress));
+                     : t.name == "landmarks"  ? RunLandmarks(frames, order, landmark_params, snapshot_at, progress)
+                                              : RunFused(frames, order, fused_params, snapshot_at, progress));
       bar.Finish();
     }
 
@@ -230,12 +236,13 @@ int RunEvaluation(const EvaluationOptions& options, std::ostream& out) {
             << static_cast<double>(t.valid) / static_cast<double>(t.frames) << ',' << t.reinitialisations << ','
             << static_cast<double>(t.frames) / t.seconds << '\n';
   }
-  if (totals.size() == 2) {
+  const auto landmarks = std::find_if(totals.begin(), totals.end(), [](const TrackerTotals& t) { return t.name == "landmarks"; });
+  for (const TrackerTotals& t : totals) {
+    if (landmarks == totals.end() || &t == &*landmarks) continue;
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-    out << std::setprecision(2) << "flat-track / landmarks: mean error "
-        << ratio(totals[0].errors.Total().MeanMae(), totals[1].errors.Total().MeanMae()) << "x, speed "
-        << ratio(static_cast<double>(totals[0].frames) / totals[0].seconds,
-                 static_cast<double>(totals[1].frames) / totals[1].seconds)
+    out << std::setprecision(2) << t.name << " / landmarks: mean error "
+        << ratio(t.errors.Total().MeanMae(), landmarks->errors.Total().MeanMae()) << "x, speed "
+        << ratio(static_cast<double>(t.frames) / t.seconds, static_cast<double>(landmarks->frames) / landmarks->seconds)
         << "x\n";
   }
   out << "\nthe first pose, against the truth at its frame (not re-based: every later frame inherits its error)\n";

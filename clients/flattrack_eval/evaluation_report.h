@@ -16,6 +16,7 @@ struct EvaluationOptions {
   /// The trackers to run: at least one.
   bool run_flat_track = false;
   bool run_landmarks = false;
+  bool run_fused = false;  ///< headpose::FusedHeadPose
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).

@@ -16,8 +16,8 @@ namespace {
 constexpr const char* kUsage = R"(usage: flattrack-eval --data DIR [options]
        flattrack-eval --video FILE [--frames N] [--out DIR]
 
-Runs flat-track and the landmark baseline (dlib 68 landmarks + solvePnP) on every NAME.avi
-with a NAME.dat in DIR. Errors are per axis, in degrees, after re-basing estimate and truth
+Runs flat-track, the landmark baseline (dlib 68 landmarks + solvePnP) and the two fused
+on every NAME.avi with a NAME.dat in DIR. Errors are per axis, in degrees, after re-basing estimate and truth
 to their first frame (as the published BU results are); every frame counts, a lost tracker
 holding its last pose. Speeds are frames per second of wall time in each tracker's Track(),
 one thread, measured in the same run.
@@ -31,7 +31,8 @@ one thread, measured in the same run.
   --no-reinit        flat-track initialises on its first frontal detection only
   --focal PX         camera focal length, pixels (default 343.1: 320 px across 50 deg,
                      what bu-generate renders)
-  --trackers LIST    flat-track,landmarks (default both)
+  --trackers LIST    flat-track,landmarks,fused (default all three; fused: the two in one
+                     filter, headpose/fused/)
 
 With --video, flat-track plays a video with no ground truth (e.g. franck.mp4, the FG-net
 talking face: scripts/fetch-faces.sh fetches it) scaled to 320 px wide, and reports how
@@ -73,10 +74,11 @@ int Run(const gazed::tools::Flags& flags) {
   options.loop_iterations = flags.Int("loop", 1, 1, 1000);
   options.reinitialise = !flags.Has("no-reinit");
   options.focal_px = flags.Double("focal", 343.1, 1, 100000);
-  for (const std::string& tracker : flags.List("trackers", {"flat-track", "landmarks"})) {
+  for (const std::string& tracker : flags.List("trackers", {"flat-track", "landmarks", "fused"})) {
     if (tracker == "flat-track") options.run_flat_track = true;
     else if (tracker == "landmarks") options.run_landmarks = true;
-    else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks)");
+    else if (tracker == "fused") options.run_fused = true;
+    else throw tools::UsageError("unknown tracker '" + tracker + "' (flat-track, landmarks, fused)");
   }
   const int exit_code = flattrack_eval::RunEvaluation(options, std::cout);
   std::cout << "flattrack-eval: CSVs and PNGs in " << out_dir << "\n";

@@ -95,4 +95,20 @@ TrackerRun RunLandmarks(const std::vector<cv::Mat>& frames, const std::vector<in
       [&](cv::Mat& shown) { headpose::DrawLandmarks(shown, pose); });
 }
 
+TrackerRun RunFused(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
+                    const headpose::FusedHeadPoseOptions& params, const std::set<int>& snapshot_at,
+                    const std::function<void(int)>& progress) {
+  headpose::FusedHeadPose tracker(params);
+  return Run(
+      frames, order, snapshot_at, progress,
+      [&](const cv::Mat& frame) {
+        const headpose::FusedPose pose = tracker.Track(frame);
+        return Step{pose.found, pose.anchored, pose.euler, pose.confidence};
+      },
+      [&](cv::Mat& shown) {
+        headpose::DrawFlatTrack(shown, tracker.flat_track().state());
+        headpose::DrawLandmarks(shown, tracker.landmarks());
+      });
+}
+
 }  // namespace gazed::flattrack_eval

@@ -9,6 +9,7 @@
 
 #include "headpose/baseline/landmark_baseline.h"
 #include "headpose/flat_track.h"
+#include "headpose/fused/fused_head_pose.h"
 #include "headpose/head_pose.h"
 
 namespace gazed::flattrack_eval {
@@ -39,5 +40,10 @@ TrackerRun RunFlatTrack(const std::vector<cv::Mat>& frames, const std::vector<in
 TrackerRun RunLandmarks(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
                         const headpose::LandmarkBaselineOptions& params, const std::set<int>& snapshot_at = {},
                         const std::function<void(int)>& progress = {});
+
+/// The same for the two in one filter.
+TrackerRun RunFused(const std::vector<cv::Mat>& frames, const std::vector<int>& order,
+                    const headpose::FusedHeadPoseOptions& params, const std::set<int>& snapshot_at = {},
+                    const std::function<void(int)>& progress = {});
 
 }  // namespace gazed::flattrack_eval

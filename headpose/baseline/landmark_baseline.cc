@@ -150,6 +150,7 @@ bool LandmarkBaselineOptions::IsValid(std::string* error) const {
   check.InRange("detect_upsample", detect_upsample, 0, 4);
   check.Finite("redetect_threshold", redetect_threshold);
   check.Positive("max_reprojection_error", max_reprojection_error);
+  check.AtLeast("min_face_contrast", min_face_contrast, 0.0);
   return check.Done(error);
 }
 
@@ -194,6 +195,13 @@ LandmarkPose LandmarkBaseline::Track(const cv::Mat& rgb) {
   pose.face_box = cv::Rect(static_cast<int>(box->left()), static_cast<int>(box->top()),
                            static_cast<int>(box->width()), static_cast<int>(box->height()));
   if (pose.detected) s.LearnBox(*box, pose.landmarks);
+  const cv::Rect inside = pose.face_box & cv::Rect(cv::Point(), gray.size());
+  cv::Scalar mean, deviation;
+  if (!inside.empty()) cv::meanStdDev(gray(inside), mean, deviation);
+  if (inside.empty() || deviation[0] < s.options.min_face_contrast) {
+    Reset();
+    return pose;
+  }
 
   const double rms = s.FitPose(pose.landmarks, gray.size(), s.tracking);
   const double eyes_px = cv::norm(pose.landmarks[kLeftEyeOuter] - pose.landmarks[kRightEyeOuter]);

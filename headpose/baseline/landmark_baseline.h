@@ -28,6 +28,10 @@ struct LandmarkBaselineOptions {
   /// RMS reprojection error of the generic face, as a fraction of the outer eye-corner
   /// distance, above which the fit is rejected and tracking lost; > 0.
   double max_reprojection_error = 0.1;
+  /// Standard deviation of grey levels in the face box below which the fit is rejected and
+  /// tracking lost: the shape predictor fits a face to a blank wall too, and a face has
+  /// eyes, brows and a mouth. >= 0.
+  double min_face_contrast = 8;
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).

@@ -10,8 +10,10 @@
 
 #include "clients/bu_generate/sequence_generator.h"
 #include "clients/flattrack_eval/evaluation_report.h"
+#include "clients/flattrack_eval/tracker_runs.h"
 #include "clients/flattrack_eval/video_hold.h"
 #include "headpose/bu_dataset.h"
+#include "headpose/fused/fused_head_pose.h"
 #include "tests/support/subprocess.h"
 
 namespace gazed {
@@ -74,7 +76,7 @@ TEST(FlattrackEvalTest, OptionsNameEachFieldOutOfRange) {
   std::string error;
   EXPECT_FALSE(evaluation.IsValid(&error));
   EXPECT_EQ(error, "data_dir '' is not a directory; out_dir '' is not a directory; "
-                   "run_flat_track and run_landmarks are both false: no tracker to run");
+                   "run_flat_track, run_landmarks and run_fused are all false: no tracker to run");
   evaluation.data_dir = "data";
   evaluation.out_dir = "out";
   evaluation.run_landmarks = true;
@@ -116,6 +118,7 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
   EXPECT_NE(eval.out.find("jam1"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("overall"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("flat-track / landmarks"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("fused / landmarks"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("the first pose, against the truth"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("error by the tracker's confidence"), std::string::npos) << eval.out;
   for (const char* file : {"summary.csv", "jam1.csv", "jam1_pose.png", "jam1_frames.png", "jim1_pose.png"})
@@ -138,6 +141,40 @@ TEST_F(HeadposeToolsTest, GeneratorWritesTheBuLayoutAndTheEvaluatorScoresIt) {
   lines = 0;
   for (std::string line; std::getline(poses, line);) ++lines;
   EXPECT_EQ(lines, 41) << "a header and a row per frame";
+}
+
+// The fused filter on a generated head: anchored once, then carried and corrected on every
+// frame; on frames with no head it holds the pose at falling confidence, then drops it.
+TEST_F(HeadposeToolsTest, TheFusedPoseIsAnchoredOnceHeldWithoutAHeadThenDropped) {
+  const testing::Completed generated = testing::Run(
+      {BU_GENERATE_BINARY, "--out", dir_.string(), "--sequences", "1", "--frames", "40", "--faces", "grace_hopper"},
+      std::chrono::seconds(120));
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const std::vector<cv::Mat> frames = flattrack_eval::ReadVideo((dir_ / "jam1.avi").string());
+  headpose::FusedHeadPoseOptions options;
+  options.flat_track.focal_px = options.landmarks.focal_px.emplace(343.1);
+  headpose::FusedHeadPose fused(options);
+  int found = 0, anchored = 0, supported = 0;
+  for (const cv::Mat& frame : frames) {
+    const headpose::FusedPose pose = fused.Track(frame);
+    found += pose.found;
+    anchored += pose.anchored;
+    supported += pose.carried || pose.corrected;
+  }
+  EXPECT_GE(found, 38);
+  EXPECT_EQ(anchored, 1);
+  EXPECT_EQ(supported, found);
+
+  const cv::Mat wall(frames[0].size(), CV_8UC3, cv::Scalar(128, 128, 128));
+  double confidence = 1.1;
+  for (int i = 0; i < options.hold_frames; ++i) {
+    const headpose::FusedPose held = fused.Track(wall);
+    ASSERT_TRUE(held.found) << "held frame " << i;
+    EXPECT_FALSE(held.carried || held.corrected);
+    EXPECT_LT(held.confidence, confidence);
+    confidence = held.confidence;
+  }
+  EXPECT_FALSE(fused.Track(wall).found) << "held past hold_frames";
 }
 
 TEST_F(HeadposeToolsTest, HelpPrintsUsageAndWritesNothing) {

@@ -179,10 +179,10 @@ TEST(LandmarkBaselineTest, UpsamplingFindsFacesBelowTheDetectorsSize) {
   EXPECT_TRUE(upsampled.Track(small).found);
 }
 
+// Between detections (every 30 frames) the shape predictor fits a face to whatever is in
+// the box, a blank wall too: the face box's lack of contrast loses it at once.
 TEST(LandmarkBaselineTest, NoFaceIsNotFoundAndAFaceThatLeavesIsLost) {
-  LandmarkBaselineOptions params;
-  params.redetect_every = 2;
-  LandmarkBaseline baseline(params);
+  LandmarkBaseline baseline;
   const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(128, 128, 128));
   const LandmarkPose nothing = baseline.Track(blank);
   EXPECT_FALSE(nothing.found);
@@ -191,8 +191,7 @@ TEST(LandmarkBaselineTest, NoFaceIsNotFoundAndAFaceThatLeavesIsLost) {
   const cv::Mat photo = Photo();
   ASSERT_TRUE(baseline.Track(photo).found);
   const cv::Mat empty_room(photo.size(), CV_8UC3, cv::Scalar(90, 100, 110));
-  baseline.Track(empty_room);  // the shape predictor alone may still fit a face here
-  EXPECT_FALSE(baseline.Track(empty_room).found);  // the redetection does not
+  EXPECT_FALSE(baseline.Track(empty_room).found);
   EXPECT_FALSE(baseline.Track(empty_room).found);
 }
 
@@ -247,10 +246,11 @@ TEST(LandmarkBaselineTest, OptionsNameEachFieldOutOfRange) {
   options.focal_px = -300;
   options.detect_upsample = 5;
   options.max_reprojection_error = 0;
+  options.min_face_contrast = -1;
   std::string error;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_EQ(error, "model_path '' is not a file; focal_px -300 is not > 0; detect_upsample 5 is not in [0, 4]; "
-                   "max_reprojection_error 0 is not > 0");
+                   "max_reprojection_error 0 is not > 0; min_face_contrast -1 is not >= 0");
   EXPECT_THROW(LandmarkBaseline{options}, std::invalid_argument);
 }
 
