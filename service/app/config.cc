@@ -1,11 +1,13 @@
 #include "service/app/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <sstream>
 
+#include "headpose/fused/head_pose_trackers.h"
 #include "service/base/net_address.h"
 
 namespace gazed {
@@ -164,6 +166,13 @@ const std::vector<KeySpec>& Keys() {
       {"headpose.camera", "camera flat-track head pose (thesis 8.7) runs on: a camera name, empty for the first (left_eye on a robot), or none",
        [](Config& c, std::string_view v) { c.headpose_camera = v; },
        [](const Config& c) { return c.headpose_camera; }},
+      {"headpose.tracker", "head pose tracker: flat-track (thesis 8.7), landmarks (dlib's 68 points + solvePnP) or fused (the two in one filter)",
+       [](Config& c, std::string_view v) {
+         const auto& names = headpose::HeadPoseTrackerNames();
+         if (std::find(names.begin(), names.end(), v) == names.end()) BadValue("headpose.tracker", v, "flat-track, landmarks or fused");
+         c.headpose_tracker = v;
+       },
+       [](const Config& c) { return c.headpose_tracker; }},
       {"egomap.path", "the egomap's SQLite file (thesis 8.6): empty for $XDG_STATE_HOME/gazed/egomap.sqlite (~/.local/state/gazed/egomap.sqlite), :memory: for none kept",
        [](Config& c, std::string_view v) { c.egomap_path = v; },
        [](const Config& c) { return c.egomap_path; }},

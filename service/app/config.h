@@ -23,6 +23,7 @@ struct Config {
   CameraOptions camera;
   SimRobotOptions sim;
   std::string headpose_camera;  ///< a camera's name, "" for the first, "none"
+  std::string headpose_tracker = "flat-track";  ///< one of headpose::HeadPoseTrackerNames()
   std::string egomap_path;      ///< "" for the XDG state directory's egomap.sqlite
   std::string pokes_path;       ///< "" for the XDG state directory's pokes.sqlite
   double poke_idle_every_s = 0; ///< idle poking's period, robot s; 0 off

@@ -39,8 +39,8 @@ void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cam
     throw ConfigError("headpose.camera: '" + name + "' is not a camera (cameras: " + names + "; or none)");
   }
   const double focal_px = PinholeOf(config.camera, camera->source->size()).fx;
-  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, focal_px);
-  board_->SetModule("headpose", ModuleState::kRunning, "flat-track on " + name + " (focal length " +
+  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, config.headpose_tracker, focal_px);
+  board_->SetModule("headpose", ModuleState::kRunning, config.headpose_tracker + " on " + name + " (focal length " +
                                                            std::to_string(static_cast<int>(focal_px)) + " px)");
 }
 

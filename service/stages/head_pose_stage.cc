@@ -6,25 +6,16 @@
 #include "service/dds/topics.h"
 
 namespace gazed {
-namespace {
 
-headpose::FlatTrackOptions ParamsFor(double focal_px) {
-  headpose::FlatTrackOptions params;
-  params.focal_px = focal_px;
-  return params;
-}
-
-}  // namespace
-
-HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, double focal_px)
+HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker, double focal_px)
     : camera_(std::move(camera)),
       frame_id_(OpticalFrameId(camera_)),
-      tracker_(ParamsFor(focal_px)),
+      tracker_(headpose::MakeHeadPoseTracker(tracker, focal_px)),
       writer_(dds, HeadPoseTopic(camera_), FrameWriterQos()),
       worker_([this](Frame& frame) { Track(frame); }) {}
 
 void HeadPoseStage::Track(const Frame& frame) {
-  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_.Track(frame.rgb)};
+  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_(frame.rgb)};
   gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
   writer_.Write(message);
   latest_.Put(sample);

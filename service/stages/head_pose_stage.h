@@ -8,7 +8,7 @@
 #include <string>
 
 #include "gaze_msgs/msg/HeadPosePubSubTypes.h"
-#include "headpose/flat_track.h"
+#include "headpose/fused/head_pose_trackers.h"
 #include "service/base/frame.h"
 #include "service/base/latest_worker.h"
 #include "service/base/mailbox.h"
@@ -17,7 +17,7 @@
 
 namespace gazed {
 
-/// flat-track's estimate for one frame of a camera.
+/// The head pose tracker's estimate for one frame of a camera.
 struct HeadPoseSample {
   uint64_t count = 0;  ///< 1 for the stage's first frame, then 2, 3...
   int64_t stamp_ns = 0;
@@ -25,15 +25,17 @@ struct HeadPoseSample {
   headpose::HeadPoseEstimate estimate;
 };
 
-/// Runs flat-track (thesis 8.7) on the frames of one camera, on the stage's own worker
-/// (a frame it has no time for gives way to the next), and publishes each estimate as
+/// Runs a head pose tracker (by default flat-track, thesis 8.7) on the frames of one camera,
+/// on the stage's own worker (a frame it has no time for gives way to the next), and
+/// publishes each estimate as
 /// gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. gRPC handlers read the latest
 /// estimate or wait for the next one from any thread.
 class HeadPoseStage {
  public:
-  /// `focal_px` of the camera's frames. @throws std::runtime_error if the DDS writer
-  /// cannot be made or flat-track cannot start (e.g. the face cascade is missing).
-  HeadPoseStage(DdsParticipant& dds, std::string camera, double focal_px);
+  /// `tracker` one of headpose::HeadPoseTrackerNames(), `focal_px` of the camera's frames.
+  /// @throws std::invalid_argument for another tracker; std::runtime_error if the DDS
+  /// writer cannot be made or the tracker cannot start (e.g. a model file is missing).
+  HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker, double focal_px);
 
   /// The frame-loop sink: hands the frame to the worker, which tracks, publishes and wakes
   /// waiting readers. Returns at once.
@@ -49,7 +51,7 @@ class HeadPoseStage {
 
   std::string camera_;
   std::string frame_id_;
-  headpose::FlatTrack tracker_;  // worker only
+  headpose::HeadPoseTracker tracker_;  // worker only
   TypedWriter<gaze_msgs::msg::HeadPosePubSubType> writer_;
   Mailbox<HeadPoseSample> latest_;
   LatestWorker<Frame> worker_;  // last: stopped first

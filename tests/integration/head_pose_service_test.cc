@@ -1,6 +1,7 @@
 // flat-track in the service: gazed plays a generated BU-layout sequence as its camera and
 // serves the head pose over gRPC (latest and streamed) and DDS.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -116,6 +117,43 @@ TEST_F(HeadPoseServiceTest, UnknownCamerasAreNotFoundWithTheFix) {
   grpc::ClientContext none_context;
   EXPECT_EQ(gaze::v1::Gaze::NewStub(without.channel())->GetHeadPose(&none_context, {}, &pose).error_code(),
             grpc::StatusCode::NOT_FOUND);
+}
+
+// The landmark baseline and the fused filter serve the same API as flat-track.
+TEST_F(HeadPoseServiceTest, EachTrackerServesOrientedPoses) {
+  for (const std::string tracker : {"landmarks", "fused"}) {
+    std::vector<std::string> args = VideoArgs();
+    args.insert(args.end(), {"--set", "headpose.tracker=" + tracker});
+    GazedProcess gazed(args);
+    ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+    auto stub = gaze::v1::Gaze::NewStub(gazed.channel());
+    grpc::ClientContext context;
+    gaze::v1::StreamHeadPoseRequest request;
+    request.set_max_poses(30);
+    auto reader = stub->StreamHeadPose(&context, request);
+    gaze::v1::HeadPose pose;
+    int received = 0, oriented = 0;
+    while (reader->Read(&pose)) {
+      ++received;
+      oriented += pose.oriented();
+      EXPECT_TRUE(std::isfinite(pose.yaw_deg()) && std::isfinite(pose.pitch_deg()) && std::isfinite(pose.roll_deg()));
+      EXPECT_LT(std::abs(pose.yaw_deg()), 60) << tracker << ": the generated head turns at most 40 deg";
+    }
+    EXPECT_TRUE(reader->Finish().ok()) << tracker;
+    EXPECT_EQ(received, 30) << tracker;
+    EXPECT_GE(oriented, 20) << tracker << ": a head is in every frame";
+    const Completed status = testing::Run({GAZECTL_BINARY, "--address", gazed.address(), "status"});
+    EXPECT_NE(status.out.find(tracker + " on camera"), std::string::npos) << status.out;
+  }
+}
+
+TEST(HeadPoseConfigTest, AnUnknownTrackerStopsStartupNamingTheChoices) {
+  const Completed run = testing::Run({GAZED_BINARY, "--set", "headpose.tracker=openface", "--grpc-address",
+                                      "127.0.0.1:" + std::to_string(FreePort()), "--dds-domain",
+                                      std::to_string(PrivateDomain()), "--set", "camera.source=test_scene"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("headpose.tracker: 'openface' is not flat-track, landmarks or fused"), std::string::npos)
+      << run.err;
 }
 
 TEST(HeadPoseConfigTest, AHeadPoseCameraThatIsNotACameraStopsStartup) {

@@ -20,8 +20,9 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(ConfigTest, EveryKeyIsDocumentedWithItsDefault) {
   const auto docs = ConfigKeyDocs();
-  ASSERT_EQ(docs.size(), 23u);
+  ASSERT_EQ(docs.size(), 24u);
   EXPECT_TRUE(std::any_of(docs.begin(), docs.end(), [](const auto& d) { return d.key == "pokes.path"; }));
+  EXPECT_TRUE(std::any_of(docs.begin(), docs.end(), [](const auto& d) { return d.key == "headpose.tracker"; }));
   EXPECT_EQ(docs[0].key, "grpc.address");
   EXPECT_EQ(docs[0].default_value, "127.0.0.1:50051");
   for (const auto& doc : docs) EXPECT_FALSE(doc.help.empty()) << doc.key;
