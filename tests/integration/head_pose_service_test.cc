@@ -147,22 +147,21 @@ TEST_F(HeadPoseServiceTest, EachTrackerServesOrientedPoses) {
   }
 }
 
-TEST(HeadPoseConfigTest, AnUnknownTrackerStopsStartupNamingTheChoices) {
-  const Completed run = testing::Run({GAZED_BINARY, "--set", "headpose.tracker=openface", "--grpc-address",
+// gazed on a test scene with `setting`, which must stop it at startup with `message`.
+void ExpectStartupError(const std::string& setting, const std::string& message) {
+  const Completed run = testing::Run({GAZED_BINARY, "--set", setting, "--grpc-address",
                                       "127.0.0.1:" + std::to_string(FreePort()), "--dds-domain",
                                       std::to_string(PrivateDomain()), "--set", "camera.source=test_scene"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_NE(run.err.find("headpose.tracker: 'openface' is not flat-track, landmarks or fused"), std::string::npos)
-      << run.err;
+  EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+}
+
+TEST(HeadPoseConfigTest, AnUnknownTrackerStopsStartupNamingTheChoices) {
+  ExpectStartupError("headpose.tracker=openface", "headpose.tracker: 'openface' is not flat-track, landmarks or fused");
 }
 
 TEST(HeadPoseConfigTest, AHeadPoseCameraThatIsNotACameraStopsStartup) {
-  const Completed run = testing::Run({GAZED_BINARY, "--set", "headpose.camera=nope", "--grpc-address",
-                             "127.0.0.1:" + std::to_string(FreePort()), "--dds-domain",
-                             std::to_string(PrivateDomain()), "--set", "camera.source=test_scene"});
-  EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_NE(run.err.find("headpose.camera: 'nope' is not a camera (cameras: camera; or none)"), std::string::npos)
-      << run.err;
+  ExpectStartupError("headpose.camera=nope", "headpose.camera: 'nope' is not a camera (cameras: camera; or none)");
 }
 
 }  // namespace
