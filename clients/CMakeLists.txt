@@ -29,7 +29,7 @@ gazed_warnings(gazed_client_tools)
 # bu-generate: head-pose sequences in the BU dataset layout, rendered from the head model.
 add_library(gazed_sequence_generator STATIC bu_generate/sequence_generator.cc)
 gazed_warnings(gazed_sequence_generator)
-target_link_libraries(gazed_sequence_generator PUBLIC gazed_render gazed_headpose opencv_videoio PRIVATE opencv_imgproc)
+target_link_libraries(gazed_sequence_generator PUBLIC gazed_render gazed_headpose opencv_videoio PRIVATE opencv_imgproc opencv_imgcodecs)
 
 add_executable(bu-generate bu_generate/bu_generate_main.cc)
 gazed_warnings(bu-generate)

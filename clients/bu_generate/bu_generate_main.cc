@@ -25,6 +25,8 @@ ssm1, vam1, jam2, ... so the faces alternate; subject k wears face k mod (number
   --catalogue FILE     the faces catalogue (default robot_sim/faces/faces.json)
   --noise SIGMA        sensor noise, grey levels (default 2)
   --plain              a plain wall behind the person instead of clutter
+  --backgrounds A,B    photographs on the wall instead (sequence k gets photo k mod the
+                       number given; scripts/fetch-backgrounds.sh fetches some)
   --seed N             first sequence's seed (default 1); the same seed gives the same frames
 )";
 
@@ -45,6 +47,7 @@ int Run(const gazed::tools::Flags& flags) {
   options.frames = flags.Int("frames", 200, 2, 100000);
   options.noise_sigma = flags.Double("noise", 2, 0, 100);
   options.clutter = !flags.Has("plain");
+  const std::vector<std::string> backgrounds = flags.List("backgrounds", {});
   const int seed = flags.Int("seed", 1, 0, 1 << 30);
   const std::vector<std::string> names = headpose::BuSequenceNames();
   for (int k = 0; k < count; ++k) {
@@ -52,6 +55,7 @@ int Run(const gazed::tools::Flags& flags) {
     const std::string name = names[static_cast<size_t>(subject * 9 + take)];
     options.seed = static_cast<uint32_t>(seed + k);
     options.light_azimuth_deg = -40 + 80 * ((k * 37) % 11) / 10.0;
+    if (!backgrounds.empty()) options.background_photo = backgrounds[static_cast<size_t>(k) % backgrounds.size()];
     tools::ProgressBar bar(name, options.frames);
     bu_generate::WriteSequence(out, name, options, model, textures[static_cast<size_t>(subject) % textures.size()],
                                [&](int done) { bar.Update(done); });
@@ -65,6 +69,6 @@ int Run(const gazed::tools::Flags& flags) {
 
 int main(int argc, char** argv) {
   return gazed::tools::RunTool("bu-generate", kUsage, argc, argv,
-                               {"out", "sequences", "frames", "faces", "faces-dir", "catalogue", "noise", "seed"},
+                               {"out", "sequences", "frames", "faces", "faces-dir", "catalogue", "noise", "seed", "backgrounds"},
                                {"plain"}, Run);
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -133,7 +134,12 @@ SequenceRenderer::SequenceRenderer(const SequenceOptions& options, const render:
   shirt.rgb = {shade(rng), shade(rng), shade(rng)};
   m.torso = m.renderer->AddMesh(render::MakeBox({0.1f, 0.2f, 0.22f}), shirt);
   render::Material wall;
-  if (options.clutter) {
+  if (!options.background_photo.empty()) {
+    const cv::Mat photo = cv::imread(options.background_photo, cv::IMREAD_COLOR);
+    if (photo.empty()) throw std::runtime_error("cannot read background photo '" + options.background_photo + "'");
+    wall.rgb = {1, 1, 1};
+    cv::cvtColor(photo, wall.texture, cv::COLOR_BGR2RGB);
+  } else if (options.clutter) {
     wall.rgb = {1, 1, 1};
     wall.texture = ClutterTexture(rng);
   } else {

@@ -31,6 +31,9 @@ struct SequenceOptions {
   double max_depth_change_m = 0.12;  ///< towards and away from the camera, in [0, distance_m)
   double noise_sigma = 2.0;        ///< sensor noise, grey levels (0 for none), >= 0
   bool clutter = true;             ///< a cluttered wall behind the person, else a plain one
+  /// A photograph (any file OpenCV reads) on the wall behind the person instead: real
+  /// clutter, skin-toned or textured. Empty: `clutter` decides.
+  std::string background_photo;
   double light_azimuth_deg = 20;   ///< where the light comes from, left (-) or right (+), [-180, 180]
   double ambient = 0.4;            ///< light intensity everywhere, [0, 1]; the light's own is 1 - ambient
   uint32_t seed = 1;               ///< any: the same seed gives the same sequence
@@ -51,7 +54,8 @@ std::vector<headpose::BuPoseRow> MakeTrajectory(const SequenceOptions& options);
 /// render::LoadHeadTexture), on a torso, before the wall, lit and noised. RGB frames.
 class SequenceRenderer {
  public:
-  /// @throws std::invalid_argument if !options.IsValid().
+  /// @throws std::invalid_argument if !options.IsValid(); std::runtime_error naming the
+  /// file if the background photo cannot be read.
   SequenceRenderer(const SequenceOptions& options, const render::HeadModel& model, const cv::Mat& head_texture);
   ~SequenceRenderer();
   SequenceRenderer(const SequenceRenderer&) = delete;

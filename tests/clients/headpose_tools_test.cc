@@ -14,6 +14,7 @@
 #include "clients/flattrack_eval/video_hold.h"
 #include "headpose/bu_dataset.h"
 #include "headpose/fused/fused_head_pose.h"
+#include "robot_sim/render/head_model.h"
 #include "tests/support/subprocess.h"
 
 namespace gazed {
@@ -219,6 +220,34 @@ TEST_F(HeadposeToolsTest, FlattrackEvalWritesToTheUserCacheByDefault) {
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
   EXPECT_NE(eval.out.find("flattrack-eval: CSVs and PNGs in " + out.string() + "\n"), std::string::npos) << eval.out;
   EXPECT_TRUE(fs::is_empty(work)) << "nothing in the working directory";
+}
+
+// A photograph behind the head instead of the drawn clutter: the wall shows its texture,
+// and a photo that cannot be read is named.
+TEST_F(HeadposeToolsTest, ABackgroundPhotoIsOnTheWallBehindTheHead) {
+  const render::HeadModel model;
+  const auto catalogue = render::LoadFaceCatalogue(render::DefaultFaceCatalogue());
+  const cv::Mat texture = render::LoadHeadTexture(render::FindFace(catalogue, "grace_hopper", ""), model);
+  const headpose::BuPoseRow frontal = bu_generate::MakeTrajectory({}).front();
+  bu_generate::SequenceOptions plain;
+  plain.clutter = false;
+  plain.noise_sigma = 0;
+  bu_generate::SequenceOptions photo = plain;
+  photo.background_photo = "/usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg";  // libdlib-dev
+  const cv::Rect corner(0, 0, 60, 60);  // wall only: the head is in the middle
+  cv::Scalar mean, plain_spread, photo_spread;
+  cv::meanStdDev(bu_generate::SequenceRenderer(plain, model, texture).Render(frontal)(corner), mean, plain_spread);
+  cv::meanStdDev(bu_generate::SequenceRenderer(photo, model, texture).Render(frontal)(corner), mean, photo_spread);
+  EXPECT_LT(plain_spread[1], 2.0);
+  EXPECT_GT(photo_spread[1], 10.0) << "the street photo's texture on the wall";
+
+  photo.background_photo = (dir_ / "no_such_photo.jpg").string();
+  try {
+    bu_generate::SequenceRenderer renderer(photo, model, texture);
+    ADD_FAILURE() << "a missing photo was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_photo.jpg"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(HeadposeToolsTest, BadArgumentsAndMissingDataAreClearErrors) {
