@@ -36,6 +36,7 @@ void FusedHeadPose::Reset() {
   landmarks_.Reset();
   pose_.reset();
   last_flat_.reset();
+  last_confidence_ = 0;
   unsupported_ = 0;
 }
 

@@ -163,7 +163,7 @@ const std::vector<KeySpec>& Keys() {
          c.camera.name = v;
        },
        [](const Config& c) { return c.camera.name; }},
-      {"headpose.camera", "camera flat-track head pose (thesis 8.7) runs on: a camera name, empty for the first (left_eye on a robot), or none",
+      {"headpose.camera", "camera the head pose tracker (headpose.tracker) runs on: a camera name, empty for the first (left_eye on a robot), or none",
        [](Config& c, std::string_view v) { c.headpose_camera = v; },
        [](const Config& c) { return c.headpose_camera; }},
       {"headpose.tracker", "head pose tracker: flat-track (thesis 8.7), landmarks (dlib's 68 points + solvePnP) or fused (the two in one filter)",
