@@ -6,11 +6,14 @@
 namespace gazed::headpose {
 
 std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses) {
+  return poses.empty() ? std::vector<EulerDeg>{} : RebaseTo(poses, 0);
+}
+
+std::vector<EulerDeg> RebaseTo(const std::vector<EulerDeg>& poses, size_t zero) {
+  const Eigen::Matrix3d zero_inverse = RotationFromEuler(poses.at(zero)).transpose();
   std::vector<EulerDeg> out;
-  if (poses.empty()) return out;
-  const Eigen::Matrix3d first_inverse = RotationFromEuler(poses.front()).transpose();
   out.reserve(poses.size());
-  for (const EulerDeg& pose : poses) out.push_back(EulerFromRotation(first_inverse * RotationFromEuler(pose)));
+  for (const EulerDeg& pose : poses) out.push_back(EulerFromRotation(zero_inverse * RotationFromEuler(pose)));
   return out;
 }
 

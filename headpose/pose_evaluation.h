@@ -20,6 +20,8 @@ struct AxisErrors {
 /// Poses re-based to the first frame, as the best public BU evaluations do: each pose
 /// becomes R_0^T R_t, so a tracker is not charged for what it takes as frontal.
 std::vector<EulerDeg> RebaseToFirst(const std::vector<EulerDeg>& poses);
+/// The same, re-based to frame `zero` (< poses.size()) instead.
+std::vector<EulerDeg> RebaseTo(const std::vector<EulerDeg>& poses, size_t zero);
 
 /// |estimate - truth| per frame and axis (yaw, pitch, roll), both re-based to their first
 /// frame. @throws std::invalid_argument if the lengths differ or are zero.

@@ -4,20 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Core>
+#include "headpose/pose_evaluation.h"
 
 namespace gazed::flattrack_eval {
-namespace {
-
-std::vector<headpose::EulerDeg> RebasedTo(const std::vector<headpose::EulerDeg>& poses, size_t zero) {
-  const Eigen::Matrix3d zero_inverse = headpose::RotationFromEuler(poses[zero]).transpose();
-  std::vector<headpose::EulerDeg> out;
-  out.reserve(poses.size());
-  for (const headpose::EulerDeg& pose : poses) out.push_back(headpose::EulerFromRotation(zero_inverse * headpose::RotationFromEuler(pose)));
-  return out;
-}
-
-}  // namespace
 
 PoseAgreement ComparePoses(const std::vector<headpose::EulerDeg>& a, const std::vector<bool>& a_valid,
                            const std::vector<headpose::EulerDeg>& b, const std::vector<bool>& b_valid,
@@ -31,8 +20,8 @@ PoseAgreement ComparePoses(const std::vector<headpose::EulerDeg>& a, const std::
   size_t zero = 0;
   while (zero < a.size() && !(a_valid[zero] && b_valid[zero])) ++zero;
   if (zero == a.size()) return out;
-  out.a = RebasedTo(a, zero);
-  out.b = RebasedTo(b, zero);
+  out.a = headpose::RebaseTo(a, zero);
+  out.b = headpose::RebaseTo(b, zero);
   for (size_t i = zero; i < a.size(); ++i) {
     if (!a_valid[i] || !b_valid[i]) continue;
     const std::array<double, 3> d{std::abs(out.a[i].yaw - out.b[i].yaw), std::abs(out.a[i].pitch - out.b[i].pitch),

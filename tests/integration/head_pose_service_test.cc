@@ -42,6 +42,18 @@ class HeadPoseServiceTest : public ::testing::Test {
 };
 fs::path HeadPoseServiceTest::dir_;
 
+// The next `count` poses of StreamHeadPose, and how the stream finished in `finished`.
+std::vector<gaze::v1::HeadPose> StreamPoses(gaze::v1::Gaze::Stub& stub, int count, grpc::Status* finished) {
+  grpc::ClientContext context;
+  gaze::v1::StreamHeadPoseRequest request;
+  request.set_max_poses(count);
+  auto reader = stub.StreamHeadPose(&context, request);
+  std::vector<gaze::v1::HeadPose> poses;
+  for (gaze::v1::HeadPose pose; reader->Read(&pose);) poses.push_back(pose);
+  *finished = reader->Finish();
+  return poses;
+}
+
 TEST_F(HeadPoseServiceTest, PosesComeOverGrpcAndDdsAtFrameRate) {
   GazedProcess gazed(VideoArgs());
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
@@ -64,14 +76,10 @@ TEST_F(HeadPoseServiceTest, PosesComeOverGrpcAndDdsAtFrameRate) {
   EXPECT_EQ(latest.camera(), "camera");
   EXPECT_GT(latest.stamp().seconds(), 0);
 
-  grpc::ClientContext stream_context;
-  gaze::v1::StreamHeadPoseRequest request;
-  request.set_max_poses(90);
-  auto reader = stub->StreamHeadPose(&stream_context, request);
-  gaze::v1::HeadPose pose;
+  grpc::Status finished;
   int received = 0, tracked = 0;
   uint64_t previous = 0;
-  while (reader->Read(&pose)) {
+  for (const gaze::v1::HeadPose& pose : StreamPoses(*stub, 90, &finished)) {
     if (received > 0) {
       EXPECT_GT(pose.frame_sequence(), previous) << "one pose per frame, in order";
     }
@@ -81,7 +89,7 @@ TEST_F(HeadPoseServiceTest, PosesComeOverGrpcAndDdsAtFrameRate) {
     EXPECT_LE(pose.confidence(), 1);
     ++received;
   }
-  EXPECT_TRUE(reader->Finish().ok());
+  EXPECT_TRUE(finished.ok());
   EXPECT_EQ(received, 90);
   EXPECT_GT(tracked, 0) << "a head is in every frame; flat-track should find it";
 
@@ -127,19 +135,15 @@ TEST_F(HeadPoseServiceTest, EachTrackerServesOrientedPoses) {
     GazedProcess gazed(args);
     ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
     auto stub = gaze::v1::Gaze::NewStub(gazed.channel());
-    grpc::ClientContext context;
-    gaze::v1::StreamHeadPoseRequest request;
-    request.set_max_poses(30);
-    auto reader = stub->StreamHeadPose(&context, request);
-    gaze::v1::HeadPose pose;
+    grpc::Status finished;
     int received = 0, oriented = 0;
-    while (reader->Read(&pose)) {
+    for (const gaze::v1::HeadPose& pose : StreamPoses(*stub, 30, &finished)) {
       ++received;
       oriented += pose.oriented();
       EXPECT_TRUE(std::isfinite(pose.yaw_deg()) && std::isfinite(pose.pitch_deg()) && std::isfinite(pose.roll_deg()));
       EXPECT_LT(std::abs(pose.yaw_deg()), 60) << tracker << ": the generated head turns at most 40 deg";
     }
-    EXPECT_TRUE(reader->Finish().ok()) << tracker;
+    EXPECT_TRUE(finished.ok()) << tracker;
     EXPECT_EQ(received, 30) << tracker;
     EXPECT_GE(oriented, 20) << tracker << ": a head is in every frame";
     const Completed status = testing::Run({GAZECTL_BINARY, "--address", gazed.address(), "status"});
