@@ -210,15 +210,16 @@ void FlatTrack::Detect(const cv::Mat& rgb, const cv::Mat& gray) {
 
 cv::Mat FlatTrack::OutlineMask(const cv::Mat& rgb, const cv::RotatedRect& around) const {
   // The outline is probed on the body layer until the skin colour is known, then on skin
-  // alone: the body layer keeps background the head has just uncovered (where neither
-  // layer predicts a flat area better, a pixel keeps its layer) and holds the outline back.
+  // (against the surroundings' colours) alone: the body layer keeps background the head has
+  // just uncovered (where neither layer predicts a flat area better, a pixel keeps its
+  // layer) and holds the outline back.
   if (!skin_.initialised()) return two_layer_.body_mask().clone();
   cv::Mat mask = cv::Mat::zeros(rgb.size(), CV_8UC1);
   const cv::RotatedRect reach(around.center, around.size * 1.4f, around.angle);  // the probes' reach
   const cv::Rect roi = cv::Rect(reach.boundingRect()) & cv::Rect(0, 0, rgb.cols, rgb.rows);
   if (roi.area() == 0) return mask;
   cv::Mat skin;
-  cv::threshold(skin_.Likelihood(rgb(roi)), skin, 128, 255, cv::THRESH_BINARY);
+  cv::threshold(skin_.AgainstSurroundings(rgb(roi)), skin, 128, 255, cv::THRESH_BINARY);
   cv::morphologyEx(skin, skin, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
   skin.copyTo(mask(roi));
   return mask;

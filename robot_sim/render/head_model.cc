@@ -86,10 +86,11 @@ FacePhoto FindFace(const std::vector<FacePhoto>& catalogue, const std::string& n
       continue;
     }
     FacePhoto found = face;
-    if (std::filesystem::path(found.file).is_relative()) found.file = faces_dir + "/" + found.file;
+    const bool fetched = std::filesystem::path(found.file).is_relative();  // else a package installs it
+    if (fetched) found.file = faces_dir + "/" + found.file;
     if (!std::filesystem::exists(found.file))
       throw std::runtime_error("face '" + name + "': photo '" + found.file + "' is missing (from " + found.source +
-                               "; scripts/fetch-faces.sh " + faces_dir + " fetches it)");
+                               (fetched ? "; scripts/fetch-faces.sh " + faces_dir + " fetches it)" : ")"));
     return found;
   }
   throw std::runtime_error("no face called '" + name + "' in the catalogue (known: " + known + ")");

@@ -121,6 +121,29 @@ TEST(SkinModelTest, InnerHistogramPrefersFaceColour) {
   EXPECT_LT(cv::mean(p(cv::Rect(5, 5, 40, 40)))[0], 5);
 }
 
+// A colour the face shows little of (a flushed forehead) is not skin to the face's own
+// histogram, but is against its surroundings, where it is not found at all; the
+// surroundings' own colours are not skin to either.
+TEST(SkinModelTest, AgainstTheSurroundingsEveryColourOfTheFaceIsSkin) {
+  cv::Mat face_mask;
+  const cv::Mat face = FaceSprite(30, 0, face_mask, 4);
+  cv::Mat frame(200, 200, CV_8UC3, cv::Scalar(40, 120, 200));
+  frame(cv::Rect(0, 0, 100, 200)).setTo(cv::Scalar(120, 80, 50));  // a brown wall on the left
+  face.copyTo(frame(cv::Rect(70, 60, face.cols, face.rows)), face_mask);
+  const cv::Rect forehead(80, 76, 40, 12), cheeks(90, 105, 20, 10), wall(5, 5, 40, 40), blue(150, 5, 40, 40);
+  frame(forehead).setTo(cv::Scalar(200, 110, 110));
+  SkinModel skin;
+  skin.Initialise(frame, cv::RotatedRect({100, 99}, {60, 78}, 0), 0.6);
+  const cv::Mat own = skin.Likelihood(frame), against = skin.AgainstSurroundings(frame);
+  EXPECT_LT(cv::mean(own(forehead))[0], 128);
+  EXPECT_GT(cv::mean(against(forehead))[0], 128);
+  for (const cv::Mat& p : {own, against}) {
+    EXPECT_GT(cv::mean(p(cheeks))[0], 200);
+    EXPECT_LT(cv::mean(p(wall))[0], 5);
+    EXPECT_LT(cv::mean(p(blue))[0], 5);
+  }
+}
+
 struct DarkBlobs {
   cv::Mat cost, mask;
   cv::Point2f left{20, 30}, right{44, 32};
