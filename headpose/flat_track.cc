@@ -25,6 +25,7 @@ constexpr int kMinNodes = 5;
 constexpr int kMinLandmarks = 6;
 constexpr int kDetectionRefinements = 3;
 constexpr double kMaxOutlineChange = 0.04;
+constexpr double kTiltPull = 0.2;  // of the surface frame's drift from the outline's tilt, per frame
 constexpr double kRoundAspect = 0.25;  // height / width - 1 below which the tilt counts for less
 // |log| of the outline's size against the size the cascade's face box implies, beyond
 // which the outline is put back round the face.
@@ -279,6 +280,13 @@ void FlatTrack::UpdateSurface(const std::optional<Similarity>& motion) {
     const std::optional<Similarity> fit = FitSimilarity(s, p, 1.5);
     if (fit && std::abs(std::log(fit->scale / surface_to_image_.scale)) < 0.2) surface_to_image_ = *fit;
   }
+  // The mesh's turn drifts and the outline's tilt does not: the surface frame's angle is
+  // pulled slowly back to where it stood against the tilt at the last re-initialisation.
+  const double drift = std::remainder(Rad(state_.outline.angle) + tilt_offset_ - surface_to_image_.theta, 2 * kPi);
+  const double turn = kTiltPull * AngleWeight(state_.outline) * drift;
+  const cv::Point2d c(state_.outline.center);
+  const Similarity about_centre{1, turn, c - Similarity{1, turn, {0, 0}}.Apply(c)};
+  surface_to_image_ = about_centre.After(surface_to_image_);
   // Points entering the region take their surface coordinate from the current frame.
   const Similarity image_to_surface = surface_to_image_.Inverse();
   for (auto& n : mesh_.nodes())
@@ -374,6 +382,7 @@ void FlatTrack::Reinitialise(const cv::Mat& rgb) {
   const double gain = !oriented_ || FarFromFrontal() || weight == 0 ? 1.0 : since / (since + weight);
   surface_to_image_ = surface_to_image_.Toward(measured, gain);
   head_model_.b += gain * (measured_b - head_model_.b);
+  tilt_offset_ = std::remainder(surface_to_image_.theta - Rad(state_.outline.angle), 2 * kPi);
   region_.Reset();
   const Similarity image_to_surface = surface_to_image_.Inverse();
   for (auto& n : mesh_.nodes()) {

@@ -163,6 +163,7 @@ class FlatTrack {
   OrientationHold hold_;
   int frames_since_reinit_ = 0;
   Similarity surface_to_image_;
+  double tilt_offset_ = 0;  // surface frame angle less the outline's tilt at re-initialisation, rad
   FlatTrackState state_;
 };
 

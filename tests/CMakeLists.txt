@@ -90,6 +90,11 @@ gazed_test(head_pose_service_test SOURCES integration/head_pose_service_test.cc
 target_compile_definitions(head_pose_service_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 add_dependencies(head_pose_service_test gazed)
+gazed_test(head_pose_truth_test SOURCES integration/head_pose_truth_test.cc
+  LIBS gazed_test_support gazed_sequence_generator gazed_robot_sim LOCK dds)
+target_compile_definitions(head_pose_truth_test PRIVATE
+  GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+add_dependencies(head_pose_truth_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
   LIBS gazed_test_support gazed_tracking gazed_base LOCK dds)
