@@ -56,7 +56,13 @@ cv::Mat BackProject(const cv::Mat& hist, const cv::Mat& rgb) {
 
 }  // namespace
 
-void SkinModel::Initialise(const cv::Mat& rgb, const cv::RotatedRect& outline, double inner_fraction) {
+void SkinModel::Initialise(const cv::Mat& rgb_frame, const cv::RotatedRect& outline_in_frame, double inner_fraction) {
+  // Only the ring's bounding box matters: everything is computed there.
+  const cv::Rect roi = cv::Rect(Scaled(outline_in_frame, kRingOuter).boundingRect()) & cv::Rect(0, 0, rgb_frame.cols, rgb_frame.rows);
+  if (roi.area() == 0) return;
+  const cv::Mat rgb = rgb_frame(roi);
+  cv::RotatedRect outline = outline_in_frame;
+  outline.center -= cv::Point2f(roi.tl());
   cv::Mat hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
   // Very dark pixels have no reliable hue.
