@@ -148,7 +148,7 @@ VideoHoldReport RunVideoHold(const VideoHoldOptions& options, headpose::FlatTrac
   out << std::fixed << std::setprecision(1) << options.video_path << ": " << report.frames << " frames ("
       << report.frames / fps << " s)\n"
       << "  flat-track: tracked " << pct(report.tracked, report.frames) << "% of frames, with a pose "
-      << pct(report.oriented, report.frames) << "%; longest hold " << report.longest_tracked_run << " frames ("
+      << pct(report.oriented, report.frames) << "%; longest run tracked without a loss " << report.longest_tracked_run << " frames ("
       << report.longest_tracked_run / fps << " s)\n"
       << "  lost " << report.losses << " times, re-initialised " << report.reinitialisations << " times ("
       << report.reinitialisations / (report.frames / fps / 60) << " per minute)\n"
