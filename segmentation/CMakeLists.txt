@@ -2,6 +2,7 @@
 # manipulator segmentation (thesis ch. 3, 6). OpenCV only: no service, middleware or simulator.
 add_library(gazed_segmentation STATIC
   apparent_motion.cc
+  colour_refinement.cc
   contact_detector.cc
   manipulator_segmentation.cc
   min_cut.cc

@@ -17,6 +17,16 @@ cv::Mat Moving(const cv::Mat& significance, double threshold) {
   return moving;
 }
 
+cv::Mat ConvexHullOf(const cv::Mat& region) {
+  std::vector<cv::Point> points, hull;
+  cv::findNonZero(region, points);
+  cv::Mat filled = region.clone();
+  if (points.empty()) return filled;
+  cv::convexHull(points, hull);
+  cv::fillConvexPoly(filled, hull, cv::Scalar(255));
+  return filled;
+}
+
 cv::Mat Dilated(const cv::Mat& m, int px) {
   if (px <= 0) return m.clone();
   cv::Mat out;
@@ -51,7 +61,7 @@ bool PokeSegmentationOptions::IsValid(std::string* error) const {
   check.AtLeast("texture_weight", texture_weight, 0.0f);
   check.AtLeast("min_texture", min_texture, 0.0);
   check.InRange("roi_margin_px", roi_margin_px, 1, 256);
-  check.InRange("shrink_px", shrink_px, 0, 8);
+  check.Nested("refine", refine);
   check.AtLeast("min_area_px", min_area_px, 1);
   check.Require(max_area_fraction > 0 && max_area_fraction <= 1, "max_area_fraction", max_area_fraction, "in (0, 1]");
   check.Nested("cut", cut);
@@ -86,7 +96,10 @@ PokeSegmentation SegmentPoke(const PokeMotion& motion, const PokeSegmentationOpt
   if (motion.before.size() < 2 || motion.after.empty()) {
     throw std::invalid_argument("SegmentPoke: needs the motion of two frames before contact and one after");
   }
-  if (motion.still_rgb.type() != CV_8UC3) throw std::invalid_argument("SegmentPoke: still_rgb must be CV_8UC3 RGB");
+  if (motion.still_rgb.type() != CV_8UC3 || motion.contact_rgb.type() != CV_8UC3 ||
+      motion.contact_rgb.size() != motion.still_rgb.size()) {
+    throw std::invalid_argument("SegmentPoke: still_rgb and contact_rgb must be CV_8UC3 RGB of one size");
+  }
   const auto moving = [&](const cv::Mat& m) {
     if (m.type() != CV_32FC1 || m.size() != motion.still_rgb.size()) {
       throw std::invalid_argument("SegmentPoke: the motion maps must be CV_32FC1 and the size of still_rgb");
@@ -120,10 +133,10 @@ PokeSegmentation SegmentPoke(const PokeMotion& motion, const PokeSegmentationOpt
   const cv::Mat figure = MinCutFigureGround(foreground, background, options.cut);
 
   cv::Mat mask = cv::Mat::zeros(prior.size(), CV_8UC1);
-  cv::Mat region = LargestSeededRegion(figure, out.object_evidence(roi));
-  if (options.shrink_px > 0) {
-    cv::erode(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * options.shrink_px + 1, 2 * options.shrink_px + 1}));
-  }
+  const cv::Mat seeds = out.object_evidence(roi);
+  cv::Mat region = LargestSeededRegion(figure, seeds);
+  region = LargestSeededRegion(RefineByColour(region, motion.contact_rgb(roi), out.arm_evidence(roi), options.refine), seeds);
+  if (options.convex) region = ConvexHullOf(region);
   region.copyTo(mask(roi));
   const int area = cv::countNonZero(mask);
   const cv::Rect box = cv::boundingRect(mask);

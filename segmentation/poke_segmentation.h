@@ -6,6 +6,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "segmentation/colour_refinement.h"
 #include "segmentation/min_cut.h"
 
 namespace gazed::segmentation {
@@ -24,10 +25,12 @@ struct PokeSegmentationOptions {
   float texture_weight = 20.0f;
   double min_texture = 0.05;  ///< weaker texture counts for nothing, >= 0
   int roi_margin_px = 24;    ///< the cut runs on the evidence's box widened by this, [1, 256]
-  /// The figure is shrunk by this much at the end, [0, 8]: motion at an edge spreads either
-  /// side of it (the edge's travel between frames, blur, JPEG), so the cut encloses a rim
-  /// of ground that wide.
-  int shrink_px = 2;
+  /// Motion at an edge spreads either side of it (the edge's travel between frames, blur,
+  /// JPEG), so the cut's edge is a few pixels off; the contact frame's colours move it.
+  ColourRefinementOptions refine;
+  /// The figure is filled out to its convex hull: a poke moves one rigid body, and a face
+  /// the colour and shading of the table (the camouflaged cube's top) shows no motion.
+  bool convex = true;
   int min_area_px = 40;      ///< a smaller figure is refused, >= 1
   double max_area_fraction = 0.25;  ///< of the image; a larger figure is refused, (0, 1]
   MinCutOptions cut;
@@ -43,7 +46,8 @@ struct PokeMotion {
   std::vector<cv::Mat> before;
   /// The contact frame and the next (more are ignored), at least 1, the same way.
   std::vector<cv::Mat> after;
-  cv::Mat still_rgb;  ///< the last frame before contact, CV_8UC3
+  cv::Mat still_rgb;    ///< the last frame before contact, CV_8UC3
+  cv::Mat contact_rgb;  ///< the contact frame, CV_8UC3: the mask is of the object as it is in it
 };
 
 /// What one poke's before and after made of the scene.
@@ -62,8 +66,9 @@ struct PokeSegmentation {
 /// the best translation between the last two frames before: the arm, and unrelated motion
 /// near it), seeds the object as it is in the contact frame; where the arm went seeds the
 /// background, so the figure does not grow into the arm; still, textured pixels lean to
-/// the background. A minimum cut (MinCutFigureGround)
-/// fills in the rest; the largest connected region, holes filled, is the object. Refuses,
+/// the background. A minimum cut (MinCutFigureGround) fills in the rest; the largest
+/// connected region, holes filled, its edge moved to the contact frame's colour edges
+/// (RefineByColour) and filled out to its convex hull, is the object. Refuses,
 /// saying why, when nothing moved but the arm, when the figure is too small or too large,
 /// or when it runs off the image.
 /// @throws std::invalid_argument for too few or mismatched maps or invalid options.

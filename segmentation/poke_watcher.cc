@@ -56,7 +56,7 @@ std::optional<PokeWatchResult> PokeWatcher::Add(const cv::Mat& rgb) {
   result.contact_frame = *contact_frame_;
   result.contact = *contact_;
   const size_t c = rgb_.size() - 2;  // the contact frame
-  result.object = SegmentPoke({{motion_[0], motion_[1]}, {motion_[2], motion_[3]}, rgb_[c - 1]}, options_.segmentation);
+  result.object = SegmentPoke({{motion_[0], motion_[1]}, {motion_[2], motion_[3]}, rgb_[c - 1], rgb_[c]}, options_.segmentation);
   result.frames_before.assign(rgb_.begin() + static_cast<long>(c >= 3 ? c - 3 : 0), rgb_.begin() + static_cast<long>(c));
   result.before_rgb = rgb_[c - 1];
   result.contact_rgb = rgb_[c];

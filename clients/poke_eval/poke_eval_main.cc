@@ -38,7 +38,9 @@ target's). Frames are noised and JPEG-compressed as a camera's are.
                   report these) (default held-out)
   --out DIR       per-poke CSV and a figure 3-11 strip per object (default ./poke-eval)
   --significance S  apparent motion above S standard deviations is motion (default 5)
-  --shrink PX     the cut's figure is shrunk by PX at the end, 0..8 (default 2)
+  --refine N      GrabCut iterations that move the mask's edge to the contact frame's
+                  colour edges, 0..10; 0: the motion cut's edge (default 2)
+  --no-convex     leave the mask as cut, not filled out to its convex hull
 )";
 
 using gazed::poke_eval::PokeScore;
@@ -72,7 +74,8 @@ int Run(const gazed::tools::Flags& flags) {
   ScoringOptions scoring;
   scoring.watch.contact.significance = scoring.watch.segmentation.significance =
       flags.Double("significance", scoring.watch.segmentation.significance, 0.5, 50);
-  scoring.watch.segmentation.shrink_px = flags.Int("shrink", scoring.watch.segmentation.shrink_px, 0, 8);
+  scoring.watch.segmentation.refine.iterations = flags.Int("refine", scoring.watch.segmentation.refine.iterations, 0, 10);
+  scoring.watch.segmentation.convex = !flags.Has("no-convex");
   std::vector<ShapeSample> shapes;
   std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %5s | %7s %7s %6s\n", "scene", "pokes",
               "active med/p10", "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "manip", "ms/mask",
@@ -130,5 +133,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "shrink"}, {}, Run);
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "refine"}, {"no-convex"}, Run);
 }

@@ -26,9 +26,7 @@ Played Play(const SyntheticPoke& poke) {
 PokeSegmentation SegmentAtContact(const SyntheticPoke& poke) {
   const Played p = Play(poke);
   const auto c = static_cast<size_t>(poke.ContactFrame());
-  PokeSegmentationOptions options;
-  options.shrink_px = 0;  // drawn frames have no blur or JPEG to spread the motion past an edge
-  return SegmentPoke({{p.motion[c - 2], p.motion[c - 1]}, {p.motion[c], p.motion[c + 1]}, p.frames[c - 1]}, options);
+  return SegmentPoke({{p.motion[c - 2], p.motion[c - 1]}, {p.motion[c], p.motion[c + 1]}, p.frames[c - 1], p.frames[c]});
 }
 
 // IoU with the object as it is at contact, and how much of the figure is arm.
@@ -77,15 +75,18 @@ TEST(PokeSegmentationTest, TheArmIsSegmentedFromTheFramesBeforeContact) {
 
 TEST(PokeSegmentationTest, MismatchedInputsAndBadOptionsAreRefused) {
   const cv::Mat motion = cv::Mat::zeros(240, 320, CV_32FC1), rgb(240, 320, CV_8UC3);
-  EXPECT_THROW(SegmentPoke({{motion, motion}, {cv::Mat::zeros(10, 10, CV_32FC1)}, rgb}), std::invalid_argument);
-  EXPECT_THROW(SegmentPoke({{motion, motion}, {motion}, cv::Mat(240, 320, CV_8UC1)}), std::invalid_argument);
-  EXPECT_THROW(SegmentPoke({{motion}, {motion}, rgb}), std::invalid_argument) << "two frames before contact";
+  EXPECT_THROW(SegmentPoke({{motion, motion}, {cv::Mat::zeros(10, 10, CV_32FC1)}, rgb, rgb}), std::invalid_argument);
+  EXPECT_THROW(SegmentPoke({{motion, motion}, {motion}, cv::Mat(240, 320, CV_8UC1), rgb}), std::invalid_argument);
+  EXPECT_THROW(SegmentPoke({{motion, motion}, {motion}, rgb, cv::Mat(120, 160, CV_8UC3)}), std::invalid_argument)
+      << "the contact frame is the size of the others";
+  EXPECT_THROW(SegmentPoke({{motion}, {motion}, rgb, rgb}), std::invalid_argument) << "two frames before contact";
   PokeSegmentationOptions options;
   options.cut.assigned_factor = 0;
   options.max_area_fraction = 2;
+  options.refine.margin_px = 0;
   std::string error;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_EQ(error, "max_area_fraction 2 is not in (0, 1]; cut.assigned_factor 0 is not >= 1");
+  EXPECT_EQ(error, "refine.margin_px 0 is not in [1, 32]; max_area_fraction 2 is not in (0, 1]; cut.assigned_factor 0 is not >= 1");
   EXPECT_THROW(SegmentManipulator({rgb, rgb}), std::invalid_argument) << "three frames";
 }
 

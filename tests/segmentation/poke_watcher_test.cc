@@ -10,12 +10,6 @@ namespace {
 
 using testing::SyntheticPoke;
 
-PokeWatchOptions DrawnFrames() {
-  PokeWatchOptions options;
-  options.segmentation.shrink_px = 0;  // drawn frames have no blur or JPEG to spread the motion past an edge
-  return options;
-}
-
 // The object on the fixation, where the watcher looks for contact.
 SyntheticPoke Fixated() {
   SyntheticPoke poke;
@@ -25,7 +19,7 @@ SyntheticPoke Fixated() {
 
 TEST(PokeWatcherTest, FramesAsTheyComeGiveTheContactTheObjectAndTheArm) {
   const SyntheticPoke poke = Fixated();
-  PokeWatcher watcher(DrawnFrames());
+  PokeWatcher watcher;
   std::optional<PokeWatchResult> result;
   int returned_at = -1;
   const std::vector<cv::Mat> frames = poke.Render();
@@ -40,7 +34,7 @@ TEST(PokeWatcherTest, FramesAsTheyComeGiveTheContactTheObjectAndTheArm) {
   ASSERT_EQ(result->object.refused, "");
   EXPECT_GT(MaskIoU(result->object.mask, poke.ObjectMask(result->contact_frame)), 0.7);
   ASSERT_EQ(result->frames_before.size(), 3u);
-  const ManipulatorSegmentation arm = SegmentManipulator(result->frames_before, DrawnFrames().segmentation);
+  const ManipulatorSegmentation arm = SegmentManipulator(result->frames_before);
   ASSERT_EQ(arm.refused, "");
   EXPECT_GT(MaskIoU(arm.mask, poke.ArmMask(result->contact_frame - 1)), 0.5);
   EXPECT_EQ(cv::norm(result->contact_rgb, frames[static_cast<size_t>(result->contact_frame)], cv::NORM_INF), 0);
@@ -49,7 +43,7 @@ TEST(PokeWatcherTest, FramesAsTheyComeGiveTheContactTheObjectAndTheArm) {
 TEST(PokeWatcherTest, AnArmSweepingThroughNothingIsNoContact) {
   SyntheticPoke poke = Fixated();
   poke.with_object = false;
-  PokeWatcher watcher(DrawnFrames());
+  PokeWatcher watcher;
   for (const cv::Mat& frame : poke.Render()) EXPECT_FALSE(watcher.Add(frame).has_value());
   EXPECT_FALSE(watcher.contact_frame().has_value());
   EXPECT_FALSE(watcher.done());
