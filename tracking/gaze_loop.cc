@@ -11,8 +11,6 @@
 namespace gazed::tracking {
 namespace {
 
-constexpr double kStereoCorrelation = 0.8;  // a right-eye match below this gives no depth
-constexpr double kNearestM = 0.15, kFarthestM = 4.0;
 // A direction is a point at infinity: at 20 m the parallax of the eyes' ~0.1 m lever arm
 // about the neck stays under 0.3 deg, where at the default 0.8 m it reached 5 deg.
 constexpr double kDirectionDistanceM = 20.0;
@@ -31,6 +29,7 @@ bool GazeLoopOptions::IsValid(std::string* error) const {
   check.Nested("controller", controller);
   check.Nested("attention", attention);
   check.Nested("tracker", tracker);
+  check.Nested("stereo", stereo);
   check.Positive("catch_up_saccade_rad", catch_up_saccade_rad);
   check.AtLeast("min_fixation_s", min_fixation_s, 0);
   check.InRange("present_similarity", present_similarity, 0.0, 1.0);
@@ -96,23 +95,10 @@ Eigen::Vector3d GazeLoop::PointAt(const JointAngles& q, const Eigen::Vector2d& u
 
 std::optional<Eigen::Vector3d> GazeLoop::Stereo(const StereoFrame& frame, const cv::Point2d& left_uv) const {
   const GazeController::Options& c = controller_.options();
-  const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
-  const Eigen::Isometry3d X_R = X_TorsoEye(c.geometry, frame.head.q, Side::kRight);
-  const Eigen::Vector2d uv(left_uv.x, left_uv.y);
-  // Search along the epipolar band around where a point at the default depth would be.
-  const Eigen::Vector2d guess = PointToPixel(c.camera, X_R, PointAt(frame.head.q, uv, std::nullopt)).value_or(uv);
-  const cv::Mat& templ = tracker_.target_template();
-  const int half = templ.cols / 2, along = 48, across = 6;
-  const cv::Rect window(static_cast<int>(guess.x()) - along - half, static_cast<int>(guess.y()) - across - half,
-                        2 * (along + half) + 1, 2 * (across + half) + 1);
-  double correlation;
-  const cv::Point2d right = Tracker::Match(frame.right_rgb, templ, window, &correlation);
-  if (correlation < kStereoCorrelation) return std::nullopt;
-  const std::optional<Eigen::Vector3d> p = Triangulate(c.camera, X_L, uv, X_R, Eigen::Vector2d(right.x, right.y));
+  const std::optional<StereoPoint> p = StereoPointAt(c.camera, c.geometry, frame.head.q, frame.left_rgb, frame.right_rgb,
+                                                     Eigen::Vector2d(left_uv.x, left_uv.y), options_.stereo);
   if (!p) return std::nullopt;
-  const double distance = (*p - X_L.translation()).norm();
-  if (distance < kNearestM || distance > kFarthestM) return std::nullopt;
-  return p;
+  return p->p_Torso;
 }
 
 void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {

@@ -14,6 +14,7 @@
 #include "tracking/egomap.h"
 #include "tracking/gaze_controller.h"
 #include "tracking/gaze_link.h"
+#include "tracking/stereo_point.h"
 #include "tracking/tracker.h"
 
 namespace gazed::tracking {
@@ -52,6 +53,9 @@ struct GazeLoopOptions {
   GazeController::Options controller;         ///< see GazeControllerOptions::IsValid
   Attention::Options attention;               ///< see AttentionOptions::IsValid
   Tracker::Options tracker;                   ///< see TrackerOptions::IsValid
+  /// The tracked point's depth, by the matcher the poke uses, from the hand's reach out to
+  /// the person across the table; see StereoPointOptions::IsValid.
+  StereoPointOptions stereo{.near_m = 0.3, .far_m = 4.0};
   bool follow_attention = true;               ///< saccade to the attention locus when it switches
   double catch_up_saccade_rad = Rad(6); ///< pursuit errors beyond this trigger a saccade, > 0
   double min_fixation_s = 0.3;                ///< attention moves gaze on only after this long, >= 0
