@@ -73,6 +73,31 @@ TEST(PokeSegmentationTest, TheArmIsSegmentedFromTheFramesBeforeContact) {
   EXPECT_LT(cv::countNonZero(arm.mask & poke.ObjectMask(static_cast<int>(c) - 1)), 0.05 * cv::countNonZero(arm.mask));
 }
 
+// Motion maps drawn directly: the arm a bar below, and after contact a V of moving
+// faces, as the camouflaged cube gives (its top, between the arms of the V, shows none).
+// The still frame is textured, so the cut itself hugs the V.
+TEST(PokeSegmentationTest, TheFigureIsFilledOutToItsConvexHull) {
+  cv::Mat rgb(240, 320, CV_8UC3);
+  cv::randu(rgb, cv::Scalar::all(0), cv::Scalar::all(255));
+  cv::Mat arm = cv::Mat::zeros(240, 320, CV_32FC1), after = arm.clone();
+  cv::rectangle(arm, cv::Rect(150, 200, 12, 30), cv::Scalar(20), cv::FILLED);
+  const std::vector<cv::Point> v{{140, 100}, {160, 130}, {180, 100}};
+  cv::polylines(after, v, false, cv::Scalar(20), 8);
+  PokeSegmentationOptions options;
+  options.refine.iterations = 0;  // the hull alone
+  options.convex = false;
+  const PokeSegmentation as_cut = SegmentPoke({{arm, arm}, {after, after}, rgb, rgb}, options);
+  options.convex = true;
+  const PokeSegmentation filled = SegmentPoke({{arm, arm}, {after, after}, rgb, rgb}, options);
+  ASSERT_EQ(as_cut.refused, "");
+  ASSERT_EQ(filled.refused, "");
+  const cv::Point notch(160, 108);  // inside the V, no motion there
+  EXPECT_EQ(as_cut.mask.at<uchar>(notch), 0);
+  EXPECT_EQ(filled.mask.at<uchar>(notch), 255);
+  EXPECT_EQ(cv::countNonZero(as_cut.mask & ~filled.mask), 0) << "the hull only adds";
+  EXPECT_EQ(filled.mask.at<uchar>(90, 160), 0) << "nothing above the V's ends";
+}
+
 TEST(PokeSegmentationTest, MismatchedInputsAndBadOptionsAreRefused) {
   const cv::Mat motion = cv::Mat::zeros(240, 320, CV_32FC1), rgb(240, 320, CV_8UC3);
   EXPECT_THROW(SegmentPoke({{motion, motion}, {cv::Mat::zeros(10, 10, CV_32FC1)}, rgb, rgb}), std::invalid_argument);
