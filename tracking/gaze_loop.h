@@ -53,8 +53,9 @@ struct GazeLoopOptions {
   GazeController::Options controller;         ///< see GazeControllerOptions::IsValid
   Attention::Options attention;               ///< see AttentionOptions::IsValid
   Tracker::Options tracker;                   ///< see TrackerOptions::IsValid
-  /// The tracked point's depth, by the matcher the poke uses, from the hand's reach out to
-  /// the person across the table; see StereoPointOptions::IsValid.
+  /// The tracked point's depth, by the matcher the poke uses, out to the person across the
+  /// table. Not nearer than 0.3 m: from 0.15 m, GazeLatencyTest's soak held a joint at its
+  /// limit for 11 s. See StereoPointOptions::IsValid.
   StereoPointOptions stereo{.near_m = 0.3, .far_m = 4.0};
   bool follow_attention = true;               ///< saccade to the attention locus when it switches
   double catch_up_saccade_rad = Rad(6); ///< pursuit errors beyond this trigger a saccade, > 0

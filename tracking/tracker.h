@@ -84,15 +84,13 @@ class Tracker {
   TrackerState state() const { return state_; }
   /// Why the target was last lost (kNone while tracking).
   TrackLoss loss() const { return loss_; }
-  const cv::Mat& target_template() const { return template_; }
   cv::Point2d pixel() const { return pixel_; }
   TargetSource source() const { return source_; }
 
+ private:
   /// Best normalised-correlation match of `templ` (CV_8UC3) in `rgb` within `window`
   /// (clipped to the image); returns the centre and writes the correlation.
   static cv::Point2d Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation);
-
- private:
   /// Looks for the target around `predicted`; updates state, pixel and template.
   void Follow(const cv::Mat& rgb, const cv::Point2d& predicted, double* correlation);
 
