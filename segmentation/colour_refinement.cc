@@ -36,9 +36,9 @@ cv::Mat RefineByColour(const cv::Mat& figure, const cv::Mat& rgb, const cv::Mat&
   cv::erode(figure, core, Disc(options.core_px));
   labels.setTo(cv::GC_FGD, core);
   if (!ground.empty()) labels.setTo(cv::GC_BGD, ground & ~figure);
-  cv::Mat bgr, background_model, foreground_model;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::grabCut(bgr, labels, cv::Rect(), background_model, foreground_model, options.iterations, cv::GC_INIT_WITH_MASK);
+  // GrabCut's colour models treat the three channels alike, so RGB needs no conversion.
+  cv::Mat background_model, foreground_model;
+  cv::grabCut(rgb, labels, cv::Rect(), background_model, foreground_model, options.iterations, cv::GC_INIT_WITH_MASK);
   return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
 }
 
