@@ -5,6 +5,7 @@ add_library(gazed_headpose STATIC
   bu_dataset.cc
   pose_evaluation.cc
   similarity.cc
+  camera_motion.cc
   two_layer_model.cc
   head_outline.cc
   skin_model.cc

@@ -141,7 +141,22 @@ void FlatTrack::Lose() {
   state_ = FlatTrackState{};
 }
 
-HeadPoseEstimate FlatTrack::Track(const cv::Mat& rgb) {
+void FlatTrack::FollowCamera(const cv::Mat& gray, const CameraMotion& camera) {
+  if (prev_gray_.empty() || IsStill(camera, gray.size())) return;
+  prev_gray_ = WarpOnto(prev_gray_, gray, camera);
+  if (!head_) return;
+  // Over a head's width the turn's homography is a similarity: the outline and the surface
+  // frame move by the one at the head's centre, the mesh point by point.
+  const cv::Point2f c = state_.outline.center, moved = Moved(camera, c);
+  const cv::Point2f across = Moved(camera, c + cv::Point2f(1, 0)) - moved;
+  const double scale = std::hypot(across.x, across.y), turn = std::atan2(across.y, across.x);
+  const Similarity local{scale, turn, cv::Point2d(moved) - Similarity{scale, turn, {0, 0}}.Apply(cv::Point2d(c))};
+  state_.outline = Moved(state_.outline, local);
+  for (MeshNode& n : mesh_.nodes()) n.p = Moved(camera, n.p);
+  surface_to_image_ = local.After(surface_to_image_);
+}
+
+HeadPoseEstimate FlatTrack::Track(const cv::Mat& rgb, const CameraMotion& camera) {
   if (rgb.empty()) throw std::invalid_argument("FlatTrack::Track: empty image");
   if (rgb.type() != CV_8UC3)
     throw std::invalid_argument("FlatTrack::Track: expected a CV_8UC3 RGB image, got type " +
@@ -149,7 +164,8 @@ HeadPoseEstimate FlatTrack::Track(const cv::Mat& rgb) {
   if (!prev_gray_.empty() && prev_gray_.size() != rgb.size()) Reset();
   cv::Mat gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-  two_layer_.Update(gray);
+  two_layer_.Update(gray, camera);
+  FollowCamera(gray, camera);
   state_.estimate.reinitialised = false;
   if (head_ && unoriented_run_ > options_.hold_frames) {
     // A head that cannot be oriented for so long is likely not the head: search afresh.

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "headpose/camera_motion.h"
 #include "headpose/ellipsoid_pose.h"
 #include "headpose/eye_paths.h"
 #include "headpose/frontal_detector.h"
@@ -116,9 +117,11 @@ class FlatTrack {
   /// @throws std::invalid_argument if !options.IsValid() or the cascade does not load.
   explicit FlatTrack(const FlatTrackOptions& options);
 
-  /// Processes the next frame (CV_8UC3 RGB, any size; a change of size resets).
+  /// Processes the next frame (CV_8UC3 RGB, any size; a change of size resets). `camera`
+  /// is how the camera's own turn moved the image since the last frame (camera_motion.h):
+  /// the head and the background are carried by it before they are looked for.
   /// @throws std::invalid_argument on an empty image or another type.
-  HeadPoseEstimate Track(const cv::Mat& rgb);
+  HeadPoseEstimate Track(const cv::Mat& rgb, const CameraMotion& camera = StillCamera());
   /// Forgets the head and the history of frames.
   void Reset();
 
@@ -128,6 +131,7 @@ class FlatTrack {
   void Detect(const cv::Mat& rgb, const cv::Mat& gray);
   void Follow(const cv::Mat& rgb, const cv::Mat& gray);
   void Lose();
+  void FollowCamera(const cv::Mat& gray, const CameraMotion& camera);
   /// Body layer until the skin model exists, then skin around `around`.
   cv::Mat OutlineMask(const cv::Mat& rgb, const cv::RotatedRect& around) const;
   void UpdateSurface(const std::optional<Similarity>& motion);

@@ -55,7 +55,16 @@ void TwoLayerModel::Reset() {
   motion_ = {0, 0};
 }
 
-void TwoLayerModel::Update(const cv::Mat& gray) {
+void TwoLayerModel::FollowCamera(const cv::Mat& cur, const CameraMotion& camera) {
+  if (IsStill(camera, cur.size())) return;
+  prev_ = WarpOnto(prev_, cur, camera);
+  for (cv::Mat& frame : history_) frame = WarpOnto(frame, cur, camera);
+  if (!has_body_) return;
+  body_mask_ = WarpMask(body_mask_, camera);
+  body_box_ = cv::boundingRect(body_mask_);
+}
+
+void TwoLayerModel::Update(const cv::Mat& gray, const CameraMotion& camera) {
   cv::Mat cur;
   cv::GaussianBlur(gray, cur, cv::Size(5, 5), 1.2);
   if (prev_.empty() || prev_.size() != cur.size()) {
@@ -65,6 +74,7 @@ void TwoLayerModel::Update(const cv::Mat& gray) {
     has_body_ = false;
     return;
   }
+  FollowCamera(cur, camera);
   if (!has_body_) {
     // Differencing across a few frames: a head that mostly turns moves little per frame.
     history_.push_back(cur);

@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "headpose/camera_motion.h"
+
 namespace gazed::headpose {
 
 /// Tuning of the two-layer body/background model (thesis 8.7.1).
@@ -30,8 +32,10 @@ class TwoLayerModel {
   /// @throws std::invalid_argument if !options.IsValid().
   explicit TwoLayerModel(const TwoLayerOptions& options);
 
-  /// Feeds one grey frame (CV_8UC1, same size every call until Reset()).
-  void Update(const cv::Mat& gray);
+  /// Feeds one grey frame (CV_8UC1, same size every call until Reset()). `camera` is how
+  /// the camera's turn moved the image since the last frame: the background layer and the
+  /// body are carried by it, so only what moved in the world is motion.
+  void Update(const cv::Mat& gray, const CameraMotion& camera = StillCamera());
   void Reset();
 
   /// True once a moving blob has been found and while its layer keeps some support.
@@ -42,6 +46,7 @@ class TwoLayerModel {
   cv::Point body_motion() const { return motion_; }
 
  private:
+  void FollowCamera(const cv::Mat& cur, const CameraMotion& camera);
   void StartBody(const cv::Mat& moving);
   void TrackBody(const cv::Mat& cur);
   void AssignLayers(const cv::Mat& cur);

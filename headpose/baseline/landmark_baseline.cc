@@ -167,7 +167,7 @@ void LandmarkBaseline::Reset() {
   impl_->previous_landmarks.clear();
 }
 
-LandmarkPose LandmarkBaseline::Track(const cv::Mat& rgb) {
+LandmarkPose LandmarkBaseline::Track(const cv::Mat& rgb, const CameraMotion& camera) {
   if (rgb.empty() || rgb.type() != CV_8UC3) {
     throw std::invalid_argument("LandmarkBaseline::Track: needs a non-empty 8-bit RGB image (CV_8UC3)");
   }
@@ -176,6 +176,7 @@ LandmarkPose LandmarkBaseline::Track(const cv::Mat& rgb) {
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
 
   std::optional<dlib::rectangle> box;
+  for (cv::Point2f& p : s.previous_landmarks) p = Moved(camera, p);
   if (s.tracking) box = s.BoxFromLandmarks(s.previous_landmarks);
   LandmarkPose pose;
   if (!s.tracking || (s.options.redetect_every > 0 && ++s.frames_since_detection >= s.options.redetect_every)) {

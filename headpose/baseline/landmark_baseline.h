@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "headpose/camera_motion.h"
 #include "headpose/head_pose.h"
 
 namespace gazed::headpose {
@@ -64,8 +65,9 @@ class LandmarkBaseline {
   LandmarkBaseline(LandmarkBaseline&&) noexcept;
   LandmarkBaseline& operator=(LandmarkBaseline&&) noexcept;
 
-  /// `rgb` is CV_8UC3; std::invalid_argument otherwise.
-  LandmarkPose Track(const cv::Mat& rgb);
+  /// `rgb` is CV_8UC3; std::invalid_argument otherwise. `camera` carries the last frame's
+  /// landmarks, where the next search starts, by the camera's own turn (camera_motion.h).
+  LandmarkPose Track(const cv::Mat& rgb, const CameraMotion& camera = StillCamera());
   /// Forgets the tracked face: the next frame runs the detector.
   void Reset();
 

@@ -40,9 +40,9 @@ void FusedHeadPose::Reset() {
   unsupported_ = 0;
 }
 
-FusedPose FusedHeadPose::Track(const cv::Mat& rgb) {
-  const HeadPoseEstimate flat = flat_track_.Track(rgb);
-  landmark_ = landmarks_.Track(rgb);
+FusedPose FusedHeadPose::Track(const cv::Mat& rgb, const CameraMotion& camera) {
+  const HeadPoseEstimate flat = flat_track_.Track(rgb, camera);
+  landmark_ = landmarks_.Track(rgb, camera);
   FusedPose out;
 
   std::optional<Eigen::Matrix3d> flat_now;

@@ -47,8 +47,9 @@ class FusedHeadPose {
   /// @throws std::invalid_argument if !options.IsValid(); what either tracker throws.
   explicit FusedHeadPose(const FusedHeadPoseOptions& options);
 
-  /// `rgb` CV_8UC3; std::invalid_argument otherwise.
-  FusedPose Track(const cv::Mat& rgb);
+  /// `rgb` CV_8UC3; std::invalid_argument otherwise. `camera`: the camera's own turn since
+  /// the last frame, passed to both trackers (camera_motion.h).
+  FusedPose Track(const cv::Mat& rgb, const CameraMotion& camera = StillCamera());
   void Reset();
 
   const FlatTrack& flat_track() const { return flat_track_; }

@@ -25,12 +25,12 @@ HeadPoseTracker MakeHeadPoseTracker(const std::string& name, double focal_px) {
   landmark_options.focal_px = focal_px;
   if (name == "flat-track") {
     auto tracker = std::make_shared<FlatTrack>(flat_options);
-    return [tracker](const cv::Mat& rgb) { return tracker->Track(rgb); };
+    return [tracker](const cv::Mat& rgb, const CameraMotion& camera) { return tracker->Track(rgb, camera); };
   }
   if (name == "landmarks") {
     auto tracker = std::make_shared<LandmarkBaseline>(landmark_options);
-    return [tracker](const cv::Mat& rgb) {
-      const LandmarkPose pose = tracker->Track(rgb);
+    return [tracker](const cv::Mat& rgb, const CameraMotion& camera) {
+      const LandmarkPose pose = tracker->Track(rgb, camera);
       HeadPoseEstimate out;
       out.tracked = out.oriented = pose.found;
       out.reinitialised = pose.detected && pose.found;
@@ -45,8 +45,8 @@ HeadPoseTracker MakeHeadPoseTracker(const std::string& name, double focal_px) {
     options.flat_track = flat_options;
     options.landmarks = landmark_options;
     auto tracker = std::make_shared<FusedHeadPose>(options);
-    return [tracker](const cv::Mat& rgb) {
-      const FusedPose pose = tracker->Track(rgb);
+    return [tracker](const cv::Mat& rgb, const CameraMotion& camera) {
+      const FusedPose pose = tracker->Track(rgb, camera);
       HeadPoseEstimate out = tracker->flat_track().state().estimate;  // the outline, coordinates, position
       out.tracked = out.tracked || pose.found;
       out.oriented = pose.carried || pose.corrected;

@@ -10,12 +10,20 @@ namespace gazed {
 HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker, double focal_px)
     : camera_(std::move(camera)),
       frame_id_(OpticalFrameId(camera_)),
+      focal_px_(focal_px),
       tracker_(headpose::MakeHeadPoseTracker(tracker, focal_px)),
       writer_(dds, HeadPoseTopic(camera_), FrameWriterQos()),
       worker_([this](Frame& frame) { Track(frame); }) {}
 
 void HeadPoseStage::Track(const Frame& frame) {
-  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_(frame.rgb)};
+  headpose::CameraMotion camera = headpose::StillCamera();
+  if (frame.X_WorldCamera && last_R_WorldCamera_) {
+    const Eigen::Matrix3d R_now_before = frame.X_WorldCamera->linear().transpose() * *last_R_WorldCamera_;
+    const cv::Point2d principal((frame.rgb.cols - 1) / 2.0, (frame.rgb.rows - 1) / 2.0);
+    camera = headpose::MotionOfTurn(R_now_before, focal_px_, principal);
+  }
+  last_R_WorldCamera_ = frame.X_WorldCamera ? std::optional<Eigen::Matrix3d>(frame.X_WorldCamera->linear()) : std::nullopt;
+  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_(frame.rgb, camera)};
   gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
   writer_.Write(message);
   latest_.Put(sample);

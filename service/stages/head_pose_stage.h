@@ -28,7 +28,8 @@ struct HeadPoseSample {
 /// Runs a head pose tracker (by default flat-track, thesis 8.7) on the frames of one camera,
 /// on the stage's own worker (a frame it has no time for gives way to the next), and
 /// publishes each estimate as
-/// gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. gRPC handlers read the latest
+/// gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. Frames that carry the camera's pose
+/// (the robot's eyes) tell the tracker how far the eye turned since the frame before. gRPC handlers read the latest
 /// estimate or wait for the next one from any thread.
 class HeadPoseStage {
  public:
@@ -51,7 +52,9 @@ class HeadPoseStage {
 
   std::string camera_;
   std::string frame_id_;
+  double focal_px_;
   headpose::HeadPoseTracker tracker_;  // worker only
+  std::optional<Eigen::Matrix3d> last_R_WorldCamera_;  // worker only: of the last frame tracked
   TypedWriter<gaze_msgs::msg::HeadPosePubSubType> writer_;
   Mailbox<HeadPoseSample> latest_;
   LatestWorker<Frame> worker_;  // last: stopped first

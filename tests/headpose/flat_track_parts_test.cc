@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/units.h"
+#include "headpose/camera_motion.h"
 #include "headpose/ellipsoid_pose.h"
 #include "headpose/eye_paths.h"
 #include "headpose/face_cascade.h"
@@ -60,6 +61,43 @@ TEST(TwoLayerModelTest, NoBodyWithoutMotion) {
   for (int f = 0; f < 5; ++f) model.Update(background);
   EXPECT_FALSE(model.has_body());
   EXPECT_EQ(cv::countNonZero(model.body_mask()), 0);
+}
+
+// A camera turning right by `deg` (about its own y axis, which points down).
+Eigen::Matrix3d TurnedRight(double deg) { return Eigen::AngleAxisd(-Rad(deg), Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+
+TEST(CameraMotionTest, ATurnMovesTheViewByTheFocalLengthTimesItsTangent) {
+  const cv::Point2d centre(159.5, 119.5);
+  const CameraMotion turn = MotionOfTurn(TurnedRight(5), 400, centre);
+  // What lay straight ahead now lies to the left of the centre.
+  const cv::Point2f ahead = Moved(turn, cv::Point2f(centre));
+  EXPECT_NEAR(ahead.x, centre.x - 400 * std::tan(Rad(5)), 1e-3);
+  EXPECT_NEAR(ahead.y, centre.y, 1e-3);
+  EXPECT_FALSE(IsStill(turn, {320, 240}));
+  EXPECT_TRUE(IsStill(MotionOfTurn(Eigen::Matrix3d::Identity(), 400, centre), {320, 240}));
+  EXPECT_THROW(MotionOfTurn(Eigen::Matrix3d::Identity(), 0, centre), std::invalid_argument);
+}
+
+TEST(CameraMotionTest, WhatTheTurnBroughtIntoViewTakesTheNewFramesPixels) {
+  const cv::Mat before(40, 60, CV_8UC1, cv::Scalar(10)), now(40, 60, CV_8UC1, cv::Scalar(200));
+  const cv::Mat warped = WarpOnto(before, now, CameraMotion(1, 0, 5, 0, 1, 0, 0, 0, 1));  // the view moved 5 px right
+  EXPECT_EQ(warped.at<uchar>(20, 2), 200) << "nothing of the previous frame lands left of x = 5";
+  EXPECT_EQ(warped.at<uchar>(20, 30), 10);
+  EXPECT_THROW(WarpOnto(before, cv::Mat(40, 61, CV_8UC1), StillCamera()), std::invalid_argument);
+}
+
+// The background slides by 6 px a frame, as when the eye pans: told the turn, the two-layer
+// model finds nothing moving; not told, the whole view is its body.
+TEST(TwoLayerModelTest, TheCamerasOwnTurnIsNoBody) {
+  const cv::Mat world = Texture({400, 240}, 40, 220, 1.5, 4);
+  for (const bool told : {false, true}) {
+    TwoLayerModel model(TwoLayerOptions{});
+    for (int f = 0; f < 6; ++f) {
+      model.Update(world(cv::Rect(6 * f, 0, 320, 240)), told && f > 0 ? CameraMotion(1, 0, -6, 0, 1, 0, 0, 0, 1)
+                                                                        : StillCamera());
+    }
+    EXPECT_EQ(model.has_body(), !told) << (told ? "told" : "not told");
+  }
 }
 
 cv::Mat BodyMask(const cv::RotatedRect& head) {

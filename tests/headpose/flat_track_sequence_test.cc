@@ -66,6 +66,64 @@ TEST(FlatTrackSequenceTest, TracksARenderedHeadWithBoundedError) {
   EXPECT_LT(err.mae[2], 2) << "roll";
 }
 
+// An eye that turns (the robot's, following the person) moves the whole image: seed 3
+// rendered larger and seen through a window that sways as an eye in pursuit and jumps four
+// times by 35 to 60 px from one frame to the next (a saccade turns the robot's eye by up
+// to 5 deg, 60 px at 640x480, in a frame). Told each frame's turn, flat-track carries the
+// head and the background with it; taking the camera for still, it reads each jump as the
+// head's motion.
+TEST(FlatTrackSequenceTest, ACameraThatTurnsIsFollowedWhenItsTurnIsKnown) {
+  const render::HeadModel model;
+  bu_generate::SequenceOptions options;
+  options.frames = 150;
+  options.seed = 3;
+  options.size = {400, 300};
+  bu_generate::SequenceRenderer renderer(options, model, GraceHopper(model));
+  const cv::Size view(320, 240);
+  // The window's corner in the rendered frame, from each of these frames on.
+  const std::vector<std::pair<int, cv::Point2f>> stops = {{0, {40, 30}}, {20, {70, 45}}, {50, {10, 15}},
+                                                         {80, {60, 50}}, {110, {20, 10}}};
+  std::vector<cv::Point2f> corner;
+  for (int k = 0; k < options.frames; ++k) {
+    size_t i = 0;
+    while (i + 1 < stops.size() && stops[i + 1].first <= k) ++i;
+    const cv::Point2f sway(8 * std::sin(2 * CV_PI * k / 50), 4 * std::sin(2 * CV_PI * k / 37));
+    corner.push_back(stops[i].second + sway);
+  }
+  FlatTrackOptions params;
+  params.focal_px = renderer.focal_px();
+  std::vector<cv::Mat> frames;
+  std::vector<EulerDeg> truth;
+  int k = 0;
+  for (const BuPoseRow& row : bu_generate::MakeTrajectory(options)) {
+    const cv::Mat rendered = renderer.Render(row);
+    frames.push_back(rendered(cv::Rect(cv::Point(corner[k++]), view)).clone());
+    truth.push_back(row.angles);
+  }
+  int tracked[2] = {0, 0}, oriented[2] = {0, 0};
+  double mean[2] = {0, 0};
+  for (const bool told : {false, true}) {
+    FlatTrack tracker(params);
+    std::vector<EulerDeg> estimate;
+    for (k = 0; k < options.frames; ++k) {
+      const cv::Point2f shift = k == 0 ? cv::Point2f() : corner[k - 1] - corner[k];
+      const CameraMotion turn = told ? CameraMotion(1, 0, shift.x, 0, 1, shift.y, 0, 0, 1) : StillCamera();
+      const HeadPoseEstimate e = tracker.Track(frames[static_cast<size_t>(k)], turn);
+      tracked[told] += e.tracked;
+      oriented[told] += e.oriented;
+      estimate.push_back(e.oriented ? e.euler : EulerDeg{});
+    }
+    const AxisErrors err = EvaluatePoses(estimate, truth);
+    mean[told] = (err.mae[0] + err.mae[1] + err.mae[2]) / 3;
+    std::printf("camera turn %s: tracked %d, oriented %d of %d frames, mean error %.2f deg\n",
+                told ? "told" : "not told", tracked[told], oriented[told], options.frames, mean[told]);
+  }
+  // Measured: told, 150 of 150 frames oriented and 1.71 deg; not told, 122 and 3.30.
+  EXPECT_GE(oriented[true], options.frames * 9 / 10);
+  EXPECT_LT(mean[true], 3.0);
+  EXPECT_LT(mean[true], mean[false]);
+}
+
 // Nothing moves, so image differencing finds no body: the face cascade seeds the outline
 // and the frontal head is oriented at once.
 TEST(FlatTrackSequenceTest, AStillFrontalHeadIsFoundAndOriented) {

@@ -96,7 +96,7 @@ TEST(HeadPoseTruthTest, PosesOfTheMovingPersonAgreeWithTheTruth) {
   const grpc::Status looked = stub->LookAt(&context, look, &state);
   ASSERT_TRUE(looked.ok()) << looked.error_message();
 
-  int frames = 0, with_pose = 0, unmatched = 0, waited = 0;
+  int frames = 0, with_pose = 0, untracked = 0, unmatched = 0, waited = 0;
   double error[3] = {0, 0, 0};
   while (frames < kScoredFrames && poses.Take(5.0, &pose)) {
     if (frames == 0 && !pose.oriented()) {
@@ -114,6 +114,7 @@ TEST(HeadPoseTruthTest, PosesOfTheMovingPersonAgreeWithTheTruth) {
       continue;
     }
     ++frames;
+    untracked += !pose.tracked();
     if (!pose.tracked() || !(pose.oriented() || pose.held())) continue;
     ++with_pose;
     const headpose::EulerDeg truth = TrueHeadPose(scene.person, stamp * 1e-9, *camera);
@@ -126,8 +127,9 @@ TEST(HeadPoseTruthTest, PosesOfTheMovingPersonAgreeWithTheTruth) {
   for (double& e : error) e /= with_pose;
   const double coverage = static_cast<double>(with_pose) / frames;
   std::printf("head pose against the truth over %d frames: yaw %.2f pitch %.2f roll %.2f deg (mean absolute), "
-              "a pose on %.1f%% of frames, first oriented after %d frames\n",
-              frames, error[0], error[1], error[2], 100 * coverage, waited);
+              "a pose on %.1f%% of frames (no head on %d, a head not yet oriented on %d), first oriented after "
+              "%d frames\n",
+              frames, error[0], error[1], error[2], 100 * coverage, untracked, frames - with_pose - untracked, waited);
   EXPECT_GE(coverage, 0.95);
   EXPECT_LE(error[1], kFloorDeg[1]) << "pitch";
   // Yaw and roll come to 3.6-8.0 and 1.3-5.3 deg from one run to the next (the turn is
