@@ -27,10 +27,10 @@ struct HeadPoseSample {
 
 /// Runs a head pose tracker (by default flat-track, thesis 8.7) on the frames of one camera,
 /// on the stage's own worker (a frame it has no time for gives way to the next), and
-/// publishes each estimate as
-/// gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. Frames that carry the camera's pose
-/// (the robot's eyes) tell the tracker how far the eye turned since the frame before. gRPC handlers read the latest
-/// estimate or wait for the next one from any thread.
+/// publishes each estimate as gaze_msgs/HeadPose on rt/gazed/<camera>/head_pose. Frames
+/// that carry the camera's pose (the robot's eyes) tell the tracker how far the eye turned
+/// since the frame tracked before. gRPC handlers read the latest estimate or wait for the
+/// next one from any thread.
 class HeadPoseStage {
  public:
   /// `tracker` one of headpose::HeadPoseTrackerNames(), `focal_px` of the camera's frames.
