@@ -7,15 +7,6 @@
 
 namespace gazed::headpose {
 
-CameraMotion MotionOfTurn(const Eigen::Matrix3d& R_now_before, double focal_px, const cv::Point2d& principal) {
-  if (!(focal_px > 0)) throw std::invalid_argument("MotionOfTurn: focal_px must be > 0");
-  const cv::Matx33d K(focal_px, 0, principal.x, 0, focal_px, principal.y, 0, 0, 1);
-  cv::Matx33d R;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) R(r, c) = R_now_before(r, c);
-  return K * R * K.inv();
-}
-
 cv::Point2f Moved(const CameraMotion& motion, const cv::Point2f& p) {
   const cv::Vec3d q = motion * cv::Vec3d(p.x, p.y, 1);
   return {static_cast<float>(q[0] / q[2]), static_cast<float>(q[1] / q[2])};

@@ -1,24 +1,18 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 namespace gazed::headpose {
 
 /// How the camera's own turn moved the image from one frame to the next: the homography
 /// that takes a pixel of the previous frame to where the same far-away point lies in this
-/// one. An active camera (the robot's eyes) turns between frames; a tracker that takes the
-/// image still would read the turn as the head moving.
+/// one (for a pinhole camera K turned by R: K R K^-1, tracking::EgoMotion). An active
+/// camera (the robot's eyes) turns between frames; a tracker that takes the image still
+/// would read the turn as the head moving.
 using CameraMotion = cv::Matx33d;
 
 /// A still camera's: the identity.
 inline CameraMotion StillCamera() { return CameraMotion::eye(); }
-
-/// The motion for a pinhole camera (focal length `focal_px`, principal point `principal`)
-/// that turned by `R_now_before` (the previous camera frame's axes in this one's, x right,
-/// y down, z forward). The camera's small translation is neglected: a head a metre away
-/// moves a pixel or so for a centimetre.
-CameraMotion MotionOfTurn(const Eigen::Matrix3d& R_now_before, double focal_px, const cv::Point2d& principal);
 
 /// True if `motion` moves no pixel of an image of `size` by more than `tolerance_px`.
 bool IsStill(const CameraMotion& motion, const cv::Size& size, double tolerance_px = 0.05);

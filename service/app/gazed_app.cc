@@ -38,10 +38,10 @@ void GazedApp::MakeHeadPose(const Config& config, const std::vector<Camera>& cam
     for (const Camera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
     throw ConfigError("headpose.camera: '" + name + "' is not a camera (cameras: " + names + "; or none)");
   }
-  const double focal_px = PinholeOf(config.camera, camera->source->size()).fx;
-  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, config.headpose_tracker, focal_px);
+  const tracking::Pinhole model = PinholeOf(config.camera, camera->source->size());
+  head_pose_ = std::make_unique<HeadPoseStage>(*dds_, name, config.headpose_tracker, model);
   board_->SetModule("headpose", ModuleState::kRunning, config.headpose_tracker + " on " + name + " (focal length " +
-                                                           std::to_string(static_cast<int>(focal_px)) + " px)");
+                                                           std::to_string(static_cast<int>(model.fx)) + " px)");
 }
 
 namespace {

@@ -2,27 +2,28 @@
 
 #include <cmath>
 
+#include <opencv2/core/eigen.hpp>
+
 #include "service/dds/dds_messages.h"
 #include "service/dds/topics.h"
 
 namespace gazed {
 
-HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker, double focal_px)
+HeadPoseStage::HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker,
+                             const tracking::Pinhole& camera_model)
     : camera_(std::move(camera)),
       frame_id_(OpticalFrameId(camera_)),
-      focal_px_(focal_px),
-      tracker_(headpose::MakeHeadPoseTracker(tracker, focal_px)),
+      camera_model_(camera_model),
+      tracker_(headpose::MakeHeadPoseTracker(tracker, camera_model.fx)),
       writer_(dds, HeadPoseTopic(camera_), FrameWriterQos()),
       worker_([this](Frame& frame) { Track(frame); }) {}
 
 void HeadPoseStage::Track(const Frame& frame) {
   headpose::CameraMotion camera = headpose::StillCamera();
-  if (frame.X_WorldCamera && last_R_WorldCamera_) {
-    const Eigen::Matrix3d R_now_before = frame.X_WorldCamera->linear().transpose() * *last_R_WorldCamera_;
-    const cv::Point2d principal((frame.rgb.cols - 1) / 2.0, (frame.rgb.rows - 1) / 2.0);
-    camera = headpose::MotionOfTurn(R_now_before, focal_px_, principal);
+  if (frame.X_WorldCamera && last_X_WorldCamera_) {
+    cv::eigen2cv(tracking::EgoMotion(camera_model_, *last_X_WorldCamera_, *frame.X_WorldCamera), camera);
   }
-  last_R_WorldCamera_ = frame.X_WorldCamera ? std::optional<Eigen::Matrix3d>(frame.X_WorldCamera->linear()) : std::nullopt;
+  last_X_WorldCamera_ = frame.X_WorldCamera;
   HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_(frame.rgb, camera)};
   gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
   writer_.Write(message);

@@ -14,6 +14,7 @@
 #include "service/base/mailbox.h"
 #include "service/base/status_board.h"
 #include "service/dds/dds_endpoint.h"
+#include "tracking/gaze_geometry.h"
 
 namespace gazed {
 
@@ -33,10 +34,11 @@ struct HeadPoseSample {
 /// next one from any thread.
 class HeadPoseStage {
  public:
-  /// `tracker` one of headpose::HeadPoseTrackerNames(), `focal_px` of the camera's frames.
+  /// `tracker` one of headpose::HeadPoseTrackerNames(), `camera_model` the camera's frames'.
   /// @throws std::invalid_argument for another tracker; std::runtime_error if the DDS
   /// writer cannot be made or the tracker cannot start (e.g. a model file is missing).
-  HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker, double focal_px);
+  HeadPoseStage(DdsParticipant& dds, std::string camera, const std::string& tracker,
+                const tracking::Pinhole& camera_model);
 
   /// The frame-loop sink: hands the frame to the worker, which tracks, publishes and wakes
   /// waiting readers. Returns at once.
@@ -52,9 +54,9 @@ class HeadPoseStage {
 
   std::string camera_;
   std::string frame_id_;
-  double focal_px_;
+  tracking::Pinhole camera_model_;
   headpose::HeadPoseTracker tracker_;  // worker only
-  std::optional<Eigen::Matrix3d> last_R_WorldCamera_;  // worker only: of the last frame tracked
+  std::optional<Eigen::Isometry3d> last_X_WorldCamera_;  // worker only: of the last frame tracked
   TypedWriter<gaze_msgs::msg::HeadPosePubSubType> writer_;
   Mailbox<HeadPoseSample> latest_;
   LatestWorker<Frame> worker_;  // last: stopped first

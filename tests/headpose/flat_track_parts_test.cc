@@ -63,19 +63,13 @@ TEST(TwoLayerModelTest, NoBodyWithoutMotion) {
   EXPECT_EQ(cv::countNonZero(model.body_mask()), 0);
 }
 
-// A camera turning right by `deg` (about its own y axis, which points down).
-Eigen::Matrix3d TurnedRight(double deg) { return Eigen::AngleAxisd(-Rad(deg), Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-
-TEST(CameraMotionTest, ATurnMovesTheViewByTheFocalLengthTimesItsTangent) {
-  const cv::Point2d centre(159.5, 119.5);
-  const CameraMotion turn = MotionOfTurn(TurnedRight(5), 400, centre);
-  // What lay straight ahead now lies to the left of the centre.
-  const cv::Point2f ahead = Moved(turn, cv::Point2f(centre));
-  EXPECT_NEAR(ahead.x, centre.x - 400 * std::tan(Rad(5)), 1e-3);
-  EXPECT_NEAR(ahead.y, centre.y, 1e-3);
-  EXPECT_FALSE(IsStill(turn, {320, 240}));
-  EXPECT_TRUE(IsStill(MotionOfTurn(Eigen::Matrix3d::Identity(), 400, centre), {320, 240}));
-  EXPECT_THROW(MotionOfTurn(Eigen::Matrix3d::Identity(), 0, centre), std::invalid_argument);
+TEST(CameraMotionTest, AMotionCarriesPointsAndAStillCameraMovesNone) {
+  const CameraMotion shift(1, 0, -35, 0, 1, 2, 0, 0, 1);
+  const cv::Point2f moved = Moved(shift, cv::Point2f(159.5f, 119.5f));
+  EXPECT_NEAR(moved.x, 124.5, 1e-3);
+  EXPECT_NEAR(moved.y, 121.5, 1e-3);
+  EXPECT_FALSE(IsStill(shift, {320, 240}));
+  EXPECT_TRUE(IsStill(StillCamera(), {320, 240}));
 }
 
 TEST(CameraMotionTest, WhatTheTurnBroughtIntoViewTakesTheNewFramesPixels) {

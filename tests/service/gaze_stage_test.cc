@@ -190,7 +190,7 @@ TEST(CameraPinholeTest, IsTheModelTheSimulatedEyesRenderWith) {
 
 TEST(HeadPoseStageTest, EstimatesEachFrameOnItsWorkerAndNumbersThem) {
   DdsParticipant dds(LoopbackDds());
-  HeadPoseStage stage(dds, "left_eye", "flat-track", 277);
+  HeadPoseStage stage(dds, "left_eye", "flat-track", tracking::Pinhole{});
   EXPECT_FALSE(stage.Latest().has_value());
   stage.OnFrame(Image(5'000'000, 41));
   const std::optional<HeadPoseSample> sample = stage.WaitNewer(0, std::chrono::steady_clock::now() + 30s);

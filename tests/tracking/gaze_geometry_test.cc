@@ -49,6 +49,20 @@ TEST(GazeGeometryTest, PredictedPixelFollowsAnEyeTurn) {
   EXPECT_NEAR(predicted.y(), uv.y(), 0.5);
 }
 
+// An eye turning right by 5 deg (about its own y axis, which points down): what lay
+// straight ahead now lies f tan 5 deg left of the centre.
+TEST(GazeGeometryTest, EgoMotionMovesTheViewByTheFocalLengthTimesTheTurnsTangent) {
+  const Pinhole camera;
+  const Eigen::Isometry3d before = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d after = before;
+  after.linear() = Eigen::AngleAxisd(0.0872665, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector2d centre(camera.cx, camera.cy);
+  const Eigen::Vector2d ahead = Apply(EgoMotion(camera, before, after), centre);
+  EXPECT_NEAR(ahead.x(), centre.x() - camera.fx * std::tan(0.0872665), 1e-6);
+  EXPECT_NEAR(ahead.y(), centre.y(), 1e-6);
+  EXPECT_TRUE(EgoMotion(camera, before, before).isApprox(Eigen::Matrix3d::Identity()));
+}
+
 TEST(GazeGeometryTest, TriangulationRecoversAPoint) {
   const Pinhole camera;
   const HeadGeometry geometry;
