@@ -5,8 +5,18 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/option_checks.h"
+#include "segmentation/motion_alignment.h"
 
 namespace gazed::segmentation {
+namespace {
+
+cv::Mat Grown(const cv::Mat& bins, int by) {
+  cv::Mat out;
+  cv::dilate(bins, out, cv::getStructuringElement(cv::MORPH_RECT, {2 * by + 1, 2 * by + 1}));
+  return out;
+}
+
+}  // namespace
 
 bool ContactOptions::IsValid(std::string* error) const {
   OptionChecks check;
@@ -24,6 +34,12 @@ ContactDetector::ContactDetector(const ContactOptions& options) : options_(optio
   if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("contact options: " + error);
 }
 
+cv::Mat ContactDetector::ArmReach() const {
+  if (!options_.rigid_arm || earlier_.empty() || cv::countNonZero(earlier_) == 0) return Grown(moving_, options_.arm_reach_bins);
+  const cv::Point velocity = BestTranslation(earlier_, moving_, options_.arm_reach_bins);
+  return moving_ | Translated(moving_, velocity);
+}
+
 std::optional<Contact> ContactDetector::Update(const cv::Mat& significance, const cv::Rect& near) {
   if (significance.empty() || significance.type() != CV_32FC1) {
     throw std::invalid_argument("ContactDetector::Update: needs a non-empty CV_32FC1 motion map");
@@ -37,12 +53,7 @@ std::optional<Contact> ContactDetector::Update(const cv::Mat& significance, cons
 
   std::optional<Contact> contact;
   if (!moving_.empty() && moving_.size() == moving.size() && cv::countNonZero(moving_) > 0) {
-    const auto grown = [&](int by) {
-      cv::Mat out;
-      cv::dilate(moving_, out, cv::getStructuringElement(cv::MORPH_RECT, {2 * by + 1, 2 * by + 1}));
-      return out;
-    };
-    const cv::Mat fresh = moving & ~grown(options_.arm_reach_bins) & grown(options_.spread_bins);
+    const cv::Mat fresh = moving & ~ArmReach() & Grown(moving_, options_.spread_bins);
     int count = 0;
     bool meets = near.empty();
     cv::Rect box;
@@ -58,6 +69,7 @@ std::optional<Contact> ContactDetector::Update(const cv::Mat& significance, cons
       contact = Contact{box, {box.x + box.width / 2.f, box.y + box.height / 2.f}, count};
     }
   }
+  earlier_ = moving_;
   moving_ = moving;
   return contact;
 }

@@ -20,6 +20,10 @@ struct ContactOptions {
   int spread_bins = 8;
   /// New moving bins, beyond the arm's reach and within the spread, that make an impact, >= 1.
   int min_new_bins = 5;
+  /// A rigid arm (the robot's own flipper): its motion is carried on at its velocity, the
+  /// best translation between the last two frames' moving bins, and reaches only there, so
+  /// an object giving way right beside it is seen. Off for a hand, which is not rigid.
+  bool rigid_arm = false;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;
@@ -37,8 +41,9 @@ struct Contact {
 /// a sudden spread of motion next to the motion before it over a much wider distance. (Not
 /// only through moving bins: a plain object pushed along changes only at its leading and
 /// trailing edges, which the arm's motion does not join.)
-/// Knows nothing of whose arm it is, so a person's hand poking an object is found the same
-/// way (chapter 6). The camera must be still. Not thread-safe.
+/// Needs to know only whether the arm is rigid (the robot's own flipper), so a person's
+/// hand poking an object is found the same way (chapter 6). The camera must be still. Not
+/// thread-safe.
 class ContactDetector {
  public:
   explicit ContactDetector(const ContactOptions& options = {});
@@ -51,11 +56,16 @@ class ContactDetector {
   std::optional<Contact> Update(const cv::Mat& significance, const cv::Rect& near = {});
   /// The moving bins of the last frame (CV_8UC1, 255 moving), for figures.
   const cv::Mat& moving_bins() const { return moving_; }
-  void Reset() { moving_.release(); }
+  void Reset() {
+    moving_.release();
+    earlier_.release();
+  }
 
  private:
+  cv::Mat ArmReach() const;
+
   ContactOptions options_;
-  cv::Mat moving_;
+  cv::Mat moving_, earlier_;  // the last frame's moving bins and the frame's before
 };
 
 }  // namespace gazed::segmentation

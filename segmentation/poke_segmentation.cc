@@ -57,6 +57,7 @@ bool PokeSegmentationOptions::IsValid(std::string* error) const {
   check.Positive("significance", significance);
   check.InRange("max_shift_px", max_shift_px, 0, 64);
   check.InRange("arm_margin_px", arm_margin_px, 0, 32);
+  check.InRange("arm_track_px", arm_track_px, 0, 32);
   check.Positive("object_weight", object_weight);
   check.AtLeast("texture_weight", texture_weight, 0.0f);
   check.AtLeast("min_texture", min_texture, 0.0);
@@ -107,32 +108,35 @@ PokeSegmentation SegmentPoke(const PokeMotion& motion, const PokeSegmentationOpt
     return Moving(m, options.significance);
   };
   PokeSegmentation out;
-  const cv::Mat prior = moving(motion.before.back());
-  out.arm_velocity = BestTranslation(moving(motion.before[motion.before.size() - 2]), prior, options.max_shift_px);
+  const cv::Mat earlier = moving(motion.before[motion.before.size() - 2]), last = moving(motion.before.back());
+  out.arm_velocity = BestTranslation(earlier, last, options.max_shift_px);
+  // The arm just before contact is the motion there that its motion a frame earlier, carried
+  // on, reaches: what else moved then is the object starting to give way, or noise.
+  const cv::Mat arm = last & Dilated(earlier | Translated(earlier, out.arm_velocity), options.arm_track_px);
   cv::Mat changed = moving(motion.after[0]);
   if (motion.after.size() > 1) {
     const cv::Mat next = moving(motion.after[1]);
     out.after_shift = BestTranslation(next, changed, options.max_shift_px);
     changed |= Translated(next, out.after_shift);
   }
-  out.arm_evidence = Dilated(prior | Translated(prior, out.arm_velocity), options.arm_margin_px);
+  out.arm_evidence = Dilated(arm | Translated(arm, out.arm_velocity), options.arm_margin_px);
   out.object_evidence = changed & ~out.arm_evidence;
   if (cv::countNonZero(out.object_evidence) < options.min_area_px / 4 + 1) {
     out.refused = "no motion after contact but the arm's: the poke did not move anything";
     return out;
   }
 
-  const cv::Rect image(0, 0, prior.cols, prior.rows);
+  const cv::Rect image(0, 0, last.cols, last.rows);
   const cv::Rect evidence = cv::boundingRect(out.object_evidence);
   const int m = options.roi_margin_px;
   const cv::Rect roi = cv::Rect(evidence.x - m, evidence.y - m, evidence.width + 2 * m, evidence.height + 2 * m) & image;
   cv::Mat foreground = cv::Mat::zeros(roi.size(), CV_32FC1);
   foreground.setTo(options.object_weight, out.object_evidence(roi));
-  cv::Mat background = StillTextureAllegiance(motion.still_rgb(roi), (changed | prior)(roi), options);
+  cv::Mat background = StillTextureAllegiance(motion.still_rgb(roi), (changed | last)(roi), options);
   background.setTo(kCertain, out.arm_evidence(roi));
   const cv::Mat figure = MinCutFigureGround(foreground, background, options.cut);
 
-  cv::Mat mask = cv::Mat::zeros(prior.size(), CV_8UC1);
+  cv::Mat mask = cv::Mat::zeros(last.size(), CV_8UC1);
   const cv::Mat seeds = out.object_evidence(roi);
   cv::Mat region = LargestSeededRegion(figure, seeds);
   region = LargestSeededRegion(RefineByColour(region, motion.contact_rgb(roi), out.arm_evidence(roi), options.refine), seeds);

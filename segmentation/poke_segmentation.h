@@ -15,6 +15,9 @@ struct PokeSegmentationOptions {
   double significance = 5.0;  ///< apparent motion above this is motion, > 0
   int max_shift_px = 12;      ///< alignment search, each way, [0, 64]
   int arm_margin_px = 3;      ///< the aligned motion from before contact is widened by this, [0, 32]
+  /// The arm's motion in the last frame before contact is what lies within this of its motion
+  /// the frame before, carried on at its velocity, [0, 32].
+  int arm_track_px = 2;
   /// Foreground allegiance of motion after contact that the motion before does not explain,
   /// > 0. In units of the cut's cost, about 17 per pixel of perimeter (figure 3-6's 16
   /// neighbours): a strip of evidence is worth enclosing, a lone speck (~55) is not.

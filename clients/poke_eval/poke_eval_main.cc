@@ -41,6 +41,8 @@ target's). Frames are noised and JPEG-compressed as a camera's are.
   --refine N      GrabCut iterations that move the mask's edge to the contact frame's
                   colour edges, 0..10; 0: the motion cut's edge (default 2)
   --no-convex     leave the mask as cut, not filled out to its convex hull
+  --every-strip   a strip for every poke that found a contact, refused ones too, named
+                  by scene and seed: to see why a poke failed
 )";
 
 using gazed::poke_eval::PokeScore;
@@ -76,6 +78,9 @@ int Run(const gazed::tools::Flags& flags) {
       flags.Double("significance", scoring.watch.segmentation.significance, 0.5, 50);
   scoring.watch.segmentation.refine.iterations = flags.Int("refine", scoring.watch.segmentation.refine.iterations, 0, 10);
   scoring.watch.segmentation.convex = !flags.Has("no-convex");
+  const bool every_strip = flags.Has("every-strip");
+  // The robot knows its own arm is rigid; a person's hand is not.
+  scoring.watch.contact.rigid_arm = poker == Poker::kRobot;
   std::vector<ShapeSample> shapes;
   std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %5s | %7s %7s %6s\n", "scene", "pokes",
               "active med/p10", "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "manip", "ms/mask",
@@ -104,7 +109,9 @@ int Run(const gazed::tools::Flags& flags) {
       true_positive += s.contact_right;
       false_positive += s.found_contact >= 0 && !s.contact_right;
       if (s.failure.empty()) shapes.push_back({scene.target, s.features.area_px, s.features.hu[1]});
-      if (!s.strip.empty() && s.failure.empty() && !strip_written[scene.target]) {
+      if (!s.strip.empty() && every_strip) {
+        WritePng(out + "/" + PokerName(poker) + "_" + name + "_" + std::to_string(seed) + ".png", s.strip);
+      } else if (!s.strip.empty() && s.failure.empty() && !strip_written[scene.target]) {
         WritePng(out + "/" + (poker == Poker::kPerson ? "person_" : "") + name + "_" + scene.target + "_strip.png", s.strip);
         strip_written[scene.target] = true;
       }
@@ -133,5 +140,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "refine"}, {"no-convex"}, Run);
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "refine"}, {"no-convex", "every-strip"}, Run);
 }

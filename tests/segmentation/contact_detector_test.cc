@@ -13,9 +13,9 @@ namespace {
 using testing::SyntheticPoke;
 
 // The first frame at which the detector calls a contact, or -1.
-int FirstContact(const SyntheticPoke& poke, const cv::Rect& near = {}) {
+int FirstContact(const SyntheticPoke& poke, const cv::Rect& near = {}, const ContactOptions& options = {}) {
   ApparentMotion motion;
-  ContactDetector detector;
+  ContactDetector detector(options);
   const std::vector<cv::Mat> frames = poke.Render();
   for (size_t f = 0; f < frames.size(); ++f) {
     if (detector.Update(motion.Update(frames[f]), near)) return static_cast<int>(f);
@@ -48,6 +48,31 @@ TEST(ContactDetectorTest, MotionAwayFromWhereItLooksDoesNotCount) {
   SyntheticPoke poke;
   EXPECT_EQ(FirstContact(poke, cv::Rect(0, 0, 60, 40)), -1);
   EXPECT_GE(FirstContact(poke, poke.object), poke.ContactFrame());
+}
+
+ContactOptions RigidArm() {
+  ContactOptions options;
+  options.rigid_arm = true;
+  return options;
+}
+
+// A small object moves only within the arm's reach of the motion before it: an arm that may
+// spread anywhere within that reach hides it, an arm carried on at its velocity does not.
+TEST(ContactDetectorTest, ARigidArmIsFollowedSoASmallObjectGivingWayBesideItIsSeen) {
+  SyntheticPoke poke;
+  poke.object = cv::Rect(170, 100, 16, 16);
+  EXPECT_EQ(FirstContact(poke), -1) << "within the reach of an arm that is not known to be rigid";
+  const int found = FirstContact(poke, {}, RigidArm());
+  EXPECT_GE(found, poke.ContactFrame());
+  EXPECT_LE(found, poke.ContactFrame() + 1);
+}
+
+TEST(ContactDetectorTest, ARigidArmSweepingThroughEmptySpaceIsNoContactEither) {
+  SyntheticPoke poke;
+  poke.with_object = false;
+  EXPECT_EQ(FirstContact(poke, {}, RigidArm()), -1);
+  poke.textured_background = true;
+  EXPECT_EQ(FirstContact(poke, {}, RigidArm()), -1);
 }
 
 TEST(ContactDetectorTest, RefusesBadOptionsByName) {

@@ -52,6 +52,14 @@ TEST(PokeSegmentationTest, OnATexturedBackgroundTheFigureStaysOnTheObject) {
   ExpectCutOut(poke, 0.75);
 }
 
+// The motion of the object's first slip, in the frame before contact, is not the arm's:
+// only what the arm's motion the frame before reaches is.
+TEST(PokeSegmentationTest, AnObjectThatGivesWayBeforeContactIsNotTakenForTheArm) {
+  SyntheticPoke poke;
+  poke.gives_way_px = 2;
+  ExpectCutOut(poke, 0.75);
+}
+
 TEST(PokeSegmentationTest, APokeThatMovesNothingIsRefusedWithAReason) {
   SyntheticPoke poke;
   poke.with_object = false;

@@ -23,6 +23,9 @@ struct SyntheticPoke {
   cv::Rect object{170, 100, 40, 40};  ///< where it rests before contact
   int arm_y = 112, arm_thickness = 14, arm_length = 50;
   int speed_px = 6;    ///< the bar's tip moves this far a frame
+  /// The object gives way this far the frame before the tip is seen to touch it (a real
+  /// object's first slip, when the flipper has just met a face the camera cannot see).
+  int gives_way_px = 0;
   int frames = 40;
   double noise_sigma = 2.0;
 
@@ -31,7 +34,7 @@ struct SyntheticPoke {
   int Tip(int frame) const { return frame * speed_px; }
   cv::Rect ObjectAt(int frame) const {
     const int pushed = std::max(0, Tip(frame) - object.x);
-    return object + cv::Point(pushed, 0);
+    return object + cv::Point(std::max(pushed, frame >= ContactFrame() - 1 ? gives_way_px : 0), 0);
   }
   std::vector<cv::Mat> Render(unsigned seed = 1) const {
     cv::Mat base(240, 320, CV_8UC3, background);
