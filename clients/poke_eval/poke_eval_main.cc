@@ -32,6 +32,7 @@ target's). Frames are noised and JPEG-compressed as a camera's are.
 
   --scenes LIST   plain,yellow,camouflage,clutter (default all four)
   --pokes N       pokes per scene type, 1..10000 (default 100)
+  --skip K        start at the split's K-th seed, 0..100000 (default 0): to replay one poke
   --poker P       robot (its arm) or person (the person's hand across the table, thesis
                   6.4: found by vision alone, as the robot's) (default robot)
   --split S       dev (seeds from 0: tune on these) or held-out (seeds from 200000:
@@ -65,7 +66,7 @@ int Run(const gazed::tools::Flags& flags) {
   const std::string split = flags.String("split", "held-out");
   if (split != "dev" && split != "held-out") throw gazed::tools::UsageError("--split is dev or held-out, not '" + split + "'");
   // Seeds 100000 on were the held-out split until the arm choice was changed on what they showed.
-  const uint32_t first_seed = split == "dev" ? 0 : 200000;
+  const uint32_t first_seed = (split == "dev" ? 0 : 200000) + static_cast<uint32_t>(flags.Int("skip", 0, 0, 100000));
   const Poker poker = ParsePoker(flags.String("poker", "robot"));
   const std::string out = flags.String("out", "poke-eval");
   std::filesystem::create_directories(out);
@@ -140,5 +141,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "poker", "split", "out", "significance", "refine"}, {"no-convex", "every-strip"}, Run);
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "skip", "poker", "split", "out", "significance", "refine"}, {"no-convex", "every-strip"}, Run);
 }
