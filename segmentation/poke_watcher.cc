@@ -27,6 +27,7 @@ bool PokeWatchOptions::IsValid(std::string* error) const {
   check.Nested("contact", contact);
   check.Nested("segmentation", segmentation);
   check.InRange("watch_px", watch_px, 4, 256);
+  check.InRange("max_contacts", max_contacts, 1, 8);
   return check.Done(error);
 }
 
@@ -42,16 +43,15 @@ std::optional<PokeWatchResult> PokeWatcher::Add(const cv::Mat& rgb) {
   if (motion_.size() > kMotionKept) motion_.pop_front();
   if (rgb_.size() > kFramesKept) rgb_.pop_front();
   const int frame = frames_++;
+  const cv::Rect watch = options_.watch_box.empty() ? Centred(rgb.size(), options_.watch_px) : options_.watch_box;
   if (!contact_) {
     // Two frames of motion before contact are needed to follow the arm into it.
     if (frame < 2) return std::nullopt;
-    const cv::Rect watch = options_.watch_box.empty() ? Centred(rgb.size(), options_.watch_px) : options_.watch_box;
     contact_ = detector_.Update(motion_.back(), watch);
     if (contact_) contact_frame_ = frame;
     return std::nullopt;
   }
   // The frame after contact: motion_ holds two before, the contact frame and this one.
-  done_ = true;
   PokeWatchResult result;
   result.contact_frame = *contact_frame_;
   result.contact = *contact_;
@@ -60,6 +60,15 @@ std::optional<PokeWatchResult> PokeWatcher::Add(const cv::Mat& rgb) {
   result.frames_before.assign(rgb_.begin() + static_cast<long>(c >= 3 ? c - 3 : 0), rgb_.begin() + static_cast<long>(c));
   result.before_rgb = rgb_[c - 1];
   result.contact_rgb = rgb_[c];
+  contact_.reset();
+  contact_frame_.reset();
+  ++contacts_;
+  done_ = result.object.refused.empty() || contacts_ >= options_.max_contacts;
+  // Still watching: this frame's motion goes to the detector like any other's.
+  if (!done_) {
+    contact_ = detector_.Update(motion_.back(), watch);
+    if (contact_) contact_frame_ = frame;
+  }
   return result;
 }
 

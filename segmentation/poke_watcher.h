@@ -23,6 +23,10 @@ struct PokeWatchOptions {
   /// Where to watch instead, image pixels (e.g. where the flipper's sweep will pass);
   /// empty: the watch_px square on the image centre.
   cv::Rect watch_box;
+  /// Contacts one watch may cut, [1, 8]. A contact whose cut is refused does not end the
+  /// watch while more are allowed: a contact called early, on the arm's own motion before it
+  /// meets the object, leaves nothing to cut, and the real one comes frames later.
+  int max_contacts = 3;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;
@@ -49,14 +53,17 @@ class PokeWatcher {
   /// @throws std::invalid_argument if !options.IsValid().
   explicit PokeWatcher(const PokeWatchOptions& options = {});
 
-  /// Feeds the next frame (CV_8UC3 RGB, all of one size). Returns the result on the frame
-  /// after contact, and nullopt before it and after it (later frames are ignored).
+  /// Feeds the next frame (CV_8UC3 RGB, all of one size). Returns a result on the frame
+  /// after each contact, and nullopt on other frames. The watch is done after a result with
+  /// a mask, or after max_contacts results (later frames are ignored); after a refused one
+  /// it goes on looking for the next contact.
   /// @throws std::invalid_argument for an empty frame or one of another size or type.
   std::optional<PokeWatchResult> Add(const cv::Mat& rgb);
 
   int frames() const { return frames_; }
-  /// The contact frame, once found.
+  /// The frame of the contact being cut, between finding it and returning its result.
   std::optional<int> contact_frame() const { return contact_frame_; }
+  int contacts() const { return contacts_; }
   bool done() const { return done_; }
 
  private:
@@ -66,7 +73,7 @@ class PokeWatcher {
   std::deque<cv::Mat> motion_, rgb_;  // the last few frames' motion and frames
   std::optional<Contact> contact_;
   std::optional<int> contact_frame_;
-  int frames_ = 0;
+  int frames_ = 0, contacts_ = 0;
   bool done_ = false;
 };
 

@@ -41,12 +41,14 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
   segmentation::PokeWatcher watcher(options.watch);
   std::optional<segmentation::PokeWatchResult> watched;
   double segment_ms = 0;
-  for (int f = 0; f < frames && !watched; ++f) {
+  for (int f = 0; f < frames && !watcher.done(); ++f) {  // a refused cut's result stands unless a later contact's does
     const auto start = std::chrono::steady_clock::now();
-    watched = watcher.Add(poke.rgb[static_cast<size_t>(f)]);
-    segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (auto result = watcher.Add(poke.rgb[static_cast<size_t>(f)])) {
+      watched = std::move(result);
+      segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
   }
-  score.found_contact = watcher.contact_frame().value_or(-1);
+  score.found_contact = watched ? watched->contact_frame : -1;
   score.contact_right = score.found_contact >= 0 && poke.truth_contact >= 0 &&
                         std::abs(score.found_contact - poke.truth_contact) <= options.contact_tolerance_frames;
   if (!watched) {

@@ -251,7 +251,7 @@ bool PokeBehaviour::Strike(Running& run) {
         bool watched = false;
         {
           const std::lock_guard lock(mutex_);
-          watched = run.watched.has_value();
+          watched = run.watched && run.watched->final;
         }
         if (watched && !segmenting) {
           segmenting = true;
@@ -280,7 +280,7 @@ bool PokeBehaviour::WatchForPoke(Running& run) {
   if (!WaitUntil(run, [&] {
         {
           const std::lock_guard lock(mutex_);
-          if (run.watched) return true;
+          if (run.watched && run.watched->final) return true;
         }
         return robot_.State().time_s >= until_s;
       })) {

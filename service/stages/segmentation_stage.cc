@@ -44,7 +44,7 @@ void SegmentationStage::Work(const Frame& frame) {
     if (watching_ != nullptr && watching_->generation != generation_) watching_.reset();  // stopped
   }
   if (watching_ == nullptr || watching_->watcher.done()) return;
-  const bool had_contact = watching_->watcher.contact_frame().has_value();
+  const std::optional<int> had_contact = watching_->watcher.contact_frame();
   const auto start = std::chrono::steady_clock::now();
   std::optional<segmentation::PokeWatchResult> result = watching_->watcher.Add(frame.rgb);
   const double segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -59,12 +59,13 @@ void SegmentationStage::Work(const Frame& frame) {
   // returned, the old watch's owner hears nothing more.
   const std::lock_guard lock(mutex_);
   if (watching_->generation != generation_) return;
-  if (!had_contact && watching_->watcher.contact_frame()) {
+  if (const std::optional<int> contact = watching_->watcher.contact_frame(); contact && contact != had_contact) {
     watching_->contact_s = stamp_s;
     if (watching_->callbacks.on_contact) watching_->callbacks.on_contact(stamp_s);
   }
   if (result && watching_->callbacks.on_result) {
-    watching_->callbacks.on_result(WatchedPoke{std::move(*result), std::move(manipulator), watching_->contact_s, segment_ms});
+    watching_->callbacks.on_result(
+        WatchedPoke{std::move(*result), std::move(manipulator), watching_->contact_s, segment_ms, watching_->watcher.done()});
   }
 }
 

@@ -20,12 +20,16 @@ struct WatchedPoke {
   segmentation::ManipulatorSegmentation manipulator;  ///< whose arm or hand struck
   double contact_s = 0;   ///< the contact frame's stamp, s of the robot clock
   double segment_ms = 0;  ///< wall time from the frame after contact to the object's mask
+  /// The watch's last result: a mask, or the last refusal it may make. A refused cut that
+  /// is not final may be followed by a later contact's.
+  bool final = true;
 };
 
 /// Active segmentation on the left eye's frames (thesis ch. 3, 6), on the stage's own
 /// worker: while a watch is on, every frame goes through a segmentation::PokeWatcher;
-/// otherwise frames are let go at once. The watch reports the contact and then the
-/// segmentation through its callbacks, on the worker. Thread-safe.
+/// otherwise frames are let go at once. The watch reports each contact and then its
+/// segmentation through its callbacks, on the worker, until one gives a mask or the
+/// watcher's contacts are used up (PokeWatchOptions::max_contacts). Thread-safe.
 class SegmentationStage {
  public:
   struct Watch {

@@ -60,6 +60,28 @@ TEST(PokeEvalSideTest, ASideTapComesFromTheArmOnTheSideItStartsFrom) {
   EXPECT_LT(score.arm_fraction, 0.05);
 }
 
+// The car pushed away (dev seed 37): the flipper rising towards it grows in the image and
+// a contact is called on the arm's own motion, 30 frames early; its cut is refused. The
+// watch goes on and the real contact, a frame from the truth's, gives the car's mask.
+TEST(PokeEvalSideTest, AnEarlyContactWhoseCutIsRefusedIsFollowedByTheRealOne) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  const PokeScene scene = MakePokeScene(SceneType::kPlain, 37);
+  ASSERT_EQ(scene.target, "car");
+  const RecordedPoke poke = RecordPoke(scene, PokeAction::kPushAway, Poker::kRobot, {}, 37);
+  ScoringOptions once;
+  once.watch.contact.rigid_arm = true;
+  once.watch.max_contacts = 1;
+  const PokeScore early = ScorePoke(poke, once);
+  EXPECT_LT(early.found_contact, poke.truth_contact - 10);
+  EXPECT_EQ(early.failure.rfind("refused", 0), 0u) << early.failure;
+  ScoringOptions watch_on = once;
+  watch_on.watch.max_contacts = segmentation::PokeWatchOptions{}.max_contacts;
+  const PokeScore score = ScorePoke(poke, watch_on);
+  EXPECT_TRUE(score.contact_right) << "found " << score.found_contact << ", truth " << score.truth_contact;
+  EXPECT_EQ(score.failure, "");
+  EXPECT_GT(score.active_iou, 0.7);
+}
+
 // The person's hand strikes the car (dev seed 1): the same watcher, knowing nothing of who
 // pokes, finds the contact and cuts out both the car and the hand (thesis 6.4).
 TEST(PersonPokeEvalTest, APersonsPokeIsFoundByVisionAloneAndTheHandIsSegmented) {

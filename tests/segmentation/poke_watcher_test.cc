@@ -53,12 +53,14 @@ TEST(PokeWatcherTest, RefusesBadFramesAndOptions) {
   PokeWatchOptions bad;
   bad.watch_px = 1;
   bad.contact.bin_px = 0;
+  bad.max_contacts = 0;
   try {
     PokeWatcher watcher(bad);
     FAIL() << "bad options were taken";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("watch_px"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("contact.bin_px"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("max_contacts"), std::string::npos) << error.what();
   }
   PokeWatcher watcher;
   EXPECT_THROW(watcher.Add(cv::Mat()), std::invalid_argument);
