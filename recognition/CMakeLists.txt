@@ -1,5 +1,13 @@
-# gazed_recognition: orientation catalog, oriented regions, pair hashing, object memory (thesis ch. 4, 5, 7).
-# No sources yet: an interface target that carries the module's dependencies, so code
-# and tests link against it from the start. It becomes a static library with its first .cc.
-add_library(gazed_recognition INTERFACE)
-target_link_libraries(gazed_recognition INTERFACE opencv_core opencv_imgproc opencv_features2d Eigen3::Eigen)
+# gazed_recognition: orientation catalog, oriented regions, pair hashing, object memory
+# (thesis ch. 4, 5, 7). OpenCV and Eigen only: no service, middleware or simulator.
+add_library(gazed_recognition STATIC
+  boundary_samples.cc
+  orientation_catalog.cc
+  orientation_filter.cc
+  orientation_map.cc
+  oriented_regions.cc
+  patch_code.cc
+  steerable_filter.cc)
+gazed_warnings(gazed_recognition)
+target_include_directories(gazed_recognition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gazed_recognition PUBLIC gazed_common opencv_core opencv_imgproc opencv_features2d Eigen3::Eigen)

@@ -129,6 +129,10 @@ gazed_warnings(landmark_baseline_bench)
 target_link_libraries(landmark_baseline_bench PRIVATE
   gazed_landmark_baseline opencv_imgcodecs opencv_imgproc benchmark::benchmark)
 set_target_properties(landmark_baseline_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+add_executable(orientation_bench bench/orientation_bench.cc)
+gazed_warnings(orientation_bench)
+target_link_libraries(orientation_bench PRIVATE gazed_recognition opencv_imgcodecs benchmark::benchmark)
+set_target_properties(orientation_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 add_executable(headpose_bench bench/headpose_bench.cc)
 gazed_warnings(headpose_bench)
 target_link_libraries(headpose_bench PRIVATE gazed_sequence_generator gazed_landmark_baseline benchmark::benchmark)
@@ -148,6 +152,7 @@ endif()
 add_subdirectory(robot_sim)
 add_subdirectory(tracking)
 add_subdirectory(segmentation)
+add_subdirectory(recognition)
 
 # The include layering (scripts/check_layering.sh holds the rules): the repository keeps to
 # it, and the check catches each kind of wrong arrow.

@@ -1,0 +1,105 @@
+#include "recognition/oriented_regions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/option_checks.h"
+
+namespace gazed::recognition {
+namespace {
+
+struct Grown {
+  std::vector<cv::Point> pixels;
+  double cos2 = 0, sin2 = 0;  // sums of the double angles
+};
+
+double MeanAngle(const Grown& g) {
+  const double a = 0.5 * std::atan2(g.sin2, g.cos2);
+  return a < 0 ? a + std::numbers::pi : a;
+}
+
+OrientedRegion Describe(const Grown& g) {
+  OrientedRegion r;
+  r.area_px = static_cast<int>(g.pixels.size());
+  r.angle_rad = MeanAngle(g);
+  cv::Point2d sum(0, 0);
+  for (const cv::Point& p : g.pixels) sum += cv::Point2d(p);
+  r.centre = cv::Point2f(sum / r.area_px);
+  const cv::Point2d along(std::cos(r.angle_rad), std::sin(r.angle_rad));
+  double lo = 0, hi = 0;
+  for (const cv::Point& p : g.pixels) {
+    const double t = (cv::Point2d(p) - cv::Point2d(r.centre)).dot(along);
+    lo = std::min(lo, t), hi = std::max(hi, t);
+  }
+  r.length_px = hi - lo + 1;
+  r.box = cv::boundingRect(g.pixels);
+  return r;
+}
+
+}  // namespace
+
+bool OrientedRegionOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.InRange("max_angle_deg", max_angle_deg, 1e-6, 90.0);
+  check.InRange("min_area_px", min_area_px, 1, 1 << 30);
+  check.InRange("max_regions", max_regions, 1, 1 << 30);
+  return check.Done(error);
+}
+
+OrientedRegions GrowOrientedRegions(const OrientationMap& map, const OrientedRegionOptions& options) {
+  if (std::string why; !options.IsValid(&why)) throw std::invalid_argument("OrientedRegionOptions: " + why);
+  if (map.angle.type() != CV_32FC1 || map.strength.type() != CV_32FC1 || map.angle.size() != map.strength.size()) {
+    throw std::invalid_argument("GrowOrientedRegions: the map's angle and strength must be CV_32FC1 of one size");
+  }
+  const double max_step = options.max_angle_deg * std::numbers::pi / 180;
+  cv::Mat taken = map.strength <= 0;  // 255 where there is nothing to grow into
+  std::vector<Grown> grown;
+  std::vector<cv::Point> frontier;
+  for (int y = 0; y < map.angle.rows; ++y) {
+    for (int x = 0; x < map.angle.cols; ++x) {
+      if (taken.at<uint8_t>(y, x)) continue;
+      Grown g;
+      frontier.assign(1, {x, y});
+      taken.at<uint8_t>(y, x) = 255;
+      while (!frontier.empty()) {
+        const cv::Point p = frontier.back();
+        frontier.pop_back();
+        const double a = map.angle.at<float>(p);
+        g.pixels.push_back(p);
+        g.cos2 += std::cos(2 * a);
+        g.sin2 += std::sin(2 * a);
+        const double mean = MeanAngle(g);
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const cv::Point q(p.x + dx, p.y + dy);
+            if (q.x < 0 || q.y < 0 || q.x >= taken.cols || q.y >= taken.rows || taken.at<uint8_t>(q)) continue;
+            if (OrientationDifference(map.angle.at<float>(q), mean) > max_step) continue;
+            taken.at<uint8_t>(q) = 255;
+            frontier.push_back(q);
+          }
+        }
+      }
+      if (static_cast<int>(g.pixels.size()) >= options.min_area_px) grown.push_back(std::move(g));
+    }
+  }
+  std::stable_sort(grown.begin(), grown.end(), [](const Grown& a, const Grown& b) { return a.pixels.size() > b.pixels.size(); });
+  OrientedRegions out;
+  out.min_area_px = options.min_area_px;
+  if (static_cast<int>(grown.size()) > options.max_regions) {
+    // The threshold rises past the first region that does not fit; regions the size of it go too.
+    out.min_area_px = static_cast<int>(grown[options.max_regions].pixels.size()) + 1;
+    while (!grown.empty() && static_cast<int>(grown.back().pixels.size()) < out.min_area_px) grown.pop_back();
+  }
+  out.labels = cv::Mat::zeros(map.angle.size(), CV_32SC1);
+  for (size_t i = 0; i < grown.size(); ++i) {
+    for (const cv::Point& p : grown[i].pixels) out.labels.at<int>(p) = static_cast<int>(i) + 1;
+    out.regions.push_back(Describe(grown[i]));
+  }
+  return out;
+}
+
+}  // namespace gazed::recognition

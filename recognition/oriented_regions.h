@@ -1,0 +1,48 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "recognition/orientation_map.h"
+
+namespace gazed::recognition {
+
+struct OrientedRegionOptions {
+  /// A pixel joins a region when its orientation is within this of the region's mean so
+  /// far, degrees, (0, 90]: a curve breaks into short straight pieces.
+  double max_angle_deg = 20;
+  int min_area_px = 8;       ///< smaller regions are dropped, >= 1
+  /// At most this many regions a frame, >= 1: past it the size threshold rises, so the cost
+  /// of what uses the regions stays bounded however busy the scene (thesis 5.2).
+  int max_regions = 150;
+
+  /// True if every field is in range; else false naming each offending field.
+  bool IsValid(std::string* error) const;
+};
+
+/// A set of contiguous pixels of coherent orientation: an edge, a line, a piece of a curve.
+struct OrientedRegion {
+  cv::Point2f centre;    ///< image pixels, the mean of its pixels
+  double angle_rad = 0;  ///< the mean orientation (double angles), [0, pi), image axes
+  double length_px = 0;  ///< its extent along angle_rad
+  int area_px = 0;
+  cv::Rect box;
+};
+
+struct OrientedRegions {
+  std::vector<OrientedRegion> regions;  ///< largest first
+  /// CV_32SC1, image size: i + 1 on regions[i]'s pixels, 0 elsewhere.
+  cv::Mat labels;
+  int min_area_px = 0;  ///< the size threshold used, after raising it for max_regions
+};
+
+/// Grows regions of coherent orientation over an orientation map (the pixels with
+/// strength > 0, 8-connected), largest first and at most max_regions of them.
+/// @throws std::invalid_argument for bad options or a map whose planes are not CV_32FC1
+/// of one size.
+OrientedRegions GrowOrientedRegions(const OrientationMap& map, const OrientedRegionOptions& options = {});
+
+}  // namespace gazed::recognition

@@ -1,0 +1,66 @@
+#include "recognition/oriented_regions.h"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "recognition/orientation_map.h"
+
+namespace gazed::recognition {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// An orientation map with a horizontal bar and a vertical one, apart.
+OrientationMap TwoBars() {
+  OrientationMap map{cv::Mat::zeros(60, 80, CV_32FC1), cv::Mat::zeros(60, 80, CV_32FC1)};
+  map.strength(cv::Rect(10, 10, 30, 3)).setTo(1);  // angle 0
+  map.angle(cv::Rect(50, 20, 3, 25)).setTo(kPi / 2);
+  map.strength(cv::Rect(50, 20, 3, 25)).setTo(1);
+  return map;
+}
+
+TEST(OrientedRegionsTest, ContiguousPixelsOfOneOrientationAreOneRegion) {
+  const OrientedRegions found = GrowOrientedRegions(TwoBars());
+  ASSERT_EQ(found.regions.size(), 2u);
+  const OrientedRegion& horizontal = found.regions[0];  // 90 px against 75
+  EXPECT_EQ(horizontal.area_px, 90);
+  EXPECT_LT(OrientationDifference(horizontal.angle_rad, 0), 1e-6);
+  EXPECT_NEAR(horizontal.length_px, 30, 1e-6);
+  EXPECT_NEAR(horizontal.centre.x, 24.5, 1e-4);
+  EXPECT_EQ(horizontal.box, cv::Rect(10, 10, 30, 3));
+  EXPECT_LT(OrientationDifference(found.regions[1].angle_rad, kPi / 2), 1e-6);
+  EXPECT_NEAR(found.regions[1].length_px, 25, 1e-6);
+  EXPECT_EQ(found.labels.at<int>(11, 20), 1);
+  EXPECT_EQ(found.labels.at<int>(30, 51), 2);
+  EXPECT_EQ(found.labels.at<int>(0, 0), 0);
+}
+
+TEST(OrientedRegionsTest, ATurnBeyondTheToleranceSplitsARegion) {
+  OrientationMap map = TwoBars();
+  map.angle(cv::Rect(25, 10, 15, 3)).setTo(kPi / 4);  // the bar's right half turned 45 deg
+  EXPECT_EQ(GrowOrientedRegions(map).regions.size(), 3u);
+  OrientedRegionOptions loose;
+  loose.max_angle_deg = 50;
+  EXPECT_EQ(GrowOrientedRegions(map, loose).regions.size(), 2u);
+}
+
+TEST(OrientedRegionsTest, TheSizeThresholdRisesToKeepTheCountBounded) {
+  OrientationMap map{cv::Mat::zeros(100, 100, CV_32FC1), cv::Mat::zeros(100, 100, CV_32FC1)};
+  for (int i = 0; i < 40; ++i) {  // forty bars, 10 to 49 px long
+    map.strength(cv::Rect(2, 2 * i + 10 - 9, 10 + i, 1)).setTo(1);
+  }
+  OrientedRegionOptions few;
+  few.max_regions = 10;
+  const OrientedRegions found = GrowOrientedRegions(map, few);
+  ASSERT_EQ(found.regions.size(), 10u);
+  EXPECT_EQ(found.regions.back().area_px, 40) << "the ten largest";
+  EXPECT_EQ(found.min_area_px, 40);
+  OrientedRegionOptions bad;
+  bad.max_regions = 0;
+  EXPECT_THROW(GrowOrientedRegions(map, bad), std::invalid_argument);
+  EXPECT_THROW(GrowOrientedRegions({cv::Mat::zeros(5, 5, CV_32FC1), cv::Mat::zeros(5, 6, CV_32FC1)}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gazed::recognition
