@@ -59,3 +59,12 @@ target_link_libraries(gazed_poke_eval
 add_executable(poke-eval poke_eval/poke_eval_main.cc)
 gazed_warnings(poke-eval)
 target_link_libraries(poke-eval PRIVATE gazed_poke_eval gazed_client_tools opencv_imgcodecs)
+
+# catalog-eval: the orientation catalog taught by poke-eval's views, scored on held-out ones.
+add_library(gazed_catalog_eval STATIC catalog_eval/view_set.cc)
+gazed_warnings(gazed_catalog_eval)
+target_link_libraries(gazed_catalog_eval PUBLIC opencv_core PRIVATE opencv_imgcodecs opencv_imgproc)
+
+add_executable(catalog-eval catalog_eval/catalog_eval_main.cc)
+gazed_warnings(catalog-eval)
+target_link_libraries(catalog-eval PRIVATE gazed_catalog_eval gazed_recognition gazed_client_tools opencv_imgcodecs)

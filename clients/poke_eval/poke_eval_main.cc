@@ -44,6 +44,8 @@ target's). Frames are noised and JPEG-compressed as a camera's are.
   --no-convex     leave the mask as cut, not filled out to its convex hull
   --every-strip   a strip for every poke that found a contact, refused ones too, named
                   by scene and seed: to see why a poke failed
+  --views DIR     every poke's view as recognition learns it: the contact frame and its
+                  active mask, SCENE_SEED_OBJECT_rgb.png and _mask.png (for catalog-eval)
 )";
 
 using gazed::poke_eval::PokeScore;
@@ -80,6 +82,8 @@ int Run(const gazed::tools::Flags& flags) {
   scoring.watch.segmentation.refine.iterations = flags.Int("refine", scoring.watch.segmentation.refine.iterations, 0, 10);
   scoring.watch.segmentation.convex = !flags.Has("no-convex");
   const bool every_strip = flags.Has("every-strip");
+  const std::string views = flags.String("views", "");
+  if (!views.empty()) std::filesystem::create_directories(views);
   // The robot knows its own arm is rigid; a person's hand is not.
   scoring.watch.contact.rigid_arm = poker == Poker::kRobot;
   std::vector<ShapeSample> shapes;
@@ -110,6 +114,11 @@ int Run(const gazed::tools::Flags& flags) {
       true_positive += s.contact_right;
       false_positive += s.found_contact >= 0 && !s.contact_right;
       if (s.failure.empty()) shapes.push_back({scene.target, s.features.area_px, s.features.hu[1]});
+      if (s.failure.empty() && !views.empty()) {  // the truth's name only labels the files, for scoring
+        const std::string stem = views + "/" + name + "_" + std::to_string(seed) + "_" + scene.target;
+        WritePng(stem + "_rgb.png", s.contact_rgb);
+        if (!cv::imwrite(stem + "_mask.png", s.mask)) throw std::runtime_error("cannot write '" + stem + "_mask.png'");
+      }
       if (!s.strip.empty() && every_strip) {
         WritePng(out + "/" + PokerName(poker) + "_" + name + "_" + std::to_string(seed) + ".png", s.strip);
       } else if (!s.strip.empty() && s.failure.empty() && !strip_written[scene.target]) {
@@ -141,5 +150,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "skip", "poker", "split", "out", "significance", "refine"}, {"no-convex", "every-strip"}, Run);
+  return gazed::tools::RunTool("poke-eval", kUsage, argc, argv, {"scenes", "pokes", "skip", "poker", "split", "out", "views", "significance", "refine"}, {"no-convex", "every-strip"}, Run);
 }

@@ -69,6 +69,8 @@ PokeScore ScorePoke(const RecordedPoke& poke, const ScoringOptions& options) {
     score.failure = "refused: " + s.refused;
   }
   if (s.mask.empty()) return score;
+  score.contact_rgb = poke.rgb[c];
+  score.mask = s.mask;
   score.active_iou = segmentation::MaskIoU(s.mask, target);
   score.arm_fraction = static_cast<double>(cv::countNonZero(s.mask & (poke.truth_ids[c] == poke.arm_id))) /
                        cv::countNonZero(s.mask);

@@ -34,6 +34,7 @@ struct PokeScore {
   double grabcut_ms = 0;  ///< GrabCut's time on its frame, the same run: the speed baseline
   segmentation::RegionFeatures features;  ///< of the active mask
   cv::Mat strip;  ///< figure 3-11: the contact frame, the motion evidence, the mask (RGB)
+  cv::Mat contact_rgb, mask;  ///< the found contact's frame and the active mask (empty if refused)
 };
 
 /// Runs first contact and active segmentation over `poke`'s frames as the service would,
