@@ -6,8 +6,11 @@ add_library(gazed_recognition STATIC
   orientation_filter.cc
   orientation_map.cc
   oriented_regions.cc
+  pair_features.cc
+  pair_hash.cc
   patch_code.cc
-  steerable_filter.cc)
+  steerable_filter.cc
+  view_regions.cc)
 gazed_warnings(gazed_recognition)
 target_include_directories(gazed_recognition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gazed_recognition PUBLIC gazed_common opencv_core opencv_imgproc opencv_features2d Eigen3::Eigen)

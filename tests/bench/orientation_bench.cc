@@ -18,7 +18,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "recognition/boundary_samples.h"
 #include "recognition/orientation_filter.h"
 #include "recognition/steerable_filter.h"
 #include "tests/recognition/synthetic_views.h"
@@ -39,15 +38,7 @@ const cv::Mat& Frame() {
 }
 
 const OrientationCatalog& Catalog() {
-  static const OrientationCatalog catalog = [] {
-    cv::RNG rng(7);
-    OrientationCatalog c;
-    for (int i = 0; i < 300; ++i) {
-      const testing::SyntheticView view = testing::RenderView(rng);
-      for (const BoundarySample& s : SampleBoundary(view.grey, view.mask)) c.Add(s.code, s.angle_rad);
-    }
-    return c;
-  }();
+  static const OrientationCatalog catalog = testing::TaughtCatalog(300);
   return catalog;
 }
 

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "recognition/boundary_samples.h"
 #include "recognition/steerable_filter.h"
 #include "tests/recognition/synthetic_views.h"
 
@@ -15,16 +14,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-// A catalog taught by `views` synthetic poked views, as the robot's pokes would teach it.
-OrientationCatalog Taught(int views, uint64_t seed = 7) {
-  cv::RNG rng(seed);
-  OrientationCatalog catalog;
-  for (int i = 0; i < views; ++i) {
-    const testing::SyntheticView view = testing::RenderView(rng);
-    for (const BoundarySample& s : SampleBoundary(view.grey, view.mask)) catalog.Add(s.code, s.angle_rad);
-  }
-  return catalog;
-}
+using testing::TaughtCatalog;
 
 // The true outline direction near (x, y) of DiscAndSquare's disc (`disc`) or square, or
 // NaN away from that outline.
@@ -62,7 +52,7 @@ Score Scored(const OrientationMap& map, bool disc) {
 // Figure 4-9: the catalog, taught by 300 poked views' boundaries, reads the disc's and the
 // square's outlines as the steerable filter does.
 TEST(OrientationFilterTest, ACatalogTaughtByPokedBoundariesReadsTheDiscAndSquare) {
-  const OrientationCatalog catalog = Taught(300);
+  const OrientationCatalog catalog = TaughtCatalog(300);
   const CatalogCoverage coverage = catalog.Coverage();
   EXPECT_GT(coverage.seen, 5000);
   const cv::Mat image = testing::DiscAndSquare();
@@ -79,7 +69,7 @@ TEST(OrientationFilterTest, ACatalogTaughtByPokedBoundariesReadsTheDiscAndSquare
 }
 
 TEST(OrientationFilterTest, AFlatOrNoisyGroundHasNoOrientation) {
-  const OrientationFilter filter(Taught(50));
+  const OrientationFilter filter(TaughtCatalog(50));
   cv::Mat noisy(60, 80, CV_8UC1, cv::Scalar(128));
   cv::Mat noise(noisy.size(), CV_8UC1);
   cv::randn(noise, 0, 2);

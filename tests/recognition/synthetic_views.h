@@ -7,6 +7,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "recognition/boundary_samples.h"
+#include "recognition/orientation_catalog.h"
+
 namespace gazed::recognition::testing {
 
 /// A grey view and the mask of the one object in it, as a poke would give.
@@ -55,6 +58,17 @@ inline cv::Mat DiscAndSquare() {
   cv::circle(image, {20, 32}, 12, cv::Scalar(190), cv::FILLED, cv::LINE_AA);
   cv::rectangle(image, cv::Rect(38, 20, 20, 24), cv::Scalar(190), cv::FILLED);
   return image;
+}
+
+/// A catalog taught by `views` synthetic poked views, as the robot's pokes would teach it.
+inline OrientationCatalog TaughtCatalog(int views, uint64_t seed = 7) {
+  cv::RNG rng(seed);
+  OrientationCatalog catalog;
+  for (int i = 0; i < views; ++i) {
+    const SyntheticView view = RenderView(rng);
+    for (const BoundarySample& s : SampleBoundary(view.grey, view.mask)) catalog.Add(s.code, s.angle_rad);
+  }
+  return catalog;
 }
 
 }  // namespace gazed::recognition::testing

@@ -1,0 +1,117 @@
+#include "recognition/pair_hash.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "recognition/view_regions.h"
+#include "tests/recognition/synthetic_views.h"
+
+namespace gazed::recognition {
+namespace {
+
+const cv::Scalar kTable(110, 105, 100), kYellow(230, 200, 40), kPurple(120, 40, 150), kRed(200, 40, 40), kGreen(40, 160, 70);
+
+// Squares of `sides` (outermost first), centred on `centre`, turned and scaled; the mask
+// is the outermost one.
+void DrawNested(cv::Mat& rgb, cv::Mat* mask, const std::vector<std::pair<double, cv::Scalar>>& sides, cv::Point2f centre,
+                double angle_deg, double scale) {
+  for (size_t k = 0; k < sides.size(); ++k) {
+    const cv::RotatedRect square(centre, cv::Size2f(static_cast<float>(sides[k].first * scale), static_cast<float>(sides[k].first * scale)),
+                                 static_cast<float>(angle_deg));
+    cv::Point2f corners[4];
+    square.points(corners);
+    std::vector<cv::Point> polygon(corners, corners + 4);
+    cv::fillConvexPoly(rgb, polygon, sides[k].second, cv::LINE_AA);
+    if (mask && k == 0) cv::fillConvexPoly(*mask, polygon, cv::Scalar(255));
+  }
+}
+
+const std::vector<std::pair<double, cv::Scalar>> kCube = {{64, kYellow}, {26, kPurple}};
+const std::vector<std::pair<double, cv::Scalar>> kTile = {{60, kGreen}, {34, kRed}, {14, kYellow}};
+
+// Figure 5-4's scene: a Mondrian of coloured rectangles, and distractors.
+cv::Mat Mondrian(unsigned seed) {
+  cv::Mat rgb(240, 320, CV_8UC3, kTable);
+  cv::RNG rng(seed);
+  for (int i = 0; i < 14; ++i) {
+    const cv::Rect box(rng.uniform(0, 300), rng.uniform(0, 220), rng.uniform(15, 60), rng.uniform(15, 60));
+    cv::rectangle(rgb, box, cv::Scalar(rng.uniform(30, 230), rng.uniform(30, 230), rng.uniform(30, 230)), cv::FILLED);
+  }
+  return rgb;
+}
+
+cv::Mat Noisy(cv::Mat rgb, unsigned seed) {
+  cv::Mat noise(rgb.size(), CV_16SC3);
+  cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0, 3);
+  cv::Mat out;
+  rgb.convertTo(out, CV_16SC3);
+  out += noise;
+  out.convertTo(out, CV_8UC3);
+  cv::GaussianBlur(out, out, {0, 0}, 0.7);
+  return out;
+}
+
+class PairHashTest : public ::testing::Test {
+ protected:
+  PairHashTest() : filter_(testing::TaughtCatalog(300)) {}
+  // A training view of `sides` alone on the table, as a poke would give it.
+  void Teach(int object, const std::vector<std::pair<double, cv::Scalar>>& sides) {
+    cv::Mat rgb(240, 320, CV_8UC3, kTable), mask = cv::Mat::zeros(240, 320, CV_8UC1);
+    DrawNested(rgb, &mask, sides, {160, 120}, 10, 1.0);
+    rgb = Noisy(rgb, 3);
+    ASSERT_GT(hash_.AddView(object, RegionsOf(rgb, filter_), rgb, mask), 20);
+  }
+  OrientationFilter filter_;
+  PairHash hash_;
+};
+
+// Figures 5-3 and 5-4: the poked object is found in a Mondrian with a distractor that is
+// its outer square alone, turned and at another scale; its regions segment it.
+TEST_F(PairHashTest, APokedObjectIsFoundTurnedAndScaledAmongDistractors) {
+  Teach(0, kCube);
+  cv::Mat scene = Mondrian(11), truth = cv::Mat::zeros(240, 320, CV_8UC1);
+  DrawNested(scene, nullptr, {{50, kYellow}}, {70, 170}, 0, 1.0);  // the yellow square, empty
+  DrawNested(scene, &truth, kCube, {215, 95}, 40, 1.3);
+  scene = Noisy(scene, 5);
+  const std::vector<Detection> found = hash_.Match(RegionsOf(scene, filter_), scene);
+  ASSERT_FALSE(found.empty());
+  const Detection& d = found.front();
+  std::printf("found at (%.1f, %.1f) scale %.2f with %.0f votes\n", d.centre.x, d.centre.y, d.scale, d.votes);
+  EXPECT_EQ(d.object, 0);
+  EXPECT_LT(cv::norm(d.centre - cv::Point2f(215, 95)), 6);
+  EXPECT_NEAR(d.scale, 1.3, 0.2);
+  const double overlap = cv::countNonZero(d.mask & truth) / static_cast<double>(cv::countNonZero(truth));
+  const double spill = cv::countNonZero(d.mask & ~truth) / static_cast<double>(cv::countNonZero(d.mask));
+  std::printf("mask: %.0f%% of the object, %.0f%% of it background\n", 100 * overlap, 100 * spill);
+  EXPECT_GT(overlap, 0.6);
+  EXPECT_LT(spill, 0.3);
+}
+
+TEST_F(PairHashTest, TwoKnownObjectsAreToldApartAndAForgottenOneIsNotFound) {
+  Teach(0, kCube);
+  Teach(1, kTile);
+  cv::Mat scene = Mondrian(12);
+  DrawNested(scene, nullptr, kTile, {100, 140}, -25, 0.9);
+  scene = Noisy(scene, 6);
+  const OrientedRegions regions = RegionsOf(scene, filter_);
+  std::vector<Detection> found = hash_.Match(regions, scene);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().object, 1);
+  EXPECT_LT(cv::norm(found.front().centre - cv::Point2f(100, 140)), 6);
+  const size_t before = hash_.entries();
+  hash_.Forget(1);
+  EXPECT_LT(hash_.entries(), before);
+  found = hash_.Match(regions, scene);
+  EXPECT_TRUE(found.empty() || found.front().object == 0);
+  if (!found.empty()) {
+    EXPECT_GT(cv::norm(found.front().centre - cv::Point2f(100, 140)), 20) << "the cube is not there";
+  }
+  EXPECT_THROW(hash_.AddView(-1, regions, scene, cv::Mat::zeros(240, 320, CV_8UC1)), std::invalid_argument);
+  EXPECT_THROW(hash_.Match(regions, cv::Mat(120, 160, CV_8UC3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gazed::recognition
