@@ -60,11 +60,18 @@ add_executable(poke-eval poke_eval/poke_eval_main.cc)
 gazed_warnings(poke-eval)
 target_link_libraries(poke-eval PRIVATE gazed_poke_eval gazed_client_tools opencv_imgcodecs)
 
-# catalog-eval: the orientation catalog taught by poke-eval's views, scored on held-out ones.
-add_library(gazed_catalog_eval STATIC catalog_eval/view_set.cc)
-gazed_warnings(gazed_catalog_eval)
-target_link_libraries(gazed_catalog_eval PUBLIC opencv_core PRIVATE opencv_imgcodecs opencv_imgproc)
+# Poked views (poke-eval --views) as the recognition evaluations read them.
+add_library(gazed_poke_views STATIC poke_views/view_set.cc)
+gazed_warnings(gazed_poke_views)
+target_link_libraries(gazed_poke_views PUBLIC opencv_core PRIVATE opencv_imgcodecs opencv_imgproc)
 
+# catalog-eval: the orientation catalog taught by poke-eval's views, scored on held-out ones.
 add_executable(catalog-eval catalog_eval/catalog_eval_main.cc)
 gazed_warnings(catalog-eval)
-target_link_libraries(catalog-eval PRIVATE gazed_catalog_eval gazed_recognition gazed_client_tools opencv_imgcodecs)
+target_link_libraries(catalog-eval PRIVATE gazed_poke_views gazed_recognition gazed_client_tools opencv_imgcodecs)
+
+# recognition-eval: pair hashing against colour histograms and ORB on poke-eval's views.
+add_executable(recognition-eval recognition_eval/recognition_eval_main.cc recognition_eval/baselines.cc)
+gazed_warnings(recognition-eval)
+target_link_libraries(recognition-eval PRIVATE gazed_poke_views gazed_recognition gazed_client_tools
+  opencv_imgcodecs opencv_imgproc opencv_features2d opencv_calib3d)

@@ -10,7 +10,8 @@ add_library(gazed_recognition STATIC
   pair_hash.cc
   patch_code.cc
   steerable_filter.cc
-  view_regions.cc)
+  view_regions.cc
+  view_signature.cc)
 gazed_warnings(gazed_recognition)
 target_include_directories(gazed_recognition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gazed_recognition PUBLIC gazed_common opencv_core opencv_imgproc opencv_features2d Eigen3::Eigen)

@@ -161,7 +161,7 @@ add_test(NAME LayeringTest.EveryIncludeKeepsToTheLayering
 add_test(NAME LayeringTest.WrongArrowsFailByName
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/wrong_arrows_fail.sh ${PROJECT_SOURCE_DIR})
 
-gazed_test(view_set_test SOURCES clients/view_set_test.cc LIBS gazed_catalog_eval opencv_imgcodecs)
+gazed_test(view_set_test SOURCES clients/view_set_test.cc LIBS gazed_poke_views opencv_imgcodecs)
 
 # The poke evaluation end to end on the simulated robot (a few seconds a poke).
 gazed_test(poke_eval_test SOURCES clients/poke_eval_test.cc LIBS gazed_poke_eval)

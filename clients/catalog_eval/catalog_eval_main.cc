@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "clients/catalog_eval/view_set.h"
+#include "clients/poke_views/view_set.h"
 #include "clients/tools/flags.h"
 #include "clients/tools/progress_bar.h"
 #include "recognition/boundary_samples.h"
@@ -39,7 +39,7 @@ boundary directions, and the two filters' agreement where the steerable one is s
 )";
 
 using namespace gazed::recognition;
-using gazed::catalog_eval::View;
+using gazed::poke_views::View;
 
 constexpr double kDeg = 180 / std::numbers::pi;
 
@@ -78,11 +78,10 @@ float StrongLevel(const cv::Mat& strength, double quantile) {
 
 int Run(const gazed::tools::Flags& flags) {
   if (!flags.Has("views")) throw gazed::tools::UsageError("--views DIR is needed (poke-eval --views writes it)");
-  const std::vector<View> views = gazed::catalog_eval::ReadViews(flags.String("views", ""));
+  const std::vector<View> views = gazed::poke_views::ReadViews(flags.String("views", ""));
   const std::string out = flags.String("out", "catalog-eval");
   std::filesystem::create_directories(out);
-  std::vector<const View*> taught, held_out;
-  for (size_t i = 0; i < views.size(); ++i) (i % 2 == 0 ? taught : held_out).push_back(&views[i]);
+  const auto [taught, held_out] = gazed::poke_views::SplitViews(views);
 
   OrientationCatalog catalog;
   const std::set<size_t> report_at = {10, 25, 50, 100, 200, 400, 800, taught.size()};

@@ -1,5 +1,5 @@
 // catalog-eval's reader of poke-eval's views: order, labels, and clear errors.
-#include "clients/catalog_eval/view_set.h"
+#include "clients/poke_views/view_set.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-namespace gazed::catalog_eval {
+namespace gazed::poke_views {
 namespace {
 
 class ViewSetTest : public ::testing::Test {
@@ -62,4 +62,4 @@ TEST_F(ViewSetTest, AMissingMaskAMisnamedFileOrAnEmptyDirectoryIsNamed) {
 }
 
 }  // namespace
-}  // namespace gazed::catalog_eval
+}  // namespace gazed::poke_views

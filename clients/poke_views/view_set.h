@@ -6,7 +6,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace gazed::catalog_eval {
+namespace gazed::poke_views {
 
 /// One poked view: the contact frame and the active mask poke-eval cut from it.
 struct View {
@@ -22,4 +22,10 @@ struct View {
 /// a view without its mask or one of another size, or no views at all.
 std::vector<View> ReadViews(const std::string& dir);
 
-}  // namespace gazed::catalog_eval
+/// The thesis' protocol (5.6): every other view in seed order teaches, the rest are held out.
+struct ViewSplit {
+  std::vector<const View*> taught, held_out;
+};
+ViewSplit SplitViews(const std::vector<View>& views);
+
+}  // namespace gazed::poke_views

@@ -1,4 +1,4 @@
-#include "clients/catalog_eval/view_set.h"
+#include "clients/poke_views/view_set.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace gazed::catalog_eval {
+namespace gazed::poke_views {
 
 std::vector<View> ReadViews(const std::string& dir) {
   if (!std::filesystem::is_directory(dir)) throw std::runtime_error("no views directory '" + dir + "'");
@@ -41,4 +41,10 @@ std::vector<View> ReadViews(const std::string& dir) {
   return views;
 }
 
-}  // namespace gazed::catalog_eval
+ViewSplit SplitViews(const std::vector<View>& views) {
+  ViewSplit split;
+  for (size_t i = 0; i < views.size(); ++i) (i % 2 == 0 ? split.taught : split.held_out).push_back(&views[i]);
+  return split;
+}
+
+}  // namespace gazed::poke_views

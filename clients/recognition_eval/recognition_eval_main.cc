@@ -1,0 +1,219 @@
+// recognition-eval: objects learned from poked views, found again in views held out
+// (thesis ch. 5), against a colour-histogram and an ORB baseline in the same run.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "clients/poke_views/view_set.h"
+#include "clients/recognition_eval/baselines.h"
+#include "clients/tools/flags.h"
+#include "clients/tools/progress_bar.h"
+#include "recognition/boundary_samples.h"
+#include "recognition/pair_hash.h"
+#include "recognition/view_regions.h"
+#include "recognition/view_signature.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: recognition-eval --views DIR [--out DIR]
+
+Learns the objects of poked views (poke-eval --views) and finds them again in the views
+held out, as thesis 5.6 does: every other view in seed order teaches (the orientation
+catalog, then pair hashing), the rest are searched, whole frames, with nothing said of
+where the object is. The object's name in a view's file labels its training views and
+scores the answers. Swain and Ballard's colour histograms and ORB features with RANSAC
+learn from the same views and search the same frames.
+
+For each method: recognition error (the best answer names another object or none),
+median localisation error against the held-out mask's centroid (thesis: ~2%, 4.2 px at
+128x128), and for pair hashing the share of the object its implicated regions recover and
+of their fill that is background (83.5% / 14.5%), and frames a second. Then the same with
+each held-out object's half nearest the image centre hidden behind a grey card, and
+with only five views an object to learn from. First, thesis 5.10's clustering: how
+often a view's nearest other view, by colour histogram, orientation histogram or Hu
+moments, is of the same object.
+
+  --views DIR   poke-eval --views output: SCENE_SEED_OBJECT_rgb.png and _mask.png
+  --out DIR     detection PNGs for the first held-out views (default ./recognition-eval)
+)";
+
+using namespace gazed::recognition;
+using gazed::poke_views::View;
+using gazed::recognition_eval::Guess;
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+cv::Point2f Centroid(const cv::Mat& mask) {
+  const cv::Moments m = cv::moments(mask, true);
+  return cv::Point2f(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
+}
+
+// The held-out view with its object's half towards the image centre behind a grey card.
+cv::Mat Occluded(const View& view) {
+  cv::Mat rgb = view.rgb.clone();
+  const cv::Rect box = cv::boundingRect(view.mask);
+  const bool left = box.x + box.width / 2 > rgb.cols / 2;
+  cv::rectangle(rgb, cv::Rect(left ? box.x : box.x + box.width / 2, box.y, box.width / 2 + 1, box.height), cv::Scalar::all(128), cv::FILLED);
+  return rgb;
+}
+
+struct Row {
+  std::vector<double> located_px;
+  int wrong = 0, tested = 0;
+  double seconds = 0;
+  std::vector<double> recovered, background;
+
+  void Score(const Guess& guess, int truth, const View& view) {
+    ++tested;
+    if (guess.object != truth) {
+      ++wrong;
+      return;
+    }
+    located_px.push_back(cv::norm(guess.centre - Centroid(view.mask)));
+  }
+  void Print(const char* method) const {
+    std::printf("  %-14s %6.1f%% %9.1f px %9.1f", method, 100.0 * wrong / std::max(1, tested), Quantile(located_px, 0.5),
+                tested / std::max(1e-9, seconds));
+    if (!recovered.empty()) std::printf(" %9.1f%% %9.1f%%", 100 * Quantile(recovered, 0.5), 100 * Quantile(background, 0.5));
+    std::printf("\n");
+  }
+};
+
+template <typename F>
+Guess Timed(double& seconds, F find) {
+  const auto start = std::chrono::steady_clock::now();
+  Guess g = find();
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return g;
+}
+
+struct Learned {
+  PairHash hash;
+  gazed::recognition_eval::ColourHistogramBaseline colour;
+  gazed::recognition_eval::OrbBaseline orb;
+};
+
+void Evaluate(const char* title, const std::vector<const View*>& taught, const std::vector<const View*>& held_out,
+              bool occlude, const OrientationFilter& filter, const std::map<std::string, int>& ids, const std::string& out) {
+  Learned learned;
+  for (const View* v : taught) {
+    const int id = ids.at(v->object);
+    learned.hash.AddView(id, RegionsOf(v->rgb, filter), v->rgb, v->mask);
+    learned.colour.AddView(id, v->rgb, v->mask);
+    learned.orb.AddView(id, v->rgb, v->mask);
+  }
+  Row pairs, colour, orb;
+  gazed::tools::ProgressBar bar(title, static_cast<int>(held_out.size()), "views");
+  for (size_t i = 0; i < held_out.size(); ++i) {
+    const View& v = *held_out[i];
+    const cv::Mat rgb = occlude ? Occluded(v) : v.rgb;
+    const int truth = ids.at(v.object);
+    Detection best;
+    pairs.Score(Timed(pairs.seconds, [&] {
+                  const std::vector<Detection> found = learned.hash.Match(RegionsOf(rgb, filter), rgb);
+                  if (found.empty()) return Guess{};
+                  best = found.front();
+                  return Guess{best.object, best.centre, best.votes};
+                }),
+                truth, v);
+    if (best.object == truth && !best.mask.empty()) {
+      pairs.recovered.push_back(cv::countNonZero(best.mask & v.mask) / static_cast<double>(cv::countNonZero(v.mask)));
+      pairs.background.push_back(cv::countNonZero(best.mask & ~v.mask) / std::max(1.0, static_cast<double>(cv::countNonZero(best.mask))));
+    }
+    colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v);
+    orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v);
+    if (i < 6 && !out.empty()) {
+      cv::Mat bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      std::vector<std::vector<cv::Point>> outline;
+      if (!best.mask.empty()) cv::findContours(best.mask, outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      cv::drawContours(bgr, outline, -1, best.object == truth ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255), 2);
+      cv::circle(bgr, cv::Point(best.centre), 4, cv::Scalar(255, 255, 0), cv::FILLED);
+      cv::imwrite(out + "/" + (occlude ? "occluded_" : "") + v.scene + "_" + std::to_string(v.seed) + ".png", bgr);
+    }
+    bar.Update(static_cast<int>(i + 1));
+  }
+  bar.Finish();
+  std::printf("%s: %zu views taught, %zu held out (%zu pair entries)\n", title, taught.size(), held_out.size(), learned.hash.entries());
+  std::printf("  %-14s %7s %12s %9s %10s %10s\n", "method", "error", "located", "frames/s", "recovered", "background");
+  pairs.Print("pair hashing");
+  colour.Print("colour hist.");
+  orb.Print("ORB + RANSAC");
+  std::fflush(stdout);
+}
+
+// Thesis 5.10: each view's nearest other view, by colours, by orientations and by shape,
+// and how often it is of the same object (leave-one-out, all views).
+void Cluster(const std::vector<View>& views, const OrientationFilter& filter) {
+  std::vector<ViewSignature> signatures;
+  for (const View& v : views) signatures.push_back(SignatureOf(v.rgb, v.mask, filter));
+  int colour = 0, orientation = 0, shape = 0;
+  for (size_t i = 0; i < views.size(); ++i) {
+    size_t by_colour = i, by_orientation = i, by_shape = i;
+    double best_colour = -1, best_orientation = -1, best_shape = 1e300;
+    for (size_t j = 0; j < views.size(); ++j) {
+      if (j == i) continue;
+      if (const double c = ColourSimilarity(signatures[i], signatures[j]); c > best_colour) best_colour = c, by_colour = j;
+      if (const double o = OrientationSimilarity(signatures[i], signatures[j]); o > best_orientation) best_orientation = o, by_orientation = j;
+      if (const double d = ShapeDistance(signatures[i], signatures[j]); d < best_shape) best_shape = d, by_shape = j;
+    }
+    colour += views[by_colour].object == views[i].object;
+    orientation += views[by_orientation].object == views[i].object;
+    shape += views[by_shape].object == views[i].object;
+  }
+  const double n = static_cast<double>(views.size());
+  std::printf("clustering (5.10), leave-one-out nearest view of %zu: colour histogram %.1f%%, orientation histogram "
+              "%.1f%%, Hu moments %.1f%% (thesis: 98.6, 88.6, 87.6)\n",
+              views.size(), 100 * colour / n, 100 * orientation / n, 100 * shape / n);
+}
+
+int Run(const gazed::tools::Flags& flags) {
+  if (!flags.Has("views")) throw gazed::tools::UsageError("--views DIR is needed (poke-eval --views writes it)");
+  const std::vector<View> views = gazed::poke_views::ReadViews(flags.String("views", ""));
+  const std::string out = flags.String("out", "recognition-eval");
+  std::filesystem::create_directories(out);
+  const auto [taught, held_out] = gazed::poke_views::SplitViews(views);
+  std::map<std::string, int> ids;
+  for (const View& v : views) ids.emplace(v.object, 0);
+  int next = 0;
+  for (auto& [name, id] : ids) id = next++;
+  std::printf("%zu views of %zu objects\n", views.size(), ids.size());
+
+  OrientationCatalog catalog;  // taught by the training views' boundaries, as the robot's pokes teach it
+  for (const View* v : taught) {
+    cv::Mat grey;
+    cv::cvtColor(v->rgb, grey, cv::COLOR_RGB2GRAY);
+    for (const BoundarySample& s : SampleBoundary(grey, v->mask)) catalog.Add(s.code, s.angle_rad);
+  }
+  const OrientationFilter filter(catalog);
+  Cluster(views, filter);
+  Evaluate("all views", taught, held_out, false, filter, ids, out);
+  Evaluate("occluded", taught, held_out, true, filter, ids, out);
+  std::map<std::string, int> kept;
+  std::vector<const View*> five;
+  for (const View* v : taught) {
+    if (kept[v->object]++ < 5) five.push_back(v);
+  }
+  Evaluate("five views each", five, held_out, false, filter, ids, "");
+  std::printf("recognition-eval: detection PNGs in %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return gazed::tools::RunTool("recognition-eval", kUsage, argc, argv, {"views", "out"}, {}, Run);
+}
