@@ -26,7 +26,7 @@ constexpr const char* kUsage = R"(usage: catalog-eval --views DIR [--out DIR]
 
 Teaches the orientation catalog (thesis 4.3) with the boundaries of poked views, as the
 robot would learn it, and scores it on other views. The views are poke-eval's (--views):
-every other one, in seed order, teaches; the rest are held out. Reports the catalog's
+every other view of each object, in seed order, teaches; the rest are held out. Reports the catalog's
 coverage as views arrive (thesis: 76% of the 65536 appearances seen after about 500
 boundaries, the rest within one bit of a seen one), then on the held-out views the
 memory-based filter's and the steerable G2/H2 filter's angles against the held-out masks'

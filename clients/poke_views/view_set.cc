@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <tuple>
 
@@ -43,7 +44,8 @@ std::vector<View> ReadViews(const std::string& dir) {
 
 ViewSplit SplitViews(const std::vector<View>& views) {
   ViewSplit split;
-  for (size_t i = 0; i < views.size(); ++i) (i % 2 == 0 ? split.taught : split.held_out).push_back(&views[i]);
+  std::map<std::string, int> seen;  // per object: the scenes cycle through the objects
+  for (const View& v : views) (seen[v.object]++ % 2 == 0 ? split.taught : split.held_out).push_back(&v);
   return split;
 }
 

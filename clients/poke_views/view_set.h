@@ -22,7 +22,8 @@ struct View {
 /// a view without its mask or one of another size, or no views at all.
 std::vector<View> ReadViews(const std::string& dir);
 
-/// The thesis' protocol (5.6): every other view in seed order teaches, the rest are held out.
+/// The thesis' protocol (5.6): every other view of each object, in seed order, teaches;
+/// the rest are held out.
 struct ViewSplit {
   std::vector<const View*> taught, held_out;
 };

@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: recognition-eval --views DIR [--out DIR]
 
 Learns the objects of poked views (poke-eval --views) and finds them again in the views
-held out, as thesis 5.6 does: every other view in seed order teaches (the orientation
+held out, as thesis 5.6 does: every other view of each object teaches (the orientation
 catalog, then pair hashing), the rest are searched, whole frames, with nothing said of
 where the object is. The object's name in a view's file labels its training views and
 scores the answers. Swain and Ballard's colour histograms and ORB features with RANSAC

@@ -47,6 +47,18 @@ TEST_F(ViewSetTest, ViewsAreReadInSeedOrderWithTheirLabels) {
   EXPECT_EQ(views[2].mask.type(), CV_8UC1);
 }
 
+TEST_F(ViewSetTest, EveryOtherViewOfEachObjectTeaches) {
+  for (const char* stem : {"plain_0_cube", "plain_1_car", "plain_2_cube", "plain_3_car", "plain_4_cube", "plain_5_car"}) Write(stem);
+  const std::vector<View> views = ReadViews(dir_.string());
+  const ViewSplit split = SplitViews(views);
+  ASSERT_EQ(split.taught.size(), 4u);
+  ASSERT_EQ(split.held_out.size(), 2u);
+  EXPECT_EQ(split.taught[0]->seed, 0u);
+  EXPECT_EQ(split.taught[1]->seed, 1u) << "the car's first view teaches too";
+  EXPECT_EQ(split.held_out[0]->seed, 2u);
+  EXPECT_EQ(split.held_out[1]->seed, 3u);
+}
+
 TEST_F(ViewSetTest, AMissingMaskAMisnamedFileOrAnEmptyDirectoryIsNamed) {
   EXPECT_NE(Refusal().find("no views"), std::string::npos) << Refusal();
   Write("plain_1_cube", {32, 24}, false);
