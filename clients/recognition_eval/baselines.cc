@@ -64,14 +64,15 @@ Guess ColourHistogramBaseline::Find(const cv::Mat& rgb) const {
   return best;
 }
 
-OrbBaseline::OrbBaseline() : orb_(cv::ORB::create(500)) {}
+// Small patches: the objects are 30 to 60 px across at 320x240, ORB's default 31 px patch
+// leaves few keypoints on them.
+OrbBaseline::OrbBaseline() : orb_(cv::ORB::create(500, 1.2f, 4, 15, 0, 2, cv::ORB::HARRIS_SCORE, 15, 10)) {}
 
 void OrbBaseline::AddView(int object, const cv::Mat& rgb, const cv::Mat& mask) {
   Model m{object, {}, {}, Centroid(mask)};
-  cv::Mat grey, near;
+  cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  cv::dilate(mask, near, cv::Mat(), {-1, -1}, 3);  // corners on the outline count
-  orb_->detectAndCompute(grey, near, m.keypoints, m.descriptors);
+  orb_->detectAndCompute(grey, mask, m.keypoints, m.descriptors);
   if (m.keypoints.size() >= 3) models_.push_back(std::move(m));
 }
 
