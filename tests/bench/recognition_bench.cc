@@ -1,11 +1,13 @@
-// The memory-based orientation filter (thesis 4.3) against the steerable G2/H2 filter at
-// the same scale (figure 4-9), on one core at 320x240: the Grace Hopper photograph (Debian
-// python-matplotlib-data) in grey. The catalog is taught by 300 synthetic poked views.
+// Recognition's costs on one core at 320x240, on the Grace Hopper photograph (Debian
+// python-matplotlib-data), a busy frame: the memory-based orientation filter (thesis 4.3)
+// against the steerable G2/H2 filter at the same scale (figure 4-9), and a whole
+// recognition (regions, then pair hashing) with ten objects of four views each known. The
+// catalog is taught by 300 synthetic poked views; the objects are synthetic too.
 // fps is frames per second of CPU time, OpenCV on one thread; the catalog's run also reports how far its angles
 // are from the steerable filter's (median, degrees) where both see an orientation and the
 // steerable one is in its strongest quarter.
 //
-//   orientation_bench [--benchmark_repetitions=N ...]
+//   recognition_bench [--benchmark_repetitions=N ...]
 #include <malloc.h>
 
 #include <algorithm>
@@ -19,6 +21,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "recognition/orientation_filter.h"
+#include "recognition/pair_hash.h"
+#include "recognition/view_regions.h"
 #include "recognition/steerable_filter.h"
 #include "tests/recognition/synthetic_views.h"
 
@@ -74,6 +78,34 @@ void BM_SteerableFilter(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SteerableFilter)->Unit(benchmark::kMillisecond);
+
+void BM_Recognise(benchmark::State& state) {
+  const OrientationFilter filter(Catalog());
+  PairHash hash;
+  cv::RNG rng(3);
+  for (int object = 0; object < 10; ++object) {
+    const cv::Scalar colour(rng.uniform(30, 230), rng.uniform(30, 230), rng.uniform(30, 230));
+    for (int view = 0; view < 4; ++view) {
+      const testing::SyntheticView shape = testing::RenderView(rng, {320, 240});
+      cv::Mat rgb;
+      cv::cvtColor(shape.grey, rgb, cv::COLOR_GRAY2RGB);
+      rgb.setTo(colour, shape.mask);
+      hash.AddView(object, RegionsOf(rgb, filter), rgb, shape.mask);
+    }
+  }
+  cv::Mat rgb;
+  cv::cvtColor(Frame(), rgb, cv::COLOR_GRAY2RGB);
+  size_t regions = 0;
+  for (auto _ : state) {
+    const OrientedRegions found = RegionsOf(rgb, filter);
+    regions = found.regions.size();
+    benchmark::DoNotOptimize(hash.Match(found, rgb));
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["regions"] = static_cast<double>(regions);
+  state.counters["entries"] = static_cast<double>(hash.entries());
+}
+BENCHMARK(BM_Recognise)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
