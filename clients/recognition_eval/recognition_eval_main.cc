@@ -72,7 +72,7 @@ cv::Mat Occluded(const View& view) {
 
 struct Row {
   std::vector<double> located_px;
-  int wrong = 0, tested = 0;
+  int wrong = 0, none = 0, tested = 0;
   double seconds = 0;
   std::vector<double> recovered, background;
 
@@ -80,13 +80,14 @@ struct Row {
     ++tested;
     if (guess.object != truth) {
       ++wrong;
+      none += guess.object < 0;
       return;
     }
     located_px.push_back(cv::norm(guess.centre - Centroid(view.mask)));
   }
   void Print(const char* method) const {
-    std::printf("  %-14s %6.1f%% %9.1f px %9.1f", method, 100.0 * wrong / std::max(1, tested), Quantile(located_px, 0.5),
-                tested / std::max(1e-9, seconds));
+    std::printf("  %-14s %6.1f%% %5d %9.1f px %9.1f", method, 100.0 * wrong / std::max(1, tested), none,
+                Quantile(located_px, 0.5), tested / std::max(1e-9, seconds));
     if (!recovered.empty()) std::printf(" %9.1f%% %9.1f%%", 100 * Quantile(recovered, 0.5), 100 * Quantile(background, 0.5));
     std::printf("\n");
   }
@@ -148,7 +149,7 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   }
   bar.Finish();
   std::printf("%s: %zu views taught, %zu held out (%zu pair entries)\n", title, taught.size(), held_out.size(), learned.hash.entries());
-  std::printf("  %-14s %7s %12s %9s %10s %10s\n", "method", "error", "located", "frames/s", "recovered", "background");
+  std::printf("  %-14s %7s %5s %12s %9s %10s %10s\n", "method", "error", "none", "located", "frames/s", "recovered", "background");
   pairs.Print("pair hashing");
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
