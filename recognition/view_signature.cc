@@ -8,19 +8,23 @@
 
 namespace gazed::recognition {
 
-ViewSignature SignatureOf(const cv::Mat& rgb, const cv::Mat& mask, const OrientationFilter& filter) {
+cv::Mat ColourHistogram(const cv::Mat& rgb, const cv::Mat& mask) {
   if (rgb.type() != CV_8UC3 || mask.type() != CV_8UC1 || rgb.size() != mask.size() || cv::countNonZero(mask) == 0) {
-    throw std::invalid_argument("SignatureOf: the view must be CV_8UC3 with a non-empty CV_8UC1 mask of its size");
+    throw std::invalid_argument("a view must be CV_8UC3 with a non-empty CV_8UC1 mask of its size");
   }
-  ViewSignature s;
-  cv::Mat hsv, grey;
+  cv::Mat hsv, histogram;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
   const int channels[] = {0, 1}, sizes[] = {30, 16};
   const float hue[] = {0, 180}, saturation[] = {0, 256};
   const float* ranges[] = {hue, saturation};
-  cv::calcHist(&hsv, 1, channels, mask, s.colour, 2, sizes, ranges);
-  s.colour /= cv::sum(s.colour)[0];
+  cv::calcHist(&hsv, 1, channels, mask, histogram, 2, sizes, ranges);
+  return histogram / cv::sum(histogram)[0];
+}
 
+ViewSignature SignatureOf(const cv::Mat& rgb, const cv::Mat& mask, const OrientationFilter& filter) {
+  ViewSignature s;
+  s.colour = ColourHistogram(rgb, mask);
+  cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   const OrientationMap map = filter.Apply(grey);
   s.orientation.assign(kOrientationBins, 0);

@@ -19,8 +19,12 @@ struct ViewSignature {
 
 constexpr int kOrientationBins = 36;
 
+/// The hue x saturation histogram of `rgb`'s pixels on `mask`, summing to 1 (CV_32FC1).
 /// @throws std::invalid_argument for a view that is not CV_8UC3 with a CV_8UC1 mask of its
 /// size, or an empty mask.
+cv::Mat ColourHistogram(const cv::Mat& rgb, const cv::Mat& mask);
+
+/// @throws std::invalid_argument as ColourHistogram.
 ViewSignature SignatureOf(const cv::Mat& rgb, const cv::Mat& mask, const OrientationFilter& filter);
 
 /// Histogram intersection of the colours (Swain and Ballard), [0, 1].

@@ -18,7 +18,7 @@
 #include "clients/tools/flags.h"
 #include "clients/tools/progress_bar.h"
 #include "recognition/boundary_samples.h"
-#include "recognition/pair_hash.h"
+#include "recognition/object_recogniser.h"
 #include "recognition/view_regions.h"
 #include "recognition/view_signature.h"
 
@@ -102,38 +102,41 @@ Guess Timed(double& seconds, F find) {
 }
 
 struct Learned {
-  PairHash hash;
+  explicit Learned(const OrientationFilter& filter) : recogniser(filter) {}
+  ObjectRecogniser recogniser;
   gazed::recognition_eval::ColourHistogramBaseline colour;
   gazed::recognition_eval::OrbBaseline orb;
 };
 
 void Evaluate(const char* title, const std::vector<const View*>& taught, const std::vector<const View*>& held_out,
               bool occlude, const OrientationFilter& filter, const std::map<std::string, int>& ids, const std::string& out) {
-  Learned learned;
+  Learned learned(filter);
   for (const View* v : taught) {
     const int id = ids.at(v->object);
-    learned.hash.AddView(id, RegionsOf(v->rgb, filter), v->rgb, v->mask);
+    learned.recogniser.AddView(id, v->rgb, v->mask);
     learned.colour.AddView(id, v->rgb, v->mask);
     learned.orb.AddView(id, v->rgb, v->mask);
   }
-  Row pairs, colour, orb;
+  Row pairs, confirmed, colour, orb;
   gazed::tools::ProgressBar bar(title, static_cast<int>(held_out.size()), "views");
   for (size_t i = 0; i < held_out.size(); ++i) {
     const View& v = *held_out[i];
     const cv::Mat rgb = occlude ? Occluded(v) : v.rgb;
     const int truth = ids.at(v.object);
     Detection best;
-    pairs.Score(Timed(pairs.seconds, [&] {
-                  const std::vector<Detection> found = learned.hash.Match(RegionsOf(rgb, filter), rgb);
-                  if (found.empty()) return Guess{};
-                  best = found.front();
-                  return Guess{best.object, best.centre, best.votes};
-                }),
-                truth, v);
-    if (best.object == truth && !best.mask.empty()) {
-      pairs.recovered.push_back(cv::countNonZero(best.mask & v.mask) / static_cast<double>(cv::countNonZero(v.mask)));
-      pairs.background.push_back(cv::countNonZero(best.mask & ~v.mask) / std::max(1.0, static_cast<double>(cv::countNonZero(best.mask))));
-    }
+    const auto answer = [&](Row& row, const std::vector<Detection>& found) {
+      best = found.empty() ? Detection{} : found.front();
+      if (found.empty()) best.object = -1;
+      row.Score(Guess{best.object, best.centre, best.votes}, truth, v);
+      if (best.object != truth || best.mask.empty()) return;
+      row.recovered.push_back(cv::countNonZero(best.mask & v.mask) / static_cast<double>(cv::countNonZero(v.mask)));
+      row.background.push_back(cv::countNonZero(best.mask & ~v.mask) / std::max(1.0, static_cast<double>(cv::countNonZero(best.mask))));
+    };
+    std::vector<Detection> found;
+    Timed(pairs.seconds, [&] { return found = learned.recogniser.hash().Match(RegionsOf(rgb, filter), rgb), Guess{}; });
+    answer(pairs, found);
+    Timed(confirmed.seconds, [&] { return found = learned.recogniser.Recognise(rgb), Guess{}; });
+    answer(confirmed, found);
     colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v);
     orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v);
     if (i < 6 && !out.empty()) {
@@ -148,9 +151,11 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     bar.Update(static_cast<int>(i + 1));
   }
   bar.Finish();
-  std::printf("%s: %zu views taught, %zu held out (%zu pair entries)\n", title, taught.size(), held_out.size(), learned.hash.entries());
+  std::printf("%s: %zu views taught, %zu held out (%zu pair entries)\n", title, taught.size(), held_out.size(),
+              learned.recogniser.hash().entries());
   std::printf("  %-14s %7s %5s %12s %9s %10s %10s\n", "method", "error", "none", "located", "frames/s", "recovered", "background");
   pairs.Print("pair hashing");
+  confirmed.Print("+ colour check");
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
   std::fflush(stdout);

@@ -1,4 +1,5 @@
 #include "recognition/pair_hash.h"
+#include "recognition/object_recogniser.h"
 
 #include <cmath>
 #include <numbers>
@@ -111,6 +112,30 @@ TEST_F(PairHashTest, TwoKnownObjectsAreToldApartAndAForgottenOneIsNotFound) {
   }
   EXPECT_THROW(hash_.AddView(-1, regions, scene, cv::Mat::zeros(240, 320, CV_8UC1)), std::invalid_argument);
   EXPECT_THROW(hash_.Match(regions, cv::Mat(120, 160, CV_8UC3)), std::invalid_argument);
+}
+
+// The recogniser confirms pair hashing's proposal by the colours inside it: the cube's
+// proposal keeps most of its votes; a forgotten object is not proposed at all.
+TEST_F(PairHashTest, TheRecogniserConfirmsAProposalByItsColours) {
+  ObjectRecogniser recogniser(filter_);
+  cv::Mat view(240, 320, CV_8UC3, kTable), mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  DrawNested(view, &mask, kCube, {160, 120}, 10, 1.0);
+  view = Noisy(view, 3);
+  ASSERT_GT(recogniser.AddView(4, view, mask), 20);
+  cv::Mat scene = Mondrian(11);
+  DrawNested(scene, nullptr, kCube, {215, 95}, 40, 1.3);
+  scene = Noisy(scene, 5);
+  const OrientedRegions regions = RegionsOf(scene, filter_);
+  const std::vector<Detection> proposed = recogniser.hash().Match(regions, scene);
+  const std::vector<Detection> confirmed = recogniser.Recognise(regions, scene);
+  ASSERT_FALSE(confirmed.empty());
+  ASSERT_FALSE(proposed.empty());
+  EXPECT_EQ(confirmed.front().object, 4);
+  EXPECT_LE(confirmed.front().votes, proposed.front().votes);
+  EXPECT_GT(confirmed.front().votes, 0.5 * proposed.front().votes) << "its colours are the cube's";
+  recogniser.Forget(4);
+  EXPECT_TRUE(recogniser.Recognise(scene).empty());
+  EXPECT_THROW(recogniser.AddView(1, view, cv::Mat::zeros(240, 320, CV_8UC1)), std::invalid_argument) << "an empty mask";
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "recognition/orientation_filter.h"
+#include "recognition/oriented_regions.h"
+#include "recognition/pair_hash.h"
+
+namespace gazed::recognition {
+
+/// Objects learned from their segmented views and found again (thesis 5.3, 5.8): pair
+/// hashing proposes where each known object is and which regions make it up; an
+/// independent check then confirms each proposal by the colours inside its mask against
+/// the object's views (Swain and Ballard's intersection, the best view's), and the
+/// proposals are ranked by votes times that similarity. Pair hashing alone is fooled by
+/// objects with many edges like the scene's; the check is cheap because it looks only
+/// inside the proposals. Not thread-safe.
+class ObjectRecogniser {
+ public:
+  /// `filter` must outlive the recogniser.
+  explicit ObjectRecogniser(const OrientationFilter& filter, const PairHashOptions& hashing = {},
+                            const OrientedRegionOptions& regions = {});
+
+  /// Learns a view of `object` (id >= 0): `rgb` CV_8UC3 with its segmentation `mask`.
+  /// Returns the pairs entered. @throws std::invalid_argument as PairHash::AddView, or
+  /// for an empty mask.
+  int AddView(int object, const cv::Mat& rgb, const cv::Mat& mask);
+  void Forget(int object);
+
+  /// The known objects in `rgb`, best first; Detection::votes is then the confirmed
+  /// score, the votes times the colour similarity in [0, 1].
+  std::vector<Detection> Recognise(const cv::Mat& rgb) const;
+  /// As Recognise, on regions already grown on `rgb`.
+  std::vector<Detection> Recognise(const OrientedRegions& regions, const cv::Mat& rgb) const;
+
+  const PairHash& hash() const { return hash_; }
+
+ private:
+  const OrientationFilter& filter_;
+  OrientedRegionOptions regions_;
+  PairHash hash_;
+  std::map<int, std::vector<cv::Mat>> colours_;  // per object, each view's colour histogram
+};
+
+}  // namespace gazed::recognition
