@@ -2,6 +2,7 @@
 # (thesis ch. 4, 5, 7). OpenCV and Eigen only: no service, middleware or simulator.
 add_library(gazed_recognition STATIC
   boundary_samples.cc
+  object_enrolment.cc
   object_recogniser.cc
   orientation_catalog.cc
   orientation_filter.cc

@@ -25,6 +25,14 @@ void ObjectRecogniser::Forget(int object) {
   colours_.erase(object);
 }
 
+double ObjectRecogniser::ColourSimilarity(int object, const cv::Mat& colour) const {
+  const auto views = colours_.find(object);
+  double best = 0;
+  if (views == colours_.end()) return best;
+  for (const cv::Mat& view : views->second) best = std::max(best, cv::compareHist(colour, view, cv::HISTCMP_INTERSECT));
+  return best;
+}
+
 std::vector<Detection> ObjectRecogniser::Recognise(const cv::Mat& rgb) const {
   return Recognise(RegionsOf(rgb, filter_, regions_), rgb);
 }
@@ -32,12 +40,7 @@ std::vector<Detection> ObjectRecogniser::Recognise(const cv::Mat& rgb) const {
 std::vector<Detection> ObjectRecogniser::Recognise(const OrientedRegions& regions, const cv::Mat& rgb) const {
   std::vector<Detection> found = hash_.Match(regions, rgb);
   for (Detection& d : found) {
-    double similarity = 0;
-    if (cv::countNonZero(d.mask) > 0) {
-      const cv::Mat seen = ColourHistogram(rgb, d.mask);
-      for (const cv::Mat& view : colours_.at(d.object)) similarity = std::max(similarity, cv::compareHist(seen, view, cv::HISTCMP_INTERSECT));
-    }
-    d.votes *= similarity;
+    d.votes *= cv::countNonZero(d.mask) > 0 ? ColourSimilarity(d.object, ColourHistogram(rgb, d.mask)) : 0;
   }
   std::erase_if(found, [](const Detection& d) { return d.votes <= 0; });
   std::sort(found.begin(), found.end(), [](const Detection& a, const Detection& b) { return a.votes > b.votes; });

@@ -36,6 +36,10 @@ class ObjectRecogniser {
   /// As Recognise, on regions already grown on `rgb`.
   std::vector<Detection> Recognise(const OrientedRegions& regions, const cv::Mat& rgb) const;
 
+  /// How alike `colour` (ColourHistogram) is to the most alike of `object`'s views,
+  /// histogram intersection in [0, 1]; 0 for an unknown object.
+  double ColourSimilarity(int object, const cv::Mat& colour) const;
+
   const PairHash& hash() const { return hash_; }
 
  private:

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <set>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -18,6 +19,7 @@
 #include "clients/tools/flags.h"
 #include "clients/tools/progress_bar.h"
 #include "recognition/boundary_samples.h"
+#include "recognition/object_enrolment.h"
 #include "recognition/object_recogniser.h"
 #include "recognition/view_regions.h"
 #include "recognition/view_signature.h"
@@ -186,6 +188,31 @@ void Cluster(const std::vector<View>& views, const OrientationFilter& filter) {
               views.size(), 100 * colour / n, 100 * orientation / n, 100 * shape / n);
 }
 
+// Thesis 5.8: every view enrolled in seed order with no label, joining a known object it
+// is recognised as or founding a new one; the objects formed against the truth's.
+void Enrol(const std::vector<View>& views, const OrientationFilter& filter) {
+  ObjectEnrolment enrolment(filter);
+  std::map<int, std::map<std::string, int>> members;  // formed object -> true name -> views
+  std::set<std::string> names;
+  for (const View& v : views) {
+    ++members[enrolment.Enrol(v.rgb, v.mask)][v.object];
+    names.insert(v.object);
+  }
+  int pure = 0;
+  std::map<std::string, int> formed_for;  // true name -> objects it is the most of
+  for (const auto& [object, of] : members) {
+    const auto most = std::max_element(of.begin(), of.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    pure += most->second;
+    ++formed_for[most->first];
+  }
+  std::printf("online enrolment (5.8), no labels, %zu views of %zu objects: %d objects formed, %.1f%% of views with "
+              "their object's majority;", views.size(), names.size(), enrolment.objects(),
+              100.0 * pure / static_cast<double>(views.size()));
+  std::printf(" objects formed for each:");
+  for (const auto& [name, count] : formed_for) std::printf(" %s %d", name.c_str(), count);
+  std::printf("\n");
+}
+
 int Run(const gazed::tools::Flags& flags) {
   if (!flags.Has("views")) throw gazed::tools::UsageError("--views DIR is needed (poke-eval --views writes it)");
   const std::vector<View> views = gazed::poke_views::ReadViews(flags.String("views", ""));
@@ -206,6 +233,7 @@ int Run(const gazed::tools::Flags& flags) {
   }
   const OrientationFilter filter(catalog);
   Cluster(views, filter);
+  Enrol(views, filter);
   Evaluate("all views", taught, held_out, false, filter, ids, out);
   Evaluate("occluded", taught, held_out, true, filter, ids, out);
   std::map<std::string, int> kept;

@@ -1,4 +1,5 @@
 #include "recognition/pair_hash.h"
+#include "recognition/object_enrolment.h"
 #include "recognition/object_recogniser.h"
 
 #include <cmath>
@@ -136,6 +137,22 @@ TEST_F(PairHashTest, TheRecogniserConfirmsAProposalByItsColours) {
   recogniser.Forget(4);
   EXPECT_TRUE(recogniser.Recognise(scene).empty());
   EXPECT_THROW(recogniser.AddView(1, view, cv::Mat::zeros(240, 320, CV_8UC1)), std::invalid_argument) << "an empty mask";
+}
+
+// Thesis 5.8: views poked one after another, with no labels, form one object per thing.
+TEST_F(PairHashTest, EnrolmentFormsOneObjectForEachThingPoked) {
+  ObjectEnrolment enrolment(filter_);
+  std::vector<int> ids;
+  for (int view = 0; view < 6; ++view) {
+    cv::Mat rgb(240, 320, CV_8UC3, kTable), mask = cv::Mat::zeros(240, 320, CV_8UC1);
+    DrawNested(rgb, &mask, view % 2 ? kTile : kCube, {150.0f + 5 * view, 120}, 20.0 * view, 1.0 + 0.05 * view);
+    ids.push_back(enrolment.Enrol(Noisy(rgb, static_cast<unsigned>(view)), mask));
+  }
+  EXPECT_EQ(enrolment.objects(), 2);
+  EXPECT_EQ(ids, (std::vector<int>{0, 1, 0, 1, 0, 1}));
+  EnrolmentOptions bad;
+  bad.min_colour_alone = 0;
+  EXPECT_THROW(ObjectEnrolment(filter_, bad), std::invalid_argument);
 }
 
 }  // namespace

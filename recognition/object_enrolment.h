@@ -1,0 +1,49 @@
+#pragma once
+
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+#include "recognition/object_recogniser.h"
+
+namespace gazed::recognition {
+
+struct EnrolmentOptions {
+  /// A view joins a known object only if its colours are at least this alike to one of the
+  /// object's views (histogram intersection), (0, 1].
+  double min_colour_similarity = 0.5;
+  /// ... and pair hashing finds that object on it with at least this confirmed score, > 0.
+  double min_score = 6;
+  /// A view that pair hashing finds nothing known on (a side of the object not poked
+  /// before) still joins the object whose colours are this alike to it, (0, 1].
+  double min_colour_alone = 0.7;
+
+  /// True if every field is in range; else false naming each offending field.
+  bool IsValid(std::string* error) const;
+};
+
+/// Online enrolment (thesis 5.8, 5.10): each poked view is first recognised; if a known
+/// object is found on it (its centre on the view's mask) and the view's colours are like
+/// that object's, the view joins it; failing that, it joins the object whose colours are
+/// very like its own; otherwise it is a new object. No labels: a new thing poked is one
+/// new object, not one per poke. Not thread-safe.
+class ObjectEnrolment {
+ public:
+  /// `filter` must outlive the enrolment. @throws std::invalid_argument for bad options.
+  explicit ObjectEnrolment(const OrientationFilter& filter, const EnrolmentOptions& options = {});
+
+  /// Enrols a view (`rgb` CV_8UC3, `mask` its poked segmentation); returns its object's id
+  /// (0, 1, ... in order of first enrolment).
+  /// @throws std::invalid_argument as ObjectRecogniser::AddView.
+  int Enrol(const cv::Mat& rgb, const cv::Mat& mask);
+
+  int objects() const { return objects_; }
+  const ObjectRecogniser& recogniser() const { return recogniser_; }
+
+ private:
+  EnrolmentOptions options_;
+  ObjectRecogniser recogniser_;
+  int objects_ = 0;
+};
+
+}  // namespace gazed::recognition
