@@ -60,11 +60,10 @@ TEST(OrientationFilterTest, ACatalogTaughtByPokedBoundariesReadsTheDiscAndSquare
   const OrientationMap steered = SteerableFilter().Apply(image);
   for (const bool disc : {true, false}) {
     const Score learned = Scored(map, disc), reference = Scored(steered, disc);
-    std::printf("%s: catalog %.1f deg on %.0f%%, steerable %.1f deg\n", disc ? "disc" : "square", learned.median_deg,
-                100 * learned.found, reference.median_deg);
-    EXPECT_LT(learned.median_deg, 10) << (disc ? "disc" : "square");
-    EXPECT_GT(learned.found, 0.8) << (disc ? "disc" : "square");
-    EXPECT_LT(reference.median_deg, 5) << (disc ? "disc" : "square");
+    SCOPED_TRACE(disc ? "disc" : "square");
+    EXPECT_LT(learned.median_deg, 10);
+    EXPECT_GT(learned.found, 0.8);
+    EXPECT_LT(reference.median_deg, 5);
   }
 }
 

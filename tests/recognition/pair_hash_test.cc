@@ -81,13 +81,11 @@ TEST_F(PairHashTest, APokedObjectIsFoundTurnedAndScaledAmongDistractors) {
   const std::vector<Detection> found = hash_.Match(RegionsOf(scene, filter_), scene);
   ASSERT_FALSE(found.empty());
   const Detection& d = found.front();
-  std::printf("found at (%.1f, %.1f) scale %.2f with %.0f votes\n", d.centre.x, d.centre.y, d.scale, d.votes);
   EXPECT_EQ(d.object, 0);
   EXPECT_LT(cv::norm(d.centre - cv::Point2f(215, 95)), 6);
   EXPECT_NEAR(d.scale, 1.3, 0.2);
   const double overlap = cv::countNonZero(d.mask & truth) / static_cast<double>(cv::countNonZero(truth));
   const double spill = cv::countNonZero(d.mask & ~truth) / static_cast<double>(cv::countNonZero(d.mask));
-  std::printf("mask: %.0f%% of the object, %.0f%% of it background\n", 100 * overlap, 100 * spill);
   EXPECT_GT(overlap, 0.6);
   EXPECT_LT(spill, 0.3);
 }
