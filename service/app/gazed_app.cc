@@ -88,14 +88,24 @@ void GazedApp::MakePoke(const Config& config) {
   options.camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
   options.idle_every_s = config.poke_idle_every_s;
   poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
+  try {
+    catalog_ = std::make_unique<CatalogLearning>(*poke_store_);
+  } catch (const PokeStoreError& error) {
+    throw ConfigError(std::string("pokes.path: ") + error.what());
+  }
+  const auto catalog_line = [this] { return "orientation catalog learned from the pokes: " + catalog_->Summary(); };
   poke_ = std::make_unique<PokeBehaviour>(
-      *robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options, [publisher = poke_publisher_.get()](const PokeRecord& r) {
+      *robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options,
+      [this, publisher = poke_publisher_.get(), catalog_line](const PokeRecord& r) {
         if (!publisher->Publish(r)) {
           GAZED_LOG(Warn) << r.id() << ": DDS refused its segmentation record";
         }
+        catalog_->Learn(r);
+        board_->SetModule("recognition", ModuleState::kRunning, catalog_line());
       });
   board_->SetModule("segmentation", ModuleState::kRunning,
                     "active segmentation by poking on the left eye; pokes " + poke_store_->path());
+  board_->SetModule("recognition", ModuleState::kRunning, catalog_line());
 }
 
 GazedApp::GazedApp(const Config& config) {
@@ -167,6 +177,7 @@ void GazedApp::Shutdown() {
   // waits for its frames to be taken.
   poke_.reset();
   poke_publisher_.reset();
+  catalog_.reset();
   poke_store_.reset();
   frame_loops_.clear();
   segmentation_.reset();

@@ -10,6 +10,7 @@
 #include "service/grpc/gaze_service.h"
 #include "service/grpc/grpc_server.h"
 #include "service/robot/robot.h"
+#include "service/behaviour/catalog_learning.h"
 #include "service/behaviour/poke_behaviour.h"
 #include "service/behaviour/poke_publisher.h"
 #include "service/stages/gaze_stage.h"
@@ -65,6 +66,7 @@ class GazedApp {
   std::unique_ptr<SegmentationStage> segmentation_;  // with a robot
   std::unique_ptr<PokeStore> poke_store_;
   std::unique_ptr<PokePublisher> poke_publisher_;
+  std::unique_ptr<CatalogLearning> catalog_;
   std::unique_ptr<PokeBehaviour> poke_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;

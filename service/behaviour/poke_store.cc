@@ -102,6 +102,7 @@ PokeStore::PokeStore(const std::string& path) : path_(path) {
     // The numbers handed out, so one given to a poke lost in a crash is not reused.
     Execute("CREATE TABLE IF NOT EXISTS poke_numbers (last INTEGER NOT NULL)");
     Execute("INSERT INTO poke_numbers SELECT 0 WHERE NOT EXISTS (SELECT 1 FROM poke_numbers)");
+    Execute("CREATE TABLE IF NOT EXISTS learned (name TEXT PRIMARY KEY, bytes BLOB NOT NULL)");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -227,6 +228,31 @@ int64_t PokeStore::StoredBytes(uint64_t number) const {
   }
   sqlite3_bind_int64(st.s, 1, static_cast<sqlite3_int64>(number));
   return sqlite3_step(st.s) == SQLITE_ROW ? sqlite3_column_int64(st.s, 0) : 0;
+}
+
+void PokeStore::SaveLearned(const std::string& name, const std::string& bytes) {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO learned (name, bytes) VALUES (?, ?)", -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot prepare the learned state's insert");
+  }
+  sqlite3_bind_text(st.s, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_blob(st.s, 2, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot store the learned '" + name + "'");
+}
+
+std::optional<std::string> PokeStore::LoadLearned(const std::string& name) const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "SELECT bytes FROM learned WHERE name = ?", -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot read the learned state");
+  }
+  sqlite3_bind_text(st.s, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  const int rc = sqlite3_step(st.s);
+  if (rc == SQLITE_DONE) return std::nullopt;
+  if (rc != SQLITE_ROW) Fail("cannot read the learned '" + name + "'");
+  const auto* data = static_cast<const char*>(sqlite3_column_blob(st.s, 0));
+  return std::string(data ? data : "", static_cast<size_t>(sqlite3_column_bytes(st.s, 0)));
 }
 
 }  // namespace gazed

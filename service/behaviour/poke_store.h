@@ -42,6 +42,11 @@ class PokeStore {
   std::vector<PokeRecord> List(uint64_t before, int limit) const;
   /// Bytes held for `number`'s images and features; 0 if there is no such poke.
   int64_t StoredBytes(uint64_t number) const;
+  /// Keeps what the pokes taught (e.g. the orientation catalog) under `name`, replacing
+  /// what was there, in one statement. @throws PokeStoreError.
+  void SaveLearned(const std::string& name, const std::string& bytes);
+  /// What SaveLearned kept under `name`; nullopt if nothing. @throws PokeStoreError.
+  std::optional<std::string> LoadLearned(const std::string& name) const;
   const std::string& path() const { return path_; }
 
  private:

@@ -2,6 +2,7 @@
 // operation from request to mask, one at a time, cancelled, killed mid-way, and its
 // record read back after a restart from the SQLite store.
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <unistd.h>
@@ -171,6 +172,16 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
   ASSERT_EQ(list.pokes_size(), 1);
   EXPECT_EQ(list.pokes(0).id(), id);
   EXPECT_TRUE(list.pokes(0).result().mask_png().empty()) << "lists carry no images";
+  // The car's outline taught the orientation catalog (thesis 4.3), kept in the same store.
+  gaze::v1::Status status;
+  grpc::ClientContext status_context;
+  ASSERT_TRUE(stub->GetStatus(Deadline(&status_context), {}, &status).ok());
+  std::string recognition;
+  for (const auto& module : status.modules()) {
+    if (module.name() == "recognition") recognition = module.detail();
+  }
+  EXPECT_NE(recognition.find("boundary samples"), std::string::npos) << recognition;
+  EXPECT_GT(std::atoi(recognition.substr(recognition.find(": ") + 2).c_str()), 100) << recognition;
 }
 
 TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {

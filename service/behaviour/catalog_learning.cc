@@ -1,0 +1,61 @@
+#include "service/behaviour/catalog_learning.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "recognition/boundary_samples.h"
+#include "service/base/log.h"
+
+namespace gazed {
+namespace {
+
+std::string SummaryOf(const recognition::OrientationCatalog& catalog) {
+  const recognition::CatalogCoverage coverage = catalog.Coverage();
+  char text[160];
+  std::snprintf(text, sizeof(text), "%lld boundary samples, %.1f%% of the %d appearances seen, %.1f%% more one bit from one",
+                static_cast<long long>(catalog.samples()), 100.0 * coverage.seen / recognition::kAppearances,
+                recognition::kAppearances, 100.0 * coverage.within_one / recognition::kAppearances);
+  return text;
+}
+
+}  // namespace
+
+CatalogLearning::CatalogLearning(PokeStore& store) : store_(store) {
+  if (const std::optional<std::string> bytes = store_.LoadLearned(kName)) {
+    try {
+      catalog_ = recognition::OrientationCatalog::Deserialise(*bytes);
+    } catch (const std::runtime_error& error) {
+      GAZED_LOG(Warn) << "poke store '" << store_.path() << "': " << error.what()
+                      << ": starting a new orientation catalog, which replaces it at the next poke";
+    }
+  }
+  summary_ = SummaryOf(catalog_);
+}
+
+void CatalogLearning::Learn(const PokeRecord& record) {
+  if (record.mask.empty() || record.contact_rgb.empty()) return;
+  cv::Mat grey;
+  cv::cvtColor(record.contact_rgb, grey, cv::COLOR_RGB2GRAY);
+  const std::lock_guard lock(mutex_);
+  for (const recognition::BoundarySample& s : recognition::SampleBoundary(grey, record.mask)) catalog_.Add(s.code, s.angle_rad);
+  summary_ = SummaryOf(catalog_);
+  try {
+    store_.SaveLearned(kName, catalog_.Serialise());
+  } catch (const PokeStoreError& error) {
+    GAZED_LOG(Warn) << record.id() << ": the orientation catalog was not stored: " << error.what();
+  }
+}
+
+std::string CatalogLearning::Summary() const {
+  const std::lock_guard lock(mutex_);
+  return summary_;
+}
+
+int64_t CatalogLearning::samples() const {
+  const std::lock_guard lock(mutex_);
+  return catalog_.samples();
+}
+
+}  // namespace gazed

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <mutex>
+#include <string>
+
+#include "recognition/orientation_catalog.h"
+#include "service/behaviour/poke_record.h"
+#include "service/behaviour/poke_store.h"
+
+namespace gazed {
+
+/// The orientation catalog (thesis 4.3) learned as pokes finish: each poke with a mask
+/// teaches it the appearance of the object's boundary on the contact frame, and the
+/// catalog is kept in the poke store, so it survives restarts. Thread-safe.
+class CatalogLearning {
+ public:
+  /// The name the catalog is kept under in the store.
+  static constexpr const char* kName = "orientation_catalog";
+
+  /// Loads the catalog kept in `store` (which must outlive this). One that does not load
+  /// (corrupt, or of another format) is logged with the reason and a new catalog is
+  /// started; it replaces the bad one at the next poke with a mask.
+  /// @throws PokeStoreError if the store cannot be read.
+  explicit CatalogLearning(PokeStore& store);
+
+  /// Teaches the catalog `record`'s boundary if it has a mask, and stores the catalog; a
+  /// failure to store is logged (the catalog in memory keeps the samples).
+  void Learn(const PokeRecord& record);
+
+  /// "N boundary samples, X% of the 65536 appearances seen, Y% more one bit from one".
+  std::string Summary() const;
+  int64_t samples() const;
+
+ private:
+  PokeStore& store_;
+  mutable std::mutex mutex_;
+  recognition::OrientationCatalog catalog_;
+  std::string summary_;
+};
+
+}  // namespace gazed
