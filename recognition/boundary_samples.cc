@@ -50,4 +50,13 @@ std::vector<BoundarySample> SampleBoundary(const cv::Mat& grey, const cv::Mat& m
   return samples;
 }
 
+int LearnBoundary(const cv::Mat& rgb, const cv::Mat& mask, OrientationCatalog& catalog) {
+  if (rgb.type() != CV_8UC3) throw std::invalid_argument("LearnBoundary: the view must be CV_8UC3 RGB");
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  const std::vector<BoundarySample> samples = SampleBoundary(grey, mask);
+  for (const BoundarySample& s : samples) catalog.Add(s.code, s.angle_rad);
+  return static_cast<int>(samples.size());
+}
+
 }  // namespace gazed::recognition

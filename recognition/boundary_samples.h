@@ -6,6 +6,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "recognition/orientation_catalog.h"
 #include "recognition/patch_code.h"
 
 namespace gazed::recognition {
@@ -39,5 +40,10 @@ struct BoundarySample {
 /// @throws std::invalid_argument for images of other types or sizes, or bad options.
 std::vector<BoundarySample> SampleBoundary(const cv::Mat& grey, const cv::Mat& mask,
                                            const BoundarySamplingOptions& options = {});
+
+/// Teaches `catalog` the boundary of `mask` in `rgb` (CV_8UC3 RGB): every SampleBoundary
+/// sample of its grey levels. Returns the samples added.
+/// @throws std::invalid_argument as SampleBoundary, or for an image that is not CV_8UC3.
+int LearnBoundary(const cv::Mat& rgb, const cv::Mat& mask, OrientationCatalog& catalog);
 
 }  // namespace gazed::recognition

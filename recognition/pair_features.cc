@@ -13,18 +13,19 @@ constexpr int kAngleBins = 12;     // 15 deg each over [0, pi)
 constexpr int kColourClasses = 7;  // grey and six hues
 
 // The bin of angle a (mod pi), and with `near_edges` the neighbouring bin if a is within a
-// quarter bin of it.
-std::vector<uint32_t> AngleBins(double a, bool near_edges) {
+// quarter bin of it: bins[0 .. return value).
+int AngleBins(double a, bool near_edges, std::array<uint32_t, 2>& bins) {
   a = std::fmod(a, std::numbers::pi);
   if (a < 0) a += std::numbers::pi;
   const double at = a / std::numbers::pi * kAngleBins;
   const int bin = std::min(kAngleBins - 1, static_cast<int>(at));
-  std::vector<uint32_t> bins = {static_cast<uint32_t>(bin)};
-  if (!near_edges) return bins;
+  bins[0] = static_cast<uint32_t>(bin);
+  if (!near_edges) return 1;
   const double within = at - bin;
-  if (within < 0.25) bins.push_back(static_cast<uint32_t>((bin + kAngleBins - 1) % kAngleBins));
-  if (within > 0.75) bins.push_back(static_cast<uint32_t>((bin + 1) % kAngleBins));
-  return bins;
+  if (within < 0.25) bins[1] = static_cast<uint32_t>((bin + kAngleBins - 1) % kAngleBins);
+  else if (within > 0.75) bins[1] = static_cast<uint32_t>((bin + 1) % kAngleBins);
+  else return 1;
+  return 2;
 }
 
 }  // namespace
@@ -50,20 +51,25 @@ std::array<cv::Point, 3> QuarterPoints(const OrientedRegion& first, const Orient
   return points;
 }
 
-std::vector<PairKey> KeysOf(const OrientedRegion& first, const OrientedRegion& second, const cv::Mat& rgb, bool near_edges) {
+PairKeys KeysOf(const OrientedRegion& first, const OrientedRegion& second, const cv::Mat& rgb, bool near_edges) {
+  PairKeys keys;
   const cv::Point2f d = second.centre - first.centre;
-  if (std::hypot(d.x, d.y) < 1) return {};
+  if (std::hypot(d.x, d.y) < 1) return keys;
   uint32_t colours = 0;
   const cv::Rect image(0, 0, rgb.cols, rgb.rows);
   for (const cv::Point& p : QuarterPoints(first, second)) {
-    if (!image.contains(p)) return {};
+    if (!image.contains(p)) return keys;
     colours = colours * kColourClasses + static_cast<uint32_t>(ColourClass(rgb, p));
   }
-  std::vector<PairKey> keys;
-  for (const uint32_t relative : AngleBins(second.angle_rad - first.angle_rad, near_edges)) {
-    // Mod pi: the first region has no heading.
-    for (const uint32_t direction : AngleBins(std::atan2(d.y, d.x) - first.angle_rad, near_edges)) {
-      keys.push_back((relative * kAngleBins + direction) * (kColourClasses * kColourClasses * kColourClasses) + colours);
+  std::array<uint32_t, 2> relative, direction;
+  const int relatives = AngleBins(second.angle_rad - first.angle_rad, near_edges, relative);
+  // Mod pi: the first region has no heading.
+  const int directions = AngleBins(std::atan2(d.y, d.x) - first.angle_rad, near_edges, direction);
+  for (int r = 0; r < relatives; ++r) {
+    for (int k = 0; k < directions; ++k) {
+      keys.key[static_cast<size_t>(keys.count++)] =
+          (relative[static_cast<size_t>(r)] * kAngleBins + direction[static_cast<size_t>(k)]) *
+              (kColourClasses * kColourClasses * kColourClasses) + colours;
     }
   }
   return keys;

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -23,13 +22,21 @@ using PairKey = uint32_t;
 /// 0 for a grey too unsaturated or dark to have one. `rgb` CV_8UC3.
 int ColourClass(const cv::Mat& rgb, cv::Point at);
 
+/// A pair's keys: one, or up to four when learning (KeysOf's `near_edges`).
+struct PairKeys {
+  std::array<PairKey, 4> key{};
+  int count = 0;
+  const PairKey* begin() const { return key.data(); }
+  const PairKey* end() const { return key.data() + count; }
+  bool empty() const { return count == 0; }
+};
+
 /// The pair (first, second) in `rgb` (CV_8UC3, the image the regions were grown in):
-/// its key, or nothing if a quarter point is outside the image or the centres coincide.
+/// its key, or none if a quarter point is outside the image or the centres coincide.
 /// With `near_edges`, also the keys of the neighbouring angle bins that an angle lies
 /// within a quarter bin of (up to four keys): a view to learn from enters those too, so a
-/// slightly turned view still meets it.
-std::vector<PairKey> KeysOf(const OrientedRegion& first, const OrientedRegion& second, const cv::Mat& rgb,
-                            bool near_edges = false);
+/// slightly turned view still meets it. No allocation: matching calls it for every pair.
+PairKeys KeysOf(const OrientedRegion& first, const OrientedRegion& second, const cv::Mat& rgb, bool near_edges = false);
 
 /// The quarter points of the line from `first`'s centre to `second`'s, where the pair's
 /// colours are sampled.

@@ -112,7 +112,7 @@ int PairHash::AddView(int object, const OrientedRegions& regions, const cv::Mat&
       if (a == b) continue;
       const std::array<cv::Point, 3> quarters = QuarterPoints(*a, *b);
       if (std::any_of(quarters.begin(), quarters.end(), [&](cv::Point p) { return mask.at<uint8_t>(p) == 0; })) continue;
-      const std::vector<PairKey> keys = KeysOf(*a, *b, rgb, true);
+      const PairKeys keys = KeysOf(*a, *b, rgb, true);
       if (keys.empty()) continue;
       const auto [along, across] = Frame(a->centre, b->centre);
       const cv::Point2f to_centre = centre - a->centre;
@@ -121,7 +121,7 @@ int PairHash::AddView(int object, const OrientedRegions& regions, const cv::Mat&
         table_[key].push_back({object, to_centre.dot(along) / distance, to_centre.dot(across) / distance, distance});
       }
       ++entered;
-      entries_ += keys.size();
+      entries_ += static_cast<size_t>(keys.count);
     }
   }
   return entered;
@@ -150,9 +150,9 @@ std::vector<Detection> PairHash::Match(const OrientedRegions& regions, const cv:
       if (i == j) continue;
       const float distance = static_cast<float>(cv::norm(r[j].centre - r[i].centre));
       if (distance > max_distance) continue;
-      const std::vector<PairKey> key = KeysOf(r[i], r[j], rgb);
+      const PairKeys key = KeysOf(r[i], r[j], rgb);
       if (key.empty()) continue;
-      const auto hit = table_.find(key.front());
+      const auto hit = table_.find(key.key[0]);
       if (hit == table_.end()) continue;
       const auto [along, across] = Frame(r[i].centre, r[j].centre);
       for (const Entry& e : hit->second) {

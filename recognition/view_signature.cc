@@ -12,12 +12,15 @@ cv::Mat ColourHistogram(const cv::Mat& rgb, const cv::Mat& mask) {
   if (rgb.type() != CV_8UC3 || mask.type() != CV_8UC1 || rgb.size() != mask.size() || cv::countNonZero(mask) == 0) {
     throw std::invalid_argument("a view must be CV_8UC3 with a non-empty CV_8UC1 mask of its size");
   }
+  // Only the mask's box is converted: the recogniser checks every proposal on every frame.
+  const cv::Rect box = cv::boundingRect(mask);
   cv::Mat hsv, histogram;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::cvtColor(rgb(box), hsv, cv::COLOR_RGB2HSV);
   const int channels[] = {0, 1}, sizes[] = {30, 16};
   const float hue[] = {0, 180}, saturation[] = {0, 256};
   const float* ranges[] = {hue, saturation};
-  cv::calcHist(&hsv, 1, channels, mask, histogram, 2, sizes, ranges);
+  const cv::Mat on = mask(box);
+  cv::calcHist(&hsv, 1, channels, on, histogram, 2, sizes, ranges);
   return histogram / cv::sum(histogram)[0];
 }
 

@@ -87,7 +87,7 @@ int Run(const gazed::tools::Flags& flags) {
   const std::set<size_t> report_at = {10, 25, 50, 100, 200, 400, 800, taught.size()};
   std::printf("%-8s %9s %8s %13s\n", "views", "samples", "seen", "within 1 bit");
   for (size_t i = 0; i < taught.size(); ++i) {
-    for (const BoundarySample& s : SampleBoundary(Grey(*taught[i]), taught[i]->mask)) catalog.Add(s.code, s.angle_rad);
+    LearnBoundary(taught[i]->rgb, taught[i]->mask, catalog);
     if (report_at.count(i + 1)) {
       const CatalogCoverage c = catalog.Coverage();
       std::printf("%-8zu %9lld %7.1f%% %12.1f%%\n", i + 1, static_cast<long long>(catalog.samples()), 100.0 * c.seen / kAppearances,

@@ -226,11 +226,7 @@ int Run(const gazed::tools::Flags& flags) {
   std::printf("%zu views of %zu objects\n", views.size(), ids.size());
 
   OrientationCatalog catalog;  // taught by the training views' boundaries, as the robot's pokes teach it
-  for (const View* v : taught) {
-    cv::Mat grey;
-    cv::cvtColor(v->rgb, grey, cv::COLOR_RGB2GRAY);
-    for (const BoundarySample& s : SampleBoundary(grey, v->mask)) catalog.Add(s.code, s.angle_rad);
-  }
+  for (const View* v : taught) LearnBoundary(v->rgb, v->mask, catalog);
   const OrientationFilter filter(catalog);
   Cluster(views, filter);
   Enrol(views, filter);

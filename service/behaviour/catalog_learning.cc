@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
-
 #include "recognition/boundary_samples.h"
 #include "service/base/log.h"
 
@@ -36,10 +34,8 @@ CatalogLearning::CatalogLearning(PokeStore& store) : store_(store) {
 
 void CatalogLearning::Learn(const PokeRecord& record) {
   if (record.mask.empty() || record.contact_rgb.empty()) return;
-  cv::Mat grey;
-  cv::cvtColor(record.contact_rgb, grey, cv::COLOR_RGB2GRAY);
   const std::lock_guard lock(mutex_);
-  for (const recognition::BoundarySample& s : recognition::SampleBoundary(grey, record.mask)) catalog_.Add(s.code, s.angle_rad);
+  recognition::LearnBoundary(record.contact_rgb, record.mask, catalog_);
   summary_ = SummaryOf(catalog_);
   try {
     store_.SaveLearned(kName, catalog_.Serialise());
