@@ -199,6 +199,18 @@ int ParsePokesLimit(const std::vector<std::string>& rest) {
   return static_cast<int>(VerbFlags(rest, 0, {"limit"}).Int("limit", 20, 0, 1000));
 }
 
+ObjectArgs ParseObjectArgs(const std::vector<std::string>& rest) {
+  if (rest.empty() || rest[0].empty() || rest[0][0] == '-') throw UsageError("object needs an id, e.g. gazectl object objects/0");
+  ObjectArgs object;
+  object.id = rest[0].find_first_not_of("0123456789") == std::string::npos ? "objects/" + rest[0] : rest[0];
+  const Flags flags(std::vector<std::string>(rest.begin() + 1, rest.end()), {"out"}, {"forget"});
+  object.out = flags.String("out", "");
+  object.forget = flags.Has("forget");
+  if (flags.Has("out") && object.out.empty()) throw UsageError("--out needs a directory");
+  if (object.forget && !object.out.empty()) throw UsageError("--forget takes no --out");
+  return object;
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -255,6 +267,12 @@ std::string Usage() {
          "                                          pokes it (thesis 6.4; up to S s, default 30)\n"
          "  poke --cancel ID                        stop a poke in flight: the arm retracts\n"
          "  pokes [--limit N]                       the last N finished pokes (20; 0: all)\n"
+         "  objects                                 the objects learned from pokes (thesis ch. 5)\n"
+         "  object ID [--out DIR]                   one object: its views and when it was seen;\n"
+         "                                          DIR gets its average, prototype and views\n"
+         "  object ID --forget                      forget it: no longer recognised\n"
+         "  recognise [--out DIR]                   the known objects in the left eye's latest\n"
+         "                                          frame; DIR gets recognition.png\n"
          "\n"
          "exit codes: 0 ok; 1 gazed unreachable, failing, or not done within --timeout;\n"
          "            2 bad command line\n";

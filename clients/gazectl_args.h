@@ -108,6 +108,16 @@ PokeArgs ParsePokeArgs(const std::vector<std::string>& rest);
 /// `pokes [--limit N]`: the last N finished pokes (all if 0).
 int ParsePokesLimit(const std::vector<std::string>& rest);
 
+/// `object ID [--out DIR] [--forget]`: one object of the object memory.
+struct ObjectArgs {
+  std::string id;       ///< "objects/<n>"; a bare number is taken as one
+  std::string out;      ///< where to write its average, prototype and views as PNGs; "" for none
+  bool forget = false;  ///< ForgetObject instead
+};
+
+/// Parses the arguments after "object". @throws UsageError.
+ObjectArgs ParseObjectArgs(const std::vector<std::string>& rest);
+
 /// What `gazectl --help` prints.
 std::string Usage();
 

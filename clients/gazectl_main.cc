@@ -17,6 +17,9 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "snapshot") return gazectl::RunSnapshot(args);
   if (args.verb == "poke") return gazectl::RunPoke(args);
   if (args.verb == "pokes") return gazectl::RunPokes(args);
+  if (args.verb == "objects") return gazectl::RunObjects(args);
+  if (args.verb == "object") return gazectl::RunObject(args);
+  if (args.verb == "recognise") return gazectl::RunRecognise(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

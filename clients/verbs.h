@@ -37,4 +37,11 @@ int RunPoke(const Args& args);
 /// `pokes [--limit N]`: ListPokes. @throws UsageError.
 int RunPokes(const Args& args);
 
+/// `objects`: ListObjects.
+int RunObjects(const Args& args);
+/// `object ID [--out DIR] [--forget]`: GetObject, or ForgetObject. @throws UsageError.
+int RunObject(const Args& args);
+/// `recognise [--out DIR]`: RecogniseOnce. @throws UsageError.
+int RunRecognise(const Args& args);
+
 }  // namespace gazectl

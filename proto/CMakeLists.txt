@@ -15,7 +15,8 @@ set(idls
   gaze_msgs/msg/JointCommand.idl
   gaze_msgs/msg/HeadPose.idl
   gaze_msgs/msg/GazeState.idl
-  gaze_msgs/msg/Segmentation.idl)
+  gaze_msgs/msg/Segmentation.idl
+  gaze_msgs/msg/Recognition.idl)
 
 add_library(gazed_proto STATIC)
 target_sources(gazed_proto PRIVATE ${protos})

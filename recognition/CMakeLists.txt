@@ -2,7 +2,9 @@
 # (thesis ch. 4, 5, 7). OpenCV and Eigen only: no service, middleware or simulator.
 add_library(gazed_recognition STATIC
   boundary_samples.cc
+  known_objects.cc
   object_enrolment.cc
+  object_prototype.cc
   object_recogniser.cc
   orientation_catalog.cc
   orientation_filter.cc

@@ -46,4 +46,10 @@ int ObjectEnrolment::Enrol(const cv::Mat& rgb, const cv::Mat& mask) {
   return object;
 }
 
+void ObjectEnrolment::Restore(int object, const cv::Mat& rgb, const cv::Mat& mask) {
+  if (object < 0) throw std::invalid_argument("ObjectEnrolment::Restore: object id " + std::to_string(object) + " < 0");
+  recogniser_.AddView(object, rgb, mask);
+  Reserve(object + 1);
+}
+
 }  // namespace gazed::recognition

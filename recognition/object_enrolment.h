@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
@@ -36,8 +37,19 @@ class ObjectEnrolment {
   /// (0, 1, ... in order of first enrolment).
   /// @throws std::invalid_argument as ObjectRecogniser::AddView.
   int Enrol(const cv::Mat& rgb, const cv::Mat& mask);
+  /// Enters a view whose object was decided before (a view enrolled in an earlier run,
+  /// re-entered with a newer filter), keeping its id. @throws std::invalid_argument as
+  /// Enrol, or for a negative id.
+  void Restore(int object, const cv::Mat& rgb, const cv::Mat& mask);
+  /// A new object is given an id of at least `next`: ids of forgotten objects are not
+  /// given again.
+  void Reserve(int next) { objects_ = std::max(objects_, next); }
+  /// Forgets `object`'s views; its id is not given again.
+  void Forget(int object) { recogniser_.Forget(object); }
 
+  /// One more than the highest id given or reserved.
   int objects() const { return objects_; }
+  const EnrolmentOptions& options() const { return options_; }
   const ObjectRecogniser& recogniser() const { return recogniser_; }
 
  private:

@@ -100,6 +100,8 @@ std::pair<int, int> Egomap::BinOf(const GazeDirection& d) const {
           static_cast<int>(std::floor(d.elevation_rad / options_.bin_rad))};
 }
 
+bool Egomap::IsAnonymous(const std::string& target) { return target.rfind(kAnonymousPrefix, 0) == 0; }
+
 std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
                            const ColourHistogram& histogram) {
   const std::lock_guard lock(mutex_);
@@ -107,17 +109,45 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
   const GazeDirection direction = DirectionOf(v);
   const auto [az_bin, el_bin] = BinOf(direction);
   std::string id = target;
-  if (!Find(target)) {
-    double nearest = options_.bin_rad;
-    for (const EgomapEntry& e : Query("WHERE azimuth_bin BETWEEN ?1 AND ?2 AND elevation_bin BETWEEN ?3 AND ?4", {},
-                                      {az_bin - 1, az_bin + 1, el_bin - 1, el_bin + 1})) {
-      const double angle = AngleBetween(e.direction, direction);
-      if (angle < nearest && e.histogram.Similarity(histogram) >= options_.same_similarity) {
-        nearest = angle;
-        id = e.target;
-      }
+  std::vector<std::string> absorbed;  // anonymous sightings of what is now named
+  const bool known = Find(target).has_value();
+  double nearest = options_.bin_rad;
+  for (const EgomapEntry& e : Query("WHERE azimuth_bin BETWEEN ?1 AND ?2 AND elevation_bin BETWEEN ?3 AND ?4", {},
+                                    {az_bin - 1, az_bin + 1, el_bin - 1, el_bin + 1})) {
+    const double angle = AngleBetween(e.direction, direction);
+    if (angle >= options_.bin_rad || e.target == target || e.histogram.Similarity(histogram) < options_.same_similarity) continue;
+    if (!IsAnonymous(target)) {
+      if (IsAnonymous(e.target)) absorbed.push_back(e.target);
+    } else if (!known && angle < nearest) {
+      nearest = angle;  // filed under the nearest alike
+      id = e.target;
     }
   }
+  Execute("BEGIN IMMEDIATE");
+  try {
+    for (const std::string& gone : absorbed) Remove(gone);
+    Upsert(id, direction, v.norm(), az_bin, el_bin, time_s, histogram);
+    Execute("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  return id;
+}
+
+bool Egomap::Remove(const std::string& target) {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "DELETE FROM egomap WHERE target = ?1", -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot prepare a removal");
+  }
+  sqlite3_bind_text(st.s, 1, target.c_str(), -1, SQLITE_TRANSIENT);
+  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot remove '" + target + "'");
+  return sqlite3_changes(db_) > 0;
+}
+
+void Egomap::Upsert(const std::string& id, const GazeDirection& direction, double distance_m, int az_bin, int el_bin,
+                    double time_s, const ColourHistogram& histogram) {
   Statement st;
   const char* sql =
       "INSERT INTO egomap (target, azimuth, elevation, distance, azimuth_bin, elevation_bin, seen_s, present,"
@@ -128,7 +158,7 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
   sqlite3_bind_text(st.s, 1, id.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_double(st.s, 2, direction.azimuth_rad);
   sqlite3_bind_double(st.s, 3, direction.elevation_rad);
-  sqlite3_bind_double(st.s, 4, v.norm());
+  sqlite3_bind_double(st.s, 4, distance_m);
   sqlite3_bind_int(st.s, 5, az_bin);
   sqlite3_bind_int(st.s, 6, el_bin);
   sqlite3_bind_double(st.s, 7, time_s);
@@ -136,7 +166,6 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
   sqlite3_bind_blob(st.s, 8, bins.data(), static_cast<int>(bins.size() * sizeof(float)), SQLITE_TRANSIENT);
   sqlite3_bind_double(st.s, 9, UnixNow());
   if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot record a sighting of '" + id + "'");
-  return id;
 }
 
 void Egomap::MarkAbsent(const std::string& target, double time_s) {

@@ -27,7 +27,7 @@ class EgomapError : public std::runtime_error {
 
 /// One target in the egomap: where and when it was last seen.
 struct EgomapEntry {
-  std::string target;              ///< the target's id, e.g. "target-3" (recognition adds names)
+  std::string target;              ///< the target's id: "target-3" (anonymous), "objects/2" (recognised), "person"
   GazeDirection direction;         ///< from the egomap origin, torso frame
   double distance_m = 0;           ///< from the origin
   int azimuth_bin = 0, elevation_bin = 0;
@@ -72,13 +72,22 @@ class Egomap {
   Egomap(const Egomap&) = delete;
   Egomap& operator=(const Egomap&) = delete;
 
+  /// What the gaze calls a target it cannot name: "target-<n>".
+  static constexpr const char* kAnonymousPrefix = "target-";
+  static bool IsAnonymous(const std::string& target);
+
   /// Records a sighting of `target` at `p_Torso` at `time_s` (present again) and returns
-  /// the id it is filed under: a target new to the map that looks like an entry less than
-  /// a bin away (Options::same_similarity) is that entry seen again, so an object keeps
-  /// one id however often attention comes back to it.
+  /// the id it is filed under. An anonymous target new to the map that looks like an entry
+  /// less than a bin away (Options::same_similarity) is that entry seen again, so a thing
+  /// keeps one id however often attention comes back to it. A named target (a recognised
+  /// object, the person) takes the place of the anonymous entries less than a bin away
+  /// that look like it: they were sightings of it before it was known. One transaction.
   /// @throws EgomapError if the write fails.
   std::string Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
                      const ColourHistogram& histogram);
+  /// Removes `target`'s entry (a forgotten object); false if there is none.
+  /// @throws EgomapError if the write fails.
+  bool Remove(const std::string& target);
   /// Marks `target` absent: a look where it was found something else.
   /// @throws EgomapError if it is not in the map or the write fails.
   void MarkAbsent(const std::string& target, double time_s);
@@ -97,6 +106,8 @@ class Egomap {
   std::vector<EgomapEntry> Query(const std::string& where, const std::vector<std::string>& text,
                                  const std::vector<int>& numbers) const;
   void Execute(const std::string& sql) const;
+  void Upsert(const std::string& id, const GazeDirection& direction, double distance_m, int az_bin, int el_bin,
+              double time_s, const ColourHistogram& histogram);
   bool HasColumn(const std::string& column) const;
   [[noreturn]] void Fail(const std::string& what) const;
 

@@ -317,7 +317,9 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
         controller_.eyes_done()) {
       const int s = options_.tracker.template_px;
       const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
-      target_ = egomap_->Record(target_, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
+      std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(box.x + s / 2, box.y + s / 2)) : "";
+      if (seen.empty()) seen = target_;
+      target_ = egomap_->Record(seen, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
                                 ColourHistogram::Of(frame.left_rgb, box));
       recorded_ = true;
     }

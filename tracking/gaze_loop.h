@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -73,6 +74,11 @@ struct GazeLoopOptions {
   double face_width_m = 0.15;                 ///< a detected face's width in the world gives its distance, > 0
   /// A look for the person waits this long for a frontal face (a head turned aside hides it); > 0.
   double person_search_s = 3;
+  /// Names what a fixation is on, for the egomap (recognition, thesis 5.3): the left image
+  /// and the fixated pixel give the id of the known object there, or "" if none is; a
+  /// fixation it names is filed under that id rather than a new anonymous one. Empty:
+  /// every new fixation is anonymous.
+  std::function<std::string(const cv::Mat& left_rgb, cv::Point px)> identify;
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).

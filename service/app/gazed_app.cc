@@ -65,7 +65,10 @@ void GazedApp::MakeGaze(const Config& config) {
   const tracking::Pinhole camera = PinholeOf(config.camera, cv::Size(config.camera.width, config.camera.height));
   try {
     const bool in_step = config.camera.source == CameraSource::kSim && config.sim.mode != SimMode::kRealtime;
-    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_, GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step});
+    recognition_ = std::make_unique<RecognitionStage>(*dds_, OpticalFrameId("left_eye"));
+    const auto identify = [stage = recognition_.get()](const cv::Mat& rgb, cv::Point px) { return stage->ObjectAt(rgb, px); };
+    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_,
+                                        GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step, identify});
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }
@@ -90,22 +93,28 @@ void GazedApp::MakePoke(const Config& config) {
   poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
   try {
     catalog_ = std::make_unique<CatalogLearning>(*poke_store_);
+    objects_ = std::make_unique<ObjectMemory>(*poke_store_, *catalog_, [stage = recognition_.get()](auto known) {
+      stage->SetKnown(std::move(known));
+    });
   } catch (const PokeStoreError& error) {
     throw ConfigError(std::string("pokes.path: ") + error.what());
   }
-  const auto catalog_line = [this] { return "orientation catalog learned from the pokes: " + catalog_->Summary(); };
+  const auto recognition_line = [this] {
+    return objects_->Summary() + "; orientation catalog learned from the pokes: " + catalog_->Summary();
+  };
   poke_ = std::make_unique<PokeBehaviour>(
       *robot_, *gaze_, *segmentation_, *arbiter_, *poke_store_, options,
-      [this, publisher = poke_publisher_.get(), catalog_line](const PokeRecord& r) {
+      [this, publisher = poke_publisher_.get(), recognition_line](const PokeRecord& r) {
         if (!publisher->Publish(r)) {
           GAZED_LOG(Warn) << r.id() << ": DDS refused its segmentation record";
         }
         catalog_->Learn(r);
-        board_->SetModule("recognition", ModuleState::kRunning, catalog_line());
+        objects_->Enrol(r);
+        board_->SetModule("recognition", ModuleState::kRunning, recognition_line());
       });
   board_->SetModule("segmentation", ModuleState::kRunning,
                     "active segmentation by poking on the left eye; pokes " + poke_store_->path());
-  board_->SetModule("recognition", ModuleState::kRunning, catalog_line());
+  board_->SetModule("recognition", ModuleState::kRunning, recognition_line());
 }
 
 GazedApp::GazedApp(const Config& config) {
@@ -141,6 +150,7 @@ GazedApp::GazedApp(const Config& config) {
       sinks.push_back([stage = gaze_.get(), eye](const Frame& frame) { stage->OnEyeFrame(eye, frame); });
       if (eye == sim::Eye::kLeft) {
         sinks.push_back([stage = segmentation_.get()](const Frame& frame) { stage->OnFrame(frame); });
+        sinks.push_back([stage = recognition_.get()](const Frame& frame) { stage->OnFrame(frame); });
       }
     }
     frame_loops_.push_back(std::make_unique<FrameLoop>(cameras[i].name, i, std::move(cameras[i].source),
@@ -149,7 +159,7 @@ GazedApp::GazedApp(const Config& config) {
 
   gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
                                                 head_pose_.get(), gaze_.get(), look_.get(),
-                                                poke_.get());
+                                                poke_.get(), objects_.get(), recognition_.get());
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -177,6 +187,7 @@ void GazedApp::Shutdown() {
   // waits for its frames to be taken.
   poke_.reset();
   poke_publisher_.reset();
+  objects_.reset();
   catalog_.reset();
   poke_store_.reset();
   frame_loops_.clear();
@@ -192,6 +203,7 @@ void GazedApp::Shutdown() {
                     << " exchanges with perception";
   }
   gaze_.reset();  // takes its controller off the robot
+  recognition_.reset();  // after the gaze, which asks it what a fixation is on
   arbiter_.reset();
   heartbeat_.reset();
   frame_publishers_.clear();

@@ -11,9 +11,11 @@
 #include "service/grpc/grpc_server.h"
 #include "service/robot/robot.h"
 #include "service/behaviour/catalog_learning.h"
+#include "service/behaviour/object_memory.h"
 #include "service/behaviour/poke_behaviour.h"
 #include "service/behaviour/poke_publisher.h"
 #include "service/stages/gaze_stage.h"
+#include "service/stages/recognition_stage.h"
 #include "service/stages/segmentation_stage.h"
 #include "service/stages/head_pose_stage.h"
 
@@ -46,10 +48,11 @@ class GazedApp {
   /// flat-track on the camera headpose.camera names, or none. @throws ConfigError for a
   /// name that is not a camera.
   void MakeHeadPose(const Config& config, const std::vector<Camera>& cameras);
-  /// The gaze on a robot's eyes, its egomap at egomap.path. @throws ConfigError for an
-  /// egomap file that cannot be used.
+  /// The gaze on a robot's eyes, its egomap at egomap.path, and recognition on the left
+  /// eye, which names its fixations. @throws ConfigError for an egomap file that cannot be used.
   void MakeGaze(const Config& config);
-  /// Active segmentation and poking on a robot, finished pokes at pokes.path. @throws
+  /// Active segmentation and poking on a robot, finished pokes at pokes.path, and the object
+  /// memory and orientation catalog they teach. @throws
   /// ConfigError for a poke store that cannot be used.
   void MakePoke(const Config& config);
 
@@ -60,6 +63,7 @@ class GazedApp {
   std::unique_ptr<HeartbeatPublisher> heartbeat_;
   std::vector<std::unique_ptr<FrameLoop>> frame_loops_;
   std::unique_ptr<HeadPoseStage> head_pose_;
+  std::unique_ptr<RecognitionStage> recognition_;  // with a robot; before the gaze, which asks it
   std::unique_ptr<GazeStage> gaze_;  // with a robot
   std::unique_ptr<Arbiter> arbiter_;
   std::unique_ptr<LookBehaviour> look_;
@@ -67,6 +71,7 @@ class GazedApp {
   std::unique_ptr<PokeStore> poke_store_;
   std::unique_ptr<PokePublisher> poke_publisher_;
   std::unique_ptr<CatalogLearning> catalog_;
+  std::unique_ptr<ObjectMemory> objects_;
   std::unique_ptr<PokeBehaviour> poke_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;

@@ -54,4 +54,9 @@ int64_t CatalogLearning::samples() const {
   return catalog_.samples();
 }
 
+recognition::OrientationCatalog CatalogLearning::catalog() const {
+  const std::lock_guard lock(mutex_);
+  return catalog_;
+}
+
 }  // namespace gazed

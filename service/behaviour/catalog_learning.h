@@ -30,6 +30,8 @@ class CatalogLearning {
   /// "N boundary samples, X% of the 65536 appearances seen, Y% more one bit from one".
   std::string Summary() const;
   int64_t samples() const;
+  /// A copy of the catalog as it is now.
+  recognition::OrientationCatalog catalog() const;
 
  private:
   PokeStore& store_;

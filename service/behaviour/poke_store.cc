@@ -1,5 +1,6 @@
 #include "service/behaviour/poke_store.h"
 
+#include <chrono>
 #include <cstring>
 
 #include <sqlite3.h>
@@ -103,6 +104,10 @@ PokeStore::PokeStore(const std::string& path) : path_(path) {
     Execute("CREATE TABLE IF NOT EXISTS poke_numbers (last INTEGER NOT NULL)");
     Execute("INSERT INTO poke_numbers SELECT 0 WHERE NOT EXISTS (SELECT 1 FROM poke_numbers)");
     Execute("CREATE TABLE IF NOT EXISTS learned (name TEXT PRIMARY KEY, bytes BLOB NOT NULL)");
+    // The object memory: views are pokes, so their images are stored once, in `pokes`.
+    Execute("CREATE TABLE IF NOT EXISTS objects (id INTEGER PRIMARY KEY, created_unix_ms INTEGER NOT NULL,"
+            " forgotten INTEGER NOT NULL DEFAULT 0)");
+    Execute("CREATE TABLE IF NOT EXISTS object_views (poke INTEGER PRIMARY KEY, object INTEGER NOT NULL)");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -253,6 +258,86 @@ std::optional<std::string> PokeStore::LoadLearned(const std::string& name) const
   if (rc != SQLITE_ROW) Fail("cannot read the learned '" + name + "'");
   const auto* data = static_cast<const char*>(sqlite3_column_blob(st.s, 0));
   return std::string(data ? data : "", static_cast<size_t>(sqlite3_column_bytes(st.s, 0)));
+}
+
+void PokeStore::SaveObjectView(uint64_t poke, int object) {
+  const std::lock_guard lock(mutex_);
+  Execute("BEGIN IMMEDIATE");
+  try {
+    Statement make, file;
+    if (sqlite3_prepare_v2(db_, "INSERT OR IGNORE INTO objects (id, created_unix_ms) VALUES (?, ?)", -1, &make.s,
+                           nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO object_views (poke, object) VALUES (?, ?)", -1, &file.s,
+                           nullptr) != SQLITE_OK) {
+      Fail("cannot prepare an object view's insert");
+    }
+    sqlite3_bind_int(make.s, 1, object);
+    sqlite3_bind_int64(make.s, 2, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                      std::chrono::system_clock::now().time_since_epoch()).count());
+    sqlite3_bind_int64(file.s, 1, static_cast<sqlite3_int64>(poke));
+    sqlite3_bind_int(file.s, 2, object);
+    if (sqlite3_step(make.s) != SQLITE_DONE || sqlite3_step(file.s) != SQLITE_DONE) {
+      Fail("cannot file pokes/" + std::to_string(poke) + " under object " + std::to_string(object));
+    }
+    Execute("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::vector<PokeStore::StoredObject> PokeStore::Objects() const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT objects.id, objects.created_unix_ms, object_views.poke FROM objects LEFT JOIN object_views"
+                         " ON object_views.object = objects.id WHERE objects.forgotten = 0"
+                         " ORDER BY objects.id, object_views.rowid",
+                         -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot read the objects");
+  }
+  std::vector<StoredObject> objects;
+  int rc;
+  while ((rc = sqlite3_step(st.s)) == SQLITE_ROW) {
+    const int id = sqlite3_column_int(st.s, 0);
+    if (objects.empty() || objects.back().id != id) objects.push_back({id, sqlite3_column_int64(st.s, 1), {}});
+    if (sqlite3_column_type(st.s, 2) != SQLITE_NULL) objects.back().views.push_back(static_cast<uint64_t>(sqlite3_column_int64(st.s, 2)));
+  }
+  if (rc != SQLITE_DONE) Fail("cannot read the objects");
+  return objects;
+}
+
+int PokeStore::NextObjectId() const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "SELECT COALESCE(MAX(id) + 1, 0) FROM objects", -1, &st.s, nullptr) != SQLITE_OK ||
+      sqlite3_step(st.s) != SQLITE_ROW) {
+    Fail("cannot read the object ids");
+  }
+  return sqlite3_column_int(st.s, 0);
+}
+
+bool PokeStore::ForgetObject(int object) {
+  const std::lock_guard lock(mutex_);
+  Execute("BEGIN IMMEDIATE");
+  try {
+    Statement mark, drop;
+    if (sqlite3_prepare_v2(db_, "UPDATE objects SET forgotten = 1 WHERE id = ? AND forgotten = 0", -1, &mark.s,
+                           nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "DELETE FROM object_views WHERE object = ?", -1, &drop.s, nullptr) != SQLITE_OK) {
+      Fail("cannot prepare forgetting an object");
+    }
+    sqlite3_bind_int(mark.s, 1, object);
+    sqlite3_bind_int(drop.s, 1, object);
+    if (sqlite3_step(mark.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object));
+    const bool known = sqlite3_changes(db_) > 0;
+    if (sqlite3_step(drop.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object) + "'s views");
+    Execute("COMMIT");
+    return known;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 }  // namespace gazed

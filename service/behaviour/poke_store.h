@@ -47,6 +47,24 @@ class PokeStore {
   void SaveLearned(const std::string& name, const std::string& bytes);
   /// What SaveLearned kept under `name`; nullopt if nothing. @throws PokeStoreError.
   std::optional<std::string> LoadLearned(const std::string& name) const;
+
+  /// An object of the object memory: its id (never reused) and the pokes that are its views.
+  struct StoredObject {
+    int id = 0;
+    int64_t created_unix_ms = 0;  ///< when its first view was enrolled
+    std::vector<uint64_t> views;  ///< poke numbers, in order of enrolment
+  };
+  /// Files poke `poke`'s view under `object`, making the object if it is new, in one
+  /// transaction. @throws PokeStoreError.
+  void SaveObjectView(uint64_t poke, int object);
+  /// The objects not forgotten, by id. @throws PokeStoreError.
+  std::vector<StoredObject> Objects() const;
+  /// One more than the highest object id ever given, forgotten ones included.
+  int NextObjectId() const;
+  /// Forgets `object`: its views are no longer its (the pokes stay) and its id is not given
+  /// again. False if there is no such object. @throws PokeStoreError.
+  bool ForgetObject(int object);
+
   const std::string& path() const { return path_; }
 
  private:

@@ -30,6 +30,9 @@ inline constexpr const char* kAttentionCamera = "attention";
 /// mono8); reliable, the last one kept for late joiners (StatusWriterQos).
 inline constexpr const char* kSegmentationTopic = "rt/gazed/segmentation";
 inline constexpr const char* kSegmentationMaskTopic = "rt/gazed/segmentation/mask";
+/// What recognition found on each left-eye frame it searched, gaze_msgs/Recognition;
+/// reliable, the last one kept (StatusWriterQos).
+inline constexpr const char* kRecognitionTopic = "rt/gazed/recognition";
 /// Heartbeat, gaze_msgs/msg/Status.
 inline constexpr const char* kStatusTopic = "rt/gazed/status";
 

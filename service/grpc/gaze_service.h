@@ -4,6 +4,7 @@
 #include "service/base/status_board.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/head_pose_handlers.h"
+#include "service/grpc/object_handlers.h"
 #include "service/grpc/poke_handlers.h"
 #include "service/grpc/sim_handlers.h"
 #include "service/robot/robot.h"
@@ -13,17 +14,19 @@
 namespace gazed {
 
 /// The gaze.v1.Gaze gRPC service: one handler class per area (status here, the sim clock,
-/// head pose, gaze; poking, recognition and naming next) behind the one service, each
+/// head pose, gaze, poking, recognition; naming next) behind the one service, each
 /// call forwarded to its area. Handlers validate, call a core and map the result; no
 /// exception escapes one (status_mapping.h). Short calls run on the sync server pool;
 /// LookAt is a callback method that holds no thread while the head moves. Thread-safe.
 class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::Service> {
  public:
   /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
-  /// flat-track does not run), `gaze`, `look` and `poke` (null without a robot) must outlive the service.
+  /// flat-track does not run), `gaze`, `look`, `poke`, `objects` and `recognition` (null
+  /// without a robot) must outlive the service.
   GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
-              LookBehaviour* look, PokeBehaviour* poke)
-      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look), poke_(poke) {}
+              LookBehaviour* look, PokeBehaviour* poke, ObjectMemory* objects, RecognitionStage* recognition)
+      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look), poke_(poke),
+        objects_(objects, recognition, gaze) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -103,12 +106,30 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
     return poke_.WatchPoke(context, request, writer);
   }
 
+  grpc::Status ListObjects(grpc::ServerContext*, const gaze::v1::ListObjectsRequest* request,
+                           gaze::v1::ListObjectsResponse* response) override {
+    return objects_.ListObjects(request, response);
+  }
+  grpc::Status GetObject(grpc::ServerContext*, const gaze::v1::GetObjectRequest* request,
+                         gaze::v1::Object* response) override {
+    return objects_.GetObject(request, response);
+  }
+  grpc::Status ForgetObject(grpc::ServerContext*, const gaze::v1::ForgetObjectRequest* request,
+                            gaze::v1::Object* response) override {
+    return objects_.ForgetObject(request, response);
+  }
+  grpc::Status RecogniseOnce(grpc::ServerContext*, const gaze::v1::RecogniseOnceRequest* request,
+                             gaze::v1::Recognition* response) override {
+    return objects_.RecogniseOnce(request, response);
+  }
+
  private:
   const StatusBoard& board_;
   SimHandlers sim_;
   HeadPoseHandlers head_pose_;
   GazeHandlers gaze_;
   PokeHandlers poke_;
+  ObjectHandlers objects_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

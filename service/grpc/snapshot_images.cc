@@ -1,6 +1,7 @@
 #include "service/grpc/snapshot_images.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -42,6 +43,19 @@ cv::Mat MarkTarget(const GazeView& view) {
   } else {
     Label(image, "no target", cv::Point(4, 14));
   }
+  return image;
+}
+
+cv::Mat MarkSightings(const cv::Mat& rgb, const RecognitionResult& result) {
+  cv::Mat image = rgb.clone();
+  for (const ObjectSighting& s : result.sightings) {
+    cv::rectangle(image, s.box, kMarkRgb, 1);
+    cv::drawMarker(image, s.centre, kMarkRgb, cv::MARKER_CROSS, 8, 1);
+    char confidence[16];
+    std::snprintf(confidence, sizeof(confidence), " %.2f", s.confidence);
+    Label(image, ObjectId(s.object) + confidence, s.box.tl() + cv::Point(0, -4));
+  }
+  if (result.sightings.empty()) Label(image, "no known object", cv::Point(4, 14));
   return image;
 }
 

@@ -29,10 +29,11 @@ tracking::HeadState HeadStateOf(const RobotState& state) {
   return head;
 }
 
-tracking::GazeLoop::Options LoopOptions(const tracking::Pinhole& camera) {
+tracking::GazeLoop::Options LoopOptions(const GazeStage::Options& stage) {
   tracking::GazeLoop::Options options;
-  options.controller.camera = camera;
-  options.attention.camera = camera;
+  options.controller.camera = stage.camera;
+  options.attention.camera = stage.camera;
+  options.identify = stage.identify;
   return options;
 }
 
@@ -74,7 +75,7 @@ const GazeStage::Options& Checked(const GazeStage::Options& options) {
 GazeStage::GazeStage(Robot& robot, DdsParticipant& dds, const Options& options)
     : robot_(robot),
       options_(Checked(options)),
-      loop_options_(LoopOptions(options.camera)),
+      loop_options_(LoopOptions(options)),
       egomap_(std::make_unique<tracking::Egomap>(options.egomap_path)),
       state_writer_(dds, kGazeStateTopic, FrameWriterQos()),
       attention_publisher_(dds, ImageTopic(kAttentionCamera), OpticalFrameId("left_eye")) {

@@ -84,6 +84,9 @@ class GazeStage {
     /// time waits for perception as it would not on a real robot (realtime: pairs perception
     /// has no time for give way to newer ones).
     bool in_step = false;
+    /// Names what a fixation is on, for the egomap (tracking::GazeLoopOptions::identify);
+    /// empty: every fixation is anonymous.
+    std::function<std::string(const cv::Mat& left_rgb, cv::Point px)> identify;
 
     /// True if every field is in range; else false naming the offending ones.
     bool IsValid(std::string* error) const;
@@ -126,6 +129,9 @@ class GazeStage {
   std::optional<GazeView> LatestView() const;
   std::vector<tracking::EgomapEntry> EgomapEntries() const { return egomap_->entries(); }
   const tracking::Egomap& egomap() const { return *egomap_; }
+  /// Removes an egomap entry (of a forgotten object); false if there is none.
+  /// @throws tracking::EgomapError if the write fails.
+  bool RemoveEgomapEntry(const std::string& target) { return egomap_->Remove(target); }
   const GazeEvents& events() const { return events_; }
   /// What the control tick spent on the stage's locks (it only ever tries them).
   const LockWaitMeter& control_waits() const { return control_waits_; }

@@ -14,47 +14,13 @@
 namespace gazed::recognition {
 namespace {
 
-const cv::Scalar kTable(110, 105, 100), kYellow(230, 200, 40), kPurple(120, 40, 150), kRed(200, 40, 40), kGreen(40, 160, 70);
-
-// Squares of `sides` (outermost first), centred on `centre`, turned and scaled; the mask
-// is the outermost one.
-void DrawNested(cv::Mat& rgb, cv::Mat* mask, const std::vector<std::pair<double, cv::Scalar>>& sides, cv::Point2f centre,
-                double angle_deg, double scale) {
-  for (size_t k = 0; k < sides.size(); ++k) {
-    const cv::RotatedRect square(centre, cv::Size2f(static_cast<float>(sides[k].first * scale), static_cast<float>(sides[k].first * scale)),
-                                 static_cast<float>(angle_deg));
-    cv::Point2f corners[4];
-    square.points(corners);
-    std::vector<cv::Point> polygon(corners, corners + 4);
-    cv::fillConvexPoly(rgb, polygon, sides[k].second, cv::LINE_AA);
-    if (mask && k == 0) cv::fillConvexPoly(*mask, polygon, cv::Scalar(255));
-  }
-}
-
-const std::vector<std::pair<double, cv::Scalar>> kCube = {{64, kYellow}, {26, kPurple}};
-const std::vector<std::pair<double, cv::Scalar>> kTile = {{60, kGreen}, {34, kRed}, {14, kYellow}};
-
-// Figure 5-4's scene: a Mondrian of coloured rectangles, and distractors.
-cv::Mat Mondrian(unsigned seed) {
-  cv::Mat rgb(240, 320, CV_8UC3, kTable);
-  cv::RNG rng(seed);
-  for (int i = 0; i < 14; ++i) {
-    const cv::Rect box(rng.uniform(0, 300), rng.uniform(0, 220), rng.uniform(15, 60), rng.uniform(15, 60));
-    cv::rectangle(rgb, box, cv::Scalar(rng.uniform(30, 230), rng.uniform(30, 230), rng.uniform(30, 230)), cv::FILLED);
-  }
-  return rgb;
-}
-
-cv::Mat Noisy(cv::Mat rgb, unsigned seed) {
-  cv::Mat noise(rgb.size(), CV_16SC3);
-  cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0, 3);
-  cv::Mat out;
-  rgb.convertTo(out, CV_16SC3);
-  out += noise;
-  out.convertTo(out, CV_8UC3);
-  cv::GaussianBlur(out, out, {0, 0}, 0.7);
-  return out;
-}
+using testing::DrawNested;
+using testing::kCube;
+using testing::kTile;
+using testing::Mondrian;
+using testing::Noisy;
+using testing::kTable;
+using testing::kYellow;
 
 class PairHashTest : public ::testing::Test {
  protected:

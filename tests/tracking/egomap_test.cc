@@ -97,6 +97,29 @@ TEST_F(EgomapTest, ANewTargetLookingLikeAnEntryBesideItIsThatEntrySeenAgain) {
   EXPECT_EQ(map.Find("target-1")->seen_s, 2);
 }
 
+// Recognition names what the gaze saw before as anonymous fixations: the named entry takes
+// their place, and from then on an anonymous fixation of it is filed under its name.
+TEST_F(EgomapTest, ARecognisedObjectTakesThePlaceOfItsAnonymousSightings) {
+  Egomap map(":memory:");
+  const Eigen::Vector3d origin = Egomap::Options().origin_Torso;
+  const Eigen::Vector3d at = origin + Eigen::Vector3d(0.6, 0.1, -0.3);
+  map.Record("target-1", at, 1, Blue());
+  map.Record("target-2", at, 2, Red());                                     // beside it, other colours
+  map.Record("target-3", origin + Eigen::Vector3d(0.6, -0.3, -0.3), 3, Blue());  // elsewhere
+  EXPECT_EQ(map.Record("objects/0", origin + Eigen::Vector3d(0.6, 0.11, -0.3), 4, Blue()), "objects/0");
+  EXPECT_FALSE(map.Find("target-1")) << "it was the object";
+  EXPECT_TRUE(map.Find("target-2")) << "other colours: something else";
+  EXPECT_TRUE(map.Find("target-3")) << "another place";
+  EXPECT_EQ(map.Record("target-4", at, 5, Blue()), "objects/0") << "a fixation recognition missed";
+  EXPECT_EQ(map.Record("objects/1", at, 6, Blue()), "objects/1") << "a named one is never filed under another's name";
+  EXPECT_TRUE(map.Find("objects/0")) << "nor does it take a named one's place";
+  EXPECT_TRUE(Egomap::IsAnonymous("target-12"));
+  EXPECT_FALSE(Egomap::IsAnonymous("person"));
+  EXPECT_TRUE(map.Remove("objects/1"));
+  EXPECT_FALSE(map.Remove("objects/1"));
+  EXPECT_EQ(map.entries().size(), 3u);
+}
+
 TEST_F(EgomapTest, SightingsKeepTheWallClockBesideTheRobotClock) {
   Egomap map(":memory:");
   const double before = UnixNow();

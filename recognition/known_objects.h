@@ -1,0 +1,40 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "recognition/object_enrolment.h"
+#include "recognition/orientation_catalog.h"
+#include "recognition/orientation_filter.h"
+
+namespace gazed::recognition {
+
+/// What the robot can recognise at one moment (thesis 5.8): the orientation filter built
+/// on the catalog of the time and the objects enrolled through it, which must use that one
+/// filter. Made whole on one thread, then only read, so it is shared between threads as a
+/// std::shared_ptr<const KnownObjects> and replaced, not changed, when a poke teaches
+/// something new.
+class KnownObjects {
+ public:
+  /// @throws std::invalid_argument for bad options.
+  explicit KnownObjects(const OrientationCatalog& catalog, const EnrolmentOptions& options = {});
+  KnownObjects(const KnownObjects&) = delete;
+  KnownObjects& operator=(const KnownObjects&) = delete;
+
+  ObjectEnrolment& enrolment() { return enrolment_; }
+  const ObjectEnrolment& enrolment() const { return enrolment_; }
+
+  /// The known objects in `rgb` (CV_8UC3), best first (ObjectRecogniser::Recognise).
+  std::vector<Detection> Recognise(const cv::Mat& rgb) const { return enrolment_.recogniser().Recognise(rgb); }
+  /// Of `found` (in `rgb`'s pixels), the best whose segmentation covers `px`: the object
+  /// seen there. None if no detection's mask holds it.
+  static std::optional<Detection> At(const std::vector<Detection>& found, cv::Point px);
+
+ private:
+  OrientationFilter filter_;
+  ObjectEnrolment enrolment_;
+};
+
+}  // namespace gazed::recognition

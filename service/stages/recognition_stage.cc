@@ -1,0 +1,102 @@
+#include "service/stages/recognition_stage.h"
+
+#include <charconv>
+#include <chrono>
+
+#include <opencv2/imgproc.hpp>
+
+#include "service/dds/dds_messages.h"
+#include "service/dds/topics.h"
+
+namespace gazed {
+
+std::string ObjectId(int object) { return "objects/" + std::to_string(object); }
+
+std::optional<int> ParseObjectId(const std::string& id) {
+  constexpr std::string_view kPrefix = "objects/";
+  if (id.size() <= kPrefix.size() || id.compare(0, kPrefix.size(), kPrefix) != 0) return std::nullopt;
+  int n = -1;
+  const char* end = id.data() + id.size();
+  const auto [at, error] = std::from_chars(id.data() + kPrefix.size(), end, n);
+  if (error != std::errc() || at != end || n < 0) return std::nullopt;
+  return n;
+}
+
+RecognitionStage::RecognitionStage(DdsParticipant& dds, std::string frame_id)
+    : frame_id_(std::move(frame_id)), writer_(dds, kRecognitionTopic, StatusWriterQos()) {
+  worker_ = std::make_unique<LatestWorker<Frame>>([this](Frame& frame) { Work(frame); });
+}
+
+void RecognitionStage::OnFrame(const Frame& frame) {
+  if (known() == nullptr) return;  // nothing to look for: no work
+  worker_->Post(frame);
+}
+
+void RecognitionStage::SetKnown(std::shared_ptr<const recognition::KnownObjects> known) {
+  const std::lock_guard lock(mutex_);
+  known_ = std::move(known);
+}
+
+std::shared_ptr<const recognition::KnownObjects> RecognitionStage::known() const {
+  const std::lock_guard lock(mutex_);
+  return known_;
+}
+
+RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
+  RecognitionResult result;
+  result.stamp_ns = frame.stamp_ns;
+  result.sequence = frame.sequence;
+  const std::shared_ptr<const recognition::KnownObjects> known = this->known();
+  if (known == nullptr) return result;
+  result.known_objects = known->enrolment().objects();
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<recognition::Detection> found = known->Recognise(frame.rgb);
+  result.recognise_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double threshold = known->enrolment().options().min_score;
+  for (const recognition::Detection& d : found) {
+    result.sightings.push_back({d.object, cv::boundingRect(d.mask), d.centre, d.scale, d.votes / (d.votes + threshold)});
+  }
+  return result;
+}
+
+std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px) const {
+  const std::shared_ptr<const recognition::KnownObjects> known = this->known();
+  if (known == nullptr) return "";
+  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(known->Recognise(rgb), px);
+  return seen ? ObjectId(seen->object) : "";
+}
+
+std::optional<RecognitionResult> RecognitionStage::Latest() const {
+  const std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+void RecognitionStage::Work(const Frame& frame) {
+  RecognitionResult result = Recognise(frame);
+  if (result.known_objects == 0) return;
+  gaze_msgs::msg::Recognition message;
+  message.header().stamp(ToStamp(frame.stamp_ns));
+  message.header().frame_id(frame_id_);
+  message.frame_sequence(frame.sequence);
+  message.known_objects(static_cast<uint32_t>(result.known_objects));
+  for (const ObjectSighting& s : result.sightings) {
+    if (message.sightings().size() >= 32) break;  // the IDL's bound
+    gaze_msgs::msg::Sighting sighting;
+    sighting.object(ObjectId(s.object));
+    sighting.box_x(s.box.x);
+    sighting.box_y(s.box.y);
+    sighting.box_width(s.box.width);
+    sighting.box_height(s.box.height);
+    sighting.centre_u(s.centre.x);
+    sighting.centre_v(s.centre.y);
+    sighting.scale(static_cast<float>(s.scale));
+    sighting.confidence(static_cast<float>(s.confidence));
+    message.sightings().push_back(std::move(sighting));
+  }
+  writer_.Write(message);
+  ++searched_;
+  const std::lock_guard lock(mutex_);
+  latest_ = std::move(result);
+}
+
+}  // namespace gazed

@@ -1,0 +1,108 @@
+// The service's object memory on a real SQLite poke store: pokes enrolled as views of
+// objects, the ids kept across a restart, a forgotten id never given again, and what is
+// known handed on rebuilt through the catalog as it now is.
+#include "service/behaviour/object_memory.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "service/stages/recognition_stage.h"
+#include "tests/recognition/synthetic_views.h"
+
+namespace gazed {
+namespace {
+
+namespace synthetic = recognition::testing;
+
+class ObjectMemoryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (std::filesystem::temp_directory_path() / ("object_memory_" + std::to_string(::getpid()) + ".sqlite")).string();
+  }
+  void TearDown() override {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + suffix);
+  }
+  // A finished poke of `sides`, stored as the poke behaviour stores one, then learned from
+  // as the service does: the catalog first, then the object memory.
+  std::optional<int> Poke(PokeStore& store, CatalogLearning& catalog, ObjectMemory& memory,
+                          const std::vector<std::pair<double, cv::Scalar>>& sides, double angle_deg) {
+    const synthetic::ColourView view = synthetic::PokedView(sides, {150.0f + static_cast<float>(angle_deg) / 10, 120}, angle_deg, 1.0,
+                                                             static_cast<unsigned>(angle_deg));
+    PokeRecord r;
+    r.number = store.NextNumber();
+    r.stage = PokeStage::kDone;
+    r.contact_rgb = view.rgb;
+    r.before_rgb = view.rgb;
+    r.mask = view.mask;
+    store.Save(r);
+    catalog.Learn(r);
+    return memory.Enrol(r);
+  }
+  std::string path_;
+  std::shared_ptr<const recognition::KnownObjects> known_;
+  ObjectMemory::OnKnown on_known_ = [this](auto known) { known_ = std::move(known); };
+};
+
+TEST_F(ObjectMemoryTest, PokesBecomeViewsOfObjectsWhoseIdsSurviveARestart) {
+  {
+    PokeStore store(path_);
+    CatalogLearning catalog(store);
+    ObjectMemory memory(store, catalog, on_known_);
+    ASSERT_NE(known_, nullptr) << "handed on at once, knowing nothing";
+    EXPECT_EQ(known_->enrolment().objects(), 0);
+    std::vector<std::optional<int>> ids;
+    for (int k = 0; k < 4; ++k) ids.push_back(Poke(store, catalog, memory, k % 2 ? synthetic::kTile : synthetic::kCube, 20.0 * k));
+    EXPECT_EQ(ids, (std::vector<std::optional<int>>{0, 1, 0, 1}));
+    PokeRecord refused;
+    refused.number = store.NextNumber();
+    EXPECT_EQ(memory.Enrol(refused), std::nullopt) << "no mask, nothing to enrol";
+    EXPECT_EQ(known_->enrolment().objects(), 2);
+    EXPECT_NE(memory.Summary().find("2 objects from 4 poked views"), std::string::npos) << memory.Summary();
+  }
+  known_.reset();
+  PokeStore store(path_);
+  CatalogLearning catalog(store);
+  ObjectMemory memory(store, catalog, on_known_);
+  const std::vector<PokeStore::StoredObject> objects = memory.Objects();
+  ASSERT_EQ(objects.size(), 2u);
+  EXPECT_EQ(objects[0].views, (std::vector<uint64_t>{1, 3}));
+  EXPECT_EQ(objects[1].views, (std::vector<uint64_t>{2, 4}));
+  EXPECT_EQ(memory.Views(objects[0]).size(), 2u) << "the views' images are the pokes'";
+  // What is known after the restart finds the cube in a scene it has not seen.
+  cv::Mat scene = synthetic::Mondrian(11);
+  synthetic::DrawNested(scene, nullptr, synthetic::kCube, {215, 95}, 40, 1.2);
+  scene = synthetic::Noisy(scene, 5);
+  ASSERT_NE(known_, nullptr);
+  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(known_->Recognise(scene), {215, 95});
+  ASSERT_TRUE(seen.has_value());
+  EXPECT_EQ(seen->object, 0);
+}
+
+TEST_F(ObjectMemoryTest, AForgottenObjectIsNotRecognisedAndItsIdIsNotGivenAgain) {
+  PokeStore store(path_);
+  CatalogLearning catalog(store);
+  ObjectMemory memory(store, catalog, on_known_);
+  ASSERT_EQ(Poke(store, catalog, memory, synthetic::kCube, 0), 0);
+  ASSERT_EQ(Poke(store, catalog, memory, synthetic::kTile, 30), 1);
+  EXPECT_TRUE(memory.Forget(0));
+  EXPECT_FALSE(memory.Forget(0)) << "already forgotten";
+  EXPECT_FALSE(memory.Forget(9)) << "never made";
+  EXPECT_FALSE(memory.Find(0).has_value());
+  EXPECT_EQ(Poke(store, catalog, memory, synthetic::kCube, 50), 2) << "the cube again is a new object, not 0";
+  ASSERT_EQ(memory.Objects().size(), 2u);
+  EXPECT_EQ(store.Get(1).has_value(), true) << "its poke is kept";
+  PokeStore reopened(path_);
+  EXPECT_EQ(reopened.NextObjectId(), 3);
+}
+
+TEST(ObjectIdTest, IdsAreObjectsSlashANumber) {
+  EXPECT_EQ(ObjectId(3), "objects/3");
+  EXPECT_EQ(ParseObjectId("objects/12"), 12);
+  for (const char* bad : {"objects/", "objects/-1", "objects/1x", "pokes/1", "3", "objects/99999999999"}) {
+    EXPECT_FALSE(ParseObjectId(bad).has_value()) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace gazed
