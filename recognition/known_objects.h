@@ -26,6 +26,8 @@ class KnownObjects {
   ObjectEnrolment& enrolment() { return enrolment_; }
   const ObjectEnrolment& enrolment() const { return enrolment_; }
 
+  /// Objects with views (ids may run higher: see ObjectEnrolment::objects).
+  size_t size() const { return enrolment_.recogniser().objects(); }
   /// The known objects in `rgb` (CV_8UC3), best first (ObjectRecogniser::Recognise).
   std::vector<Detection> Recognise(const cv::Mat& rgb) const { return enrolment_.recogniser().Recognise(rgb); }
   /// Of `found` (in `rgb`'s pixels), the best whose segmentation covers `px`: the object

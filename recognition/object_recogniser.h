@@ -40,6 +40,8 @@ class ObjectRecogniser {
   /// histogram intersection in [0, 1]; 0 for an unknown object.
   double ColourSimilarity(int object, const cv::Mat& colour) const;
 
+  /// Objects with views.
+  size_t objects() const { return colours_.size(); }
   const PairHash& hash() const { return hash_; }
 
  private:

@@ -22,13 +22,26 @@ std::optional<int> ParseObjectId(const std::string& id) {
   return n;
 }
 
+namespace {
+
+// The detections as sure as enrolment needs to join a view to an object: weaker ones are
+// as often a thing of like colours (a blue shirt for the blue ball).
+std::vector<recognition::Detection> Confirmed(const recognition::KnownObjects& known, const cv::Mat& rgb) {
+  std::vector<recognition::Detection> found = known.Recognise(rgb);
+  std::erase_if(found, [&](const recognition::Detection& d) { return d.votes < known.enrolment().options().min_score; });
+  return found;
+}
+
+}  // namespace
+
 RecognitionStage::RecognitionStage(DdsParticipant& dds, std::string frame_id)
     : frame_id_(std::move(frame_id)), writer_(dds, kRecognitionTopic, StatusWriterQos()) {
   worker_ = std::make_unique<LatestWorker<Frame>>([this](Frame& frame) { Work(frame); });
 }
 
 void RecognitionStage::OnFrame(const Frame& frame) {
-  if (known() == nullptr) return;  // nothing to look for: no work
+  const std::shared_ptr<const recognition::KnownObjects> known = this->known();
+  if (known == nullptr || known->size() == 0) return;  // nothing to look for: no work
   worker_->Post(frame);
 }
 
@@ -48,9 +61,9 @@ RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
   result.sequence = frame.sequence;
   const std::shared_ptr<const recognition::KnownObjects> known = this->known();
   if (known == nullptr) return result;
-  result.known_objects = known->enrolment().objects();
+  result.known_objects = static_cast<int>(known->size());
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<recognition::Detection> found = known->Recognise(frame.rgb);
+  const std::vector<recognition::Detection> found = Confirmed(*known, frame.rgb);
   result.recognise_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const double threshold = known->enrolment().options().min_score;
   for (const recognition::Detection& d : found) {
@@ -61,8 +74,8 @@ RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
 
 std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px) const {
   const std::shared_ptr<const recognition::KnownObjects> known = this->known();
-  if (known == nullptr) return "";
-  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(known->Recognise(rgb), px);
+  if (known == nullptr || known->size() == 0) return "";
+  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(Confirmed(*known, rgb), px);
   return seen ? ObjectId(seen->object) : "";
 }
 

@@ -23,7 +23,7 @@ struct ObjectSighting {
   cv::Rect box;          ///< the implicated regions' bounding box, px
   cv::Point2f centre;    ///< where its centre is, px
   double scale = 1;      ///< its size against its views'
-  double confidence = 0; ///< [0, 1): score / (score + EnrolmentOptions::min_score)
+  double confidence = 0; ///< [0.5, 1): score / (score + EnrolmentOptions::min_score); weaker are dropped
 };
 
 /// What recognition made of one frame.
@@ -52,7 +52,7 @@ class RecognitionStage {
 
   /// Frame-loop sink of the left eye; returns at once.
   void OnFrame(const Frame& frame);
-  /// What is recognised from the next frame on; null: nothing.
+  /// What is recognised from the next frame on; null or empty: nothing, and no work.
   void SetKnown(std::shared_ptr<const recognition::KnownObjects> known);
   std::shared_ptr<const recognition::KnownObjects> known() const;
 

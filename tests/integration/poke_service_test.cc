@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "gaze/v1/gaze.grpc.pb.h"
+#include "gaze_msgs/msg/RecognitionPubSubTypes.h"
 #include "gaze_msgs/msg/SegmentationPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/base/png.h"
@@ -155,6 +156,33 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     EXPECT_EQ(dds_mask.header().stamp().sec(), record.header().stamp().sec());
     EXPECT_EQ(std::count(dds_mask.data().begin(), dds_mask.data().end(), 255), area);
 
+    // The poked view is the first object of the object memory (thesis 5.8), searched for in
+    // every frame from then on, on DDS.
+    TypedReader<gaze_msgs::msg::RecognitionPubSubType> recognitions(dds, kRecognitionTopic, StatusReaderQos());
+    gaze_msgs::msg::Recognition recognition;
+    ASSERT_TRUE(recognitions.Take(10, &recognition)) << "nothing on " << kRecognitionTopic;
+    EXPECT_EQ(recognition.known_objects(), 1u);
+    EXPECT_EQ(recognition.header().frame_id(), "left_eye_optical_frame");
+    // Looking back at the car, recognition finds it; left to look around, attention comes
+    // back to it, and that fixation is filed in the egomap under its id.
+    AimAtCar(*stub);
+    gaze::v1::Recognition seen;
+    grpc::ClientContext recognise_context;
+    ASSERT_TRUE(stub->RecogniseOnce(Deadline(&recognise_context), {}, &seen).ok());
+    ASSERT_GE(seen.sightings_size(), 1) << "the car, looked back at";
+    EXPECT_EQ(seen.sightings(0).object(), "objects/0");
+    EXPECT_GE(seen.sightings(0).confidence(), 0.5);
+    EXPECT_FALSE(seen.overlay_png().empty());
+    bool filed = false;
+    for (int attempt = 0; attempt < 600 && !filed; ++attempt) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      gaze::v1::Egomap egomap;
+      grpc::ClientContext egomap_context;
+      ASSERT_TRUE(stub->GetEgomap(Deadline(&egomap_context), {}, &egomap).ok());
+      filed = std::any_of(egomap.entries().begin(), egomap.entries().end(),
+                          [](const gaze::v1::EgomapEntry& e) { return e.target() == "objects/0"; });
+    }
+    EXPECT_TRUE(filed) << "attention came back to the car within 60 s";
   }
   auto gazed = Start();  // a new gazed on the same store
   auto stub = Gaze::NewStub(gazed->channel());
@@ -180,8 +208,46 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
   for (const auto& module : status.modules()) {
     if (module.name() == "recognition") recognition = module.detail();
   }
-  EXPECT_NE(recognition.find("boundary samples"), std::string::npos) << recognition;
-  EXPECT_GT(std::atoi(recognition.substr(recognition.find(": ") + 2).c_str()), 100) << recognition;
+  EXPECT_NE(recognition.find("1 objects from 1 poked views"), std::string::npos) << recognition;
+  const size_t catalog = recognition.find("learned from the pokes: ");
+  ASSERT_NE(catalog, std::string::npos) << recognition;
+  EXPECT_GT(std::atoi(recognition.c_str() + catalog + 24), 100) << "boundary samples: " << recognition;
+
+  // The object memory survived the restart with its id, its view and its prototype.
+  gaze::v1::ListObjectsResponse objects;
+  grpc::ClientContext objects_context;
+  ASSERT_TRUE(stub->ListObjects(Deadline(&objects_context), {}, &objects).ok());
+  ASSERT_EQ(objects.objects_size(), 1);
+  EXPECT_EQ(objects.objects(0).id(), "objects/0");
+  ASSERT_EQ(objects.objects(0).views_size(), 1);
+  EXPECT_EQ(objects.objects(0).views(0), id);
+  gaze::v1::GetObjectRequest get_object;
+  get_object.set_id("objects/0");
+  gaze::v1::Object object;
+  grpc::ClientContext object_context;
+  ASSERT_TRUE(stub->GetObject(Deadline(&object_context), get_object, &object).ok());
+  EXPECT_EQ(object.prototype(), id);
+  ASSERT_EQ(object.view_images_size(), 1);
+  const cv::Mat view = DecodePng(object.view_images(0).mask_png().data(), object.view_images(0).mask_png().size());
+  EXPECT_EQ(cv::countNonZero(view), area) << "the view is the poke's mask, cut to its box";
+  EXPECT_FALSE(object.average_png().empty());
+  for (const auto& [bad, code] : {std::pair{"objects/7", grpc::StatusCode::NOT_FOUND}, {"car", grpc::StatusCode::INVALID_ARGUMENT}}) {
+    get_object.set_id(bad);
+    grpc::ClientContext bad_context;
+    const grpc::Status refused = stub->GetObject(Deadline(&bad_context), get_object, &object);
+    EXPECT_EQ(refused.error_code(), code) << bad << ": " << refused.error_message();
+  }
+  gaze::v1::ForgetObjectRequest forget;
+  forget.set_id("objects/0");
+  for (const grpc::StatusCode code : {grpc::StatusCode::OK, grpc::StatusCode::NOT_FOUND}) {
+    grpc::ClientContext forget_context;
+    EXPECT_EQ(stub->ForgetObject(Deadline(&forget_context), forget, &object).error_code(), code);
+  }
+  gaze::v1::Recognition none;
+  grpc::ClientContext none_context;
+  ASSERT_TRUE(stub->RecogniseOnce(Deadline(&none_context), {}, &none).ok());
+  EXPECT_EQ(none.known_objects(), 0) << "forgotten";
+  EXPECT_EQ(none.sightings_size(), 0);
 }
 
 TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {

@@ -89,6 +89,7 @@ TEST_F(ObjectMemoryTest, AForgottenObjectIsNotRecognisedAndItsIdIsNotGivenAgain)
   EXPECT_FALSE(memory.Forget(0)) << "already forgotten";
   EXPECT_FALSE(memory.Forget(9)) << "never made";
   EXPECT_FALSE(memory.Find(0).has_value());
+  EXPECT_EQ(known_->size(), 1u) << "what is known is rebuilt without it";
   EXPECT_EQ(Poke(store, catalog, memory, synthetic::kCube, 50), 2) << "the cube again is a new object, not 0";
   ASSERT_EQ(memory.Objects().size(), 2u);
   EXPECT_EQ(store.Get(1).has_value(), true) << "its poke is kept";
