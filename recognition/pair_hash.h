@@ -60,6 +60,11 @@ class PairHash {
   std::vector<Detection> Match(const OrientedRegions& regions, const cv::Mat& rgb) const;
 
   size_t entries() const { return entries_; }
+  /// Memory the table holds, bytes: its entries, keys and the hash map's own nodes.
+  size_t bytes() const {
+    return entries_ * sizeof(Entry) + table_.size() * (sizeof(PairKey) + sizeof(std::vector<Entry>) + 2 * sizeof(void*)) +
+           table_.bucket_count() * sizeof(void*);
+  }
 
  private:
   struct Entry {

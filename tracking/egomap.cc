@@ -33,6 +33,7 @@ bool EgomapOptions::IsValid(std::string* error) const {
   check.Require(bin_rad > 0 && bin_rad <= M_PI, "bin_rad", bin_rad, "in (0, pi]");
   check.Finite("origin_Torso", origin_Torso);
   check.InRange("same_similarity", same_similarity, 0.0, 1.0);
+  check.InRange("anonymous_keep_s", anonymous_keep_s, 1e-9, 1e9);
   return check.Done(error);
 }
 
@@ -126,6 +127,7 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
   Execute("BEGIN IMMEDIATE");
   try {
     for (const std::string& gone : absorbed) Remove(gone);
+    DropStale(time_s, id);
     Upsert(id, direction, v.norm(), az_bin, el_bin, time_s, histogram);
     Execute("COMMIT");
   } catch (...) {
@@ -133,6 +135,18 @@ std::string Egomap::Record(const std::string& target, const Eigen::Vector3d& p_T
     throw;
   }
   return id;
+}
+
+void Egomap::DropStale(double time_s, const std::string& keep) {
+  Statement st;
+  const std::string sql = std::string("DELETE FROM egomap WHERE substr(target, 1, ") + std::to_string(std::strlen(kAnonymousPrefix)) +
+                          ") = ?1 AND target != ?2 AND (seen_s < ?3 OR seen_s > ?4)";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st.s, nullptr) != SQLITE_OK) Fail("cannot prepare dropping old entries");
+  sqlite3_bind_text(st.s, 1, kAnonymousPrefix, -1, SQLITE_STATIC);
+  sqlite3_bind_text(st.s, 2, keep.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_double(st.s, 3, time_s - options_.anonymous_keep_s);
+  sqlite3_bind_double(st.s, 4, time_s);
+  if (sqlite3_step(st.s) != SQLITE_DONE) Fail("cannot drop old entries");
 }
 
 bool Egomap::Remove(const std::string& target) {

@@ -49,6 +49,10 @@ struct EgomapOptions {
   /// A new target this like an entry (ColourHistogram::Similarity) within a bin of it is
   /// that entry seen again; [0, 1].
   double same_similarity = 0.8;
+  /// An anonymous entry not seen again for this long (robot clock; at a sighting) is
+  /// dropped: a fixation on nothing recognised (a patch of table, a shirt) is kept only
+  /// while it may be asked for again. Named ones (objects, the person) are kept. > 0.
+  double anonymous_keep_s = 30;
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).
@@ -81,7 +85,9 @@ class Egomap {
   /// less than a bin away (Options::same_similarity) is that entry seen again, so a thing
   /// keeps one id however often attention comes back to it. A named target (a recognised
   /// object, the person) takes the place of the anonymous entries less than a bin away
-  /// that look like it: they were sightings of it before it was known. One transaction.
+  /// that look like it: they were sightings of it before it was known. Anonymous entries
+  /// last seen more than Options::anonymous_keep_s before `time_s` (or after it: on the
+  /// clock of an earlier run) are dropped. One transaction.
   /// @throws EgomapError if the write fails.
   std::string Record(const std::string& target, const Eigen::Vector3d& p_Torso, double time_s,
                      const ColourHistogram& histogram);
@@ -106,6 +112,8 @@ class Egomap {
   std::vector<EgomapEntry> Query(const std::string& where, const std::vector<std::string>& text,
                                  const std::vector<int>& numbers) const;
   void Execute(const std::string& sql) const;
+  /// Drops the anonymous entries but `keep` outside anonymous_keep_s of `time_s`.
+  void DropStale(double time_s, const std::string& keep);
   void Upsert(const std::string& id, const GazeDirection& direction, double distance_m, int az_bin, int el_bin,
               double time_s, const ColourHistogram& histogram);
   bool HasColumn(const std::string& column) const;

@@ -30,7 +30,8 @@ target and holds still; it is struck with push-away, side-tap left or side-tap r
 in turn, by the arm on the side the sweep comes from (for push-away, the
 target's). Frames are noised and JPEG-compressed as a camera's are.
 
-  --scenes LIST   plain,yellow,camouflage,clutter (default all four)
+  --scenes LIST   plain,yellow,camouflage,clutter,ten (default the first four; ten: the
+                  eleven objects of ten_objects.json in turn, for recognition's views)
   --pokes N       pokes per scene type, 1..10000 (default 100)
   --skip K        start at the split's K-th seed, 0..100000 (default 0): to replay one poke
   --poker P       robot (its arm) or person (the person's hand across the table, thesis

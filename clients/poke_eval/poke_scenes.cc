@@ -22,15 +22,16 @@ const char* SceneTypeName(SceneType type) {
     case SceneType::kYellow: return "yellow";
     case SceneType::kCamouflage: return "camouflage";
     case SceneType::kClutter: return "clutter";
+    case SceneType::kTen: return "ten";
   }
   return "?";
 }
 
 SceneType ParseSceneType(const std::string& name) {
-  for (SceneType t : {SceneType::kPlain, SceneType::kYellow, SceneType::kCamouflage, SceneType::kClutter}) {
+  for (SceneType t : {SceneType::kPlain, SceneType::kYellow, SceneType::kCamouflage, SceneType::kClutter, SceneType::kTen}) {
     if (name == SceneTypeName(t)) return t;
   }
-  throw std::invalid_argument("unknown scene type '" + name + "' (plain, yellow, camouflage, clutter)");
+  throw std::invalid_argument("unknown scene type '" + name + "' (plain, yellow, camouflage, clutter, ten)");
 }
 
 PokeScene MakePokeScene(SceneType type, uint32_t seed) {
@@ -42,6 +43,9 @@ PokeScene MakePokeScene(SceneType type, uint32_t seed) {
       break;
     case SceneType::kYellow:
       out.scene = sim::LoadScene(SceneFile("yellow_on_yellow.json"));
+      break;
+    case SceneType::kTen:
+      out.scene = sim::LoadScene(SceneFile("ten_objects.json"));
       break;
     case SceneType::kCamouflage: {
       out.scene = sim::LoadScene(SceneFile("yellow_on_yellow.json"));

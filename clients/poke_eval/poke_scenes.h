@@ -14,6 +14,7 @@ enum class SceneType {
   kYellow,      ///< yellow_on_yellow.json: the thesis' hard case
   kCamouflage,  ///< an object the colour of its table
   kClutter,     ///< the same four in turn on a table covered by a cluttered street photograph
+  kTen,         ///< ten_objects.json's eleven objects in turn: shared colours, shapes and textures, for recognition
 };
 
 const char* SceneTypeName(SceneType type);
@@ -26,7 +27,7 @@ struct PokeScene {
   std::string target;  ///< an object id of `scene`
 };
 
-/// The scene of poke `seed` of `type`: one object on the table (for the four-object scenes,
+/// The scene of poke `seed` of `type`: one object on the table (for the scenes of several,
 /// each in turn, alone, so the scripted arm's path meets nothing else), moved up to 3 cm
 /// and turned at random, so no two pokes see the same view.
 /// Deterministic in `seed`. @throws sim::SceneError if a scene file or the clutter photo

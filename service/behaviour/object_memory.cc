@@ -37,6 +37,7 @@ std::shared_ptr<recognition::KnownObjects> ObjectMemory::Build() {
   }
   known->enrolment().Reserve(store_.NextObjectId());
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  hash_bytes_ = known->enrolment().recogniser().hash().bytes();
   return known;
 }
 
@@ -85,8 +86,10 @@ std::string ObjectMemory::Summary() const {
   const std::lock_guard lock(mutex_);
   size_t views = 0;
   for (const PokeStore::StoredObject& o : objects_) views += o.views.size();
-  char text[120];
-  std::snprintf(text, sizeof(text), "%zu objects from %zu poked views; rebuilt in %.0f ms", objects_.size(), views, build_ms_);
+  char text[160];
+  std::snprintf(text, sizeof(text), "%zu objects from %zu poked views; pair hash %.0f KiB (%.0f KiB a view); rebuilt in %.0f ms",
+                objects_.size(), views, hash_bytes_ / 1024.0, views > 0 ? hash_bytes_ / 1024.0 / static_cast<double>(views) : 0.0,
+                build_ms_);
   return text;
 }
 

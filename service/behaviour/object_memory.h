@@ -45,7 +45,7 @@ class ObjectMemory {
   std::vector<PokeRecord> Views(const PokeStore::StoredObject& object) const;
   /// What the orientation catalog has learned (CatalogLearning::Summary).
   std::string CatalogSummary() const { return catalog_.Summary(); }
-  /// "N objects from M poked views; rebuilt in X ms".
+  /// "N objects from M poked views; pair hash X KiB (Y KiB a view); rebuilt in Z ms".
   std::string Summary() const;
 
  private:
@@ -59,6 +59,7 @@ class ObjectMemory {
   mutable std::mutex mutex_;  // held while building: one change at a time
   std::vector<PokeStore::StoredObject> objects_;
   double build_ms_ = 0;
+  size_t hash_bytes_ = 0;
 };
 
 }  // namespace gazed

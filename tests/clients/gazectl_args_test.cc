@@ -130,5 +130,18 @@ TEST(GazectlArgsTest, PokeTargetsActionsAndWatching) {
   }
 }
 
+TEST(GazectlArgsTest, ObjectByIdOrNumberShownOrForgotten) {
+  const ObjectArgs shown = ParseObjectArgs({"objects/2", "--out", "d"});
+  EXPECT_EQ(shown.id, "objects/2");
+  EXPECT_EQ(shown.out, "d");
+  EXPECT_FALSE(shown.forget);
+  EXPECT_EQ(ParseObjectArgs({"3"}).id, "objects/3") << "a bare number";
+  EXPECT_TRUE(ParseObjectArgs({"objects/3", "--forget"}).forget);
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {}, {"--out", "d"}, {"objects/1", "--out"}, {"objects/1", "--forget", "--out", "d"}, {"objects/1", "--kick"}}) {
+    EXPECT_THROW(ParseObjectArgs(bad), UsageError) << ::testing::PrintToString(bad);
+  }
+}
+
 }  // namespace
 }  // namespace gazectl

@@ -203,7 +203,8 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   gaze::v1::Egomap map;
   ASSERT_TRUE(stub_->GetEgomap(&context, gaze::v1::GetEgomapRequest(), &map).ok());
   // Every entry in reach that was last seen present: the egomap files an object's
-  // re-sightings under one id, so ten minutes leave tens of entries, not hundreds.
+  // re-sightings under one id and keeps anonymous ones only while recent, so ten minutes
+  // leave a few entries, not hundreds.
   const Scorer scorer;
   int in_reach = 0, reached = 0, found = 0;
   std::map<std::string, std::pair<int, int>> found_by_where;  // found again, of how many
@@ -223,6 +224,10 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
     look.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
     gaze::v1::GazeState state;
     const grpc::Status status = stub_->LookAt(&look, request, &state);
+    if (status.error_code() == grpc::StatusCode::NOT_FOUND && entry.target().rfind("target-", 0) == 0) {
+      --in_reach, --entries_here;  // anonymous, not seen again for Egomap::Options::anonymous_keep_s: dropped meanwhile
+      continue;
+    }
     if (status.ok()) {
       ++reached;
       found += state.target() == entry.target();

@@ -58,7 +58,7 @@ TEST_F(ObjectMemoryTest, PokesBecomeViewsOfObjectsWhoseIdsSurviveARestart) {
     refused.number = store.NextNumber();
     EXPECT_EQ(memory.Enrol(refused), std::nullopt) << "no mask, nothing to enrol";
     EXPECT_EQ(known_->enrolment().objects(), 2);
-    EXPECT_NE(memory.Summary().find("2 objects from 4 poked views"), std::string::npos) << memory.Summary();
+    EXPECT_NE(memory.Summary().find("2 objects from 4 poked views; pair hash "), std::string::npos) << memory.Summary();
   }
   known_.reset();
   PokeStore store(path_);

@@ -120,6 +120,31 @@ TEST_F(EgomapTest, ARecognisedObjectTakesThePlaceOfItsAnonymousSightings) {
   EXPECT_EQ(map.entries().size(), 3u);
 }
 
+// Looking around for minutes, the map holds the things it knows and only the anonymous
+// fixations recent enough to be asked for again.
+TEST_F(EgomapTest, AnonymousFixationsAreKeptOnlyWhileRecentNamedOnesForGood) {
+  Egomap::Options options;
+  options.anonymous_keep_s = 25;
+  Egomap map(":memory:", options);
+  const Eigen::Vector3d origin = options.origin_Torso;
+  map.Record("objects/0", origin + Eigen::Vector3d(0.6, 0.1, -0.3), 1, Blue());
+  map.Record("person", origin + Eigen::Vector3d(1.3, 0, 0.1), 2, Red());
+  for (int i = 1; i <= 20; ++i) {  // a fixation every 10 s, each somewhere new
+    const double azimuth = Rad(-80 + 8.0 * i);
+    map.Record("target-" + std::to_string(i), origin + Eigen::Vector3d(0.6 * std::cos(azimuth), 0.6 * std::sin(azimuth), -0.3),
+               10.0 * i, Red());
+  }
+  std::vector<std::string> ids;
+  for (const EgomapEntry& e : map.entries()) ids.push_back(e.target);
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<std::string>{"objects/0", "person", "target-18", "target-19", "target-20"}));
+  map.Record("target-21", origin + Eigen::Vector3d(0.6, -0.4, -0.3), 5, Red());  // a new run's clock, from 0
+  EXPECT_FALSE(map.Find("target-20")) << "seen at 200 s of an earlier run's clock";
+  EXPECT_TRUE(map.Find("objects/0"));
+  options.anonymous_keep_s = 0;
+  EXPECT_THROW(Egomap(":memory:", options), std::invalid_argument);
+}
+
 TEST_F(EgomapTest, SightingsKeepTheWallClockBesideTheRobotClock) {
   Egomap map(":memory:");
   const double before = UnixNow();
@@ -180,7 +205,7 @@ TEST_F(EgomapTest, AKilledProcessLosesNoCommittedSighting) {
     Egomap map(path);
     for (int i = 0; i < 50; ++i) {  // 6 deg apart: each its own entry
       const double azimuth = Rad(-147 + 6 * i);
-      map.Record("target-" + std::to_string(i), {0.6 * std::cos(azimuth), 0.6 * std::sin(azimuth), 1}, i, Blue());
+      map.Record("target-" + std::to_string(i), {0.6 * std::cos(azimuth), 0.6 * std::sin(azimuth), 1}, 0.1 * i, Blue());
     }
     raise(SIGKILL);  // no destructor, no close
   }
