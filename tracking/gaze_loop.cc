@@ -206,13 +206,24 @@ void GazeLoop::SeekPerson(const StereoFrame& frame, LoopResult* result) {
 void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
   const GazeController::Options& c = controller_.options();
   const Eigen::Isometry3d X_L = X_TorsoEye(c.geometry, frame.head.q, Side::kLeft);
-  const Eigen::Vector2d expected = PointToPixel(c.camera, X_L, controller_.fixation_point()).value_or(c.camera.centre());
+  const std::string& id = refixating_->target;
+  const std::optional<cv::Point> located =
+      options_.locate && !Egomap::IsAnonymous(id) ? options_.locate(frame.left_rgb, id) : std::nullopt;
+  const Eigen::Vector2d expected = located ? Eigen::Vector2d(located->x, located->y)
+                                           : PointToPixel(c.camera, X_L, controller_.fixation_point()).value_or(c.camera.centre());
   const int r = options_.search_radius_px;
   const cv::Rect window(static_cast<int>(expected.x()) - r, static_cast<int>(expected.y()) - r, 2 * r + 1, 2 * r + 1);
-  const std::optional<HistogramMatch> match =
-      FindByHistogram(frame.left_rgb, refixating_->histogram, window, options_.tracker.template_px);
-  if (match && match->similarity >= options_.present_similarity &&
-      CommitTarget(match->pixel, TargetSource::kEgomap, refixating_->target)) {
+  // Recognised: tracked where it is seen or, on a patch too plain to track, where its
+  // colours are near there; else its colours near where it was, if alike enough.
+  std::optional<HistogramMatch> match;
+  if (located && CommitTarget(*located, TargetSource::kEgomap, id)) {
+    match = HistogramMatch{*located, 1.0};
+  } else {
+    match = FindByHistogram(frame.left_rgb, refixating_->histogram, window, options_.tracker.template_px);
+    if (match && (match->similarity < options_.present_similarity && !located)) match.reset();
+    if (match && !CommitTarget(match->pixel, TargetSource::kEgomap, id)) match.reset();
+  }
+  if (match) {
     const Eigen::Vector2d uv(match->pixel.x, match->pixel.y);
     result->refixation = Refixation::kFound;
     refixating_.reset();

@@ -66,9 +66,12 @@ void GazedApp::MakeGaze(const Config& config) {
   try {
     const bool in_step = config.camera.source == CameraSource::kSim && config.sim.mode != SimMode::kRealtime;
     recognition_ = std::make_unique<RecognitionStage>(*dds_, OpticalFrameId("left_eye"));
-    const auto identify = [stage = recognition_.get()](const cv::Mat& rgb, cv::Point px) { return stage->ObjectAt(rgb, px); };
-    gaze_ = std::make_unique<GazeStage>(*robot_, *dds_,
-                                        GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step, identify});
+    RecognitionStage* recognition = recognition_.get();
+    gaze_ = std::make_unique<GazeStage>(
+        *robot_, *dds_,
+        GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step,
+                           [recognition](const cv::Mat& rgb, cv::Point px) { return recognition->ObjectAt(rgb, px); },
+                           [recognition](const cv::Mat& rgb, const std::string& id) { return recognition->Locate(rgb, id); }});
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }

@@ -34,6 +34,7 @@ tracking::GazeLoop::Options LoopOptions(const GazeStage::Options& stage) {
   options.controller.camera = stage.camera;
   options.attention.camera = stage.camera;
   options.identify = stage.identify;
+  options.locate = stage.locate;
   return options;
 }
 

@@ -87,6 +87,8 @@ class GazeStage {
     /// Names what a fixation is on, for the egomap (tracking::GazeLoopOptions::identify);
     /// empty: every fixation is anonymous.
     std::function<std::string(const cv::Mat& left_rgb, cv::Point px)> identify;
+    /// Finds a named egomap entry in the left image (tracking::GazeLoopOptions::locate).
+    std::function<std::optional<cv::Point>(const cv::Mat& left_rgb, const std::string& id)> locate;
 
     /// True if every field is in range; else false naming the offending ones.
     bool IsValid(std::string* error) const;

@@ -79,6 +79,16 @@ std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px) const {
   return seen ? ObjectId(seen->object) : "";
 }
 
+std::optional<cv::Point> RecognitionStage::Locate(const cv::Mat& rgb, const std::string& id) const {
+  const std::optional<int> object = ParseObjectId(id);
+  const std::shared_ptr<const recognition::KnownObjects> known = this->known();
+  if (!object || known == nullptr || known->size() == 0) return std::nullopt;
+  for (const recognition::Detection& d : Confirmed(*known, rgb)) {
+    if (d.object == *object) return cv::Point(d.centre);
+  }
+  return std::nullopt;
+}
+
 std::optional<RecognitionResult> RecognitionStage::Latest() const {
   const std::lock_guard lock(mutex_);
   return latest_;

@@ -61,6 +61,9 @@ class RecognitionStage {
   /// The object whose segmentation in `rgb` covers `px`, searched now on the caller's
   /// thread: "objects/<n>", or "" if no known one is there.
   std::string ObjectAt(const cv::Mat& rgb, cv::Point px) const;
+  /// Where object `id` ("objects/<n>") is seen in `rgb`, searched now on the caller's
+  /// thread: its centre; none if it is not seen or not known.
+  std::optional<cv::Point> Locate(const cv::Mat& rgb, const std::string& id) const;
   /// The latest frame's result, if any frame was searched.
   std::optional<RecognitionResult> Latest() const;
   uint64_t frames_searched() const { return searched_; }

@@ -43,7 +43,7 @@ class GazeStageTest : public ::testing::Test {
  protected:
   GazeStageTest()
       : dds_(LoopbackDds()),
-        stage_(robot_, dds_, {PinholeOf(CameraOptions{}, cv::Size(320, 240)), ":memory:", false, {}}),
+        stage_(robot_, dds_, {PinholeOf(CameraOptions{}, cv::Size(320, 240)), ":memory:", false, {}, {}}),
         look_(stage_, arbiter_) {}
 
   /// A pair of the eyes with this stamp, as the frame loops hand it over.

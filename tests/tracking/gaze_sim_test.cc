@@ -284,5 +284,50 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
   std::filesystem::remove(path);
 }
 
+// Recognition names a fixation for the egomap and finds a named entry again wherever it
+// is in view (thesis 8.6). Here the truth stands in for recognition (tested on its own):
+// the ball is "objects/7" within 12 px of where it is.
+TEST(GazeSimTest, ANamedObjectIsFiledUnderItsNameAndFoundWhereRecognitionSeesIt) {
+  Egomap egomap(":memory:");
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  GazeLoop::Options options = RequestsOnly();
+  ClosedLoop* loop = nullptr;
+  int index = 0;
+  int located = 0;
+  options.identify = [&](const cv::Mat&, cv::Point px) {
+    return (loop->TruthPixel(index) - Eigen::Vector2d(px.x, px.y)).norm() < 12 ? "objects/7" : "";
+  };
+  options.locate = [&](const cv::Mat&, const std::string& id) -> std::optional<cv::Point> {
+    const Eigen::Vector2d uv = loop->TruthPixel(index);
+    if (id != "objects/7" || uv.x() < 0 || uv.y() < 0 || uv.x() >= 320 || uv.y() >= 240) return std::nullopt;
+    ++located;
+    return cv::Point(static_cast<int>(uv.x()), static_cast<int>(uv.y()));
+  };
+  ClosedLoop sim(options, LookingAt(ball + Eigen::Vector3d(0, 0.05, 0)), &egomap);
+  loop = &sim;
+  index = sim.ObjectIndex("ball");
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(index));
+  sim.Run(1.5);
+  EXPECT_EQ(sim.loop().target(), "objects/7") << "the tracked target takes the object's name";
+  ASSERT_TRUE(egomap.Find("objects/7").has_value());
+  EXPECT_EQ(egomap.entries().size(), 1u) << "no anonymous entry beside it";
+
+  // While the robot looks away the ball is moved 12 cm: farther than the colour search
+  // near where it was reaches, but in view once the gaze is back.
+  sim.loop().LookAtDirection({35 * kDeg, -30 * kDeg});
+  sim.Run(1.5);
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translation() = ball + Eigen::Vector3d(0.04, 0.11, 0);
+  sim.Override(index, moved);
+  sim.loop().Refixate(*egomap.Find("objects/7"));
+  bool found = false;
+  sim.Run(2.5, [&](const LoopResult& result) { found = found || result.refixation == Refixation::kFound; });
+  EXPECT_TRUE(found);
+  EXPECT_GT(located, 0) << "recognition was asked";
+  EXPECT_LT(GazeError(sim.world(), sim.ObjectCentre(index)), 1 * kDeg) << "on the ball where it is now";
+  EXPECT_EQ(sim.loop().target(), "objects/7");
+}
+
 }  // namespace
 }  // namespace gazed::tracking
