@@ -77,12 +77,16 @@ struct Row {
   int wrong = 0, none = 0, tested = 0;
   double seconds = 0;
   std::vector<double> recovered, background;
+  std::map<std::pair<std::string, std::string>, int> confused;  // (truth, answer) -> views
 
-  void Score(const Guess& guess, int truth, const View& view) {
+  void Score(const Guess& guess, int truth, const View& view, const std::map<std::string, int>& ids) {
     ++tested;
     if (guess.object != truth) {
       ++wrong;
       none += guess.object < 0;
+      std::string answer = "nothing";
+      for (const auto& [name, id] : ids) answer = id == guess.object ? name : answer;
+      ++confused[{view.object, answer}];
       return;
     }
     located_px.push_back(cv::norm(guess.centre - Centroid(view.mask)));
@@ -92,6 +96,15 @@ struct Row {
                 Quantile(located_px, 0.5), tested / std::max(1e-9, seconds));
     if (!recovered.empty()) std::printf(" %9.1f%% %9.1f%%", 100 * Quantile(recovered, 0.5), 100 * Quantile(background, 0.5));
     std::printf("\n");
+  }
+  /// The mistakes made most often, "truth as answer xN".
+  void PrintConfusions(const char* method) const {
+    std::vector<std::pair<int, std::string>> worst;
+    for (const auto& [pair, n] : confused) worst.emplace_back(n, pair.first + " as " + pair.second);
+    std::sort(worst.rbegin(), worst.rend());
+    std::printf("    %s, most often mistaken:", method);
+    for (size_t i = 0; i < std::min<size_t>(4, worst.size()); ++i) std::printf(" %s x%d;", worst[i].second.c_str(), worst[i].first);
+    std::printf("%s\n", worst.empty() ? " none" : "");
   }
 };
 
@@ -129,7 +142,7 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     const auto answer = [&](Row& row, const std::vector<Detection>& found) {
       best = found.empty() ? Detection{} : found.front();
       if (found.empty()) best.object = -1;
-      row.Score(Guess{best.object, best.centre, best.votes}, truth, v);
+      row.Score(Guess{best.object, best.centre, best.votes}, truth, v, ids);
       if (best.object != truth || best.mask.empty()) return;
       row.recovered.push_back(cv::countNonZero(best.mask & v.mask) / static_cast<double>(cv::countNonZero(v.mask)));
       row.background.push_back(cv::countNonZero(best.mask & ~v.mask) / std::max(1.0, static_cast<double>(cv::countNonZero(best.mask))));
@@ -139,8 +152,8 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     answer(pairs, found);
     Timed(confirmed.seconds, [&] { return found = learned.recogniser.Recognise(rgb), Guess{}; });
     answer(confirmed, found);
-    colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v);
-    orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v);
+    colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v, ids);
+    orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v, ids);
     if (i < 6 && !out.empty()) {
       cv::Mat bgr;
       cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -160,6 +173,8 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   confirmed.Print("+ colour check");
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
+  confirmed.PrintConfusions("+ colour check");
+  colour.PrintConfusions("colour hist.");
   std::fflush(stdout);
 }
 
