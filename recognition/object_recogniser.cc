@@ -37,10 +37,31 @@ std::vector<Detection> ObjectRecogniser::Recognise(const cv::Mat& rgb) const {
   return Recognise(RegionsOf(rgb, filter_, regions_), rgb);
 }
 
+namespace {
+
+// The share of the edges on a proposal's segmentation that its votes came from: a simple
+// shape (a ball's outline) matches part of any thing of its colour, but cannot account
+// for the other thing's inner edges (a cube's faces, a label).
+double Explained(const Detection& d, const OrientedRegions& regions) {
+  std::vector<bool> implicated(regions.regions.size(), false);
+  for (const int i : d.implicated) implicated[static_cast<size_t>(i)] = true;
+  double on = 0, explained = 0;
+  for (size_t i = 0; i < regions.regions.size(); ++i) {
+    const OrientedRegion& r = regions.regions[i];
+    const cv::Point at(r.centre);
+    if (!cv::Rect(0, 0, d.mask.cols, d.mask.rows).contains(at) || d.mask.at<uint8_t>(at) == 0) continue;
+    on += r.area_px;
+    explained += implicated[i] ? r.area_px : 0;
+  }
+  return on > 0 ? explained / on : 0;
+}
+
+}  // namespace
+
 std::vector<Detection> ObjectRecogniser::Recognise(const OrientedRegions& regions, const cv::Mat& rgb) const {
   std::vector<Detection> found = hash_.Match(regions, rgb);
   for (Detection& d : found) {
-    d.votes *= cv::countNonZero(d.mask) > 0 ? ColourSimilarity(d.object, ColourHistogram(rgb, d.mask)) : 0;
+    d.votes *= cv::countNonZero(d.mask) > 0 ? ColourSimilarity(d.object, ColourHistogram(rgb, d.mask)) * Explained(d, regions) : 0;
   }
   std::erase_if(found, [](const Detection& d) { return d.votes <= 0; });
   std::sort(found.begin(), found.end(), [](const Detection& a, const Detection& b) { return a.votes > b.votes; });
