@@ -15,14 +15,17 @@ ObjectRecogniser::ObjectRecogniser(const OrientationFilter& filter, const PairHa
 
 int ObjectRecogniser::AddView(int object, const cv::Mat& rgb, const cv::Mat& mask) {
   const cv::Mat colour = ColourHistogram(rgb, mask);  // checks the view first
-  const int entered = hash_.AddView(object, RegionsOf(rgb, filter_, regions_), rgb, mask);
+  const OrientedRegions regions = RegionsOf(rgb, filter_, regions_);
+  const int entered = hash_.AddView(object, regions, rgb, mask);
   colours_[object].push_back(colour);
+  directions_[object].push_back(EdgeDirections(regions, mask));
   return entered;
 }
 
 void ObjectRecogniser::Forget(int object) {
   hash_.Forget(object);
   colours_.erase(object);
+  directions_.erase(object);
 }
 
 double ObjectRecogniser::ColourSimilarity(int object, const cv::Mat& colour) const {
@@ -58,10 +61,40 @@ double Explained(const Detection& d, const OrientedRegions& regions) {
 
 }  // namespace
 
+std::vector<float> ObjectRecogniser::EdgeDirections(const OrientedRegions& regions, const cv::Mat& mask) {
+  std::vector<float> bins(kEdgeBins, 0);
+  double total = 0;
+  for (const OrientedRegion& r : regions.regions) {
+    const cv::Point at(r.centre);
+    if (!cv::Rect(0, 0, mask.cols, mask.rows).contains(at) || mask.at<uint8_t>(at) == 0) continue;
+    bins[static_cast<size_t>(std::min(kEdgeBins - 1, static_cast<int>(r.angle_rad / CV_PI * kEdgeBins)))] += static_cast<float>(r.area_px);
+    total += r.area_px;
+  }
+  for (float& b : bins) b = total > 0 ? static_cast<float>(b / total) : 0.0f;
+  return bins;
+}
+
+double ObjectRecogniser::EdgeSimilarity(int object, const std::vector<float>& directions) const {
+  double best = 0;
+  for (const std::vector<float>& view : directions_.at(object)) {
+    for (int shift = 0; shift < kEdgeBins; ++shift) {  // the object may have turned
+      double sum = 0;
+      for (int i = 0; i < kEdgeBins; ++i) sum += std::min(directions[static_cast<size_t>(i)], view[static_cast<size_t>((i + shift) % kEdgeBins)]);
+      best = std::max(best, sum);
+    }
+  }
+  return best;
+}
+
 std::vector<Detection> ObjectRecogniser::Recognise(const OrientedRegions& regions, const cv::Mat& rgb) const {
   std::vector<Detection> found = hash_.Match(regions, rgb);
   for (Detection& d : found) {
-    d.votes *= cv::countNonZero(d.mask) > 0 ? ColourSimilarity(d.object, ColourHistogram(rgb, d.mask)) * Explained(d, regions) : 0;
+    if (cv::countNonZero(d.mask) == 0) {
+      d.votes = 0;
+      continue;
+    }
+    d.votes *= ColourSimilarity(d.object, ColourHistogram(rgb, d.mask)) * Explained(d, regions) *
+               EdgeSimilarity(d.object, EdgeDirections(regions, d.mask));
   }
   std::erase_if(found, [](const Detection& d) { return d.votes <= 0; });
   std::sort(found.begin(), found.end(), [](const Detection& a, const Detection& b) { return a.votes > b.votes; });

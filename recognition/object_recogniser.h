@@ -12,10 +12,11 @@
 namespace gazed::recognition {
 
 /// Objects learned from their segmented views and found again (thesis 5.3, 5.8): pair
-/// hashing proposes where each known object is and which regions make it up; an
-/// independent check then confirms each proposal by the colours inside its mask against
-/// the object's views (Swain and Ballard's intersection, the best view's), and the
-/// proposals are ranked by votes times that similarity. Pair hashing alone is fooled by
+/// hashing proposes where each known object is and which regions make it up; independent
+/// checks then confirm each proposal: the colours inside its mask against the object's
+/// views (Swain and Ballard's intersection, the best view's), the share of the edges on it
+/// its votes came from, and the directions of those edges against the object's views' (a
+/// ball's are every way, a cube's three). Proposals are ranked by votes times the three. Pair hashing alone is fooled by
 /// objects with many edges like the scene's; the check is cheap because it looks only
 /// inside the proposals. Not thread-safe.
 class ObjectRecogniser {
@@ -45,10 +46,17 @@ class ObjectRecogniser {
   const PairHash& hash() const { return hash_; }
 
  private:
+  static constexpr int kEdgeBins = 18;
+  /// The directions of the regions on `mask`, area-weighted, in kEdgeBins of [0, pi), summing to 1.
+  static std::vector<float> EdgeDirections(const OrientedRegions& regions, const cv::Mat& mask);
+  /// Histogram intersection of `directions` with the most alike of `object`'s views', at the best turn.
+  double EdgeSimilarity(int object, const std::vector<float>& directions) const;
+
   const OrientationFilter& filter_;
   OrientedRegionOptions regions_;
   PairHash hash_;
   std::map<int, std::vector<cv::Mat>> colours_;  // per object, each view's colour histogram
+  std::map<int, std::vector<std::vector<float>>> directions_;  // per object, each view's EdgeDirections
 };
 
 }  // namespace gazed::recognition
