@@ -43,6 +43,11 @@ class ObjectRecogniser {
 
   /// Objects with views.
   size_t objects() const { return colours_.size(); }
+  /// `object`'s views; 0 for an unknown one.
+  int views(int object) const {
+    const auto found = colours_.find(object);
+    return found == colours_.end() ? 0 : static_cast<int>(found->second.size());
+  }
   const PairHash& hash() const { return hash_; }
 
  private:

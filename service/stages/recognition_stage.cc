@@ -1,5 +1,6 @@
 #include "service/stages/recognition_stage.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 
@@ -24,11 +25,19 @@ std::optional<int> ParseObjectId(const std::string& id) {
 
 namespace {
 
-// The detections as sure as enrolment needs to join a view to an object: weaker ones are
-// as often a thing of like colours (a blue shirt for the blue ball).
+// A detection's confirmed score (votes times its checks) per view of its object, for it to
+// be a sighting: votes grow with the views known. On the eleven-object scene's dev views,
+// with one view an object, nine in ten of the right object's detections score 8.9 or more
+// (with five, 17.6 a view); a blue shirt once passed for the blue ball at under 6.
+constexpr double kMinScorePerView = 8;
+
+double ScorePerView(const recognition::KnownObjects& known, const recognition::Detection& d) {
+  return d.votes / std::max(1, known.enrolment().recogniser().views(d.object));
+}
+
 std::vector<recognition::Detection> Confirmed(const recognition::KnownObjects& known, const cv::Mat& rgb) {
   std::vector<recognition::Detection> found = known.Recognise(rgb);
-  std::erase_if(found, [&](const recognition::Detection& d) { return d.votes < known.enrolment().options().min_score; });
+  std::erase_if(found, [&](const recognition::Detection& d) { return ScorePerView(known, d) < kMinScorePerView; });
   return found;
 }
 
@@ -65,9 +74,9 @@ RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<recognition::Detection> found = Confirmed(*known, frame.rgb);
   result.recognise_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const double threshold = known->enrolment().options().min_score;
   for (const recognition::Detection& d : found) {
-    result.sightings.push_back({d.object, cv::boundingRect(d.mask), d.centre, d.scale, d.votes / (d.votes + threshold)});
+    const double score = ScorePerView(*known, d);
+    result.sightings.push_back({d.object, cv::boundingRect(d.mask), d.centre, d.scale, score / (score + kMinScorePerView)});
   }
   return result;
 }

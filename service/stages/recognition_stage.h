@@ -23,7 +23,7 @@ struct ObjectSighting {
   cv::Rect box;          ///< the implicated regions' bounding box, px
   cv::Point2f centre;    ///< where its centre is, px
   double scale = 1;      ///< its size against its views'
-  double confidence = 0; ///< [0.5, 1): score / (score + EnrolmentOptions::min_score); weaker are dropped
+  double confidence = 0; ///< [0.5, 1): s / (s + 8), s the confirmed score per view of the object; weaker are not sightings
 };
 
 /// What recognition made of one frame.
