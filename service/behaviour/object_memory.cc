@@ -37,11 +37,11 @@ std::shared_ptr<recognition::KnownObjects> ObjectMemory::Build() {
   }
   known->enrolment().Reserve(store_.NextObjectId());
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  hash_bytes_ = known->enrolment().recogniser().hash().bytes();
   return known;
 }
 
 void ObjectMemory::Publish(std::shared_ptr<recognition::KnownObjects> known) {
+  hash_bytes_ = known->enrolment().recogniser().hash().bytes();
   if (on_known_) on_known_(std::move(known));
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <functional>
 
 #include <sqlite3.h>
 
@@ -260,10 +261,20 @@ std::optional<std::string> PokeStore::LoadLearned(const std::string& name) const
   return std::string(data ? data : "", static_cast<size_t>(sqlite3_column_bytes(st.s, 0)));
 }
 
-void PokeStore::SaveObjectView(uint64_t poke, int object) {
-  const std::lock_guard lock(mutex_);
+void PokeStore::InTransaction(const std::function<void()>& body) const {
   Execute("BEGIN IMMEDIATE");
   try {
+    body();
+    Execute("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void PokeStore::SaveObjectView(uint64_t poke, int object) {
+  const std::lock_guard lock(mutex_);
+  InTransaction([&] {
     Statement make, file;
     if (sqlite3_prepare_v2(db_, "INSERT OR IGNORE INTO objects (id, created_unix_ms) VALUES (?, ?)", -1, &make.s,
                            nullptr) != SQLITE_OK ||
@@ -279,11 +290,7 @@ void PokeStore::SaveObjectView(uint64_t poke, int object) {
     if (sqlite3_step(make.s) != SQLITE_DONE || sqlite3_step(file.s) != SQLITE_DONE) {
       Fail("cannot file pokes/" + std::to_string(poke) + " under object " + std::to_string(object));
     }
-    Execute("COMMIT");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+  });
 }
 
 std::vector<PokeStore::StoredObject> PokeStore::Objects() const {
@@ -319,8 +326,8 @@ int PokeStore::NextObjectId() const {
 
 bool PokeStore::ForgetObject(int object) {
   const std::lock_guard lock(mutex_);
-  Execute("BEGIN IMMEDIATE");
-  try {
+  bool known = false;
+  InTransaction([&] {
     Statement mark, drop;
     if (sqlite3_prepare_v2(db_, "UPDATE objects SET forgotten = 1 WHERE id = ? AND forgotten = 0", -1, &mark.s,
                            nullptr) != SQLITE_OK ||
@@ -330,14 +337,10 @@ bool PokeStore::ForgetObject(int object) {
     sqlite3_bind_int(mark.s, 1, object);
     sqlite3_bind_int(drop.s, 1, object);
     if (sqlite3_step(mark.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object));
-    const bool known = sqlite3_changes(db_) > 0;
+    known = sqlite3_changes(db_) > 0;
     if (sqlite3_step(drop.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object) + "'s views");
-    Execute("COMMIT");
-    return known;
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+  });
+  return known;
 }
 
 }  // namespace gazed

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -70,6 +71,8 @@ class PokeStore {
  private:
   [[noreturn]] void Fail(const std::string& what) const;
   void Execute(const std::string& sql) const;
+  /// Runs `body` in one transaction, rolled back if it throws. Call with mutex_ held.
+  void InTransaction(const std::function<void()>& body) const;
 
   std::string path_;
   mutable std::mutex mutex_;

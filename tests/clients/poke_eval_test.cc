@@ -109,14 +109,14 @@ TEST(ShapeClassesTest, LeaveOneOutNearestNeighbourCountsEachSampleAgainstTheOthe
 }
 
 TEST(PokeScenesTest, SceneNamesRoundTripAndAnUnknownOneIsNamed) {
-  for (SceneType t : {SceneType::kPlain, SceneType::kYellow, SceneType::kCamouflage, SceneType::kClutter}) {
+  for (SceneType t : {SceneType::kPlain, SceneType::kYellow, SceneType::kCamouflage, SceneType::kClutter, SceneType::kTen}) {
     EXPECT_EQ(ParseSceneType(SceneTypeName(t)), t);
   }
   try {
     ParseSceneType("carpet");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown scene type 'carpet' (plain, yellow, camouflage, clutter)");
+    EXPECT_STREQ(e.what(), "unknown scene type 'carpet' (plain, yellow, camouflage, clutter, ten)");
   }
   const PokeScene a = MakePokeScene(SceneType::kPlain, 5), b = MakePokeScene(SceneType::kPlain, 5);
   ASSERT_EQ(a.scene.objects.size(), 1u);
@@ -124,6 +124,9 @@ TEST(PokeScenesTest, SceneNamesRoundTripAndAnUnknownOneIsNamed) {
   std::set<std::string> targets;
   for (uint32_t seed = 0; seed < 4; ++seed) targets.insert(MakePokeScene(SceneType::kPlain, seed).target);
   EXPECT_EQ(targets.size(), 4u) << "the four objects in turn";
+  targets.clear();
+  for (uint32_t seed = 0; seed < 11; ++seed) targets.insert(MakePokeScene(SceneType::kTen, seed).target);
+  EXPECT_EQ(targets.size(), 11u) << "ten_objects.json's eleven in turn";
 }
 
 }  // namespace
