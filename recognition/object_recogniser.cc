@@ -42,6 +42,11 @@ std::vector<Detection> ObjectRecogniser::Recognise(const cv::Mat& rgb) const {
 
 namespace {
 
+bool OnMask(const OrientedRegion& r, const cv::Mat& mask) {
+  const cv::Point at(r.centre);
+  return cv::Rect(0, 0, mask.cols, mask.rows).contains(at) && mask.at<uint8_t>(at) != 0;
+}
+
 // The share of the edges on a proposal's segmentation that its votes came from: a simple
 // shape (a ball's outline) matches part of any thing of its colour, but cannot account
 // for the other thing's inner edges (a cube's faces, a label).
@@ -51,8 +56,7 @@ double Explained(const Detection& d, const OrientedRegions& regions) {
   double on = 0, explained = 0;
   for (size_t i = 0; i < regions.regions.size(); ++i) {
     const OrientedRegion& r = regions.regions[i];
-    const cv::Point at(r.centre);
-    if (!cv::Rect(0, 0, d.mask.cols, d.mask.rows).contains(at) || d.mask.at<uint8_t>(at) == 0) continue;
+    if (!OnMask(r, d.mask)) continue;
     on += r.area_px;
     explained += implicated[i] ? r.area_px : 0;
   }
@@ -65,8 +69,7 @@ std::vector<float> ObjectRecogniser::EdgeDirections(const OrientedRegions& regio
   std::vector<float> bins(kEdgeBins, 0);
   double total = 0;
   for (const OrientedRegion& r : regions.regions) {
-    const cv::Point at(r.centre);
-    if (!cv::Rect(0, 0, mask.cols, mask.rows).contains(at) || mask.at<uint8_t>(at) == 0) continue;
+    if (!OnMask(r, mask)) continue;
     bins[static_cast<size_t>(std::min(kEdgeBins - 1, static_cast<int>(r.angle_rad / CV_PI * kEdgeBins)))] += static_cast<float>(r.area_px);
     total += r.area_px;
   }

@@ -14,11 +14,12 @@ namespace gazed::recognition {
 /// Objects learned from their segmented views and found again (thesis 5.3, 5.8): pair
 /// hashing proposes where each known object is and which regions make it up; independent
 /// checks then confirm each proposal: the colours inside its mask against the object's
-/// views (Swain and Ballard's intersection, the best view's), the share of the edges on it
-/// its votes came from, and the directions of those edges against the object's views' (a
-/// ball's are every way, a cube's three). Proposals are ranked by votes times the three. Pair hashing alone is fooled by
-/// objects with many edges like the scene's; the check is cheap because it looks only
-/// inside the proposals. Not thread-safe.
+/// views (Swain and Ballard's intersection, the best view's), the share of the edges on
+/// it its votes came from, and the directions of those edges against the object's views'
+/// (a ball's go every way, a cube's three). Proposals are ranked by votes times the three.
+/// Pair hashing alone is fooled by objects with many edges like the scene's, or a simple
+/// shape of the same colour; the checks are cheap because they look only inside the
+/// proposals. Not thread-safe.
 class ObjectRecogniser {
  public:
   /// `filter` must outlive the recogniser.

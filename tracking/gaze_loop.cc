@@ -220,7 +220,7 @@ void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
     match = HistogramMatch{*located, 1.0};
   } else {
     match = FindByHistogram(frame.left_rgb, refixating_->histogram, window, options_.tracker.template_px);
-    if (match && (match->similarity < options_.present_similarity && !located)) match.reset();
+    if (match && match->similarity < options_.present_similarity && !located) match.reset();
     if (match && !CommitTarget(match->pixel, TargetSource::kEgomap, id)) match.reset();
   }
   if (match) {
@@ -328,7 +328,8 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
         controller_.eyes_done()) {
       const int s = options_.tracker.template_px;
       const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
-      std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(box.x + s / 2, box.y + s / 2)) : "";
+      // Filed under the object's name if recognition knows what is there.
+      std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(cvRound(uv.x()), cvRound(uv.y()))) : "";
       if (seen.empty()) seen = target_;
       target_ = egomap_->Record(seen, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
                                 ColourHistogram::Of(frame.left_rgb, box));

@@ -170,10 +170,10 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
               learned.recogniser.hash().entries());
   std::printf("  %-14s %7s %5s %12s %9s %10s %10s\n", "method", "error", "none", "located", "frames/s", "recovered", "background");
   pairs.Print("pair hashing");
-  confirmed.Print("+ colour check");
+  confirmed.Print("+ checks");
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
-  confirmed.PrintConfusions("+ colour check");
+  confirmed.PrintConfusions("+ checks");
   colour.PrintConfusions("colour hist.");
   std::fflush(stdout);
 }
