@@ -78,12 +78,14 @@ struct GazeLoopOptions {
   /// and the fixated pixel give the id of the known object there, or "" if none is; a
   /// fixation it names is filed under that id rather than a new anonymous one. Empty:
   /// every new fixation is anonymous.
-  std::function<std::string(const cv::Mat& left_rgb, cv::Point px)> identify;
+  using Identify = std::function<std::string(const cv::Mat& left_rgb, cv::Point px)>;
+  Identify identify;
   /// Finds a named egomap entry (a recognised object) in the left image, for a refixation
   /// (thesis 8.6: once there, recognition locates the object): its pixel, or none if it
   /// is not seen. Empty, or none found: the entry's colours are searched for near where
   /// it was.
-  std::function<std::optional<cv::Point>(const cv::Mat& left_rgb, const std::string& id)> locate;
+  using Locate = std::function<std::optional<cv::Point>(const cv::Mat& left_rgb, const std::string& id)>;
+  Locate locate;
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).

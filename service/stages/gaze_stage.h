@@ -86,9 +86,9 @@ class GazeStage {
     bool in_step = false;
     /// Names what a fixation is on, for the egomap (tracking::GazeLoopOptions::identify);
     /// empty: every fixation is anonymous.
-    std::function<std::string(const cv::Mat& left_rgb, cv::Point px)> identify;
+    tracking::GazeLoopOptions::Identify identify;
     /// Finds a named egomap entry in the left image (tracking::GazeLoopOptions::locate).
-    std::function<std::optional<cv::Point>(const cv::Mat& left_rgb, const std::string& id)> locate;
+    tracking::GazeLoopOptions::Locate locate;
 
     /// True if every field is in range; else false naming the offending ones.
     bool IsValid(std::string* error) const;

@@ -98,13 +98,8 @@ std::optional<cv::Point> RecognitionStage::Locate(const cv::Mat& rgb, const std:
   return std::nullopt;
 }
 
-std::optional<RecognitionResult> RecognitionStage::Latest() const {
-  const std::lock_guard lock(mutex_);
-  return latest_;
-}
-
 void RecognitionStage::Work(const Frame& frame) {
-  RecognitionResult result = Recognise(frame);
+  const RecognitionResult result = Recognise(frame);
   if (result.known_objects == 0) return;
   gaze_msgs::msg::Recognition message;
   message.header().stamp(ToStamp(frame.stamp_ns));
@@ -126,9 +121,6 @@ void RecognitionStage::Work(const Frame& frame) {
     message.sightings().push_back(std::move(sighting));
   }
   writer_.Write(message);
-  ++searched_;
-  const std::lock_guard lock(mutex_);
-  latest_ = std::move(result);
 }
 
 }  // namespace gazed

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -64,9 +63,6 @@ class RecognitionStage {
   /// Where object `id` ("objects/<n>") is seen in `rgb`, searched now on the caller's
   /// thread: its centre; none if it is not seen or not known.
   std::optional<cv::Point> Locate(const cv::Mat& rgb, const std::string& id) const;
-  /// The latest frame's result, if any frame was searched.
-  std::optional<RecognitionResult> Latest() const;
-  uint64_t frames_searched() const { return searched_; }
 
  private:
   void Work(const Frame& frame);
@@ -75,8 +71,6 @@ class RecognitionStage {
   TypedWriter<gaze_msgs::msg::RecognitionPubSubType> writer_;
   mutable std::mutex mutex_;
   std::shared_ptr<const recognition::KnownObjects> known_;
-  std::optional<RecognitionResult> latest_;
-  std::atomic<uint64_t> searched_{0};
   std::unique_ptr<LatestWorker<Frame>> worker_;  // last: stopped first
 };
 
