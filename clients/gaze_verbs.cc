@@ -78,17 +78,23 @@ int RunEgomap(const Args& args) {
   gaze::v1::Egomap map;
   const grpc::Status result = gaze::v1::Gaze::NewStub(channel)->GetEgomap(&context, {}, &map);
   if (!result.ok()) return ReportFailure(args, result, *channel);
-  std::printf("egomap %s: %d entries, bins of %.1f deg\n", map.path().c_str(), map.entries_size(), map.bin_deg());
+  std::printf("egomap %s: %d entries (objects and the person), bins of %.1f deg\n", map.path().c_str(),
+              map.entries_size(), map.bin_deg());
   std::vector<const gaze::v1::EgomapEntry*> entries;
   for (const gaze::v1::EgomapEntry& e : map.entries()) entries.push_back(&e);
   std::sort(entries.begin(), entries.end(), [](auto* a, auto* b) { return NaturalLess(a->target(), b->target()); });
   const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  for (const gaze::v1::EgomapEntry* entry : entries) {
-    const gaze::v1::EgomapEntry& e = *entry;
+  const auto print = [now](const gaze::v1::EgomapEntry& e) {
     std::printf("  %-12s azimuth %+7.2f elevation %+7.2f deg (bin %d, %d), %.2f m, seen at %.2f s robot time%s%s\n",
                 e.target().c_str(), e.azimuth_deg(), e.elevation_deg(), e.azimuth_bin(), e.elevation_bin(),
                 e.distance_m(), e.seen_s(), e.seen_unix_s() > 0 ? (", " + Ago(now - e.seen_unix_s())).c_str() : "",
                 e.present() ? "" : ", gone");
+  };
+  for (const gaze::v1::EgomapEntry* entry : entries) print(*entry);
+  if (map.recent_fixations_size() > 0) {
+    std::printf("recent fixations on nothing known, newest first (each kept %.0f s after its last sighting): %d\n",
+                map.recent_keep_s(), map.recent_fixations_size());
+    for (const gaze::v1::EgomapEntry& e : map.recent_fixations()) print(e);
   }
   return 0;
 }

@@ -97,8 +97,12 @@ grpc::Status GazeHandlers::GetEgomap(const gaze::v1::GetEgomapRequest*, gaze::v1
     response->set_origin_x(origin.x());
     response->set_origin_y(origin.y());
     response->set_origin_z(origin.z());
-    for (const tracking::EgomapEntry& e : gaze_->EgomapEntries()) {
-      gaze::v1::EgomapEntry* out = response->add_entries();
+    response->set_recent_keep_s(gaze_->egomap().options().anonymous_keep_s);
+    std::vector<tracking::EgomapEntry> entries = gaze_->EgomapEntries();
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.seen_s > b.seen_s; });
+    for (const tracking::EgomapEntry& e : entries) {
+      const bool recent = tracking::Egomap::IsAnonymous(e.target);
+      gaze::v1::EgomapEntry* out = recent ? response->add_recent_fixations() : response->add_entries();
       out->set_target(e.target);
       out->set_azimuth_deg(Deg(e.direction.azimuth_rad));
       out->set_elevation_deg(Deg(e.direction.elevation_rad));

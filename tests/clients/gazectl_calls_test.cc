@@ -50,7 +50,8 @@ class FakeGazed final : public gaze::v1::Gaze::Service {
     return {grpc::StatusCode::UNAVAILABLE, "no frame yet"};
   }
   grpc::Status GetEgomap(grpc::ServerContext*, const gaze::v1::GetEgomapRequest*, gaze::v1::Egomap* out) override {
-    for (const char* id : {"target-10", "target-2", "target-100", "target-1"}) out->add_entries()->set_target(id);
+    for (const char* id : {"objects/10", "objects/2", "objects/100", "objects/1"}) out->add_entries()->set_target(id);
+    for (const char* id : {"target-7", "target-30"}) out->add_recent_fixations()->set_target(id);  // newest first
     return grpc::Status::OK;
   }
   grpc::Status StreamGazeEvents(grpc::ServerContext* context, const gaze::v1::StreamGazeEventsRequest*,
@@ -135,15 +136,21 @@ TEST_F(GazectlCallsTest, ATimeoutFromALiveGazedIsNotUnreachable) {
   EXPECT_EQ(unavailable.err, "gazectl: gazed at " + address() + " answered UNAVAILABLE: no frame yet\n");
 }
 
-TEST_F(GazectlCallsTest, EgomapIdsInNaturalOrder) {
+TEST_F(GazectlCallsTest, EgomapIdsInNaturalOrderThenRecentFixationsNewestFirst) {
   const Completed egomap = Gazectl({"egomap"});
   EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
-  const size_t one = egomap.out.find("target-1 "), two = egomap.out.find("target-2 "),
-               ten = egomap.out.find("target-10 "), hundred = egomap.out.find("target-100 ");
-  ASSERT_NE(hundred, std::string::npos) << egomap.out;
+  const size_t one = egomap.out.find("objects/1 "), two = egomap.out.find("objects/2 "),
+               ten = egomap.out.find("objects/10 "), hundred = egomap.out.find("objects/100 "),
+               recent = egomap.out.find("recent fixations"), seven = egomap.out.find("target-7 "),
+               thirty = egomap.out.find("target-30 ");
+  ASSERT_NE(thirty, std::string::npos) << egomap.out;
+  EXPECT_NE(egomap.out.find("4 entries"), std::string::npos) << egomap.out;
   EXPECT_LT(one, two) << egomap.out;
   EXPECT_LT(two, ten) << egomap.out;
   EXPECT_LT(ten, hundred) << egomap.out;
+  EXPECT_LT(hundred, recent) << egomap.out;
+  EXPECT_LT(recent, seven) << egomap.out;
+  EXPECT_LT(seven, thirty) << egomap.out;
 }
 
 TEST_F(GazectlCallsTest, TimeoutBoundsAWholeWatch) {

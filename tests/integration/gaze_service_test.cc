@@ -134,22 +134,26 @@ TEST_F(GazeServiceTest, BadRequestsGetTheRightCodeAndSayWhy) {
   EXPECT_EQ(stub_->SetGazeParams(&nan_context, nan, &now).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
 }
 
-TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRefixated) {
+TEST_F(GazeServiceTest, WhatAttentionFixatesIsListedAsRecentAndCanBeRefixated) {
   gaze::v1::Egomap map;
-  for (int attempt = 0; attempt < 200 && map.entries_size() == 0; ++attempt) {
+  for (int attempt = 0; attempt < 200 && map.recent_fixations_size() == 0; ++attempt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     grpc::ClientContext context;
     ASSERT_TRUE(stub_->GetEgomap(&context, {}, &map).ok());
   }
-  ASSERT_GT(map.entries_size(), 0) << "attention fixates something on the table within 20 s";
+  ASSERT_GT(map.recent_fixations_size(), 0) << "attention fixates something on the table within 20 s";
   EXPECT_EQ(map.path(), egomap_.string());
   EXPECT_TRUE(fs::exists(egomap_)) << "the egomap is a real SQLite file";
+  EXPECT_EQ(map.recent_keep_s(), 30);
+  // Nothing is known yet: the map itself holds at most the person (thesis 8.6: familiar things only).
+  for (const gaze::v1::EgomapEntry& entry : map.entries()) EXPECT_EQ(entry.target(), "person");
+  for (const gaze::v1::EgomapEntry& entry : map.recent_fixations()) EXPECT_EQ(entry.target().rfind("target-", 0), 0u);
 
   gaze::v1::GazeState away;
   const grpc::Status away_status = Look(Direction(-40, 10), &away);
   ASSERT_TRUE(away_status.ok()) << away_status.error_message();
   gaze::v1::LookAtRequest back;
-  back.set_egomap_target(map.entries(0).target());
+  back.set_egomap_target(map.recent_fixations(0).target());
   gaze::v1::GazeState state;
   const grpc::Status status = Look(back, &state);
   ASSERT_TRUE(status.ok()) << status.error_message();
@@ -157,14 +161,14 @@ TEST_F(GazeServiceTest, TheEgomapFillsFromWhatAttentionFixatesAndEntriesCanBeRef
   // aside, which at table distance is several degrees of parallax, so the fixation point is what is compared.
   const double fixation_azimuth_deg =
       Deg(std::atan2(state.fixation_y() - map.origin_y(), state.fixation_x() - map.origin_x()));
-  EXPECT_NEAR(fixation_azimuth_deg, map.entries(0).azimuth_deg(), 5) << "back where it was seen";
-  EXPECT_NEAR(state.gaze_azimuth_deg(), map.entries(0).azimuth_deg(), 15) << "the eyes went there too";
+  EXPECT_NEAR(fixation_azimuth_deg, map.recent_fixations(0).azimuth_deg(), 5) << "back where it was seen";
+  EXPECT_NEAR(state.gaze_azimuth_deg(), map.recent_fixations(0).azimuth_deg(), 15) << "the eyes went there too";
 
   const Completed egomap = testing::Run({GAZECTL_BINARY, "--address", gazed_->address(), "egomap"});
   EXPECT_EQ(egomap.exit_code, 0) << egomap.err;
-  EXPECT_NE(egomap.out.find(map.entries(0).target()), std::string::npos) << egomap.out;
+  EXPECT_NE(egomap.out.find(map.recent_fixations(0).target()), std::string::npos) << egomap.out;
   EXPECT_NE(egomap.out.find(" s ago"), std::string::npos) << "wall-clock age beside robot time: " << egomap.out;
-  EXPECT_GT(map.entries(0).seen_unix_s(), 1.7e9);
+  EXPECT_GT(map.recent_fixations(0).seen_unix_s(), 1.7e9);
 }
 
 TEST_F(GazeServiceTest, ALookForThePersonTurnsToTheFaceAcrossTheTableAndTracksIt) {

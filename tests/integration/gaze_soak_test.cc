@@ -12,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -209,7 +210,9 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   int in_reach = 0, reached = 0, found = 0;
   std::map<std::string, std::pair<int, int>> found_by_where;  // found again, of how many
   std::string failures;
-  for (const gaze::v1::EgomapEntry& entry : map.entries()) {
+  std::vector<gaze::v1::EgomapEntry> all(map.entries().begin(), map.entries().end());
+  all.insert(all.end(), map.recent_fixations().begin(), map.recent_fixations().end());
+  for (const gaze::v1::EgomapEntry& entry : all) {
     if (std::abs(entry.azimuth_deg()) > kReachAzimuthDeg || !entry.present()) continue;
     ++in_reach;
     const double az = Rad(entry.azimuth_deg()), el = Rad(entry.elevation_deg());
@@ -237,7 +240,8 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
     }
   }
   std::printf("look --object over the egomap: %d of %d entries in reach reached, %d of them found there again "
-              "(%d entries in all); found again by where the entry is:", reached, in_reach, found, map.entries_size());
+              "(%zu entries and recent fixations in all); found again by where the entry is:", reached, in_reach, found,
+              all.size());
   for (const auto& [where, counts] : found_by_where) std::printf(" %s %d of %d", where.c_str(), counts.first, counts.second);
   std::printf("\n");
   EXPECT_GT(in_reach, 0);
