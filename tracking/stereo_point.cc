@@ -22,6 +22,7 @@ std::nullopt_t Refuse(std::string* why, const std::string& reason) {
 bool StereoPointOptions::IsValid(std::string* error) const {
   OptionChecks check;
   check.InRange("half_px", half_px, 3, 40);
+  check.InRange("grow_steps", grow_steps, 1, 5);
   check.InRange("across_px", across_px, 0, 20);
   check.Require(near_m > 0 && far_m > near_m, "near_m, far_m", near_m, "0 < near_m < far_m");
   check.Require(min_correlation > 0 && min_correlation <= 1, "min_correlation", min_correlation, "in (0, 1]");
@@ -35,7 +36,7 @@ std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeomet
                                          const StereoPointOptions& options, std::string* why) {
   if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("StereoPointOptions: " + error);
   // A plain object's face has no texture of its own: the patch grows until it takes in
-  // the object's edges, up to three times its size.
+  // the object's edges, up to grow_steps times its size.
   const cv::Rect image({}, left_rgb.size());
   int h = options.half_px;
   cv::Rect patch;
@@ -49,7 +50,7 @@ std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeomet
     cv::Scalar mean, deviation;
     cv::meanStdDev(grey, mean, deviation);
     if (deviation[0] >= options.min_contrast) break;
-    if (grow == 3) return Refuse(why, "the patch there is featureless: nothing to match");
+    if (grow == options.grow_steps) return Refuse(why, "the patch there is featureless: nothing to match");
   }
 
   const Eigen::Isometry3d X_L = X_TorsoEye(geometry, q, Side::kLeft), X_R = X_TorsoEye(geometry, q, Side::kRight);
@@ -105,7 +106,67 @@ std::optional<StereoPoint> StereoPointAt(const Pinhole& camera, const HeadGeomet
   if (!p) return Refuse(why, "the two eyes' rays do not meet in front of them");
   const double distance = (*p - X_L.translation()).norm();
   if (distance < options.near_m || distance > options.far_m) return Refuse(why, "the match lies off the near-far range");
-  return StereoPoint{*p, right_uv, correlation};
+  return StereoPoint{*p, right_uv, correlation, uv};
+}
+
+bool StereoNearOptions::IsValid(std::string* error) const {
+  OptionChecks check;
+  check.InRange("ring_px", ring_px, 2, 100);
+  check.InRange("reach_px", reach_px, ring_px, 400);
+  check.InRange("directions", directions, 4, 64);
+  check.Require(min_same_colour >= 0 && min_same_colour <= 1, "min_same_colour", min_same_colour, "in [0, 1]");
+  check.Require(colour_distance > 0, "colour_distance", colour_distance, "> 0");
+  return check.Done(error);
+}
+
+std::optional<StereoPoint> StereoPointNear(const Pinhole& camera, const HeadGeometry& geometry, const JointAngles& q,
+                                           const cv::Mat& left_rgb, const cv::Mat& right_rgb, const Eigen::Vector2d& uv,
+                                           const StereoPointOptions& options, const StereoNearOptions& near,
+                                           std::string* why) {
+  if (std::string error; !near.IsValid(&error)) throw std::invalid_argument("StereoNearOptions: " + error);
+  std::string here;
+  if (auto point = StereoPointAt(camera, geometry, q, left_rgb, right_rgb, uv, options, &here)) return point;
+  const cv::Rect image({}, left_rgb.size());
+  const cv::Point centre(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
+  if (!image.contains(centre)) return Refuse(why, here);
+  const cv::Vec3b colour = left_rgb.at<cv::Vec3b>(centre);
+  const auto same_colour_share = [&](const cv::Point& at) {
+    const cv::Rect patch = cv::Rect(at.x - options.half_px, at.y - options.half_px, 2 * options.half_px + 1,
+                                    2 * options.half_px + 1) & image;
+    int same = 0;
+    for (int y = patch.y; y < patch.br().y; ++y) {
+      for (int x = patch.x; x < patch.br().x; ++x) same += cv::norm(left_rgb.at<cv::Vec3b>(y, x), colour) <= near.colour_distance;
+    }
+    return patch.area() > 0 ? static_cast<double>(same) / patch.area() : 0.0;
+  };
+  StereoPointOptions edge = options;
+  edge.grow_steps = 1;  // a point on an edge has its contrast in the plain patch
+  const Eigen::Isometry3d X_L = X_TorsoEye(geometry, q, Side::kLeft);
+  for (int r = near.ring_px; r <= near.reach_px; r += near.ring_px) {
+    std::vector<StereoPoint> ring;
+    std::vector<double> depths;
+    for (int k = 0; k < near.directions; ++k) {
+      const double a = 2 * M_PI * k / near.directions;
+      const cv::Point at(centre.x + static_cast<int>(std::lround(r * std::cos(a))),
+                         centre.y + static_cast<int>(std::lround(r * std::sin(a))));
+      if (!image.contains(at) || same_colour_share(at) < near.min_same_colour) continue;
+      if (auto point = StereoPointAt(camera, geometry, q, left_rgb, right_rgb, Eigen::Vector2d(at.x, at.y), edge)) {
+        depths.push_back((X_L.inverse() * point->p_Torso).z());
+        ring.push_back(*point);
+      }
+    }
+    if (ring.empty()) continue;
+    std::vector<double> sorted = depths;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double depth = sorted[sorted.size() / 2];
+    const size_t median = static_cast<size_t>(std::find(depths.begin(), depths.end(), depth) - depths.begin());
+    StereoPoint point = ring[median];
+    const Eigen::Vector3d ray = camera.Ray(uv);
+    point.p_Torso = X_L * (ray * (depth / ray.z()));
+    return point;
+  }
+  return Refuse(why, here + "; nor is there a point to match within " + std::to_string(near.reach_px) +
+                         " px on the edge of what is there");
 }
 
 }  // namespace gazed::tracking

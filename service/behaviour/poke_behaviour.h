@@ -47,6 +47,7 @@ class PokeBehaviour {
     tracking::HeadGeometry head;
     tracking::ArmGeometry arm;
     tracking::StereoPointOptions stereo;  ///< for the target's distance
+    tracking::StereoNearOptions stereo_near;  ///< ... from the edges of a plain face
     double settle_s = 0.6;  ///< robot time the fixation settles before the head is held, > 0
     double still_s = 0.2;   ///< and the held head before its frames are used, > 0
     double timeout_s = 120;       ///< wall time a poke may take (a paused sim takes forever), > 0

@@ -170,11 +170,12 @@ bool PokeBehaviour::Fixate(Running& run) {
   return true;
 }
 
-// Where the fixated point is: matched in the right eye and triangulated.
+// Where the fixated point is: matched in the right eye and triangulated (on a plain face,
+// at the depth of its edges).
 void PokeBehaviour::Locate(Running& run) {
-  const std::optional<tracking::StereoPoint> seen = tracking::StereoPointAt(
+  const std::optional<tracking::StereoPoint> seen = tracking::StereoPointNear(
       options_.camera, options_.head, HeadAnglesOf(run.held), run.view->left_rgb, run.view->right_rgb, FixatedPixel(run),
-      options_.stereo, &run.locate_failure);
+      options_.stereo, options_.stereo_near, &run.locate_failure);
   if (!seen) return;
   run.target_Torso = seen->p_Torso;
   const std::lock_guard lock(mutex_);

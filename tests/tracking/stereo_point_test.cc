@@ -2,6 +2,7 @@
 // matching along the right eye's epipolar band, lies on the fixated object.
 #include "tracking/stereo_point.h"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -49,6 +50,40 @@ TEST(StereoPointTest, ThePointAtTheLeftFoveaLiesOnTheFixatedObject) {
     EXPECT_LT((point->p_Torso - centre).norm(), 0.06) << object.id << " at " << point->p_Torso.transpose();
     EXPECT_GT(point->correlation, 0.8);
   }
+}
+
+// A patch that may not grow finds a plain face featureless; the rings round it find the
+// face's edges, and their depth, put on the fixated ray, is still on the object.
+TEST(StereoPointTest, APlainFaceTakesTheDepthOfItsEdges) {
+  setenv("MESA_SHADER_CACHE_DIR", GAZED_MESA_SHADER_CACHE_DIR, 0);
+  sim::SimWorld world(sim::LoadScene(std::string(GAZED_SCENE_DIR) + "/four_objects.json"));
+  sim::SimCameras cameras(world, {});
+  const Pinhole camera;
+  StereoPointOptions small;
+  small.grow_steps = 1;
+  int plain = 0;
+  for (const sim::ObjectTruth& object : world.objects()) {
+    if (object.id != "car" && object.id != "ball") continue;
+    const Eigen::Vector3d centre = object.X_WorldObject.translation();
+    const JointAngles q = Fixate(world, centre);
+    const cv::Mat left = cameras.Render(sim::Eye::kLeft).rgb, right = cameras.Render(sim::Eye::kRight).rgb;
+    std::string why;
+    plain += !StereoPointAt(camera, HeadGeometry{}, q, left, right, camera.centre(), small, &why);
+    const std::optional<StereoPoint> point =
+        StereoPointNear(camera, HeadGeometry{}, q, left, right, camera.centre(), small, StereoNearOptions{}, &why);
+    ASSERT_TRUE(point.has_value()) << object.id << ": " << why;
+    EXPECT_LT((point->p_Torso - centre).norm(), 0.06) << object.id << " at " << point->p_Torso.transpose();
+    const Eigen::Vector3d seen = X_TorsoEye(HeadGeometry{}, q, Side::kLeft).inverse() * point->p_Torso;
+    EXPECT_LT((camera.Project(seen).value() - camera.centre()).norm(), 0.5) << "on the fixated ray";
+    std::printf("%s: matched at (%.0f, %.0f), %.3f m from its centre\n", object.id.c_str(), point->matched_uv.x(),
+                point->matched_uv.y(), (point->p_Torso - centre).norm());
+  }
+  EXPECT_GT(plain, 0) << "at least one face is plain at the small patch";
+  StereoNearOptions bad;
+  bad.reach_px = 1;
+  EXPECT_THROW(StereoPointNear(camera, HeadGeometry{}, JointAngles{}, cv::Mat(240, 320, CV_8UC3), cv::Mat(240, 320, CV_8UC3),
+                               camera.centre(), small, bad),
+               std::invalid_argument);
 }
 
 TEST(StereoPointTest, AFeaturelessPatchHasNoDepthAndBadOptionsAreNamed) {
