@@ -15,6 +15,7 @@ add_library(gazed_recognition STATIC
   patch_code.cc
   steerable_filter.cc
   view_regions.cc
+  view_clusters.cc
   view_signature.cc)
 gazed_warnings(gazed_recognition)
 target_include_directories(gazed_recognition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

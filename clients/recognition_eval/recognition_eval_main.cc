@@ -20,6 +20,7 @@
 #include "clients/tools/progress_bar.h"
 #include "recognition/boundary_samples.h"
 #include "recognition/object_enrolment.h"
+#include "recognition/view_clusters.h"
 #include "recognition/object_recogniser.h"
 #include "recognition/view_regions.h"
 #include "recognition/view_signature.h"
@@ -42,10 +43,13 @@ of their fill that is background (83.5% / 14.5%), and frames a second. Then the 
 each held-out object's half nearest the image centre hidden behind a grey card, and
 with only five views an object to learn from. First, thesis 5.10's clustering: how
 often a view's nearest other view, by colour histogram, orientation histogram or Hu
-moments, is of the same object.
+moments, is of the same object. Then every view enrolled online with no labels (5.8), and
+all of them re-clustered offline (5.11): the objects formed against the truth's.
 
   --views DIR   poke-eval --views output: SCENE_SEED_OBJECT_rgb.png and _mask.png
   --out DIR     detection PNGs for the first held-out views (default ./recognition-eval)
+  --cluster-neighbours K, --cluster-similarity S, --orientation-power P
+                the offline clustering's ViewClusterOptions (defaults 2, 0.6, 0)
 )";
 
 using namespace gazed::recognition;
@@ -203,15 +207,14 @@ void Cluster(const std::vector<View>& views, const OrientationFilter& filter) {
               views.size(), 100 * colour / n, 100 * orientation / n, 100 * shape / n);
 }
 
-// Thesis 5.8: every view enrolled in seed order with no label, joining a known object it
-// is recognised as or founding a new one; the objects formed against the truth's.
-void Enrol(const std::vector<View>& views, const OrientationFilter& filter) {
-  ObjectEnrolment enrolment(filter);
+// The objects formed (an id per view) against the truth's: how many, and how many views
+// are of their formed object's majority.
+void ReportFormed(const char* what, const std::vector<View>& views, const std::vector<int>& formed) {
   std::map<int, std::map<std::string, int>> members;  // formed object -> true name -> views
   std::set<std::string> names;
-  for (const View& v : views) {
-    ++members[enrolment.Enrol(v.rgb, v.mask)][v.object];
-    names.insert(v.object);
+  for (size_t i = 0; i < views.size(); ++i) {
+    ++members[formed[i]][views[i].object];
+    names.insert(views[i].object);
   }
   int pure = 0;
   std::map<std::string, int> formed_for;  // true name -> objects it is the most of
@@ -220,12 +223,30 @@ void Enrol(const std::vector<View>& views, const OrientationFilter& filter) {
     pure += most->second;
     ++formed_for[most->first];
   }
-  std::printf("online enrolment (5.8), no labels, %zu views of %zu objects: %d objects formed, %.1f%% of views with "
-              "their object's majority;", views.size(), names.size(), enrolment.objects(),
+  std::printf("%s, no labels, %zu views of %zu objects: %zu objects formed, %.1f%% of views with their object's "
+              "majority; objects formed for each:", what, views.size(), names.size(), members.size(),
               100.0 * pure / static_cast<double>(views.size()));
-  std::printf(" objects formed for each:");
   for (const auto& [name, count] : formed_for) std::printf(" %s %d", name.c_str(), count);
   std::printf("\n");
+}
+
+// Thesis 5.8: every view enrolled in seed order, joining a known object it is recognised
+// as or founding a new one. Then 5.11: all of them re-clustered offline, each group keeping
+// the id most of its views were enrolled under.
+void Enrol(const std::vector<View>& views, const OrientationFilter& filter, const ViewClusterOptions& options) {
+  ObjectEnrolment enrolment(filter);
+  std::vector<int> enrolled;
+  std::vector<ViewSignature> signatures;
+  for (const View& v : views) {
+    enrolled.push_back(enrolment.Enrol(v.rgb, v.mask));
+    signatures.push_back(SignatureOf(v.rgb, v.mask, filter));
+  }
+  ReportFormed("online enrolment (5.8)", views, enrolled);
+  const std::vector<int> ids = StableIds(ClusterViews(signatures, options), enrolled, enrolment.objects());
+  ReportFormed("re-clustered offline (5.11)", views, ids);
+  int kept = 0;
+  for (size_t i = 0; i < ids.size(); ++i) kept += ids[i] == enrolled[i];
+  std::printf("  %d of %zu views keep the id they were enrolled under\n", kept, ids.size());
 }
 
 int Run(const gazed::tools::Flags& flags) {
@@ -244,7 +265,11 @@ int Run(const gazed::tools::Flags& flags) {
   for (const View* v : taught) LearnBoundary(v->rgb, v->mask, catalog);
   const OrientationFilter filter(catalog);
   Cluster(views, filter);
-  Enrol(views, filter);
+  ViewClusterOptions clusters;
+  clusters.neighbours = static_cast<int>(flags.Double("cluster-neighbours", clusters.neighbours, 1, 10));
+  clusters.min_similarity = flags.Double("cluster-similarity", clusters.min_similarity, 0, 1);
+  clusters.orientation_power = flags.Double("orientation-power", clusters.orientation_power, 0, 4);
+  Enrol(views, filter, clusters);
   Evaluate("all views", taught, held_out, false, filter, ids, out);
   Evaluate("occluded", taught, held_out, true, filter, ids, out);
   std::map<std::string, int> kept;
@@ -260,5 +285,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("recognition-eval", kUsage, argc, argv, {"views", "out"}, {}, Run);
+  return gazed::tools::RunTool("recognition-eval", kUsage, argc, argv, {"views", "out", "cluster-neighbours", "cluster-similarity", "orientation-power"}, {}, Run);
 }

@@ -96,9 +96,9 @@ void GazedApp::MakePoke(const Config& config) {
   poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
   try {
     catalog_ = std::make_unique<CatalogLearning>(*poke_store_);
-    objects_ = std::make_unique<ObjectMemory>(*poke_store_, *catalog_, [stage = recognition_.get()](auto known) {
-      stage->SetKnown(std::move(known));
-    });
+    objects_ = std::make_unique<ObjectMemory>(
+        *poke_store_, *catalog_, [stage = recognition_.get()](auto known) { stage->SetKnown(std::move(known)); },
+        [gaze = gaze_.get()](int retired) { gaze->RemoveEgomapEntry(ObjectId(retired)); });
   } catch (const PokeStoreError& error) {
     throw ConfigError(std::string("pokes.path: ") + error.what());
   }

@@ -3,17 +3,27 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "service/base/log.h"
 #include "service/stages/recognition_stage.h"
 
 namespace gazed {
 
-ObjectMemory::ObjectMemory(PokeStore& store, const CatalogLearning& catalog, OnKnown on_known)
-    : store_(store), catalog_(catalog), on_known_(std::move(on_known)) {
+ObjectMemory::ObjectMemory(PokeStore& store, const CatalogLearning& catalog, OnKnown on_known, OnRetired on_retired,
+                           const recognition::ViewClusterOptions& clusters)
+    : store_(store), catalog_(catalog), on_known_(std::move(on_known)), on_retired_(std::move(on_retired)),
+      clusters_(clusters) {
+  if (std::string why; !clusters.IsValid(&why)) throw std::invalid_argument("ViewClusterOptions: " + why);
   const std::lock_guard lock(mutex_);
-  objects_ = store_.Objects();
-  Publish(Build());
+  objects_ = Load();
+  Publish(Build().known);
+}
+
+std::vector<PokeStore::StoredObject> ObjectMemory::Load() const {
+  std::vector<PokeStore::StoredObject> objects = store_.Objects();
+  objects.erase(std::remove_if(objects.begin(), objects.end(), [](const auto& o) { return o.views.empty(); }), objects.end());
+  return objects;
 }
 
 std::vector<PokeRecord> ObjectMemory::Views(const PokeStore::StoredObject& object) const {
@@ -29,15 +39,19 @@ std::vector<PokeRecord> ObjectMemory::Views(const PokeStore::StoredObject& objec
   return views;
 }
 
-std::shared_ptr<recognition::KnownObjects> ObjectMemory::Build() {
+ObjectMemory::Built ObjectMemory::Build() {
   const auto start = std::chrono::steady_clock::now();
-  auto known = std::make_shared<recognition::KnownObjects>(catalog_.catalog());
+  Built built{std::make_shared<recognition::KnownObjects>(catalog_.catalog()), {}, {}};
   for (const PokeStore::StoredObject& object : objects_) {
-    for (const PokeRecord& view : Views(object)) known->enrolment().Restore(object.id, view.contact_rgb, view.mask);
+    for (const PokeRecord& view : Views(object)) {
+      built.known->enrolment().Restore(object.id, view.contact_rgb, view.mask);
+      built.views.emplace_back(view.number, object.id);
+      built.signatures.push_back(recognition::SignatureOf(view.contact_rgb, view.mask, built.known->filter()));
+    }
   }
-  known->enrolment().Reserve(store_.NextObjectId());
+  built.known->enrolment().Reserve(store_.NextObjectId());
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return known;
+  return built;
 }
 
 void ObjectMemory::Publish(std::shared_ptr<recognition::KnownObjects> known) {
@@ -48,25 +62,48 @@ void ObjectMemory::Publish(std::shared_ptr<recognition::KnownObjects> known) {
 std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
   if (record.mask.empty() || record.contact_rgb.empty()) return std::nullopt;
   const std::lock_guard lock(mutex_);
+  std::vector<int> retired;
+  int object = -1;
   try {
-    std::shared_ptr<recognition::KnownObjects> known = Build();
-    const int object = known->enrolment().Enrol(record.contact_rgb, record.mask);
-    store_.SaveObjectView(record.number, object);
-    objects_ = store_.Objects();
-    Publish(std::move(known));
-    GAZED_LOG(Info) << record.id() << " is a view of " << ObjectId(object) << " (" << build_ms_ << " ms to rebuild)";
-    return object;
+    Built built = Build();
+    const int enrolled_as = built.known->enrolment().Enrol(record.contact_rgb, record.mask);
+    built.views.emplace_back(record.number, enrolled_as);
+    built.signatures.push_back(recognition::SignatureOf(record.contact_rgb, record.mask, built.known->filter()));
+    std::vector<int> enrolled;
+    for (const auto& view : built.views) enrolled.push_back(view.second);
+    const std::vector<int> ids = recognition::StableIds(recognition::ClusterViews(built.signatures, clusters_), enrolled,
+                                                        std::max(store_.NextObjectId(), enrolled_as + 1));
+    object = ids.back();
+    std::vector<std::pair<uint64_t, int>> filed{{record.number, object}};  // and the views clustering moved
+    for (size_t i = 0; i + 1 < ids.size(); ++i) {
+      if (ids[i] != enrolled[i]) filed.emplace_back(built.views[i].first, ids[i]);
+    }
+    store_.SaveObjectViews(filed);
+    const std::vector<PokeStore::StoredObject> before = objects_;
+    objects_ = Load();
+    // Unless clustering left every view where enrolment put it, enter them under their ids.
+    Publish(filed.size() == 1 && object == enrolled_as ? std::move(built.known) : Build().known);
+    for (const PokeStore::StoredObject& o : before) {
+      if (std::none_of(objects_.begin(), objects_.end(), [&](const auto& now) { return now.id == o.id; })) retired.push_back(o.id);
+    }
+    GAZED_LOG(Info) << record.id() << " is a view of " << ObjectId(object) << " (" << build_ms_ << " ms to rebuild; "
+                    << filed.size() - 1 << " other views moved by clustering them all again)";
   } catch (const std::exception& error) {  // a store that fails, a view the recogniser refuses
     GAZED_LOG(Warn) << record.id() << ": not enrolled in the object memory: " << error.what();
+    return std::nullopt;
   }
-  return std::nullopt;
+  for (const int id : retired) {
+    GAZED_LOG(Info) << ObjectId(id) << " is retired: its views are another object's";
+    if (on_retired_) on_retired_(id);
+  }
+  return object;
 }
 
 bool ObjectMemory::Forget(int object) {
   const std::lock_guard lock(mutex_);
   if (!store_.ForgetObject(object)) return false;
-  objects_ = store_.Objects();
-  Publish(Build());
+  objects_ = Load();
+  Publish(Build().known);
   return true;
 }
 

@@ -272,7 +272,7 @@ void PokeStore::InTransaction(const std::function<void()>& body) const {
   }
 }
 
-void PokeStore::SaveObjectView(uint64_t poke, int object) {
+void PokeStore::SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views) {
   const std::lock_guard lock(mutex_);
   InTransaction([&] {
     Statement make, file;
@@ -282,13 +282,18 @@ void PokeStore::SaveObjectView(uint64_t poke, int object) {
                            nullptr) != SQLITE_OK) {
       Fail("cannot prepare an object view's insert");
     }
-    sqlite3_bind_int(make.s, 1, object);
-    sqlite3_bind_int64(make.s, 2, std::chrono::duration_cast<std::chrono::milliseconds>(
-                                      std::chrono::system_clock::now().time_since_epoch()).count());
-    sqlite3_bind_int64(file.s, 1, static_cast<sqlite3_int64>(poke));
-    sqlite3_bind_int(file.s, 2, object);
-    if (sqlite3_step(make.s) != SQLITE_DONE || sqlite3_step(file.s) != SQLITE_DONE) {
-      Fail("cannot file pokes/" + std::to_string(poke) + " under object " + std::to_string(object));
+    const int64_t now_ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+    for (const auto& [poke, object] : views) {
+      sqlite3_reset(make.s);
+      sqlite3_reset(file.s);
+      sqlite3_bind_int(make.s, 1, object);
+      sqlite3_bind_int64(make.s, 2, now_ms);
+      sqlite3_bind_int64(file.s, 1, static_cast<sqlite3_int64>(poke));
+      sqlite3_bind_int(file.s, 2, object);
+      if (sqlite3_step(make.s) != SQLITE_DONE || sqlite3_step(file.s) != SQLITE_DONE) {
+        Fail("cannot file pokes/" + std::to_string(poke) + " under object " + std::to_string(object));
+      }
     }
   });
 }

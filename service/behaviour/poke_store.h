@@ -53,11 +53,12 @@ class PokeStore {
   struct StoredObject {
     int id = 0;
     int64_t created_unix_ms = 0;  ///< when its first view was enrolled
-    std::vector<uint64_t> views;  ///< poke numbers, in order of enrolment
+    std::vector<uint64_t> views;  ///< poke numbers, in the order they were filed
   };
-  /// Files poke `poke`'s view under `object`, making the object if it is new, in one
-  /// transaction. @throws PokeStoreError.
-  void SaveObjectView(uint64_t poke, int object);
+  /// Files each poke's view under its object (poke, object), in place of where it was
+  /// filed before, making the objects that are new, in one transaction.
+  /// @throws PokeStoreError.
+  void SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views);
   /// The objects not forgotten, by id. @throws PokeStoreError.
   std::vector<StoredObject> Objects() const;
   /// One more than the highest object id ever given, forgotten ones included.

@@ -3,6 +3,7 @@
 // known handed on rebuilt through the catalog as it now is.
 #include "service/behaviour/object_memory.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -95,6 +96,43 @@ TEST_F(ObjectMemoryTest, AForgottenObjectIsNotRecognisedAndItsIdIsNotGivenAgain)
   EXPECT_EQ(store.Get(1).has_value(), true) << "its poke is kept";
   PokeStore reopened(path_);
   EXPECT_EQ(reopened.NextObjectId(), 3);
+}
+
+// Enrolled apart, the cube and the tile; then a clustering that takes every view for one
+// object (no floor, every view a neighbour) moves the tile's view under the cube's id, which
+// has more views: the tile's id is retired and never given again, and the move is stored.
+TEST_F(ObjectMemoryTest, ViewsMovedByClusteringAgainAreStoredAndAnIdLeftWithoutViewsIsRetired) {
+  {
+    PokeStore store(path_);
+    CatalogLearning catalog(store);
+    ObjectMemory memory(store, catalog, on_known_);
+    ASSERT_EQ(Poke(store, catalog, memory, synthetic::kCube, 0), 0);
+    ASSERT_EQ(Poke(store, catalog, memory, synthetic::kTile, 30), 1);
+  }
+  recognition::ViewClusterOptions everything;
+  everything.neighbours = 10;
+  everything.min_similarity = 0;
+  std::vector<int> retired;
+  {
+    PokeStore store(path_);
+    CatalogLearning catalog(store);
+    ObjectMemory memory(store, catalog, on_known_, [&](int id) { retired.push_back(id); }, everything);
+    EXPECT_EQ(Poke(store, catalog, memory, synthetic::kCube, 60), 0);
+    ASSERT_EQ(memory.Objects().size(), 1u);
+    std::vector<uint64_t> views = memory.Objects()[0].views;
+    std::sort(views.begin(), views.end());
+    EXPECT_EQ(views, (std::vector<uint64_t>{1, 2, 3}));
+    EXPECT_EQ(retired, std::vector<int>{1});
+    EXPECT_FALSE(memory.Find(1).has_value());
+    EXPECT_EQ(known_->size(), 1u) << "what is known is rebuilt with the views under their new ids";
+  }
+  PokeStore store(path_);
+  CatalogLearning catalog(store);
+  ObjectMemory memory(store, catalog, on_known_);
+  ASSERT_EQ(memory.Objects().size(), 1u) << "the move was stored";
+  EXPECT_EQ(memory.Objects()[0].views.size(), 3u);
+  EXPECT_EQ(store.NextObjectId(), 2) << "the retired id is not given again";
+  EXPECT_THROW(ObjectMemory(store, catalog, on_known_, {}, recognition::ViewClusterOptions{0, 0.5, 0}), std::invalid_argument);
 }
 
 TEST(ObjectIdTest, IdsAreObjectsSlashANumber) {
