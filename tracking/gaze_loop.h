@@ -118,6 +118,9 @@ class GazeLoop {
   /// Refixate an egomap entry: turn to where it was last seen, then search locally for its
   /// colours; found -> tracked and re-recorded, not found -> marked absent.
   void Refixate(const EgomapEntry& entry);
+  /// A requested target is held while it is tracked; this ends that: attention leads the
+  /// gaze on from it as from one of its own (a poke is over).
+  void ReleaseRequest() { tracker_.HandToAttention(); }
   /// Look for the person: turn to where a face was last seen (else `social_direction`), then
   /// track the face found there as "person", or report it absent (LoopResult::person).
   void LookAtPerson();

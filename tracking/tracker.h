@@ -86,6 +86,8 @@ class Tracker {
   TrackLoss loss() const { return loss_; }
   cv::Point2d pixel() const { return pixel_; }
   TargetSource source() const { return source_; }
+  /// The target is now attention's, whoever asked for it: attention may lead the gaze on.
+  void HandToAttention() { source_ = TargetSource::kAttention; }
 
  private:
   /// Best normalised-correlation match of `templ` (CV_8UC3) in `rgb` within `window`

@@ -352,7 +352,10 @@ void PokeBehaviour::End(Running& run) {
   gaze_.HoldHeadStill(false);
   const bool head_back = arbiter_.Release(Resource::kHead, run.head_grant);
   arbiter_.Release(Resource::kArms, run.arms_grant);
-  if (head_back) gaze_.ResumeAttentionAfter(options_.attention_hold_s);
+  if (head_back) {
+    gaze_.ReleaseRequest();  // left alone after a poke, the robot looks around again
+    gaze_.ResumeAttentionAfter(options_.attention_hold_s);
+  }
   Finish(run, run.end_stage, run.end_message);
 }
 

@@ -117,6 +117,10 @@ void GazeStage::ResumeAttentionAfter(double after_s) {
   attention_held_ = false;
 }
 
+void GazeStage::ReleaseRequest() {
+  worker_->Run([this] { loop_->ReleaseRequest(); });
+}
+
 void GazeStage::SetParams(std::optional<double> eye_s, std::optional<double> neck_s, std::optional<double> vor_gain) {
   double eye = 0, neck = 0;
   {

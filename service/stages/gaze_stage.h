@@ -121,6 +121,9 @@ class GazeStage {
   /// lets it steer again after `after_s` of robot time.
   void HoldAttention();
   void ResumeAttentionAfter(double after_s);
+  /// The target a request fixated is held while it is tracked; this hands it to attention
+  /// (GazeLoop::ReleaseRequest), as a poke does when it ends: its target was the poke's.
+  void ReleaseRequest();
 
   /// While held, the head stays on the references it had when the hold began, whatever the
   /// gaze controller asks: a poke's motion segmentation needs a still camera. Lock-free.

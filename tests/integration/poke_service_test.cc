@@ -74,6 +74,19 @@ class PokeServiceTest : public ::testing::Test {
     poke.set_action(gaze::v1::SIDE_TAP);
     return poke;
   }
+  // The targets the gaze is on over up to 30 s, until it has been on four: a robot left
+  // alone looks around.
+  static std::set<std::string> TargetsVisited(Gaze::Stub& stub, std::string* visited) {
+    std::set<std::string> targets;
+    for (int attempt = 0; attempt < 300 && targets.size() < 4; ++attempt) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      gaze::v1::GazeState state;
+      grpc::ClientContext context;
+      EXPECT_TRUE(stub.GetGazeState(Deadline(&context), {}, &state).ok());
+      if (targets.insert(state.target()).second) *visited += " '" + state.target() + "'";
+    }
+    return targets;
+  }
   // Follows `id` to its end; the stages seen on the way.
   static std::vector<gaze::v1::PokeStage> Watch(Gaze::Stub& stub, const std::string& id, gaze::v1::PokeOperation* last) {
     grpc::ClientContext context;
@@ -270,6 +283,18 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
     ASSERT_TRUE(stub->CancelPoke(Deadline(&c3), cancel, &cancelled).ok());
     EXPECT_EQ(cancelled.stage(), gaze::v1::CANCELLED) << cancelled.message();
     EXPECT_TRUE(cancelled.done());
+    // A poke at what lies beyond the table fails before the arm moves, and its target is
+    // not held once it is over: the gaze moves on (it was once held there for good).
+    gaze::v1::PokeRequest far = request;
+    far.mutable_pixel()->set_u(160);
+    far.mutable_pixel()->set_v(12);
+    gaze::v1::PokeOperation failed;
+    grpc::ClientContext c_far;
+    ASSERT_TRUE(stub->Poke(Deadline(&c_far), far, &failed).ok());
+    Watch(*stub, failed.id(), &failed);
+    EXPECT_EQ(failed.stage(), gaze::v1::FAILED) << failed.message();
+    std::string visited;
+    EXPECT_GE(TargetsVisited(*stub, &visited).size(), 4u) << "in 30 s after the poke the gaze was on" << visited;
 
     const auto expect = [&](const gaze::v1::PokeRequest& bad, grpc::StatusCode code, const std::string& says) {
       gaze::v1::PokeOperation op;
@@ -317,8 +342,8 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
   gaze::v1::ListPokesResponse list;
   grpc::ClientContext context;
   ASSERT_TRUE(stub->ListPokes(Deadline(&context), {}, &list).ok());
-  ASSERT_EQ(list.pokes_size(), 1) << "the cancelled poke; the killed one was lost in flight";
-  EXPECT_EQ(list.pokes(0).stage(), gaze::v1::CANCELLED);
+  ASSERT_EQ(list.pokes_size(), 2) << "the cancelled and the failed poke; the killed one was lost in flight";
+  EXPECT_EQ(list.pokes(1).stage(), gaze::v1::CANCELLED);
   const gaze::v1::PokeRequest request = AimAtCar(*stub);
   gaze::v1::PokeOperation next;
   grpc::ClientContext c6;

@@ -92,6 +92,34 @@ TEST(GazeSimTest, AttentionAndHabituationLeadTheGazeFromObjectToObject) {
   EXPECT_GE(egomap.entries().size(), 3u);
 }
 
+// A requested target is held while it is tracked; released (a poke is over), attention
+// leads the gaze on from it as from any other (the service's default run once stared at a
+// poked bottle for minutes).
+TEST(GazeSimTest, ARequestedTargetIsHeldUntilReleasedThenAttentionLeadsOn) {
+  ClosedLoop sim(GazeLoop::Options{}, LookingAt({0.55, 0, 0.78}));
+  const int cube = sim.ObjectIndex("cube");
+  sim.loop().set_follow_attention(false);  // as the service does while a look or a poke runs
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(cube));
+  sim.Run(2.0);
+  ASSERT_EQ(sim.TruthIdAtCentre(), cube + 1) << "on the cube as asked";
+  sim.loop().set_follow_attention(true);
+  const auto off_the_cube = [&](double seconds) {
+    int away = 0, frames = 0;
+    sim.Run(seconds, [&](const LoopResult&) {
+      ++frames;
+      away += sim.TruthIdAtCentre() != cube + 1;
+    });
+    return static_cast<double>(away) / frames;
+  };
+  const double held = off_the_cube(6.0);
+  sim.loop().ReleaseRequest();
+  const double released = off_the_cube(12.0);
+  std::printf("share of frames with the fovea off the cube: held %.2f, released %.2f\n", held, released);
+  EXPECT_LT(held, 0.05) << "a requested target is held";
+  EXPECT_GT(released, 0.25) << "attention moved the gaze on";
+}
+
 TEST(GazeSimTest, SaccadeToATargetTwentyDegreesAway) {
   const Eigen::Vector3d ball(0.45, -0.25, 0.785);  // the scene's ball at rest (setup only)
   // Start looking at a point on the table 20 degrees to the ball's left.
