@@ -42,6 +42,8 @@ bool GazeLoopOptions::IsValid(std::string* error) const {
   check.Positive("social_distance_m", social_distance_m);
   check.Positive("face_width_m", face_width_m);
   check.Positive("person_search_s", person_search_s);
+  check.InRange("identify_tries", identify_tries, 0, 100);
+  check.InRange("identify_every", identify_every, 1, 100);
   return check.Done(error);  // follow_attention: either way
 }
 
@@ -324,15 +326,20 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
     } else if (controller_.mode() == GazeMode::kHold) {
       controller_.Fixate();
     }
-    if (egomap_ != nullptr && !recorded_ && !target_.empty() && controller_.mode() == GazeMode::kFixate &&
-        controller_.eyes_done()) {
-      const int s = options_.tracker.template_px;
-      const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
-      // Filed under the object's name if recognition knows what is there.
-      std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(cvRound(uv.x()), cvRound(uv.y()))) : "";
-      if (seen.empty()) seen = target_;
-      target_ = egomap_->Record(seen, PointAt(frame.head.q, uv, result.target_Torso), frame.head.time_s,
-                                ColourHistogram::Of(frame.left_rgb, box));
+    const bool fixated = controller_.mode() == GazeMode::kFixate && controller_.eyes_done();
+    const bool ask_again = recorded_ && identify_left_ > 0 && --identify_wait_ <= 0;
+    if (egomap_ != nullptr && !target_.empty() && fixated && (!recorded_ || ask_again)) {
+      // Filed under the object's name if recognition knows what is there; a named entry
+      // takes the place of the anonymous one just filed.
+      const std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(cvRound(uv.x()), cvRound(uv.y()))) : "";
+      if (!recorded_ || !seen.empty()) {
+        const int s = options_.tracker.template_px;
+        const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
+        target_ = egomap_->Record(seen.empty() ? target_ : seen, PointAt(frame.head.q, uv, result.target_Torso),
+                                  frame.head.time_s, ColourHistogram::Of(frame.left_rgb, box));
+      }
+      identify_left_ = seen.empty() && options_.identify ? (recorded_ ? identify_left_ - 1 : options_.identify_tries) : 0;
+      identify_wait_ = options_.identify_every;
       recorded_ = true;
     }
   } else if (!refixating_ && !holding_direction_ && controller_.mode() == GazeMode::kFixate) {

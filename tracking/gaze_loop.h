@@ -80,6 +80,11 @@ struct GazeLoopOptions {
   /// every new fixation is anonymous.
   using Identify = std::function<std::string(const cv::Mat& left_rgb, cv::Point px)>;
   Identify identify;
+  /// A fixation filed anonymously is asked about again every identify_every frames, this
+  /// many more times, while it is tracked: recognition may miss an object on one frame and
+  /// find it on the next. [0, 100] and [1, 100].
+  int identify_tries = 6;
+  int identify_every = 5;
   /// Finds a named egomap entry (a recognised object) in the left image, for a refixation
   /// (thesis 8.6: once there, recognition locates the object): its pixel, or none if it
   /// is not seen. Empty, or none found: the entry's colours are searched for near where
@@ -171,6 +176,7 @@ class GazeLoop {
   StereoFrame last_;
   cv::Mat last_grey_;
   bool recorded_ = false;          // the current target's sighting is in the egomap
+  int identify_left_ = 0, identify_wait_ = 0;  // asks left about an anonymous sighting, frames to the next
   int next_target_ = 1;
   double saccade_end_s_ = -1e9;     // when the eyes last landed
   double target_distance_m_ = 0.8;  // from the left eye, for predicting the target's image motion

@@ -315,6 +315,28 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
 // Recognition names a fixation for the egomap and finds a named entry again wherever it
 // is in view (thesis 8.6). Here the truth stands in for recognition (tested on its own):
 // the ball is "objects/7" within 12 px of where it is.
+// Recognition misses the ball on the frame the fixation is filed, and on the next ask;
+// asked again while the ball is tracked, it names it, and the named entry takes the place
+// of the anonymous one.
+TEST(GazeSimTest, AFixationRecognitionMissesIsAskedAboutAgain) {
+  Egomap egomap(":memory:");
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  GazeLoop::Options options = RequestsOnly();
+  int asked = 0;
+  options.identify = [&](const cv::Mat&, cv::Point) { return ++asked <= 2 ? "" : "objects/7"; };
+  ClosedLoop sim(options, LookingAt(ball + Eigen::Vector3d(0, 0.05, 0)), &egomap);
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(sim.ObjectIndex("ball")));
+  sim.Run(2.0);
+  EXPECT_EQ(asked, 3) << "filed, asked again, named";
+  EXPECT_EQ(sim.loop().target(), "objects/7");
+  ASSERT_EQ(egomap.entries().size(), 1u);
+  EXPECT_EQ(egomap.entries()[0].target, "objects/7");
+  GazeLoop::Options bad = RequestsOnly();
+  bad.identify_every = 0;
+  EXPECT_FALSE(bad.IsValid(nullptr));
+}
+
 TEST(GazeSimTest, ANamedObjectIsFiledUnderItsNameAndFoundWhereRecognitionSeesIt) {
   Egomap egomap(":memory:");
   const Eigen::Vector3d ball(0.45, -0.25, 0.785);
