@@ -40,6 +40,51 @@ OrientedRegion Describe(const Grown& g) {
   return r;
 }
 
+// Joins the broken pieces of one edge (thesis 5.12): see OrientedRegionOptions.
+void Complete(std::vector<Grown>& grown, const OrientedRegionOptions& options) {
+  const size_t n = grown.size();
+  std::vector<OrientedRegion> described;
+  for (const Grown& g : grown) described.push_back(Describe(g));
+  std::vector<size_t> parent(n);
+  for (size_t i = 0; i < n; ++i) parent[i] = i;
+  const auto root = [&](size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const double max_angle = options.complete_angle_deg * std::numbers::pi / 180;
+  const auto off_line = [](const OrientedRegion& a, const cv::Point2f& p) {
+    const cv::Point2d d(std::cos(a.angle_rad), std::sin(a.angle_rad)), v = cv::Point2d(p - a.centre);
+    return std::abs(v.x * d.y - v.y * d.x);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const OrientedRegion& a = described[i];
+    for (size_t j = i + 1; j < n; ++j) {
+      const OrientedRegion& b = described[j];
+      if (OrientationDifference(a.angle_rad, b.angle_rad) > max_angle) continue;
+      if (off_line(a, b.centre) > options.complete_offset_px || off_line(b, a.centre) > options.complete_offset_px) continue;
+      // Along a's line, the gap between their ends (negative where they lie side by side,
+      // as the two halves of a thick edge do).
+      const cv::Point2d along(std::cos(a.angle_rad), std::sin(a.angle_rad));
+      const double gap = std::abs(cv::Point2d(b.centre - a.centre).dot(along)) - (a.length_px + b.length_px) / 2;
+      if (gap < options.complete_gap_px) parent[root(j)] = root(i);
+    }
+  }
+  std::vector<Grown> joined;
+  std::vector<int> into(n, -1);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t r = root(i);
+    if (into[r] < 0) {
+      into[r] = static_cast<int>(joined.size());
+      joined.emplace_back();
+    }
+    Grown& g = joined[static_cast<size_t>(into[r])];
+    g.pixels.insert(g.pixels.end(), grown[i].pixels.begin(), grown[i].pixels.end());
+    g.cos2 += grown[i].cos2;
+    g.sin2 += grown[i].sin2;
+  }
+  grown = std::move(joined);
+}
+
 }  // namespace
 
 bool OrientedRegionOptions::IsValid(std::string* error) const {
@@ -47,6 +92,9 @@ bool OrientedRegionOptions::IsValid(std::string* error) const {
   check.InRange("max_angle_deg", max_angle_deg, 1e-6, 90.0);
   check.InRange("min_area_px", min_area_px, 1, 1 << 30);
   check.InRange("max_regions", max_regions, 1, 1 << 30);
+  check.AtLeast("complete_gap_px", complete_gap_px, 0.0);
+  check.InRange("complete_angle_deg", complete_angle_deg, 0.0, 90.0);
+  check.AtLeast("complete_offset_px", complete_offset_px, 0.0);
   return check.Done(error);
 }
 
@@ -86,6 +134,7 @@ OrientedRegions GrowOrientedRegions(const OrientationMap& map, const OrientedReg
       if (static_cast<int>(g.pixels.size()) >= options.min_area_px) grown.push_back(std::move(g));
     }
   }
+  if (options.complete_gap_px > 0) Complete(grown, options);
   std::stable_sort(grown.begin(), grown.end(), [](const Grown& a, const Grown& b) { return a.pixels.size() > b.pixels.size(); });
   OrientedRegions out;
   out.min_area_px = options.min_area_px;

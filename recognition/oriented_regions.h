@@ -18,6 +18,15 @@ struct OrientedRegionOptions {
   /// At most this many regions a frame, >= 1: past it the size threshold rises, so the cost
   /// of what uses the regions stays bounded however busy the scene (thesis 5.2).
   int max_regions = 150;
+  /// Completion (thesis 5.12): two regions within complete_angle_deg of each other, each
+  /// centre within complete_offset_px of the other's line, whose ends are less than
+  /// complete_gap_px apart along it (or which lie side by side), are one edge that region
+  /// growing broke, or an occluder hid part of: they are joined. 0: none are. All >= 0.
+  /// Chosen on the ten-object scene's dev views: recognition error 13.0 -> 9.3%, half
+  /// occluded 66.7 -> 35.2% (end to end only: 13.0%, 40.7%).
+  double complete_gap_px = 10;
+  double complete_angle_deg = 10;
+  double complete_offset_px = 4;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;

@@ -52,6 +52,7 @@ TEST(OrientedRegionsTest, TheSizeThresholdRisesToKeepTheCountBounded) {
   }
   OrientedRegionOptions few;
   few.max_regions = 10;
+  few.complete_gap_px = 0;  // bars side by side would be joined
   const OrientedRegions found = GrowOrientedRegions(map, few);
   ASSERT_EQ(found.regions.size(), 10u);
   EXPECT_EQ(found.regions.back().area_px, 40) << "the ten largest";
@@ -60,6 +61,29 @@ TEST(OrientedRegionsTest, TheSizeThresholdRisesToKeepTheCountBounded) {
   bad.max_regions = 0;
   EXPECT_THROW(GrowOrientedRegions(map, bad), std::invalid_argument);
   EXPECT_THROW(GrowOrientedRegions({cv::Mat::zeros(5, 5, CV_32FC1), cv::Mat::zeros(5, 6, CV_32FC1)}), std::invalid_argument);
+}
+
+// Thesis 5.12: a bar broken by a gap is one region again; a bar at another angle, or one
+// parallel but farther off the line, is not joined to it; past the gap, nothing is.
+TEST(OrientedRegionsTest, BrokenEdgesAreCompleted) {
+  OrientationMap map{cv::Mat::zeros(100, 120, CV_32FC1), cv::Mat::zeros(100, 120, CV_32FC1)};
+  map.strength(cv::Rect(5, 20, 30, 2)).setTo(1);   // a horizontal bar ...
+  map.strength(cv::Rect(41, 20, 30, 2)).setTo(1);  // ... broken 6 px
+  map.strength(cv::Rect(5, 40, 30, 2)).setTo(1);   // parallel, 20 px below: another edge
+  map.strength(cv::Rect(90, 5, 2, 30)).setTo(1);   // vertical
+  map.angle(cv::Rect(90, 5, 2, 30)).setTo(std::numbers::pi / 2);
+  map.strength(cv::Rect(5, 70, 30, 2)).setTo(1);   // a bar broken 20 px: too far
+  map.strength(cv::Rect(55, 70, 30, 2)).setTo(1);
+  const OrientedRegions found = GrowOrientedRegions(map);
+  ASSERT_EQ(found.regions.size(), 5u);
+  EXPECT_EQ(found.regions[0].area_px, 120) << "the broken bar, whole";
+  EXPECT_NEAR(found.regions[0].length_px, 66, 1);
+  EXPECT_EQ(found.labels.at<int>(20, 10), found.labels.at<int>(20, 60)) << "both pieces are its pixels";
+  OrientedRegionOptions none;
+  none.complete_gap_px = 0;
+  EXPECT_EQ(GrowOrientedRegions(map, none).regions.size(), 6u);
+  none.complete_offset_px = -1;
+  EXPECT_THROW(GrowOrientedRegions(map, none), std::invalid_argument);
 }
 
 }  // namespace
