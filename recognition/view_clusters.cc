@@ -1,7 +1,6 @@
 #include "recognition/view_clusters.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -15,13 +14,7 @@ bool ViewClusterOptions::IsValid(std::string* error) const {
   OptionChecks check;
   check.InRange("neighbours", neighbours, 1, 10);
   check.InRange("min_similarity", min_similarity, 0.0, 1.0);
-  check.InRange("orientation_power", orientation_power, 0.0, 4.0);
   return check.Done(error);
-}
-
-double ViewSimilarity(const ViewSignature& a, const ViewSignature& b, const ViewClusterOptions& options) {
-  const double colour = ColourSimilarity(a, b);
-  return options.orientation_power == 0 ? colour : colour * std::pow(OrientationSimilarity(a, b), options.orientation_power);
 }
 
 std::vector<int> ClusterViews(const std::vector<ViewSignature>& views, const ViewClusterOptions& options) {
@@ -36,7 +29,7 @@ std::vector<int> ClusterViews(const std::vector<ViewSignature>& views, const Vie
   for (size_t i = 0; i < n; ++i) {
     std::vector<std::pair<double, size_t>> alike;  // (-similarity, view): most alike first
     for (size_t j = 0; j < n; ++j) {
-      if (j != i) alike.emplace_back(-ViewSimilarity(views[i], views[j], options), j);
+      if (j != i) alike.emplace_back(-ColourSimilarity(views[i], views[j]), j);
     }
     const size_t k = std::min(alike.size(), static_cast<size_t>(options.neighbours));
     std::partial_sort(alike.begin(), alike.begin() + static_cast<long>(k), alike.end());

@@ -9,24 +9,18 @@ namespace gazed::recognition {
 
 struct ViewClusterOptions {
   int neighbours = 2;  ///< each view is linked to this many views most like it, [1, 10]
-  /// ... that are at least this alike (ViewSimilarity): a view like no other stays alone.
+  /// ... that are at least this alike (ColourSimilarity): a view like no other stays alone.
   /// [0, 1]
   double min_similarity = 0.6;
-  /// The similarity of two views is their colours' (Swain-Ballard) times their
-  /// orientations' to this power: 0 leaves shape out, [0, 4].
-  double orientation_power = 0;
 
   bool IsValid(std::string* error) const;
 };
 
-/// The similarity ClusterViews joins views by.
-double ViewSimilarity(const ViewSignature& a, const ViewSignature& b, const ViewClusterOptions& options);
-
 /// Views grouped offline with no labels (thesis 5.10, 5.11), all at once, so the order
 /// they came in does not matter as it does to online enrolment (which joins a view to the
-/// first object it is taken for): each view is linked to its nearest by ViewSimilarity (the
-/// nearest view by colour is of the same object 99% of the time, thesis 5.10), and a group
-/// is what the links connect. A group label per view, 0 to k-1 in order of first view.
+/// first object it is taken for): each view is linked to its nearest by colour
+/// (ColourSimilarity: the nearest view by colour is of the same object 99% of the time,
+/// thesis 5.10), and a group is what the links connect. A group label per view, 0 to k-1 in order of first view.
 /// @throws std::invalid_argument for bad options.
 std::vector<int> ClusterViews(const std::vector<ViewSignature>& views, const ViewClusterOptions& options = {});
 

@@ -48,8 +48,8 @@ all of them re-clustered offline (5.11): the objects formed against the truth's.
 
   --views DIR   poke-eval --views output: SCENE_SEED_OBJECT_rgb.png and _mask.png
   --out DIR     detection PNGs for the first held-out views (default ./recognition-eval)
-  --cluster-neighbours K, --cluster-similarity S, --orientation-power P
-                the offline clustering's ViewClusterOptions (defaults 2, 0.6, 0)
+  --cluster-neighbours K, --cluster-similarity S
+                the offline clustering's ViewClusterOptions (defaults 2, 0.6)
 )";
 
 using namespace gazed::recognition;
@@ -268,7 +268,6 @@ int Run(const gazed::tools::Flags& flags) {
   ViewClusterOptions clusters;
   clusters.neighbours = static_cast<int>(flags.Double("cluster-neighbours", clusters.neighbours, 1, 10));
   clusters.min_similarity = flags.Double("cluster-similarity", clusters.min_similarity, 0, 1);
-  clusters.orientation_power = flags.Double("orientation-power", clusters.orientation_power, 0, 4);
   Enrol(views, filter, clusters);
   Evaluate("all views", taught, held_out, false, filter, ids, out);
   Evaluate("occluded", taught, held_out, true, filter, ids, out);
@@ -285,5 +284,5 @@ int Run(const gazed::tools::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gazed::tools::RunTool("recognition-eval", kUsage, argc, argv, {"views", "out", "cluster-neighbours", "cluster-similarity", "orientation-power"}, {}, Run);
+  return gazed::tools::RunTool("recognition-eval", kUsage, argc, argv, {"views", "out", "cluster-neighbours", "cluster-similarity"}, {}, Run);
 }

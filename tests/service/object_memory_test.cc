@@ -132,7 +132,7 @@ TEST_F(ObjectMemoryTest, ViewsMovedByClusteringAgainAreStoredAndAnIdLeftWithoutV
   ASSERT_EQ(memory.Objects().size(), 1u) << "the move was stored";
   EXPECT_EQ(memory.Objects()[0].views.size(), 3u);
   EXPECT_EQ(store.NextObjectId(), 2) << "the retired id is not given again";
-  EXPECT_THROW(ObjectMemory(store, catalog, on_known_, {}, recognition::ViewClusterOptions{0, 0.5, 0}), std::invalid_argument);
+  EXPECT_THROW(ObjectMemory(store, catalog, on_known_, {}, recognition::ViewClusterOptions{0, 0.5}), std::invalid_argument);
 }
 
 TEST(ObjectIdTest, IdsAreObjectsSlashANumber) {
