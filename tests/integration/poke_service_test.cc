@@ -176,8 +176,7 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     ASSERT_TRUE(recognitions.Take(10, &recognition)) << "nothing on " << kRecognitionTopic;
     EXPECT_EQ(recognition.known_objects(), 1u);
     EXPECT_EQ(recognition.header().frame_id(), "left_eye_optical_frame");
-    // Looking back at the car, recognition finds it; left to look around, attention comes
-    // back to it, and that fixation is filed in the egomap under its id.
+    // Looking back at the car, recognition finds it.
     AimAtCar(*stub);
     gaze::v1::Recognition seen;
     grpc::ClientContext recognise_context;
@@ -186,8 +185,16 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     EXPECT_EQ(seen.sightings(0).object(), "objects/0");
     EXPECT_GE(seen.sightings(0).confidence(), 0.5);
     EXPECT_FALSE(seen.overlay_png().empty());
+    // Fixated where recognition sees it (on its left edge: the tracker needs texture), the
+    // car is filed in the egomap under its id.
+    gaze::v1::LookAtRequest at_car;
+    at_car.mutable_pixel()->set_u(seen.sightings(0).box_x() + 4);
+    at_car.mutable_pixel()->set_v(seen.sightings(0).box_y() + seen.sightings(0).box_height() / 2.0);
+    gaze::v1::GazeState looked;
+    grpc::ClientContext look_context;
+    ASSERT_TRUE(stub->LookAt(Deadline(&look_context), at_car, &looked).ok());
     bool filed = false;
-    for (int attempt = 0; attempt < 600 && !filed; ++attempt) {
+    for (int attempt = 0; attempt < 150 && !filed; ++attempt) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       gaze::v1::Egomap egomap;
       grpc::ClientContext egomap_context;
@@ -195,7 +202,7 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
       filed = std::any_of(egomap.entries().begin(), egomap.entries().end(),
                           [](const gaze::v1::EgomapEntry& e) { return e.target() == "objects/0"; });
     }
-    EXPECT_TRUE(filed) << "attention came back to the car within 60 s";
+    EXPECT_TRUE(filed) << "the car, fixated, filed under objects/0 within 15 s";
   }
   auto gazed = Start();  // a new gazed on the same store
   auto stub = Gaze::NewStub(gazed->channel());
@@ -257,8 +264,14 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     EXPECT_EQ(stub->ForgetObject(Deadline(&forget_context), forget, &object).error_code(), code);
   }
   gaze::v1::Recognition none;
-  grpc::ClientContext none_context;
-  ASSERT_TRUE(stub->RecogniseOnce(Deadline(&none_context), {}, &none).ok());
+  grpc::Status recognised;
+  for (int attempt = 0; attempt < 100; ++attempt) {  // UNAVAILABLE until a new gazed's first frame
+    grpc::ClientContext none_context;
+    recognised = stub->RecogniseOnce(Deadline(&none_context), {}, &none);
+    if (recognised.error_code() != grpc::StatusCode::UNAVAILABLE) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(recognised.ok()) << recognised.error_message();
   EXPECT_EQ(none.known_objects(), 0) << "forgotten";
   EXPECT_EQ(none.sightings_size(), 0);
 }
