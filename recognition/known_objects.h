@@ -23,7 +23,6 @@ class KnownObjects {
   KnownObjects(const KnownObjects&) = delete;
   KnownObjects& operator=(const KnownObjects&) = delete;
 
-  const OrientationFilter& filter() const { return filter_; }
   ObjectEnrolment& enrolment() { return enrolment_; }
   const ObjectEnrolment& enrolment() const { return enrolment_; }
 

@@ -17,7 +17,7 @@ bool ViewClusterOptions::IsValid(std::string* error) const {
   return check.Done(error);
 }
 
-std::vector<int> ClusterViews(const std::vector<ViewSignature>& views, const ViewClusterOptions& options) {
+std::vector<int> ClusterViews(const std::vector<cv::Mat>& views, const ViewClusterOptions& options) {
   if (std::string why; !options.IsValid(&why)) throw std::invalid_argument("ViewClusterOptions: " + why);
   const size_t n = views.size();
   std::vector<size_t> parent(n);

@@ -22,7 +22,8 @@ struct ViewClusterOptions {
 /// (ColourSimilarity: the nearest view by colour is of the same object 99% of the time,
 /// thesis 5.10), and a group is what the links connect. A group label per view, 0 to k-1 in order of first view.
 /// @throws std::invalid_argument for bad options.
-std::vector<int> ClusterViews(const std::vector<ViewSignature>& views, const ViewClusterOptions& options = {});
+/// `colours`: each view's ColourHistogram.
+std::vector<int> ClusterViews(const std::vector<cv::Mat>& colours, const ViewClusterOptions& options = {});
 
 /// The stabilised interface (5.11): labels of a new clustering turned into ids that keep
 /// their meaning. Each group takes the id most of its views had (`previous`, -1 for a view

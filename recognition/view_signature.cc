@@ -51,9 +51,9 @@ ViewSignature SignatureOf(const cv::Mat& rgb, const cv::Mat& mask, const Orienta
   return s;
 }
 
-double ColourSimilarity(const ViewSignature& a, const ViewSignature& b) {
-  return cv::compareHist(a.colour, b.colour, cv::HISTCMP_INTERSECT);
-}
+double ColourSimilarity(const cv::Mat& a, const cv::Mat& b) { return cv::compareHist(a, b, cv::HISTCMP_INTERSECT); }
+
+double ColourSimilarity(const ViewSignature& a, const ViewSignature& b) { return ColourSimilarity(a.colour, b.colour); }
 
 double OrientationSimilarity(const ViewSignature& a, const ViewSignature& b) {
   double best = 0;

@@ -28,6 +28,7 @@ cv::Mat ColourHistogram(const cv::Mat& rgb, const cv::Mat& mask);
 ViewSignature SignatureOf(const cv::Mat& rgb, const cv::Mat& mask, const OrientationFilter& filter);
 
 /// Histogram intersection of the colours (Swain and Ballard), [0, 1].
+double ColourSimilarity(const cv::Mat& a, const cv::Mat& b);
 double ColourSimilarity(const ViewSignature& a, const ViewSignature& b);
 /// Histogram intersection of the orientations at the best circular shift (the object
 /// may have turned), [0, 1].

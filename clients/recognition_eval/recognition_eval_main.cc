@@ -236,13 +236,13 @@ void ReportFormed(const char* what, const std::vector<View>& views, const std::v
 void Enrol(const std::vector<View>& views, const OrientationFilter& filter, const ViewClusterOptions& options) {
   ObjectEnrolment enrolment(filter);
   std::vector<int> enrolled;
-  std::vector<ViewSignature> signatures;
+  std::vector<cv::Mat> colours;
   for (const View& v : views) {
     enrolled.push_back(enrolment.Enrol(v.rgb, v.mask));
-    signatures.push_back(SignatureOf(v.rgb, v.mask, filter));
+    colours.push_back(ColourHistogram(v.rgb, v.mask));
   }
   ReportFormed("online enrolment (5.8)", views, enrolled);
-  const std::vector<int> ids = StableIds(ClusterViews(signatures, options), enrolled, enrolment.objects());
+  const std::vector<int> ids = StableIds(ClusterViews(colours, options), enrolled, enrolment.objects());
   ReportFormed("re-clustered offline (5.11)", views, ids);
   int kept = 0;
   for (size_t i = 0; i < ids.size(); ++i) kept += ids[i] == enrolled[i];

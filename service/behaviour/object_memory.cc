@@ -46,7 +46,7 @@ ObjectMemory::Built ObjectMemory::Build() {
     for (const PokeRecord& view : Views(object)) {
       built.known->enrolment().Restore(object.id, view.contact_rgb, view.mask);
       built.views.emplace_back(view.number, object.id);
-      built.signatures.push_back(recognition::SignatureOf(view.contact_rgb, view.mask, built.known->filter()));
+      built.colours.push_back(recognition::ColourHistogram(view.contact_rgb, view.mask));
     }
   }
   built.known->enrolment().Reserve(store_.NextObjectId());
@@ -68,10 +68,10 @@ std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
     Built built = Build();
     const int enrolled_as = built.known->enrolment().Enrol(record.contact_rgb, record.mask);
     built.views.emplace_back(record.number, enrolled_as);
-    built.signatures.push_back(recognition::SignatureOf(record.contact_rgb, record.mask, built.known->filter()));
+    built.colours.push_back(recognition::ColourHistogram(record.contact_rgb, record.mask));
     std::vector<int> enrolled;
     for (const auto& view : built.views) enrolled.push_back(view.second);
-    const std::vector<int> ids = recognition::StableIds(recognition::ClusterViews(built.signatures, clusters_), enrolled,
+    const std::vector<int> ids = recognition::StableIds(recognition::ClusterViews(built.colours, clusters_), enrolled,
                                                         std::max(store_.NextObjectId(), enrolled_as + 1));
     object = ids.back();
     std::vector<std::pair<uint64_t, int>> filed{{record.number, object}};  // and the views clustering moved

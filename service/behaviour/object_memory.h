@@ -60,7 +60,7 @@ class ObjectMemory {
   struct Built {
     std::shared_ptr<recognition::KnownObjects> known;
     std::vector<std::pair<uint64_t, int>> views;  ///< (poke, object) of each view entered
-    std::vector<recognition::ViewSignature> signatures;  ///< and what it is like
+    std::vector<cv::Mat> colours;  ///< and its colours (recognition::ColourHistogram)
   };
   /// What is known, built from the stored objects through the catalog as it is now.
   Built Build();

@@ -12,28 +12,26 @@ namespace {
 
 // A view whose colours are `share` of hue bin `a` and the rest of bin `b` (at full saturation),
 // with a little of the neighbouring bin so that views of one object differ.
-ViewSignature Colours(int a, int b, double share, double jitter) {
-  ViewSignature s;
-  s.colour = cv::Mat::zeros(30, 16, CV_32FC1);
-  s.colour.at<float>(a, 15) += static_cast<float>(share - jitter);
-  s.colour.at<float>(a + 1, 15) += static_cast<float>(jitter);
-  s.colour.at<float>(b, 15) += static_cast<float>(1 - share);
-  s.orientation.assign(kOrientationBins, 1.0f / kOrientationBins);
-  return s;
+cv::Mat Colours(int a, int b, double share, double jitter) {
+  cv::Mat colour = cv::Mat::zeros(30, 16, CV_32FC1);
+  colour.at<float>(a, 15) += static_cast<float>(share - jitter);
+  colour.at<float>(a + 1, 15) += static_cast<float>(jitter);
+  colour.at<float>(b, 15) += static_cast<float>(1 - share);
+  return colour;
 }
 
 TEST(ViewClustersTest, ViewsGroupWithTheirNearestSoSameColouredObjectsStayApart) {
   // The block: all red. The car: red with a quarter blue. Any block view and any car view
   // are 0.75 alike, more than many views of one cube's sides; but each view's nearest are
   // of its own object.
-  const std::vector<ViewSignature> views = {Colours(0, 20, 1.0, 0.02), Colours(0, 20, 0.75, 0.0),
+  const std::vector<cv::Mat> views = {Colours(0, 20, 1.0, 0.02), Colours(0, 20, 0.75, 0.0),
                                             Colours(0, 20, 1.0, 0.05), Colours(0, 20, 0.75, 0.03),
                                             Colours(0, 20, 1.0, 0.08), Colours(0, 20, 0.75, 0.06),
                                             Colours(10, 12, 1.0, 0.0)};  // a green thing, like nothing else
   const std::vector<int> groups = ClusterViews(views);
   EXPECT_EQ(groups, (std::vector<int>{0, 1, 0, 1, 0, 1, 2}));
   // The order views came in does not matter.
-  std::vector<ViewSignature> reversed(views.rbegin(), views.rend());
+  std::vector<cv::Mat> reversed(views.rbegin(), views.rend());
   std::vector<int> back = ClusterViews(reversed);
   std::reverse(back.begin(), back.end());
   for (size_t i = 0; i < views.size(); ++i) {
