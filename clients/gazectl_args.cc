@@ -211,6 +211,28 @@ ObjectArgs ParseObjectArgs(const std::vector<std::string>& rest) {
   return object;
 }
 
+NameArgs ParseNameArgs(const std::vector<std::string>& rest) {
+  if (rest.empty() || rest[0].empty() || rest[0][0] == '-') throw UsageError("name needs a word, e.g. gazectl name ball");
+  NameArgs name;
+  name.word = rest[0];
+  const Flags flags(std::vector<std::string>(rest.begin() + 1, rest.end()), {"object", "egomap"}, {"move", "correct", "forget"});
+  name.object = flags.String("object", "");
+  if (!name.object.empty() && name.object.find_first_not_of("0123456789") == std::string::npos) name.object = "objects/" + name.object;
+  name.egomap = flags.String("egomap", "");
+  name.move = flags.Has("move");
+  name.correct = flags.Has("correct");
+  name.forget = flags.Has("forget");
+  if ((flags.Has("object") && name.object.empty()) || (flags.Has("egomap") && name.egomap.empty())) {
+    throw UsageError("--object and --egomap need an id");
+  }
+  if (!name.object.empty() && !name.egomap.empty()) throw UsageError("name takes --object or --egomap, not both");
+  if (name.move && name.correct) throw UsageError("name takes --move or --correct, not both");
+  if (name.forget && (name.move || name.correct || !name.object.empty() || !name.egomap.empty())) {
+    throw UsageError("name WORD --forget takes nothing else");
+  }
+  return name;
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -274,6 +296,16 @@ std::string Usage() {
          "  object ID --forget                      forget it: no longer recognised\n"
          "  recognise [--out DIR]                   the known objects in the left eye's latest\n"
          "                                          frame; DIR gets recognition.png\n"
+         "  name WORD [--object ID | --egomap ID] [--move | --correct]\n"
+         "                                          hear WORD for what the robot fixates (or\n"
+         "                                          the object, or person; thesis 10.2): three\n"
+         "                                          namings make it firm; --move takes it from\n"
+         "                                          what it named, --correct too, firm at once\n"
+         "  name WORD --forget                      forget the word\n"
+         "  words [ID]                              the words, of one object (or person) or all\n"
+         "  find WORD                               turn to what WORD names, search for it\n"
+         "                                          there and around, fixate it (30 s, or\n"
+         "                                          --timeout if longer)\n"
          "\n"
          "exit codes: 0 ok; 1 gazed unreachable, failing, or not done within --timeout;\n"
          "            2 bad command line\n";

@@ -118,6 +118,17 @@ struct ObjectArgs {
 /// Parses the arguments after "object". @throws UsageError.
 ObjectArgs ParseObjectArgs(const std::vector<std::string>& rest);
 
+/// `name WORD [--object ID | --egomap ID] [--move | --correct]`, or `name WORD --forget`.
+struct NameArgs {
+  std::string word;
+  std::string object;  ///< "objects/<n>" (a bare number is taken as one) or "person"; "" for none
+  std::string egomap;  ///< an egomap entry; "" for none (neither: what the robot fixates)
+  bool move = false, correct = false, forget = false;
+};
+
+/// Parses the arguments after "name". @throws UsageError.
+NameArgs ParseNameArgs(const std::vector<std::string>& rest);
+
 /// What `gazectl --help` prints.
 std::string Usage();
 

@@ -20,6 +20,9 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "objects") return gazectl::RunObjects(args);
   if (args.verb == "object") return gazectl::RunObject(args);
   if (args.verb == "recognise") return gazectl::RunRecognise(args);
+  if (args.verb == "name") return gazectl::RunName(args);
+  if (args.verb == "words") return gazectl::RunWords(args);
+  if (args.verb == "find") return gazectl::RunFind(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

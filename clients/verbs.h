@@ -44,4 +44,11 @@ int RunObject(const Args& args);
 /// `recognise [--out DIR]`: RecogniseOnce. @throws UsageError.
 int RunRecognise(const Args& args);
 
+/// `name WORD ...`: Name, or ForgetWord. @throws UsageError.
+int RunName(const Args& args);
+/// `words [ID]`: ListWords. @throws UsageError.
+int RunWords(const Args& args);
+/// `find WORD`: Find. @throws UsageError.
+int RunFind(const Args& args);
+
 }  // namespace gazectl

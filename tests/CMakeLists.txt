@@ -27,7 +27,7 @@ gazed_test(service_unit_test
   SOURCES service/config_test.cc service/command_line_test.cc service/rate_meter_test.cc
           service/frame_source_test.cc service/dds_messages_test.cc service/sim_robot_test.cc
           service/poke_store_test.cc service/poke_plan_test.cc service/catalog_learning_test.cc
-          service/object_memory_test.cc
+          service/object_memory_test.cc service/lexicon_test.cc
   LIBS gazed_app opencv_videoio)
 target_compile_definitions(service_unit_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")

@@ -71,7 +71,11 @@ void GazedApp::MakeGaze(const Config& config) {
         *robot_, *dds_,
         GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step,
                            [recognition](const cv::Mat& rgb, cv::Point px) { return recognition->ObjectAt(rgb, px); },
-                           [recognition](const cv::Mat& rgb, const std::string& id) { return recognition->Locate(rgb, id); }});
+                           [recognition](const cv::Mat& rgb, const std::string& id) -> std::optional<cv::Point> {
+                             const std::optional<ObjectSighting> seen = recognition->Locate(rgb, id);
+                             if (!seen) return std::nullopt;
+                             return cv::Point(seen->centre);
+                           }});
   } catch (const tracking::EgomapError& error) {
     throw ConfigError(std::string("egomap.path: ") + error.what());
   }
@@ -96,12 +100,33 @@ void GazedApp::MakePoke(const Config& config) {
   poke_publisher_ = std::make_unique<PokePublisher>(*dds_, OpticalFrameId("left_eye"));
   try {
     catalog_ = std::make_unique<CatalogLearning>(*poke_store_);
+    word_store_ = std::make_unique<WordStore>(poke_store_->path());
+    lexicon_ = std::make_unique<Lexicon>(*word_store_);
     objects_ = std::make_unique<ObjectMemory>(
         *poke_store_, *catalog_, [stage = recognition_.get()](auto known) { stage->SetKnown(std::move(known)); },
-        [gaze = gaze_.get()](int retired) { gaze->RemoveEgomapEntry(ObjectId(retired)); });
+        [this](int gone, std::optional<int> into) {
+          try {  // its egomap entry goes; its words go too, or move with its views
+            gaze_->RemoveEgomapEntry(ObjectId(gone));
+            if (into) lexicon_->MoveHolder(ObjectId(gone), ObjectId(*into));
+            if (!into) lexicon_->DropHolder(ObjectId(gone));
+          } catch (const std::exception& error) {
+            GAZED_LOG(Warn) << ObjectId(gone) << " is gone, but its egomap entry or words are not: " << error.what();
+          }
+        });
   } catch (const PokeStoreError& error) {
     throw ConfigError(std::string("pokes.path: ") + error.what());
   }
+  find_ = std::make_unique<FindBehaviour>(
+      *lexicon_, *look_, *gaze_,
+      [recognition = recognition_.get()](const cv::Mat& rgb, const std::string& id) { return recognition->Locate(rgb, id); },
+      [this](const std::string& id) -> std::optional<Eigen::Vector3d> {
+        const std::optional<int> number = ParseObjectId(id);
+        const std::optional<PokeStore::StoredObject> object = number ? objects_->Find(*number) : std::nullopt;
+        if (!object || object->views.empty()) return std::nullopt;
+        const std::optional<PokeRecord> poke = poke_store_->Get(object->views.back(), false);
+        if (!poke) return std::nullopt;
+        return poke->target_Torso;
+      });
   const auto recognition_line = [this] {
     return objects_->Summary() + "; orientation catalog learned from the pokes: " + catalog_->Summary();
   };
@@ -160,9 +185,9 @@ GazedApp::GazedApp(const Config& config) {
                                                        *board_, std::move(sinks)));
   }
 
-  gaze_service_ = std::make_unique<GazeService>(*board_, robot_ != nullptr ? robot_->sim_clock() : nullptr,
-                                                head_pose_.get(), gaze_.get(), look_.get(),
-                                                poke_.get(), objects_.get(), recognition_.get());
+  gaze_service_ = std::make_unique<GazeService>(GazeService::Cores{
+      *board_, robot_ != nullptr ? robot_->sim_clock() : nullptr, head_pose_.get(), gaze_.get(), look_.get(), poke_.get(),
+      objects_.get(), recognition_.get(), lexicon_.get(), find_.get()});
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -179,7 +204,8 @@ GazedApp::~GazedApp() { Shutdown(); }
 
 void GazedApp::Shutdown() {
   if (grpc_server_ == nullptr) return;  // already shut down
-  if (look_ != nullptr) look_->Stop();  // the server waits for the replies of calls in flight
+  if (find_ != nullptr) find_->Stop();  // the server waits for the replies of calls in flight
+  if (look_ != nullptr) look_->Stop();
   if (poke_ != nullptr) poke_->Stop();
   // Calls in flight get this long to finish; an idle client connection also holds the
   // server until the deadline, so it bounds every shutdown.
@@ -190,7 +216,10 @@ void GazedApp::Shutdown() {
   // waits for its frames to be taken.
   poke_.reset();
   poke_publisher_.reset();
+  find_.reset();
   objects_.reset();
+  lexicon_.reset();
+  word_store_.reset();
   catalog_.reset();
   poke_store_.reset();
   frame_loops_.clear();

@@ -11,6 +11,8 @@
 #include "service/grpc/grpc_server.h"
 #include "service/robot/robot.h"
 #include "service/behaviour/catalog_learning.h"
+#include "service/behaviour/find_behaviour.h"
+#include "service/behaviour/lexicon.h"
 #include "service/behaviour/object_memory.h"
 #include "service/behaviour/poke_behaviour.h"
 #include "service/behaviour/poke_publisher.h"
@@ -51,8 +53,8 @@ class GazedApp {
   /// The gaze on a robot's eyes, its egomap at egomap.path, and recognition on the left
   /// eye, which names its fixations. @throws ConfigError for an egomap file that cannot be used.
   void MakeGaze(const Config& config);
-  /// Active segmentation and poking on a robot, finished pokes at pokes.path, and the object
-  /// memory and orientation catalog they teach. @throws
+  /// Active segmentation and poking on a robot, finished pokes at pokes.path, the object
+  /// memory and orientation catalog they teach, and the words for them and find by name. @throws
   /// ConfigError for a poke store that cannot be used.
   void MakePoke(const Config& config);
 
@@ -71,7 +73,10 @@ class GazedApp {
   std::unique_ptr<PokeStore> poke_store_;
   std::unique_ptr<PokePublisher> poke_publisher_;
   std::unique_ptr<CatalogLearning> catalog_;
+  std::unique_ptr<WordStore> word_store_;
+  std::unique_ptr<Lexicon> lexicon_;  // before the object memory, which tells it of objects gone
   std::unique_ptr<ObjectMemory> objects_;
+  std::unique_ptr<FindBehaviour> find_;
   std::unique_ptr<PokeBehaviour> poke_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;

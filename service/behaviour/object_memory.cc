@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "service/base/log.h"
@@ -62,7 +63,7 @@ void ObjectMemory::Publish(std::shared_ptr<recognition::KnownObjects> known) {
 std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
   if (record.mask.empty() || record.contact_rgb.empty()) return std::nullopt;
   const std::lock_guard lock(mutex_);
-  std::vector<int> retired;
+  std::vector<std::pair<int, std::optional<int>>> retired;  // and where most of its views went
   int object = -1;
   try {
     Built built = Build();
@@ -84,7 +85,9 @@ std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
     // Unless clustering left every view where enrolment put it, enter them under their ids.
     Publish(filed.size() == 1 && object == enrolled_as ? std::move(built.known) : Build().known);
     for (const PokeStore::StoredObject& o : before) {
-      if (std::none_of(objects_.begin(), objects_.end(), [&](const auto& now) { return now.id == o.id; })) retired.push_back(o.id);
+      if (std::none_of(objects_.begin(), objects_.end(), [&](const auto& now) { return now.id == o.id; })) {
+        retired.emplace_back(o.id, Holder(o.views));
+      }
     }
     GAZED_LOG(Info) << record.id() << " is a view of " << ObjectId(object) << " (" << build_ms_ << " ms to rebuild; "
                     << filed.size() - 1 << " other views moved by clustering them all again)";
@@ -92,18 +95,31 @@ std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
     GAZED_LOG(Warn) << record.id() << ": not enrolled in the object memory: " << error.what();
     return std::nullopt;
   }
-  for (const int id : retired) {
-    GAZED_LOG(Info) << ObjectId(id) << " is retired: its views are another object's";
-    if (on_retired_) on_retired_(id);
+  for (const auto& [id, into] : retired) {
+    GAZED_LOG(Info) << ObjectId(id) << " is retired: its views are " << (into ? ObjectId(*into) : "another object") << "'s";
+    if (on_retired_) on_retired_(id, into);
   }
   return object;
 }
 
+std::optional<int> ObjectMemory::Holder(const std::vector<uint64_t>& views) const {
+  std::map<int, int> count;
+  for (const PokeStore::StoredObject& o : objects_) {
+    for (const uint64_t v : o.views) count[o.id] += std::count(views.begin(), views.end(), v) > 0 ? 1 : 0;
+  }
+  const auto most = std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  if (most == count.end() || most->second == 0) return std::nullopt;
+  return most->first;
+}
+
 bool ObjectMemory::Forget(int object) {
-  const std::lock_guard lock(mutex_);
-  if (!store_.ForgetObject(object)) return false;
-  objects_ = Load();
-  Publish(Build().known);
+  {
+    const std::lock_guard lock(mutex_);
+    if (!store_.ForgetObject(object)) return false;
+    objects_ = Load();
+    Publish(Build().known);
+  }
+  if (on_retired_) on_retired_(object, std::nullopt);
   return true;
 }
 

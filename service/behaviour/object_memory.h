@@ -28,7 +28,8 @@ namespace gazed {
 class ObjectMemory {
  public:
   using OnKnown = std::function<void(std::shared_ptr<const recognition::KnownObjects>)>;
-  using OnRetired = std::function<void(int object)>;
+  /// An id gone: forgotten (`into` none), or retired by clustering, its views now mostly `into`'s.
+  using OnRetired = std::function<void(int object, std::optional<int> into)>;
 
   /// Loads the objects kept in `store` and builds what is known from them, handed to
   /// `on_known` before this returns; `store` and `catalog` must outlive this. A view whose
@@ -42,8 +43,8 @@ class ObjectMemory {
   /// An id the clustering retires is handed to `on_retired`. A view that cannot be stored
   /// is logged and gives nullopt, the memory as it was.
   std::optional<int> Enrol(const PokeRecord& record);
-  /// Forgets `object`: no longer recognised, its views no longer its. False if it is not
-  /// known. @throws PokeStoreError.
+  /// Forgets `object`: no longer recognised, its views no longer its; `on_retired` is told.
+  /// False if it is not known. @throws PokeStoreError.
   bool Forget(int object);
 
   std::vector<PokeStore::StoredObject> Objects() const;
@@ -64,6 +65,8 @@ class ObjectMemory {
   };
   /// What is known, built from the stored objects through the catalog as it is now.
   Built Build();
+  /// The object now holding most of `views`, if any does. Call with mutex_ held.
+  std::optional<int> Holder(const std::vector<uint64_t>& views) const;
   /// The stored objects that have views.
   std::vector<PokeStore::StoredObject> Load() const;
   void Publish(std::shared_ptr<recognition::KnownObjects> known);

@@ -11,12 +11,6 @@
 namespace gazed {
 namespace {
 
-// Finalises a statement however the scope ends.
-struct Statement {
-  sqlite3_stmt* s = nullptr;
-  ~Statement() { sqlite3_finalize(s); }
-};
-
 constexpr const char* kColumns =
     "number, stage, message, action, who, started_s, finished_s, created_unix_ms, target_x, target_y, target_z,"
     " arm, contact_s, box_x, box_y, box_width, box_height, area_px, centroid_x, centroid_y, hu, histogram,"
@@ -39,11 +33,6 @@ void ReadArray(sqlite3_stmt* s, int column, std::array<T, N>* values) {
   if (sqlite3_column_bytes(s, column) == static_cast<int>(sizeof(T) * N)) {
     std::memcpy(values->data(), sqlite3_column_blob(s, column), sizeof(T) * N);
   }
-}
-
-std::string Text(sqlite3_stmt* s, int column) {
-  const unsigned char* text = sqlite3_column_text(s, column);
-  return text != nullptr ? reinterpret_cast<const char*>(text) : "";
 }
 
 PokeRecord RecordOf(sqlite3_stmt* s, bool with_images) {
@@ -79,62 +68,21 @@ PokeRecord RecordOf(sqlite3_stmt* s, bool with_images) {
 
 }  // namespace
 
-PokeStore::PokeStore(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string reason = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw PokeStoreError("cannot open the poke store '" + path + "': " + reason +
-                         " (check that its directory exists and is writable)");
-  }
-  sqlite3_busy_timeout(db_, 1000);
-  try {
-    if (sqlite3_db_readonly(db_, "main") == 1) {
-      throw PokeStoreError("poke store '" + path + "': the file is not writable: fix the permissions or choose another path");
-    }
-    Execute("PRAGMA quick_check");  // finds a file that is not a database, or damage
-    Execute("PRAGMA journal_mode = WAL");
-    Execute("PRAGMA synchronous = FULL");
-    Execute(std::string("CREATE TABLE IF NOT EXISTS pokes (number INTEGER PRIMARY KEY, stage TEXT NOT NULL,"
-                        " message TEXT NOT NULL, action TEXT NOT NULL, who TEXT NOT NULL, started_s REAL, finished_s REAL,"
-                        " created_unix_ms INTEGER, target_x REAL, target_y REAL, target_z REAL, arm TEXT, contact_s REAL,"
-                        " box_x INTEGER, box_y INTEGER, box_width INTEGER, box_height INTEGER, area_px INTEGER,"
-                        " centroid_x REAL, centroid_y REAL, hu BLOB, histogram BLOB, segment_ms REAL, cycle_s REAL,"
-                        " mask_png BLOB, manipulator_png BLOB, before_png BLOB, contact_png BLOB, evidence_png BLOB)"));
-    // The numbers handed out, so one given to a poke lost in a crash is not reused.
-    Execute("CREATE TABLE IF NOT EXISTS poke_numbers (last INTEGER NOT NULL)");
-    Execute("INSERT INTO poke_numbers SELECT 0 WHERE NOT EXISTS (SELECT 1 FROM poke_numbers)");
-    Execute("CREATE TABLE IF NOT EXISTS learned (name TEXT PRIMARY KEY, bytes BLOB NOT NULL)");
-    // The object memory: views are pokes, so their images are stored once, in `pokes`.
-    Execute("CREATE TABLE IF NOT EXISTS objects (id INTEGER PRIMARY KEY, created_unix_ms INTEGER NOT NULL,"
-            " forgotten INTEGER NOT NULL DEFAULT 0)");
-    Execute("CREATE TABLE IF NOT EXISTS object_views (poke INTEGER PRIMARY KEY, object INTEGER NOT NULL)");
-  } catch (...) {
-    sqlite3_close(db_);
-    throw;
-  }
-}
-
-PokeStore::~PokeStore() { sqlite3_close(db_); }
-
-void PokeStore::Fail(const std::string& what) const {
-  const int code = sqlite3_extended_errcode(db_) & 0xff;
-  std::string advice;
-  if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
-    advice = " (the file is not a poke store or is corrupt: move it aside to start a new one)";
-  } else if (code == SQLITE_FULL) {
-    advice = " (the disk is full: free some space; the poke was not stored)";
-  } else if (code == SQLITE_READONLY || code == SQLITE_CANTOPEN || code == SQLITE_PERM) {
-    advice = " (the file or its directory is not writable: fix the permissions or choose another path)";
-  }
-  throw PokeStoreError("poke store '" + path_ + "': " + what + ": " + sqlite3_errmsg(db_) + advice);
-}
-
-void PokeStore::Execute(const std::string& sql) const {
-  char* message = nullptr;
-  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message);
-  sqlite3_free(message);
-  if (rc != SQLITE_OK) Fail("'" + sql.substr(0, 40) + "' failed");
+PokeStore::PokeStore(const std::string& path) : file_(path, "poke store"), db_(file_.db()) {
+  Execute(std::string("CREATE TABLE IF NOT EXISTS pokes (number INTEGER PRIMARY KEY, stage TEXT NOT NULL,"
+                      " message TEXT NOT NULL, action TEXT NOT NULL, who TEXT NOT NULL, started_s REAL, finished_s REAL,"
+                      " created_unix_ms INTEGER, target_x REAL, target_y REAL, target_z REAL, arm TEXT, contact_s REAL,"
+                      " box_x INTEGER, box_y INTEGER, box_width INTEGER, box_height INTEGER, area_px INTEGER,"
+                      " centroid_x REAL, centroid_y REAL, hu BLOB, histogram BLOB, segment_ms REAL, cycle_s REAL,"
+                      " mask_png BLOB, manipulator_png BLOB, before_png BLOB, contact_png BLOB, evidence_png BLOB)"));
+  // The numbers handed out, so one given to a poke lost in a crash is not reused.
+  Execute("CREATE TABLE IF NOT EXISTS poke_numbers (last INTEGER NOT NULL)");
+  Execute("INSERT INTO poke_numbers SELECT 0 WHERE NOT EXISTS (SELECT 1 FROM poke_numbers)");
+  Execute("CREATE TABLE IF NOT EXISTS learned (name TEXT PRIMARY KEY, bytes BLOB NOT NULL)");
+  // The object memory: views are pokes, so their images are stored once, in `pokes`.
+  Execute("CREATE TABLE IF NOT EXISTS objects (id INTEGER PRIMARY KEY, created_unix_ms INTEGER NOT NULL,"
+          " forgotten INTEGER NOT NULL DEFAULT 0)");
+  Execute("CREATE TABLE IF NOT EXISTS object_views (poke INTEGER PRIMARY KEY, object INTEGER NOT NULL)");
 }
 
 uint64_t PokeStore::NextNumber() {
@@ -259,17 +207,6 @@ std::optional<std::string> PokeStore::LoadLearned(const std::string& name) const
   if (rc != SQLITE_ROW) Fail("cannot read the learned '" + name + "'");
   const auto* data = static_cast<const char*>(sqlite3_column_blob(st.s, 0));
   return std::string(data ? data : "", static_cast<size_t>(sqlite3_column_bytes(st.s, 0)));
-}
-
-void PokeStore::InTransaction(const std::function<void()>& body) const {
-  Execute("BEGIN IMMEDIATE");
-  try {
-    body();
-    Execute("COMMIT");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
 }
 
 void PokeStore::SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views) {

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "service/behaviour/poke_record.h"
+#include "service/behaviour/sqlite_file.h"
 
 struct sqlite3;
 
 namespace gazed {
-
-/// The store cannot do what was asked (unwritable or corrupt file, full disk), saying
-/// what to do about it.
-class PokeStoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Finished pokes in an SQLite file (WAL), each with its images as PNG, written in one
 /// transaction: a killed process loses at most the poke in flight. Thread-safe.
@@ -28,7 +22,6 @@ class PokeStore {
   /// Opens or creates the store at `path` (a file, or ":memory:"). @throws PokeStoreError
   /// for a file that cannot be opened, written, or is not a poke store.
   explicit PokeStore(const std::string& path);
-  ~PokeStore();
   PokeStore(const PokeStore&) = delete;
   PokeStore& operator=(const PokeStore&) = delete;
 
@@ -67,17 +60,17 @@ class PokeStore {
   /// again. False if there is no such object. @throws PokeStoreError.
   bool ForgetObject(int object);
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  [[noreturn]] void Fail(const std::string& what) const;
-  void Execute(const std::string& sql) const;
+  [[noreturn]] void Fail(const std::string& what) const { file_.Fail(what); }
+  void Execute(const std::string& sql) const { file_.Execute(sql); }
   /// Runs `body` in one transaction, rolled back if it throws. Call with mutex_ held.
-  void InTransaction(const std::function<void()>& body) const;
+  void InTransaction(const std::function<void()>& body) const { file_.InTransaction(body); }
 
-  std::string path_;
+  SqliteFile file_;
+  sqlite3* db_;  // file_'s
   mutable std::mutex mutex_;
-  sqlite3* db_ = nullptr;
 };
 
 }  // namespace gazed

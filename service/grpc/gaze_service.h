@@ -4,6 +4,7 @@
 #include "service/base/status_board.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/head_pose_handlers.h"
+#include "service/grpc/naming_handlers.h"
 #include "service/grpc/object_handlers.h"
 #include "service/grpc/poke_handlers.h"
 #include "service/grpc/sim_handlers.h"
@@ -14,19 +15,29 @@
 namespace gazed {
 
 /// The gaze.v1.Gaze gRPC service: one handler class per area (status here, the sim clock,
-/// head pose, gaze, poking, recognition; naming next) behind the one service, each
-/// call forwarded to its area. Handlers validate, call a core and map the result; no
-/// exception escapes one (status_mapping.h). Short calls run on the sync server pool;
-/// LookAt is a callback method that holds no thread while the head moves. Thread-safe.
-class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::Service> {
+/// head pose, gaze, poking, recognition, naming) behind the one service, each call
+/// forwarded to its area. Handlers validate, call a core and map the result; no exception
+/// escapes one (status_mapping.h). Short calls run on the sync server pool; LookAt and
+/// Find are callback methods that hold no thread while the head moves. Thread-safe.
+class GazeService final
+    : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze::v1::Gaze::WithCallbackMethod_Find<gaze::v1::Gaze::Service>> {
  public:
-  /// `board`, `sim` (null when the robot is not simulated), `head_pose` (null when
-  /// flat-track does not run), `gaze`, `look`, `poke`, `objects` and `recognition` (null
-  /// without a robot) must outlive the service.
-  GazeService(const StatusBoard& board, SimClock* sim, const HeadPoseStage* head_pose, GazeStage* gaze,
-              LookBehaviour* look, PokeBehaviour* poke, ObjectMemory* objects, RecognitionStage* recognition)
-      : board_(board), sim_(sim, gaze), head_pose_(head_pose), gaze_(gaze, look), poke_(poke),
-        objects_(objects, recognition, gaze) {}
+  /// The cores behind the service; each must outlive it.
+  struct Cores {
+    const StatusBoard& board;
+    SimClock* sim = nullptr;                  ///< null when the robot is not simulated
+    const HeadPoseStage* head_pose = nullptr;  ///< null when flat-track does not run
+    GazeStage* gaze = nullptr;                ///< these null without a robot
+    LookBehaviour* look = nullptr;
+    PokeBehaviour* poke = nullptr;
+    ObjectMemory* objects = nullptr;
+    RecognitionStage* recognition = nullptr;
+    Lexicon* lexicon = nullptr;
+    FindBehaviour* find = nullptr;
+  };
+  explicit GazeService(const Cores& c)
+      : board_(c.board), sim_(c.sim, c.gaze), head_pose_(c.head_pose), gaze_(c.gaze, c.look), poke_(c.poke),
+        objects_(c.objects, c.recognition, c.gaze), naming_(c.lexicon, c.find, c.objects, c.gaze, c.recognition) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -123,6 +134,23 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
     return objects_.RecogniseOnce(request, response);
   }
 
+  grpc::Status Name(grpc::ServerContext*, const gaze::v1::NameRequest* request, gaze::v1::Word* response) override {
+    return naming_.Name(request, response);
+  }
+  grpc::Status ForgetWord(grpc::ServerContext*, const gaze::v1::ForgetWordRequest* request,
+                          gaze::v1::Word* response) override {
+    return naming_.ForgetWord(request, response);
+  }
+  grpc::Status ListWords(grpc::ServerContext*, const gaze::v1::ListWordsRequest* request,
+                         gaze::v1::ListWordsResponse* response) override {
+    return naming_.ListWords(request, response);
+  }
+  using WithCallbackMethod_Find::Find;  // the sync one it replaces, hidden otherwise
+  grpc::ServerUnaryReactor* Find(grpc::CallbackServerContext* context, const gaze::v1::FindRequest* request,
+                                 gaze::v1::FindResult* response) override {
+    return naming_.Find(context, request, response);
+  }
+
  private:
   const StatusBoard& board_;
   SimHandlers sim_;
@@ -130,6 +158,7 @@ class GazeService final : public gaze::v1::Gaze::WithCallbackMethod_LookAt<gaze:
   GazeHandlers gaze_;
   PokeHandlers poke_;
   ObjectHandlers objects_;
+  NamingHandlers naming_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -87,8 +87,8 @@ grpc::Status ObjectHandlers::ForgetObject(const gaze::v1::ForgetObjectRequest* r
     PokeStore::StoredObject object;
     if (grpc::Status status = Find(request->id(), &object); !status.ok()) return status;
     ToObjectProto(object, response);
+    // Its egomap entry and its words go with it (ObjectMemory's on_retired).
     if (!objects_->Forget(object.id)) return {grpc::StatusCode::NOT_FOUND, "no object " + request->id() + " (just forgotten)"};
-    if (gaze_ != nullptr) gaze_->RemoveEgomapEntry(ObjectId(object.id));
     return grpc::Status::OK;
   });
 }

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "service/behaviour/find_behaviour.h"
+#include "service/behaviour/lexicon.h"
 #include "service/behaviour/poke_behaviour.h"
 #include "service/robot/robot.h"
 #include "service/stages/gaze_stage.h"
@@ -24,12 +26,39 @@ grpc::StatusCode CodeOf(GazeRequestError::Code code) {
   return grpc::StatusCode::UNKNOWN;
 }
 
+grpc::StatusCode CodeOf(NamingError::Code code) {
+  switch (code) {
+    case NamingError::Code::kInvalid: return grpc::StatusCode::INVALID_ARGUMENT;
+    case NamingError::Code::kConflict: return grpc::StatusCode::FAILED_PRECONDITION;
+    case NamingError::Code::kUnknownWord: return grpc::StatusCode::NOT_FOUND;
+  }
+  return grpc::StatusCode::UNKNOWN;
+}
+
+grpc::StatusCode CodeOf(FindError::Code code) {
+  switch (code) {
+    case FindError::Code::kNeverNamed:
+    case FindError::Code::kGone:
+    case FindError::Code::kNeverSeen: return grpc::StatusCode::NOT_FOUND;
+    case FindError::Code::kNotReady: return grpc::StatusCode::FAILED_PRECONDITION;
+    case FindError::Code::kDeadline: return grpc::StatusCode::DEADLINE_EXCEEDED;
+    case FindError::Code::kSuperseded: return grpc::StatusCode::ABORTED;
+    case FindError::Code::kCancelled: return grpc::StatusCode::CANCELLED;
+    case FindError::Code::kShuttingDown: return grpc::StatusCode::UNAVAILABLE;
+  }
+  return grpc::StatusCode::UNKNOWN;
+}
+
 }  // namespace
 
 grpc::Status StatusOfCurrentException() {
   try {
     throw;
   } catch (const GazeRequestError& error) {
+    return {CodeOf(error.code()), error.what()};
+  } catch (const NamingError& error) {
+    return {CodeOf(error.code()), error.what()};
+  } catch (const FindError& error) {
     return {CodeOf(error.code()), error.what()};
   } catch (const PokeBusy& error) {
     return {grpc::StatusCode::FAILED_PRECONDITION, error.what()};

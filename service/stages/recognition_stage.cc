@@ -41,6 +41,11 @@ std::vector<recognition::Detection> Confirmed(const recognition::KnownObjects& k
   return found;
 }
 
+ObjectSighting SightingOf(const recognition::KnownObjects& known, const recognition::Detection& d) {
+  const double score = ScorePerView(known, d);
+  return {d.object, cv::boundingRect(d.mask), d.centre, d.scale, score / (score + kMinScorePerView)};
+}
+
 }  // namespace
 
 RecognitionStage::RecognitionStage(DdsParticipant& dds, std::string frame_id)
@@ -74,10 +79,7 @@ RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<recognition::Detection> found = Confirmed(*known, frame.rgb);
   result.recognise_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  for (const recognition::Detection& d : found) {
-    const double score = ScorePerView(*known, d);
-    result.sightings.push_back({d.object, cv::boundingRect(d.mask), d.centre, d.scale, score / (score + kMinScorePerView)});
-  }
+  for (const recognition::Detection& d : found) result.sightings.push_back(SightingOf(*known, d));
   return result;
 }
 
@@ -88,12 +90,12 @@ std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px) const {
   return seen ? ObjectId(seen->object) : "";
 }
 
-std::optional<cv::Point> RecognitionStage::Locate(const cv::Mat& rgb, const std::string& id) const {
+std::optional<ObjectSighting> RecognitionStage::Locate(const cv::Mat& rgb, const std::string& id) const {
   const std::optional<int> object = ParseObjectId(id);
   const std::shared_ptr<const recognition::KnownObjects> known = this->known();
   if (!object || known == nullptr || known->size() == 0) return std::nullopt;
   for (const recognition::Detection& d : Confirmed(*known, rgb)) {
-    if (d.object == *object) return cv::Point(d.centre);
+    if (d.object == *object) return SightingOf(*known, d);
   }
   return std::nullopt;
 }

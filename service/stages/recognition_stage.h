@@ -61,8 +61,8 @@ class RecognitionStage {
   /// thread: "objects/<n>", or "" if no known one is there.
   std::string ObjectAt(const cv::Mat& rgb, cv::Point px) const;
   /// Where object `id` ("objects/<n>") is seen in `rgb`, searched now on the caller's
-  /// thread: its centre; none if it is not seen or not known.
-  std::optional<cv::Point> Locate(const cv::Mat& rgb, const std::string& id) const;
+  /// thread: its best sighting; none if it is not seen or not known.
+  std::optional<ObjectSighting> Locate(const cv::Mat& rgb, const std::string& id) const;
 
  private:
   void Work(const Frame& frame);

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                           "camera_optical_frame"}},
         0, "none");
     board->SetModule("camera", gazed::ModuleState::kRunning, "test_scene 320x240");
-    service = std::make_unique<gazed::GazeService>(*board, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr);
+    service = std::make_unique<gazed::GazeService>(gazed::GazeService::Cores{*board});
     server = std::make_unique<gazed::GrpcServer>(
         "127.0.0.1:0", std::vector<gazed::ServedService>{{"gaze.v1.Gaze", service.get()}});
     address = "127.0.0.1:" + std::to_string(server->port());

@@ -113,16 +113,21 @@ TEST_F(ObjectMemoryTest, ViewsMovedByClusteringAgainAreStoredAndAnIdLeftWithoutV
   everything.neighbours = 10;
   everything.min_similarity = 0;
   std::vector<int> retired;
+  std::vector<std::optional<int>> into;
   {
     PokeStore store(path_);
     CatalogLearning catalog(store);
-    ObjectMemory memory(store, catalog, on_known_, [&](int id) { retired.push_back(id); }, everything);
+    ObjectMemory memory(store, catalog, on_known_, [&](int id, std::optional<int> to) {
+      retired.push_back(id);
+      into.push_back(to);
+    }, everything);
     EXPECT_EQ(Poke(store, catalog, memory, synthetic::kCube, 60), 0);
     ASSERT_EQ(memory.Objects().size(), 1u);
     std::vector<uint64_t> views = memory.Objects()[0].views;
     std::sort(views.begin(), views.end());
     EXPECT_EQ(views, (std::vector<uint64_t>{1, 2, 3}));
     EXPECT_EQ(retired, std::vector<int>{1});
+    EXPECT_EQ(into, std::vector<std::optional<int>>{0}) << "its views went to objects/0";
     EXPECT_FALSE(memory.Find(1).has_value());
     EXPECT_EQ(known_->size(), 1u) << "what is known is rebuilt with the views under their new ids";
   }

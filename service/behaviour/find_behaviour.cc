@@ -1,0 +1,243 @@
+#include "service/behaviour/find_behaviour.h"
+
+#include <cmath>
+#include <future>
+#include <iomanip>
+#include <sstream>
+
+#include "common/units.h"
+#include "service/base/log.h"
+
+namespace gazed {
+namespace {
+
+constexpr auto kPoll = std::chrono::milliseconds(10);
+constexpr double kNearTargetPx = 48;  // a sighting this near the tracked pixel is of what is tracked
+constexpr int kConfirmFrames = 3;     // recognition may miss an object on a frame or two
+// Around the last place, from near to far: the view spans 60 x 45 deg, so these overlap it by half.
+constexpr double kSearchDeg[][2] = {{25, 0}, {-25, 0}, {0, -18}, {0, 18}, {25, -18}, {-25, -18}, {25, 18}, {-25, 18}};
+
+bool Tracking(const GazeSnapshot& s) {
+  return s.tracker_state == tracking::TrackerState::kTracking || s.tracker_state == tracking::TrackerState::kSlipping;
+}
+
+std::string Degrees(const tracking::GazeDirection& d) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << "azimuth " << Deg(d.azimuth_rad) << ", elevation " << Deg(d.elevation_rad)
+       << " deg";
+  return text.str();
+}
+
+}  // namespace
+
+const char* FoundByName(FoundBy by) { return by == FoundBy::kLastPlace ? "last_place" : "searched_nearby"; }
+
+struct FindBehaviour::Job {
+  std::string word, target;
+  std::chrono::steady_clock::time_point deadline, started;
+  double started_robot_s = 0;
+  std::function<bool()> cancelled;
+  Done done;
+  int looks = 0;
+  std::atomic<bool> superseded{false};
+};
+
+FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight,
+                             PokedAt poked_at)
+    : lexicon_(lexicon), look_(look), gaze_(gaze), sight_(std::move(sight)), poked_at_(std::move(poked_at)),
+      worker_([this] { Work(); }) {}
+
+FindBehaviour::~FindBehaviour() {
+  Stop();
+  worker_.join();
+}
+
+void FindBehaviour::Stop() {
+  std::deque<std::shared_ptr<Job>> dropped;
+  {
+    const std::lock_guard lock(mutex_);
+    stopping_ = true;
+    dropped.swap(queue_);
+  }
+  wake_.notify_all();
+  for (const auto& job : dropped) job->done(FindError(FindError::Code::kShuttingDown, "gazed is shutting down"));
+}
+
+void FindBehaviour::Find(const std::string& word, std::chrono::steady_clock::time_point deadline,
+                         std::function<bool()> cancelled, Done done) {
+  const std::optional<WordEntry> entry = lexicon_.Find(word);
+  if (!entry) {
+    throw FindError(FindError::Code::kNeverNamed, "'" + Lexicon::Normalise(word) +
+                                                      "' has never been named: name what it is while the robot "
+                                                      "fixates it (gazectl name WORD), three times to make it firm");
+  }
+  auto job = std::make_shared<Job>();
+  job->word = entry->word;
+  job->target = entry->holder;
+  job->deadline = deadline;
+  job->cancelled = std::move(cancelled);
+  job->done = std::move(done);
+  std::deque<std::shared_ptr<Job>> superseded;
+  {
+    const std::lock_guard lock(mutex_);
+    if (stopping_) throw FindError(FindError::Code::kShuttingDown, "gazed is shutting down");
+    superseded.swap(queue_);
+    if (running_) running_->superseded = true;
+    queue_.push_back(job);
+  }
+  wake_.notify_all();
+  for (const auto& old : superseded) old->done(FindError(FindError::Code::kSuperseded, "superseded by a newer find"));
+}
+
+void FindBehaviour::Work() {
+  for (;;) {
+    std::shared_ptr<Job> job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      job = queue_.front();
+      queue_.pop_front();
+      running_ = job;
+    }
+    const Result result = Run(*job);
+    {
+      const std::lock_guard lock(mutex_);
+      running_.reset();
+    }
+    job->done(result);
+  }
+}
+
+void FindBehaviour::CheckGoing(const Job& job) const {
+  using Code = FindError::Code;
+  if (job.superseded) throw FindError(Code::kSuperseded, "superseded by a newer find");
+  if (job.cancelled && job.cancelled()) throw FindError(Code::kCancelled, "the client cancelled the find");
+  if (std::chrono::steady_clock::now() > job.deadline) {
+    throw FindError(Code::kDeadline, "'" + job.word + "' (" + job.target + ") not found before the deadline, after " +
+                                         std::to_string(job.looks) + " looks (is the simulation paused? gazectl sim resume)");
+  }
+  if (stopping_) throw FindError(Code::kShuttingDown, "gazed is shutting down");
+}
+
+FindBehaviour::Result FindBehaviour::Run(Job& job) {
+  job.started = std::chrono::steady_clock::now();
+  job.started_robot_s = gaze_.Snapshot().time_s;
+  try {
+    if (job.target != "person") return FindObject(job, job.target);
+    const LookBehaviour::Result looked = LookAndWait(job, PersonTarget{});
+    if (const auto* error = std::get_if<GazeRequestError>(&looked)) throw FindError(FindError::Code::kNotReady, error->what());
+    const GazeSnapshot& s = std::get<GazeSnapshot>(looked);
+    if (s.target != "person" || !Tracking(s)) {
+      throw FindError(FindError::Code::kGone, "'" + job.word + "' is the person's name, and no face is where the person "
+                                                               "was last seen (" + Degrees(s.gaze) + ")");
+    }
+    return FoundAt(job, job.target, FoundBy::kLastPlace, ObjectSighting{0, {}, cv::Point2f(s.target_px), 1, 1});
+  } catch (const FindError& error) {
+    GAZED_LOG(Info) << "find '" << job.word << "': " << error.what();
+    return error;
+  }
+}
+
+FindBehaviour::Result FindBehaviour::FindObject(Job& job, const std::string& target) {
+  std::optional<tracking::EgomapEntry> entry;
+  for (const tracking::EgomapEntry& e : gaze_.EgomapEntries()) {
+    if (e.target == target) entry = e;
+  }
+  const Eigen::Vector3d origin = gaze_.egomap().options().origin_Torso;
+  tracking::GazeDirection centre;
+  std::string last;
+  if (entry) {
+    centre = entry->direction;
+    last = "last seen at " + Degrees(centre) + " " + std::to_string(static_cast<int>(job.started_robot_s - entry->seen_s)) +
+           " s ago (robot clock)";
+    const LookBehaviour::Result looked = LookAndWait(job, target);
+    if (std::holds_alternative<GazeSnapshot>(looked)) {
+      if (const auto seen = Confirm(job, target, true)) return FoundAt(job, target, FoundBy::kLastPlace, *seen);
+    }
+  } else if (const std::optional<Eigen::Vector3d> poked = poked_at_(target)) {
+    centre = tracking::DirectionOf(*poked - origin);
+    last = "never seen since it was poked at " + Degrees(centre);
+    LookAndWait(job, centre);
+  } else {
+    throw FindError(FindError::Code::kNeverSeen, "'" + job.word + "' names " + target +
+                                                     ", which the robot has neither seen nor poked: there is no place to look");
+  }
+  // Not where it was: anywhere in this view, then around it.
+  for (size_t i = 0;; ++i) {
+    if (const auto seen = Confirm(job, target, false)) {
+      LookAndWait(job, Eigen::Vector2d(seen->centre.x, seen->centre.y));
+      if (const auto fixated = Confirm(job, target, true)) return FoundAt(job, target, FoundBy::kSearchedNearby, *fixated);
+    }
+    if (i == std::size(kSearchDeg)) break;
+    const tracking::GazeDirection next{centre.azimuth_rad + Rad(kSearchDeg[i][0]), centre.elevation_rad + Rad(kSearchDeg[i][1])};
+    if (std::holds_alternative<GazeRequestError>(LookAndWait(job, next))) continue;  // out of reach: the next
+  }
+  throw FindError(FindError::Code::kGone, "'" + job.word + "' names " + target + ", " + last +
+                                              "; it is not there now, nor within 25 deg of there");
+}
+
+LookBehaviour::Result FindBehaviour::LookAndWait(Job& job, const LookTarget& target) {
+  CheckGoing(job);
+  auto done = std::make_shared<std::promise<LookBehaviour::Result>>();
+  std::future<LookBehaviour::Result> result = done->get_future();
+  try {
+    look_.Look(target, job.deadline, [done](const LookBehaviour::Result& r) { done->set_value(r); });
+  } catch (const GazeRequestError& error) {
+    return error;  // out of reach: nothing moved
+  }
+  ++job.looks;
+  while (result.wait_for(kPoll) != std::future_status::ready) CheckGoing(job);
+  LookBehaviour::Result looked = result.get();
+  if (const auto* error = std::get_if<GazeRequestError>(&looked)) {
+    using Code = GazeRequestError::Code;
+    switch (error->code()) {  // what ends the find, not just this look
+      case Code::kSuperseded: throw FindError(FindError::Code::kSuperseded, std::string("the head was taken: ") + error->what());
+      case Code::kShuttingDown: throw FindError(FindError::Code::kShuttingDown, error->what());
+      case Code::kDeadline: CheckGoing(job); break;  // the find's deadline is the look's
+      default: break;
+    }
+  }
+  return looked;
+}
+
+std::optional<ObjectSighting> FindBehaviour::Confirm(Job& job, const std::string& target, bool near_target) {
+  double after_s = gaze_.Snapshot().time_s;
+  for (int frame = 0; frame < kConfirmFrames; ++frame) {
+    std::optional<GazeView> view;
+    for (;;) {
+      CheckGoing(job);
+      view = gaze_.LatestView();
+      if (view && view->time_s > after_s) break;
+      std::this_thread::sleep_for(kPoll);
+    }
+    after_s = view->time_s;
+    const std::optional<ObjectSighting> seen = sight_(view->left_rgb, target);
+    if (!seen) continue;
+    if (!near_target) return seen;
+    const GazeSnapshot s = gaze_.Snapshot();
+    if (Tracking(s) && std::hypot(seen->centre.x - s.target_px.x, seen->centre.y - s.target_px.y) < kNearTargetPx) return seen;
+  }
+  return std::nullopt;
+}
+
+Found FindBehaviour::FoundAt(const Job& job, const std::string& target, FoundBy by, const ObjectSighting& seen) const {
+  Found found;
+  found.word = job.word;
+  found.target = target;
+  found.by = by;
+  found.gaze = gaze_.Snapshot();
+  const Eigen::Vector3d from_origin = found.gaze.fixation_Torso - gaze_.egomap().options().origin_Torso;
+  found.direction = tracking::DirectionOf(from_origin);
+  found.distance_m = from_origin.norm();
+  found.pixel = cv::Point2d(seen.centre);
+  found.confidence = seen.confidence;
+  found.looks = job.looks;
+  found.robot_s = found.gaze.time_s - job.started_robot_s;
+  found.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job.started).count();
+  GAZED_LOG(Info) << "find '" << job.word << "': " << target << " by " << FoundByName(by) << " after " << job.looks
+                  << " looks, " << found.robot_s << " s";
+  return found;
+}
+
+}  // namespace gazed

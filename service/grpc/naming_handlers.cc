@@ -1,0 +1,164 @@
+#include "service/grpc/naming_handlers.h"
+
+#include <google/protobuf/util/time_util.h>
+
+#include "common/units.h"
+#include "service/grpc/gaze_state_proto.h"
+#include "service/grpc/status_mapping.h"
+
+namespace gazed {
+namespace {
+
+using google::protobuf::util::TimeUtil;
+
+constexpr auto kDefaultFindDeadline = std::chrono::seconds(30);
+constexpr auto kReplyMargin = std::chrono::milliseconds(100);  // at least; a twentieth of a long deadline
+
+const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
+                            "naming is of things the robot has poked and needs a robot: start gazed with camera.source = sim "
+                            "or remote");
+
+void ToWordProto(const WordEntry& e, gaze::v1::Word* out) {
+  out->set_word(e.word);
+  out->set_target(e.holder);
+  out->set_namings(e.namings);
+  out->set_namings_needed(e.needed);
+  out->set_firm(e.firm());
+  *out->mutable_first_named() = TimeUtil::MillisecondsToTimestamp(e.first_unix_ms);
+  *out->mutable_last_named() = TimeUtil::MillisecondsToTimestamp(e.last_unix_ms);
+}
+
+NamingMode ModeOf(gaze::v1::NamingMode mode) {
+  switch (mode) {
+    case gaze::v1::MOVE: return NamingMode::kMove;
+    case gaze::v1::CORRECT: return NamingMode::kCorrect;
+    default: return NamingMode::kHear;
+  }
+}
+
+}  // namespace
+
+grpc::Status NamingHandlers::KnownHolder(const std::string& id) const {
+  if (id == "person") return grpc::Status::OK;
+  const std::optional<int> number = ParseObjectId(id);
+  if (!number) {
+    return {grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not a thing to name: objects/<n> (gazectl objects lists "
+                                                          "them) or person"};
+  }
+  if (!objects_->Find(*number)) {
+    return {grpc::StatusCode::NOT_FOUND, "no object " + id + " (it was forgotten or never made; gazectl objects lists them)"};
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status NamingHandlers::HolderOf(const gaze::v1::NameRequest& request, std::string* holder) const {
+  using gaze::v1::NameRequest;
+  if (request.target_case() == NameRequest::kObject) {
+    *holder = request.object();
+    return KnownHolder(*holder);
+  }
+  if (request.target_case() == NameRequest::kEgomapTarget) {
+    const std::optional<tracking::EgomapEntry> entry = gaze_->egomap().Find(request.egomap_target());
+    if (!entry) {
+      return {grpc::StatusCode::NOT_FOUND, "no egomap entry '" + request.egomap_target() + "' (gazectl egomap lists them)"};
+    }
+    if (tracking::Egomap::IsAnonymous(entry->target)) {
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              entry->target + " is a fixation on nothing the robot knows as an object: poke it first (gazectl poke --egomap " +
+                  entry->target + "), then name it"};
+    }
+    *holder = entry->target;
+    return KnownHolder(*holder);
+  }
+  const GazeSnapshot now = gaze_->Snapshot();
+  const bool tracking = now.tracker_state == tracking::TrackerState::kTracking ||
+                        now.tracker_state == tracking::TrackerState::kSlipping;
+  if (now.target.empty() || !tracking) {
+    return {grpc::StatusCode::FAILED_PRECONDITION, "the robot fixates nothing now: look at the thing first (gazectl look), "
+                                                   "or name an object by its id (gazectl name WORD --object objects/<n>)"};
+  }
+  *holder = now.target;
+  if (tracking::Egomap::IsAnonymous(now.target)) {
+    const std::optional<GazeView> view = gaze_->LatestView();
+    *holder = view ? recognition_->ObjectAt(view->left_rgb, cv::Point(now.target_px)) : "";
+    if (holder->empty()) {
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              "the robot fixates " + now.target + ", which is not an object it knows: poke it (gazectl poke --egomap " +
+                  now.target + ") so it can learn it, then name it"};
+    }
+  }
+  return KnownHolder(*holder);
+}
+
+grpc::Status NamingHandlers::Name(const gaze::v1::NameRequest* request, gaze::v1::Word* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (lexicon_ == nullptr) return kNoRobot;
+    Lexicon::Normalise(request->word());  // a malformed word is refused before anything else is asked
+    std::string holder;
+    if (grpc::Status status = HolderOf(*request, &holder); !status.ok()) return status;
+    const Naming naming = lexicon_->Name(request->word(), holder, ModeOf(request->mode()));
+    ToWordProto(naming.entry, response);
+    response->set_change(naming.change);
+    response->set_previous_target(naming.previous_holder);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status NamingHandlers::ForgetWord(const gaze::v1::ForgetWordRequest* request, gaze::v1::Word* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (lexicon_ == nullptr) return kNoRobot;
+    ToWordProto(lexicon_->Forget(request->word()), response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status NamingHandlers::ListWords(const gaze::v1::ListWordsRequest* request, gaze::v1::ListWordsResponse* response) {
+  return Guarded([&]() -> grpc::Status {
+    if (lexicon_ == nullptr) return kNoRobot;
+    if (!request->target().empty() && request->target() != "person" && !ParseObjectId(request->target())) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "'" + request->target() + "' is not objects/<n> or person"};
+    }
+    for (const WordEntry& e : lexicon_->Words(request->target())) ToWordProto(e, response->add_words());
+    return grpc::Status::OK;
+  });
+}
+
+grpc::ServerUnaryReactor* NamingHandlers::Find(grpc::CallbackServerContext* context, const gaze::v1::FindRequest* request,
+                                               gaze::v1::FindResult* response) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  const grpc::Status refused = Guarded([&]() -> grpc::Status {
+    if (find_ == nullptr) return kNoRobot;
+    std::chrono::system_clock::duration wait = kDefaultFindDeadline;
+    if (context->deadline() != std::chrono::system_clock::time_point::max()) {
+      const auto left = context->deadline() - std::chrono::system_clock::now();
+      wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
+    }
+    find_->Find(request->word(), std::chrono::steady_clock::now() + wait, [context] { return context->IsCancelled(); },
+                [reactor, response](const FindBehaviour::Result& result) {
+                  const auto* found = std::get_if<Found>(&result);
+                  if (found == nullptr) {
+                    reactor->Finish(Guarded([&]() -> grpc::Status { throw std::get<FindError>(result); }));
+                    return;
+                  }
+                  response->set_word(found->word);
+                  response->set_target(found->target);
+                  response->set_found_by(found->by == FoundBy::kLastPlace ? gaze::v1::LAST_PLACE : gaze::v1::SEARCHED_NEARBY);
+                  response->set_azimuth_deg(Deg(found->direction.azimuth_rad));
+                  response->set_elevation_deg(Deg(found->direction.elevation_rad));
+                  response->set_distance_m(found->distance_m);
+                  response->set_u(found->pixel.x);
+                  response->set_v(found->pixel.y);
+                  response->set_confidence(found->confidence);
+                  response->set_looks(found->looks);
+                  response->set_robot_s(found->robot_s);
+                  response->set_wall_ms(found->wall_ms);
+                  ToGazeStateProto(found->gaze, response->mutable_gaze());
+                  reactor->Finish(grpc::Status::OK);
+                });
+    return grpc::Status::OK;
+  });
+  if (!refused.ok()) reactor->Finish(refused);
+  return reactor;
+}
+
+}  // namespace gazed
