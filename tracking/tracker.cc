@@ -39,6 +39,7 @@ bool TrackerOptions::IsValid(std::string* error) const {
   check.Positive("frames_to_lose", frames_to_lose);
   check.InRange("template_update", template_update, 0.0, 1.0);
   check.AtLeast("min_contrast", min_contrast, 0);
+  check.InRange("commit_near_px", commit_near_px, 0, 200);
   return check.Done(error);
 }
 
@@ -46,21 +47,63 @@ Tracker::Tracker(const Options& options) : options_(options) {
   if (std::string error; !options.IsValid(&error)) throw std::invalid_argument("tracker options: " + error);
 }
 
-bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
-  const int half = options_.template_px / 2;
-  const double u = std::clamp(pixel.x, static_cast<double>(half), static_cast<double>(rgb.cols - 1 - half));
-  const double v = std::clamp(pixel.y, static_cast<double>(half), static_cast<double>(rgb.rows - 1 - half));
-  pixel_ = cv::Point2d(u, v);
-  const cv::Rect box(static_cast<int>(std::lround(u)) - half, static_cast<int>(std::lround(v)) - half,
-                     options_.template_px, options_.template_px);
-  rgb(box).copyTo(template_);
-  source_ = source;
-  slipping_frames_ = 0;
+namespace {
+
+// `pixel` clamped so a `side` template around it fits in `size`.
+cv::Point2d Clamped(const cv::Point2d& pixel, int side, cv::Size size) {
+  const int half = side / 2;
+  return {std::clamp(pixel.x, static_cast<double>(half), static_cast<double>(size.width - 1 - half)),
+          std::clamp(pixel.y, static_cast<double>(half), static_cast<double>(size.height - 1 - half))};
+}
+
+cv::Rect TemplateBox(const cv::Point2d& centre, int side) {
+  return {static_cast<int>(std::lround(centre.x)) - side / 2, static_cast<int>(std::lround(centre.y)) - side / 2, side, side};
+}
+
+}  // namespace
+
+bool Tracker::Textured(const cv::Mat& rgb, const cv::Point2d& pixel) const {
   cv::Mat grey;
-  cv::cvtColor(template_, grey, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(rgb(TemplateBox(Clamped(pixel, options_.template_px, rgb.size()), options_.template_px)), grey, cv::COLOR_RGB2GRAY);
   cv::Scalar mean, deviation;
   cv::meanStdDev(grey, mean, deviation);
-  const bool textured = deviation[0] >= options_.min_contrast;
+  return deviation[0] >= options_.min_contrast;
+}
+
+std::optional<cv::Point2d> Tracker::NearestTextured(const cv::Mat& rgb, const cv::Point2d& pixel) const {
+  constexpr int kRingStepPx = 4, kDirections = 16;
+  constexpr double kSameColour = 40;     // sum of RGB differences of a pixel of the target's colour
+  constexpr double kColourShare = 0.2;  // of the patch's pixels, for it to be on the same object
+  const cv::Point at(std::clamp(static_cast<int>(pixel.x), 0, rgb.cols - 1), std::clamp(static_cast<int>(pixel.y), 0, rgb.rows - 1));
+  const cv::Vec3b colour = rgb.at<cv::Vec3b>(at);
+  for (int r = kRingStepPx; r <= options_.commit_near_px; r += kRingStepPx) {
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = 2 * M_PI * k / kDirections;
+      const cv::Point2d p = Clamped(pixel + cv::Point2d(r * std::cos(a), r * std::sin(a)), options_.template_px, rgb.size());
+      if (!Textured(rgb, p)) continue;
+      const cv::Mat patch = rgb(TemplateBox(p, options_.template_px));
+      int same = 0;
+      for (auto it = patch.begin<cv::Vec3b>(); it != patch.end<cv::Vec3b>(); ++it) {
+        same += std::abs((*it)[0] - colour[0]) + std::abs((*it)[1] - colour[1]) + std::abs((*it)[2] - colour[2]) < kSameColour;
+      }
+      if (same >= kColourShare * static_cast<double>(patch.total())) return p;
+    }
+  }
+  return std::nullopt;
+}
+
+bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
+  pixel_ = Clamped(pixel, options_.template_px, rgb.size());
+  bool textured = Textured(rgb, pixel_);
+  if (!textured && source != TargetSource::kAttention && options_.commit_near_px > 0) {
+    if (const std::optional<cv::Point2d> edge = NearestTextured(rgb, pixel)) {
+      pixel_ = *edge;
+      textured = true;
+    }
+  }
+  rgb(TemplateBox(pixel_, options_.template_px)).copyTo(template_);
+  source_ = source;
+  slipping_frames_ = 0;
   state_ = textured ? TrackerState::kTracking : TrackerState::kLost;
   loss_ = textured ? TrackLoss::kNone : TrackLoss::kFeatureless;
   return textured;

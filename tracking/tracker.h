@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -50,6 +51,10 @@ struct TrackerOptions {
   /// Standard deviation of the template's grey levels (0-255) below which a patch is
   /// featureless: normalised correlation of flat patches is ~1 anywhere. >= 0.
   double min_contrast = 4.0;
+  /// A target asked for (not attention's) on a featureless patch, such as the middle of a
+  /// plain face, is committed to the nearest patch this near that has contrast and still
+  /// holds the colour at the pixel: the object's own edge. [0, 200]; 0: never.
+  int commit_near_px = 40;
 
   /// True if every field is in range; else false naming each offending field, its value
   /// and its range in `error` (if not null).
@@ -67,9 +72,10 @@ class Tracker {
   /// @throws std::invalid_argument if !options.IsValid().
   explicit Tracker(const Options& options = {});
 
-  /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now.
-  /// Clamped into the image so the template fits. Returns false, and the state is lost
-  /// (kFeatureless), if the patch there has nothing to track.
+  /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now
+  /// (pixel() says where: a requested target on a plain patch moves to its edge, see
+  /// commit_near_px). Clamped into the image so the template fits. Returns false, and the
+  /// state is lost (kFeatureless), if the patch there has nothing to track.
   bool Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source);
   /// Drops the target (state idle).
   void Release() { state_ = TrackerState::kIdle; }
@@ -90,6 +96,11 @@ class Tracker {
   void HandToAttention() { source_ = TargetSource::kAttention; }
 
  private:
+  /// The patch at `pixel` has contrast.
+  bool Textured(const cv::Mat& rgb, const cv::Point2d& pixel) const;
+  /// The nearest point within commit_near_px whose patch has contrast and holds the colour
+  /// at `pixel`; none if there is none.
+  std::optional<cv::Point2d> NearestTextured(const cv::Mat& rgb, const cv::Point2d& pixel) const;
   /// Best normalised-correlation match of `templ` (CV_8UC3) in `rgb` within `window`
   /// (clipped to the image); returns the centre and writes the correlation.
   static cv::Point2d Match(const cv::Mat& rgb, const cv::Mat& templ, cv::Rect window, double* correlation);

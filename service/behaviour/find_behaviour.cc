@@ -145,20 +145,20 @@ FindBehaviour::Result FindBehaviour::FindObject(Job& job, const std::string& tar
     if (e.target == target) entry = e;
   }
   const Eigen::Vector3d origin = gaze_.egomap().options().origin_Torso;
-  tracking::GazeDirection centre;
+  Eigen::Vector3d place;  // torso frame
   std::string last;
   if (entry) {
-    centre = entry->direction;
-    last = "last seen at " + Degrees(centre) + " " + std::to_string(static_cast<int>(job.started_robot_s - entry->seen_s)) +
-           " s ago (robot clock)";
+    place = entry->Point(origin);
+    last = "last seen at " + Degrees(entry->direction) + " (from the egomap origin) " +
+           std::to_string(static_cast<int>(job.started_robot_s - entry->seen_s)) + " s ago (robot clock)";
     const LookBehaviour::Result looked = LookAndWait(job, target);
     if (std::holds_alternative<GazeSnapshot>(looked)) {
       if (const auto seen = Confirm(job, target, true)) return FoundAt(job, target, FoundBy::kLastPlace, *seen);
     }
   } else if (const std::optional<Eigen::Vector3d> poked = poked_at_(target)) {
-    centre = tracking::DirectionOf(*poked - origin);
-    last = "never seen since it was poked at " + Degrees(centre);
-    LookAndWait(job, centre);
+    place = *poked;
+    last = "never seen since it was poked at " + Degrees(tracking::DirectionOf(place - origin)) + " (from the egomap origin)";
+    LookAndWait(job, gaze_.DirectionFromEye(place));
   } else {
     throw FindError(FindError::Code::kNeverSeen, "'" + job.word + "' names " + target +
                                                      ", which the robot has neither seen nor poked: there is no place to look");
@@ -170,6 +170,7 @@ FindBehaviour::Result FindBehaviour::FindObject(Job& job, const std::string& tar
       if (const auto fixated = Confirm(job, target, true)) return FoundAt(job, target, FoundBy::kSearchedNearby, *fixated);
     }
     if (i == std::size(kSearchDeg)) break;
+    const tracking::GazeDirection centre = gaze_.DirectionFromEye(place);
     const tracking::GazeDirection next{centre.azimuth_rad + Rad(kSearchDeg[i][0]), centre.elevation_rad + Rad(kSearchDeg[i][1])};
     if (std::holds_alternative<GazeRequestError>(LookAndWait(job, next))) continue;  // out of reach: the next
   }
@@ -189,6 +190,10 @@ LookBehaviour::Result FindBehaviour::LookAndWait(Job& job, const LookTarget& tar
   ++job.looks;
   while (result.wait_for(kPoll) != std::future_status::ready) CheckGoing(job);
   LookBehaviour::Result looked = result.get();
+  GAZED_LOG(Debug) << "find '" << job.word << "': look " << job.looks << " ended "
+                   << (std::holds_alternative<GazeSnapshot>(looked) ? "on " + std::get<GazeSnapshot>(looked).target + " (" +
+                                                                      tracking::TrackerStateName(std::get<GazeSnapshot>(looked).tracker_state) + ")"
+                                                                : std::string(std::get<GazeRequestError>(looked).what()));
   if (const auto* error = std::get_if<GazeRequestError>(&looked)) {
     using Code = GazeRequestError::Code;
     switch (error->code()) {  // what ends the find, not just this look
@@ -213,9 +218,12 @@ std::optional<ObjectSighting> FindBehaviour::Confirm(Job& job, const std::string
     }
     after_s = view->time_s;
     const std::optional<ObjectSighting> seen = sight_(view->left_rgb, target);
+    const GazeSnapshot s = gaze_.Snapshot();
+    GAZED_LOG(Debug) << "find '" << job.word << "': frame at " << view->time_s << " s: " << target
+                     << (seen ? " seen at (" + std::to_string(seen->centre.x) + ", " + std::to_string(seen->centre.y) + ")" : " not seen")
+                     << "; tracker " << tracking::TrackerStateName(s.tracker_state) << " at (" << s.target_px.x << ", " << s.target_px.y << ")";
     if (!seen) continue;
     if (!near_target) return seen;
-    const GazeSnapshot s = gaze_.Snapshot();
     if (Tracking(s) && std::hypot(seen->centre.x - s.target_px.x, seen->centre.y - s.target_px.y) < kNearTargetPx) return seen;
   }
   return std::nullopt;

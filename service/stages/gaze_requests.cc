@@ -101,6 +101,11 @@ void GazeStage::Issue(const LookTarget& target, const Issued& issued) {
   issued(std::nullopt, at);
 }
 
+tracking::GazeDirection GazeStage::DirectionFromEye(const Eigen::Vector3d& p_Torso) const {
+  const Eigen::Vector3d eye = tracking::X_TorsoEye(loop_options_.controller.geometry, Now().q, tracking::Side::kLeft).translation();
+  return tracking::DirectionOf(p_Torso - eye);
+}
+
 LookProgress GazeStage::Progress() const {
   return {ticks_.load(), motions_done_.load(), searches_done_.load(), moving_now_.load() || restart_motion_.load()};
 }

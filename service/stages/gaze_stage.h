@@ -134,6 +134,9 @@ class GazeStage {
   std::optional<GazeView> LatestView() const;
   std::vector<tracking::EgomapEntry> EgomapEntries() const { return egomap_->entries(); }
   const tracking::Egomap& egomap() const { return *egomap_; }
+  /// The direction from the left eye, as the head is now, to a torso-frame point: what
+  /// a look at a direction turns to, to look at the point.
+  tracking::GazeDirection DirectionFromEye(const Eigen::Vector3d& p_Torso) const;
   /// Removes an egomap entry (of a forgotten object); false if there is none.
   /// @throws tracking::EgomapError if the write fails.
   bool RemoveEgomapEntry(const std::string& target) { return egomap_->Remove(target); }
