@@ -77,9 +77,19 @@ SimArgs ParseSimArgs(const std::vector<std::string>& rest) {
     if (flags.Has("direction")) sim.direction_deg = flags.Double("direction", 180, -360, 360);
     return sim;
   }
+  if (sim.action == "place" && rest.size() >= 2 && rest[1].rfind("--", 0) != 0) {
+    sim.object = rest[1];
+    const Flags flags(std::vector<std::string>(rest.begin() + 2, rest.end()), {"x", "y"}, {"away"});
+    if (flags.Has("away") == (flags.Has("x") || flags.Has("y")) || flags.Has("x") != flags.Has("y")) {
+      throw UsageError("sim place OBJECT takes --x X --y Y (on the table, m) or --away");
+    }
+    if (flags.Has("x")) sim.x_m = flags.Double("x", 0, -10, 10);
+    if (flags.Has("y")) sim.y_m = flags.Double("y", 0, -10, 10);
+    return sim;
+  }
   throw UsageError(
       "sim needs one of: time, pause, resume, reset, step N (physics steps), step --frames N, "
-      "person-poke OBJECT [--direction DEG]");
+      "person-poke OBJECT [--direction DEG], place OBJECT --x X --y Y | --away");
 }
 
 WatchFramesArgs ParseWatchFramesArgs(const std::vector<std::string>& rest) {
@@ -252,6 +262,8 @@ std::string Usage() {
          "                                          (1 ms each), not frames\n"
          "  sim step --frames N                     ... by N camera frames (N x the steps per\n"
          "                                          frame, from the cameras' rate)\n"
+         "  sim place OBJECT --x X --y Y | --away    move a scene object by hand, to world\n"
+         "                                          (X, Y) m on the table, or take it away\n"
          "  sim person-poke OBJECT [--direction DEG]\n"
          "                                          the simulated person's hand strikes a\n"
          "                                          scene object (e.g. car) towards DEG (0\n"

@@ -40,6 +40,7 @@ struct SimArgs {
   uint32_t frames = 0;  ///< step --frames N: camera frames
   std::string object;   ///< person-poke: the scene object the person's hand strikes
   std::optional<double> direction_deg;  ///< person-poke --direction; unset: towards the robot
+  std::optional<double> x_m, y_m;       ///< place OBJECT --x X --y Y (world, m); unset: take it away
 };
 
 /// Parses the arguments after "sim". @throws UsageError.

@@ -76,6 +76,15 @@ int RunSim(const Args& args) {
     result = stub->PersonPoke(&context, poke, &clock);
     if (result.ok()) std::printf("the person pokes %s\n", sim.object.c_str());
   }
+  else if (sim.action == "place") {
+    gaze::v1::PlaceSimObjectRequest place;
+    place.set_object(sim.object);
+    if (sim.x_m) place.mutable_table()->set_x(*sim.x_m);
+    if (sim.x_m) place.mutable_table()->set_y(*sim.y_m);
+    if (!sim.x_m) place.set_away(true);
+    result = stub->PlaceSimObject(&context, place, &clock);
+    if (result.ok()) std::printf("%s %s\n", sim.object.c_str(), sim.x_m ? "moved" : "taken away");
+  }
   else result = stub->StepSim(&context, step, &clock);
   if (!result.ok()) return ReportFailure(args, result, *channel);
   std::printf("sim time %.3f s, %llu steps of %g s, %s\n", clock.sim_time_s(),

@@ -135,12 +135,14 @@ void SimWorld::Reset() {
   }
   impl_->person_hand_path = {};
   impl_->next_person_poke = 0;
+  impl_->away.clear();
 }
 
 void SimWorld::Step(int steps) {
   SimTK::Integrator& integrator = *impl_->integrator;
   for (int i = 0; i < steps; ++i) {
     if (impl_->has_person_hand()) impl_->StartScriptedPokes();
+    if (!impl_->away.empty()) impl_->HoldAway(integrator.updAdvancedState());
     impl_->Control(integrator.updAdvancedState());
     integrator.reinitialize(SimTK::Stage::Dynamics, false);  // torques changed
     const double until = integrator.getTime() + impl_->options.physics_step_s;
@@ -224,6 +226,59 @@ void SimWorld::Push(const std::string& object_id, const Eigen::Vector3d& v_W) {
   impl_->system.realize(s, SimTK::Stage::Position);
   object.body.setUToFitLinearVelocity(s, SimTK::Vec3(v_W.x(), v_W.y(), v_W.z()));
   impl_->integrator->reinitialize(SimTK::Stage::Velocity, false);
+}
+
+namespace {
+// Taken away: high above the robot, out of every view, falling freely and caught again
+// before it falls far (never below the table's contact plane, which is infinite).
+constexpr double kAwayZ = 50;       // m
+constexpr double kAwayFallM = 10;
+}  // namespace
+
+void SimWorld::Impl::PlaceAt(const ObjectBody& object, SimTK::State& s, const SimTK::Vec3& p_W) const {
+  system.realize(s, SimTK::Stage::Position);
+  SimTK::Transform X_GB = object.body.getBodyTransform(s);
+  X_GB.updP() = p_W;
+  // A free body's mobilizer frame on the ground is its pose at the start (sim_bodies.cc).
+  object.body.setQToFitTransform(s, ~object.body.getInboardFrame(s) * X_GB * object.body.getOutboardFrame(s));
+  object.body.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+}
+
+void SimWorld::Impl::HoldAway(SimTK::State& s) {
+  bool caught = false;
+  for (const size_t i : away) {
+    system.realize(s, SimTK::Stage::Position);
+    if (objects[i].body.getBodyOriginLocation(s)[2] > kAwayZ - kAwayFallM) continue;
+    PlaceAt(objects[i], s, SimTK::Vec3(0, 0, kAwayZ));
+    caught = true;
+  }
+  if (caught) integrator->reinitialize(SimTK::Stage::Position, false);
+}
+
+void SimWorld::Place(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W) {
+  const TableSpec& table = impl_->scene.table;
+  if (xy_W && (!xy_W->allFinite() || xy_W->x() < table.x_range[0] || xy_W->x() > table.x_range[1] ||
+               std::abs(xy_W->y()) > table.half_width_m)) {
+    throw std::invalid_argument("a place on the table: x in [" + std::to_string(table.x_range[0]) + ", " +
+                                std::to_string(table.x_range[1]) + "] m, |y| <= " + std::to_string(table.half_width_m) + " m");
+  }
+  const ObjectBody& object = impl_->Object(object_id);
+  const size_t index = static_cast<size_t>(&object - impl_->objects.data());
+  SimTK::State& s = impl_->integrator->updAdvancedState();
+  const auto at = std::find(impl_->away.begin(), impl_->away.end(), index);
+  const bool was_away = at != impl_->away.end();
+  if (was_away) impl_->away.erase(at);
+  SimTK::State start = impl_->initial_state;  // where it rests, if it is not on the table now
+  impl_->system.realize(was_away ? start : s, SimTK::Stage::Position);
+  const double z = object.body.getBodyOriginLocation(was_away ? start : s)[2];
+  constexpr double kLiftM = 0.003;  // set down from just above, to settle on the table
+  if (xy_W) {
+    impl_->PlaceAt(object, s, SimTK::Vec3(xy_W->x(), xy_W->y(), z + kLiftM));
+  } else {
+    impl_->PlaceAt(object, s, SimTK::Vec3(0, 0, kAwayZ));
+    impl_->away.push_back(index);
+  }
+  impl_->integrator->reinitialize(SimTK::Stage::Position, false);
 }
 
 const std::vector<Visual>& SimWorld::visuals() const { return impl_->visuals; }

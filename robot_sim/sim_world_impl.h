@@ -59,6 +59,12 @@ struct SimWorld::Impl {
   Eigen::Vector3d person_hand_rest = Eigen::Vector3d::Zero();
   HandPath person_hand_path;         // the poke it is on, if any
   size_t next_person_poke = 0;       // of scene.person.pokes
+  std::vector<size_t> away;          // objects taken away (SimWorld::Place), in `objects`
+
+  /// Puts object `object` at `p_W` at rest, its orientation kept, in `s`.
+  void PlaceAt(const ObjectBody& object, SimTK::State& s, const SimTK::Vec3& p_W) const;
+  /// Objects taken away fall freely high above the robot; caught again before they fall far.
+  void HoldAway(SimTK::State& s);
 
   SimTK::State initial_state;
   std::unique_ptr<SimTK::Integrator> integrator;

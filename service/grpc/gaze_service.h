@@ -61,6 +61,10 @@ class GazeService final
                           gaze::v1::SimClock* response) override {
     return sim_.PersonPoke(request, response);
   }
+  grpc::Status PlaceSimObject(grpc::ServerContext*, const gaze::v1::PlaceSimObjectRequest* request,
+                              gaze::v1::SimClock* response) override {
+    return sim_.PlaceSimObject(request, response);
+  }
 
   grpc::Status GetHeadPose(grpc::ServerContext*, const gaze::v1::GetHeadPoseRequest* request,
                            gaze::v1::HeadPose* response) override {

@@ -68,4 +68,16 @@ grpc::Status SimHandlers::PersonPoke(const gaze::v1::PersonPokeRequest* request,
   });
 }
 
+grpc::Status SimHandlers::PlaceSimObject(const gaze::v1::PlaceSimObjectRequest* request, gaze::v1::SimClock* response) {
+  return Guarded([&]() -> grpc::Status {
+    using Request = gaze::v1::PlaceSimObjectRequest;
+    if (request->place_case() == Request::PLACE_NOT_SET || (request->place_case() == Request::kAway && !request->away())) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "PlaceSimObject needs a place: table {x, y} (world, m) or away = true"};
+    }
+    std::optional<Eigen::Vector2d> xy;
+    if (request->has_table()) xy = Eigen::Vector2d(request->table().x(), request->table().y());
+    return WithSim([&](SimClock& sim) { return sim.PlaceObject(request->object(), xy); }, response);
+  });
+}
+
 }  // namespace gazed

@@ -22,6 +22,7 @@ class SimHandlers {
   grpc::Status StepSim(const gaze::v1::StepSimRequest* request, gaze::v1::SimClock* response);
   grpc::Status ResetSim(gaze::v1::SimClock* response);
   grpc::Status PersonPoke(const gaze::v1::PersonPokeRequest* request, gaze::v1::SimClock* response);
+  grpc::Status PlaceSimObject(const gaze::v1::PlaceSimObjectRequest* request, gaze::v1::SimClock* response);
 
  private:
   /// Runs `action` on the sim and maps its errors to status codes.

@@ -62,6 +62,10 @@ class SimClock {
   /// z). @throws SimNotFound for an unknown object, std::invalid_argument for a
   /// non-finite direction, SimStateError without a person or while the hand is busy.
   virtual SimClockReport PersonPoke(const std::string& object_id, double direction_rad) = 0;
+  /// Moves a scene object by hand to `xy_W` on the table, or with none takes it away
+  /// (sim::SimWorld::Place). @throws SimNotFound for an unknown object,
+  /// std::invalid_argument for a place off the table.
+  virtual SimClockReport PlaceObject(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W) = 0;
 };
 
 /// The robot as the service sees it: a head with a camera in each eye and a gyro, and two

@@ -303,6 +303,18 @@ SimClockReport SimRobot::PersonPoke(const std::string& object_id, double directi
   return state_->Report(SimModeName(sim_.mode));
 }
 
+SimClockReport SimRobot::PlaceObject(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W) {
+  const std::lock_guard<std::mutex> lock(state_->mutex);
+  try {
+    state_->world->Place(object_id, xy_W);
+  } catch (const sim::NoSuchObject& error) {
+    throw SimNotFound(error.what());
+  }
+  GAZED_LOG(Info) << "sim: '" << object_id << "' is "
+                  << (xy_W ? "moved to (" + std::to_string(xy_W->x()) + ", " + std::to_string(xy_W->y()) + ") m" : "taken away");
+  return state_->Report(SimModeName(sim_.mode));
+}
+
 SimClockReport SimRobot::Reset() {
   std::unique_lock<std::mutex> lock(state_->mutex);
   state_->reset_requested = true;

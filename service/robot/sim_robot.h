@@ -45,6 +45,7 @@ class SimRobot final : public Robot, public SimClock {
   SimClockReport Step(uint32_t steps) override;
   SimClockReport Reset() override;
   SimClockReport PersonPoke(const std::string& object_id, double direction_rad) override;
+  SimClockReport PlaceObject(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W) override;
 
   struct Shared;  // state shared with the eye sources
 
