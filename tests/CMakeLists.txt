@@ -100,6 +100,10 @@ gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
   LIBS gazed_test_support gazed_tracking gazed_base LOCK dds)
 add_dependencies(poke_service_test gazed)
+gazed_test(naming_session_test SOURCES integration/naming_session_test.cc
+  LIBS gazed_test_support gazed_tracking gazed_robot_sim LOCK dds)
+target_compile_definitions(naming_session_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
+add_dependencies(naming_session_test gazed)
 gazed_test(snapshot_service_test SOURCES integration/snapshot_service_test.cc
   LIBS gazed_test_support opencv_imgcodecs LOCK dds)
 add_dependencies(snapshot_service_test gazed gazectl)

@@ -1,0 +1,269 @@
+// A naming session as a user runs it (thesis 10.2), through gazed's real gRPC API on the
+// simulated robot: poke each object, name each three times, tidy the table, move some
+// objects and take one away, then find each by name from random head poses, with a
+// kill -9 and restart halfway. The sim's truth (the scene file and the driver's own
+// moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
+// session of the issue (six objects of the ten-object scene, 50 finds) as a benchmark.
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <thread>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "robot_sim/scene.h"
+#include "tests/integration/gazed_fixture.h"
+#include "tracking/gaze_geometry.h"
+#include "tracking/head_geometry.h"
+
+namespace gazed::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using gaze::v1::Gaze;
+
+struct SessionSize {
+  std::string scene;
+  std::vector<std::string> objects;  // scene ids to poke and name
+  int finds = 0;
+};
+
+SessionSize Size() {
+  const char* size = std::getenv("GAZED_SESSION");
+  if (size != nullptr && std::string(size) == "full") {
+    return {std::string(GAZED_SCENES) + "/ten_objects.json", {"cube", "car", "bottle", "ball", "yellow_ball", "blue_car"}, 50};
+  }
+  return {std::string(GAZED_SCENES) + "/four_objects.json", {"car", "cube", "ball"}, 12};
+}
+
+grpc::ClientContext* Deadline(grpc::ClientContext* context, int seconds = 30) {
+  context->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(seconds));
+  return context;
+}
+
+double Median(std::vector<double> v, double quantile = 0.5) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(quantile * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+// The driver: what it did to the world is its truth of where things are.
+class NamingSession : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("naming_session_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    size_ = Size();
+    scene_ = sim::LoadScene(size_.scene);
+    for (const sim::ObjectSpec& o : scene_.objects) place_[o.id] = o.position_xy;
+    Start();
+  }
+  void TearDown() override {
+    gazed_.reset();
+    fs::remove_all(dir_);
+  }
+  void Start() {
+    gazed_ = std::make_unique<GazedProcess>(std::vector<std::string>{
+        "--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "robot.scene=" + size_.scene, "--set",
+        "egomap.path=" + (dir_ / "egomap.sqlite").string(), "--set", "pokes.path=" + (dir_ / "pokes.sqlite").string()});
+    ASSERT_TRUE(gazed_->serving()) << gazed_->process().Stderr();
+    stub_ = Gaze::NewStub(gazed_->channel());
+  }
+  // Where object `id` is now, by the driver's truth: its place, at its centre's height.
+  Eigen::Vector3d TruePoint(const std::string& id) const {
+    const auto spec = std::find_if(scene_.objects.begin(), scene_.objects.end(), [&](const auto& o) { return o.id == id; });
+    const Eigen::Vector3d& s = spec->size;
+    const double half_height = spec->kind == sim::ObjectKind::kBall ? s[0] / 2 : spec->kind == sim::ObjectKind::kBottle ? s[1] / 2 : s[2] / 2;
+    const Eigen::Vector2d& xy = place_.at(id);
+    return {xy.x(), xy.y(), scene_.table.height_m + half_height};
+  }
+  static tracking::JointAngles Joints(const gaze::v1::GazeState& state) {
+    tracking::JointAngles q{};
+    for (int j = 0; j < state.joint_position_rad_size() && j < tracking::kJointCount; ++j) {
+      q[static_cast<size_t>(j)] = state.joint_position_rad(j);
+    }
+    return q;
+  }
+  std::optional<Eigen::Vector2d> PixelOf(const std::string& id, const gaze::v1::GazeState& state) const {
+    return tracking::PointToPixel(tracking::Pinhole{}, tracking::X_TorsoEye({}, Joints(state), tracking::Side::kLeft),
+                                  TruePoint(id));
+  }
+  grpc::Status Look(double azimuth_deg, double elevation_deg, gaze::v1::GazeState* state) {
+    gaze::v1::LookAtRequest look;
+    look.mutable_direction()->set_azimuth_deg(azimuth_deg);
+    look.mutable_direction()->set_elevation_deg(elevation_deg);
+    grpc::ClientContext context;
+    return stub_->LookAt(Deadline(&context), look, state);
+  }
+  // Pokes scene object `id` where the driver put it; the object memory's id it was filed
+  // under, or "" if the poke failed.
+  std::string PokeAndFile(const std::string& id) {
+    const tracking::GazeDirection d = tracking::DirectionOf(TruePoint(id) - Eigen::Vector3d(0.1, 0, 1.4));
+    gaze::v1::GazeState state;
+    if (!Look(d.azimuth_rad * 180 / M_PI, d.elevation_rad * 180 / M_PI, &state).ok()) return "";
+    const std::optional<Eigen::Vector2d> uv = PixelOf(id, state);
+    if (!uv) return "";
+    gaze::v1::PokeRequest poke;
+    poke.mutable_pixel()->set_u(uv->x());
+    poke.mutable_pixel()->set_v(uv->y());
+    gaze::v1::PokeOperation op;
+    grpc::ClientContext context;
+    if (!stub_->Poke(Deadline(&context), poke, &op).ok()) return "";
+    gaze::v1::WatchPokeRequest watch;
+    watch.set_id(op.id());
+    grpc::ClientContext watch_context;
+    auto reader = stub_->WatchPoke(Deadline(&watch_context, 240), watch);
+    while (reader->Read(&op)) {
+    }
+    reader->Finish();
+    std::printf("  poke %s: %s %s\n", id.c_str(), op.id().c_str(), op.message().c_str());
+    if (op.stage() != gaze::v1::DONE) return "";
+    gaze::v1::ListObjectsResponse objects;
+    grpc::ClientContext list_context;
+    EXPECT_TRUE(stub_->ListObjects(Deadline(&list_context), {}, &objects).ok());
+    for (const gaze::v1::Object& o : objects.objects()) {
+      if (std::find(o.views().begin(), o.views().end(), op.id()) != o.views().end()) return o.id();
+    }
+    return "";
+  }
+  void Place(const std::string& id, std::optional<Eigen::Vector2d> xy) {
+    gaze::v1::PlaceSimObjectRequest request;
+    request.set_object(id);
+    if (xy) request.mutable_table()->set_x(xy->x());
+    if (xy) request.mutable_table()->set_y(xy->y());
+    if (!xy) request.set_away(true);
+    gaze::v1::SimClock clock;
+    grpc::ClientContext context;
+    const grpc::Status placed = stub_->PlaceSimObject(Deadline(&context), request, &clock);
+    EXPECT_TRUE(placed.ok()) << id << ": " << placed.error_message();
+    if (xy) place_[id] = *xy;
+  }
+  std::vector<std::string> Words() {
+    gaze::v1::ListWordsResponse words;
+    grpc::ClientContext context;
+    EXPECT_TRUE(stub_->ListWords(Deadline(&context), {}, &words).ok());
+    std::vector<std::string> kept;
+    for (const gaze::v1::Word& w : words.words()) kept.push_back(w.word() + "=" + w.target() + (w.firm() ? "" : "?"));
+    return kept;
+  }
+
+  fs::path dir_;
+  SessionSize size_;
+  sim::SceneSpec scene_;
+  std::map<std::string, Eigen::Vector2d> place_;  // the driver's truth: where each object is
+  std::unique_ptr<GazedProcess> gazed_;
+  std::unique_ptr<Gaze::Stub> stub_;
+};
+
+TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndAKill) {
+  // Poke each; name what each poke filed, three times (thesis 10.2).
+  std::map<std::string, std::string> word_of;  // scene id -> word
+  std::map<std::string, std::string> named;    // word -> scene id
+  for (const std::string& id : size_.objects) {
+    std::string object = PokeAndFile(id);
+    if (object.empty()) object = PokeAndFile(id);  // a second try: the first may strike nothing
+    if (object.empty()) continue;
+    std::string word = id;
+    std::replace(word.begin(), word.end(), '_', ' ');
+    gaze::v1::NameRequest name;
+    name.set_word(word);
+    name.set_object(object);
+    gaze::v1::Word kept;
+    for (int i = 0; i < 3; ++i) {
+      grpc::ClientContext context;
+      const grpc::Status status = stub_->Name(Deadline(&context), name, &kept);
+      ASSERT_TRUE(status.ok() || status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) << status.error_message();
+      if (!status.ok()) break;  // recognition filed it with an object already named: not this word's
+    }
+    if (!kept.firm()) continue;
+    word_of[id] = word;
+    named[word] = id;
+  }
+  std::printf("named %zu of %zu objects: ", named.size(), size_.objects.size());
+  for (const std::string& w : Words()) std::printf("%s  ", w.c_str());
+  std::printf("\n");
+  ASSERT_GE(named.size(), size_.objects.size() - 1) << "pokes that cut each object out, and names that stick";
+
+  // The driver tidies the table (pokes moved things), moves some objects and takes one away.
+  for (const sim::ObjectSpec& o : scene_.objects) Place(o.id, o.position_xy);
+  std::vector<std::string> ids;
+  for (const auto& [id, word] : word_of) ids.push_back(id);
+  const std::string removed = ids.back();
+  const auto rearrange = [&] {
+    for (size_t i = 0; i < 2 && i + 1 < ids.size(); ++i) {
+      const Eigen::Vector2d& xy = place_[ids[i]];
+      Place(ids[i], Eigen::Vector2d(xy.x() + 0.12, xy.y()));
+    }
+    Place(removed, std::nullopt);
+  };
+  rearrange();
+
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> azimuth(-40, 40), elevation(-40, 5);
+  int present = 0, found_right = 0, wrong = 0, gone_asked = 0, gone_right = 0;
+  std::vector<double> robot_s, wall_ms;
+  const std::vector<std::string> words_before = Words();
+  for (int i = 0; i < size_.finds; ++i) {
+    if (i == size_.finds / 2) {  // kill -9 halfway; the robot's world is as the driver left it
+      gazed_->process().Signal(SIGKILL);
+      gazed_->process().Wait(std::chrono::seconds(10));
+      Start();
+      place_.clear();
+      for (const sim::ObjectSpec& o : scene_.objects) place_[o.id] = o.position_xy;
+      rearrange();
+      EXPECT_EQ(Words(), words_before) << "every name survives a kill -9";
+    }
+    const std::string id = ids[std::uniform_int_distribution<size_t>(0, ids.size() - 1)(random)];
+    gaze::v1::GazeState away;
+    Look(azimuth(random), elevation(random), &away);
+    gaze::v1::FindRequest request;
+    request.set_word(word_of[id]);
+    gaze::v1::FindResult found;
+    grpc::ClientContext context;
+    const grpc::Status status = stub_->Find(Deadline(&context, 60), request, &found);
+    if (id == removed) {
+      ++gone_asked;
+      const bool right = status.error_code() == grpc::StatusCode::NOT_FOUND &&
+                         status.error_message().find("not there now") != std::string::npos;
+      gone_right += right;
+      std::printf("  find '%s' (taken away): %s\n", word_of[id].c_str(), status.error_message().c_str());
+      continue;
+    }
+    ++present;
+    if (!status.ok()) {
+      std::printf("  find '%s': %s\n", word_of[id].c_str(), status.error_message().c_str());
+      continue;
+    }
+    robot_s.push_back(found.robot_s());
+    wall_ms.push_back(found.wall_ms());
+    // Right if, of every object where the driver put it, the one asked for is nearest the found pixel.
+    std::string nearest;
+    double best = 40;  // px
+    for (const auto& [other, xy] : place_) {
+      if (other == removed) continue;
+      const std::optional<Eigen::Vector2d> uv = PixelOf(other, found.gaze());
+      const double d = uv ? (*uv - Eigen::Vector2d(found.u(), found.v())).norm() : 1e9;
+      if (d < best) best = d, nearest = other;
+    }
+    found_right += nearest == id;
+    wrong += !nearest.empty() && nearest != id;
+    std::printf("  find '%s': %s by %s, %d looks, %.1f s robot, %.0f ms wall; nearest truth %s (%.0f px)\n",
+                word_of[id].c_str(), found.target().c_str(), gaze::v1::FoundBy_Name(found.found_by()).c_str(), found.looks(),
+                found.robot_s(), found.wall_ms(), nearest.empty() ? "none" : nearest.c_str(), best);
+  }
+  std::printf("session: %d finds of objects on the table, %d found (%.0f%%), %d wrong objects; %d of %d 'gone' answers "
+              "right for the one taken away; time per find median %.1f s robot / %.0f ms wall, p95 %.1f s / %.0f ms\n",
+              present, found_right, 100.0 * found_right / std::max(1, present), wrong, gone_right, gone_asked,
+              Median(robot_s), Median(wall_ms), Median(robot_s, 0.95), Median(wall_ms, 0.95));
+  EXPECT_GE(found_right, present * 8 / 10) << "found objects still on the table";
+  EXPECT_EQ(wrong, 0) << "fixated another object";
+  EXPECT_EQ(gone_right, gone_asked) << "the removed one is answered as gone";
+}
+
+}  // namespace
+}  // namespace gazed::testing
