@@ -6,7 +6,7 @@ add_library(gazectl_lib STATIC
   grpc_verbs.cc
   latency_stats.cc
   natural_order.cc
-  naming_verbs.cc object_verbs.cc
+  events_verb.cc naming_verbs.cc object_verbs.cc
   out_dir.cc
   poke_verbs.cc
   sim_verb.cc
@@ -76,3 +76,17 @@ add_executable(recognition-eval recognition_eval/recognition_eval_main.cc recogn
 gazed_warnings(recognition-eval)
 target_link_libraries(recognition-eval PRIVATE gazed_poke_views gazed_recognition gazed_client_tools
   opencv_imgcodecs opencv_imgproc opencv_features2d opencv_calib3d)
+
+# The Python client (clients/python): stubs generated from proto/ by Debian's protoc and
+# grpc_python_plugin, beside a copy of gazed_client.py, in build/clients/python. Debian's
+# own python3 runs it (its python3-grpcio and python3-protobuf live there).
+find_program(GAZED_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+find_program(GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
+set(python_out ${CMAKE_CURRENT_BINARY_DIR}/python)
+add_custom_command(OUTPUT ${python_out}/gaze/v1/gaze_pb2.py ${python_out}/gaze/v1/gaze_pb2_grpc.py ${python_out}/gazed_client.py
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${python_out}
+  COMMAND protobuf::protoc -I ${PROJECT_SOURCE_DIR}/proto --python_out=${python_out} --grpc_python_out=${python_out}
+          --plugin=protoc-gen-grpc_python=${GRPC_PYTHON_PLUGIN} gaze/v1/gaze.proto
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/python/gazed_client.py ${python_out}/
+  DEPENDS ${PROJECT_SOURCE_DIR}/proto/gaze/v1/gaze.proto python/gazed_client.py)
+add_custom_target(python_client ALL DEPENDS ${python_out}/gaze/v1/gaze_pb2_grpc.py ${python_out}/gazed_client.py)

@@ -1,6 +1,7 @@
 #include "clients/gazectl_args.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "service/base/net_address.h"
 
@@ -243,6 +244,24 @@ NameArgs ParseNameArgs(const std::vector<std::string>& rest) {
   return name;
 }
 
+EventsArgs ParseEventsArgs(const std::vector<std::string>& rest) {
+  const Flags flags = VerbFlags(rest, 0, {"kind", "object", "after", "incarnation", "count"});
+  EventsArgs events;
+  std::stringstream kinds(flags.String("kind", ""));
+  for (std::string kind; std::getline(kinds, kind, ',');) {
+    if (!kind.empty()) events.kinds.push_back(kind);
+  }
+  events.object = flags.String("object", "");
+  const std::string after = flags.String("after", "0");
+  if (after.empty() || after.find_first_not_of("0123456789") != std::string::npos || after.size() > 19) {
+    throw UsageError("--after needs a sequence number, e.g. --after 120");
+  }
+  events.after = std::stoull(after);
+  events.incarnation = flags.String("incarnation", "");
+  events.count = flags.Int("count", 0, 1, kMaxCount);
+  return events;
+}
+
 std::string Usage() {
   return "usage: gazectl [--address HOST:PORT] [--domain N] [--timeout S]\n"
          "               [--dds-interface IP] [--dds-peers IP,IP] VERB\n"
@@ -315,6 +334,10 @@ std::string Usage() {
          "                                          what it named, --correct too, firm at once\n"
          "  name WORD --forget                      forget the word\n"
          "  words [ID]                              the words, of one object (or person) or all\n"
+         "  events [--kind K,K] [--object ID] [--after N --incarnation I] [--count N]\n"
+         "                                          the one result stream: segmentation,\n"
+         "                                          recognition, egomap, naming, gaze,\n"
+         "                                          headpose; each numbered, resumable after N\n"
          "  find WORD                               turn to what WORD names, search for it\n"
          "                                          there and around, fixate it (30 s, or\n"
          "                                          --timeout if longer)\n"

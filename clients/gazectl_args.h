@@ -130,6 +130,18 @@ struct NameArgs {
 /// Parses the arguments after "name". @throws UsageError.
 NameArgs ParseNameArgs(const std::vector<std::string>& rest);
 
+/// `events [--kind K[,K]] [--object ID] [--after N --incarnation I] [--count N]`.
+struct EventsArgs {
+  std::vector<std::string> kinds;  ///< kinds or areas; none: all
+  std::string object;              ///< only events about this; "" all
+  uint64_t after = 0;              ///< resume after this sequence number; 0: from now
+  std::string incarnation;         ///< the run `after` came from
+  long count = 0;                  ///< stop after this many; 0: until Ctrl-C
+};
+
+/// Parses the arguments after "events". @throws UsageError.
+EventsArgs ParseEventsArgs(const std::vector<std::string>& rest);
+
 /// What `gazectl --help` prints.
 std::string Usage();
 

@@ -23,6 +23,7 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "name") return gazectl::RunName(args);
   if (args.verb == "words") return gazectl::RunWords(args);
   if (args.verb == "find") return gazectl::RunFind(args);
+  if (args.verb == "events") return gazectl::RunEvents(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

@@ -50,5 +50,7 @@ int RunName(const Args& args);
 int RunWords(const Args& args);
 /// `find WORD`: Find. @throws UsageError.
 int RunFind(const Args& args);
+/// `events ...`: Subscribe, all N within --timeout. @throws UsageError.
+int RunEvents(const Args& args);
 
 }  // namespace gazectl

@@ -35,3 +35,17 @@ target_sources(gazed_proto PRIVATE ${dds_sources})
 target_include_directories(gazed_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(gazed_proto PUBLIC
   protobuf::libprotobuf gRPC::grpc++ fastrtps fastcdr)
+
+# The gRPC API reference (docs/api.md), generated from gaze.proto's comments.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gaze_api.desc
+  COMMAND protobuf::protoc --include_source_info -I ${CMAKE_CURRENT_SOURCE_DIR}
+          --descriptor_set_out=${CMAKE_CURRENT_BINARY_DIR}/gaze_api.desc gaze/v1/gaze.proto
+  DEPENDS gaze/v1/gaze.proto)
+add_executable(proto-doc doc/proto_doc.cc)
+gazed_warnings(proto-doc)
+target_link_libraries(proto-doc PRIVATE protobuf::libprotobuf)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/docs/api.md
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/docs
+  COMMAND proto-doc ${CMAKE_CURRENT_BINARY_DIR}/gaze_api.desc gaze/v1/gaze.proto > ${PROJECT_BINARY_DIR}/docs/api.md
+  DEPENDS proto-doc ${CMAKE_CURRENT_BINARY_DIR}/gaze_api.desc)
+add_custom_target(api_doc ALL DEPENDS ${PROJECT_BINARY_DIR}/docs/api.md)

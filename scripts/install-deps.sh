@@ -17,6 +17,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri            # OpenGL (EGL): off-screen cameras
   libdlib-dev libdlib-data                                     # dlib + its 68-point face model: landmark baseline
   python-matplotlib-data                                       # grace_hopper.jpg: the simulated person's face, tests
+  python3 python3-grpcio python3-protobuf                      # the Python client (clients/python) and its test
 )
 
 missing=()

@@ -27,7 +27,7 @@ gazed_test(service_unit_test
   SOURCES service/config_test.cc service/command_line_test.cc service/rate_meter_test.cc
           service/frame_source_test.cc service/dds_messages_test.cc service/sim_robot_test.cc
           service/poke_store_test.cc service/poke_plan_test.cc service/catalog_learning_test.cc
-          service/object_memory_test.cc service/lexicon_test.cc
+          service/object_memory_test.cc service/lexicon_test.cc service/event_log_test.cc
   LIBS gazed_app opencv_videoio)
 target_compile_definitions(service_unit_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
@@ -100,6 +100,13 @@ gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
   LIBS gazed_test_support gazed_tracking gazed_base LOCK dds)
 add_dependencies(poke_service_test gazed)
+gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support LOCK dds)
+add_dependencies(event_stream_test gazed)
+gazed_test(python_client_test SOURCES integration/python_client_test.cc LIBS gazed_test_support LOCK dds)
+target_compile_definitions(python_client_test PRIVATE GAZED_PYTHON3="${GAZED_PYTHON3}"
+  GAZED_PYTHON_PATH="${PROJECT_BINARY_DIR}/clients/python"
+  GAZED_PYTHON_EXAMPLE="${PROJECT_SOURCE_DIR}/clients/python/example_session.py")
+add_dependencies(python_client_test gazed python_client)
 gazed_test(naming_session_test SOURCES integration/naming_session_test.cc
   LIBS gazed_test_support gazed_tracking gazed_robot_sim LOCK dds)
 target_compile_definitions(naming_session_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
@@ -172,3 +179,7 @@ gazed_test(view_set_test SOURCES clients/view_set_test.cc LIBS gazed_poke_views 
 gazed_test(poke_eval_test SOURCES clients/poke_eval_test.cc LIBS gazed_poke_eval)
 target_compile_definitions(poke_eval_test PRIVATE
   GAZED_MESA_SHADER_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+
+# docs/api.md is what proto-doc makes of gaze.proto now.
+add_test(NAME api_doc_current COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/docs/api.md
+  ${PROJECT_BINARY_DIR}/docs/api.md)

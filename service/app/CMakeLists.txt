@@ -1,5 +1,5 @@
 # Configuration, command line and the composition root; gazed and robot-sim.
-add_library(gazed_app STATIC command_line.cc config.cc gazed_app.cc)
+add_library(gazed_app STATIC command_line.cc config.cc event_relay.cc gazed_app.cc)
 gazed_warnings(gazed_app)
 target_link_libraries(gazed_app PUBLIC gazed_grpc)
 

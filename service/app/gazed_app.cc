@@ -70,7 +70,11 @@ void GazedApp::MakeGaze(const Config& config) {
     gaze_ = std::make_unique<GazeStage>(
         *robot_, *dds_,
         GazeStage::Options{camera, StatePath(config.egomap_path, "egomap.sqlite"), in_step,
-                           [recognition](const cv::Mat& rgb, cv::Point px) { return recognition->ObjectAt(rgb, px); },
+                           [recognition, events = events_.get()](const cv::Mat& rgb, cv::Point px) {
+                             std::string id = recognition->ObjectAt(rgb, px);
+                             if (!id.empty()) events->Post({0, 0, 0, "egomap.filed", id, "a fixation recognised", {}});
+                             return id;
+                           },
                            [recognition](const cv::Mat& rgb, const std::string& id) -> std::optional<cv::Point> {
                              const std::optional<ObjectSighting> seen = recognition->Locate(rgb, id);
                              if (!seen) return std::nullopt;
@@ -101,12 +105,17 @@ void GazedApp::MakePoke(const Config& config) {
   try {
     catalog_ = std::make_unique<CatalogLearning>(*poke_store_);
     word_store_ = std::make_unique<WordStore>(poke_store_->path());
-    lexicon_ = std::make_unique<Lexicon>(*word_store_);
+    lexicon_ = std::make_unique<Lexicon>(*word_store_, [events = events_.get()](const std::string& change, const WordEntry& w) {
+      events->Post({0, 0, 0, "naming." + change, w.holder, "'" + w.word + "'",
+                    {{"namings", w.namings}, {"namings_needed", w.needed}, {"firm", w.firm()}}});
+    });
     objects_ = std::make_unique<ObjectMemory>(
         *poke_store_, *catalog_, [stage = recognition_.get()](auto known) { stage->SetKnown(std::move(known)); },
         [this](int gone, std::optional<int> into) {
           try {  // its egomap entry goes; its words go too, or move with its views
-            gaze_->RemoveEgomapEntry(ObjectId(gone));
+            if (gaze_->RemoveEgomapEntry(ObjectId(gone))) {
+              events_->Post({0, 0, 0, "egomap.removed", ObjectId(gone), into ? "its views are another's" : "forgotten", {}});
+            }
             if (into) lexicon_->MoveHolder(ObjectId(gone), ObjectId(*into));
             if (!into) lexicon_->DropHolder(ObjectId(gone));
           } catch (const std::exception& error) {
@@ -136,8 +145,13 @@ void GazedApp::MakePoke(const Config& config) {
         if (!publisher->Publish(r)) {
           GAZED_LOG(Warn) << r.id() << ": DDS refused its segmentation record";
         }
+        events_->Post({0, 0, r.finished_s, std::string("segmentation.") + PokeStageName(r.stage), r.id(), r.message,
+                       {{"area_px", r.features.area_px}, {"box_x", r.features.box.x}, {"box_y", r.features.box.y},
+                        {"box_width", r.features.box.width}, {"box_height", r.features.box.height}}});
         catalog_->Learn(r);
-        objects_->Enrol(r);
+        if (const std::optional<int> object = objects_->Enrol(r)) {
+          events_->Post({0, 0, r.finished_s, "recognition.enrolled", ObjectId(*object), "a view: " + r.id(), {}});
+        }
         board_->SetModule("recognition", ModuleState::kRunning, recognition_line());
       });
   board_->SetModule("segmentation", ModuleState::kRunning,
@@ -146,6 +160,7 @@ void GazedApp::MakePoke(const Config& config) {
 }
 
 GazedApp::GazedApp(const Config& config) {
+  events_ = std::make_unique<EventLog>();
   dds_ = std::make_unique<DdsParticipant>(config.dds);
   GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
   std::vector<Camera> cameras = MakeCameras(config);
@@ -163,6 +178,10 @@ GazedApp::GazedApp(const Config& config) {
   MakeHeadPose(config, cameras);
   MakeGaze(config);
   MakePoke(config);
+  event_relay_ = std::make_unique<EventRelay>(*events_, gaze_ ? &gaze_->events() : nullptr, head_pose_.get());
+  if (recognition_ != nullptr) {
+    recognition_->set_on_result([relay = event_relay_.get()](const RecognitionResult& r) { relay->OnRecognition(r); });
+  }
   for (size_t i = 0; i < cameras.size(); ++i) {
     auto publisher = std::make_unique<FramePublisher>(*dds_, ImageTopic(cameras[i].name),
                                                       OpticalFrameId(cameras[i].name),
@@ -187,7 +206,7 @@ GazedApp::GazedApp(const Config& config) {
 
   gaze_service_ = std::make_unique<GazeService>(GazeService::Cores{
       *board_, robot_ != nullptr ? robot_->sim_clock() : nullptr, head_pose_.get(), gaze_.get(), look_.get(), poke_.get(),
-      objects_.get(), recognition_.get(), lexicon_.get(), find_.get()});
+      objects_.get(), recognition_.get(), lexicon_.get(), find_.get(), events_.get()});
   grpc_server_ = std::make_unique<GrpcServer>(
       config.grpc_address, std::vector<ServedService>{{"gaze.v1.Gaze", gaze_service_.get()}});
   board_->SetModule("grpc", ModuleState::kRunning, config.grpc_address);
@@ -212,6 +231,7 @@ void GazedApp::Shutdown() {
   grpc_server_->Shutdown(std::chrono::system_clock::now() + std::chrono::milliseconds(250));
   grpc_server_.reset();
   GAZED_LOG(Debug) << "gRPC stopped";
+  event_relay_->Stop();  // it reads the gaze's and flat-track's events, which go below
   // The poke in flight retracts its arm and ends while frames still flow: a sim in step
   // waits for its frames to be taken.
   poke_.reset();
@@ -236,6 +256,7 @@ void GazedApp::Shutdown() {
   }
   gaze_.reset();  // takes its controller off the robot
   recognition_.reset();  // after the gaze, which asks it what a fixation is on
+  event_relay_.reset();  // after recognition, which tells it what it sees
   arbiter_.reset();
   heartbeat_.reset();
   frame_publishers_.clear();

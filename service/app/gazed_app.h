@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "service/app/config.h"
+#include "service/app/event_relay.h"
 #include "service/base/status_board.h"
 #include "service/camera/frame_loop.h"
 #include "service/dds/dds_participant.h"
@@ -58,6 +59,7 @@ class GazedApp {
   /// ConfigError for a poke store that cannot be used.
   void MakePoke(const Config& config);
 
+  std::unique_ptr<EventLog> events_;  // first made, last gone: every part posts to it
   std::unique_ptr<DdsParticipant> dds_;
   std::unique_ptr<Robot> robot_;  // if camera.source = sim (in-process) or remote (DDS)
   std::unique_ptr<StatusBoard> board_;
@@ -78,6 +80,7 @@ class GazedApp {
   std::unique_ptr<ObjectMemory> objects_;
   std::unique_ptr<FindBehaviour> find_;
   std::unique_ptr<PokeBehaviour> poke_;
+  std::unique_ptr<EventRelay> event_relay_;
   std::unique_ptr<GazeService> gaze_service_;
   std::unique_ptr<GrpcServer> grpc_server_;
 };

@@ -149,8 +149,11 @@ FindBehaviour::Result FindBehaviour::FindObject(Job& job, const std::string& tar
   std::string last;
   if (entry) {
     place = entry->Point(origin);
-    last = "last seen at " + Degrees(entry->direction) + " (from the egomap origin) " +
-           std::to_string(static_cast<int>(job.started_robot_s - entry->seen_s)) + " s ago (robot clock)";
+    // The wall clock: the robot's restarts with a new gazed.
+    const double now_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double ago_s = entry->seen_unix_s > 0 ? now_unix_s - entry->seen_unix_s : job.started_robot_s - entry->seen_s;
+    last = "last seen at " + Degrees(entry->direction) + " (from the egomap origin) " + std::to_string(std::lround(ago_s)) +
+           " s ago";
     const LookBehaviour::Result looked = LookAndWait(job, target);
     if (std::holds_alternative<GazeSnapshot>(looked)) {
       if (const auto seen = Confirm(job, target, true)) return FoundAt(job, target, FoundBy::kLastPlace, *seen);

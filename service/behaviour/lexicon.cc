@@ -18,7 +18,7 @@ std::string Describe(const WordEntry& e) {
 
 }  // namespace
 
-Lexicon::Lexicon(WordStore& store) : store_(store) {
+Lexicon::Lexicon(WordStore& store, OnChange on_change) : store_(store), on_change_(std::move(on_change)) {
   for (WordEntry& e : store_.Load()) words_[e.word] = std::move(e);
 }
 
@@ -84,6 +84,7 @@ Naming Lexicon::Name(const std::string& word, const std::string& holder, NamingM
   }
   store_.Save({naming.entry});
   words_[kept] = naming.entry;
+  if (on_change_) on_change_(naming.change, naming.entry);
   return naming;
 }
 
@@ -97,6 +98,7 @@ WordEntry Lexicon::Forget(const std::string& word) {
   store_.Save({}, {kept});
   const WordEntry gone = found->second;
   words_.erase(found);
+  if (on_change_) on_change_("forgotten", gone);
   return gone;
 }
 
@@ -124,6 +126,9 @@ std::vector<WordEntry> Lexicon::DropHolder(const std::string& holder) {
   const std::lock_guard lock(mutex_);
   store_.Save({}, gone);
   for (const std::string& word : gone) words_.erase(word);
+  for (const WordEntry& e : dropped) {
+    if (on_change_) on_change_("dropped", e);
+  }
   return dropped;
 }
 
@@ -132,7 +137,10 @@ void Lexicon::MoveHolder(const std::string& from, const std::string& to) {
   for (WordEntry& e : moved) e.holder = to;
   const std::lock_guard lock(mutex_);
   store_.Save(moved);
-  for (const WordEntry& e : moved) words_[e.word] = e;
+  for (const WordEntry& e : moved) {
+    words_[e.word] = e;
+    if (on_change_) on_change_("moved", e);
+  }
 }
 
 }  // namespace gazed

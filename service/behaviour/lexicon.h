@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -52,8 +53,13 @@ class Lexicon {
   static constexpr int kExclusivityExtra = 2;
   static constexpr size_t kMaxWordBytes = 40;
 
-  /// Loads the words kept in `store`, which must outlive it. @throws PokeStoreError.
-  explicit Lexicon(WordStore& store);
+  /// A change made: its name (Naming::change, or "forgotten", "dropped" with its object,
+  /// "moved" with its views) and the word as it is now (as it was, if it is gone).
+  using OnChange = std::function<void(const std::string& change, const WordEntry& word)>;
+
+  /// Loads the words kept in `store`, which must outlive it; `on_change` is told of each
+  /// change, under the lexicon's lock (it must not call back). @throws PokeStoreError.
+  explicit Lexicon(WordStore& store, OnChange on_change = {});
 
   /// `word` as kept: trimmed, ASCII lower case, runs of spaces as one. @throws
   /// NamingError(kInvalid) for an empty word, one over kMaxWordBytes, or one with other
@@ -82,6 +88,7 @@ class Lexicon {
   int NeededFor(const std::string& holder) const;
 
   WordStore& store_;
+  OnChange on_change_;
   mutable std::mutex mutex_;
   std::map<std::string, WordEntry> words_;
 };

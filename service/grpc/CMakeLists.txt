@@ -1,6 +1,6 @@
 # The gRPC server and the gaze.v1.Gaze service's handlers.
 add_library(gazed_grpc STATIC
-  gaze_handlers.cc gaze_service.cc gaze_state_proto.cc grpc_server.cc head_pose_handlers.cc naming_handlers.cc object_handlers.cc poke_handlers.cc
+  event_handlers.cc gaze_handlers.cc gaze_service.cc gaze_state_proto.cc grpc_server.cc head_pose_handlers.cc naming_handlers.cc object_handlers.cc poke_handlers.cc
   sim_handlers.cc snapshot_images.cc
   status_mapping.cc)
 gazed_warnings(gazed_grpc)

@@ -2,6 +2,7 @@
 
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "service/base/status_board.h"
+#include "service/grpc/event_handlers.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/head_pose_handlers.h"
 #include "service/grpc/naming_handlers.h"
@@ -34,10 +35,12 @@ class GazeService final
     RecognitionStage* recognition = nullptr;
     Lexicon* lexicon = nullptr;
     FindBehaviour* find = nullptr;
+    const EventLog* events = nullptr;         ///< null: no Subscribe
   };
   explicit GazeService(const Cores& c)
       : board_(c.board), sim_(c.sim, c.gaze), head_pose_(c.head_pose), gaze_(c.gaze, c.look), poke_(c.poke),
-        objects_(c.objects, c.recognition, c.gaze), naming_(c.lexicon, c.find, c.objects, c.gaze, c.recognition) {}
+        objects_(c.objects, c.recognition, c.gaze), naming_(c.lexicon, c.find, c.objects, c.gaze, c.recognition),
+        events_(c.events) {}
 
   grpc::Status GetStatus(grpc::ServerContext* context, const gaze::v1::GetStatusRequest* request,
                          gaze::v1::Status* response) override;
@@ -155,6 +158,11 @@ class GazeService final
     return naming_.Find(context, request, response);
   }
 
+  grpc::Status Subscribe(grpc::ServerContext* context, const gaze::v1::SubscribeRequest* request,
+                         grpc::ServerWriter<gaze::v1::Event>* writer) override {
+    return events_.Subscribe(context, request, writer);
+  }
+
  private:
   const StatusBoard& board_;
   SimHandlers sim_;
@@ -163,6 +171,7 @@ class GazeService final
   PokeHandlers poke_;
   ObjectHandlers objects_;
   NamingHandlers naming_;
+  EventHandlers events_;
 };
 
 /// Fills a gaze.v1.Status from a snapshot of the board.

@@ -123,6 +123,7 @@ void RecognitionStage::Work(const Frame& frame) {
     message.sightings().push_back(std::move(sighting));
   }
   writer_.Write(message);
+  if (on_result_) on_result_(result);
 }
 
 }  // namespace gazed

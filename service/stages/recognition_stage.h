@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -51,6 +52,9 @@ class RecognitionStage {
 
   /// Frame-loop sink of the left eye; returns at once.
   void OnFrame(const Frame& frame);
+  /// Told of each frame's result on the worker, after it is published; it must only
+  /// hand it on. Set before the first frame.
+  void set_on_result(std::function<void(const RecognitionResult&)> on_result) { on_result_ = std::move(on_result); }
   /// What is recognised from the next frame on; null or empty: nothing, and no work.
   void SetKnown(std::shared_ptr<const recognition::KnownObjects> known);
   std::shared_ptr<const recognition::KnownObjects> known() const;
@@ -71,6 +75,7 @@ class RecognitionStage {
   TypedWriter<gaze_msgs::msg::RecognitionPubSubType> writer_;
   mutable std::mutex mutex_;
   std::shared_ptr<const recognition::KnownObjects> known_;
+  std::function<void(const RecognitionResult&)> on_result_;
   std::unique_ptr<LatestWorker<Frame>> worker_;  // last: stopped first
 };
 

@@ -3,7 +3,7 @@
 // objects and take one away, then find each by name from random head poses, with a
 // kill -9 and restart halfway. The sim's truth (the scene file and the driver's own
 // moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
-// session of the issue (six objects of the ten-object scene, 50 finds) as a benchmark.
+// session of the issue (six objects, 50 finds) as a benchmark.
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -35,7 +35,7 @@ struct SessionSize {
 SessionSize Size() {
   const char* size = std::getenv("GAZED_SESSION");
   if (size != nullptr && std::string(size) == "full") {
-    return {std::string(GAZED_SCENES) + "/ten_objects.json", {"cube", "car", "bottle", "ball", "yellow_ball", "blue_car"}, 50};
+    return {std::string(GAZED_SCENES) + "/six_objects.json", {"cube", "car", "bottle", "ball", "green_block", "purple_ball"}, 50};
   }
   return {std::string(GAZED_SCENES) + "/four_objects.json", {"car", "cube", "ball"}, 12};
 }
@@ -161,6 +161,16 @@ class NamingSession : public ::testing::Test {
 };
 
 TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndAKill) {
+  // The one result stream, as a client watching the session sees it.
+  grpc::ClientContext events_context;
+  gaze::v1::SubscribeRequest subscribe;
+  subscribe.add_kinds("segmentation");
+  subscribe.add_kinds("naming");
+  auto events = stub_->Subscribe(&events_context, subscribe);
+  std::vector<gaze::v1::Event> seen;
+  std::thread reader([&] {
+    for (gaze::v1::Event e; events->Read(&e);) seen.push_back(e);
+  });
   // Poke each; name what each poke filed, three times (thesis 10.2).
   std::map<std::string, std::string> word_of;  // scene id -> word
   std::map<std::string, std::string> named;    // word -> scene id
@@ -184,9 +194,19 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     word_of[id] = word;
     named[word] = id;
   }
+  std::fflush(stdout);
   std::printf("named %zu of %zu objects: ", named.size(), size_.objects.size());
   for (const std::string& w : Words()) std::printf("%s  ", w.c_str());
   std::printf("\n");
+  events_context.TryCancel();
+  reader.join();
+  for (const auto& [word, id] : named) {
+    EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [&](const gaze::v1::Event& e) {
+      return e.kind() == "naming.made firm" && e.detail() == "'" + word + "'";
+    })) << "'" << word << "' made firm, on the stream";
+  }
+  EXPECT_GE(std::count_if(seen.begin(), seen.end(), [](const auto& e) { return e.kind() == "segmentation.done"; }),
+            static_cast<long>(named.size()));
   ASSERT_GE(named.size(), size_.objects.size() - 1) << "pokes that cut each object out, and names that stick";
 
   // The driver tidies the table (pokes moved things), moves some objects and takes one away.

@@ -1,0 +1,75 @@
+// The one result stream (Subscribe) through gazed's real gRPC API on the simulated robot:
+// numbered events of every kind, filtered, resumed after a reconnect, and refused with
+// OUT_OF_RANGE when what a client asks to resume from is not held.
+#include <gtest/gtest.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
+#include "tests/integration/gazed_fixture.h"
+
+namespace gazed::testing {
+namespace {
+
+using gaze::v1::Gaze;
+
+std::vector<gaze::v1::Event> Read(Gaze::Stub& stub, const gaze::v1::SubscribeRequest& request, grpc::Status* status) {
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+  auto reader = stub.Subscribe(&context, request);
+  std::vector<gaze::v1::Event> events;
+  for (gaze::v1::Event e; reader->Read(&e);) events.push_back(e);
+  *status = reader->Finish();
+  return events;
+}
+
+TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
+  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
+                      "pokes.path=:memory:"});
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  auto stub = Gaze::NewStub(gazed.channel());
+  gaze::v1::SubscribeRequest request;
+  request.set_max_events(40);
+  grpc::Status status;
+  const std::vector<gaze::v1::Event> all = Read(*stub, request, &status);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ASSERT_EQ(all.size(), 40u);
+  std::set<std::string> areas;
+  for (size_t i = 1; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].sequence(), all[i - 1].sequence() + 1) << "no filter: no gaps";
+    EXPECT_EQ(all[i].incarnation(), all[0].incarnation());
+  }
+  for (const auto& e : all) areas.insert(e.kind().substr(0, e.kind().find('.')));
+  EXPECT_TRUE(areas.count("headpose")) << "flat-track's poses are on the stream";
+
+  // A client that went away after all[9] resumes from there: the same events again.
+  request.set_after_sequence(all[9].sequence());
+  request.set_incarnation(all[9].incarnation());
+  request.set_max_events(5);
+  const std::vector<gaze::v1::Event> resumed = Read(*stub, request, &status);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ASSERT_EQ(resumed.size(), 5u);
+  for (size_t i = 0; i < resumed.size(); ++i) {
+    EXPECT_EQ(resumed[i].sequence(), all[10 + i].sequence());
+    EXPECT_EQ(resumed[i].kind(), all[10 + i].kind());
+  }
+
+  // Filtered by kind: only gaze events, numbered in the one sequence (gaps are the others).
+  gaze::v1::SubscribeRequest gaze_only;
+  gaze_only.add_kinds("gaze");
+  gaze_only.set_max_events(3);
+  for (const auto& e : Read(*stub, gaze_only, &status)) EXPECT_EQ(e.kind().rfind("gaze.", 0), 0u) << e.kind();
+  EXPECT_TRUE(status.ok()) << status.error_message();
+
+  // What cannot be resumed is said so, with what to do.
+  for (const auto& [after, incarnation] : {std::pair<uint64_t, std::string>{all.back().sequence() + 1000000, all[0].incarnation()},
+                                           {all[5].sequence(), "12345"}}) {
+    gaze::v1::SubscribeRequest bad;
+    bad.set_after_sequence(after);
+    bad.set_incarnation(incarnation);
+    Read(*stub, bad, &status);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::OUT_OF_RANGE) << status.error_message();
+    EXPECT_NE(status.error_message().find("resync"), std::string::npos) << status.error_message();
+  }
+}
+
+}  // namespace
+}  // namespace gazed::testing
