@@ -6,7 +6,7 @@ add_library(gazectl_lib STATIC
   grpc_verbs.cc
   latency_stats.cc
   natural_order.cc
-  events_verb.cc naming_verbs.cc object_verbs.cc
+  call_verb.cc events_verb.cc naming_verbs.cc object_verbs.cc
   out_dir.cc
   poke_verbs.cc
   sim_verb.cc

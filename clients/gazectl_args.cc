@@ -338,6 +338,8 @@ std::string Usage() {
          "                                          the one result stream: segmentation,\n"
          "                                          recognition, egomap, naming, gaze,\n"
          "                                          headpose; each numbered, resumable after N\n"
+         "  call METHOD [JSON]                      any unary gaze.v1.Gaze method by name, the\n"
+         "                                          request and the reply as JSON (docs/api.md)\n"
          "  find WORD                               turn to what WORD names, search for it\n"
          "                                          there and around, fixate it (30 s, or\n"
          "                                          --timeout if longer)\n"

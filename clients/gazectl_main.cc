@@ -24,6 +24,7 @@ int RunVerb(const gazectl::Args& args) {
   if (args.verb == "words") return gazectl::RunWords(args);
   if (args.verb == "find") return gazectl::RunFind(args);
   if (args.verb == "events") return gazectl::RunEvents(args);
+  if (args.verb == "call") return gazectl::RunCall(args);
   throw gazectl::UsageError("unknown verb '" + args.verb + "'");
 }
 

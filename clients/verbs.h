@@ -52,5 +52,7 @@ int RunWords(const Args& args);
 int RunFind(const Args& args);
 /// `events ...`: Subscribe, all N within --timeout. @throws UsageError.
 int RunEvents(const Args& args);
+/// `call METHOD [JSON]`: any unary method, request and reply as JSON. @throws UsageError.
+int RunCall(const Args& args);
 
 }  // namespace gazectl

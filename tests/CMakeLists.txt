@@ -130,7 +130,7 @@ add_dependencies(sim_service_test gazed)
 add_dependencies(command_line_errors_test gazed gazectl)
 
 # Benchmarks: run by hand (see README); they report figures and never run in ctest.
-foreach(bench grpc_status_bench dds_frame_bench)
+foreach(bench grpc_status_bench dds_frame_bench service_load_bench)
   add_executable(${bench} bench/${bench}.cc)
   gazed_warnings(${bench})
   target_link_libraries(${bench} PRIVATE gazectl_lib gazed_app)

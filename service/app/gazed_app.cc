@@ -135,6 +135,14 @@ void GazedApp::MakePoke(const Config& config) {
         const std::optional<PokeRecord> poke = poke_store_->Get(object->views.back(), false);
         if (!poke) return std::nullopt;
         return poke->target_Torso;
+      },
+      [events = events_.get()](const std::string& word, const FindBehaviour::Result& result) {
+        if (const auto* found = std::get_if<Found>(&result)) {
+          events->Post({0, 0, found->gaze.time_s, "find.found", found->target, "'" + word + "' " + FoundByName(found->by),
+                        {{"looks", found->looks}, {"robot_s", found->robot_s}, {"confidence", found->confidence}}});
+        } else {
+          events->Post({0, 0, 0, "find.ended", "", "'" + word + "': " + std::get<FindError>(result).what(), {}});
+        }
       });
   const auto recognition_line = [this] {
     return objects_->Summary() + "; orientation catalog learned from the pokes: " + catalog_->Summary();

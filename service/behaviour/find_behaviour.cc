@@ -43,9 +43,9 @@ struct FindBehaviour::Job {
 };
 
 FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight,
-                             PokedAt poked_at)
+                             PokedAt poked_at, OnEnd on_end)
     : lexicon_(lexicon), look_(look), gaze_(gaze), sight_(std::move(sight)), poked_at_(std::move(poked_at)),
-      worker_([this] { Work(); }) {}
+      on_end_(std::move(on_end)), worker_([this] { Work(); }) {}
 
 FindBehaviour::~FindBehaviour() {
   Stop();
@@ -105,6 +105,7 @@ void FindBehaviour::Work() {
       const std::lock_guard lock(mutex_);
       running_.reset();
     }
+    if (on_end_) on_end_(job->word, result);
     job->done(result);
   }
 }

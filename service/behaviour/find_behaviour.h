@@ -64,14 +64,18 @@ class FindBehaviour {
   /// Where an object was last poked (torso frame, m), if it ever was.
   using PokedAt = std::function<std::optional<Eigen::Vector3d>(const std::string& id)>;
 
+  using Result = std::variant<Found, FindError>;
+  /// Told how each find ended, with its word, on the behaviour's thread.
+  using OnEnd = std::function<void(const std::string& word, const Result& result)>;
+
   /// All must outlive it.
-  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight, PokedAt poked_at);
+  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight, PokedAt poked_at,
+                OnEnd on_end = {});
   ~FindBehaviour();
 
   /// Ends the finds on their way (kShuttingDown) and refuses new ones.
   void Stop();
 
-  using Result = std::variant<Found, FindError>;
   using Done = std::function<void(const Result&)>;
   /// Starts finding what `word` names; `done` runs once, on another thread. `cancelled`
   /// is asked now and then (the client went away). @throws NamingError(kInvalid) for a
@@ -99,6 +103,7 @@ class FindBehaviour {
   const GazeStage& gaze_;
   Sight sight_;
   PokedAt poked_at_;
+  OnEnd on_end_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<std::shared_ptr<Job>> queue_;

@@ -6,6 +6,7 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "common/units.h"
+#include "service/grpc/call_deadline.h"
 #include "service/grpc/gaze_handlers.h"
 #include "service/grpc/gaze_state_proto.h"
 #include "service/grpc/look_target_proto.h"
@@ -17,7 +18,6 @@ namespace gazed {
 namespace {
 
 constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
-constexpr auto kReplyMargin = std::chrono::milliseconds(100);  // at least; a twentieth of a long deadline
 
 const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
                             "no gaze: there is no robot (camera.source = sim or remote has one)");
@@ -38,15 +38,8 @@ grpc::ServerUnaryReactor* GazeHandlers::LookAt(grpc::CallbackServerContext* cont
     } else {
       return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
     }
-    // The call's own deadline, less the time to get the answer back on a loaded machine (so
-    // the client hears why); kDefaultLookDeadline for a call without one.
-    std::chrono::system_clock::duration wait = kDefaultLookDeadline;
-    if (context->deadline() != std::chrono::system_clock::time_point::max()) {
-      const auto left = context->deadline() - std::chrono::system_clock::now();
-      wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
-    }
     // No server thread waits for the look: the reply goes out from the behaviour's thread.
-    look_->Look(target, std::chrono::steady_clock::now() + wait, [reactor, response](const LookBehaviour::Result& result) {
+    look_->Look(target, WorkDeadline(*context, kDefaultLookDeadline), [reactor, response](const LookBehaviour::Result& result) {
       if (const auto* snapshot = std::get_if<GazeSnapshot>(&result)) {
         ToGazeStateProto(*snapshot, response);
         reactor->Finish(grpc::Status::OK);

@@ -3,6 +3,7 @@
 #include <google/protobuf/util/time_util.h>
 
 #include "common/units.h"
+#include "service/grpc/call_deadline.h"
 #include "service/grpc/gaze_state_proto.h"
 #include "service/grpc/status_mapping.h"
 
@@ -12,7 +13,6 @@ namespace {
 using google::protobuf::util::TimeUtil;
 
 constexpr auto kDefaultFindDeadline = std::chrono::seconds(30);
-constexpr auto kReplyMargin = std::chrono::milliseconds(100);  // at least; a twentieth of a long deadline
 
 const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
                             "naming is of things the robot has poked and needs a robot: start gazed with camera.source = sim "
@@ -128,12 +128,7 @@ grpc::ServerUnaryReactor* NamingHandlers::Find(grpc::CallbackServerContext* cont
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   const grpc::Status refused = Guarded([&]() -> grpc::Status {
     if (find_ == nullptr) return kNoRobot;
-    std::chrono::system_clock::duration wait = kDefaultFindDeadline;
-    if (context->deadline() != std::chrono::system_clock::time_point::max()) {
-      const auto left = context->deadline() - std::chrono::system_clock::now();
-      wait = left - std::max<std::chrono::system_clock::duration>(kReplyMargin, left / 20);
-    }
-    find_->Find(request->word(), std::chrono::steady_clock::now() + wait, [context] { return context->IsCancelled(); },
+    find_->Find(request->word(), WorkDeadline(*context, kDefaultFindDeadline), [context] { return context->IsCancelled(); },
                 [reactor, response](const FindBehaviour::Result& result) {
                   const auto* found = std::get_if<Found>(&result);
                   if (found == nullptr) {

@@ -17,6 +17,7 @@ class FakeGazed final : public gaze::v1::Gaze::Service {
  public:
   std::atomic<uint32_t> stepped{0};  ///< steps of the last StepSim
   gaze::v1::PersonPokeRequest person_poke;  ///< the last PersonPoke
+  gaze::v1::NameRequest name;                ///< the last Name
 
   grpc::Status GetStatus(grpc::ServerContext*, const gaze::v1::GetStatusRequest*, gaze::v1::Status* out) override {
     out->add_cameras()->set_target_rate_hz(30);
@@ -30,6 +31,18 @@ class FakeGazed final : public gaze::v1::Gaze::Service {
     stepped = request->steps();
     Clock(out);
     out->set_physics_steps(request->steps());
+    return grpc::Status::OK;
+  }
+  grpc::Status Name(grpc::ServerContext*, const gaze::v1::NameRequest* request, gaze::v1::Word* out) override {
+    name = *request;
+    if (request->word() == "car") {
+      return {grpc::StatusCode::FAILED_PRECONDITION, "'car' names objects/0 (firm, 3 namings), not objects/1"};
+    }
+    out->set_word(request->word());
+    out->set_target(request->object());
+    out->set_namings(1);
+    out->set_namings_needed(3);
+    out->set_change("associated");
     return grpc::Status::OK;
   }
   grpc::Status PersonPoke(grpc::ServerContext*, const gaze::v1::PersonPokeRequest* request, gaze::v1::SimClock* out) override {
@@ -119,6 +132,32 @@ TEST_F(GazectlCallsTest, SimPersonPokeSendsTheObjectAndTheDirectionIfGiven) {
   const Completed unknown = Gazectl({"sim", "person-poke", "unicorn"});
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.err.find("no object 'unicorn' in the scene"), std::string::npos) << unknown.err;
+}
+
+TEST_F(GazectlCallsTest, NameSendsTheWordTheObjectAndTheModeAndSaysWhatHoldsAWord) {
+  const Completed named = Gazectl({"name", "teddy bear", "--object", "2", "--move"});
+  EXPECT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_EQ(named.out, "associated: 'teddy bear' -> objects/2  tentative (1 of 3 namings)\n");
+  EXPECT_EQ(gazed_.name.object(), "objects/2") << "a bare number is an object id";
+  EXPECT_EQ(gazed_.name.mode(), gaze::v1::MOVE);
+  const Completed held = Gazectl({"name", "car", "--object", "objects/1"});
+  EXPECT_EQ(held.exit_code, 1);
+  EXPECT_NE(held.err.find("FAILED_PRECONDITION: 'car' names objects/0"), std::string::npos) << held.err;
+  EXPECT_EQ(Gazectl({"name", "car", "--move", "--correct"}).exit_code, 2) << "one mode at a time";
+}
+
+TEST_F(GazectlCallsTest, CallTakesAnyUnaryMethodWithJson) {
+  const Completed called = Gazectl({"call", "StepSim", "{\"steps\": 7}"});
+  EXPECT_EQ(called.exit_code, 0) << called.err;
+  EXPECT_EQ(gazed_.stepped.load(), 7u);
+  EXPECT_NE(called.out.find("\"physics_steps\": \"7\""), std::string::npos) << called.out;
+  const Completed bad_json = Gazectl({"call", "StepSim", "{\"stepz\": 7}"});
+  EXPECT_EQ(bad_json.exit_code, 2);
+  EXPECT_NE(bad_json.err.find("not a gaze.v1.StepSimRequest in JSON"), std::string::npos) << bad_json.err;
+  const Completed unknown = Gazectl({"call", "Teleport", "{}"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no method 'Teleport'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(Gazectl({"call", "Subscribe", "{}"}).exit_code, 2) << "streams have their own verbs";
 }
 
 TEST_F(GazectlCallsTest, ATimeoutFromALiveGazedIsNotUnreachable) {

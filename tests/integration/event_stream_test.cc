@@ -1,6 +1,8 @@
 // The one result stream (Subscribe) through gazed's real gRPC API on the simulated robot:
 // numbered events of every kind, filtered, resumed after a reconnect, and refused with
 // OUT_OF_RANGE when what a client asks to resume from is not held.
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "gaze/v1/gaze.grpc.pb.h"
@@ -69,6 +71,49 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
     EXPECT_EQ(status.error_code(), grpc::StatusCode::OUT_OF_RANGE) << status.error_message();
     EXPECT_NE(status.error_message().find("resync"), std::string::npos) << status.error_message();
   }
+}
+
+// A client that goes away mid-find cancels its find, and only that: the stream says how it
+// ended, and the next find by another client runs at once.
+TEST(EventStreamTest, AFindWhoseClientGoesAwayEndsAsCancelled) {
+  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
+                      "pokes.path=:memory:"});
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  auto stub = Gaze::NewStub(gazed.channel());
+  gaze::v1::NameRequest name;  // the person's name: its find looks for a face, and takes a while
+  name.set_word("anna");
+  name.set_object("person");
+  gaze::v1::Word word;
+  grpc::ClientContext name_context;
+  ASSERT_TRUE(stub->Name(&name_context, name, &word).ok());
+
+  grpc::ClientContext events_context;
+  gaze::v1::SubscribeRequest finds;
+  finds.add_kinds("find");
+  auto events = stub->Subscribe(&events_context, finds);
+  gaze::v1::FindRequest request;
+  request.set_word("anna");
+  grpc::ClientContext find_context;
+  gaze::v1::FindResult found;
+  std::thread leaver([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    find_context.TryCancel();
+  });
+  const grpc::Status cancelled = stub->Find(&find_context, request, &found);
+  leaver.join();
+  EXPECT_EQ(cancelled.error_code(), grpc::StatusCode::CANCELLED);
+  gaze::v1::Event ended;
+  ASSERT_TRUE(events->Read(&ended));
+  EXPECT_EQ(ended.kind(), "find.ended");
+  EXPECT_NE(ended.detail().find("the client cancelled the find"), std::string::npos) << ended.detail();
+
+  grpc::ClientContext again_context;
+  again_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+  const grpc::Status again = stub->Find(&again_context, request, &found);
+  EXPECT_TRUE(again.ok() || again.error_code() == grpc::StatusCode::NOT_FOUND) << again.error_message();
+  ASSERT_TRUE(events->Read(&ended));
+  EXPECT_EQ(ended.detail().find("cancelled"), std::string::npos) << "the second find ran to its end: " << ended.detail();
+  events_context.TryCancel();
 }
 
 }  // namespace

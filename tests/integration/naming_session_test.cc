@@ -261,20 +261,24 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     }
     robot_s.push_back(found.robot_s());
     wall_ms.push_back(found.wall_ms());
-    // Right if, of every object where the driver put it, the one asked for is nearest the found pixel.
+    // Right if, of every object where the driver put it, the one asked for is nearest the
+    // fixated pixel, and within 60 px (13 cm at 0.65 m, the objects' least spacing).
     std::string nearest;
-    double best = 40;  // px
+    double best = 60;  // px
+    const Eigen::Vector2d fixated(found.gaze().target_u(), found.gaze().target_v());
     for (const auto& [other, xy] : place_) {
       if (other == removed) continue;
       const std::optional<Eigen::Vector2d> uv = PixelOf(other, found.gaze());
-      const double d = uv ? (*uv - Eigen::Vector2d(found.u(), found.v())).norm() : 1e9;
+      const double d = uv ? (*uv - fixated).norm() : 1e9;
       if (d < best) best = d, nearest = other;
     }
     found_right += nearest == id;
     wrong += !nearest.empty() && nearest != id;
-    std::printf("  find '%s': %s by %s, %d looks, %.1f s robot, %.0f ms wall; nearest truth %s (%.0f px)\n",
-                word_of[id].c_str(), found.target().c_str(), gaze::v1::FoundBy_Name(found.found_by()).c_str(), found.looks(),
-                found.robot_s(), found.wall_ms(), nearest.empty() ? "none" : nearest.c_str(), best);
+    const std::optional<Eigen::Vector2d> truth = PixelOf(id, found.gaze());
+    std::printf("  find '%s': %s by %s, %d looks, %.1f s robot, %.0f ms wall; nearest truth %s (%.0f px); sighting %.0f px "
+                "from its truth\n", word_of[id].c_str(), found.target().c_str(), gaze::v1::FoundBy_Name(found.found_by()).c_str(),
+                found.looks(), found.robot_s(), found.wall_ms(), nearest.empty() ? "none" : nearest.c_str(), best,
+                truth ? (*truth - Eigen::Vector2d(found.u(), found.v())).norm() : -1.0);
   }
   std::printf("session: %d finds of objects on the table, %d found (%.0f%%), %d wrong objects; %d of %d 'gone' answers "
               "right for the one taken away; time per find median %.1f s robot / %.0f ms wall, p95 %.1f s / %.0f ms\n",
