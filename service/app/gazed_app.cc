@@ -126,7 +126,7 @@ void GazedApp::MakePoke(const Config& config) {
     throw ConfigError(std::string("pokes.path: ") + error.what());
   }
   find_ = std::make_unique<FindBehaviour>(
-      *lexicon_, *look_, *gaze_,
+      *lexicon_, *look_, *arbiter_, *gaze_,
       [recognition = recognition_.get()](const cv::Mat& rgb, const std::string& id) { return recognition->Locate(rgb, id); },
       [this](const std::string& id) -> std::optional<Eigen::Vector3d> {
         const std::optional<int> number = ParseObjectId(id);

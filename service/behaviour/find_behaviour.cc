@@ -1,5 +1,6 @@
 #include "service/behaviour/find_behaviour.h"
 
+#include <algorithm>
 #include <cmath>
 #include <future>
 #include <iomanip>
@@ -33,18 +34,49 @@ std::string Degrees(const tracking::GazeDirection& d) {
 const char* FoundByName(FoundBy by) { return by == FoundBy::kLastPlace ? "last_place" : "searched_nearby"; }
 
 struct FindBehaviour::Job {
+  struct Waiter {
+    std::function<bool()> cancelled;
+    Done done;
+  };
   std::string word, target;
-  std::chrono::steady_clock::time_point deadline, started;
+  std::chrono::steady_clock::time_point started;
   double started_robot_s = 0;
-  std::function<bool()> cancelled;
-  Done done;
   int looks = 0;
   std::atomic<bool> superseded{false};
+
+  /// A find for the same thing joins the one on its way: it ends when the last of them.
+  void Join(Waiter waiter, std::chrono::steady_clock::time_point until) {
+    const std::lock_guard lock(mutex);
+    waiters.push_back(std::move(waiter));
+    deadline = std::max(deadline, until);
+  }
+  std::chrono::steady_clock::time_point Deadline() {
+    const std::lock_guard lock(mutex);
+    return deadline;
+  }
+  /// Every client that asked has gone.
+  bool Cancelled() {
+    const std::lock_guard lock(mutex);
+    return std::all_of(waiters.begin(), waiters.end(), [](const Waiter& w) { return w.cancelled && w.cancelled(); });
+  }
+  void End(const Result& result) {
+    std::vector<Waiter> ending;
+    {
+      const std::lock_guard lock(mutex);
+      ending.swap(waiters);
+    }
+    for (const Waiter& w : ending) w.done(result);
+  }
+
+ private:
+  std::mutex mutex;
+  std::vector<Waiter> waiters;
+  std::chrono::steady_clock::time_point deadline;
 };
 
-FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight,
-                             PokedAt poked_at, OnEnd on_end)
-    : lexicon_(lexicon), look_(look), gaze_(gaze), sight_(std::move(sight)), poked_at_(std::move(poked_at)),
+FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, const GazeStage& gaze,
+                             Sight sight, PokedAt poked_at, OnEnd on_end)
+    : lexicon_(lexicon), look_(look), arbiter_(arbiter), gaze_(gaze), sight_(std::move(sight)), poked_at_(std::move(poked_at)),
       on_end_(std::move(on_end)), worker_([this] { Work(); }) {}
 
 FindBehaviour::~FindBehaviour() {
@@ -60,7 +92,7 @@ void FindBehaviour::Stop() {
     dropped.swap(queue_);
   }
   wake_.notify_all();
-  for (const auto& job : dropped) job->done(FindError(FindError::Code::kShuttingDown, "gazed is shutting down"));
+  for (const auto& job : dropped) job->End(FindError(FindError::Code::kShuttingDown, "gazed is shutting down"));
 }
 
 void FindBehaviour::Find(const std::string& word, std::chrono::steady_clock::time_point deadline,
@@ -71,22 +103,25 @@ void FindBehaviour::Find(const std::string& word, std::chrono::steady_clock::tim
                                                       "' has never been named: name what it is while the robot "
                                                       "fixates it (gazectl name WORD), three times to make it firm");
   }
-  auto job = std::make_shared<Job>();
-  job->word = entry->word;
-  job->target = entry->holder;
-  job->deadline = deadline;
-  job->cancelled = std::move(cancelled);
-  job->done = std::move(done);
+  Job::Waiter waiter{std::move(cancelled), std::move(done)};
   std::deque<std::shared_ptr<Job>> superseded;
   {
     const std::lock_guard lock(mutex_);
     if (stopping_) throw FindError(FindError::Code::kShuttingDown, "gazed is shutting down");
+    // Many clients asking for the same thing share one find rather than supersede each other.
+    for (const std::shared_ptr<Job>& same : {running_, queue_.empty() ? nullptr : queue_.back()}) {
+      if (same && !same->superseded && same->target == entry->holder) return same->Join(std::move(waiter), deadline);
+    }
+    auto job = std::make_shared<Job>();
+    job->word = entry->word;
+    job->target = entry->holder;
+    job->Join(std::move(waiter), deadline);
     superseded.swap(queue_);
     if (running_) running_->superseded = true;
     queue_.push_back(job);
   }
   wake_.notify_all();
-  for (const auto& old : superseded) old->done(FindError(FindError::Code::kSuperseded, "superseded by a newer find"));
+  for (const auto& old : superseded) old->End(FindError(FindError::Code::kSuperseded, "superseded by a newer find"));
 }
 
 void FindBehaviour::Work() {
@@ -106,15 +141,15 @@ void FindBehaviour::Work() {
       running_.reset();
     }
     if (on_end_) on_end_(job->word, result);
-    job->done(result);
+    job->End(result);
   }
 }
 
-void FindBehaviour::CheckGoing(const Job& job) const {
+void FindBehaviour::CheckGoing(Job& job) const {
   using Code = FindError::Code;
   if (job.superseded) throw FindError(Code::kSuperseded, "superseded by a newer find");
-  if (job.cancelled && job.cancelled()) throw FindError(Code::kCancelled, "the client cancelled the find");
-  if (std::chrono::steady_clock::now() > job.deadline) {
+  if (job.Cancelled()) throw FindError(Code::kCancelled, "the client cancelled the find");
+  if (std::chrono::steady_clock::now() > job.Deadline()) {
     throw FindError(Code::kDeadline, "'" + job.word + "' (" + job.target + ") not found before the deadline, after " +
                                          std::to_string(job.looks) + " looks (is the simulation paused? gazectl sim resume)");
   }
@@ -184,10 +219,15 @@ FindBehaviour::Result FindBehaviour::FindObject(Job& job, const std::string& tar
 
 LookBehaviour::Result FindBehaviour::LookAndWait(Job& job, const LookTarget& target) {
   CheckGoing(job);
+  // A strike half done would leave the arm where it stopped and the object half pushed.
+  while (arbiter_.Holder(Resource::kHead) == "poke") {
+    std::this_thread::sleep_for(kPoll);
+    CheckGoing(job);
+  }
   auto done = std::make_shared<std::promise<LookBehaviour::Result>>();
   std::future<LookBehaviour::Result> result = done->get_future();
   try {
-    look_.Look(target, job.deadline, [done](const LookBehaviour::Result& r) { done->set_value(r); });
+    look_.Look(target, job.Deadline(), [done](const LookBehaviour::Result& r) { done->set_value(r); });
   } catch (const GazeRequestError& error) {
     return error;  // out of reach: nothing moved
   }

@@ -55,8 +55,10 @@ struct Found {
 /// Find by name (thesis 10.2): a word invokes its object; the egomap drives the eyes to
 /// its last known place, recognition looks for it there and, if it is not there, around
 /// it, and it is fixated. A person's word looks for the face. Finds run one at a time on
-/// the behaviour's own thread (each look takes the head from the arbiter): a newer find
-/// supersedes the one before. Thread-safe.
+/// the behaviour's own thread (each look takes the head from the arbiter): a find for the
+/// same thing joins the one on its way (it ends when every client that asked has gone), a
+/// find for another supersedes it. A poke in flight is not interrupted: each look waits
+/// for the arm to be back at rest. Thread-safe.
 class FindBehaviour {
  public:
   /// Recognition's best sighting of an object in an image (RecognitionStage::Locate).
@@ -69,8 +71,8 @@ class FindBehaviour {
   using OnEnd = std::function<void(const std::string& word, const Result& result)>;
 
   /// All must outlive it.
-  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const GazeStage& gaze, Sight sight, PokedAt poked_at,
-                OnEnd on_end = {});
+  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, const GazeStage& gaze, Sight sight,
+                PokedAt poked_at, OnEnd on_end = {});
   ~FindBehaviour();
 
   /// Ends the finds on their way (kShuttingDown) and refuses new ones.
@@ -95,11 +97,12 @@ class FindBehaviour {
   /// motion, near the tracked pixel if `near_target`; none if it is not seen.
   std::optional<ObjectSighting> Confirm(Job& job, const std::string& target, bool near_target);
   /// Throws the FindError that stops `job` now, if any.
-  void CheckGoing(const Job& job) const;
+  void CheckGoing(Job& job) const;
   Found FoundAt(const Job& job, const std::string& target, FoundBy by, const ObjectSighting& seen) const;
 
   const Lexicon& lexicon_;
   LookBehaviour& look_;
+  const Arbiter& arbiter_;
   const GazeStage& gaze_;
   Sight sight_;
   PokedAt poked_at_;

@@ -1,5 +1,5 @@
-// gazed under load, as the guarantees ask: 100 gRPC clients at once (status, find
-// by name, the event stream) and 10 DDS frame subscribers while the robot pokes, against
+// gazed under load: 100 gRPC clients at once (70 polling status at 20 Hz, 10 finding by
+// name back to back, 20 on the event stream) and 10 DDS frame subscribers while the robot pokes, against
 // a running gazed on the simulated robot. Reports calls/s and latency of status and find,
 // events received, each subscriber's frame rate, and gazed's own camera rate before the
 // load (the baseline) and under it.
@@ -29,6 +29,7 @@ using Clock = std::chrono::steady_clock;
 using gaze::v1::Gaze;
 
 constexpr int kStatusClients = 70, kFindClients = 10, kEventClients = 20, kDdsSubscribers = 10;
+constexpr auto kStatusEvery = std::chrono::milliseconds(50);  // a status client polls at 20 Hz, as a dashboard does
 
 double Ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
 
@@ -105,7 +106,8 @@ int main(int argc, char** argv) {
     threads.emplace_back([&, c] {
       auto stub = Gaze::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));  // a client each
       if (c < kStatusClients) {
-        while (!stop) {
+        for (auto next = Clock::now(); !stop; next += kStatusEvery) {
+          std::this_thread::sleep_until(next);
           const auto start = Clock::now();
           grpc::ClientContext context;
           gaze::v1::Status status;
@@ -134,8 +136,9 @@ int main(int argc, char** argv) {
       }
     });
   }
-  threads.emplace_back([&] {  // the robot pokes throughout
-    while (!stop) {
+  threads.emplace_back([&] {  // the robot pokes throughout, one poke every 10 s
+    for (auto next = Clock::now(); !stop; next += std::chrono::seconds(10)) {
+      std::this_thread::sleep_until(next);
       std::string id;
       const gaze::v1::PokeStage stage = Poke(*main_stub, -7, -57, &id);
       const std::lock_guard lock(mutex);
