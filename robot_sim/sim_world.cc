@@ -237,8 +237,8 @@ constexpr double kAwayFallM = 10;
 
 void SimWorld::Impl::PlaceAt(const ObjectBody& object, SimTK::State& s, const SimTK::Vec3& p_W) const {
   system.realize(s, SimTK::Stage::Position);
-  SimTK::Transform X_GB = object.body.getBodyTransform(s);
-  X_GB.updP() = p_W;
+  // Set down the right way up, turned as the scene had it (a poke may have rolled it over).
+  const SimTK::Transform X_GB(SimTK::Rotation(object.spec.yaw_rad, SimTK::ZAxis), p_W);
   // A free body's mobilizer frame on the ground is its pose at the start (sim_bodies.cc).
   object.body.setQToFitTransform(s, ~object.body.getInboardFrame(s) * X_GB * object.body.getOutboardFrame(s));
   object.body.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
@@ -266,11 +266,10 @@ void SimWorld::Place(const std::string& object_id, const std::optional<Eigen::Ve
   const size_t index = static_cast<size_t>(&object - impl_->objects.data());
   SimTK::State& s = impl_->integrator->updAdvancedState();
   const auto at = std::find(impl_->away.begin(), impl_->away.end(), index);
-  const bool was_away = at != impl_->away.end();
-  if (was_away) impl_->away.erase(at);
-  SimTK::State start = impl_->initial_state;  // where it rests, if it is not on the table now
-  impl_->system.realize(was_away ? start : s, SimTK::Stage::Position);
-  const double z = object.body.getBodyOriginLocation(was_away ? start : s)[2];
+  if (at != impl_->away.end()) impl_->away.erase(at);
+  SimTK::State start = impl_->initial_state;  // the height it rests at, the right way up
+  impl_->system.realize(start, SimTK::Stage::Position);
+  const double z = object.body.getBodyOriginLocation(start)[2];
   constexpr double kLiftM = 0.003;  // set down from just above, to settle on the table
   if (xy_W) {
     impl_->PlaceAt(object, s, SimTK::Vec3(xy_W->x(), xy_W->y(), z + kLiftM));

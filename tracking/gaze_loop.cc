@@ -108,9 +108,9 @@ void GazeLoop::LookAtPixel(const Eigen::Vector2d& uv) {
   refixating_.reset();
   seeking_person_.reset();
   const bool textured = CommitTarget(cv::Point2d(uv.x(), uv.y()), TargetSource::kRequest, "");
-  // Stereo matches the tracker's template (on a plain face, at its edge), so a featureless
-  // patch has no depth either.
-  const std::optional<Eigen::Vector3d> stereo = textured ? Stereo(last_, tracker_.pixel()) : std::optional<Eigen::Vector3d>();
+  // Stereo matches the tracker's template, so a featureless patch has no depth either.
+  const std::optional<Eigen::Vector3d> stereo =
+      textured ? Stereo(last_, cv::Point2d(uv.x(), uv.y())) : std::optional<Eigen::Vector3d>();
   controller_.Saccade(PointAt(last_.head.q, uv, stereo));
   // Nothing to track there: hold the place itself, as for a requested direction.
   if (!textured) SetHoldingDirection(true);

@@ -95,7 +95,7 @@ std::optional<cv::Point2d> Tracker::NearestTextured(const cv::Mat& rgb, const cv
 bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
   pixel_ = Clamped(pixel, options_.template_px, rgb.size());
   bool textured = Textured(rgb, pixel_);
-  if (!textured && source != TargetSource::kAttention && options_.commit_near_px > 0) {
+  if (!textured && source == TargetSource::kEgomap && options_.commit_near_px > 0) {
     if (const std::optional<cv::Point2d> edge = NearestTextured(rgb, pixel)) {
       pixel_ = *edge;
       textured = true;

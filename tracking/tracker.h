@@ -51,9 +51,9 @@ struct TrackerOptions {
   /// Standard deviation of the template's grey levels (0-255) below which a patch is
   /// featureless: normalised correlation of flat patches is ~1 anywhere. >= 0.
   double min_contrast = 4.0;
-  /// A target asked for (not attention's) on a featureless patch, such as the middle of a
-  /// plain face, is committed to the nearest patch this near that has contrast and still
-  /// holds the colour at the pixel: the object's own edge. [0, 200]; 0: never.
+  /// A recognised object refixated (TargetSource::kEgomap) on a featureless patch, such as
+  /// the middle of a plain face, is committed to the nearest patch this near that has
+  /// contrast and still holds the colour at the pixel: the object's own edge. [0, 200]; 0: never.
   int commit_near_px = 40;
 
   /// True if every field is in range; else false naming each offending field, its value
@@ -73,7 +73,7 @@ class Tracker {
   explicit Tracker(const Options& options = {});
 
   /// The one entry point for gaze targets: commit to what is at `pixel` in `rgb` now
-  /// (pixel() says where: a requested target on a plain patch moves to its edge, see
+  /// (pixel() says where: a refixated object's plain patch moves to its edge, see
   /// commit_near_px). Clamped into the image so the template fits. Returns false, and the
   /// state is lost (kFeatureless), if the patch there has nothing to track.
   bool Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source);

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A whole session with gazed from Python: status, a poke that cuts the car out, its name
-heard three times, a look away, the car found by name, and what the session put on the
-event stream, resumed from the first sequence number seen.
+heard three times, the car put back and a look away, the car found by name, and what the
+session put on the event stream, resumed from the first sequence number seen.
 
     PYTHONPATH=build/clients/python /usr/bin/python3 clients/python/example_session.py --address 127.0.0.1:50051
 
@@ -42,6 +42,9 @@ def main():
     except GazedError as error:
         print(f"naming the person 'car' is refused: {error.code.name}")
 
+    # The poke pushed the car about: the person puts it back, the right way up, and the
+    # robot looks away.
+    gazed.call("PlaceSimObject", pb.PlaceSimObjectRequest(object="car", table=pb.TablePlace(x=0.5, y=-0.05)))
     gazed.look(30, -10)
     found = gazed.find("car")
     print(f"found '{found.word}' ({found.target}) by {pb.FoundBy.Name(found.found_by)}: azimuth {found.azimuth_deg:.1f}, "

@@ -268,7 +268,10 @@ std::optional<ObjectSighting> FindBehaviour::Confirm(Job& job, const std::string
                      << "; tracker " << tracking::TrackerStateName(s.tracker_state) << " at (" << s.target_px.x << ", " << s.target_px.y << ")";
     if (!seen) continue;
     if (!near_target) return seen;
-    if (Tracking(s) && std::hypot(seen->centre.x - s.target_px.x, seen->centre.y - s.target_px.y) < kNearTargetPx) return seen;
+    // Tracked, near the tracker's target; a plain object looked at by its pixel is held by
+    // its place, so near the fovea.
+    const cv::Point2d at = Tracking(s) ? s.target_px : cv::Point2d(view->left_rgb.cols / 2.0, view->left_rgb.rows / 2.0);
+    if (std::hypot(seen->centre.x - at.x, seen->centre.y - at.y) < kNearTargetPx) return seen;
   }
   return std::nullopt;
 }
