@@ -61,7 +61,8 @@ class PokeBehaviour {
     double idle_every_s = 0;
   };
 
-  /// Called with each poke once it has finished and been stored, on the poke's thread.
+  /// Called with each poke once it has finished and been stored, on the poke's thread, before
+  /// it shows as finished: a client that sees it done finds what it taught.
   using Finished = std::function<void(const PokeRecord&)>;
   /// Everything must outlive it.
   PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter, PokeStore& store,

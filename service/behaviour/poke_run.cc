@@ -363,40 +363,40 @@ void PokeBehaviour::Finish(Running& run, PokeStage stage, const std::string& mes
   PokeRecord record;
   {
     const std::lock_guard lock(mutex_);
-    current_->stage = stage;
-    current_->message = message;
-    current_->finished_s = robot_.State().time_s;
-    current_->cycle_s = current_->finished_s - current_->started_s;
     record = *current_;
   }
-  if (run.idle && !run.arm_moved && stage != PokeStage::kDone) {
-    GAZED_LOG(Info) << record.id() << " idle poke not made (not stored): " << message;
+  record.stage = stage;
+  record.message = message;
+  record.finished_s = robot_.State().time_s;
+  record.cycle_s = record.finished_s - record.started_s;
+  // Shown finished only once it is stored and has taught what it teaches, so a client that
+  // sees DONE finds its object in the object memory.
+  const auto show = [&] {
     {
       const std::lock_guard lock(mutex_);
+      current_->stage = record.stage;
+      current_->message = record.message;
+      current_->finished_s = record.finished_s;
+      current_->cycle_s = record.cycle_s;
       ++version_;
       run.failure.clear();
     }
     changed_.notify_all();
-    return;
+  };
+  if (run.idle && !run.arm_moved && stage != PokeStage::kDone) {
+    GAZED_LOG(Info) << record.id() << " idle poke not made (not stored): " << message;
+    return show();
   }
-  std::string stored;
   try {
     store_.Save(record);
   } catch (const PokeStoreError& error) {
-    stored = std::string(" (not stored: ") + error.what() + ")";
+    record.message += std::string(" (not stored: ") + error.what() + ")";
     GAZED_LOG(Warn) << record.id() << ": " << error.what();
   }
   GAZED_LOG(Info) << record.id() << " " << PokeActionName(record.action) << ": " << PokeStageName(stage) << ", "
-                  << message << stored << " (" << record.cycle_s << " s of robot time)";
-  {
-    const std::lock_guard lock(mutex_);
-    current_->message += stored;
-    record.message = current_->message;
-    ++version_;
-    run.failure.clear();
-  }
+                  << record.message << " (" << record.cycle_s << " s of robot time)";
   if (on_finished_) on_finished_(record);
-  changed_.notify_all();
+  show();
 }
 
 }  // namespace gazed

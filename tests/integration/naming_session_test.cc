@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <random>
 #include <thread>
 #include <unistd.h>
@@ -167,9 +168,13 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   subscribe.add_kinds("segmentation");
   subscribe.add_kinds("naming");
   auto events = stub_->Subscribe(&events_context, subscribe);
+  std::mutex seen_mutex;
   std::vector<gaze::v1::Event> seen;
   std::thread reader([&] {
-    for (gaze::v1::Event e; events->Read(&e);) seen.push_back(e);
+    for (gaze::v1::Event e; events->Read(&e);) {
+      const std::lock_guard lock(seen_mutex);
+      seen.push_back(e);
+    }
   });
   // Poke each; name what each poke filed, three times (thesis 10.2).
   std::map<std::string, std::string> word_of;  // scene id -> word
@@ -198,6 +203,11 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   std::printf("named %zu of %zu objects: ", named.size(), size_.objects.size());
   for (const std::string& w : Words()) std::printf("%s  ", w.c_str());
   std::printf("\n");
+  const auto firm_on_stream = [&] {  // the last naming's event may still be on its way
+    const std::lock_guard lock(seen_mutex);
+    return static_cast<size_t>(std::count_if(seen.begin(), seen.end(), [](const auto& e) { return e.kind() == "naming.made firm"; }));
+  };
+  for (int wait = 0; wait < 100 && firm_on_stream() < named.size(); ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   events_context.TryCancel();
   reader.join();
   for (const auto& [word, id] : named) {
