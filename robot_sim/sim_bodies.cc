@@ -138,7 +138,8 @@ void SimWorld::Impl::AddObject(const ObjectSpec& spec) {
       const double wheel_mass = 0.05 * mass;
       for (double x : {-0.32 * size[0], 0.32 * size[0]}) {
         for (double y : {-(half[1] - wheel / 2), half[1] - wheel / 2}) {
-          SimTK::Body::Rigid wheel_body(MassProperties(wheel_mass, Vec3(0), wheel_mass * SimTK::UnitInertia::sphere(wheel)));
+          // A tyre's mass is at its rim (a ring's inertia): a solid sphere's made it stiff.
+          SimTK::Body::Rigid wheel_body(MassProperties(wheel_mass, Vec3(0), wheel_mass * SimTK::UnitInertia(wheel * wheel)));
           // Rubber tyres: they grip sideways, so the car rolls rather than skids.
           SimTK::ContactSurface tyre(SimTK::ContactGeometry::Sphere(wheel), Material(1.2));
           tyre.joinClique(clique);

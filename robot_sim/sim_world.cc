@@ -40,7 +40,9 @@ bool SimOptions::IsValid(std::string* error) const {
 
 SimWorld::Impl::Impl(const SceneSpec& scene_spec, const SimOptions& sim_options)
     : scene(scene_spec), options(sim_options) {
-  contact.setTransitionVelocity(1e-3);
+  // Stick-slip transition, m/s: low enough that a slow push does not creep the cube, high
+  // enough that the car's light wheels keep the dynamics from stalling the integrator.
+  contact.setTransitionVelocity(2e-3);
   AddTable();
   for (const ObjectSpec& object : scene.objects) AddObject(object);
   AddHead();

@@ -61,13 +61,13 @@ int main(int argc, char** argv) {
               "  physics only %.2f; with both eyes rendering at 30 Hz %.2f (%.2f ms per 320x240 image)\n",
               physics_only, with_cameras, render_ms);
   std::printf("\n%d pokes per object; share of motion by angle from the principal axis\n", pokes);
-  std::printf("%-7s %7s %7s %7s %7s %7s %7s   moved(mean m)  wall s/poke\n", "object", "0-15",
+  std::printf("%-7s %7s %7s %7s %7s %7s %7s   moved(mean m)  sim s/poke  wall s/poke\n", "object", "0-15",
               "15-30", "30-45", "45-60", "60-75", "75-90");
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> yaw(0, 180), direction(-120, 0);
   for (const char* kind : {"cube", "car", "bottle", "ball"}) {
     int bins[6] = {};
-    double moved = 0;
+    double moved = 0, sim_s = 0;
     const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < pokes; ++i) {
       gazed::sim::SimWorld world(gazed::sim::ParseScene(
@@ -79,13 +79,14 @@ int main(int argc, char** argv) {
       const double angle = gazed::Deg(std::atan2(poke.path_across_m, poke.path_along_m));
       ++bins[std::min(5, static_cast<int>(angle / 15))];
       moved += poke.displacement_W.norm();
+      sim_s += poke.duration_s;
       std::fprintf(stderr, "\r%s %d/%d", kind, i + 1, pokes);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "\r");
     std::printf("%-7s", kind);
     for (int bin : bins) std::printf(" %6.0f%%", 100.0 * bin / pokes);
-    std::printf("   %.3f          %.1f\n", moved / pokes, wall / pokes);
+    std::printf("   %.3f          %.1f         %.1f\n", moved / pokes, sim_s / pokes, wall / pokes);
     std::fflush(stdout);
   }
   return 0;
