@@ -83,10 +83,12 @@ target_link_libraries(recognition-eval PRIVATE gazed_poke_views gazed_recognitio
 find_program(GAZED_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 find_program(GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
 set(python_out ${CMAKE_CURRENT_BINARY_DIR}/python)
+set(python_protos gaze/v1/gaze.proto google/rpc/status.proto google/rpc/error_details.proto)
+list(TRANSFORM python_protos PREPEND ${PROJECT_SOURCE_DIR}/proto/ OUTPUT_VARIABLE python_proto_paths)
 add_custom_command(OUTPUT ${python_out}/gaze/v1/gaze_pb2.py ${python_out}/gaze/v1/gaze_pb2_grpc.py ${python_out}/gazed_client.py
   COMMAND ${CMAKE_COMMAND} -E make_directory ${python_out}
   COMMAND protobuf::protoc -I ${PROJECT_SOURCE_DIR}/proto --python_out=${python_out} --grpc_python_out=${python_out}
-          --plugin=protoc-gen-grpc_python=${GRPC_PYTHON_PLUGIN} gaze/v1/gaze.proto
+          --plugin=protoc-gen-grpc_python=${GRPC_PYTHON_PLUGIN} ${python_protos}
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/python/gazed_client.py ${python_out}/
-  DEPENDS ${PROJECT_SOURCE_DIR}/proto/gaze/v1/gaze.proto python/gazed_client.py)
+  DEPENDS ${python_proto_paths} python/gazed_client.py)
 add_custom_target(python_client ALL DEPENDS ${python_out}/gaze/v1/gaze_pb2_grpc.py ${python_out}/gazed_client.py)

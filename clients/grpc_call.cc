@@ -4,6 +4,11 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <grpcpp/support/error_details.h>
+
+#include "google/rpc/error_details.pb.h"
+#include "google/rpc/status.pb.h"
+
 namespace gazectl {
 namespace {
 
@@ -12,6 +17,18 @@ namespace {
 bool Connected(grpc::Channel& channel) { return channel.GetState(false) == GRPC_CHANNEL_READY; }
 
 }  // namespace
+
+ErrorReason ReasonOf(const grpc::Status& status) {
+  google::rpc::Status details;
+  if (status.error_details().empty() || !grpc::ExtractErrorDetails(status, &details).ok()) return {};
+  for (const google::protobuf::Any& detail : details.details()) {
+    google::rpc::ErrorInfo info;
+    if (!detail.UnpackTo(&info)) continue;
+    const auto field = info.metadata().find("field");
+    return {info.reason(), field == info.metadata().end() ? "" : field->second};
+  }
+  return {};
+}
 
 std::shared_ptr<grpc::Channel> Connect(const Args& args) {
   return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
@@ -39,8 +56,12 @@ int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& c
         "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
         "UNAUTHENTICATED"};
     const int number = static_cast<int>(code);
-    std::fprintf(stderr, "gazectl: gazed at %s answered %s: %s\n", args.address.c_str(),
-                 number >= 0 && number <= 16 ? kCodes[number] : "an unknown code", status.error_message().c_str());
+    const ErrorReason why = ReasonOf(status);
+    std::string reason;
+    if (!why.reason.empty()) reason = " (" + why.reason + (why.field.empty() ? "" : ", field " + why.field) + ")";
+    std::fprintf(stderr, "gazectl: gazed at %s answered %s%s: %s\n", args.address.c_str(),
+                 number >= 0 && number <= 16 ? kCodes[number] : "an unknown code", reason.c_str(),
+                 status.error_message().c_str());
   }
   return 1;
 }

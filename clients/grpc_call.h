@@ -1,12 +1,20 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include <grpcpp/grpcpp.h>
 
 #include "clients/gazectl_args.h"
 
 namespace gazectl {
+
+/// What the google.rpc.ErrorInfo in a failed call's details says: a stable reason (e.g.
+/// "OUT_OF_REACH") and the request field at fault; both "" when the status has none.
+struct ErrorReason {
+  std::string reason, field;
+};
+ErrorReason ReasonOf(const grpc::Status& status);
 
 /// A channel to gazed at --address.
 std::shared_ptr<grpc::Channel> Connect(const Args& args);
@@ -16,7 +24,7 @@ void SetDeadline(const Args& args, grpc::ClientContext* context);
 
 /// Prints why a call on `channel` failed and returns 1: gazed unreachable (no connection
 /// within --timeout), the call timed out (with gazed's reason when it gave one), or the
-/// status gazed answered.
+/// status gazed answered, with its ErrorInfo reason and field.
 int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& channel);
 
 /// The end of a stream of `wanted` messages (0: until interrupted) with its deadline set

@@ -53,7 +53,7 @@ def main():
     try:
         gazed.find("boat")
     except GazedError as error:
-        print(f"find 'boat': {error.code.name}: {error.details}")
+        print(f"find 'boat': {error.code.name} ({error.reason}, field {error.field}): {error.details}")
 
     kinds = ("segmentation", "naming")
     print("the session on the event stream:")

@@ -1,6 +1,6 @@
 """A Python client of gazed, the active-vision service, over its gRPC API (gaze.v1).
 
-The stubs (gaze/v1/gaze_pb2.py, gaze_pb2_grpc.py) are generated from proto/ at build
+The stubs (gaze/v1/gaze_pb2.py, gaze_pb2_grpc.py, google/rpc/*_pb2.py) are generated from proto/ at build
 time into build/clients/python; put that directory on PYTHONPATH. Runs on Debian 12's
 python3-grpcio and python3-protobuf.
 """
@@ -8,15 +8,31 @@ python3-grpcio and python3-protobuf.
 import grpc
 
 from gaze.v1 import gaze_pb2, gaze_pb2_grpc
+from google.rpc import error_details_pb2, status_pb2
+
+
+def _error_info(error):
+    """The google.rpc.ErrorInfo gazed put in a failed call's trailers, or None."""
+    for key, value in error.trailing_metadata() or ():
+        if key == "grpc-status-details-bin":
+            for detail in status_pb2.Status.FromString(value).details:
+                info = error_details_pb2.ErrorInfo()
+                if detail.Unpack(info):
+                    return info
+    return None
 
 
 class GazedError(RuntimeError):
-    """A call gazed refused or could not do: the status code and gazed's message."""
+    """A call gazed refused or could not do: the status code, gazed's message, and for
+    programs the stable `reason` (e.g. "NEVER_NAMED") and the request `field` at fault."""
 
     def __init__(self, call, error):
         super().__init__(f"{call}: {error.code().name}: {error.details()}")
         self.code = error.code()
         self.details = error.details()
+        info = _error_info(error)
+        self.reason = info.reason if info else ""
+        self.field = info.metadata.get("field", "") if info else ""
 
 
 class Gazed:

@@ -56,7 +56,7 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
     const std::vector<tracking::EgomapEntry> entries = gaze_.EgomapEntries();
     if (std::none_of(entries.begin(), entries.end(), [&](const tracking::EgomapEntry& e) { return e.target == *id; })) {
       throw GazeRequestError(GazeRequestError::Code::kUnknownTarget,
-                             "no egomap entry '" + *id + "' (gazectl egomap lists them)");
+                             "no egomap entry '" + *id + "' (gazectl egomap lists them)", "egomap_target");
     }
   }
   const double now_s = robot_.State().time_s;

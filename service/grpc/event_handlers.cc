@@ -18,24 +18,27 @@ bool KindWanted(const std::string& kind, const google::protobuf::RepeatedPtrFiel
 grpc::Status EventHandlers::Subscribe(grpc::ServerContext* context, const gaze::v1::SubscribeRequest* request,
                                       grpc::ServerWriter<gaze::v1::Event>* writer) {
   return Guarded([&]() -> grpc::Status {
-    if (log_ == nullptr) return {grpc::StatusCode::FAILED_PRECONDITION, "no event stream in this gazed"};
+    if (log_ == nullptr) return Failure(grpc::StatusCode::FAILED_PRECONDITION, "no event stream in this gazed", "NO_EVENTS");
     const std::string resync = ": resync (GetEgomap, ListObjects, ListWords) and subscribe from now (after_sequence 0)";
     uint64_t after = log_->latest();
     if (request->after_sequence() > 0) {
       if (!request->incarnation().empty() && request->incarnation() != log_->incarnation()) {
-        return {grpc::StatusCode::OUT_OF_RANGE, "gazed has restarted since sequence " +
-                                                    std::to_string(request->after_sequence()) + " (incarnation " +
-                                                    request->incarnation() + ", now " + log_->incarnation() + ")" + resync};
+        return Failure(grpc::StatusCode::OUT_OF_RANGE,
+                       "gazed has restarted since sequence " + std::to_string(request->after_sequence()) + " (incarnation " +
+                           request->incarnation() + ", now " + log_->incarnation() + ")" + resync,
+                       "RESTARTED", "incarnation");
       }
       if (request->after_sequence() > after) {
-        return {grpc::StatusCode::OUT_OF_RANGE, "sequence " + std::to_string(request->after_sequence()) +
-                                                    " has not been given yet (the last is " + std::to_string(after) +
-                                                    "): is it from another gazed?" + resync};
+        return Failure(grpc::StatusCode::OUT_OF_RANGE,
+                       "sequence " + std::to_string(request->after_sequence()) + " has not been given yet (the last is " +
+                           std::to_string(after) + "): is it from another gazed?" + resync,
+                       "SEQUENCE_AHEAD", "after_sequence");
       }
       if (request->after_sequence() + 1 < log_->oldest()) {
-        return {grpc::StatusCode::OUT_OF_RANGE,
+        return Failure(grpc::StatusCode::OUT_OF_RANGE,
                 "events after " + std::to_string(request->after_sequence()) + " are no longer held (the buffer keeps the last " +
-                    std::to_string(log_->capacity()) + "; the oldest now is " + std::to_string(log_->oldest()) + ")" + resync};
+                    std::to_string(log_->capacity()) + "; the oldest now is " + std::to_string(log_->oldest()) + ")" + resync,
+                       "EVICTED", "after_sequence");
       }
       after = request->after_sequence();
     }

@@ -19,8 +19,8 @@ namespace {
 
 constexpr auto kDefaultLookDeadline = std::chrono::seconds(10);
 
-const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
-                            "no gaze: there is no robot (camera.source = sim or remote has one)");
+const grpc::Status kNoRobot = Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                                      "no gaze: there is no robot (camera.source = sim or remote has one)", "NO_ROBOT");
 
 }  // namespace
 
@@ -33,10 +33,14 @@ grpc::ServerUnaryReactor* GazeHandlers::LookAt(grpc::CallbackServerContext* cont
     if (const std::optional<LookTarget> named = LookTargetOf(*request)) {
       target = *named;
     } else if (request->target_case() == gaze::v1::LookAtRequest::kPerson) {
-      if (!request->person()) return {grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person"};
+      if (!request->person()) {
+        return Failure(grpc::StatusCode::INVALID_ARGUMENT, "person must be true to look at the person", "INVALID_TARGET",
+                       "person");
+      }
       target = PersonTarget{};
     } else {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, "LookAt needs a target: pixel, direction, egomap_target or person",
+                     "NO_TARGET", "target");
     }
     // No server thread waits for the look: the reply goes out from the behaviour's thread.
     look_->Look(target, WorkDeadline(*context, kDefaultLookDeadline), [reactor, response](const LookBehaviour::Result& result) {
@@ -119,7 +123,7 @@ grpc::Status GazeHandlers::SetGazeParams(const gaze::v1::GazeParams* request, ga
                        field(request->has_neck_trajectory_s(), request->neck_trajectory_s()),
                        field(request->has_vor_gain(), request->vor_gain()));
     } catch (const std::invalid_argument& error) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, error.what(), "INVALID_PARAMS");
     }
     ToParamsProto(gaze_->Snapshot(), response);
     return grpc::Status::OK;
@@ -131,9 +135,10 @@ grpc::Status GazeHandlers::GetSnapshot(const gaze::v1::GetSnapshotRequest*, gaze
     if (gaze_ == nullptr) return kNoRobot;
     const std::optional<GazeView> view = gaze_->LatestView();
     if (!view) {
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              "no stereo pair seen yet (since the start or the last sim reset): if the simulation is paused, "
-              "gazectl sim step --frames 1 takes one"};
+      return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                     "no stereo pair seen yet (since the start or the last sim reset): if the simulation is paused, "
+                     "gazectl sim step --frames 1 takes one",
+                     "NOT_READY");
     }
     response->set_time_s(view->time_s);
     *response->mutable_stamp() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(view->stamp_ns);
@@ -150,7 +155,7 @@ grpc::Status GazeHandlers::GetSnapshot(const gaze::v1::GetSnapshotRequest*, gaze
       if (!view->attention_rgb.empty()) response->set_attention_png(EncodePng(view->attention_rgb));
       response->set_target_png(EncodePng(MarkTarget(*view)));
     } catch (const std::exception& error) {
-      return {grpc::StatusCode::INTERNAL, std::string("cannot encode the snapshot: ") + error.what()};
+      return Failure(grpc::StatusCode::INTERNAL, std::string("cannot encode the snapshot: ") + error.what(), "INTERNAL");
     }
     return grpc::Status::OK;
   });

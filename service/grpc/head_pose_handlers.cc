@@ -33,10 +33,11 @@ void ToHeadPoseProto(const std::string& camera, const HeadPoseSample& sample, ga
 
 grpc::Status HeadPoseHandlers::Find(const std::string& camera, const HeadPoseStage** stage) const {
   if (head_pose_ == nullptr)
-    return {grpc::StatusCode::NOT_FOUND, "flat-track runs on no camera (headpose.camera = none)"};
+    return Failure(grpc::StatusCode::NOT_FOUND, "flat-track runs on no camera (headpose.camera = none)", "NO_HEAD_POSE");
   if (!camera.empty() && camera != head_pose_->camera())
-    return {grpc::StatusCode::NOT_FOUND, "flat-track does not run on camera '" + camera + "'; it runs on '" +
-                                             head_pose_->camera() + "' (headpose.camera sets it)"};
+    return Failure(grpc::StatusCode::NOT_FOUND, "flat-track does not run on camera '" + camera + "'; it runs on '" +
+                                                     head_pose_->camera() + "' (headpose.camera sets it)",
+                     "UNKNOWN_CAMERA", "camera");
   *stage = head_pose_;
   return grpc::Status::OK;
 }
@@ -47,7 +48,8 @@ grpc::Status HeadPoseHandlers::GetHeadPose(const gaze::v1::GetHeadPoseRequest* r
     if (grpc::Status found = Find(request->camera(), &stage); !found.ok()) return found;
     const std::optional<HeadPoseSample> sample = stage->Latest();
     if (!sample)
-      return {grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet"};
+      return Failure(grpc::StatusCode::UNAVAILABLE, "no frame from '" + stage->camera() + "' has reached flat-track yet",
+                     "NOT_READY");
     ToHeadPoseProto(stage->camera(), *sample, response);
     return grpc::Status::OK;
   });

@@ -14,9 +14,10 @@ using google::protobuf::util::TimeUtil;
 
 constexpr auto kDefaultFindDeadline = std::chrono::seconds(30);
 
-const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
-                            "naming is of things the robot has poked and needs a robot: start gazed with camera.source = sim "
-                            "or remote");
+const grpc::Status kNoRobot = Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                                      "naming is of things the robot has poked and needs a robot: start gazed with "
+                                      "camera.source = sim or remote",
+                                      "NO_ROBOT");
 
 void ToWordProto(const WordEntry& e, gaze::v1::Word* out) {
   out->set_word(e.word);
@@ -38,15 +39,17 @@ NamingMode ModeOf(gaze::v1::NamingMode mode) {
 
 }  // namespace
 
-grpc::Status NamingHandlers::KnownHolder(const std::string& id) const {
+grpc::Status NamingHandlers::KnownHolder(const std::string& id, const std::string& field) const {
   if (id == "person") return grpc::Status::OK;
   const std::optional<int> number = ParseObjectId(id);
   if (!number) {
-    return {grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not a thing to name: objects/<n> (gazectl objects lists "
-                                                          "them) or person"};
+    return Failure(grpc::StatusCode::INVALID_ARGUMENT,
+                   "'" + id + "' is not a thing to name: objects/<n> (gazectl objects lists them) or person", "INVALID_ID",
+                   field);
   }
   if (!objects_->Find(*number)) {
-    return {grpc::StatusCode::NOT_FOUND, "no object " + id + " (it was forgotten or never made; gazectl objects lists them)"};
+    return Failure(grpc::StatusCode::NOT_FOUND, "no object " + id + " (it was forgotten or never made; gazectl objects lists them)",
+                   "UNKNOWN_OBJECT", field);
   }
   return grpc::Status::OK;
 }
@@ -55,39 +58,44 @@ grpc::Status NamingHandlers::HolderOf(const gaze::v1::NameRequest& request, std:
   using gaze::v1::NameRequest;
   if (request.target_case() == NameRequest::kObject) {
     *holder = request.object();
-    return KnownHolder(*holder);
+    return KnownHolder(*holder, "object");
   }
   if (request.target_case() == NameRequest::kEgomapTarget) {
     const std::optional<tracking::EgomapEntry> entry = gaze_->egomap().Find(request.egomap_target());
     if (!entry) {
-      return {grpc::StatusCode::NOT_FOUND, "no egomap entry '" + request.egomap_target() + "' (gazectl egomap lists them)"};
+      return Failure(grpc::StatusCode::NOT_FOUND, "no egomap entry '" + request.egomap_target() + "' (gazectl egomap lists them)",
+                     "UNKNOWN_TARGET", "egomap_target");
     }
     if (tracking::Egomap::IsAnonymous(entry->target)) {
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              entry->target + " is a fixation on nothing the robot knows as an object: poke it first (gazectl poke --egomap " +
-                  entry->target + "), then name it"};
+      return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                     entry->target + " is a fixation on nothing the robot knows as an object: poke it first (gazectl poke "
+                                     "--egomap " + entry->target + "), then name it",
+                     "NOT_AN_OBJECT", "egomap_target");
     }
     *holder = entry->target;
-    return KnownHolder(*holder);
+    return KnownHolder(*holder, "egomap_target");
   }
   const GazeSnapshot now = gaze_->Snapshot();
   const bool tracking = now.tracker_state == tracking::TrackerState::kTracking ||
                         now.tracker_state == tracking::TrackerState::kSlipping;
   if (now.target.empty() || !tracking) {
-    return {grpc::StatusCode::FAILED_PRECONDITION, "the robot fixates nothing now: look at the thing first (gazectl look), "
-                                                   "or name an object by its id (gazectl name WORD --object objects/<n>)"};
+    return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                   "the robot fixates nothing now: look at the thing first (gazectl look), or name an object by its id "
+                   "(gazectl name WORD --object objects/<n>)",
+                   "NOTHING_FIXATED");
   }
   *holder = now.target;
   if (tracking::Egomap::IsAnonymous(now.target)) {
     const std::optional<GazeView> view = gaze_->LatestView();
     *holder = view ? recognition_->ObjectAt(view->left_rgb, cv::Point(now.target_px)) : "";
     if (holder->empty()) {
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              "the robot fixates " + now.target + ", which is not an object it knows: poke it (gazectl poke --egomap " +
-                  now.target + ") so it can learn it, then name it"};
+      return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                     "the robot fixates " + now.target + ", which is not an object it knows: poke it (gazectl poke --egomap " +
+                         now.target + ") so it can learn it, then name it",
+                     "NOT_AN_OBJECT");
     }
   }
-  return KnownHolder(*holder);
+  return KnownHolder(*holder, "");
 }
 
 grpc::Status NamingHandlers::Name(const gaze::v1::NameRequest* request, gaze::v1::Word* response) {
@@ -116,7 +124,8 @@ grpc::Status NamingHandlers::ListWords(const gaze::v1::ListWordsRequest* request
   return Guarded([&]() -> grpc::Status {
     if (lexicon_ == nullptr) return kNoRobot;
     if (!request->target().empty() && request->target() != "person" && !ParseObjectId(request->target())) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "'" + request->target() + "' is not objects/<n> or person"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, "'" + request->target() + "' is not objects/<n> or person",
+                     "INVALID_ID", "target");
     }
     for (const WordEntry& e : lexicon_->Words(request->target())) ToWordProto(e, response->add_words());
     return grpc::Status::OK;

@@ -31,8 +31,9 @@ class NamingHandlers {
  private:
   /// What a NameRequest names: "objects/<n>" or "person"; else the status saying why not.
   grpc::Status HolderOf(const gaze::v1::NameRequest& request, std::string* holder) const;
-  /// `id` if it is the person or a known object; else NOT_FOUND / INVALID_ARGUMENT.
-  grpc::Status KnownHolder(const std::string& id) const;
+  /// `id` if it is the person or a known object; else NOT_FOUND / INVALID_ARGUMENT naming
+  /// `field`, the request field it came from ("" for none).
+  grpc::Status KnownHolder(const std::string& id, const std::string& field) const;
 
   Lexicon* lexicon_;
   FindBehaviour* find_;

@@ -13,8 +13,9 @@ namespace {
 
 using google::protobuf::util::TimeUtil;
 
-const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
-                            "recognition learns from pokes and needs a robot: start gazed with camera.source = sim or remote");
+const grpc::Status kNoRobot = Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                                      "recognition learns from pokes and needs a robot: start gazed with camera.source = sim or remote",
+                                      "NO_ROBOT");
 
 // The view cut out: its mask's box, black off the object.
 void AddViewImages(const PokeRecord& view, gaze::v1::ObjectView* proto) {
@@ -30,9 +31,15 @@ void AddViewImages(const PokeRecord& view, gaze::v1::ObjectView* proto) {
 
 grpc::Status ObjectHandlers::Find(const std::string& id, PokeStore::StoredObject* object) const {
   const std::optional<int> number = ParseObjectId(id);
-  if (!number) return {grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not an object id: ids are objects/<n>, e.g. objects/0"};
+  if (!number) {
+    return Failure(grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not an object id: ids are objects/<n>, e.g. objects/0",
+                   "INVALID_ID", "id");
+  }
   const std::optional<PokeStore::StoredObject> found = objects_->Find(*number);
-  if (!found) return {grpc::StatusCode::NOT_FOUND, "no object " + id + " (it was forgotten or never made; gazectl objects lists them)"};
+  if (!found) {
+    return Failure(grpc::StatusCode::NOT_FOUND, "no object " + id + " (it was forgotten or never made; gazectl objects lists them)",
+                   "UNKNOWN_OBJECT", "id");
+  }
   *object = *found;
   return grpc::Status::OK;
 }
@@ -88,7 +95,9 @@ grpc::Status ObjectHandlers::ForgetObject(const gaze::v1::ForgetObjectRequest* r
     if (grpc::Status status = Find(request->id(), &object); !status.ok()) return status;
     ToObjectProto(object, response);
     // Its egomap entry and its words go with it (ObjectMemory's on_retired).
-    if (!objects_->Forget(object.id)) return {grpc::StatusCode::NOT_FOUND, "no object " + request->id() + " (just forgotten)"};
+    if (!objects_->Forget(object.id)) {
+      return Failure(grpc::StatusCode::NOT_FOUND, "no object " + request->id() + " (just forgotten)", "UNKNOWN_OBJECT", "id");
+    }
     return grpc::Status::OK;
   });
 }
@@ -98,9 +107,10 @@ grpc::Status ObjectHandlers::RecogniseOnce(const gaze::v1::RecogniseOnceRequest*
     if (recognition_ == nullptr || gaze_ == nullptr) return kNoRobot;
     const std::optional<GazeView> view = gaze_->LatestView();
     if (!view) {
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              "no frame seen yet (since the start or the last sim reset): if the simulation is paused, "
-              "gazectl sim step --frames 1 takes one"};
+      return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                     "no frame seen yet (since the start or the last sim reset): if the simulation is paused, "
+                     "gazectl sim step --frames 1 takes one",
+                     "NOT_READY");
     }
     const RecognitionResult result = recognition_->Recognise(Frame{view->left_rgb, view->stamp_ns, view->sequence, std::nullopt});
     *response->mutable_stamp() = TimeUtil::NanosecondsToTimestamp(result.stamp_ns);

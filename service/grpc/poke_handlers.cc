@@ -14,8 +14,8 @@ namespace {
 constexpr int kDefaultPageSize = 50, kMaxPageSize = 1000;
 constexpr double kMaxWatchS = 600;
 
-const grpc::Status kNoRobot(grpc::StatusCode::FAILED_PRECONDITION,
-                            "poking needs a robot: start gazed with camera.source = sim or remote");
+const grpc::Status kNoRobot = Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                                      "poking needs a robot: start gazed with camera.source = sim or remote", "NO_ROBOT");
 
 gaze::v1::PokeAction ActionProto(PokeAction action) {
   return static_cast<gaze::v1::PokeAction>(static_cast<int>(action) + 1);
@@ -38,13 +38,16 @@ gaze::v1::PokeStage StageProto(PokeStage stage) {
 // The poke named `id`, or NOT_FOUND / INVALID_ARGUMENT saying what an id looks like.
 grpc::Status Number(const std::string& id, uint64_t* number) {
   const std::optional<uint64_t> parsed = ParsePokeId(id);
-  if (!parsed) return {grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not a poke id: ids are pokes/<n>, e.g. pokes/1"};
+  if (!parsed) {
+    return Failure(grpc::StatusCode::INVALID_ARGUMENT, "'" + id + "' is not a poke id: ids are pokes/<n>, e.g. pokes/1",
+                   "INVALID_ID", "id");
+  }
   *number = *parsed;
   return grpc::Status::OK;
 }
 
 grpc::Status NotFound(const std::string& id) {
-  return {grpc::StatusCode::NOT_FOUND, "no poke " + id + " (gazectl pokes lists them)"};
+  return Failure(grpc::StatusCode::NOT_FOUND, "no poke " + id + " (gazectl pokes lists them)", "UNKNOWN_POKE", "id");
 }
 
 }  // namespace
@@ -91,20 +94,26 @@ grpc::Status PokeHandlers::Poke(const gaze::v1::PokeRequest* request, gaze::v1::
   return Guarded([&]() -> grpc::Status {
     if (poke_ == nullptr) return kNoRobot;
     const std::optional<LookTarget> target = LookTargetOf(*request);
-    if (!target) return {grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target"};
+    if (!target) {
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target: pixel, direction or egomap_target", "NO_TARGET",
+                     "target");
+    }
     const int action = request->action();
     if (action < 0 || action > gaze::v1::WATCH) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "unknown action " + std::to_string(action) +
-                                                      ": SIDE_TAP, BACK_SLAP, PULL_IN, PUSH_AWAY or WATCH"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT,
+                     "unknown action " + std::to_string(action) + ": SIDE_TAP, BACK_SLAP, PULL_IN, PUSH_AWAY or WATCH",
+                     "INVALID_ACTION", "action");
     }
     const PokeAction chosen = action == 0 ? PokeAction::kSideTap : static_cast<PokeAction>(action - 1);
     const double watch_s = request->watch_s();
     if (!(watch_s >= 0 && watch_s <= kMaxWatchS)) {  // NaN too
-      return {grpc::StatusCode::INVALID_ARGUMENT,
-              "watch_s " + std::to_string(watch_s) + " is outside [0, " + std::to_string(static_cast<int>(kMaxWatchS)) + "] s"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT,
+                     "watch_s " + std::to_string(watch_s) + " is outside [0, " + std::to_string(static_cast<int>(kMaxWatchS)) +
+                         "] s",
+                     "INVALID_WATCH", "watch_s");
     }
     if (watch_s > 0 && chosen != PokeAction::kWatch) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "watch_s goes with action WATCH"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, "watch_s goes with action WATCH", "INVALID_WATCH", "watch_s");
     }
     ToPokeOperation(poke_->Start(*target, chosen, watch_s), false, response);
     return grpc::Status::OK;
@@ -128,13 +137,17 @@ grpc::Status PokeHandlers::ListPokes(const gaze::v1::ListPokesRequest* request, 
     if (poke_ == nullptr) return kNoRobot;
     const int size = request->page_size() == 0 ? kDefaultPageSize : request->page_size();
     if (size < 0 || size > kMaxPageSize) {
-      return {grpc::StatusCode::INVALID_ARGUMENT,
-              "page_size " + std::to_string(request->page_size()) + " is outside [0, " + std::to_string(kMaxPageSize) + "]"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT,
+                     "page_size " + std::to_string(request->page_size()) + " is outside [0, " + std::to_string(kMaxPageSize) + "]",
+                     "INVALID_PAGE", "page_size");
     }
     uint64_t before = 0;
     if (!request->page_token().empty()) {
       const std::optional<uint64_t> token = ParsePokeId(request->page_token());
-      if (!token) return {grpc::StatusCode::INVALID_ARGUMENT, "page_token '" + request->page_token() + "' is not one ListPokes gave"};
+      if (!token) {
+        return Failure(grpc::StatusCode::INVALID_ARGUMENT, "page_token '" + request->page_token() + "' is not one ListPokes gave",
+                       "INVALID_PAGE", "page_token");
+      }
       before = *token;
     }
     const std::vector<PokeRecord> records = poke_->List(before, size + 1);  // one more: is there a next page?

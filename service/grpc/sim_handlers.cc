@@ -10,8 +10,8 @@ namespace gazed {
 grpc::Status SimHandlers::WithSim(const std::function<SimClockReport(SimClock&)>& action,
                                   gaze::v1::SimClock* response) {
   if (sim_ == nullptr) {
-    return {grpc::StatusCode::FAILED_PRECONDITION,
-            "no sim clock: the robot is not simulated in this process (camera.source = sim has one)"};
+    return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                   "no sim clock: the robot is not simulated in this process (camera.source = sim has one)", "NO_SIM");
   }
   try {
     const SimClockReport clock = action(*sim_);
@@ -72,7 +72,8 @@ grpc::Status SimHandlers::PlaceSimObject(const gaze::v1::PlaceSimObjectRequest* 
   return Guarded([&]() -> grpc::Status {
     using Request = gaze::v1::PlaceSimObjectRequest;
     if (request->place_case() == Request::PLACE_NOT_SET || (request->place_case() == Request::kAway && !request->away())) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "PlaceSimObject needs a place: table {x, y} (world, m) or away = true"};
+      return Failure(grpc::StatusCode::INVALID_ARGUMENT, "PlaceSimObject needs a place: table {x, y} (world, m) or away = true",
+                     "NO_PLACE", "place");
     }
     std::optional<Eigen::Vector2d> xy;
     if (request->has_table()) xy = Eigen::Vector2d(request->table().x(), request->table().y());

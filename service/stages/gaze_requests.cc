@@ -45,11 +45,11 @@ void GazeStage::CheckLook(const LookTarget& target) const {
       std::ostringstream message;
       message << "pixel (" << uv->x() << ", " << uv->y() << ") is not in the " << c.camera.width << "x"
               << c.camera.height << " image";
-      throw GazeRequestError(Code::kInvalid, message.str());
+      throw GazeRequestError(Code::kInvalid, message.str(), "pixel");
     }
   } else if (const auto* d = std::get_if<tracking::GazeDirection>(&target)) {
     if (!std::isfinite(d->azimuth_rad) || !std::isfinite(d->elevation_rad))
-      throw GazeRequestError(Code::kInvalid, "azimuth and elevation must be finite numbers of degrees");
+      throw GazeRequestError(Code::kInvalid, "azimuth and elevation must be finite numbers of degrees", "direction");
     const tracking::JointAngles q = Now().q;
     const Eigen::Vector3d eye = tracking::X_TorsoEye(c.geometry, q, tracking::Side::kLeft).translation();
     if (!tracking::GazeController(c, Now()).Reachable(q, eye + 20.0 * tracking::UnitVector(*d))) {
@@ -61,7 +61,7 @@ void GazeStage::CheckLook(const LookTarget& target) const {
               << Deg(c.neck_pan_limit_rad + c.eye_limit_rad) << ", elevation from about "
               << -Deg(c.neck_tilt_limit_rad + head_tilt + c.eye_limit_rad) << " to "
               << Deg(c.neck_tilt_limit_rad - head_tilt + c.eye_limit_rad) << " deg (neck and eyes together)";
-      throw GazeRequestError(Code::kUnreachable, message.str());
+      throw GazeRequestError(Code::kUnreachable, message.str(), "direction");
     }
   }
 }
@@ -87,7 +87,7 @@ void GazeStage::Issue(const LookTarget& target, const Issued& issued) {
     } catch (const tracking::EgomapError& error) {
       return issued(GazeRequestError(Code::kNotReady, std::string("the egomap cannot be read: ") + error.what()), {});
     }
-    if (!entry) return issued(GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(*id, egomap_->entries())), {});
+    if (!entry) return issued(GazeRequestError(Code::kUnknownTarget, UnknownEntryMessage(*id, egomap_->entries()), "egomap_target"), {});
     loop_->set_follow_attention(false);
     loop_->Refixate(*entry);
   } else {

@@ -34,11 +34,15 @@ namespace gazed {
 class GazeRequestError : public std::runtime_error {
  public:
   enum class Code { kInvalid, kUnreachable, kUnknownTarget, kNotReady, kDeadline, kSuperseded, kShuttingDown };
-  GazeRequestError(Code code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  /// `field`: the request field at fault ("pixel", "direction", "egomap_target"), if one is.
+  GazeRequestError(Code code, const std::string& message, std::string field = {})
+      : std::runtime_error(message), code_(code), field_(std::move(field)) {}
   Code code() const { return code_; }
+  const std::string& field() const { return field_; }
 
  private:
   Code code_;
+  std::string field_;
 };
 
 /// The latest stereo pair the perception loop processed and what it made of it.

@@ -118,7 +118,7 @@ TEST_F(HeadPoseServiceTest, UnknownCamerasAreNotFoundWithTheFix) {
   const Completed gazectl =
       testing::Run({GAZECTL_BINARY, "--address", gazed.address(), "headpose", "--camera", "left_eye"});
   EXPECT_EQ(gazectl.exit_code, 1);
-  EXPECT_NE(gazectl.err.find("answered NOT_FOUND"), std::string::npos) << gazectl.err;
+  EXPECT_NE(gazectl.err.find("answered NOT_FOUND (UNKNOWN_CAMERA, field camera): "), std::string::npos) << gazectl.err;
 
   GazedProcess without(std::vector<std::string>{"--set", "headpose.camera=none"});
   ASSERT_TRUE(without.serving()) << without.process().Stderr();

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "clients/grpc_call.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/RecognitionPubSubTypes.h"
 #include "gaze_msgs/msg/SegmentationPubSubTypes.h"
@@ -278,6 +279,7 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
 
 TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
   std::string killed;
+  int ended_before_kill = 0;  // tries at the killed poke that ended before the kill
   {
     auto gazed = Start();
     auto stub = Gaze::NewStub(gazed->channel());
@@ -309,23 +311,32 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
     std::string visited;
     EXPECT_GE(TargetsVisited(*stub, &visited).size(), 4u) << "in 30 s after the poke the gaze was on" << visited;
 
-    const auto expect = [&](const gaze::v1::PokeRequest& bad, grpc::StatusCode code, const std::string& says) {
+    // Each error also says, for programs, why (google.rpc.ErrorInfo) and which field.
+    const auto expect = [&](const gaze::v1::PokeRequest& bad, grpc::StatusCode code, const std::string& says,
+                            const std::string& reason, const std::string& field) {
       gaze::v1::PokeOperation op;
       grpc::ClientContext context;
       const grpc::Status status = stub->Poke(Deadline(&context), bad, &op);
       EXPECT_EQ(status.error_code(), code) << status.error_message();
       EXPECT_NE(status.error_message().find(says), std::string::npos) << status.error_message();
+      const gazectl::ErrorReason why = gazectl::ReasonOf(status);
+      EXPECT_EQ(why.reason, reason) << status.error_message();
+      EXPECT_EQ(why.field, field) << status.error_message();
     };
     gaze::v1::PokeRequest nan;
     nan.mutable_pixel()->set_u(std::nan(""));
-    expect(nan, grpc::StatusCode::INVALID_ARGUMENT, "is not in the 320x240 image");
+    expect(nan, grpc::StatusCode::INVALID_ARGUMENT, "is not in the 320x240 image", "INVALID_TARGET", "pixel");
     gaze::v1::PokeRequest unknown;
     unknown.set_egomap_target("target-999");
-    expect(unknown, grpc::StatusCode::NOT_FOUND, "no egomap entry 'target-999'");
-    expect({}, grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target");
+    expect(unknown, grpc::StatusCode::NOT_FOUND, "no egomap entry 'target-999'", "UNKNOWN_TARGET", "egomap_target");
+    expect({}, grpc::StatusCode::INVALID_ARGUMENT, "Poke needs a target", "NO_TARGET", "target");
     gaze::v1::PokeRequest action = request;
     action.set_action(static_cast<gaze::v1::PokeAction>(99));
-    expect(action, grpc::StatusCode::INVALID_ARGUMENT, "unknown action 99");
+    expect(action, grpc::StatusCode::INVALID_ARGUMENT, "unknown action 99", "INVALID_ACTION", "action");
+    gaze::v1::PokeRequest far_away = request;
+    far_away.clear_pixel();
+    far_away.mutable_direction()->set_azimuth_deg(170);
+    expect(far_away, grpc::StatusCode::OUT_OF_RANGE, "out of the head's reach", "OUT_OF_REACH", "direction");
     for (const auto& [bad_id, code] : std::vector<std::pair<std::string, grpc::StatusCode>>{
              {"pokes/999", grpc::StatusCode::NOT_FOUND}, {"poke-1", grpc::StatusCode::INVALID_ARGUMENT}}) {
       gaze::v1::GetPokeRequest get;
@@ -335,17 +346,23 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
       EXPECT_EQ(stub->GetPoke(Deadline(&context), get, &op).error_code(), code) << bad_id;
     }
 
-    // A poke in flight when gazed is killed outright.
-    gaze::v1::PokeOperation third;
-    grpc::ClientContext c4;
-    const grpc::Status started = stub->Poke(Deadline(&c4), request, &third);
-    ASSERT_TRUE(started.ok()) << started.error_message();
-    killed = third.id();
-    gaze::v1::WatchPokeRequest watch;
-    watch.set_id(killed);
-    grpc::ClientContext c5;
-    auto reader = stub->WatchPoke(Deadline(&c5, 120), watch);
-    for (gaze::v1::PokeOperation op; reader->Read(&op) && op.stage() < gaze::v1::REACHING;) {
+    // A poke in flight when gazed is killed outright. One that ends before its arm moves
+    // (the car lost from view under load) is stored, and the next try is killed instead.
+    for (bool in_flight = false; !in_flight && ended_before_kill < 3;) {
+      gaze::v1::PokeOperation third;
+      grpc::ClientContext c4;
+      const grpc::Status started = stub->Poke(Deadline(&c4), request, &third);
+      ASSERT_TRUE(started.ok()) << started.error_message();
+      killed = third.id();
+      gaze::v1::WatchPokeRequest watch;
+      watch.set_id(killed);
+      grpc::ClientContext c5;
+      auto reader = stub->WatchPoke(Deadline(&c5, 120), watch);
+      gaze::v1::PokeOperation op;
+      while (reader->Read(&op) && op.stage() < gaze::v1::REACHING) {
+      }
+      in_flight = op.stage() >= gaze::v1::REACHING && op.stage() <= gaze::v1::SEGMENTING;
+      if (!in_flight) ++ended_before_kill;
     }
     gazed->process().Signal(SIGKILL);
     gazed->process().Wait(std::chrono::seconds(10));
@@ -355,8 +372,8 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
   gaze::v1::ListPokesResponse list;
   grpc::ClientContext context;
   ASSERT_TRUE(stub->ListPokes(Deadline(&context), {}, &list).ok());
-  ASSERT_EQ(list.pokes_size(), 2) << "the cancelled and the failed poke; the killed one was lost in flight";
-  EXPECT_EQ(list.pokes(1).stage(), gaze::v1::CANCELLED);
+  ASSERT_EQ(list.pokes_size(), 2 + ended_before_kill) << "the cancelled and the failed poke; the killed one was lost in flight";
+  EXPECT_EQ(list.pokes(list.pokes_size() - 1).stage(), gaze::v1::CANCELLED);
   const gaze::v1::PokeRequest request = AimAtCar(*stub);
   gaze::v1::PokeOperation next;
   grpc::ClientContext c6;

@@ -20,7 +20,7 @@ TEST(PythonClientTest, TheExampleSessionPokesNamesAndFindsTheCar) {
   EXPECT_NE(out.find("'car' -> objects/0: made firm, firm (3 of 3 namings)"), std::string::npos) << out;
   EXPECT_NE(out.find("naming the person 'car' is refused: FAILED_PRECONDITION"), std::string::npos) << out;
   EXPECT_NE(out.find("found 'car' (objects/0)"), std::string::npos) << out;
-  EXPECT_NE(out.find("find 'boat': NOT_FOUND"), std::string::npos) << out;
+  EXPECT_NE(out.find("find 'boat': NOT_FOUND (NEVER_NAMED, field word)"), std::string::npos) << out;
   EXPECT_NE(out.find("naming.made firm"), std::string::npos) << "resumed from the first sequence: " << out;
 }
 
