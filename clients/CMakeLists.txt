@@ -13,7 +13,16 @@ add_library(gazectl_lib STATIC
   snapshot_verb.cc
   watch_frames.cc)
 gazed_warnings(gazectl_lib)
-target_link_libraries(gazectl_lib PUBLIC gazed_dds gazed_base gazed_proto gazed_client_tools)
+target_link_libraries(gazectl_lib PUBLIC gazed_dds gazed_base gazed_proto gazed_client_tools gazectl_reflection)
+
+# Server reflection's client side, for `gazectl call` (reflection/server_reflection.h).
+add_library(gazectl_reflection STATIC reflection/server_reflection.cc reflection/reflection_wire.proto)
+gazed_warnings(gazectl_reflection)
+protobuf_generate(TARGET gazectl_reflection LANGUAGE cpp
+  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(gazectl_reflection PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(gazectl_reflection PUBLIC protobuf::libprotobuf gRPC::grpc++)
 
 add_executable(gazectl gazectl_main.cc)
 gazed_warnings(gazectl)

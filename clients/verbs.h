@@ -52,7 +52,8 @@ int RunWords(const Args& args);
 int RunFind(const Args& args);
 /// `events ...`: Subscribe, all N within --timeout. @throws UsageError.
 int RunEvents(const Args& args);
-/// `call METHOD [JSON]`: any unary method, request and reply as JSON. @throws UsageError.
+/// `call METHOD [JSON]`: any unary method the server describes by reflection, request and
+/// reply as JSON. @throws UsageError.
 int RunCall(const Args& args);
 
 }  // namespace gazectl

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
@@ -90,6 +91,7 @@ class GazectlCallsTest : public ::testing::Test {
     grpc::ServerBuilder builder;
     builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
     builder.RegisterService(&gazed_);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();  // as gazed serves it, for call
     server_ = builder.BuildAndStart();
     ASSERT_NE(port_, 0);
   }
@@ -158,6 +160,14 @@ TEST_F(GazectlCallsTest, CallTakesAnyUnaryMethodWithJson) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("no method 'Teleport'"), std::string::npos) << unknown.err;
   EXPECT_EQ(Gazectl({"call", "Subscribe", "{}"}).exit_code, 2) << "streams have their own verbs";
+  // Any service the server describes, by its full name.
+  const Completed listed = Gazectl({"call", "grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo"});
+  EXPECT_EQ(listed.exit_code, 2);
+  EXPECT_NE(listed.err.find("ServerReflectionInfo streams"), std::string::npos) << listed.err;
+  const Completed no_service = Gazectl({"call", "gaze.v2.Gaze/GetStatus", "{}"});
+  EXPECT_EQ(no_service.exit_code, 2);
+  EXPECT_NE(no_service.err.find("no service 'gaze.v2.Gaze' (it serves "), std::string::npos) << no_service.err;
+  EXPECT_NE(no_service.err.find("gaze.v1.Gaze"), std::string::npos) << no_service.err;
 }
 
 TEST_F(GazectlCallsTest, ATimeoutFromALiveGazedIsNotUnreachable) {
