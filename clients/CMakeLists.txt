@@ -15,8 +15,8 @@ add_library(gazectl_lib STATIC
 gazed_warnings(gazectl_lib)
 target_link_libraries(gazectl_lib PUBLIC gazed_dds gazed_base gazed_proto gazed_client_tools gazectl_reflection)
 
-# Server reflection's client side, for `gazectl call` (reflection/server_reflection.h).
-add_library(gazectl_reflection STATIC reflection/server_reflection.cc reflection/reflection_wire.proto)
+# Calls by method name: server reflection's client side and raw calls, for `gazectl call`.
+add_library(gazectl_reflection STATIC reflection/raw_call.cc reflection/server_reflection.cc reflection/reflection_wire.proto)
 gazed_warnings(gazectl_reflection)
 protobuf_generate(TARGET gazectl_reflection LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}

@@ -3,16 +3,15 @@
 // through gRPC server reflection, so gazectl calls what a newer gazed serves too.
 #include <algorithm>
 #include <cstdio>
-#include <future>
 #include <string>
 #include <vector>
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/dynamic_message.h>
 #include <google/protobuf/util/json_util.h>
-#include <grpcpp/generic/generic_stub.h>
 
 #include "clients/grpc_call.h"
+#include "clients/reflection/raw_call.h"
 #include "clients/reflection/server_reflection.h"
 #include "clients/verbs.h"
 
@@ -53,9 +52,8 @@ int RunCall(const Args& args) {
   }
   const auto [service_name, method_name] = ServiceAndMethod(args.rest[0]);
   const auto channel = Connect(args);
-  grpc::ClientContext deadline_of;
-  SetDeadline(args, &deadline_of);
-  ServerReflection reflection(channel, deadline_of.deadline());
+  const auto deadline = DeadlineOf(args);
+  ServerReflection reflection(channel, deadline);
   if (const grpc::Status loaded = reflection.Load(service_name); !loaded.ok()) {
     if (loaded.error_code() == grpc::StatusCode::UNIMPLEMENTED) {
       std::fprintf(stderr, "gazectl: the server at %s does not serve reflection, which call needs to know its methods\n",
@@ -90,23 +88,10 @@ int RunCall(const Args& args) {
   if (const auto parsed = pb::util::JsonStringToMessage(json, request.get()); !parsed.ok()) {
     throw UsageError("the request is not a " + method->input_type()->full_name() + " in JSON: " + std::string(parsed.message()));
   }
-  std::string bytes;
-  request->SerializeToString(&bytes);
-  grpc::Slice slice(bytes);
-  const grpc::ByteBuffer sent(&slice, 1);
-  grpc::ByteBuffer received;
-  grpc::GenericStub stub(channel);
-  grpc::ClientContext context;
-  SetDeadline(args, &context);
-  std::promise<grpc::Status> done;
-  stub.UnaryCall(&context, "/" + service->full_name() + "/" + method->name(), grpc::StubOptions(), &sent, &received,
-                 [&done](grpc::Status status) { done.set_value(std::move(status)); });
-  const grpc::Status status = done.get_future().get();
-  if (!status.ok()) return ReportFailure(args, status, *channel);
-  std::vector<grpc::Slice> slices;
-  (void)received.Dump(&slices);
   std::string reply_bytes;
-  for (const grpc::Slice& s : slices) reply_bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  const grpc::Status status = RawCall(channel, "/" + service->full_name() + "/" + method->name(),
+                                      request->SerializeAsString(), deadline, &reply_bytes);
+  if (!status.ok()) return ReportFailure(args, status, *channel);
   if (!reply->ParseFromString(reply_bytes)) {
     std::fprintf(stderr, "gazectl: the reply is not a %s\n", method->output_type()->full_name().c_str());
     return 1;

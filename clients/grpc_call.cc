@@ -34,10 +34,11 @@ std::shared_ptr<grpc::Channel> Connect(const Args& args) {
   return grpc::CreateChannel(args.address, grpc::InsecureChannelCredentials());
 }
 
-void SetDeadline(const Args& args, grpc::ClientContext* context) {
-  context->set_deadline(std::chrono::system_clock::now() +
-                        std::chrono::microseconds(static_cast<int64_t>(args.timeout_s * 1e6)));
+std::chrono::system_clock::time_point DeadlineOf(const Args& args) {
+  return std::chrono::system_clock::now() + std::chrono::microseconds(static_cast<int64_t>(args.timeout_s * 1e6));
 }
+
+void SetDeadline(const Args& args, grpc::ClientContext* context) { context->set_deadline(DeadlineOf(args)); }
 
 int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& channel) {
   const grpc::StatusCode code = status.error_code();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -19,6 +20,8 @@ ErrorReason ReasonOf(const grpc::Status& status);
 /// A channel to gazed at --address.
 std::shared_ptr<grpc::Channel> Connect(const Args& args);
 
+/// --timeout from now.
+std::chrono::system_clock::time_point DeadlineOf(const Args& args);
 /// The call's deadline: --timeout from now.
 void SetDeadline(const Args& args, grpc::ClientContext* context);
 

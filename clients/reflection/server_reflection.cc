@@ -1,25 +1,11 @@
 #include "clients/reflection/server_reflection.h"
 
-#include <grpcpp/generic/generic_stub.h>
+#include "clients/reflection/raw_call.h"
 
 namespace gazectl {
 namespace {
 
 constexpr char kMethod[] = "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo";
-
-grpc::ByteBuffer Serialized(const google::protobuf::Message& message) {
-  const std::string bytes = message.SerializeAsString();
-  grpc::Slice slice(bytes);
-  return grpc::ByteBuffer(&slice, 1);
-}
-
-bool Parse(const grpc::ByteBuffer& buffer, google::protobuf::Message* message) {
-  std::vector<grpc::Slice> slices;
-  if (!buffer.Dump(&slices).ok()) return false;
-  std::string bytes;
-  for (const grpc::Slice& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
-  return message->ParseFromString(bytes);
-}
 
 }  // namespace
 
@@ -28,44 +14,11 @@ ServerReflection::ServerReflection(std::shared_ptr<grpc::Channel> channel, std::
 
 grpc::Status ServerReflection::Ask(const reflection::ServerReflectionRequest& request,
                                    reflection::ServerReflectionResponse* response) {
-  // One request and its answer on the bidirectional stream, step by step on a queue.
-  grpc::CompletionQueue queue;
-  grpc::GenericStub stub(channel_);
-  grpc::ClientContext context;
-  context.set_deadline(deadline_);
-  const std::unique_ptr<grpc::GenericClientAsyncReaderWriter> call = stub.PrepareCall(&context, kMethod, &queue);
-  int step = 0;
-  const auto next = [&queue, &step]() {
-    void* tag = nullptr;
-    bool ok = false;
-    return queue.Next(&tag, &ok) && ok && tag == &step;
-  };
-  grpc::ByteBuffer received;
-  call->StartCall(&step);
-  bool answered = next();
-  if (answered) {
-    call->Write(Serialized(request), &step);
-    answered = next();
+  std::string reply;
+  if (grpc::Status status = RawCall(channel_, kMethod, request.SerializeAsString(), deadline_, &reply); !status.ok()) {
+    return status;
   }
-  if (answered) {
-    call->Read(&received, &step);
-    answered = next();
-  }
-  if (answered) {
-    call->WritesDone(&step);
-    next();
-  }
-  grpc::Status status;
-  call->Finish(&status, &step);
-  next();
-  queue.Shutdown();
-  void* tag = nullptr;
-  for (bool ok = false; queue.Next(&tag, &ok);) {
-  }
-  if (!status.ok()) return status;
-  if (!answered || !Parse(received, response)) {
-    return {grpc::StatusCode::INTERNAL, "the server's reflection answered nothing readable"};
-  }
+  if (!response->ParseFromString(reply)) return {grpc::StatusCode::INTERNAL, "the server's reflection answered nothing readable"};
   if (response->has_error_response()) {
     return {static_cast<grpc::StatusCode>(response->error_response().error_code()), response->error_response().error_message()};
   }
