@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# scripts/fuzz.sh builds with clang and its sanitizers: warnings stay warnings there.
+option(GAZED_LIBFUZZER "build tests/fuzz as libFuzzer executables (clang, -fsanitize=fuzzer)" OFF)
+option(GAZED_WERROR "treat project warnings as errors" ON)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GazedWarnings)
 include(FastDdsGen)

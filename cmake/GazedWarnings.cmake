@@ -3,5 +3,5 @@
 function(gazed_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
     -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
-    -Werror)
+    $<$<BOOL:${GAZED_WERROR}>:-Werror>)
 endfunction()

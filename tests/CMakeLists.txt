@@ -183,3 +183,18 @@ target_compile_definitions(poke_eval_test PRIVATE
 # docs/api.md is what proto-doc makes of gaze.proto now.
 add_test(NAME api_doc_current COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/docs/api.md
   ${PROJECT_BINARY_DIR}/docs/api.md)
+
+# Request fuzzing (tests/fuzz): with GAZED_LIBFUZZER (scripts/fuzz.sh, clang) a libFuzzer
+# executable; otherwise the same target replays the kept corpus as a test.
+if(GAZED_LIBFUZZER)
+  add_executable(request_fuzzer fuzz/request_fuzz_target.cc)
+  target_link_options(request_fuzzer PRIVATE -fsanitize=fuzzer)
+  set(fuzz_target request_fuzzer)
+else()
+  add_executable(request_fuzz_replay fuzz/request_fuzz_target.cc fuzz/fuzz_replay_main.cc)
+  add_test(NAME request_fuzz_corpus COMMAND request_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/request)
+  set_tests_properties(request_fuzz_corpus PROPERTIES RESOURCE_LOCK dds)
+  set(fuzz_target request_fuzz_replay)
+endif()
+gazed_warnings(${fuzz_target})
+target_link_libraries(${fuzz_target} PRIVATE gazed_test_support gazectl_lib)

@@ -143,6 +143,8 @@ class GazeLoop {
   /// The controller as this half sees it; its setters post to the controller half.
   ControllerMirror& controller() { return controller_; }
   const std::string& target() const { return target_; }
+  /// Whether a stereo pair has been processed: a pixel or a face has something to refer to.
+  bool has_frame() const { return !last_.left_rgb.empty(); }
 
  private:
   /// False (and no target) if the tracker finds nothing to track at `uv`.

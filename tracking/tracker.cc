@@ -93,6 +93,11 @@ std::optional<cv::Point2d> Tracker::NearestTextured(const cv::Mat& rgb, const cv
 }
 
 bool Tracker::Commit(const cv::Mat& rgb, const cv::Point2d& pixel, TargetSource source) {
+  if (rgb.empty()) {  // no frame yet: nothing to take a template from
+    state_ = TrackerState::kLost;
+    loss_ = TrackLoss::kFeatureless;
+    return false;
+  }
   pixel_ = Clamped(pixel, options_.template_px, rgb.size());
   bool textured = Textured(rgb, pixel_);
   if (!textured && source == TargetSource::kEgomap && options_.commit_near_px > 0) {

@@ -19,6 +19,11 @@ enum class TrackerState {
 
 const char* TrackerStateName(TrackerState state);
 
+/// Whether the tracker follows a target now: tracking it, or slipping but not yet lost.
+inline bool FollowsTarget(TrackerState state) {
+  return state == TrackerState::kTracking || state == TrackerState::kSlipping;
+}
+
 /// Why the tracker gave up on its target (thesis 8.5: the tracker must notice it has lost
 /// it, or every influence on gaze follows a phantom).
 enum class TrackLoss {

@@ -103,8 +103,8 @@ Mesh MakeBox(const Eigen::Vector3f& half_extents) {
   const std::pair<Eigen::Vector3f, Eigen::Vector3f> faces[] = {
       {x, z}, {-x, z}, {y, z}, {-y, z}, {z, -x}, {-z, x}};
   Mesh mesh;
-  for (const auto& [n, t] : faces) {
-    const Eigen::Vector3f r = t.cross(n);
+  for (const auto& face : faces) {
+    const Eigen::Vector3f &n = face.first, &t = face.second, r = t.cross(n);
     auto corner = [&](float s, float q) {  // s, q in {-1, 1}: along r and t
       const Eigen::Vector3f p = (n + s * r + q * t).cwiseProduct(half_extents);
       return AddVertex(&mesh, p, n, Eigen::Vector2f((s + 1) / 2, (1 - q) / 2));

@@ -18,10 +18,6 @@ constexpr int kConfirmFrames = 3;     // recognition may miss an object on a fra
 // Around the last place, from near to far: the view spans 60 x 45 deg, so these overlap it by half.
 constexpr double kSearchDeg[][2] = {{25, 0}, {-25, 0}, {0, -18}, {0, 18}, {25, -18}, {-25, -18}, {25, 18}, {-25, 18}};
 
-bool Tracking(const GazeSnapshot& s) {
-  return s.tracker_state == tracking::TrackerState::kTracking || s.tracker_state == tracking::TrackerState::kSlipping;
-}
-
 std::string Degrees(const tracking::GazeDirection& d) {
   std::ostringstream text;
   text << std::fixed << std::setprecision(1) << "azimuth " << Deg(d.azimuth_rad) << ", elevation " << Deg(d.elevation_rad)
@@ -164,7 +160,7 @@ FindBehaviour::Result FindBehaviour::Run(Job& job) {
     const LookBehaviour::Result looked = LookAndWait(job, PersonTarget{});
     if (const auto* error = std::get_if<GazeRequestError>(&looked)) throw FindError(FindError::Code::kNotReady, error->what());
     const GazeSnapshot& s = std::get<GazeSnapshot>(looked);
-    if (s.target != "person" || !Tracking(s)) {
+    if (s.target != "person" || !tracking::FollowsTarget(s.tracker_state)) {
       throw FindError(FindError::Code::kGone, "'" + job.word + "' is the person's name, and no face is where the person "
                                                                "was last seen (" + Degrees(s.gaze) + ")");
     }
@@ -270,7 +266,7 @@ std::optional<ObjectSighting> FindBehaviour::Confirm(Job& job, const std::string
     if (!near_target) return seen;
     // Tracked, near the tracker's target; a plain object looked at by its pixel is held by
     // its place, so near the fovea.
-    const cv::Point2d at = Tracking(s) ? s.target_px : cv::Point2d(view->left_rgb.cols / 2.0, view->left_rgb.rows / 2.0);
+    const cv::Point2d at = tracking::FollowsTarget(s.tracker_state) ? s.target_px : cv::Point2d(view->left_rgb.cols / 2.0, view->left_rgb.rows / 2.0);
     if (std::hypot(seen->centre.x - at.x, seen->centre.y - at.y) < kNearTargetPx) return seen;
   }
   return std::nullopt;

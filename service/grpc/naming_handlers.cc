@@ -76,9 +76,7 @@ grpc::Status NamingHandlers::HolderOf(const gaze::v1::NameRequest& request, std:
     return KnownHolder(*holder, "egomap_target");
   }
   const GazeSnapshot now = gaze_->Snapshot();
-  const bool tracking = now.tracker_state == tracking::TrackerState::kTracking ||
-                        now.tracker_state == tracking::TrackerState::kSlipping;
-  if (now.target.empty() || !tracking) {
+  if (now.target.empty() || !tracking::FollowsTarget(now.tracker_state)) {
     return Failure(grpc::StatusCode::FAILED_PRECONDITION,
                    "the robot fixates nothing now: look at the thing first (gazectl look), or name an object by its id "
                    "(gazectl name WORD --object objects/<n>)",

@@ -32,7 +32,7 @@ cv::Mat MarkTarget(const GazeView& view) {
   cv::Mat image = view.left_rgb.clone();
   const tracking::TrackerState state = view.tracker_state;
   const std::string id = view.target.empty() ? "target" : view.target;
-  if (state == tracking::TrackerState::kTracking || state == tracking::TrackerState::kSlipping) {
+  if (tracking::FollowsTarget(state)) {
     const cv::Point centre(cvRound(view.target_px.x), cvRound(view.target_px.y));
     const cv::Point half(kBoxHalfPx, kBoxHalfPx);
     cv::rectangle(image, centre - half, centre + half, kMarkRgb, 1);

@@ -72,9 +72,9 @@ void GazeStage::StartLook(const LookTarget& target, Issued issued) {
 
 void GazeStage::Issue(const LookTarget& target, const Issued& issued) {
   using Code = GazeRequestError::Code;
-  const bool seen_a_frame = frames_ > 0;
+  const bool seen_a_frame = loop_->has_frame();  // none since the start or the last reset
   if (const auto* uv = std::get_if<Eigen::Vector2d>(&target)) {
-    if (!seen_a_frame) return issued(GazeRequestError(Code::kNotReady, "no frame seen yet: a pixel has nothing to refer to"), {});
+    if (!seen_a_frame) return issued(GazeRequestError(Code::kNotReady, "no frame seen yet (since the start or the last sim reset): a pixel has nothing to refer to"), {});
     loop_->set_follow_attention(false);
     loop_->LookAtPixel(*uv);
   } else if (const auto* d = std::get_if<tracking::GazeDirection>(&target)) {
@@ -91,7 +91,7 @@ void GazeStage::Issue(const LookTarget& target, const Issued& issued) {
     loop_->set_follow_attention(false);
     loop_->Refixate(*entry);
   } else {
-    if (!seen_a_frame) return issued(GazeRequestError(Code::kNotReady, "no frame seen yet: nothing to look for a face in"), {});
+    if (!seen_a_frame) return issued(GazeRequestError(Code::kNotReady, "no frame seen yet (since the start or the last sim reset): nothing to look for a face in"), {});
     loop_->set_follow_attention(false);
     loop_->LookAtPerson();
   }

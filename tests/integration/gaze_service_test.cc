@@ -64,6 +64,18 @@ TEST_F(GazeServiceTest, ASimResetStartsTheGazeAfresh) {
   EXPECT_EQ(after.tracker_state(), "idle");
   EXPECT_LT(after.time_s(), 0.01) << "the gaze's clock is the reset world's";
   EXPECT_LT(std::abs(after.gaze_azimuth_deg()), 5) << "back at the rest pose, not the look's 30 deg";
+  // Paused, the reset world has no frame yet: a pixel refers to nothing (fuzzing found that
+  // this once killed gazed).
+  gaze::v1::LookAtRequest pixel;
+  pixel.mutable_pixel()->set_u(160);
+  pixel.mutable_pixel()->set_v(120);
+  const grpc::Status too_soon = Look(pixel, &looked, 5);
+  EXPECT_EQ(too_soon.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << too_soon.error_message();
+  EXPECT_NE(too_soon.error_message().find("since the start or the last sim reset"), std::string::npos)
+      << too_soon.error_message();
+  gaze::v1::Status status;
+  grpc::ClientContext alive;
+  EXPECT_TRUE(stub_->GetStatus(&alive, gaze::v1::GetStatusRequest(), &status).ok()) << "gazed is still up";
 }
 
 TEST_F(GazeServiceTest, LookAtADirectionReturnsOnFixationWithTheEventsOnTheStream) {
