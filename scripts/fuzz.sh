@@ -16,8 +16,12 @@ cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang
 cmake --build "$build" -j2 --target request_fuzzer
 found=$(mktemp -d)
 trap 'rm -rf "$found"' EXIT
-# Leaks at exit are the libraries' own (DDS, Mesa): not what this looks for.
-export ASAN_OPTIONS=detect_leaks=0 MESA_SHADER_CACHE_DIR="$build/mesa_shader_cache"
-"$build/tests/request_fuzzer" -max_total_time="$seconds" -timeout=30 -print_final_stats=1 "$found" "$corpus"
-"$build/tests/request_fuzzer" -merge=1 "$corpus" "$found"
-echo "corpus: $(ls "$corpus" | wc -l) inputs in $corpus"
+# Leaks at exit, and Fast DDS 2.9 deleting its statistics writer by the wrong type as it
+# shuts down, are the libraries' own: not what this looks for.
+export ASAN_OPTIONS=detect_leaks=0:new_delete_type_mismatch=0 MESA_SHADER_CACHE_DIR="$build/mesa_shader_cache"
+status=0
+"$build/tests/request_fuzzer" -max_total_time="$seconds" -timeout=30 -print_final_stats=1 \
+  -artifact_prefix="$build/" "$found" "$corpus" || status=$?
+"$build/tests/request_fuzzer" -merge=1 "$corpus" "$found" || true  # keep what found new code
+echo "corpus: $(ls "$corpus" | wc -l) inputs in $corpus; a failing input is saved in $build/ as crash-*"
+exit $status
