@@ -3,7 +3,8 @@
 // objects and take one away, then find each by name from random head poses, with a
 // kill -9 and restart halfway. The sim's truth (the scene file and the driver's own
 // moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
-// session of the issue (six objects, 50 finds) as a benchmark.
+// session of the issue (six objects, 50 finds) as a benchmark; GAZED_SESSION_SEED=N draws
+// other head poses and find order than the default seed 7.
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -233,7 +234,8 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   };
   rearrange();
 
-  std::mt19937 random(7);
+  const char* seed = std::getenv("GAZED_SESSION_SEED");  // another seed: other head poses and order
+  std::mt19937 random(seed != nullptr ? static_cast<unsigned>(std::stoul(seed)) : 7u);
   std::uniform_real_distribution<double> azimuth(-40, 40), elevation(-40, 5);
   int present = 0, found_right = 0, wrong = 0, gone_asked = 0, gone_right = 0;
   std::vector<double> robot_s, wall_ms;
