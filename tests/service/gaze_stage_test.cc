@@ -115,9 +115,9 @@ TEST_F(GazeStageTest, MalformedAndUnreachableTargetsAreRefusedBeforeAnythingMove
 
 TEST_F(GazeStageTest, LooksThatCannotStartSayWhy) {
   Code code = Code::kInvalid;
-  EXPECT_EQ(ErrorOf(Look(Eigen::Vector2d(10, 10)), &code), "no frame seen yet: a pixel has nothing to refer to");
+  EXPECT_EQ(ErrorOf(Look(Eigen::Vector2d(10, 10)), &code), "no frame seen yet (since the start or the last sim reset): a pixel has nothing to refer to");
   EXPECT_EQ(code, Code::kNotReady);
-  EXPECT_EQ(ErrorOf(Look(PersonTarget{}), &code), "no frame seen yet: nothing to look for a face in");
+  EXPECT_EQ(ErrorOf(Look(PersonTarget{}), &code), "no frame seen yet (since the start or the last sim reset): nothing to look for a face in");
   EXPECT_EQ(code, Code::kNotReady);
   EXPECT_EQ(ErrorOf(Look(std::string("target-3")), &code),
             "no egomap entry 'target-3' (the egomap is empty: nothing has been fixated yet)");
