@@ -101,3 +101,21 @@ add_custom_command(OUTPUT ${python_out}/gaze/v1/gaze_pb2.py ${python_out}/gaze/v
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/python/gazed_client.py ${python_out}/
   DEPENDS ${python_proto_paths} python/gazed_client.py)
 add_custom_target(python_client ALL DEPENDS ${python_out}/gaze/v1/gaze_pb2_grpc.py ${python_out}/gazed_client.py)
+
+# gazeview: the browser viewer, a bridge from gazed's DDS topics and gRPC API to one page.
+# civetweb serves both HTTP and WebSocket in one small C library with its own threads.
+# Debian's civetweb-config.cmake names a server binary the -dev package does not ship, so
+# the library is found directly.
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+add_library(gazeview_lib STATIC
+  gazeview/dds_feeds.cc gazeview/grpc_bridge.cc gazeview/live_clients.cc gazeview/rpc_feeds.cc gazeview/web_server.cc)
+gazed_warnings(gazeview_lib)
+target_include_directories(gazeview_lib SYSTEM PRIVATE ${CIVETWEB_INCLUDE_DIR})
+target_link_libraries(gazeview_lib PUBLIC gazectl_lib gazed_dds nlohmann_json::nlohmann_json
+  PRIVATE ${CIVETWEB_LIBRARY} opencv_imgcodecs opencv_imgproc)
+
+add_executable(gazeview gazeview/gazeview_main.cc)
+gazed_warnings(gazeview)
+target_compile_definitions(gazeview PRIVATE GAZEVIEW_PAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gazeview/page")
+target_link_libraries(gazeview PRIVATE gazeview_lib)

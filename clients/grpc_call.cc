@@ -18,6 +18,16 @@ bool Connected(grpc::Channel& channel) { return channel.GetState(false) == GRPC_
 
 }  // namespace
 
+const char* CodeName(grpc::StatusCode code) {
+  static constexpr const char* kCodes[] = {
+      "OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT", "DEADLINE_EXCEEDED", "NOT_FOUND",
+      "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
+      "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
+      "UNAUTHENTICATED"};
+  const int number = static_cast<int>(code);
+  return number >= 0 && number <= 16 ? kCodes[number] : "an unknown code";
+}
+
 ErrorReason ReasonOf(const grpc::Status& status) {
   google::rpc::Status details;
   if (status.error_details().empty() || !grpc::ExtractErrorDetails(status, &details).ok()) return {};
@@ -51,17 +61,11 @@ int ReportFailure(const Args& args, const grpc::Status& status, grpc::Channel& c
     std::fprintf(stderr, "gazectl: the call to gazed at %s timed out after %g s: %s (--timeout S waits longer)\n",
                  args.address.c_str(), args.timeout_s, status.error_message().c_str());
   } else {
-    static constexpr const char* kCodes[] = {
-        "OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT", "DEADLINE_EXCEEDED", "NOT_FOUND",
-        "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
-        "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
-        "UNAUTHENTICATED"};
-    const int number = static_cast<int>(code);
     const ErrorReason why = ReasonOf(status);
     std::string reason;
     if (!why.reason.empty()) reason = " (" + why.reason + (why.field.empty() ? "" : ", field " + why.field) + ")";
     std::fprintf(stderr, "gazectl: gazed at %s answered %s%s: %s\n", args.address.c_str(),
-                 number >= 0 && number <= 16 ? kCodes[number] : "an unknown code", reason.c_str(),
+                 CodeName(code), reason.c_str(),
                  status.error_message().c_str());
   }
   return 1;

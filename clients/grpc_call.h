@@ -17,6 +17,9 @@ struct ErrorReason {
 };
 ErrorReason ReasonOf(const grpc::Status& status);
 
+/// The canonical name of a status code ("NOT_FOUND"), or "an unknown code".
+const char* CodeName(grpc::StatusCode code);
+
 /// A channel to gazed at --address.
 std::shared_ptr<grpc::Channel> Connect(const Args& args);
 

@@ -18,6 +18,8 @@ packages=(
   libdlib-dev libdlib-data                                     # dlib + its 68-point face model: landmark baseline
   python-matplotlib-data                                       # grace_hopper.jpg: the simulated person's face, tests
   python3 python3-grpcio python3-protobuf                      # the Python client (clients/python) and its test
+  libcivetweb-dev                                              # gazeview's HTTP and WebSocket server
+  chromium python3-websocket                                   # gazeview's browser test (DevTools protocol)
 )
 
 missing=()

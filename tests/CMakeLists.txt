@@ -34,8 +34,8 @@ target_compile_definitions(service_unit_test PRIVATE
 
 gazed_test(clients_unit_test
   SOURCES clients/gazectl_args_test.cc clients/flags_test.cc clients/latency_stats_test.cc
-          clients/natural_order_test.cc
-  LIBS gazectl_lib)
+          clients/natural_order_test.cc clients/live_clients_test.cc
+  LIBS gazectl_lib gazeview_lib)
 
 # gazectl against a stand-in gRPC server, for the replies and failures a live gazed gives.
 gazed_test(gazectl_calls_test SOURCES clients/gazectl_calls_test.cc LIBS gazed_test_support)
@@ -198,3 +198,10 @@ else()
 endif()
 gazed_warnings(${fuzz_target})
 target_link_libraries(${fuzz_target} PRIVATE gazed_test_support gazectl_lib)
+
+# gazeview's page in a real browser (Debian's chromium, headless) against a real gazed.
+gazed_test(gazeview_browser_test SOURCES clients/gazeview_browser_test.cc LIBS gazed_test_support LOCK dds)
+target_compile_definitions(gazeview_browser_test PRIVATE GAZEVIEW_BINARY="$<TARGET_FILE:gazeview>"
+  GAZED_PYTHON3="${GAZED_PYTHON3}" GAZED_VIEWER_TEST="${CMAKE_CURRENT_SOURCE_DIR}/clients/browser/viewer_test.py"
+  GAZED_VIEWER_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshots")
+add_dependencies(gazeview_browser_test gazed gazeview)

@@ -1,0 +1,118 @@
+#include "clients/gazeview/live_clients.h"
+
+#include <utility>
+#include <vector>
+
+namespace gazeview {
+
+struct LiveClients::Page {
+  Writer writer;
+  std::map<std::string, std::string> frames;  // channel -> the newest frame not yet sent
+  std::deque<std::string> texts;
+  bool stopping = false;
+  std::condition_variable wake;
+  std::thread sender;
+};
+
+LiveClients::LiveClients() = default;
+
+LiveClients::~LiveClients() {
+  std::vector<int> ids;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, page] : pages_) ids.push_back(id);
+  }
+  for (const int id : ids) Remove(id);
+}
+
+int LiveClients::Add(Writer writer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto page = std::make_unique<Page>();
+  page->writer = std::move(writer);
+  for (const auto& [key, texts] : kept_texts_) page->texts.insert(page->texts.end(), texts.begin(), texts.end());
+  page->frames = latest_frames_;
+  Page* raw = page.get();
+  raw->sender = std::thread([this, raw] { Send(raw); });
+  const int id = next_id_++;
+  pages_[id] = std::move(page);
+  return id;
+}
+
+void LiveClients::Remove(int id) {
+  std::unique_ptr<Page> page;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto found = pages_.find(id);
+    if (found == pages_.end()) return;
+    page = std::move(found->second);
+    pages_.erase(found);
+    page->stopping = true;
+  }
+  page->wake.notify_one();
+  page->sender.join();
+}
+
+void LiveClients::PublishFrame(const std::string& channel, std::string bytes) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [id, page] : pages_) {
+    auto [slot, added] = page->frames.try_emplace(channel, bytes);
+    if (!added) {
+      slot->second = bytes;
+      ++frames_skipped_;
+    }
+    page->wake.notify_one();
+  }
+  latest_frames_[channel] = std::move(bytes);
+}
+
+void LiveClients::PublishText(const std::string& key, std::string text, size_t keep) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [id, page] : pages_) {
+    if (page->texts.size() >= kMaxQueued) {
+      page->texts.pop_front();
+      ++texts_dropped_;
+    }
+    page->texts.push_back(text);
+    page->wake.notify_one();
+  }
+  if (keep == 0) return;
+  std::deque<std::string>& kept = kept_texts_[key];
+  kept.push_back(std::move(text));
+  while (kept.size() > keep) kept.pop_front();
+}
+
+size_t LiveClients::count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pages_.size();
+}
+
+long LiveClients::frames_skipped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return frames_skipped_;
+}
+
+long LiveClients::texts_dropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return texts_dropped_;
+}
+
+// Texts go before frames, so a page has a frame's context (e.g. the gaze) when it draws it.
+void LiveClients::Send(Page* page) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  bool writable = true;
+  while (true) {
+    page->wake.wait(lock, [page] { return page->stopping || !page->texts.empty() || !page->frames.empty(); });
+    if (page->stopping) return;
+    std::deque<std::string> texts = std::move(page->texts);
+    std::map<std::string, std::string> frames = std::move(page->frames);
+    page->texts.clear();
+    page->frames.clear();
+    lock.unlock();
+    for (const std::string& text : texts) writable = writable && page->writer(false, text);
+    for (const auto& [channel, frame] : frames) writable = writable && page->writer(true, frame);
+    lock.lock();
+    if (!writable) page->wake.wait(lock, [page] { return page->stopping; });  // gone: wait for Remove
+  }
+}
+
+}  // namespace gazeview

@@ -1,0 +1,251 @@
+// The page: one WebSocket from gazeview (frames as binary, everything else as JSON), drawn
+// on canvases every animation frame; controls call gazed through gazeview's /api/call.
+import { drawEgomap, drawPosePlot, drawHeadPose, drawSegmentation } from './panels.js';
+import { callGazed, describeError } from './calls.js';
+
+const $ = (id) => document.getElementById(id);
+
+// What the page knows, also read by the browser test.
+const state = window.gazeview = {
+  connected: false,
+  frames: {},       // channel -> {bitmap, header, count}
+  gaze: null, headPose: null, recognition: null, segmentation: null,
+  status: null, clock: null, egomap: null, words: [], gazed: null,
+  poses: [],        // [{t (ms, page clock), yaw, pitch, roll}] of the last 10 s
+  events: [],
+  lastError: '', lastAnswer: '',
+  stats: { drawn: 0, fps: 0, latencyMs: null, latencyFrom: '' },
+};
+
+function namesOf(target) {
+  return state.words.filter((w) => w.target === target).map((w) => w.word + (w.firm ? '' : '?'));
+}
+
+// ---- the socket --------------------------------------------------------------------------
+
+function connect() {
+  const socket = new WebSocket(`ws://${location.host}/live`);
+  socket.binaryType = 'arraybuffer';
+  socket.onopen = () => { state.connected = true; };
+  socket.onclose = () => { state.connected = false; setTimeout(connect, 1000); };
+  socket.onmessage = (message) => {
+    if (typeof message.data === 'string') onText(JSON.parse(message.data));
+    else onFrame(message.data);
+  };
+}
+
+async function onFrame(buffer) {
+  const length = new DataView(buffer).getUint32(0);
+  const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, length)));
+  const type = header.channel === 'mask' ? 'image/png' : 'image/jpeg';
+  const bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + length)], { type }));
+  const previous = state.frames[header.channel];
+  if (previous) previous.bitmap.close();
+  state.frames[header.channel] = { bitmap, header, count: (previous ? previous.count : 0) + 1, at: performance.now() };
+  if (header.channel === 'left_eye') measureLatency(header);
+}
+
+function measureLatency(header) {
+  const now = Date.now();
+  const stampMs = header.stamp_ns / 1e6;
+  const wallStamped = Math.abs(now - stampMs) < 3600e3;  // else the frames carry sim time
+  state.stats.latencyMs = now - (wallStamped ? stampMs : header.received_ns / 1e6);
+  state.stats.latencyFrom = wallStamped ? 'gazed' : 'bridge';
+}
+
+function onText(m) {
+  switch (m.type) {
+    case 'gaze': state.gaze = m; break;
+    case 'head_pose':
+      state.headPose = m;
+      if (m.tracked) state.poses.push({ t: performance.now(), yaw: m.yaw_deg, pitch: m.pitch_deg, roll: m.roll_deg });
+      break;
+    case 'recognition': state.recognition = m; break;
+    case 'segmentation': state.segmentation = m; showSegmentation(m); break;
+    case 'status': state.status = m.status; break;
+    case 'clock': state.clock = m.clock; break;
+    case 'egomap': state.egomap = m.egomap; break;
+    case 'words': state.words = m.words.words || []; break;
+    case 'gazed': state.gazed = m; break;
+    case 'event': addEvent(m.event); break;
+  }
+}
+
+function addEvent(event) {
+  state.events.push(event);
+  const item = document.createElement('li');
+  const robot = event.time_s ? ` t=${event.time_s.toFixed(2)}s` : '';
+  item.textContent = `#${event.sequence}${robot} ${event.kind}${event.object ? ' ' + event.object : ''}: ${event.detail}`;
+  const list = $('events');
+  list.prepend(item);
+  while (list.children.length > 200) list.lastChild.remove();
+}
+
+function showSegmentation(s) {
+  const stage = s.stage === 'done' ? `${s.area_px} px, box ${s.box[2]}x${s.box[3]}, mask ${s.segment_ms.toFixed(0)} ms after contact`
+                                   : `${s.stage}: ${s.message}`;
+  $('segmentation_line').textContent = `${s.id} ${s.action} by ${s.who}${s.arm ? ` (${s.arm} arm)` : ''}: ${stage}`;
+}
+
+// ---- drawing -------------------------------------------------------------------------------
+
+function drawEye(channel) {
+  const canvas = $(channel);
+  const frame = state.frames[channel];
+  if (!frame) return;
+  const g = canvas.getContext('2d');
+  if (canvas.width !== frame.header.width * 2) { canvas.width = frame.header.width * 2; canvas.height = frame.header.height * 2; }
+  g.drawImage(frame.bitmap, 0, 0, canvas.width, canvas.height);
+  if (channel !== 'left_eye') return;
+  const k = canvas.width / frame.header.width;  // canvas px per image px
+  const attention = state.frames.attention;
+  if ($('show_attention').checked && attention) {
+    g.globalAlpha = 0.55;
+    g.drawImage(attention.bitmap, 0, 0, canvas.width, canvas.height);
+    g.globalAlpha = 1;
+  }
+  drawFixation(g, canvas);
+  if ($('show_tracker').checked && state.gaze && state.gaze.target) drawTracker(g, k);
+  if ($('show_recognition').checked && state.recognition) drawSightings(g, k);
+  if ($('show_head_pose').checked && state.headPose && state.headPose.tracked) drawHeadPose(g, k, state.headPose);
+}
+
+function drawFixation(g, canvas) {
+  const x = canvas.width / 2, y = canvas.height / 2;
+  g.strokeStyle = 'rgba(255,255,255,0.7)';
+  g.lineWidth = 1;
+  g.beginPath();
+  g.moveTo(x - 12, y); g.lineTo(x - 4, y); g.moveTo(x + 4, y); g.lineTo(x + 12, y);
+  g.moveTo(x, y - 12); g.lineTo(x, y - 4); g.moveTo(x, y + 4); g.lineTo(x, y + 12);
+  g.stroke();
+}
+
+function drawTracker(g, k) {
+  const { target_u: u, target_v: v, tracker_state: tracker, target } = state.gaze;
+  g.strokeStyle = tracker === 'tracking' ? '#40ff80' : tracker === 'slipping' ? '#ffd040' : '#ff5050';
+  g.lineWidth = 2;
+  g.strokeRect(u * k - 14, v * k - 14, 28, 28);
+  g.fillStyle = g.strokeStyle;
+  g.font = '13px system-ui';
+  g.fillText(`${target} (${tracker})`, u * k + 18, v * k - 8);
+}
+
+function drawSightings(g, k) {
+  g.lineWidth = 2;
+  g.font = '13px system-ui';
+  for (const s of state.recognition.sightings) {
+    const [x, y, w, h] = s.box;
+    g.strokeStyle = g.fillStyle = '#40c8ff';
+    g.strokeRect(x * k, y * k, w * k, h * k);
+    const names = namesOf(s.object);
+    g.fillText(`${names.length ? names.join(', ') + ' ' : ''}${s.object} ${(s.confidence * 100).toFixed(0)}%`, x * k, y * k - 4);
+  }
+}
+
+function updateText() {
+  const s = state.status, c = state.clock, gz = state.gaze;
+  const down = state.gazed && !state.gazed.reachable;
+  $('status').className = down || !state.connected ? 'down' : '';
+  if (!state.connected) $('status').textContent = 'gazeview is not reachable: is it still running?';
+  else if (down) $('status').textContent = `gazed is not reachable (${state.gazed.code}: ${state.gazed.message})`;
+  else if (s) {
+    const cameras = (s.cameras || []).map((cam) => `${cam.topic.split('/')[2]} ${Number(cam.frame_rate_hz).toFixed(1)} Hz`).join(', ');
+    const modules = (s.modules || []).map((m) => `${m.name}${m.state === 'RUNNING' ? '' : ' (' + m.state.toLowerCase() + ')'}`).join(' ');
+    const sim = c ? ` · sim ${c.sim_time_s.toFixed(1)} s${c.paused ? ' (paused)' : ''} ×${c.real_time_factor.toFixed(2)}` : '';
+    $('status').textContent = `gazed ${s.version} · ${cameras || s.frame_rate_hz.toFixed(1) + ' Hz'}${sim} · ${modules}`;
+  }
+  for (const [channel, id] of [['left_eye', 'left_rate'], ['right_eye', 'right_rate']]) {
+    const f = state.frames[channel];
+    $(id).textContent = f ? `frame ${f.header.sequence}, ${f.count} here` : 'no frames yet';
+  }
+  if (gz) {
+    $('gaze_line').textContent = `gaze: ${gz.mode}, azimuth ${gz.azimuth_deg.toFixed(1)}°, elevation ${gz.elevation_deg.toFixed(1)}°`;
+  }
+  const st = state.stats;
+  const latency = st.latencyMs === null ? '' : ` · ${st.latencyMs.toFixed(0)} ms from ${st.latencyFrom}`;
+  $('corner').textContent = `page ${st.fps.toFixed(1)} fps${latency}`;
+}
+
+let drawnInWindow = 0, windowStart = performance.now(), lastLeft = null;
+function render() {
+  const left = state.frames.left_eye;
+  if (left && left !== lastLeft) { lastLeft = left; ++state.stats.drawn; ++drawnInWindow; }
+  drawEye('left_eye');
+  drawEye('right_eye');
+  drawSegmentation($('segmentation'), state.frames.contact, state.frames.mask);
+  const now = performance.now();
+  state.poses = state.poses.filter((p) => now - p.t < 10e3);
+  drawPosePlot($('pose_plot'), state.poses, now);
+  drawEgomap($('egomap'), state.egomap, state.gaze, state.clock, namesOf);
+  if (now - windowStart >= 1000) {
+    state.stats.fps = drawnInWindow * 1000 / (now - windowStart);
+    drawnInWindow = 0;
+    windowStart = now;
+  }
+  updateText();
+  requestAnimationFrame(render);
+}
+
+// ---- controls ------------------------------------------------------------------------------
+
+function report(promise, describe) {
+  return promise.then((reply) => {
+    $('error').hidden = true;
+    state.lastAnswer = describe(reply);
+    $('answer').textContent = state.lastAnswer;
+    return reply;
+  }).catch((error) => {
+    state.lastError = describeError(error);
+    $('error').textContent = state.lastError;
+    $('error').hidden = false;
+    $('answer').textContent = '';
+  });
+}
+
+let pokeId = '';
+async function followPoke(id) {
+  pokeId = id;
+  $('cancel_poke').disabled = false;
+  for (;;) {
+    let op;
+    try { op = await callGazed('GetPoke', { id }); } catch (error) { $('poke_progress').textContent = describeError(error); break; }
+    $('poke_progress').textContent = `${op.id}: ${op.stage}${op.message ? ' — ' + op.message : ''}`;
+    if (op.done) break;
+    await new Promise((resolve) => setTimeout(resolve, 300));
+  }
+  if (pokeId === id) $('cancel_poke').disabled = true;
+}
+
+function wireControls() {
+  $('left_eye').addEventListener('click', (e) => {
+    const frame = state.frames.left_eye;
+    if (!frame) return;
+    const r = e.target.getBoundingClientRect();
+    const u = (e.clientX - r.left) * frame.header.width / r.width, v = (e.clientY - r.top) * frame.header.height / r.height;
+    report(callGazed('LookAt', { pixel: { u, v } }), (g) => `looking at pixel (${u.toFixed(0)}, ${v.toFixed(0)}): ${g.mode}`);
+  });
+  $('poke').onclick = () => {
+    if (!state.gaze) return;
+    const direction = { azimuth_deg: state.gaze.azimuth_deg, elevation_deg: state.gaze.elevation_deg };
+    report(callGazed('Poke', { direction, action: $('poke_action').value }), (op) => { followPoke(op.id); return `${op.id} started`; });
+  };
+  $('cancel_poke').onclick = () => report(callGazed('CancelPoke', { id: pokeId }), (op) => `${op.id}: ${op.stage}`);
+  $('name').onclick = () => report(callGazed('Name', { word: $('name_word').value }),
+    (w) => `'${w.word}' -> ${w.target}: ${w.change}, ${w.firm ? 'firm' : `${w.namings} of ${w.namings_needed} namings`}`);
+  $('find').onclick = () => {
+    $('answer').textContent = `finding '${$('find_word').value}'...`;
+    report(callGazed('Find', { word: $('find_word').value }),
+      (f) => `found '${f.word}' (${f.target}) by ${f.found_by} at azimuth ${f.azimuth_deg.toFixed(1)}°, ${f.looks} looks`);
+  };
+  $('sim_pause').onclick = () => report(callGazed('PauseSim', {}), (c) => `paused at ${c.sim_time_s.toFixed(2)} s`);
+  $('sim_resume').onclick = () => report(callGazed('ResumeSim', {}), (c) => `resumed at ${c.sim_time_s.toFixed(2)} s`);
+  $('sim_step').onclick = () => {
+    const steps = Math.round(1 / 30 / (state.clock ? state.clock.step_size_s : 0.001));  // a 30 Hz camera's frame
+    report(callGazed('StepSim', { steps }), (c) => `stepped to ${c.sim_time_s.toFixed(3)} s`);
+  };
+  $('look_person').onclick = () => report(callGazed('LookAt', { person: true }), (g) => `looking at the person: ${g.mode}`);
+}
+
+wireControls();
+connect();
+requestAnimationFrame(render);
