@@ -157,7 +157,7 @@ set_target_properties(headpose_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 option(GAZED_NETNS_TESTS "Run the two-host test in network namespaces (needs root)" OFF)
 if(GAZED_NETNS_TESTS)
   add_test(NAME TwoHostsTest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/two_hosts_test.sh
-    $<TARGET_FILE:gazed> $<TARGET_FILE:gazectl>)
+    $<TARGET_FILE:gazed> $<TARGET_FILE:gazectl> $<TARGET_FILE:gazeview>)
   set_tests_properties(TwoHostsTest PROPERTIES RESOURCE_LOCK dds)
 endif()
 
@@ -205,3 +205,12 @@ target_compile_definitions(gazeview_browser_test PRIVATE GAZEVIEW_BINARY="$<TARG
   GAZED_PYTHON3="${GAZED_PYTHON3}" GAZED_VIEWER_TEST="${CMAKE_CURRENT_SOURCE_DIR}/clients/browser/viewer_test.py"
   GAZED_VIEWER_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshots")
 add_dependencies(gazeview_browser_test gazed gazeview)
+
+# What the viewer costs gazed's perception loop, in one run (tests/bench/viewer_cost_bench.cc).
+add_executable(viewer_cost_bench bench/viewer_cost_bench.cc)
+gazed_warnings(viewer_cost_bench)
+target_link_libraries(viewer_cost_bench PRIVATE gazed_test_support gazed_dds gazed_proto gazed_client_tools GTest::gtest)
+target_compile_definitions(viewer_cost_bench PRIVATE GAZEVIEW_BINARY="$<TARGET_FILE:gazeview>"
+  GAZED_PYTHON3="${GAZED_PYTHON3}" GAZED_HOLD_PAGE="${CMAKE_CURRENT_SOURCE_DIR}/clients/browser/hold_page.py")
+set_target_properties(viewer_cost_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+add_dependencies(viewer_cost_bench gazed gazeview)

@@ -8,6 +8,7 @@ namespace gazeview {
 struct LiveClients::Page {
   Writer writer;
   std::map<std::string, std::string> frames;  // channel -> the newest frame not yet sent
+  std::set<std::string> channels;             // wanted; empty: all
   std::deque<std::string> texts;
   bool stopping = false;
   std::condition_variable wake;
@@ -52,9 +53,22 @@ void LiveClients::Remove(int id) {
   page->sender.join();
 }
 
+void LiveClients::SetChannels(int id, std::set<std::string> channels) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = pages_.find(id);
+  if (found == pages_.end()) return;
+  Page& page = *found->second;
+  page.channels = std::move(channels);
+  for (const auto& [channel, frame] : latest_frames_) {  // a channel switched on shows its latest frame at once
+    if (page.channels.count(channel) != 0) page.frames.try_emplace(channel, frame);
+  }
+  page.wake.notify_one();
+}
+
 void LiveClients::PublishFrame(const std::string& channel, std::string bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& [id, page] : pages_) {
+    if (!page->channels.empty() && page->channels.count(channel) == 0) continue;
     auto [slot, added] = page->frames.try_emplace(channel, bytes);
     if (!added) {
       slot->second = bytes;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -36,7 +37,11 @@ class LiveClients {
   /// The page is gone: its sender stops before this returns, so `writer` is not used after.
   void Remove(int id);
 
-  /// A frame of `channel` ("left_eye", "attention", "mask", ...), replacing one not sent yet.
+  /// The frame channels page `id` wants; none set: all of them.
+  void SetChannels(int id, std::set<std::string> channels);
+
+  /// A frame of `channel` ("left_eye", "attention", "mask", ...), replacing one not sent
+  /// yet, for the pages that want that channel.
   void PublishFrame(const std::string& channel, std::string bytes);
   /// A text message under `key`; the last `keep` of that key are replayed to new pages.
   void PublishText(const std::string& key, std::string text, size_t keep);

@@ -1,8 +1,10 @@
 #include "clients/gazeview/web_server.h"
 
 #include <civetweb.h>
+#include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -83,7 +85,19 @@ void WebServer::OnLiveReady(struct mg_connection* connection, void* self) {
   mg_set_user_connection_data(connection, reinterpret_cast<void*>(static_cast<intptr_t>(id)));
 }
 
-int WebServer::OnLiveData(struct mg_connection*, int, char*, size_t, void*) { return 1; }  // 1: keep it open
+// A page says which frame channels it wants: {"channels": ["left_eye", ...]}.
+int WebServer::OnLiveData(struct mg_connection* connection, int bits, char* data, size_t length, void* self) {
+  if ((bits & 0xf) != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // 1: keep it open
+  const auto id = static_cast<int>(reinterpret_cast<intptr_t>(mg_get_user_connection_data(connection)));
+  const nlohmann::json message = nlohmann::json::parse(data, data + length, nullptr, false);
+  if (!message.is_object() || !message.contains("channels") || !message["channels"].is_array()) return 1;
+  std::set<std::string> channels;
+  for (const auto& channel : message["channels"]) {
+    if (channel.is_string()) channels.insert(channel.get<std::string>());
+  }
+  static_cast<WebServer*>(self)->live_->SetChannels(id, std::move(channels));
+  return 1;
+}
 
 void WebServer::OnLiveClose(const struct mg_connection* connection, void* self) {
   const auto id = static_cast<int>(reinterpret_cast<intptr_t>(mg_get_user_connection_data(connection)));

@@ -22,7 +22,7 @@ struct WebServerOptions {
 };
 
 /// The viewer's web server (civetweb): the page's files, GET /live (a WebSocket that
-/// LiveClients feeds), and POST /api/call/<Method> with a JSON body, answered by `call`.
+/// LiveClients feeds; the page sends {"channels": [...]} to choose its frames), and POST /api/call/<Method> with a JSON body, answered by `call`.
 class WebServer {
  public:
   using CallHandler = std::function<HttpReply(const std::string& method, const std::string& body)>;

@@ -16,7 +16,7 @@ export function drawEgomap(canvas, egomap, gaze, clock, namesOf) {
   }
   for (let el = -60; el <= 60; el += 15) {
     g.beginPath(); g.moveTo(0, y(el)); g.lineTo(W, y(el)); g.stroke();
-    if (el % 30 === 0) g.fillText(`${el}°`, 2, y(el) - 2);
+    if (el % 30 === 0 && Math.abs(el) < 60) g.fillText(`${el}°`, 2, y(el) - 2);
   }
   const now = clock ? clock.sim_time_s : 0;
   for (const e of (egomap && egomap.entries) || []) {
@@ -54,15 +54,15 @@ export function drawPosePlot(canvas, poses, now) {
     });
     g.stroke();
   }
-  if (!poses.length) { g.fillStyle = '#56626e'; g.font = '12px system-ui'; g.fillText('no head followed in the last 10 s', 8, 16); }
+  if (!poses.length) { g.fillStyle = '#56626e'; g.font = '12px system-ui'; g.fillText('no oriented head pose in the last 10 s', 8, 16); }
 }
 
 // flat-track's head outline (an ellipse of its half-width `scale`, turned by theta) and its
-// axes R = Ry(yaw) Rx(pitch) Rz(roll) projected on the image: x red, y green, z (out of the face) blue.
-export function drawHeadPose(g, k, pose) {
-  const cx = pose.x * k, cy = pose.y * k, r = pose.scale * k;
+// axes R = Ry(yaw) Rx(pitch) Rz(roll) projected on the image (coordinates in image px): x red, y green, z (out of the face) blue.
+export function drawHeadPose(g, size, pose) {
+  const cx = pose.x, cy = pose.y, r = pose.scale;
   g.strokeStyle = pose.oriented ? '#ffb060' : '#a08060';
-  g.lineWidth = 2;
+  g.lineWidth = size;
   g.beginPath(); g.ellipse(cx, cy, r, r * 1.3, pose.theta, 0, 2 * Math.PI); g.stroke();
   if (!pose.oriented) return;
   const rad = Math.PI / 180;
@@ -79,7 +79,7 @@ export function drawHeadPose(g, k, pose) {
   for (const [ax, ay, colour] of axes) {
     g.strokeStyle = colour; g.beginPath(); g.moveTo(cx, cy); g.lineTo(cx + ax * r, cy + ay * r); g.stroke();
   }
-  g.fillStyle = '#ffb060'; g.font = '12px system-ui';
+  g.fillStyle = '#ffb060'; g.font = `${6 * size}px system-ui`;
   g.fillText(`yaw ${pose.yaw_deg.toFixed(0)}° pitch ${pose.pitch_deg.toFixed(0)}° roll ${pose.roll_deg.toFixed(0)}°`,
     cx - r, cy - r * 1.3 - 6);
 }

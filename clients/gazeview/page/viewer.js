@@ -23,10 +23,19 @@ function namesOf(target) {
 
 // ---- the socket --------------------------------------------------------------------------
 
+let socket = null;
+
+// The frames this page draws: the attention map only while it is shown.
+function sendChannels() {
+  const channels = ['left_eye', 'right_eye', 'mask', 'contact'];
+  if ($('show_attention').checked) channels.push('attention');
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ channels }));
+}
+
 function connect() {
-  const socket = new WebSocket(`ws://${location.host}/live`);
+  socket = new WebSocket(`ws://${location.host}/live`);
   socket.binaryType = 'arraybuffer';
-  socket.onopen = () => { state.connected = true; };
+  socket.onopen = () => { state.connected = true; sendChannels(); };
   socket.onclose = () => { state.connected = false; setTimeout(connect, 1000); };
   socket.onmessage = (message) => {
     if (typeof message.data === 'string') onText(JSON.parse(message.data));
@@ -42,6 +51,7 @@ async function onFrame(buffer) {
   const previous = state.frames[header.channel];
   if (previous) previous.bitmap.close();
   state.frames[header.channel] = { bitmap, header, count: (previous ? previous.count : 0) + 1, at: performance.now() };
+  dirty.add(header.channel === 'attention' ? 'left_eye' : header.channel);
   if (header.channel === 'left_eye') measureLatency(header);
 }
 
@@ -53,12 +63,18 @@ function measureLatency(header) {
   state.stats.latencyFrom = wallStamped ? 'gazed' : 'bridge';
 }
 
+// What changed since the last animation frame: only those canvases are drawn again.
+const dirty = new Set();
+const overlays = new Set(['gaze', 'head_pose', 'recognition', 'words']);
+
 function onText(m) {
+  if (overlays.has(m.type)) dirty.add('left_eye');
+  if (m.type === 'egomap' || m.type === 'gaze') dirty.add('egomap');
   switch (m.type) {
     case 'gaze': state.gaze = m; break;
     case 'head_pose':
       state.headPose = m;
-      if (m.tracked) state.poses.push({ t: performance.now(), yaw: m.yaw_deg, pitch: m.pitch_deg, roll: m.roll_deg });
+      if (m.tracked && m.oriented && !m.held) state.poses.push({ t: performance.now(), yaw: m.yaw_deg, pitch: m.pitch_deg, roll: m.roll_deg });
       break;
     case 'recognition': state.recognition = m; break;
     case 'segmentation': state.segmentation = m; showSegmentation(m); break;
@@ -94,51 +110,53 @@ function drawEye(channel) {
   const frame = state.frames[channel];
   if (!frame) return;
   const g = canvas.getContext('2d');
-  if (canvas.width !== frame.header.width * 2) { canvas.width = frame.header.width * 2; canvas.height = frame.header.height * 2; }
-  g.drawImage(frame.bitmap, 0, 0, canvas.width, canvas.height);
+  if (canvas.width !== frame.header.width) { canvas.width = frame.header.width; canvas.height = frame.header.height; }
+  g.drawImage(frame.bitmap, 0, 0);
   if (channel !== 'left_eye') return;
-  const k = canvas.width / frame.header.width;  // canvas px per image px
+  const size = canvas.width / 320;  // marks and labels keep their size on the page at any image size
   const attention = state.frames.attention;
   if ($('show_attention').checked && attention) {
     g.globalAlpha = 0.55;
     g.drawImage(attention.bitmap, 0, 0, canvas.width, canvas.height);
     g.globalAlpha = 1;
   }
-  drawFixation(g, canvas);
-  if ($('show_tracker').checked && state.gaze && state.gaze.target) drawTracker(g, k);
-  if ($('show_recognition').checked && state.recognition) drawSightings(g, k);
-  if ($('show_head_pose').checked && state.headPose && state.headPose.tracked) drawHeadPose(g, k, state.headPose);
+  drawFixation(g, canvas, size);
+  if ($('show_tracker').checked && state.gaze && state.gaze.target) drawTracker(g, size);
+  if ($('show_recognition').checked && state.recognition) drawSightings(g, size);
+  if ($('show_head_pose').checked && state.headPose && state.headPose.tracked) drawHeadPose(g, size, state.headPose);
 }
 
-function drawFixation(g, canvas) {
-  const x = canvas.width / 2, y = canvas.height / 2;
+// The fixation point: the left eye's optical axis, the image centre.
+function drawFixation(g, canvas, size) {
+  const x = canvas.width / 2, y = canvas.height / 2, a = 2 * size, b = 6 * size;
   g.strokeStyle = 'rgba(255,255,255,0.7)';
-  g.lineWidth = 1;
+  g.lineWidth = size / 2;
   g.beginPath();
-  g.moveTo(x - 12, y); g.lineTo(x - 4, y); g.moveTo(x + 4, y); g.lineTo(x + 12, y);
-  g.moveTo(x, y - 12); g.lineTo(x, y - 4); g.moveTo(x, y + 4); g.lineTo(x, y + 12);
+  g.moveTo(x - b, y); g.lineTo(x - a, y); g.moveTo(x + a, y); g.lineTo(x + b, y);
+  g.moveTo(x, y - b); g.lineTo(x, y - a); g.moveTo(x, y + a); g.lineTo(x, y + b);
   g.stroke();
 }
 
-function drawTracker(g, k) {
+function drawTracker(g, size) {
   const { target_u: u, target_v: v, tracker_state: tracker, target } = state.gaze;
+  const half = 7 * size;
   g.strokeStyle = tracker === 'tracking' ? '#40ff80' : tracker === 'slipping' ? '#ffd040' : '#ff5050';
-  g.lineWidth = 2;
-  g.strokeRect(u * k - 14, v * k - 14, 28, 28);
+  g.lineWidth = size;
+  g.strokeRect(u - half, v - half, 2 * half, 2 * half);
   g.fillStyle = g.strokeStyle;
-  g.font = '13px system-ui';
-  g.fillText(`${target} (${tracker})`, u * k + 18, v * k - 8);
+  g.font = `${7 * size}px system-ui`;
+  g.fillText(`${target} (${tracker})`, u + half + 2 * size, v - half);
 }
 
-function drawSightings(g, k) {
-  g.lineWidth = 2;
-  g.font = '13px system-ui';
+function drawSightings(g, size) {
+  g.lineWidth = size;
+  g.font = `${7 * size}px system-ui`;
   for (const s of state.recognition.sightings) {
     const [x, y, w, h] = s.box;
     g.strokeStyle = g.fillStyle = '#40c8ff';
-    g.strokeRect(x * k, y * k, w * k, h * k);
+    g.strokeRect(x, y, w, h);
     const names = namesOf(s.object);
-    g.fillText(`${names.length ? names.join(', ') + ' ' : ''}${s.object} ${(s.confidence * 100).toFixed(0)}%`, x * k, y * k - 4);
+    g.fillText(`${names.length ? names.join(', ') + ' ' : ''}${s.object} ${(s.confidence * 100).toFixed(0)}%`, x, y - 2 * size);
   }
 }
 
@@ -166,23 +184,28 @@ function updateText() {
   $('corner').textContent = `page ${st.fps.toFixed(1)} fps${latency}`;
 }
 
-let drawnInWindow = 0, windowStart = performance.now(), lastLeft = null;
+let drawnInWindow = 0, windowStart = performance.now(), lastLeft = null, lastSlow = 0;
 function render() {
   const left = state.frames.left_eye;
   if (left && left !== lastLeft) { lastLeft = left; ++state.stats.drawn; ++drawnInWindow; }
-  drawEye('left_eye');
-  drawEye('right_eye');
-  drawSegmentation($('segmentation'), state.frames.contact, state.frames.mask);
+  if (dirty.has('left_eye')) drawEye('left_eye');
+  if (dirty.has('right_eye')) drawEye('right_eye');
+  if (dirty.has('mask') || dirty.has('contact')) drawSegmentation($('segmentation'), state.frames.contact, state.frames.mask);
   const now = performance.now();
-  state.poses = state.poses.filter((p) => now - p.t < 10e3);
-  drawPosePlot($('pose_plot'), state.poses, now);
-  drawEgomap($('egomap'), state.egomap, state.gaze, state.clock, namesOf);
+  if (now - lastSlow >= 200) {  // the plot, the egomap and the text change slowly: 5 Hz is enough
+    lastSlow = now;
+    state.poses = state.poses.filter((p) => now - p.t < 10e3);
+    drawPosePlot($('pose_plot'), state.poses, now);
+    if (dirty.has('egomap')) drawEgomap($('egomap'), state.egomap, state.gaze, state.clock, namesOf);
+    dirty.delete('egomap');
+    updateText();
+  }
+  for (const canvas of ['left_eye', 'right_eye', 'mask', 'contact']) dirty.delete(canvas);
   if (now - windowStart >= 1000) {
     state.stats.fps = drawnInWindow * 1000 / (now - windowStart);
     drawnInWindow = 0;
     windowStart = now;
   }
-  updateText();
   requestAnimationFrame(render);
 }
 
@@ -202,6 +225,19 @@ function report(promise, describe) {
   });
 }
 
+// A click on a recognised object selects it: Name names it rather than the fixation.
+let selected = '';
+function sightingAt(u, v) {
+  const hit = ((state.recognition && state.recognition.sightings) || []).find(
+    ({ box: [x, y, w, h] }) => u >= x && u < x + w && v >= y && v < y + h);
+  return hit ? hit.object : '';
+}
+function selectObject(object) {
+  selected = object;
+  const names = object ? namesOf(object) : [];
+  $('name_target').textContent = object ? `${object}${names.length ? ' (' + names.join(', ') + ')' : ''}` : 'what it fixates';
+}
+
 let pokeId = '';
 async function followPoke(id) {
   pokeId = id;
@@ -217,11 +253,14 @@ async function followPoke(id) {
 }
 
 function wireControls() {
+  $('show_attention').addEventListener('change', () => { sendChannels(); dirty.add('left_eye'); });
+  for (const id of ['show_tracker', 'show_recognition', 'show_head_pose']) $(id).addEventListener('change', () => dirty.add('left_eye'));
   $('left_eye').addEventListener('click', (e) => {
     const frame = state.frames.left_eye;
     if (!frame) return;
     const r = e.target.getBoundingClientRect();
     const u = (e.clientX - r.left) * frame.header.width / r.width, v = (e.clientY - r.top) * frame.header.height / r.height;
+    selectObject(sightingAt(u, v));
     report(callGazed('LookAt', { pixel: { u, v } }), (g) => `looking at pixel (${u.toFixed(0)}, ${v.toFixed(0)}): ${g.mode}`);
   });
   $('poke').onclick = () => {
@@ -230,7 +269,7 @@ function wireControls() {
     report(callGazed('Poke', { direction, action: $('poke_action').value }), (op) => { followPoke(op.id); return `${op.id} started`; });
   };
   $('cancel_poke').onclick = () => report(callGazed('CancelPoke', { id: pokeId }), (op) => `${op.id}: ${op.stage}`);
-  $('name').onclick = () => report(callGazed('Name', { word: $('name_word').value }),
+  $('name').onclick = () => report(callGazed('Name', { word: $('name_word').value, ...(selected ? { object: selected } : {}) }),
     (w) => `'${w.word}' -> ${w.target}: ${w.change}, ${w.firm ? 'firm' : `${w.namings} of ${w.namings_needed} namings`}`);
   $('find').onclick = () => {
     $('answer').textContent = `finding '${$('find_word').value}'...`;
