@@ -11,6 +11,8 @@
 namespace gazeview {
 namespace {
 
+constexpr size_t kMaxRequestBytes = 1 << 20;  // gaze.v1's requests are a few hundred bytes
+
 thread_local std::string t_start_error;  // what civetweb said while mg_start ran on this thread
 
 int LogMessage(const struct mg_connection*, const char* message) {
@@ -68,7 +70,13 @@ int WebServer::OnCall(struct mg_connection* connection, void* self) {
   }
   std::string body;
   char buffer[4096];
-  for (int got; (got = mg_read(connection, buffer, sizeof(buffer))) > 0;) body.append(buffer, static_cast<size_t>(got));
+  for (int got; (got = mg_read(connection, buffer, sizeof(buffer))) > 0;) {
+    body.append(buffer, static_cast<size_t>(got));
+    if (body.size() > kMaxRequestBytes) {
+      SendJson(connection, 413, R"({"ok":false,"error":{"code":"INVALID_ARGUMENT","message":"a request is at most 1 MiB of JSON"}})");
+      return 413;
+    }
+  }
   const HttpReply reply = server->call_(method, body.empty() ? "{}" : body);
   SendJson(connection, reply.status, reply.json);
   return reply.status;

@@ -26,7 +26,8 @@ class Chromium:
         if not os.access(CHROMIUM, os.X_OK):
             raise CdpError(f"{CHROMIUM} not found: install Debian's chromium (scripts/install-deps.sh does)")
         self.profile = tempfile.mkdtemp(prefix="gazed-chromium-")
-        argv = [CHROMIUM, "--headless=new", "--disable-gpu", "--no-first-run", "--no-default-browser-check",
+        argv = [CHROMIUM, "--headless=new", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
+                "--no-default-browser-check",
                 "--remote-debugging-port=0", f"--user-data-dir={self.profile}", f"--window-size={width},{height}",
                 "about:blank"]
         if os.geteuid() == 0:

@@ -89,6 +89,9 @@ def a_bad_request_shows_its_error(page):
     check(unknown == [404, False, "NOT_FOUND"], f"an unknown method is refused by the bridge: {unknown}")
     bad = post(page, "LookAt", '{"pixel": 3')
     check(bad == [400, False, "INVALID_ARGUMENT"], f"a request that is not JSON is refused: {bad}")
+    huge = page.evaluate("fetch('/api/call/LookAt', {method: 'POST', body: 'x'.repeat(2 << 20)})"
+                         ".then(async (r) => [r.status, (await r.json()).error.code])")
+    check(huge == [413, "INVALID_ARGUMENT"], f"a request of 2 MiB is refused: {huge}")
     nan = post(page, "LookAt", '{"pixel": {"u": "NaN", "v": 1}}')
     check(nan == [200, False, "INVALID_ARGUMENT"], f"a NaN pixel reaches gazed and is refused: {nan}")
 
