@@ -1,5 +1,6 @@
 // The page: one WebSocket from gazeview (frames as binary, everything else as JSON), drawn
-// on canvases every animation frame; controls call gazed through gazeview's /api/call.
+// on canvases at the next animation frame after they change; controls call gazed through
+// gazeview's /api/call.
 import { drawEgomap, drawPosePlot, drawHeadPose, drawSegmentation } from './panels.js';
 import { callGazed, describeError } from './calls.js';
 
@@ -49,8 +50,10 @@ async function onFrame(buffer) {
   const type = header.channel === 'mask' ? 'image/png' : 'image/jpeg';
   const bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + length)], { type }));
   const previous = state.frames[header.channel];
+  const behind = previous ? previous.header.sequence - header.sequence : 0;
+  if (behind > 0 && behind < 30) { bitmap.close(); return; }  // decoded after a newer one (a restart starts again at 1)
   if (previous) previous.bitmap.close();
-  state.frames[header.channel] = { bitmap, header, count: (previous ? previous.count : 0) + 1, at: performance.now() };
+  state.frames[header.channel] = { bitmap, header, count: (previous ? previous.count : 0) + 1 };
   dirty.add(header.channel === 'attention' ? 'left_eye' : header.channel);
   if (header.channel === 'left_eye') measureLatency(header);
 }
@@ -89,6 +92,7 @@ function onText(m) {
 
 function addEvent(event) {
   state.events.push(event);
+  if (state.events.length > 500) state.events.shift();
   const item = document.createElement('li');
   const robot = event.time_s ? ` t=${event.time_s.toFixed(2)}s` : '';
   item.textContent = `#${event.sequence}${robot} ${event.kind}${event.object ? ' ' + event.object : ''}: ${event.detail}`;
