@@ -200,6 +200,12 @@ void GazeStage::OnEyeFrame(sim::Eye eye, const Frame& frame) {
 }
 
 void GazeStage::Perceive(Pair& pair) {
+  // A pair taken before a sim reset can reach the worker after it: stamped by the old world's
+  // clock, it is ahead of the new one, and shows a world that is gone.
+  if (after_reset_) {
+    if (pair.stamp_ns > static_cast<int64_t>(std::llround(robot_.State().time_s * 1e9))) return;
+    after_reset_ = false;
+  }
   if (resume_attention_.exchange(false) && !attention_held_) loop_->set_follow_attention(true);
   const tracking::StereoFrame& frame = pair.frame;
   const std::string target = loop_->target();
@@ -260,6 +266,7 @@ void GazeStage::Reset() {
   std::promise<void> done;
   worker_->Run([&] {
     loop_ = std::make_unique<tracking::GazeLoop>(loop_options_, start, egomap_.get(), &link_);
+    after_reset_ = true;
     loop_->controller().Reset();  // the controller half starts afresh at its next tick
     // Until then (a paused sim has no tick) the gaze reads as the fresh controller's.
     const tracking::GazeController fresh(loop_options_.controller, start);

@@ -200,6 +200,7 @@ class GazeStage {
   std::optional<tracking::JointAngles> still_at_;        // the references held still
   // Worker only.
   std::unique_ptr<tracking::GazeLoop> loop_;
+  bool after_reset_ = false;  ///< on the worker: until a pair of the reset world arrives
   uint64_t egomap_failures_ = 0;
 
   // Shared, each behind a short critical section or atomic.
