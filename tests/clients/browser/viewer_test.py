@@ -33,6 +33,11 @@ def frames_arrive_and_advance(page):
 
 def a_click_looks_there(page):
     page.wait_for("gazeview.gaze !== null", 10, "the gaze state arrives over DDS")
+    # Straight ahead first: wherever attention took the gaze, a click left of centre has room to turn it.
+    ahead = post(page, "LookAt", json.dumps({"direction": {"azimuth_deg": 0, "elevation_deg": 0}}))
+    check(ahead == [200, True, ""], f"LookAt straight ahead: {ahead}")
+    page.wait_for("Math.abs(gazeview.gaze.azimuth_deg) < 5 && gazeview.gaze.mode === 'fixate'", 15,
+                  "the gaze reaches straight ahead")
     before = page.evaluate("gazeview.gaze.azimuth_deg")
     # A click a fifth of the way in from the left edge of the left eye: the gaze turns left (azimuth grows).
     frame = page.evaluate("gazeview.frames.left_eye.header")
@@ -57,7 +62,10 @@ def click_left_eye(page, u, v):
     frame = page.evaluate("gazeview.frames.left_eye.header")
     box = page.evaluate("(() => { const r = document.getElementById('left_eye').getBoundingClientRect();"
                         " return [r.left, r.top, r.width, r.height]; })()")
-    page.click(box[0] + box[2] * u / frame["width"], box[1] + box[3] * v / frame["height"])
+    x, y = box[0] + box[2] * u / frame["width"], box[1] + box[3] * v / frame["height"]
+    hit = page.evaluate(f"(document.elementFromPoint({x}, {y}) || {{}}).id")
+    check(hit == "left_eye", f"the click at ({x:.0f}, {y:.0f}) is on the left eye (the page has {hit!r} there)")
+    page.click(x, y)
 
 
 def the_poke_button_pokes_what_it_fixates(page):
@@ -96,6 +104,15 @@ def a_bad_request_shows_its_error(page):
     check(nan == [200, False, "INVALID_ARGUMENT"], f"a NaN pixel reaches gazed and is refused: {nan}")
 
 
+def page_state(page):
+    """What the page last answered and showed, for a failure's message."""
+    try:
+        return page.evaluate("JSON.stringify({lastAnswer: gazeview.lastAnswer, lastError: gazeview.lastError,"
+                             " connected: gazeview.connected, gaze: gazeview.gaze})")
+    except CdpError as error:
+        return f"unreadable ({error})"
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--url", required=True)
@@ -120,7 +137,7 @@ def main():
             page.screenshot(os.path.join(args.out, "viewer_error.png"))
         except CdpError as error:
             page.screenshot(os.path.join(args.out, "viewer_failed.png"))
-            print(f"FAILED: {error}\npage console: {page.console[-10:]}", flush=True)
+            print(f"FAILED: {error}\npage console: {page.console[-10:]}\npage: {page_state(page)}", flush=True)
             return 1
     print(f"screenshots in {args.out}")
     return 0
