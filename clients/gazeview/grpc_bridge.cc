@@ -57,12 +57,16 @@ HttpReply GrpcBridge::Call(const std::string& method_name, const std::string& js
   if (!reply->ParseFromString(reply_bytes)) {
     return {502, ErrorJson("INTERNAL", "gazed's reply is not a " + method->output_type()->full_name())};
   }
+  return {200, R"({"ok":true,"reply":)" + PageJson(*reply) + "}"};
+}
+
+std::string PageJson(const pb::Message& message) {
   pb::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;
-  std::string reply_json;
-  (void)pb::util::MessageToJsonString(*reply, &reply_json, options);
-  return {200, R"({"ok":true,"reply":)" + reply_json + "}"};
+  std::string json;
+  (void)pb::util::MessageToJsonString(message, &json, options);
+  return json;
 }
 
 }  // namespace gazeview

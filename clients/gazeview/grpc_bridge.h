@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include <google/protobuf/message.h>
 #include <grpcpp/grpcpp.h>
 
 #include "clients/gazeview/web_server.h"
@@ -31,5 +32,9 @@ class GrpcBridge {
 /// {"ok": false, "error": {...}} for a refusal with a canonical code name and a message.
 std::string ErrorJson(const std::string& code, const std::string& message, const std::string& reason = "",
                       const std::string& field = "");
+
+/// `message` as the page reads it: protobuf's JSON with the .proto's field names and every
+/// field, zero ones too.
+std::string PageJson(const google::protobuf::Message& message);
 
 }  // namespace gazeview

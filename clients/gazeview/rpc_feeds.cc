@@ -3,9 +3,9 @@
 #include <chrono>
 #include <utility>
 
-#include <google/protobuf/util/json_util.h>
 #include <nlohmann/json.hpp>
 
+#include "clients/gazeview/grpc_bridge.h"
 #include "clients/grpc_call.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 
@@ -17,12 +17,7 @@ constexpr auto kCallTimeout = std::chrono::seconds(2);
 
 // {"type": type, type: message as protobuf JSON}
 std::string Wrapped(const char* type, const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string body;
-  (void)google::protobuf::util::MessageToJsonString(message, &body, options);
-  return std::string(R"({"type":")") + type + R"(",")" + type + R"(":)" + body + "}";
+  return std::string(R"({"type":")") + type + R"(",")" + type + R"(":)" + PageJson(message) + "}";
 }
 
 std::string Unreachable(const grpc::Status& status) {

@@ -130,13 +130,19 @@ struct Learned {
 void Evaluate(const char* title, const std::vector<const View*>& taught, const std::vector<const View*>& held_out,
               bool occlude, const OrientationFilter& filter, const std::map<std::string, int>& ids, const std::string& out) {
   Learned learned(filter);
+  std::map<int, int> views_of;  // id -> views taught
   for (const View* v : taught) {
     const int id = ids.at(v->object);
+    ++views_of[id];
     learned.recogniser.AddView(id, v->rgb, v->mask);
     learned.colour.AddView(id, v->rgb, v->mask);
     learned.orb.AddView(id, v->rgb, v->mask);
   }
   Row pairs, confirmed, colour, orb;
+  // The confirmed score a view taught, as the service's sightings threshold it: the right
+  // object's on each held-out view, and the best other object's.
+  std::vector<double> right_score, other_score;
+  const auto per_view = [&](const Detection& d) { return d.votes / std::max(1, views_of[d.object]); };
   gazed::tools::ProgressBar bar(title, static_cast<int>(held_out.size()), "views");
   for (size_t i = 0; i < held_out.size(); ++i) {
     const View& v = *held_out[i];
@@ -156,6 +162,10 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     answer(pairs, found);
     Timed(confirmed.seconds, [&] { return found = learned.recogniser.Recognise(rgb), Guess{}; });
     answer(confirmed, found);
+    const auto right = std::find_if(found.begin(), found.end(), [&](const Detection& d) { return d.object == truth; });
+    const auto other = std::find_if(found.begin(), found.end(), [&](const Detection& d) { return d.object != truth; });
+    right_score.push_back(right == found.end() ? 0.0 : per_view(*right));
+    if (other != found.end()) other_score.push_back(per_view(*other));
     colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v, ids);
     orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v, ids);
     if (i < 6 && !out.empty()) {
@@ -178,6 +188,10 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
   confirmed.PrintConfusions("+ checks");
+  std::printf("    + checks, confirmed score a view taught: the right object's p10 %.1f, median %.1f; the best other "
+              "object's median %.1f, p90 %.1f, max %.1f (%zu views)\n", Quantile(right_score, 0.1),
+              Quantile(right_score, 0.5), Quantile(other_score, 0.5), Quantile(other_score, 0.9), Quantile(other_score, 1.0),
+              other_score.size());
   colour.PrintConfusions("colour hist.");
   std::fflush(stdout);
 }
