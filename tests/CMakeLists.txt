@@ -203,6 +203,7 @@ target_link_libraries(${fuzz_target} PRIVATE gazed_test_support gazectl_lib)
 gazed_test(gazeview_browser_test SOURCES clients/gazeview_browser_test.cc LIBS gazed_test_support LOCK dds)
 target_compile_definitions(gazeview_browser_test PRIVATE GAZEVIEW_BINARY="$<TARGET_FILE:gazeview>"
   GAZED_PYTHON3="${GAZED_PYTHON3}" GAZED_VIEWER_TEST="${CMAKE_CURRENT_SOURCE_DIR}/clients/browser/viewer_test.py"
+  GAZED_OUTAGE_TEST="${CMAKE_CURRENT_SOURCE_DIR}/clients/browser/outage_test.py"
   GAZED_VIEWER_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshots")
 add_dependencies(gazeview_browser_test gazed gazeview)
 

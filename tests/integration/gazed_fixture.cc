@@ -4,13 +4,17 @@
 
 #include <chrono>
 #include <thread>
+#include <utility>
 
 #include "grpc/health/v1/health.grpc.pb.h"
 
 namespace gazed::testing {
 
 GazedProcess::GazedProcess(std::vector<std::string> extra_args)
-    : address_("127.0.0.1:" + std::to_string(FreePort())), domain_(PrivateDomain()) {
+    : GazedProcess("127.0.0.1:" + std::to_string(FreePort()), PrivateDomain(), std::move(extra_args)) {}
+
+GazedProcess::GazedProcess(std::string address, int domain, std::vector<std::string> extra_args)
+    : address_(std::move(address)), domain_(domain) {
   // The generated test scene unless the test asks for the simulated robot.
   std::vector<std::string> argv = {GAZED_BINARY, "--grpc-address", address_, "--dds-domain",
                                    std::to_string(domain_), "--set", "camera.source=test_scene"};

@@ -17,6 +17,9 @@ class GazedProcess {
   /// Runs the generated test scene; `extra_args` are appended to the command line and
   /// override that (e.g. {"--set", "camera.source=sim"}).
   explicit GazedProcess(std::vector<std::string> extra_args = {});
+  /// ... on `address` and DDS `domain`: the same service restarted, where its clients
+  /// knew it.
+  GazedProcess(std::string address, int domain, std::vector<std::string> extra_args);
   /// Stops gazed with SIGTERM, as an operator would, so it leaves no shared memory behind.
   ~GazedProcess();
 
