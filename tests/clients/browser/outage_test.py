@@ -55,6 +55,7 @@ def main():
             frames_advance(page, "the eyes' frames come again from the restarted gazed", 20)
             check(True, f"gazed restarted, the page carries on by itself: {status(page)}")
 
+            shown = status(page)
             step("gazeview may go")
             page.wait_for("!gazeview.connected", 20, "the page sees gazeview go")
             page.wait_for("document.getElementById('status').textContent.startsWith('gazeview is not reachable')", 5,
@@ -62,8 +63,8 @@ def main():
             check(True, f"with gazeview stopped the page says so: {status(page)}")
             step("gazeview may return")
             frames_advance(page, "the page reconnects to the restarted gazeview and frames come again", 30)
-            page.wait_for(GAZED_SHOWN, 10,
-                          "the status line shows gazed through the new gazeview")
+            page.wait_for(f"{GAZED_SHOWN} && document.getElementById('status').textContent !== {shown!r}", 10,
+                          "the status line shows gazed afresh through the new gazeview")
             check(True, f"gazeview restarted, the page reconnected by itself: {status(page)}")
         except CdpError as error:
             print(f"FAILED: {error}\npage console: {page.console[-10:]}", flush=True)
