@@ -14,7 +14,9 @@ struct EnrolmentOptions {
   /// object's views (histogram intersection), (0, 1].
   double min_colour_similarity = 0.5;
   /// ... and pair hashing finds that object on it with at least this confirmed score, > 0.
-  double min_score = 6;
+  /// Chosen on the eleven-object scene's dev views: at 20 or 40 more views join the wrong
+  /// object (55% of views with their object's majority, against 63%).
+  double min_score = 80;
   /// A view that pair hashing finds nothing known on (a side of the object not poked
   /// before) still joins the object whose colours are this alike to it, (0, 1].
   double min_colour_alone = 0.7;

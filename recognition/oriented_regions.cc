@@ -85,6 +85,35 @@ void Complete(std::vector<Grown>& grown, const OrientedRegionOptions& options) {
   grown = std::move(joined);
 }
 
+// Cuts each region longer than max_length_px into equal pieces along its line, each of its
+// orientation: see OrientedRegionOptions.
+void Cut(std::vector<Grown>& grown, double max_length_px) {
+  std::vector<Grown> cut;
+  for (Grown& g : grown) {
+    const OrientedRegion r = Describe(g);
+    const int n = static_cast<int>(std::ceil(r.length_px / max_length_px));
+    if (n <= 1) {
+      cut.push_back(std::move(g));
+      continue;
+    }
+    const cv::Point2d along(std::cos(r.angle_rad), std::sin(r.angle_rad));
+    double lo = 0;
+    for (const cv::Point& p : g.pixels) lo = std::min(lo, (cv::Point2d(p) - cv::Point2d(r.centre)).dot(along));
+    std::vector<Grown> pieces(static_cast<size_t>(n));
+    for (const cv::Point& p : g.pixels) {
+      const double t = (cv::Point2d(p) - cv::Point2d(r.centre)).dot(along) - lo;
+      pieces[static_cast<size_t>(std::clamp(static_cast<int>(t * n / r.length_px), 0, n - 1))].pixels.push_back(p);
+    }
+    for (Grown& piece : pieces) {
+      if (piece.pixels.empty()) continue;
+      piece.cos2 = static_cast<double>(piece.pixels.size()) * std::cos(2 * r.angle_rad);
+      piece.sin2 = static_cast<double>(piece.pixels.size()) * std::sin(2 * r.angle_rad);
+      cut.push_back(std::move(piece));
+    }
+  }
+  grown = std::move(cut);
+}
+
 }  // namespace
 
 bool OrientedRegionOptions::IsValid(std::string* error) const {
@@ -95,6 +124,7 @@ bool OrientedRegionOptions::IsValid(std::string* error) const {
   check.AtLeast("complete_gap_px", complete_gap_px, 0.0);
   check.InRange("complete_angle_deg", complete_angle_deg, 0.0, 90.0);
   check.AtLeast("complete_offset_px", complete_offset_px, 0.0);
+  check.AtLeast("max_length_px", max_length_px, 0.0);
   return check.Done(error);
 }
 
@@ -135,13 +165,19 @@ OrientedRegions GrowOrientedRegions(const OrientationMap& map, const OrientedReg
     }
   }
   if (options.complete_gap_px > 0) Complete(grown, options);
-  std::stable_sort(grown.begin(), grown.end(), [](const Grown& a, const Grown& b) { return a.pixels.size() > b.pixels.size(); });
+  const auto largest_first = [](const Grown& a, const Grown& b) { return a.pixels.size() > b.pixels.size(); };
+  std::stable_sort(grown.begin(), grown.end(), largest_first);
   OrientedRegions out;
   out.min_area_px = options.min_area_px;
   if (static_cast<int>(grown.size()) > options.max_regions) {
     // The threshold rises past the first region that does not fit; regions the size of it go too.
     out.min_area_px = static_cast<int>(grown[options.max_regions].pixels.size()) + 1;
     while (!grown.empty() && static_cast<int>(grown.back().pixels.size()) < out.min_area_px) grown.pop_back();
+  }
+  // After the threshold: the pieces of the edges kept are not what a busy scene has too many of.
+  if (options.max_length_px > 0) {
+    Cut(grown, options.max_length_px);
+    std::stable_sort(grown.begin(), grown.end(), largest_first);
   }
   out.labels = cv::Mat::zeros(map.angle.size(), CV_32SC1);
   for (size_t i = 0; i < grown.size(); ++i) {

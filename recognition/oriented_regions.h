@@ -15,8 +15,9 @@ struct OrientedRegionOptions {
   /// far, degrees, (0, 90]: a curve breaks into short straight pieces.
   double max_angle_deg = 20;
   int min_area_px = 8;       ///< smaller regions are dropped, >= 1
-  /// At most this many regions a frame, >= 1: past it the size threshold rises, so the cost
-  /// of what uses the regions stays bounded however busy the scene (thesis 5.2).
+  /// At most this many regions a frame before long ones are cut, >= 1: past it the size
+  /// threshold rises, so the cost of what uses the regions stays bounded however busy the
+  /// scene (thesis 5.2).
   int max_regions = 150;
   /// Completion (thesis 5.12): two regions within complete_angle_deg of each other, each
   /// centre within complete_offset_px of the other's line, whose ends are less than
@@ -27,6 +28,12 @@ struct OrientedRegionOptions {
   double complete_gap_px = 10;
   double complete_angle_deg = 10;
   double complete_offset_px = 4;
+  /// A region longer than this is cut into equal pieces no longer (after completion and the
+  /// size threshold), so a plain object of a few long edges (a bottle: two sides and an
+  /// end) has pairs enough to be known by. 0: none are cut. >= 0. Chosen on the
+  /// eleven-object scene's dev views: recognition error 14.8% uncut, 5.6% at 15, 0% at 20,
+  /// 1.9% at 25, 7.4% at 30.
+  double max_length_px = 20;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;

@@ -41,7 +41,7 @@ median localisation error against the held-out mask's centroid (thesis: ~2%, 4.2
 128x128), and for pair hashing the share of the object its implicated regions recover and
 of their fill that is background (83.5% / 14.5%), and frames a second. Then the same with
 each held-out object's half nearest the image centre hidden behind a grey card, and
-with only five views an object to learn from. First, thesis 5.10's clustering: how
+with only five views an object to learn from, and with one. First, thesis 5.10's clustering: how
 often a view's nearest other view, by colour histogram, orientation histogram or Hu
 moments, is of the same object. Then every view enrolled online with no labels (5.8), and
 all of them re-clustered offline (5.11): the objects formed against the truth's.
@@ -285,12 +285,14 @@ int Run(const gazed::tools::Flags& flags) {
   Enrol(views, filter, clusters);
   Evaluate("all views", taught, held_out, false, filter, ids, out);
   Evaluate("occluded", taught, held_out, true, filter, ids, out);
-  std::map<std::string, int> kept;
-  std::vector<const View*> five;
-  for (const View* v : taught) {
-    if (kept[v->object]++ < 5) five.push_back(v);
+  for (const int views_each : {5, 1}) {  // one: the robot that has poked each object once
+    std::map<std::string, int> kept;
+    std::vector<const View*> few;
+    for (const View* v : taught) {
+      if (kept[v->object]++ < views_each) few.push_back(v);
+    }
+    Evaluate(views_each == 5 ? "five views each" : "one view each", few, held_out, false, filter, ids, "");
   }
-  Evaluate("five views each", five, held_out, false, filter, ids, "");
   std::printf("recognition-eval: detection PNGs in %s\n", out.c_str());
   return 0;
 }

@@ -27,9 +27,9 @@ namespace {
 
 // A detection's confirmed score (votes times its checks) per view of its object, for it to
 // be a sighting: votes grow with the views known. On the eleven-object scene's dev views,
-// with one view an object, nine in ten of the right object's detections score 8.9 or more
-// (with five, 17.6 a view); a blue shirt once passed for the blue ball at under 6.
-constexpr double kMinScorePerView = 8;
+// with one view an object, nine in ten of the right object's detections score 54 or more
+// (recognition-eval's "one view each").
+constexpr double kMinScorePerView = 54;
 
 double ScorePerView(const recognition::KnownObjects& known, const recognition::Detection& d) {
   return d.votes / std::max(1, known.enrolment().recogniser().views(d.object));
