@@ -96,6 +96,12 @@ class Chromium:
             time.sleep(0.1)
         raise CdpError(f"not within {timeout_s} s: {what}")
 
+    def open_viewer(self, url):
+        """Opens gazeview's page at `url` and waits until it has drawn ten left-eye frames."""
+        self.navigate(url)
+        self.wait_for("typeof gazeview === 'object' && (gazeview.frames.left_eye || {}).count > 10", 30,
+                      "the page draws the left eye")
+
     def click(self, x, y):
         """A left click at viewport coordinates, as a mouse gives it."""
         for kind in ("mousePressed", "mouseReleased"):

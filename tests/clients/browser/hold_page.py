@@ -17,9 +17,7 @@ def main():
     args = parser.parse_args()
     with Chromium() as page:
         try:
-            page.navigate(args.url)
-            page.wait_for("typeof gazeview === 'object' && (gazeview.frames.left_eye || {}).count > 10", 30,
-                          "the page draws the left eye")
+            page.open_viewer(args.url)
             print("page: open", flush=True)
             drawn0, t0 = page.evaluate("gazeview.stats.drawn"), time.monotonic()
             latencies, source = [], ""

@@ -39,9 +39,7 @@ def main():
     args = parser.parse_args()
     with Chromium() as page:
         try:
-            page.navigate(args.url)
-            page.wait_for("typeof gazeview === 'object' && (gazeview.frames.left_eye || {}).count > 10", 30,
-                          "the page draws the left eye")
+            page.open_viewer(args.url)
             page.wait_for(GAZED_SHOWN, 10, "the status line shows gazed")
 
             step("gazed may go")
