@@ -39,12 +39,14 @@ learn from the same views and search the same frames.
 For each method: recognition error (the best answer names another object or none),
 median localisation error against the held-out mask's centroid (thesis: ~2%, 4.2 px at
 128x128), and for pair hashing the share of the object its implicated regions recover and
-of their fill that is background (83.5% / 14.5%), and frames a second. Then the same with
-each held-out object's half nearest the image centre hidden behind a grey card, and
-with only five views an object to learn from, and with one. First, thesis 5.10's clustering: how
-often a view's nearest other view, by colour histogram, orientation histogram or Hu
-moments, is of the same object. Then every view enrolled online with no labels (5.8), and
-all of them re-clustered offline (5.11): the objects formed against the truth's.
+of their fill that is background (83.5% / 14.5%), and frames a second; with the checks,
+the confirmed score a view of the right object and of the best other one, which the
+service's sightings are thresholded on. Then the same with each held-out object's half
+nearest the image centre hidden behind a grey card, with only five views an object to
+learn from, and with one. First, thesis 5.10's clustering: how often a view's nearest
+other view, by colour histogram, orientation histogram or Hu moments, is of the same
+object. Then every view enrolled online with no labels (5.8), and all of them re-clustered
+offline (5.11): the objects formed against the truth's.
 
   --views DIR   poke-eval --views output: SCENE_SEED_OBJECT_rgb.png and _mask.png
   --out DIR     detection PNGs for the first held-out views (default ./recognition-eval)
