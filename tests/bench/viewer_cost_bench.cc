@@ -124,19 +124,14 @@ int Run(const gazed::tools::Flags& flags) {
   const std::string listen = "127.0.0.1:" + std::to_string(gazed::testing::FreePort());
   Subprocess viewer({GAZEVIEW_BINARY, "--address", gazed.address(), "--domain", std::to_string(gazed.domain()), "--listen",
                      listen});
-  for (int i = 0; i < 100 && viewer.Stdout().find("open http") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  viewer.WaitForLine("open http", std::chrono::seconds(10));
   Print("gazeview, no page", Measure(gazed, seconds, viewer.pid()));
   // --nice-browser: the browser yields to gazed, as one on another machine would not compete.
   std::vector<std::string> page_argv = {GAZED_PYTHON3, GAZED_HOLD_PAGE, "--url", "http://" + listen + "/", "--seconds",
                                         std::to_string(seconds + 4)};
   if (flags.Has("nice-browser")) page_argv.insert(page_argv.begin(), {"/usr/bin/nice", "-n", "19"});
   Subprocess page(page_argv);
-  for (int i = 0; i < 300 && page.Stdout().find("page: open") == std::string::npos; ++i) {
-    if (page.Wait(std::chrono::milliseconds(100)).has_value()) break;
-  }
-  if (page.Stdout().find("page: open") == std::string::npos) {
+  if (!page.WaitForLine("page: open", std::chrono::seconds(30))) {
     std::fprintf(stderr, "viewer_cost_bench: the page did not open: %s %s\n", page.Stdout().c_str(), page.Stderr().c_str());
     return 1;
   }

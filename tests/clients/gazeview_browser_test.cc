@@ -17,15 +17,8 @@ namespace {
 
 // Waits until the viewer printed its address; "" if it exited or said nothing in 20 s.
 std::string ViewerUrl(Subprocess& viewer) {
-  for (int i = 0; i < 200; ++i) {
-    const std::string out = viewer.Stdout();
-    const size_t at = out.find("open http://");
-    if (at != std::string::npos && out.find('\n', at) != std::string::npos) {
-      return out.substr(at + 5, out.find('\n', at) - at - 5);
-    }
-    if (viewer.Wait(std::chrono::milliseconds(100)).has_value()) return "";
-  }
-  return "";
+  const std::optional<std::string> rest = viewer.WaitForLine("open http://", std::chrono::seconds(20));
+  return rest ? "http://" + *rest : "";
 }
 
 TEST(GazeviewBrowserTest, ThePageShowsTheEyesLooksWhereClickedPokesAndShowsErrors) {
@@ -51,15 +44,6 @@ TEST(GazeviewBrowserTest, ThePageShowsTheEyesLooksWhereClickedPokesAndShowsError
   EXPECT_EQ(viewer.Wait(std::chrono::seconds(10)), 0) << viewer.Stderr();
 }
 
-// Waits up to `timeout` until `process` printed `line`; false if it exited first.
-bool Printed(Subprocess& process, const std::string& line, std::chrono::seconds timeout) {
-  const auto give_up = std::chrono::steady_clock::now() + timeout;
-  while (process.Stdout().find(line) == std::string::npos) {
-    if (std::chrono::steady_clock::now() > give_up || process.Wait(std::chrono::milliseconds(100)).has_value()) return false;
-  }
-  return true;
-}
-
 TEST(GazeviewBrowserTest, AnOpenPageOutlivesGazedKilledAndGazeviewRestarted) {
   const std::vector<std::string> sim = {"--set", "camera.source=sim", "--set", "egomap.path=:memory:", "--set",
                                         "pokes.path=:memory:"};
@@ -75,7 +59,7 @@ TEST(GazeviewBrowserTest, AnOpenPageOutlivesGazedKilledAndGazeviewRestarted) {
 
   Subprocess page({GAZED_PYTHON3, GAZED_OUTAGE_TEST, "--url", url});
   const auto step = [&](const std::string& what) {
-    const bool reached = Printed(page, "step: " + what, std::chrono::seconds(90));
+    const bool reached = page.WaitForLine("step: " + what, std::chrono::seconds(90)).has_value();
     EXPECT_TRUE(reached) << "the page script did not reach '" << what << "': " << page.Stdout() << page.Stderr();
     return reached;
   };

@@ -77,6 +77,19 @@ std::optional<int> Subprocess::Wait(std::chrono::milliseconds timeout) {
   return std::nullopt;
 }
 
+std::optional<std::string> Subprocess::WaitForLine(const std::string& text, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const std::string out = Stdout();
+    const size_t at = out.find(text);
+    const size_t end = at == std::string::npos ? at : out.find('\n', at);
+    if (end != std::string::npos) return out.substr(at + text.size(), end - at - text.size());
+    if (std::chrono::steady_clock::now() >= deadline || Wait(std::chrono::milliseconds(100)).has_value()) {
+      return std::nullopt;
+    }
+  }
+}
+
 void Subprocess::Signal(int signal_number) {
   if (pid_ > 0 && !exit_code_) kill(pid_, signal_number);
 }

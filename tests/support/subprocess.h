@@ -26,6 +26,11 @@ class Subprocess {
   /// Sends `signal_number` (e.g. SIGTERM).
   void Signal(int signal_number);
 
+  /// Waits up to `timeout` until stdout holds `text` followed by the end of its line; the
+  /// rest of that line after `text`, or std::nullopt if the process exited or the time ran
+  /// out first.
+  std::optional<std::string> WaitForLine(const std::string& text, std::chrono::milliseconds timeout);
+
   /// Everything written so far.
   std::string Stdout() const;
   std::string Stderr() const;
