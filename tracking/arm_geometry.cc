@@ -68,28 +68,60 @@ std::array<Eigen::Vector3d, 4> ArmPolyline(const ArmGeometry& g, ArmSide side, c
   return {X[0].translation(), X[2].translation(), X[4].translation(), X[5] * Eigen::Vector3d(0, 0, -g.flipper_m)};
 }
 
-ArmAngles SolveReach(const ArmGeometry& g, ArmSide side, const Eigen::Vector3d& p_Torso, const ArmAngles& start,
-                     double* error_m) {
-  constexpr double kDamping = 0.05;
-  const Joints joints = JointsOf(g, side);
-  ArmAngles q = start;
-  for (int j = 0; j < kArmJointCount; ++j) q[j] = std::clamp(q[j], g.min_rad[j], g.max_rad[j]);
-  Eigen::Vector3d error = Eigen::Vector3d::Zero();
-  for (int iteration = 0; iteration < 200; ++iteration) {
+namespace {
+
+// Damped least-squares steps of the tip to `p_Torso` from `q`; with `shape`, each step also
+// moves the wrist towards `wrist_goal` within what leaves the tip where it is.
+ArmAngles Reach(const ArmGeometry& g, const Joints& joints, const Eigen::Vector3d& p_Torso, ArmAngles q,
+                int iterations, const Eigen::Vector3d* wrist_goal) {
+  constexpr double kDamping = 0.05, kPostureGain = 0.5;
+  using Jacobian = Eigen::Matrix<double, 3, kArmJointCount>;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
     const auto X = Frames(joints, q);
-    const Eigen::Vector3d tip = X.back() * Eigen::Vector3d(0, 0, -g.flipper_m);
-    error = p_Torso - tip;
-    if (error.norm() < 1e-4) break;
-    Eigen::Matrix<double, 3, kArmJointCount> J;
+    const Eigen::Vector3d tip = X.back() * Eigen::Vector3d(0, 0, -g.flipper_m), wrist = X.back().translation();
+    const Eigen::Vector3d error = p_Torso - tip;
+    if (wrist_goal == nullptr && error.norm() < 1e-4) break;
+    Jacobian J, J_wrist;
     for (int j = 0; j < kArmJointCount; ++j) {
       const Eigen::Vector3d w = X[j].linear() * joints.axis[j];
       J.col(j) = w.cross(tip - X[j].translation());
+      J_wrist.col(j) = w.cross(wrist - X[j].translation());
     }
     const Eigen::Matrix3d A = J * J.transpose() + kDamping * kDamping * Eigen::Matrix3d::Identity();
-    const Eigen::Matrix<double, kArmJointCount, 1> dq = J.transpose() * A.ldlt().solve(error);
+    const Eigen::Matrix<double, kArmJointCount, 3> J_pinv = J.transpose() * A.inverse();
+    Eigen::Matrix<double, kArmJointCount, 1> dq = J_pinv * error;
+    if (wrist_goal != nullptr) {
+      const Eigen::Matrix<double, kArmJointCount, kArmJointCount> null =
+          Eigen::Matrix<double, kArmJointCount, kArmJointCount>::Identity() - J_pinv * J;
+      dq += null * (kPostureGain * J_wrist.transpose() * (*wrist_goal - wrist));
+    }
     for (int j = 0; j < kArmJointCount; ++j) q[j] = std::clamp(q[j] + dq[j], g.min_rad[j], g.max_rad[j]);
   }
-  if (error_m != nullptr) *error_m = (p_Torso - FlipperTip(g, side, q)).norm();
+  return q;
+}
+
+}  // namespace
+
+ArmAngles SolveReach(const ArmGeometry& g, ArmSide side, const Eigen::Vector3d& p_Torso, const ArmAngles& start,
+                     double* error_m, ReachPosture posture) {
+  const Joints joints = JointsOf(g, side);
+  ArmAngles q = start;
+  for (int j = 0; j < kArmJointCount; ++j) q[j] = std::clamp(q[j], g.min_rad[j], g.max_rad[j]);
+  q = Reach(g, joints, p_Torso, q, 200, nullptr);
+  double error = (p_Torso - FlipperTip(g, side, q)).norm();
+  if (posture == ReachPosture::kWristRaised) {
+    const Eigen::Vector3d wrist_goal = p_Torso + Eigen::Vector3d(0, 0, g.flipper_m);  // the flipper hanging
+    constexpr int kPostureSteps = 10;  // the bounded step
+    const ArmAngles raised =
+        Reach(g, joints, p_Torso, Reach(g, joints, p_Torso, q, kPostureSteps, &wrist_goal), 50, nullptr);
+    const double raised_error = (p_Torso - FlipperTip(g, side, raised)).norm();
+    // Joint limits can leave the shaped posture short of the tip: then the plain one.
+    if (raised_error <= std::max(error, 1e-3)) {
+      q = raised;
+      error = raised_error;
+    }
+  }
+  if (error_m != nullptr) *error_m = error;
   return q;
 }
 

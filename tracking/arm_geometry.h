@@ -36,10 +36,21 @@ Eigen::Vector3d FlipperTip(const ArmGeometry& geometry, ArmSide side, const ArmA
 /// polyline, to project into an eye.
 std::array<Eigen::Vector3d, 4> ArmPolyline(const ArmGeometry& geometry, ArmSide side, const ArmAngles& q);
 
+/// What the three joints the tip's place leaves free do.
+enum class ReachPosture {
+  kNearStart,    ///< stay near the start
+  /// Raise the wrist above the tip as far as the reach allows, the flipper hanging: the
+  /// forearm then passes above what stands about the tip, not flat along the table. Each
+  /// call turns them a bounded step that way, so that along a path of waypoints, each
+  /// solved from the last, the pose comes about over some tenths of a second, not in a jump.
+  kWristRaised,
+};
+
 /// Joint angles within range that put the flipper tip at `p_Torso`, by damped least squares
 /// from `start` (the previous waypoint, for a smooth path). `error_m` (if not null) gets
 /// how far the tip stays from the target: more than a centimetre means out of reach.
 ArmAngles SolveReach(const ArmGeometry& geometry, ArmSide side, const Eigen::Vector3d& p_Torso,
-                     const ArmAngles& start, double* error_m = nullptr);
+                     const ArmAngles& start, double* error_m = nullptr,
+                     ReachPosture posture = ReachPosture::kNearStart);
 
 }  // namespace gazed::tracking

@@ -18,6 +18,7 @@ constexpr double kBelowFixationM = 0.015;  // the strike runs this far below the
 // before the target, sweeping on past it) a few cm short still strikes the object.
 constexpr double kStrikeToleranceM = 0.01, kApproachToleranceM = 0.04, kStrikeZoneM = 0.03;
 constexpr double kReadyForwardM = 0.15;  // in front of the shoulder, short of where a table begins
+constexpr auto kRaised = tracking::ReachPosture::kWristRaised;
 
 class PathBuilder {
  public:
@@ -29,13 +30,14 @@ class PathBuilder {
     path_.q.push_back(start);
   }
   /// The tip along a straight line to `target` in `seconds`, then held kSettleS.
-  void Line(const Eigen::Vector3d& target, double seconds, bool must_reach) {
+  void Line(const Eigen::Vector3d& target, double seconds, bool must_reach,
+            tracking::ReachPosture posture = tracking::ReachPosture::kNearStart) {
     const Eigen::Vector3d start = tracking::FlipperTip(geometry_, path_.side, path_.q.back());
     const int waypoints = std::max(1, static_cast<int>(std::lround(seconds / kWaypointS)));
     for (int i = 1; i <= waypoints; ++i) {
       const Eigen::Vector3d p = start + (target - start) * i / waypoints;
       double error_m = 0;
-      const tracking::ArmAngles q = tracking::SolveReach(geometry_, path_.side, p, path_.q.back(), &error_m);
+      const tracking::ArmAngles q = tracking::SolveReach(geometry_, path_.side, p, path_.q.back(), &error_m, posture);
       const double tolerance_m = (p - strike_).norm() < kStrikeZoneM ? kStrikeToleranceM : kApproachToleranceM;
       if (must_reach && error_m > tolerance_m) {
         std::ostringstream why;
@@ -50,6 +52,17 @@ class PathBuilder {
     Add(path_.time_s.back() + kSettleS, path_.q.back());
   }
   void Joints(const tracking::ArmAngles& q, double seconds) { Add(path_.time_s.back() + seconds, q); }
+  /// Back along `path`'s references from `from_s` to its start, each as long after the one
+  /// before as it was on the way out.
+  void Retrace(const ArmPath& path, double from_s) {
+    const size_t after = static_cast<size_t>(std::upper_bound(path.time_s.begin(), path.time_s.end(), from_s) -
+                                             path.time_s.begin());
+    double previous_s = from_s;
+    for (size_t i = after; i-- > 0;) {
+      Add(path_.time_s.back() + std::max(previous_s - path.time_s[i], kWaypointS), path.q[i]);
+      previous_s = path.time_s[i];
+    }
+  }
   double now_s() const { return path_.time_s.back(); }
   ArmPath& path() { return path_; }
 
@@ -102,27 +115,36 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
   const Eigen::Vector3d ready(kReadyForwardM, (left ? 1 : -1) * geometry.shoulder_offset_m, before.z() + kLiftM);
   PathBuilder b(geometry, side, rest, strike);
   b.Line(ready, 0.6, true);
-  b.Line(before + lift, 0.6, true);
-  b.Line(before, 0.4, true);
+  // Above the table the flipper hangs, so the forearm stays above what stands near the target.
+  b.Line(before + lift, 0.6, true, kRaised);
+  b.path().approach_end_s = b.now_s();
+  b.Line(before, 0.4, true, kRaised);
   b.Joints(b.path().q.back(), 0.3);  // still beside the target: the eye learns the scene with the arm in it
   b.path().sweep_start_s = b.now_s();
   b.path().sweep_from = before;
   b.path().sweep_to = through;
-  b.Line(through, 0.8, true);
+  b.Line(through, 0.8, true, kRaised);
   b.path().sweep_end_s = b.now_s();
-  b.Line(through + lift, 0.4, false);
-  b.Line(ready, 0.6, false);
-  b.Line(tracking::FlipperTip(geometry, side, rest), 0.6, false);
-  b.Joints(rest, 0.3);  // the last of the way in joints: the rest pose exactly
+  b.Line(through + lift, 0.4, false, kRaised);
+  // Back above where it came down, in the pose it had there, and from there the way it came:
+  // the raised wrist cannot fold back in front of the shoulder by reaching alone, which
+  // would leave the arm stuck out sideways.
+  const ArmPath out = b.path();
+  b.Joints(out.At(out.approach_end_s), 0.6);
+  b.Retrace(out, out.approach_end_s);
   return std::move(b.path());
 }
 
-ArmPath PlanRetract(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& now,
-                    const tracking::ArmAngles& rest) {
-  PathBuilder b(geometry, side, now, tracking::FlipperTip(geometry, side, now));
-  b.Line(tracking::FlipperTip(geometry, side, now) + Eigen::Vector3d(0, 0, kLiftM), 0.4, false);
-  b.Line(tracking::FlipperTip(geometry, side, rest), 1.0, false);
-  b.Joints(rest, 0.3);
+ArmPath PlanRetract(const tracking::ArmGeometry& geometry, const ArmPath& path, double along_s,
+                    const tracking::ArmAngles& now) {
+  const Eigen::Vector3d tip = tracking::FlipperTip(geometry, path.side, now);
+  PathBuilder b(geometry, path.side, now, tip);
+  if (along_s > path.approach_end_s) {
+    b.Line(tip + Eigen::Vector3d(0, 0, kLiftM), 0.4, false, kRaised);
+    b.Joints(path.At(path.approach_end_s), 0.6);
+    along_s = path.approach_end_s;
+  }
+  b.Retrace(path, along_s);
   return std::move(b.path());
 }
 

@@ -23,6 +23,8 @@ struct ArmPath {
   std::vector<tracking::ArmAngles> q;     ///< the references at those times
   double sweep_start_s = 0, sweep_end_s = 0;  ///< the flipper goes through the target
   Eigen::Vector3d sweep_from = Eigen::Vector3d::Zero(), sweep_to = Eigen::Vector3d::Zero();  ///< its tip, torso frame
+  /// The approach ends here, the tip above where the sweep begins: the way back retraces it.
+  double approach_end_s = 0;
 
   /// The references at `t_s` from the start: linear between waypoints, the last after the end.
   tracking::ArmAngles At(double t_s) const;
@@ -31,15 +33,19 @@ struct ArmPath {
 
 /// The sweep of `action` through `target_Torso` (the fixated point), as thesis 7.3's
 /// poking: by the arm on the target's side, the flipper comes down beside the target,
-/// sweeps slowly through where it is, lifts and goes back to `rest` (that arm's angles
-/// now). Straight lines of the flipper's tip, 20 ms waypoints of reaching.
+/// sweeps slowly through where it is, lifts, goes back above where it came down and from
+/// there the way it came to `rest` (that arm's angles now). Straight lines of the flipper's
+/// tip, 20 ms waypoints of reaching; above the table the wrist is raised (the flipper
+/// hangs), so that the forearm does not sweep the table about the target.
 /// @throws PokeUnreachable if a point of the approach or the sweep is out of the arm's
 /// reach (more than 1 cm off): nothing has moved then.
 ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
                  const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right);
 
-/// Back to `rest` from `now`: the flipper lifts, then goes straight to where it rests.
-ArmPath PlanRetract(const tracking::ArmGeometry& geometry, tracking::ArmSide side, const tracking::ArmAngles& now,
-                    const tracking::ArmAngles& rest);
+/// Back to rest from `now`, `along_s` into `path` (a PlanPoke path stopped early): during
+/// the approach, back the way it came; after it, the flipper lifts, goes above where the
+/// sweep began and from there back the way it came.
+ArmPath PlanRetract(const tracking::ArmGeometry& geometry, const ArmPath& path, double along_s,
+                    const tracking::ArmAngles& now);
 
 }  // namespace gazed

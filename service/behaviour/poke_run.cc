@@ -16,7 +16,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
 constexpr int kWatchMarginPx = 16;      // about half an object: contact is watched for this far off the sweep
-constexpr double kMaxOnArm = 0.3;       // a figure more on the arm than this is the arm
+// A figure more on the arm than this is the arm. A struck object's lies partly under the
+// arm's silhouette (the flipper is at it, the forearm passes over it): 17-33% in 12 pokes.
+constexpr double kMaxOnArm = 0.5;
 constexpr double kWatchLeadS = 0.5;     // 15 frames at 30 Hz: enough for the apparent-motion model
 constexpr int kWatchedTargetPx = 32;    // a watched target's contact may come from any side: about an object
 
@@ -214,9 +216,7 @@ bool PokeBehaviour::Strike(Running& run) {
   } catch (const PokeUnreachable& error) {
     return Outcome(run, PokeStage::kFailed, error.what());
   }
-  run.side = path.side;
-  run.rest = path.q.front();
-  run.sweep_start_s = path.sweep_start_s;
+  run.path = path;
   {
     const std::lock_guard lock(mutex_);
     current_->arm = SideName(path.side);
@@ -300,7 +300,7 @@ bool PokeBehaviour::Collect(Running& run) {
     const std::lock_guard lock(mutex_);
     watched = std::move(run.watched);
   }
-  const bool theirs = run.action == PokeAction::kWatch || watched->contact_s < run.path_started_s + run.sweep_start_s;
+  const bool theirs = run.action == PokeAction::kWatch || watched->contact_s < run.path_started_s + run.path.sweep_start_s;
   const segmentation::PokeSegmentation& object = watched->result.object;
   {
     const std::lock_guard lock(mutex_);
@@ -323,9 +323,10 @@ bool PokeBehaviour::Collect(Running& run) {
   if (object.mask.empty()) return Outcome(run, PokeStage::kFailed, "the object could not be separated: " + object.refused);
   const std::string area = std::to_string(cv::countNonZero(object.mask)) + " px of object";
   if (theirs) return Outcome(run, PokeStage::kDone, "done: " + area + ", struck by someone else");
-  // A figure that is mostly where the arm is, is the arm: the strike moved nothing else.
-  const cv::Mat arm = ArmSilhouette(options_.camera, run.X_TorsoLeft, options_.arm, run.side,
-                                    ArmAnglesOf(robot_.State(), run.side));
+  // A figure that is mostly where the arm was in the contact frame, is the arm: the strike
+  // moved nothing else. The arm is where the path sent it then; by now it has moved on.
+  const cv::Mat arm = ArmSilhouette(options_.camera, run.X_TorsoLeft, options_.arm, run.path.side,
+                                    run.path.At(watched->contact_s - run.path_started_s));
   const double on_arm = static_cast<double>(cv::countNonZero(object.mask & arm)) / cv::countNonZero(object.mask);
   if (on_arm > kMaxOnArm) {
     {
@@ -344,7 +345,7 @@ void PokeBehaviour::End(Running& run) {
   segmentation_.StopWatch();
   if (run.arm_moved && run.end_stage != PokeStage::kDone && !run.path_done) {
     // Back to rest, whatever stopped the poke; a retract is not cancelled.
-    Follow(run, PlanRetract(options_.arm, run.side, ArmAnglesOf(robot_.State(), run.side), run.rest));
+    Follow(run, PlanRetract(options_.arm, run.path, run.path_s, ArmAnglesOf(robot_.State(), run.path.side)));
     const auto retract_deadline = Clock::now() + std::chrono::seconds(10);
     while (!run.path_done && Clock::now() < retract_deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -42,10 +42,8 @@ struct PokeBehaviour::Running : std::enable_shared_from_this<PokeBehaviour::Runn
   std::atomic<bool> path_done{false};
   std::atomic<double> path_s{0};  // how far along it is
   std::atomic<double> path_started_s{0};  // robot clock
-  tracking::ArmSide side = tracking::ArmSide::kLeft;
-  tracking::ArmAngles rest{};
+  ArmPath path;  // the strike's, once planned
   bool arm_moved = false;
-  double sweep_start_s = 0;  // along the path
   std::string failure;  // why it stopped, for WaitUntil's callers
 };
 

@@ -63,6 +63,39 @@ TEST(PokePlanTest, ATargetOutOfReachIsRefusedBeforeAnythingMoves) {
   }
 }
 
+// Beside the target the flipper hangs as far as the reach allows: the wrist passes well
+// above the strike, not flat along the table through what stands near the target (it
+// was 3 cm below the tip before).
+TEST(PokePlanTest, TheForearmStaysAboveTheTableAboutTheTarget) {
+  const tracking::ArmGeometry geometry;
+  for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.58, 0.14, 0.80), Eigen::Vector3d(0.45, -0.15, 0.78)}) {
+    for (PokeAction action : {PokeAction::kSideTap, PokeAction::kPushAway}) {
+      const ArmPath path = PlanPoke(geometry, target, action, {}, {});
+      double lowest_wrist_m = 10;
+      for (double t = path.sweep_start_s; t <= path.sweep_end_s; t += 0.01) {
+        const auto arm = tracking::ArmPolyline(geometry, path.side, path.At(t));
+        lowest_wrist_m = std::min(lowest_wrist_m, arm[2].z() - arm[3].z());
+      }
+      EXPECT_GT(lowest_wrist_m, 0.05) << PokeActionName(action) << " at " << target.transpose();
+    }
+  }
+}
+
+// Stopped anywhere, the arm goes back to rest, and never far out to the side on the way.
+TEST(PokePlanTest, ARetractFromAnywhereAlongThePathEndsAtRest) {
+  const tracking::ArmGeometry geometry;
+  const tracking::ArmAngles rest{};
+  const ArmPath path = PlanPoke(geometry, Eigen::Vector3d(0.55, 0.12, 0.80), PokeAction::kSideTap, rest, rest);
+  for (double along_s : {0.3, path.approach_end_s + 0.2, path.sweep_start_s + 0.4, path.sweep_end_s + 0.2}) {
+    const ArmPath back = PlanRetract(geometry, path, along_s, path.At(along_s));
+    EXPECT_EQ(back.At(back.duration_s()), rest) << "stopped " << along_s << " s along";
+    for (const tracking::ArmAngles& q : back.q) {
+      const Eigen::Vector3d tip = tracking::FlipperTip(geometry, path.side, q);
+      EXPECT_LT(tip.y(), 0.35) << "stopped " << along_s << " s along: the tip strays out to the side";
+    }
+  }
+}
+
 TEST(PokePlanTest, PathsInterpolateBetweenWaypoints) {
   ArmPath path;
   path.time_s = {0, 1};

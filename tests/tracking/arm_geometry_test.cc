@@ -73,8 +73,30 @@ TEST(ArmGeometryTest, ReachesPointsOnTheTableAndSaysWhenOutOfReach) {
     }
   }
   double error_m = 0;
-  SolveReach(geometry, ArmSide::kLeft, Eigen::Vector3d(1.5, 0.2, 0.8), ArmAngles{}, &error_m);
+  SolveReach(geometry, ArmSide::kLeft, Eigen::Vector3d(1.5, 0.2, 0.8), ArmAngles{}, &error_m, ReachPosture::kWristRaised);
   EXPECT_GT(error_m, 0.5) << "1.5 m away is beyond the arm's 0.7 m";
+}
+
+// The raised posture keeps the tip on the point while, call by call (as waypoints held a
+// moment), the wrist rises above it: the flipper hangs rather than the forearm lying on
+// the table.
+TEST(ArmGeometryTest, TheRaisedPostureReachesTheSamePointsWithTheWristAbove) {
+  const ArmGeometry geometry;
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.45, 0.15, 0.78), Eigen::Vector3d(0.58, 0.14, 0.79)}) {
+    double plain_m = 1, raised_m = 1;
+    const ArmAngles plain = SolveReach(geometry, ArmSide::kLeft, p, ArmAngles{}, &plain_m);
+    ArmAngles raised = plain;
+    for (int call = 0; call < 40; ++call) {
+      raised = SolveReach(geometry, ArmSide::kLeft, p, raised, &raised_m, ReachPosture::kWristRaised);
+      ASSERT_LT(raised_m, 1e-3) << "call " << call;
+    }
+    const auto wrist_above = [&](const ArmAngles& q) {
+      const auto arm = ArmPolyline(geometry, ArmSide::kLeft, q);
+      return arm[2].z() - arm[3].z();
+    };
+    EXPECT_GT(wrist_above(raised), 0.09) << p.transpose();
+    EXPECT_GT(wrist_above(raised), wrist_above(plain) + 0.05) << p.transpose();
+  }
 }
 
 }  // namespace
