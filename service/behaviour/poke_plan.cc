@@ -102,8 +102,11 @@ tracking::ArmAngles ArmPath::At(double t_s) const {
   return out;
 }
 
-ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
-                 const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right) {
+namespace {
+
+ArmPath PlanPokeAs(tracking::ReachPosture above_table, const tracking::ArmGeometry& geometry,
+                   const Eigen::Vector3d& target_Torso, PokeAction action, const tracking::ArmAngles& rest_left,
+                   const tracking::ArmAngles& rest_right) {
   const bool left = target_Torso.y() >= 0;
   const tracking::ArmSide side = left ? tracking::ArmSide::kLeft : tracking::ArmSide::kRight;
   const tracking::ArmAngles& rest = left ? rest_left : rest_right;
@@ -115,17 +118,16 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
   const Eigen::Vector3d ready(kReadyForwardM, (left ? 1 : -1) * geometry.shoulder_offset_m, before.z() + kLiftM);
   PathBuilder b(geometry, side, rest, strike);
   b.Line(ready, 0.6, true);
-  // Above the table the flipper hangs, so the forearm stays above what stands near the target.
-  b.Line(before + lift, 0.6, true, kRaised);
+  b.Line(before + lift, 0.6, true, above_table);
   b.path().approach_end_s = b.now_s();
-  b.Line(before, 0.4, true, kRaised);
+  b.Line(before, 0.4, true, above_table);
   b.Joints(b.path().q.back(), 0.3);  // still beside the target: the eye learns the scene with the arm in it
   b.path().sweep_start_s = b.now_s();
   b.path().sweep_from = before;
   b.path().sweep_to = through;
-  b.Line(through, 0.8, true, kRaised);
+  b.Line(through, 0.8, true, above_table);
   b.path().sweep_end_s = b.now_s();
-  b.Line(through + lift, 0.4, false, kRaised);
+  b.Line(through + lift, 0.4, false, above_table);
   // Back above where it came down, in the pose it had there, and from there the way it came:
   // the raised wrist cannot fold back in front of the shoulder by reaching alone, which
   // would leave the arm stuck out sideways.
@@ -133,6 +135,18 @@ ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& t
   b.Joints(out.At(out.approach_end_s), 0.6);
   b.Retrace(out, out.approach_end_s);
   return std::move(b.path());
+}
+
+}  // namespace
+
+ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
+                 const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right) {
+  try {
+    return PlanPokeAs(kRaised, geometry, target_Torso, action, rest_left, rest_right);
+  } catch (const PokeUnreachable&) {
+    // At the edge of reach the hanging flipper falls short where the flat one does not.
+    return PlanPokeAs(tracking::ReachPosture::kNearStart, geometry, target_Torso, action, rest_left, rest_right);
+  }
 }
 
 ArmPath PlanRetract(const tracking::ArmGeometry& geometry, const ArmPath& path, double along_s,

@@ -35,8 +35,9 @@ struct ArmPath {
 /// poking: by the arm on the target's side, the flipper comes down beside the target,
 /// sweeps slowly through where it is, lifts, goes back above where it came down and from
 /// there the way it came to `rest` (that arm's angles now). Straight lines of the flipper's
-/// tip, 20 ms waypoints of reaching; above the table the wrist is raised (the flipper
-/// hangs), so that the forearm does not sweep the table about the target.
+/// tip, 20 ms waypoints of reaching. Above the table the wrist is raised (the flipper
+/// hangs), so that the forearm does not sweep the table about the target; where that falls
+/// short at the edge of reach, the whole path is planned again without.
 /// @throws PokeUnreachable if a point of the approach or the sweep is out of the arm's
 /// reach (more than 1 cm off): nothing has moved then.
 ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
