@@ -17,7 +17,7 @@ using Clock = std::chrono::steady_clock;
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
 constexpr int kWatchMarginPx = 16;      // about half an object: contact is watched for this far off the sweep
 // A figure more on the arm than this is the arm. A struck object's lies partly under the
-// arm's silhouette (the flipper is at it, the forearm passes over it): 17-33% in 12 pokes.
+// arm's silhouette (the flipper is at it, the forearm passes over it): 17-33% in 8 pokes.
 constexpr double kMaxOnArm = 0.5;
 constexpr double kWatchLeadS = 0.5;     // 15 frames at 30 Hz: enough for the apparent-motion model
 constexpr int kWatchedTargetPx = 32;    // a watched target's contact may come from any side: about an object
