@@ -99,6 +99,7 @@ add_dependencies(head_pose_truth_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
   LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base LOCK dds)
+target_compile_definitions(poke_service_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
 add_dependencies(poke_service_test gazed)
 gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support LOCK dds)
 add_dependencies(event_stream_test gazed)

@@ -28,8 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 using gaze::v1::Gaze;
 
-// The car of four_objects.json, where the scene puts it (the truth: for aiming the test).
-const Eigen::Vector3d kCar(0.5, -0.05, 0.775);
+// Where the scenes put things (the truth: for aiming the tests): four_objects.json's car,
+// and six_objects.json's bottle, lying along x with the cube at its near end.
+const Eigen::Vector3d kCar(0.5, -0.05, 0.775), kBottle(0.60, 0.10, 0.785);
 
 uint64_t ParseNumber(const std::string& id) { return std::stoull(id.substr(id.find('/') + 1)); }
 
@@ -54,11 +55,13 @@ class PokeServiceTest : public ::testing::Test {
     context->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(seconds));
     return context;
   }
-  // The car's pixel in the left eye, from the head's joints now (the torso frame is the world's).
-  static gaze::v1::PokeRequest AimAtCar(Gaze::Stub& stub) {
+  static gaze::v1::PokeRequest AimAtCar(Gaze::Stub& stub) { return AimAt(stub, kCar); }
+  // Looks at `point` and asks for a side-tap at its pixel in the left eye, from the head's
+  // joints then (the torso frame is the world's).
+  static gaze::v1::PokeRequest AimAt(Gaze::Stub& stub, const Eigen::Vector3d& point) {
     gaze::v1::LookAtRequest look;
     const Eigen::Vector3d from(0.1, 0, 1.4);  // about where the eyes are
-    const tracking::GazeDirection d = tracking::DirectionOf(kCar - from);
+    const tracking::GazeDirection d = tracking::DirectionOf(point - from);
     look.mutable_direction()->set_azimuth_deg(d.azimuth_rad * 180 / M_PI);
     look.mutable_direction()->set_elevation_deg(d.elevation_rad * 180 / M_PI);
     gaze::v1::GazeState state;
@@ -68,7 +71,7 @@ class PokeServiceTest : public ::testing::Test {
     for (int j = 0; j < state.joint_position_rad_size() && j < tracking::kJointCount; ++j) {
       q[static_cast<size_t>(j)] = state.joint_position_rad(j);
     }
-    const auto uv = tracking::PointToPixel(tracking::Pinhole{}, tracking::X_TorsoEye({}, q, tracking::Side::kLeft), kCar);
+    const auto uv = tracking::PointToPixel(tracking::Pinhole{}, tracking::X_TorsoEye({}, q, tracking::Side::kLeft), point);
     gaze::v1::PokeRequest poke;
     poke.mutable_pixel()->set_u(uv ? uv->x() : 160);
     poke.mutable_pixel()->set_v(uv ? uv->y() : 120);
@@ -450,6 +453,47 @@ TEST_F(PokeServiceTest, WatchingTheRobotCutsOutWhatThePersonPokes) {
   request.set_watch_s(5);
   grpc::ClientContext c;
   EXPECT_EQ(stub->Poke(Deadline(&c), request, &op).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
+// The cube stands at the bottle's near end, where the left arm comes down for a side-tap.
+// A forearm lying along the table swept the cube along into the bottle: struck on its near
+// half, the cut found nothing but the arm (6 of 6 pokes). With the flipper hanging, three
+// pokes (the scene reset between) give at least two whole bottles, and no mask of anything
+// else.
+TEST_F(PokeServiceTest, SideTapsOfTheBottleBesideTheCubeCutOutTheBottleAlone) {
+  auto gazed = Start({"--set", std::string("robot.scene=") + GAZED_SCENES + "/six_objects.json"});
+  auto stub = Gaze::NewStub(gazed->channel());
+  std::string outcomes;
+  int whole = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (attempt > 0) {
+      gaze::v1::SimClock clock;
+      grpc::ClientContext reset_context;
+      ASSERT_TRUE(stub->ResetSim(Deadline(&reset_context), {}, &clock).ok());
+    }
+    // Struck where a user might click on it: its near half, next to the cube.
+    const gaze::v1::PokeRequest request = AimAt(*stub, kBottle - Eigen::Vector3d(0.04, 0, 0));
+    gaze::v1::PokeOperation op;
+    grpc::ClientContext context;
+    ASSERT_TRUE(stub->Poke(Deadline(&context), request, &op).ok());
+    Watch(*stub, op.id(), &op);
+    outcomes += "\n  " + op.id() + ": " + op.message();
+    if (op.stage() != gaze::v1::DONE) continue;
+    const cv::Mat mask = DecodePng(op.result().mask_png().data(), op.result().mask_png().size());
+    const cv::Mat contact = DecodePng(op.result().contact_png().data(), op.result().contact_png().size());
+    ASSERT_EQ(contact.size(), mask.size());
+    std::vector<cv::Mat> rgb;
+    cv::split(contact, rgb);
+    // Orange: red well over green, green well over blue (the table is brown, the cube yellow).
+    const cv::Mat orange = (rgb[0] > 150) & (rgb[0] > rgb[1] + 50) & (rgb[1] > rgb[2] + 40);
+    const cv::Mat yellow = (rgb[0] > 120) & (rgb[1] > 120) & (rgb[1] + 40 > rgb[0]) & (rgb[1] > rgb[2] + 60);
+    const int area = cv::countNonZero(mask);
+    EXPECT_GT(cv::countNonZero(orange & mask), area * 6 / 10) << op.id() << ": the mask is on the bottle" << outcomes;
+    EXPECT_LT(cv::countNonZero(yellow & mask), area / 10) << op.id() << ": the cube is not in it" << outcomes;
+    if (area > 1400) ++whole;  // the whole bottle is 1550 to 2200 px here; its far half about 1300
+  }
+  std::printf("bottle pokes:%s\n", outcomes.c_str());
+  EXPECT_GE(whole, 2) << "pokes that cut out the whole bottle, of 3:" << outcomes << "\n" << gazed->process().Stderr();
 }
 
 // Idle poking (thesis 3.3): left alone, the robot pokes what attention tracks, or what the
