@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "clients/grpc_call.h"
 #include "gaze/v1/gaze.grpc.pb.h"
@@ -482,13 +483,16 @@ TEST_F(PokeServiceTest, SideTapsOfTheBottleBesideTheCubeCutOutTheBottleAlone) {
     const cv::Mat mask = DecodePng(op.result().mask_png().data(), op.result().mask_png().size());
     const cv::Mat contact = DecodePng(op.result().contact_png().data(), op.result().contact_png().size());
     ASSERT_EQ(contact.size(), mask.size());
-    std::vector<cv::Mat> rgb;
-    cv::split(contact, rgb);
-    // Orange: red well over green, green well over blue (the table is brown, the cube yellow).
-    const cv::Mat orange = (rgb[0] > 150) & (rgb[0] > rgb[1] + 50) & (rgb[1] > rgb[2] + 40);
-    const cv::Mat yellow = (rgb[0] > 120) & (rgb[1] > 120) & (rgb[1] + 40 > rgb[0]) & (rgb[1] > rgb[2] + 60);
+    cv::Mat hsv;
+    cv::cvtColor(contact, hsv, cv::COLOR_RGB2HSV);
+    std::vector<cv::Mat> h;
+    cv::split(hsv, h);
+    // By hue and saturation (OpenCV's H is degrees / 2): the bottle is a vivid orange, 32 deg;
+    // the table a duller one, the cube yellow, 56 deg. 91-97% of the bottle's masks are orange.
+    const cv::Mat orange = (h[0] >= 8) & (h[0] <= 22) & (h[1] > 190);
+    const cv::Mat yellow = (h[0] >= 24) & (h[0] <= 35) & (h[1] > 150);
     const int area = cv::countNonZero(mask);
-    EXPECT_GT(cv::countNonZero(orange & mask), area * 6 / 10) << op.id() << ": the mask is on the bottle" << outcomes;
+    EXPECT_GT(cv::countNonZero(orange & mask), area * 8 / 10) << op.id() << ": the mask is on the bottle" << outcomes;
     EXPECT_LT(cv::countNonZero(yellow & mask), area / 10) << op.id() << ": the cube is not in it" << outcomes;
     if (area > 1400) ++whole;  // the whole bottle is 1550 to 2200 px here; its far half about 1300
   }
