@@ -70,8 +70,8 @@ std::array<Eigen::Vector3d, 4> ArmPolyline(const ArmGeometry& g, ArmSide side, c
 
 namespace {
 
-// Damped least-squares steps of the tip to `p_Torso` from `q`; given `wrist_goal`, each step also
-// moves the wrist towards `wrist_goal` within what leaves the tip where it is.
+// Damped least-squares steps of the tip to `p_Torso` from `q`; given `wrist_goal`, each step
+// also moves the wrist towards it, within what leaves the tip where it is.
 ArmAngles Reach(const ArmGeometry& g, const Joints& joints, const Eigen::Vector3d& p_Torso, ArmAngles q,
                 int iterations, const Eigen::Vector3d* wrist_goal) {
   constexpr double kDamping = 0.05, kPostureGain = 0.5;
