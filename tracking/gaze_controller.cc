@@ -13,6 +13,7 @@ namespace {
 
 // Reachable() allows this much past a limit: a direction at the edge of reach is in it.
 constexpr double kReachToleranceRad = Rad(0.1);
+constexpr double kRecentringNeckS = 0.75;  // see Update(): the neck recentres the eyes no faster
 constexpr double kGoalHistoryS = 0.5;  // frames later than this are compared with the oldest goal
 
 }  // namespace
@@ -96,6 +97,11 @@ GazeController::Eyes GazeController::EyesOf(const JointAngles& q) {
 
 GazeController::Eyes GazeController::EyesOf(const EyeAngles& angles) {
   return {angles.tilt, angles.left_pan, angles.left_pan - angles.right_pan};
+}
+
+double GazeController::EyeError(const Eyes& a, const Eyes& b) {
+  return std::max({std::abs(a.tilt - b.tilt), std::abs(a.pan - b.pan),
+                   std::abs((a.pan - a.vergence) - (b.pan - b.vergence))});
 }
 
 void GazeController::Start(GazeMode mode, const HeadState& state) {
@@ -215,10 +221,7 @@ HeadCommand GazeController::Update(const HeadState& state) {
     eyes_ref_.tilt = eyes_start_.tilt + s_eyes * (target.tilt - eyes_start_.tilt);
     eyes_ref_.pan = eyes_start_.pan + s_eyes * (target.pan - eyes_start_.pan);
     eyes_ref_.vergence = eyes_start_.vergence + s_eyes * (target.vergence - eyes_start_.vergence);
-    const Eyes measured = EyesOf(state.q);
-    const double eye_error = std::max({std::abs(measured.tilt - target.tilt), std::abs(measured.pan - target.pan),
-                                       std::abs((measured.pan - measured.vergence) - (target.pan - target.vergence))});
-    eyes_done_ = since >= options_.eye_trajectory_s && eye_error < options_.eyes_done_rad;
+    eyes_done_ = since >= options_.eye_trajectory_s && EyeError(EyesOf(state.q), target) < options_.eyes_done_rad;
     // The eyes have landed: fixation (VOR and vision) holds them while the neck goes on.
     // A target beyond the eyes' range comes within it as the neck turns.
     if (eyes_done_ || since > options_.neck_trajectory_s + options_.saccade_late_s) {
@@ -240,7 +243,9 @@ HeadCommand GazeController::Update(const HeadState& state) {
     eyes_ref_.vergence += options_.vergence_rate_per_s * dt * (goal_.vergence - eyes_ref_.vergence);
     if (options_.drive_neck && !neck_moving_) {
       // The neck turns the head towards where the eyes look; the VOR keeps the eyes on it.
-      const double rate = 3 / options_.neck_trajectory_s * dt;
+      // No faster than with the default neck time: neck, VOR and eyes form a loop that a
+      // quicker neck ref (a short --neck-time) sets swinging, the neck lagging at its top speed.
+      const double rate = 3 / std::max(options_.neck_trajectory_s, kRecentringNeckS) * dt;
       const double pan = NeckGoal(neck_ref_[0] + eyes_ref_.pan - 0.5 * eyes_ref_.vergence, options_.neck_pan_limit_rad);
       const double tilt = NeckGoal(neck_ref_[1] + eyes_ref_.tilt, options_.neck_tilt_limit_rad);
       neck_ref_[0] += rate * (pan - neck_ref_[0]);
@@ -260,6 +265,15 @@ HeadCommand GazeController::Update(const HeadState& state) {
   } else {
     eyes_ref_.tilt += (vor.x() + okr_rate_.x()) * dt;
     eyes_ref_.pan += (vor.y() + okr_rate_.y()) * dt;
+  }
+  // Late eyes or neck that arrive after all (see eyes_done()): the motion ends then.
+  if (mode_ != GazeMode::kSaccade && !eyes_done_) {
+    const bool on_goal = mode_ != GazeMode::kFixate || EyeError(eyes_ref_, goal_) < options_.eyes_done_rad;
+    eyes_done_ = on_goal && EyeError(EyesOf(state.q), eyes_ref_) < options_.eyes_done_rad;
+  }
+  if (!neck_moving_ && !neck_done_) {
+    neck_done_ = std::max(std::abs(At(state.q, Joint::kNeckPan) - neck_ref_[0]),
+                          std::abs(At(state.q, Joint::kNeckTilt) - neck_ref_[1])) < options_.neck_done_rad;
   }
   goal_history_.emplace_back(state.time_s, Eigen::Vector2d(goal_.tilt, goal_.pan));
   while (goal_history_.front().first < state.time_s - kGoalHistoryS) goal_history_.pop_front();

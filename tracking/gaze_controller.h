@@ -126,6 +126,8 @@ class GazeController {
   double mode_since_s() const { return start_time_s_; }
   /// Of the last saccade: the eyes reached their target within eyes_done_rad (then the
   /// mode is fixate); the neck its goal within neck_done_rad. Stay true once reached.
+  /// Eyes or a neck too late for their trajectory (kSaccadeMissed) are done once they
+  /// come that near where they are meant to be after all.
   bool eyes_done() const { return eyes_done_; }
   bool neck_done() const { return neck_done_; }
   /// Set when the controller gives up on the last request (see GazeFailure); cleared by
@@ -140,6 +142,8 @@ class GazeController {
   };
   static Eyes EyesOf(const JointAngles& q);
   static Eyes EyesOf(const EyeAngles& angles);
+  /// The largest difference of tilt, left pan or right pan.
+  static double EyeError(const Eyes& a, const Eyes& b);
   Eigen::Vector2d VorRate(const HeadState& state) const;  // (tilt, pan) rad/s
   /// The pursuit goal (tilt, pan) as it was at `time_s`, from the last half second.
   Eigen::Vector2d GoalAt(double time_s) const;

@@ -71,6 +71,8 @@ bool GazeLoop::CommitTarget(const cv::Point2d& uv, TargetSource source, const st
 
 void GazeLoop::Abandon(const std::string& why, LoopResult* result) {
   result->lost.emplace(target_, why);
+  if (refixating_) result->refixation = Refixation::kGivenUp;
+  if (seeking_person_) result->person = Refixation::kGivenUp;
   refixating_.reset();
   seeking_person_.reset();
   tracker_.Release();
@@ -275,7 +277,11 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
   }
   last_grey_ = grey;
 
-  if (controller_.failure() != GazeFailure::kNone) Abandon(GazeFailureName(controller_.failure()), &result);
+  if (controller_.failure() == GazeFailure::kSaccadeMissed) {
+    controller_.Fixate();  // late, not lost: fixation takes the eyes on (a search looks where they got to)
+  } else if (controller_.failure() != GazeFailure::kNone) {
+    Abandon(GazeFailureName(controller_.failure()), &result);
+  }
   // Saccadic suppression: attention does not steer while the eyes are in flight, nor
   // before a fixation has lasted its minimum (unless the target is gone).
   if (controller_.mode() == GazeMode::kSaccade) saccade_end_s_ = frame.head.time_s;
@@ -291,9 +297,9 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
     target_ = "target-" + std::to_string(next_target_++);
     SetHoldingDirection(false);
   }
-  // Search as soon as the eyes have arrived (the neck may still be catching up), in a frame
-  // taken after they could have: an earlier one shows where they were.
-  const bool eyes_arrived = controller_.eyes_done() && frame.head.time_s >= search_since_s_ + c.eye_trajectory_s;
+  // Search as soon as the eyes have arrived, or were late (the neck may still be catching
+  // up), in a frame taken after they could have: an earlier one shows where they were.
+  const bool eyes_arrived = controller_.mode() != GazeMode::kSaccade && frame.head.time_s >= search_since_s_ + c.eye_trajectory_s;
   if (refixating_ && eyes_arrived) SearchLocally(frame, &result);
   if (seeking_person_ && eyes_arrived) SeekPerson(frame, &result);
   const bool glance_due = options_.social_glance_s > 0 && frame.head.time_s - last_glance_s_ >= options_.social_glance_s;

@@ -29,8 +29,9 @@ struct StereoFrame {
   HeadState head;               ///< when the frames were taken
 };
 
-/// How a refixation (of an egomap entry, or of the person) ended.
-enum class Refixation { kNone, kSearching, kFound, kAbsent };
+/// How a refixation (of an egomap entry, or of the person) ended. kGivenUp: the gaze gave
+/// up before it could look (LoopResult::lost says why).
+enum class Refixation { kNone, kFound, kAbsent, kGivenUp };
 
 /// What one frame of the loop did.
 struct LoopResult {
@@ -43,8 +44,8 @@ struct LoopResult {
   Refixation person = Refixation::kNone;        ///< how a look for the person ended
   bool social_glance = false;                   ///< the gaze set off to look for the person
   std::string target;                           ///< id of the tracked target, "" if none
-  /// Set on the frame the loop gave up on a target: its id and why (out of reach, the
-  /// saccade did not land, held at the joint limits, or the tracker lost it). A target the
+  /// Set on the frame the loop gave up on a target: its id and why (out of reach, held at
+  /// the joint limits, or the tracker lost it). A target the
   /// tracker lost keeps its id in `target` until the next one.
   std::optional<std::pair<std::string, std::string>> lost;
 };

@@ -137,6 +137,13 @@ bool GazeStage::ReportMotion(const tracking::GazeController& c, double time_s) {
   } else if (eyes_moving_ && c.eyes_done()) {
     eyes_moving_ = false;
     unflushed_events_.push_back({0, time_s, "saccade_done", ""});
+  } else if (eyes_moving_ && c.mode() != GazeMode::kSaccade) {
+    eyes_moving_ = false;
+    if (c.failure() == tracking::GazeFailure::kSaccadeMissed) {
+      unflushed_events_.push_back({0, time_s, "saccade_missed", "the eyes did not land on the target in time"});
+    } else {
+      unflushed_events_.push_back({0, time_s, "saccade_stopped", "a hold or fixation came before the eyes landed"});
+    }
   }
   if (!moving_ && !done) {
     moving_ = moving_now_ = true;
@@ -231,7 +238,7 @@ void GazeStage::Perceive(Pair& pair) {
   if (result.person == tracking::Refixation::kFound) events_.Add(t, "person_found", "a face, tracked as 'person'");
   if (result.person == tracking::Refixation::kAbsent) events_.Add(t, "person_absent", "no face where the person was expected");
   const auto ended = [](tracking::Refixation r) {
-    return r == tracking::Refixation::kFound || r == tracking::Refixation::kAbsent;
+    return r != tracking::Refixation::kNone;
   };
   const uint64_t sequence = frames_++;
   const Seen seen{loop_->target(), loop_->tracker().state(), loop_->tracker().pixel()};

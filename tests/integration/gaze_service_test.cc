@@ -1,8 +1,11 @@
 // The gaze in the service, as a client drives it: LookAt over gRPC on the simulated head,
 // the event stream, the egomap in its SQLite file, run-time settings, the DDS topics, and
 // a clear error for every bad request.
+#include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -104,6 +107,37 @@ TEST_F(GazeServiceTest, LookAtADirectionReturnsOnFixationWithTheEventsOnTheStrea
   }
   EXPECT_TRUE(onset && done) << "motion onset and done reach the stream";
   events_context.TryCancel();
+}
+
+// A neck time shorter than the neck can turn (a 160 deg swing in 0.25 s asks for several
+// times its top speed): each saccade is late, and each look still ends on its direction,
+// with the neck settled, instead of waiting out the call's deadline or swinging.
+TEST_F(GazeServiceTest, LooksTooFastForTheNeckEndOnTheirDirectionAfterAll) {
+  gaze::v1::GazeParams quick, now;
+  quick.set_neck_trajectory_s(0.25);
+  grpc::ClientContext set_context;
+  ASSERT_TRUE(stub_->SetGazeParams(&set_context, quick, &now).ok());
+  grpc::ClientContext events_context;
+  events_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+  auto events = stub_->StreamGazeEvents(&events_context, gaze::v1::StreamGazeEventsRequest());
+  std::atomic<int> missed{0};
+  std::thread reader([&] {
+    gaze::v1::GazeEvent event;
+    while (events->Read(&event)) missed += event.kind() == "saccade_missed";
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (const auto& [azimuth, elevation] : {std::pair{100, 0}, {-60, -20}, {80, 10}, {-100, -10}}) {
+    gaze::v1::GazeState state;
+    const grpc::Status status = Look(Direction(azimuth, elevation), &state, 10);
+    ASSERT_TRUE(status.ok()) << "look at (" << azimuth << ", " << elevation << "): " << status.error_message();
+    EXPECT_TRUE(state.eyes_done() && state.neck_done()) << azimuth;
+    EXPECT_NEAR(state.gaze_azimuth_deg(), azimuth, 1);
+    EXPECT_NEAR(state.gaze_elevation_deg(), elevation, 1);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last events on their way
+  events_context.TryCancel();
+  reader.join();
+  EXPECT_GT(missed, 0) << "every saccade landed in time: the test no longer tests late ones";
 }
 
 TEST_F(GazeServiceTest, BadRequestsGetTheRightCodeAndSayWhy) {

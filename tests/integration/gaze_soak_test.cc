@@ -103,7 +103,8 @@ class GazeSoakTest : public ::testing::Test {
       while (events->Read(&event)) {
         const std::lock_guard lock(mutex);
         if (event.kind() == "saccade_onset") onset = event.time_s();
-        if (event.kind() == "saccade_done" && onset >= 0) {
+        const bool ended = event.kind() == "saccade_done" || event.kind() == "saccade_missed" || event.kind() == "saccade_stopped";
+        if (ended && onset >= 0) {
           figures.longest_saccade_s = std::max(figures.longest_saccade_s, event.time_s() - onset);
           onset = -1;
         }

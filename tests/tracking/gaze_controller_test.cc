@@ -3,6 +3,7 @@
 #include "common/units.h"
 #include "tracking/gaze_controller.h"
 
+#include <algorithm>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -165,6 +166,37 @@ TEST(GazeControllerTest, TheNeckKeepsOffItsLimitsWhileTheEyesCanMakeUpTheRest) {
   EXPECT_EQ(controller.failure(), GazeFailure::kNone);
 }
 
+
+// Joints too slow for their trajectories (a large turn at a joint's top speed, a loaded
+// machine's late ticks): the saccade is given up late, fixation goes on from there, and
+// the motion is done once the joints get there after all, not never.
+TEST(GazeControllerTest, ASaccadeWhoseJointsLagIsDoneWhenTheyArriveAfterAll) {
+  GazeController::Options options;
+  HeadState state;
+  GazeController controller(options, state);
+  const Eigen::Vector3d target(0.8, 0.6, 1.0);
+  controller.Saccade(state, target);
+  const double late_s = options.neck_trajectory_s + options.saccade_late_s;
+  double missed_at = -1, done_at = -1;
+  for (int i = 1; i <= 8000 && done_at < 0; ++i) {
+    state.time_s = 0.001 * i;
+    HeadCommand command = controller.Update(state);
+    for (Joint j : {Joint::kNeckPan, Joint::kNeckTilt, Joint::kEyeTilt, Joint::kLeftEyePan, Joint::kRightEyePan}) {
+      const double rate = j == Joint::kNeckPan || j == Joint::kNeckTilt ? 0.3 : 0.1;  // rad/s
+      At(command.position, j) = At(state.q, j) + std::clamp(At(command.position, j) - At(state.q, j), -rate * 1e-3, rate * 1e-3);
+    }
+    Follow(options, command, 0.001, &state);
+    if (missed_at < 0 && controller.failure() == GazeFailure::kSaccadeMissed) missed_at = state.time_s;
+    if (controller.eyes_done() && controller.neck_done()) done_at = state.time_s;
+  }
+  EXPECT_NEAR(missed_at, late_s, 0.002) << "given up when late";
+  EXPECT_EQ(controller.mode(), GazeMode::kFixate) << "fixation goes on from where the eyes got to";
+  EXPECT_GT(done_at, late_s) << "done at the landing, after the miss";
+  // On the target but for the eyes' parallax, which vision would correct (as above).
+  const EyeAngles eyes = FixateEyes(options.geometry, state.q, target);
+  EXPECT_NEAR(At(state.q, Joint::kLeftEyePan), eyes.left_pan, 0.07);
+  EXPECT_NEAR(At(state.q, Joint::kEyeTilt), eyes.tilt, 0.07);
+}
 
 TEST(GazeControllerTest, OptionsNameEachFieldOutOfRange) {
   GazeController::Options options;

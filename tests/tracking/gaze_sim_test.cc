@@ -312,6 +312,42 @@ TEST(GazeSimTest, RefixationThroughTheEgomapAndARemovedObjectNoticed) {
   std::filesystem::remove(path);
 }
 
+// Eyes that never land within eyes_done_rad (as when a loaded machine's ticks come late):
+// every saccade is given up late, and a refixation still looks where the eyes got to and
+// ends, found, instead of waiting for a landing that never comes.
+TEST(GazeSimTest, ARefixationWhoseSaccadeIsLateStillSearchesAndEnds) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("gaze_sim_late_" + std::to_string(getpid()) + ".db")).string();
+  std::filesystem::remove(path);
+  Egomap egomap(path);
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  std::string target;
+  {
+    ClosedLoop sim(RequestsOnly(), LookingAt(ball + Eigen::Vector3d(0, 0.05, 0)), &egomap);
+    sim.Run(0.1);
+    sim.loop().LookAtPixel(sim.TruthPixel(sim.ObjectIndex("ball")));
+    sim.Run(1.5);
+    target = sim.loop().target();
+    ASSERT_TRUE(egomap.Find(target).has_value()) << "the fixated ball was not recorded";
+  }
+  GazeLoop::Options never_lands = RequestsOnly();
+  never_lands.controller.eyes_done_rad = 1e-9;
+  ClosedLoop sim(never_lands, LookingAt(Eigen::Vector3d(0.6, 0.3, 0.9)), &egomap);
+  const int index = sim.ObjectIndex("ball");
+  sim.Run(0.1);
+  sim.loop().Refixate(*egomap.Find(target));
+  Refixation ended = Refixation::kNone;
+  bool missed = false;
+  sim.Run(3.0, [&](const LoopResult& result) {
+    if (ended == Refixation::kNone) ended = result.refixation;
+  }, [&] { missed = missed || sim.control().controller().failure() == GazeFailure::kSaccadeMissed; });
+  EXPECT_TRUE(missed) << "the saccade landed: the test no longer tests a late one";
+  EXPECT_EQ(ended, Refixation::kFound);
+  EXPECT_EQ(sim.loop().target(), target);
+  EXPECT_LT(GazeError(sim.world(), sim.ObjectCentre(index)), 2 * kDeg);
+  std::filesystem::remove(path);
+}
+
 // Recognition names a fixation for the egomap and finds a named entry again wherever it
 // is in view (thesis 8.6). Here the truth stands in for recognition (tested on its own):
 // the ball is "objects/7" within 12 px of where it is.
