@@ -35,7 +35,7 @@ ContactDetector::ContactDetector(const ContactOptions& options) : options_(optio
 }
 
 cv::Mat ContactDetector::ArmReach() const {
-  if (!options_.rigid_arm || earlier_.empty() || cv::countNonZero(earlier_) == 0) return Grown(moving_, options_.arm_reach_bins);
+  if (earlier_.empty() || cv::countNonZero(earlier_) == 0) return Grown(moving_, options_.arm_reach_bins);
   const cv::Point velocity = BestTranslation(earlier_, moving_, options_.arm_reach_bins);
   return moving_ | Translated(moving_, velocity);
 }

@@ -12,18 +12,16 @@ struct ContactOptions {
   double significance = 5.0;  ///< apparent motion above this is motion, > 0
   int bin_px = 8;             ///< side of the low-resolution bins (figure 3-4), [2, 64]
   double bin_fraction = 0.08; ///< a bin moves when this share of its pixels do, (0, 1]
-  /// How far, in bins, motion may spread from one frame to the next and still be the arm's
-  /// own, [0, 16].
+  /// How far, in bins, the arm may move from one frame to the next, [0, 16]. Its motion is
+  /// carried on at its velocity (the best translation within this reach between the last
+  /// two frames' moving bins) and reaches only there, so an object giving way right beside
+  /// it is seen.
   int arm_reach_bins = 2;
   /// How far, in bins, beyond that reach new motion may appear and still be the arm's doing:
   /// about an object's size (a struck object's far edge moves too), > arm_reach_bins, <= 64.
   int spread_bins = 8;
   /// New moving bins, beyond the arm's reach and within the spread, that make an impact, >= 1.
   int min_new_bins = 5;
-  /// A rigid arm (the robot's own flipper): its motion is carried on at its velocity, the
-  /// best translation between the last two frames' moving bins, and reaches only there, so
-  /// an object giving way right beside it is seen. Off for a hand, which is not rigid.
-  bool rigid_arm = false;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;
@@ -41,9 +39,8 @@ struct Contact {
 /// a sudden spread of motion next to the motion before it over a much wider distance. (Not
 /// only through moving bins: a plain object pushed along changes only at its leading and
 /// trailing edges, which the arm's motion does not join.)
-/// Needs to know only whether the arm is rigid (the robot's own flipper), so a person's
-/// hand poking an object is found the same way (chapter 6). The camera must be still. Not
-/// thread-safe.
+/// Knows nothing of who pokes, so a person's hand poking an object is found as the robot's
+/// flipper is (chapter 6). The camera must be still. Not thread-safe.
 class ContactDetector {
  public:
   explicit ContactDetector(const ContactOptions& options = {});

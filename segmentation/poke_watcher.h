@@ -45,9 +45,9 @@ struct PokeWatchResult {
 
 /// Watches a poke frame by frame as it happens, from a still camera fixating the target:
 /// apparent motion, first contact near the fixation (3.4), then on the frame after contact
-/// the object's figure/ground (3.5, 3.6) and the frames the manipulator's needs (6.4). Knows of
-/// who pokes only whether the arm is rigid (ContactOptions::rigid_arm), so a person's hand
-/// striking the target is found the same way. Not thread-safe.
+/// the object's figure/ground (3.5, 3.6) and the frames the manipulator's needs (6.4). Knows
+/// nothing of who pokes, so a person's hand striking the target is found as the robot's
+/// flipper is. Not thread-safe.
 class PokeWatcher {
  public:
   /// @throws std::invalid_argument if !options.IsValid().

@@ -85,8 +85,6 @@ int Run(const gazed::tools::Flags& flags) {
   const bool every_strip = flags.Has("every-strip");
   const std::string views = flags.String("views", "");
   if (!views.empty()) std::filesystem::create_directories(views);
-  // The robot knows its own arm is rigid; a person's hand is not.
-  scoring.watch.contact.rigid_arm = poker == Poker::kRobot;
   std::vector<ShapeSample> shapes;
   std::printf("%-11s %5s | %-13s | %-13s | %5s %5s %5s %5s | %9s %5s | %5s | %7s %7s %6s\n", "scene", "pokes",
               "active med/p10", "grabcut m/p10", "noctc", "arm", "view", "refus", "contact P", "R", "manip", "ms/mask",

@@ -125,9 +125,8 @@ class PokeBehaviour {
   static bool Stopped(Running& run);
   /// Where the target is in the held view: the tracker's target, or the centre.
   Eigen::Vector2d FixatedPixel(const Running& run) const;
-  /// A watch on `box` (left image px) that reports into `run`; `own_arm`: the robot's
-  /// flipper strikes, not someone else's hand.
-  SegmentationStage::Watch WatchFor(Running& run, const cv::Rect& box, bool own_arm);
+  /// A watch on `box` (left image px) that reports into `run`.
+  SegmentationStage::Watch WatchFor(Running& run, const cv::Rect& box);
   /// Waits until `ready`, polling; false if the poke was cancelled or timed out meanwhile.
   bool WaitUntil(Running& run, const std::function<bool()>& ready);
   bool WaitRobotSeconds(Running& run, double seconds);

@@ -189,7 +189,7 @@ Eigen::Vector2d PokeBehaviour::FixatedPixel(const Running& run) const {
   return tracking ? Eigen::Vector2d(run.view->target_px.x, run.view->target_px.y) : options_.camera.centre();
 }
 
-SegmentationStage::Watch PokeBehaviour::WatchFor(Running& run, const cv::Rect& box, bool own_arm) {
+SegmentationStage::Watch PokeBehaviour::WatchFor(Running& run, const cv::Rect& box) {
   return {[this](double contact_s) {
             {
               const std::lock_guard lock(mutex_);
@@ -202,7 +202,7 @@ SegmentationStage::Watch PokeBehaviour::WatchFor(Running& run, const cv::Rect& b
             run.watched = watched;
             changed_.notify_all();
           },
-          box & cv::Rect(0, 0, options_.camera.width, options_.camera.height), own_arm};
+          box & cv::Rect(0, 0, options_.camera.width, options_.camera.height)};
 }
 
 // Plans the sweep and strikes, watching for contact where the sweep passes.
@@ -229,7 +229,7 @@ bool PokeBehaviour::Strike(Running& run) {
       box = box.empty() ? around : (box | around);
     }
   }
-  const SegmentationStage::Watch watch = WatchFor(run, box, true);
+  const SegmentationStage::Watch watch = WatchFor(run, box);
   // The watch begins once the flipper is down beside the target, still, a moment before
   // it sweeps: the apparent-motion model learns the scene with the arm in it, and the
   // arm's descent into view is not taken for a contact.
@@ -273,8 +273,7 @@ bool PokeBehaviour::Strike(Running& run) {
 bool PokeBehaviour::WatchForPoke(Running& run) {
   const Eigen::Vector2d at = FixatedPixel(run);
   segmentation_.StartWatch(WatchFor(run, cv::Rect(static_cast<int>(at.x()) - kWatchedTargetPx, static_cast<int>(at.y()) - kWatchedTargetPx,
-                                                  2 * kWatchedTargetPx, 2 * kWatchedTargetPx),
-                                         false));
+                                                  2 * kWatchedTargetPx, 2 * kWatchedTargetPx)));
   const std::string waiting = std::to_string(std::lround(run.watch_s)) + " s of robot time";
   Update(PokeStage::kWatching, "holding still: watching for someone else to poke the target (up to " + waiting + ")");
   const double until_s = robot_.State().time_s + run.watch_s;

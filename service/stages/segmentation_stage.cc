@@ -37,7 +37,6 @@ void SegmentationStage::Work(const Frame& frame) {
     if (next_) {
       segmentation::PokeWatchOptions options = options_;
       options.watch_box = next_->watch_box;
-      options.contact.rigid_arm = next_->own_arm;
       watching_ = std::make_unique<Watching>(Watching{generation_, segmentation::PokeWatcher(options), std::move(*next_)});
       next_.reset();
     }

@@ -36,7 +36,6 @@ class SegmentationStage {
     std::function<void(double contact_s)> on_contact;
     std::function<void(const WatchedPoke&)> on_result;
     cv::Rect watch_box;  ///< where contact may happen, left image px; empty: the centre
-    bool own_arm = false;  ///< the robot's own flipper strikes: a rigid arm (ContactOptions::rigid_arm)
   };
   /// `in_step`: while watching, OnFrame() waits for the frame before to be worked, so a
   /// sim in fast or paused mode loses none. @throws std::invalid_argument for bad options.

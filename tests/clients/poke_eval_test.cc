@@ -69,7 +69,6 @@ TEST(PokeEvalSideTest, AnEarlyContactWhoseCutIsRefusedIsFollowedByTheRealOne) {
   ASSERT_EQ(scene.target, "car");
   const RecordedPoke poke = RecordPoke(scene, PokeAction::kPushAway, Poker::kRobot, {}, 37);
   ScoringOptions once;
-  once.watch.contact.rigid_arm = true;
   once.watch.max_contacts = 1;
   const PokeScore early = ScorePoke(poke, once);
   EXPECT_LT(early.found_contact, poke.truth_contact - 10);

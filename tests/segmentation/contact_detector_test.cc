@@ -13,9 +13,9 @@ namespace {
 using testing::SyntheticPoke;
 
 // The first frame at which the detector calls a contact, or -1.
-int FirstContact(const SyntheticPoke& poke, const cv::Rect& near = {}, const ContactOptions& options = {}) {
+int FirstContact(const SyntheticPoke& poke, const cv::Rect& near = {}) {
   ApparentMotion motion;
-  ContactDetector detector(options);
+  ContactDetector detector;
   const std::vector<cv::Mat> frames = poke.Render();
   for (size_t f = 0; f < frames.size(); ++f) {
     if (detector.Update(motion.Update(frames[f]), near)) return static_cast<int>(f);
@@ -34,6 +34,8 @@ TEST(ContactDetectorTest, TheArmSweepingThroughEmptySpaceIsNoContact) {
   SyntheticPoke poke;
   poke.with_object = false;
   EXPECT_EQ(FirstContact(poke), -1);
+  poke.textured_background = true;
+  EXPECT_EQ(FirstContact(poke), -1);
 }
 
 TEST(ContactDetectorTest, ATexturedBackgroundDoesNotHideTheImpact) {
@@ -50,29 +52,15 @@ TEST(ContactDetectorTest, MotionAwayFromWhereItLooksDoesNotCount) {
   EXPECT_GE(FirstContact(poke, poke.object), poke.ContactFrame());
 }
 
-ContactOptions RigidArm() {
-  ContactOptions options;
-  options.rigid_arm = true;
-  return options;
-}
-
-// A small object moves only within the arm's reach of the motion before it: an arm that may
-// spread anywhere within that reach hides it, an arm carried on at its velocity does not.
-TEST(ContactDetectorTest, ARigidArmIsFollowedSoASmallObjectGivingWayBesideItIsSeen) {
+// A small object moves only within the arm's reach of the motion before it: an arm that
+// could spread anywhere within that reach would hide it; the arm carried on at its velocity
+// does not.
+TEST(ContactDetectorTest, TheArmIsFollowedSoASmallObjectGivingWayBesideItIsSeen) {
   SyntheticPoke poke;
   poke.object = cv::Rect(170, 100, 16, 16);
-  EXPECT_EQ(FirstContact(poke), -1) << "within the reach of an arm that is not known to be rigid";
-  const int found = FirstContact(poke, {}, RigidArm());
+  const int found = FirstContact(poke);
   EXPECT_GE(found, poke.ContactFrame());
   EXPECT_LE(found, poke.ContactFrame() + 1);
-}
-
-TEST(ContactDetectorTest, ARigidArmSweepingThroughEmptySpaceIsNoContactEither) {
-  SyntheticPoke poke;
-  poke.with_object = false;
-  EXPECT_EQ(FirstContact(poke, {}, RigidArm()), -1);
-  poke.textured_background = true;
-  EXPECT_EQ(FirstContact(poke, {}, RigidArm()), -1);
 }
 
 TEST(ContactDetectorTest, RefusesBadOptionsByName) {
