@@ -16,6 +16,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kIdleRetryS = 1;  // robot time before idle poking looks again for something within reach
 constexpr double kIdleEntryRetryS = 60;  // robot time before idle poking turns again to an egomap entry it tried
+// How far a fixation's depth may be from the one the poke will measure: a patch seems
+// reachable if the strike reaches this much nearer and farther along the line of sight too.
+constexpr double kIdleDepthSlackM = 0.05;
 
 int64_t UnixMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -147,11 +150,14 @@ void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
 // Thesis 3.3: a patch is poked if it "seems reachable (based on disparity and overall robot pose)".
 std::optional<PokeAction> PokeBehaviour::IdleActionFor(const Eigen::Vector3d& p_Torso) const {
   const RobotState now = robot_.State();
+  const Eigen::Vector3d eye = tracking::X_TorsoEye(options_.head, gaze_.Snapshot().q, tracking::Side::kLeft).translation();
+  const Eigen::Vector3d sight = kIdleDepthSlackM * (p_Torso - eye).normalized();
   for (uint64_t i = 0; i < 4; ++i) {
     const auto action = static_cast<PokeAction>((idle_pokes_ + i) % 4);  // the four strikes, not kWatch
     try {
-      PlanPoke(options_.arm, p_Torso, action, ArmAnglesOf(now, tracking::ArmSide::kLeft),
-               ArmAnglesOf(now, tracking::ArmSide::kRight));
+      for (const Eigen::Vector3d& p : {Eigen::Vector3d(p_Torso), Eigen::Vector3d(p_Torso - sight), Eigen::Vector3d(p_Torso + sight)}) {
+        PlanPoke(options_.arm, p, action, ArmAnglesOf(now, tracking::ArmSide::kLeft), ArmAnglesOf(now, tracking::ArmSide::kRight));
+      }
       return action;
     } catch (const PokeUnreachable&) {
     }
