@@ -1,6 +1,7 @@
 #include "service/behaviour/look_behaviour.h"
 
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <utility>
 
@@ -8,6 +9,9 @@ namespace gazed {
 namespace {
 
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
+// A search that has ended is done after this many ticks even if the head has not settled:
+// fixation on a tracked target can keep a late saccade's joints from ever counting as done.
+constexpr uint64_t kSearchSettleTicks = 2000;
 constexpr double kAttentionHoldS = 2.0;  // after a look, attention waits this long before steering again
 
 GazeRequestError ShuttingDown() { return {GazeRequestError::Code::kShuttingDown, "gazed is shutting down"}; }
@@ -69,11 +73,14 @@ void LookBehaviour::Issued(const std::shared_ptr<Call>& call, const std::optiona
   using Code = GazeRequestError::Code;
   const GazeRequestError superseded(Code::kSuperseded, "superseded by a newer request for the head");
   if (error) return End(call, *error);
-  const auto ready = [this, searches = call->searches, at] {
+  auto search_ended_tick = std::make_shared<uint64_t>(0);  // 0: not yet
+  const auto ready = [this, searches = call->searches, at, search_ended_tick] {
     const LookProgress now = gaze_.Progress();
     const bool settled = !now.moving && now.ticks > at.ticks + kSettleTicks;
-    if (searches) return now.searches_done > at.searches_done && settled;
-    return now.motions_done > at.motions_done || settled;
+    if (!searches) return now.motions_done > at.motions_done || settled;
+    if (now.searches_done <= at.searches_done) return false;
+    if (*search_ended_tick == 0) *search_ended_tick = now.ticks;
+    return settled || now.ticks > *search_ended_tick + kSearchSettleTicks;
   };
   const auto finish = [this, call, superseded](PendingCalls::Outcome outcome) {
     switch (outcome) {
