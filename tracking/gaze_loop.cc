@@ -237,7 +237,13 @@ void GazeLoop::SearchLocally(const StereoFrame& frame, LoopResult* result) {
     }
     return;
   }
-  if (egomap_ != nullptr) egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
+  if (egomap_ != nullptr) {
+    try {
+      egomap_->MarkAbsent(refixating_->target, frame.head.time_s);
+    } catch (const EgomapError& error) {
+      result->egomap_error = error.what();  // the search has ended all the same
+    }
+  }
   tracker_.Release();
   target_.clear();
   controller_.Hold();
@@ -338,15 +344,23 @@ LoopResult GazeLoop::OnFrame(const StereoFrame& frame) {
       // Filed under the object's name if recognition knows what is there; a named entry
       // takes the place of the anonymous one just filed.
       const std::string seen = options_.identify ? options_.identify(frame.left_rgb, cv::Point(cvRound(uv.x()), cvRound(uv.y()))) : "";
+      bool filed = true;
       if (!recorded_ || !seen.empty()) {
         const int s = options_.tracker.template_px;
         const cv::Rect box(static_cast<int>(uv.x()) - s / 2, static_cast<int>(uv.y()) - s / 2, s, s);
-        target_ = egomap_->Record(seen.empty() ? target_ : seen, PointAt(frame.head.q, uv, result.target_Torso),
-                                  frame.head.time_s, ColourHistogram::Of(frame.left_rgb, box));
+        try {
+          target_ = egomap_->Record(seen.empty() ? target_ : seen, PointAt(frame.head.q, uv, result.target_Torso),
+                                    frame.head.time_s, ColourHistogram::Of(frame.left_rgb, box));
+        } catch (const EgomapError& error) {
+          result.egomap_error = error.what();  // filed at a later frame
+          filed = false;
+        }
       }
-      identify_left_ = seen.empty() && options_.identify ? (recorded_ ? identify_left_ - 1 : options_.identify_tries) : 0;
-      identify_wait_ = options_.identify_every;
-      recorded_ = true;
+      if (filed) {
+        identify_left_ = seen.empty() && options_.identify ? (recorded_ ? identify_left_ - 1 : options_.identify_tries) : 0;
+        identify_wait_ = options_.identify_every;
+        recorded_ = true;
+      }
     }
   } else if (!refixating_ && !holding_direction_ && controller_.mode() == GazeMode::kFixate) {
     controller_.Hold();

@@ -48,6 +48,9 @@ struct LoopResult {
   /// the joint limits, or the tracker lost it). A target the
   /// tracker lost keeps its id in `target` until the next one.
   std::optional<std::pair<std::string, std::string>> lost;
+  /// Set on a frame whose write to the egomap failed (a full disk, a lost file, an entry
+  /// dropped meanwhile): what failed. The rest of the result stands, a search's end too.
+  std::optional<std::string> egomap_error;
 };
 
 /// Options of GazeLoop.
@@ -111,8 +114,8 @@ class GazeLoop {
   /// Make the GazeControl on `link` first. @throws std::invalid_argument if !options.IsValid().
   GazeLoop(const Options& options, const HeadState& start, Egomap* egomap, GazeLink* link);
 
-  /// One frame: returns what attention, the tracker and the controller did with it.
-  /// @throws EgomapError if a sighting cannot be written to the egomap.
+  /// One frame: returns what attention, the tracker and the controller did with it. An
+  /// egomap that cannot be written is LoopResult::egomap_error, not a lost frame.
   LoopResult OnFrame(const StereoFrame& frame);
 
   /// Requests (the one entry point with attention: all go through the tracker).

@@ -216,15 +216,10 @@ void GazeStage::Perceive(Pair& pair) {
   if (resume_attention_.exchange(false) && !attention_held_) loop_->set_follow_attention(true);
   const tracking::StereoFrame& frame = pair.frame;
   const std::string target = loop_->target();
-  tracking::LoopResult result;
-  try {
-    result = loop_->OnFrame(frame);
-  } catch (const tracking::EgomapError& error) {
-    // A full disk or a lost file costs the sighting, not the gaze.
-    if (egomap_failures_++ % 100 == 0) {
-      GAZED_LOG(Error) << error.what() << " (" << egomap_failures_ << " sightings lost so far)";
-    }
-    return;
+  const tracking::LoopResult result = loop_->OnFrame(frame);
+  // A full disk or a lost file costs the sighting, not the gaze.
+  if (result.egomap_error && egomap_failures_++ % 100 == 0) {
+    GAZED_LOG(Error) << *result.egomap_error << " (" << egomap_failures_ << " sightings lost so far)";
   }
   const double t = frame.head.time_s;
   if (result.lost) {

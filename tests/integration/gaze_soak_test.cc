@@ -208,6 +208,18 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
   // re-sightings under one id and keeps anonymous ones only while recent, so ten minutes
   // leave a few entries, not hundreds.
   const Scorer scorer;
+  // The events of the looks, so that one that fails can show what the gaze did meanwhile.
+  std::mutex events_mutex;
+  std::vector<gaze::v1::GazeEvent> look_events;
+  grpc::ClientContext events_context;
+  auto events = stub_->StreamGazeEvents(&events_context, gaze::v1::StreamGazeEventsRequest());
+  std::thread recorder([&] {
+    gaze::v1::GazeEvent event;
+    while (events->Read(&event)) {
+      const std::lock_guard lock(events_mutex);
+      look_events.push_back(event);
+    }
+  });
   int in_reach = 0, reached = 0, found = 0;
   std::map<std::string, std::pair<int, int>> found_by_where;  // found again, of how many
   std::string failures;
@@ -222,6 +234,7 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
                                                                        std::cos(el) * std::sin(az), std::sin(el));
     auto& [found_here, entries_here] = found_by_where[scorer.Where(point)];
     ++entries_here;
+    const double look_start_s = State().time_s();
     gaze::v1::LookAtRequest request;
     request.set_egomap_target(entry.target());
     grpc::ClientContext look;
@@ -237,16 +250,29 @@ TEST_F(GazeSoakTest, TenMinutesAloneInFastModeThenALookAtEveryEntry) {
       found += state.target() == entry.target();
       found_here += state.target() == entry.target();
     } else {
-      failures += entry.target() + ": " + status.error_message() + "\n";
+      const gaze::v1::GazeState s = State();
+      char gaze[300];
+      std::snprintf(gaze, sizeof gaze, "%.1f s of robot time after it began: mode %s, eyes %s, neck %s, target '%s' %s, "
+                    "azimuth %.1f, elevation %.1f deg", s.time_s() - look_start_s, s.mode().c_str(),
+                    s.eyes_done() ? "done" : "moving", s.neck_done() ? "done" : "moving", s.target().c_str(),
+                    s.tracker_state().c_str(), s.gaze_azimuth_deg(), s.gaze_elevation_deg());
+      failures += entry.target() + ": " + status.error_message() + "\n  " + gaze + "; its events:\n";
+      const std::lock_guard lock(events_mutex);
+      for (const gaze::v1::GazeEvent& event : look_events) {
+        if (event.time_s() >= look_start_s) failures += "    " + event.ShortDebugString() + "\n";
+      }
     }
   }
+  events_context.TryCancel();
+  recorder.join();
   std::printf("look --object over the egomap: %d of %d entries in reach reached, %d of them found there again "
               "(%zu entries and recent fixations in all); found again by where the entry is:", reached, in_reach, found,
               all.size());
   for (const auto& [where, counts] : found_by_where) std::printf(" %s %d of %d", where.c_str(), counts.first, counts.second);
   std::printf("\n");
   EXPECT_GT(in_reach, 0);
-  EXPECT_EQ(reached, in_reach) << failures;
+  const std::string log = gazed_->process().Stderr();
+  EXPECT_EQ(reached, in_reach) << failures << "gazed's log, its end:\n" << log.substr(log.size() - std::min<size_t>(log.size(), 3000));
 }
 
 TEST_F(GazeSoakTest, TwoMinutesInRealtimeWithACpuHogBesideIt) {

@@ -348,6 +348,63 @@ TEST(GazeSimTest, ARefixationWhoseSaccadeIsLateStillSearchesAndEnds) {
   std::filesystem::remove(path);
 }
 
+// An anonymous entry can be dropped from the egomap while a refixation is on its way to it
+// (Egomap::Options::anonymous_keep_s). Nothing is there any more either, so the search
+// marks it absent, which fails; the search ends all the same, and says why.
+TEST(GazeSimTest, ARefixationWhoseEntryIsDroppedOnTheWayEndsAbsent) {
+  Egomap egomap(":memory:");
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  ClosedLoop sim(RequestsOnly(), LookingAt(ball + Eigen::Vector3d(0, 0.05, 0)), &egomap);
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(sim.ObjectIndex("ball")));
+  sim.Run(1.5);
+  const std::optional<EgomapEntry> entry = egomap.Find(sim.loop().target());
+  ASSERT_TRUE(entry.has_value()) << "the fixated ball was not recorded";
+  sim.loop().LookAtDirection({Rad(30), Rad(-10)});
+  sim.Run(1.0);
+  sim.loop().Refixate(*entry);
+  ASSERT_TRUE(egomap.Remove(entry->target));
+  sim.world().Place("ball", std::nullopt);
+  Refixation ended = Refixation::kNone;
+  std::optional<std::string> why;
+  sim.Run(2.0, [&](const LoopResult& result) {
+    if (ended != Refixation::kNone) return;
+    ended = result.refixation;
+    why = result.egomap_error;
+  });
+  EXPECT_EQ(ended, Refixation::kAbsent);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_NE(why->find("no target '" + entry->target + "'"), std::string::npos) << *why;
+}
+
+// A saccade given up a moment after the eyes' trajectory ends, before the servos can land
+// them: pursuit then holds a tracked ball, whose goal moves with every frame's measurement,
+// and the eyes still count as done once they are on it, so what waits on them ends.
+TEST(GazeSimTest, ALateSaccadeOnATrackedTargetIsDoneOnceTheEyesAreOnIt) {
+  Egomap egomap(":memory:");
+  const Eigen::Vector3d ball(0.45, -0.25, 0.785);
+  GazeLoop::Options options = RequestsOnly();
+  options.controller.eye_trajectory_s = options.controller.neck_trajectory_s = 0.03;  // quicker than the servos
+  options.controller.saccade_late_s = 1e-3;
+  ClosedLoop sim(options, LookingAt(ball + Eigen::Vector3d(0, 0.12, 0)), &egomap);
+  const int index = sim.ObjectIndex("ball");
+  sim.Run(0.1);
+  sim.loop().LookAtPixel(sim.TruthPixel(index));
+  bool missed = false;
+  double done_s = -1;
+  const double start = sim.world().time_s();
+  sim.Run(3.0, {}, [&] {
+    const GazeController& c = sim.control().controller();
+    missed = missed || c.failure() == GazeFailure::kSaccadeMissed;
+    if (done_s < 0 && c.eyes_done()) done_s = sim.world().time_s() - start;
+  });
+  std::printf("late saccade onto the tracked ball: done after %.2f s\n", done_s);
+  ASSERT_TRUE(missed) << "the saccade landed: the test no longer tests a late one";
+  EXPECT_GT(done_s, 0) << "the eyes never counted as done on the tracked ball";
+  EXPECT_EQ(sim.loop().tracker().state(), TrackerState::kTracking);
+  EXPECT_LT(GazeError(sim.world(), sim.ObjectCentre(index)), 1 * kDeg);
+}
+
 // Recognition names a fixation for the egomap and finds a named entry again wherever it
 // is in view (thesis 8.6). Here the truth stands in for recognition (tested on its own):
 // the ball is "objects/7" within 12 px of where it is.
