@@ -161,6 +161,10 @@ void GazedApp::MakePoke(const Config& config) {
           events_->Post({0, 0, r.finished_s, "recognition.enrolled", ObjectId(*object), "a view: " + r.id(), {}});
         }
         board_->SetModule("recognition", ModuleState::kRunning, recognition_line());
+      },
+      [this](const PokeRecord& r) {
+        events_->Post({0, 0, robot_->State().time_s, std::string("segmentation.") + PokeStageName(r.stage), r.id(),
+                       r.message, {}});
       });
   board_->SetModule("segmentation", ModuleState::kRunning,
                     "active segmentation by poking on the left eye; pokes " + poke_store_->path());

@@ -28,14 +28,15 @@ int64_t UnixMs() {
 }  // namespace
 
 PokeBehaviour::PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter,
-                             PokeStore& store, const Options& options, Finished on_finished)
+                             PokeStore& store, const Options& options, Finished on_finished, Staged on_stage)
     : robot_(robot),
       gaze_(gaze),
       segmentation_(segmentation),
       arbiter_(arbiter),
       store_(store),
       options_(options),
-      on_finished_(std::move(on_finished)) {
+      on_finished_(std::move(on_finished)),
+      on_stage_(std::move(on_stage)) {
   thread_ = std::jthread([this](const std::stop_token& stop) { Loop(stop); });
 }
 
@@ -94,6 +95,8 @@ PokeRecord PokeBehaviour::Start(const LookTarget& target, PokeAction action, dou
   running_->watch_s = action != PokeAction::kWatch ? 0 : watch_s > 0 ? watch_s : options_.watch_s;
   running_->deadline = Clock::now() + std::chrono::milliseconds(std::llround((options_.timeout_s + running_->watch_s) * 1000));
   changed_.notify_all();
+  lock.unlock();
+  if (on_stage_ && !idle) on_stage_(record);
   return record;
 }
 
@@ -138,13 +141,16 @@ std::optional<PokeRecord> PokeBehaviour::WaitChange(uint64_t number, uint64_t* v
 }
 
 void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
+  PokeRecord record;
   {
     const std::lock_guard lock(mutex_);
     current_->stage = stage;
     current_->message = message;
     ++version_;
+    if (on_stage_) record = *current_;
   }
   changed_.notify_all();
+  if (on_stage_) on_stage_(record);
 }
 
 // Thesis 3.3: a patch is poked if it "seems reachable (based on disparity and overall robot pose)".

@@ -64,9 +64,13 @@ class PokeBehaviour {
   /// Called with each poke once it has finished and been stored, on the poke's thread, before
   /// it shows as finished: a client that sees it done finds what it taught.
   using Finished = std::function<void(const PokeRecord&)>;
+  /// Called with each poke as it enters a phase (fixating, reaching, watching, contact,
+  /// segmenting), on the thread that moved it on, outside the poke's lock. An idle poke shows
+  /// from reaching on: one whose arm never moves is not a poke (it is not stored either).
+  using Staged = std::function<void(const PokeRecord&)>;
   /// Everything must outlive it.
   PokeBehaviour(Robot& robot, GazeStage& gaze, SegmentationStage& segmentation, Arbiter& arbiter, PokeStore& store,
-                const Options& options, Finished on_finished = {});
+                const Options& options, Finished on_finished = {}, Staged on_stage = {});
   /// Stop(), then joins the poke's thread.
   ~PokeBehaviour();
 
@@ -142,6 +146,7 @@ class PokeBehaviour {
   PokeStore& store_;
   Options options_;
   Finished on_finished_;
+  Staged on_stage_;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;

@@ -218,6 +218,17 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   }
   EXPECT_GE(std::count_if(seen.begin(), seen.end(), [](const auto& e) { return e.kind() == "segmentation.done"; }),
             static_cast<long>(named.size()));
+  // Each poke that ended done showed its stages on the stream first, in order, under its id.
+  for (const gaze::v1::Event& done : seen) {
+    if (done.kind() != "segmentation.done") continue;
+    std::vector<std::string> stages;
+    for (const gaze::v1::Event& e : seen) {
+      if (e.object() == done.object() && e.sequence() < done.sequence()) stages.push_back(e.kind());
+    }
+    EXPECT_EQ(stages, (std::vector<std::string>{"segmentation.fixating", "segmentation.reaching", "segmentation.contact",
+                                                "segmentation.segmenting"}))
+        << done.object();
+  }
   ASSERT_GE(named.size(), size_.objects.size() - 1) << "pokes that cut each object out, and names that stick";
 
   // The driver tidies the table (pokes moved things), moves some objects and takes one away.

@@ -86,7 +86,7 @@ function onText(m) {
     case 'egomap': state.egomap = m.egomap; break;
     case 'words': state.words = m.words.words || []; break;
     case 'gazed': state.gazed = m; break;
-    case 'event': addEvent(m.event); break;
+    case 'event': addEvent(m.event); onPokeEvent(m.event); break;
   }
 }
 
@@ -243,17 +243,23 @@ function selectObject(object) {
 }
 
 let pokeId = '';
-async function followPoke(id) {
-  pokeId = id;
+// The poke this page started, followed on the event stream (segmentation.<stage>), which
+// may have run ahead of the Poke call's answer.
+function followPoke(op) {
+  pokeId = op.id;
   $('cancel_poke').disabled = false;
-  for (;;) {
-    let op;
-    try { op = await callGazed('GetPoke', { id }); } catch (error) { $('poke_progress').textContent = describeError(error); break; }
-    $('poke_progress').textContent = `${op.id}: ${op.stage}${op.message ? ' — ' + op.message : ''}`;
-    if (op.done) break;
-    await new Promise((resolve) => setTimeout(resolve, 300));
-  }
-  if (pokeId === id) $('cancel_poke').disabled = true;
+  showPokeStage(op.stage, op.message);
+  for (const event of state.events) onPokeEvent(event);
+}
+
+function onPokeEvent(event) {
+  if (event.object !== pokeId || !event.kind.startsWith('segmentation.')) return;
+  showPokeStage(event.kind.slice('segmentation.'.length).toUpperCase(), event.detail);
+}
+
+function showPokeStage(stage, message) {
+  $('poke_progress').textContent = `${pokeId}: ${stage}${message ? ' — ' + message : ''}`;
+  if (['DONE', 'FAILED', 'CANCELLED'].includes(stage)) $('cancel_poke').disabled = true;
 }
 
 function wireControls() {
@@ -270,7 +276,7 @@ function wireControls() {
   $('poke').onclick = () => {
     if (!state.gaze) return;
     const direction = { azimuth_deg: state.gaze.azimuth_deg, elevation_deg: state.gaze.elevation_deg };
-    report(callGazed('Poke', { direction, action: $('poke_action').value }), (op) => { followPoke(op.id); return `${op.id} started`; });
+    report(callGazed('Poke', { direction, action: $('poke_action').value }), (op) => { followPoke(op); return `${op.id} started`; });
   };
   $('cancel_poke').onclick = () => report(callGazed('CancelPoke', { id: pokeId }), (op) => `${op.id}: ${op.stage}`);
   $('name').onclick = () => report(callGazed('Name', { word: $('name_word').value, ...(selected ? { object: selected } : {}) }),
