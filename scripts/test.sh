@@ -6,7 +6,9 @@ cd "$(dirname "$0")/.."
 build_dir=${GAZED_BUILD_DIR:-build}
 stage() { local start=$SECONDS; "$@"; echo "test.sh: '$*' took $((SECONDS - start)) s"; }
 stage scripts/install-deps.sh
-stage scripts/build.sh
+# RelWithDebInfo's code without its debug info (-g does not change what GCC generates):
+# the tests run the same binaries, built about a fifth faster.
+stage scripts/build.sh -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG"
 export MESA_SHADER_CACHE_DIR="$PWD/$build_dir/mesa-shader-cache"
 cd "$build_dir"
 stage ctest --output-on-failure -j "$(nproc)" --timeout 300
