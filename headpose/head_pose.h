@@ -20,6 +20,14 @@ struct EulerDeg {
   double roll = 0;
 };
 
+/// A point a tracker follows on the head, in image px: a flat-track mesh node, `side` the
+/// sign of its surface coordinate s_x (fig. 8-19; 0 before the surface frame is set), or
+/// one of the landmark baseline's 68 landmarks (side 0).
+struct TrackedPoint {
+  float u = 0, v = 0;
+  int side = 0;
+};
+
 Eigen::Matrix3d RotationFromEuler(const EulerDeg& e);
 /// Inverse of RotationFromEuler for |pitch| < 90 deg; `r` must be a rotation.
 EulerDeg EulerFromRotation(const Eigen::Matrix3d& r);

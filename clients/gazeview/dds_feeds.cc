@@ -63,6 +63,8 @@ json ToJson(const gaze_msgs::msg::GazeState& gaze) {
 
 json ToJson(const gaze_msgs::msg::HeadPose& pose) {
   const auto& flat = pose.flat_track();
+  json points = json::array();
+  for (const auto& p : pose.points()) points.push_back({p.u(), p.v(), p.side()});
   return {{"type", "head_pose"},
           {"stamp_ns", gazed::FromStamp(pose.header().stamp())},
           {"tracked", pose.tracked()},
@@ -75,7 +77,8 @@ json ToJson(const gaze_msgs::msg::HeadPose& pose) {
           {"yaw_deg", pose.yaw_deg()},
           {"pitch_deg", pose.pitch_deg()},
           {"roll_deg", pose.roll_deg()},
-          {"confidence", pose.confidence()}};
+          {"confidence", pose.confidence()},
+          {"points", points}};
 }
 
 json ToJson(const gaze_msgs::msg::Recognition& recognition) {

@@ -57,8 +57,8 @@ def main():
 
     kinds = ("segmentation", "naming")
     print("the session on the event stream:")
-    # One poke done and three namings: four events.
-    for event in gazed.events(kinds, after_sequence=first.sequence, incarnation=first.incarnation, max_events=4, timeout_s=10):
+    # The poke's four stages and its end, and three namings: eight events.
+    for event in gazed.events(kinds, after_sequence=first.sequence, incarnation=first.incarnation, max_events=8, timeout_s=10):
         print(f"  {event.sequence:6d} {event.kind:22s} {event.object:11s} {event.detail}")
     return 0
 

@@ -11,6 +11,14 @@ namespace {
 
 constexpr double kHeadHalfWidthM = 0.075;  // an average head's
 
+std::vector<TrackedPoint> MeshPoints(const FlatTrack& tracker) {
+  std::vector<TrackedPoint> points;
+  for (const MeshNode& node : tracker.state().mesh) {
+    points.push_back({node.p.x, node.p.y, node.has_surface ? (node.s.x < 0 ? -1 : 1) : 0});
+  }
+  return points;
+}
+
 }  // namespace
 
 const std::vector<std::string>& HeadPoseTrackerNames() {
@@ -25,7 +33,10 @@ HeadPoseTracker MakeHeadPoseTracker(const std::string& name, double focal_px) {
   landmark_options.focal_px = focal_px;
   if (name == "flat-track") {
     auto tracker = std::make_shared<FlatTrack>(flat_options);
-    return [tracker](const cv::Mat& rgb, const CameraMotion& camera) { return tracker->Track(rgb, camera); };
+    return [tracker](const cv::Mat& rgb, const CameraMotion& camera) {
+      const HeadPoseEstimate estimate = tracker->Track(rgb, camera);
+      return TrackedHead{estimate, MeshPoints(*tracker)};
+    };
   }
   if (name == "landmarks") {
     auto tracker = std::make_shared<LandmarkBaseline>(landmark_options);
@@ -37,7 +48,11 @@ HeadPoseTracker MakeHeadPoseTracker(const std::string& name, double focal_px) {
       out.euler = pose.euler;
       out.position = pose.translation_m / kHeadHalfWidthM;
       out.confidence = pose.confidence;
-      return out;
+      TrackedHead head{out, {}};
+      if (pose.found) {
+        for (const cv::Point2f& p : pose.landmarks) head.points.push_back({p.x, p.y, 0});
+      }
+      return head;
     };
   }
   if (name == "fused") {
@@ -54,7 +69,7 @@ HeadPoseTracker MakeHeadPoseTracker(const std::string& name, double focal_px) {
       out.reinitialised = pose.anchored;
       out.euler = pose.euler;
       out.confidence = pose.confidence;
-      return out;
+      return TrackedHead{out, MeshPoints(tracker->flat_track())};
     };
   }
   std::string names;

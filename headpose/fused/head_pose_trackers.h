@@ -10,10 +10,16 @@
 
 namespace gazed::headpose {
 
+/// What a tracker makes of a frame: its estimate, and the points it follows to make it.
+struct TrackedHead {
+  HeadPoseEstimate estimate;
+  std::vector<TrackedPoint> points;
+};
+
 /// A head pose tracker as one call per frame (CV_8UC3 RGB in, and the camera's own turn
 /// since the last frame: StillCamera() for a camera that does not move), its estimate in
 /// flat-track's terms: "tracked" a head is followed, "oriented" the angles are meaningful.
-using HeadPoseTracker = std::function<HeadPoseEstimate(const cv::Mat& rgb, const CameraMotion& camera)>;
+using HeadPoseTracker = std::function<TrackedHead(const cv::Mat& rgb, const CameraMotion& camera)>;
 
 /// The names a client can choose from: flat-track, landmarks, fused.
 const std::vector<std::string>& HeadPoseTrackerNames();

@@ -142,15 +142,17 @@ std::optional<PokeRecord> PokeBehaviour::WaitChange(uint64_t number, uint64_t* v
 
 void PokeBehaviour::Update(PokeStage stage, const std::string& message) {
   PokeRecord record;
+  bool entered = false;  // a contact seen again is no new stage
   {
     const std::lock_guard lock(mutex_);
+    entered = current_->stage != stage;
     current_->stage = stage;
     current_->message = message;
     ++version_;
-    if (on_stage_) record = *current_;
+    if (on_stage_ && entered) record = *current_;
   }
   changed_.notify_all();
-  if (on_stage_) on_stage_(record);
+  if (on_stage_ && entered) on_stage_(record);
 }
 
 // Thesis 3.3: a patch is poked if it "seems reachable (based on disparity and overall robot pose)".

@@ -85,7 +85,8 @@ gaze_msgs::msg::Status ToStatusMessage(const StatusSnapshot& snapshot, int64_t n
   return status;
 }
 
-gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate, int64_t stamp_ns,
+gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate,
+                                           const std::vector<headpose::TrackedPoint>& points, int64_t stamp_ns,
                                            const std::string& frame_id) {
   gaze_msgs::msg::HeadPose message;
   message.header().stamp(ToStamp(stamp_ns));
@@ -104,6 +105,11 @@ gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& est
   message.y(estimate.position.y());
   message.z(estimate.position.z());
   message.confidence(estimate.confidence);
+  for (const headpose::TrackedPoint& p : points) {
+    gaze_msgs::msg::TrackedPoint point;
+    point.u(p.u), point.v(p.v), point.side(static_cast<int16_t>(p.side));
+    message.points().push_back(point);
+  }
   return message;
 }
 

@@ -32,8 +32,10 @@ geometry_msgs::msg::PoseStamped ToPoseMessage(const Eigen::Isometry3d& X, int64_
                                               const std::string& parent);
 Eigen::Isometry3d FromPoseMessage(const geometry_msgs::msg::Pose& pose);
 
-/// flat-track's estimate for a frame stamped `stamp_ns` in optical frame `frame_id`.
-gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate, int64_t stamp_ns,
+/// A head pose tracker's estimate, and the points it followed, for a frame stamped
+/// `stamp_ns` in optical frame `frame_id`.
+gaze_msgs::msg::HeadPose ToHeadPoseMessage(const headpose::HeadPoseEstimate& estimate,
+                                           const std::vector<headpose::TrackedPoint>& points, int64_t stamp_ns,
                                            const std::string& frame_id);
 
 /// The heartbeat for `snapshot`, stamped `now_ns`.

@@ -24,8 +24,9 @@ void HeadPoseStage::Track(const Frame& frame) {
     cv::eigen2cv(tracking::EgoMotion(camera_model_, *last_X_WorldCamera_, *frame.X_WorldCamera), camera);
   }
   last_X_WorldCamera_ = frame.X_WorldCamera;
-  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, tracker_(frame.rgb, camera)};
-  gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(sample.estimate, frame.stamp_ns, frame_id_);
+  const headpose::TrackedHead head = tracker_(frame.rgb, camera);
+  HeadPoseSample sample{0, frame.stamp_ns, frame.sequence, head.estimate};
+  gaze_msgs::msg::HeadPose message = ToHeadPoseMessage(head.estimate, head.points, frame.stamp_ns, frame_id_);
   writer_.Write(message);
   latest_.Put(sample);
 }

@@ -22,6 +22,7 @@ TEST(PythonClientTest, TheExampleSessionPokesNamesAndFindsTheCar) {
   EXPECT_NE(out.find("found 'car' (objects/0)"), std::string::npos) << out;
   EXPECT_NE(out.find("find 'boat': NOT_FOUND (NEVER_NAMED, field word)"), std::string::npos) << out;
   EXPECT_NE(out.find("naming.made firm"), std::string::npos) << "resumed from the first sequence: " << out;
+  EXPECT_LT(out.find("segmentation.reaching"), out.find("segmentation.done")) << "the poke's stages, then its end: " << out;
 }
 
 }  // namespace

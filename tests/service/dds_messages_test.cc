@@ -62,7 +62,7 @@ TEST(DdsMessagesTest, HeadPoseCarriesEveryFlag) {
   e.coords = {160, 120, 35, 0.1, -0.2, 0.3};
   e.position = Eigen::Vector3d(0.5, -0.1, 9.8);
   e.confidence = 0.25;
-  const gaze_msgs::msg::HeadPose m = ToHeadPoseMessage(e, 42, "camera_optical_frame");
+  const gaze_msgs::msg::HeadPose m = ToHeadPoseMessage(e, {{101.5f, 80, -1}, {120, 82.25f, 1}}, 42, "camera_optical_frame");
   EXPECT_EQ(FromStamp(m.header().stamp()), 42);
   EXPECT_TRUE(m.tracked());
   EXPECT_FALSE(m.oriented());
@@ -74,6 +74,11 @@ TEST(DdsMessagesTest, HeadPoseCarriesEveryFlag) {
   EXPECT_EQ(m.flat_track().sy(), 0.3);
   EXPECT_EQ(m.z(), 9.8);
   EXPECT_EQ(m.confidence(), 0.25);
+  ASSERT_EQ(m.points().size(), 2u);
+  EXPECT_EQ(m.points()[0].u(), 101.5f);
+  EXPECT_EQ(m.points()[0].side(), -1);
+  EXPECT_EQ(m.points()[1].v(), 82.25f);
+  EXPECT_EQ(m.points()[1].side(), 1);
 }
 
 TEST(DdsMessagesTest, TypeAndTopicNamesAreWhatRos2Expects) {

@@ -57,13 +57,20 @@ export function drawPosePlot(canvas, poses, now) {
   if (!poses.length) { g.fillStyle = '#56626e'; g.font = '12px system-ui'; g.fillText('no oriented head pose in the last 10 s', 8, 16); }
 }
 
-// flat-track's head outline (an ellipse of its half-width `scale`, turned by theta), its mesh and its
-// axes R = Ry(yaw) Rx(pitch) Rz(roll) projected on the image (coordinates in image px): x red, y green, z (out of the face) blue.
+// flat-track's head outline (an ellipse of its half-width `scale`, turned by theta), the points the
+// tracker follows (flat-track's mesh coloured by the side of the face each node is on, fig. 8-19; or
+// the landmarks), and its axes R = Ry(yaw) Rx(pitch) Rz(roll) projected on the image (coordinates in
+// image px): x red, y green, z (out of the face) blue.
+const kSideColours = { '-1': '#60c8ff', '0': '#d0d0d0', '1': '#ff70c8' };
 export function drawHeadPose(g, size, pose) {
   const cx = pose.x, cy = pose.y, r = pose.scale;
   g.strokeStyle = pose.oriented ? '#ffb060' : '#a08060';
   g.lineWidth = size;
   g.beginPath(); g.ellipse(cx, cy, r, r * 1.3, pose.theta, 0, 2 * Math.PI); g.stroke();
+  for (const [u, v, side] of pose.points || []) {
+    g.fillStyle = kSideColours[side] || kSideColours['0'];
+    g.fillRect(u - size, v - size, 2 * size, 2 * size);
+  }
   if (!pose.oriented) return;
   const rad = Math.PI / 180;
   const [cy_, sy] = [Math.cos(pose.yaw_deg * rad), Math.sin(pose.yaw_deg * rad)];
@@ -74,8 +81,6 @@ export function drawHeadPose(g, size, pose) {
     [cp * sr, cp * cr, -sp],
     [-sy * cr + cy_ * sp * sr, sy * sr + cy_ * sp * cr, cy_ * cp],
   ];
-  drawHeadMesh(g, size, cx, cy, r, R);
-  g.lineWidth = size;
   // The face looks along -z of the camera: its "out of the face" axis is R's third column, negated.
   const axes = [[R[0][0], R[1][0], '#ff7070'], [R[0][1], R[1][1], '#70e070'], [-R[0][2], -R[1][2], '#70a0ff']];
   for (const [ax, ay, colour] of axes) {
@@ -84,32 +89,6 @@ export function drawHeadPose(g, size, pose) {
   g.fillStyle = '#ffb060'; g.font = `${6 * size}px system-ui`;
   g.fillText(`yaw ${pose.yaw_deg.toFixed(0)}° pitch ${pose.pitch_deg.toFixed(0)}° roll ${pose.roll_deg.toFixed(0)}°`,
     cx - r, cy - r * 1.3 - 6);
-}
-
-// The head's surface as flat-track models it (an ellipsoid, half-width r, 1.3 r tall) in
-// meridians and parallels, turned by R and projected orthographically; only the half that
-// faces the camera is drawn.
-function drawHeadMesh(g, size, cx, cy, r, R) {
-  const rad = Math.PI / 180;
-  const point = (lat, lon) => {  // head frame: x right, y down, the face towards -z
-    const p = [r * Math.cos(lat * rad) * Math.sin(lon * rad), 1.3 * r * Math.sin(lat * rad), -r * Math.cos(lat * rad) * Math.cos(lon * rad)];
-    return [0, 1, 2].map((i) => R[i][0] * p[0] + R[i][1] * p[1] + R[i][2] * p[2]);
-  };
-  const line = (points) => {
-    g.beginPath();
-    let drawing = false;
-    for (const [x, y, z] of points) {
-      if (z > 0) { drawing = false; continue; }  // the far side
-      if (drawing) g.lineTo(cx + x, cy + y); else g.moveTo(cx + x, cy + y);
-      drawing = true;
-    }
-    g.stroke();
-  };
-  const steps = (from, to) => Array.from({ length: 19 }, (_, i) => from + (to - from) * i / 18);
-  g.strokeStyle = 'rgba(255,176,96,0.45)';
-  g.lineWidth = size / 2;
-  for (const lon of [-120, -90, -60, -30, 0, 30, 60, 90, 120]) line(steps(-80, 80).map((lat) => point(lat, lon)));
-  for (const lat of [-50, -25, 0, 25, 50]) line(steps(-180, 180).map((lon) => point(lat, lon)));
 }
 
 // The last poke's mask in green, outlined, over the left-eye frame nearest its contact; redrawn only

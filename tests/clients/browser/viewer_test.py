@@ -38,6 +38,10 @@ def a_click_looks_there(page):
     check(ahead == [200, True, ""], f"LookAt straight ahead: {ahead}")
     page.wait_for("Math.abs(gazeview.gaze.azimuth_deg) < 5 && gazeview.gaze.mode === 'fixate'", 15,
                   "the gaze reaches straight ahead")
+    # The person across the table is in view: flat-track's outline and the mesh it follows arrive.
+    mesh = page.wait_for("gazeview.headPose && gazeview.headPose.tracked && gazeview.headPose.points.length", 15,
+                         "flat-track follows the person's head with a mesh")
+    check(mesh > 0, f"the head pose carries flat-track's mesh: {mesh} nodes")
     before = page.evaluate("gazeview.gaze.azimuth_deg")
     # A click a fifth of the way in from the left edge of the left eye: the gaze turns left (azimuth grows).
     frame = page.evaluate("gazeview.frames.left_eye.header")
