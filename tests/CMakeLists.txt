@@ -130,6 +130,17 @@ add_dependencies(service_test gazed)
 add_dependencies(sim_service_test gazed)
 add_dependencies(command_line_errors_test gazed gazectl)
 
+# 100 gRPC clients and 10 DDS subscribers while poking: ServiceLoadTest, and by hand
+# service_load_bench against a running gazed. Serial: the load would slow other tests.
+add_library(gazed_service_load STATIC load/service_load.cc)
+gazed_warnings(gazed_service_load)
+target_link_libraries(gazed_service_load PUBLIC gazectl_lib gazed_app)
+add_executable(service_load_test load/service_load_test.cc)
+gazed_warnings(service_load_test)
+target_link_libraries(service_load_test PRIVATE gazed_service_load gazed_test_support GTest::gtest_main)
+add_dependencies(service_load_test gazed)
+gtest_discover_tests(service_load_test DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # Benchmarks: run by hand (see README); they report figures and never run in ctest.
 foreach(bench grpc_status_bench dds_frame_bench service_load_bench)
   add_executable(${bench} bench/${bench}.cc)
@@ -137,6 +148,7 @@ foreach(bench grpc_status_bench dds_frame_bench service_load_bench)
   target_link_libraries(${bench} PRIVATE gazectl_lib gazed_app)
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
 endforeach()
+target_link_libraries(service_load_bench PRIVATE gazed_service_load)
 add_executable(landmark_baseline_bench bench/landmark_baseline_bench.cc)
 gazed_warnings(landmark_baseline_bench)
 target_link_libraries(landmark_baseline_bench PRIVATE
