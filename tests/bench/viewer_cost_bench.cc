@@ -4,6 +4,7 @@
 // neither again, all in one run on one gazed (started here, on the simulated robot). Also
 // the bridge's CPU and the page's own frame rate and latency.
 //   viewer_cost_bench [--seconds S] [--width W --height H] [--nice-browser]
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -43,17 +44,37 @@ double CpuSeconds(pid_t pid) {
   return (user + system) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-// CPU seconds of every chromium process (the page's browser), or 0 if none runs.
-double BrowserCpuSeconds() {
-  double total = 0;
+// The pids of every chromium process (the page's browser).
+std::vector<pid_t> BrowserPids() {
+  std::vector<pid_t> pids;
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
     const std::string pid = entry.path().filename();
     if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
     std::ifstream comm(entry.path() / "comm");
     std::string name;
-    if (std::getline(comm, name) && name.rfind("chrom", 0) == 0) total += CpuSeconds(std::stoi(pid));
+    if (std::getline(comm, name) && name.rfind("chrom", 0) == 0) pids.push_back(std::stoi(pid));
   }
+  return pids;
+}
+
+// CPU seconds of every chromium process, or 0 if none runs.
+double BrowserCpuSeconds() {
+  double total = 0;
+  for (const pid_t pid : BrowserPids()) total += CpuSeconds(pid);
   return total;
+}
+
+// Every chromium thread at nice 19. Nice is per thread on Linux, and chromium run as root
+// raises some of its own processes to nice -8, so `nice -n 19 chromium` does not make it yield.
+void YieldBrowser() {
+  for (const pid_t pid : BrowserPids()) {
+    try {
+      for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+        setpriority(PRIO_PROCESS, static_cast<id_t>(std::stoi(task.path().filename())), 19);
+      }
+    } catch (const std::filesystem::filesystem_error&) {  // the process ended meanwhile
+    }
+  }
 }
 
 struct Phase {
@@ -126,15 +147,13 @@ int Run(const gazed::tools::Flags& flags) {
                      listen});
   viewer.WaitForLine("open http", std::chrono::seconds(10));
   Print("gazeview, no page", Measure(gazed, seconds, viewer.pid()));
-  // --nice-browser: the browser yields to gazed, as one on another machine would not compete.
-  std::vector<std::string> page_argv = {GAZED_PYTHON3, GAZED_HOLD_PAGE, "--url", "http://" + listen + "/", "--seconds",
-                                        std::to_string(seconds + 4)};
-  if (flags.Has("nice-browser")) page_argv.insert(page_argv.begin(), {"/usr/bin/nice", "-n", "19"});
-  Subprocess page(page_argv);
+  Subprocess page({GAZED_PYTHON3, GAZED_HOLD_PAGE, "--url", "http://" + listen + "/", "--seconds", std::to_string(seconds + 4)});
   if (!page.WaitForLine("page: open", std::chrono::seconds(30))) {
     std::fprintf(stderr, "viewer_cost_bench: the page did not open: %s %s\n", page.Stdout().c_str(), page.Stderr().c_str());
     return 1;
   }
+  // --nice-browser: the browser yields to gazed, as one on another machine would not compete.
+  if (flags.Has("nice-browser")) YieldBrowser();
   const Phase with = Measure(gazed, seconds, viewer.pid());
   Print(flags.Has("nice-browser") ? "gazeview + page (browser at nice 19)" : "gazeview + page open, streaming", with);
   page.Wait(std::chrono::seconds(30));
