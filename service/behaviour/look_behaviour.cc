@@ -10,7 +10,7 @@ namespace {
 
 constexpr uint64_t kSettleTicks = 100;  // a look that needs no motion is done after this many ticks
 // A search that has ended is done after this many ticks even if the head has not settled:
-// fixation on a tracked target can keep a late saccade's joints from ever counting as done.
+// a head that never counts as settled (seen in CI, cause not known) must not hold the look.
 constexpr uint64_t kSearchSettleTicks = 2000;
 constexpr double kAttentionHoldS = 2.0;  // after a look, attention waits this long before steering again
 

@@ -10,6 +10,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "clients/grpc_call.h"
 #include "clients/latency_stats.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "gaze_msgs/msg/GazeStatePubSubTypes.h"
@@ -35,22 +36,6 @@ grpc::ClientContext* Deadline(grpc::ClientContext* context, int seconds) {
   return context;
 }
 
-std::string CodeName(const grpc::Status& status) {
-  switch (status.error_code()) {
-    case grpc::StatusCode::OK: return "OK";
-    case grpc::StatusCode::CANCELLED: return "CANCELLED";
-    case grpc::StatusCode::INVALID_ARGUMENT: return "INVALID_ARGUMENT";
-    case grpc::StatusCode::DEADLINE_EXCEEDED: return "DEADLINE_EXCEEDED";
-    case grpc::StatusCode::NOT_FOUND: return "NOT_FOUND";
-    case grpc::StatusCode::FAILED_PRECONDITION: return "FAILED_PRECONDITION";
-    case grpc::StatusCode::ABORTED: return "ABORTED";
-    case grpc::StatusCode::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
-    case grpc::StatusCode::UNAVAILABLE: return "UNAVAILABLE";
-    case grpc::StatusCode::INTERNAL: return "INTERNAL";
-    default: return "code " + std::to_string(status.error_code());
-  }
-}
-
 double CameraRate(Gaze::Stub& stub) {
   grpc::ClientContext context;
   gaze::v1::Status status;
@@ -65,7 +50,7 @@ std::string Poke(Gaze::Stub& stub, std::string* id) {
   gaze::v1::PokeOperation op;
   grpc::ClientContext context;
   if (const grpc::Status status = stub.Poke(Deadline(&context, 30), request, &op); !status.ok()) {
-    return "refused, " + CodeName(status) + ": " + status.error_message();
+    return std::string("refused, ") + gazectl::CodeName(status.error_code()) + ": " + status.error_message();
   }
   *id = op.id();
   gaze::v1::WatchPokeRequest watch;
@@ -122,7 +107,7 @@ ServiceLoadFigures ServiceLoad(const ServiceLoadOptions& o) {
           gaze::v1::Status status;
           const grpc::Status answer = stub->GetStatus(Deadline(&context, 10), {}, &status);
           const std::lock_guard lock(mutex);
-          ++f.status_outcomes[CodeName(answer)];
+          ++f.status_outcomes[gazectl::CodeName(answer.error_code())];
           if (answer.ok()) f.status_ms.push_back(Ms(start));
         }
       } else if (c < o.status_clients + o.find_clients) {
@@ -134,7 +119,7 @@ ServiceLoadFigures ServiceLoad(const ServiceLoadOptions& o) {
           grpc::ClientContext context;
           const grpc::Status answer = stub->Find(Deadline(&context, 60), request, &found);
           const std::lock_guard lock(mutex);
-          ++f.find_outcomes[CodeName(answer)];
+          ++f.find_outcomes[gazectl::CodeName(answer.error_code())];
           if (answer.ok()) f.find_ms.push_back(Ms(start));
         }
       } else {
