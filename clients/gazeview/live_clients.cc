@@ -1,5 +1,6 @@
 #include "clients/gazeview/live_clients.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -10,6 +11,8 @@ struct LiveClients::Page {
   std::map<std::string, std::string> frames;  // channel -> the newest frame not yet sent
   std::set<std::string> channels;             // wanted; empty: all
   std::deque<std::string> texts;
+  int window = 0;                          // frames of a channel in flight at most; 0: no limit
+  std::map<std::string, int> in_flight;    // channel -> sent and not acknowledged
   bool stopping = false;
   std::condition_variable wake;
   std::thread sender;
@@ -65,6 +68,24 @@ void LiveClients::SetChannels(int id, std::set<std::string> channels) {
   page.wake.notify_one();
 }
 
+void LiveClients::SetFramesInFlight(int id, int frames) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = pages_.find(id);
+  if (found == pages_.end()) return;
+  found->second->window = std::max(frames, 0);
+  found->second->wake.notify_one();
+}
+
+void LiveClients::Acknowledge(int id, const std::string& channel) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = pages_.find(id);
+  if (found == pages_.end()) return;
+  const auto sent = found->second->in_flight.find(channel);
+  if (sent == found->second->in_flight.end() || sent->second == 0) return;  // not ours to count
+  --sent->second;
+  found->second->wake.notify_one();
+}
+
 void LiveClients::PublishFrame(const std::string& channel, std::string bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& [id, page] : pages_) {
@@ -110,17 +131,37 @@ long LiveClients::texts_dropped() const {
   return texts_dropped_;
 }
 
+bool LiveClients::MaySend(const Page& page, const std::string& channel) {
+  if (page.window == 0) return true;
+  const auto sent = page.in_flight.find(channel);
+  return sent == page.in_flight.end() || sent->second < page.window;
+}
+
+bool LiveClients::HasWork(const Page& page) {
+  if (page.stopping || !page.texts.empty()) return true;
+  for (const auto& [channel, frame] : page.frames)
+    if (MaySend(page, channel)) return true;
+  return false;
+}
+
 // Texts go before frames, so a page has a frame's context (e.g. the gaze) when it draws it.
 void LiveClients::Send(Page* page) {
   std::unique_lock<std::mutex> lock(mutex_);
   bool writable = true;
   while (true) {
-    page->wake.wait(lock, [page] { return page->stopping || !page->texts.empty() || !page->frames.empty(); });
+    page->wake.wait(lock, [page] { return HasWork(*page); });
     if (page->stopping) return;
     std::deque<std::string> texts = std::move(page->texts);
-    std::map<std::string, std::string> frames = std::move(page->frames);
     page->texts.clear();
-    page->frames.clear();
+    std::map<std::string, std::string> frames;
+    for (auto it = page->frames.begin(); it != page->frames.end();) {
+      if (!MaySend(*page, it->first)) {
+        ++it;  // held until the page acknowledges one; a newer frame replaces it meanwhile
+        continue;
+      }
+      if (page->window > 0) ++page->in_flight[it->first];
+      frames.insert(page->frames.extract(it++));
+    }
     lock.unlock();
     for (const std::string& text : texts) writable = writable && page->writer(false, text);
     for (const auto& [channel, frame] : frames) writable = writable && page->writer(true, frame);

@@ -15,6 +15,9 @@ namespace gazeview {
 /// The pages connected over WebSocket and what each still has to be sent, so that nothing
 /// gazed publishes waits on a slow page. Each page has its own sender thread.
 /// - Frames (binary) are conflated per channel: a page that cannot keep up skips frames.
+///   A page that acknowledges its frames (SetFramesInFlight) is sent at most that many of
+///   a channel before it acknowledges one, so frames cannot pile up in the socket and the
+///   browser's queues behind a page that has fallen behind: it is shown the newest.
 /// - Text messages are kept per key: the last `keep` of each key are replayed to a page
 ///   that joins (keep 1: the latest status; keep 100: the event log); a page's own queue
 ///   holds at most kMaxQueued, beyond which the oldest are dropped.
@@ -40,6 +43,12 @@ class LiveClients {
   /// The frame channels page `id` wants; none set: all of them.
   void SetChannels(int id, std::set<std::string> channels);
 
+  /// Page `id` acknowledges its frames: at most `frames` (> 0) of a channel are sent to it
+  /// and not yet acknowledged; 0 (the default) sends as fast as the socket takes them.
+  void SetFramesInFlight(int id, int frames);
+  /// Page `id` has taken a frame of `channel` off the wire.
+  void Acknowledge(int id, const std::string& channel);
+
   /// A frame of `channel` ("left_eye", "attention", "mask", ...), replacing one not sent
   /// yet, for the pages that want that channel.
   void PublishFrame(const std::string& channel, std::string bytes);
@@ -55,6 +64,8 @@ class LiveClients {
  private:
   struct Page;
   void Send(Page* page);
+  static bool MaySend(const Page& page, const std::string& channel);
+  static bool HasWork(const Page& page);
 
   mutable std::mutex mutex_;
   int next_id_ = 1;

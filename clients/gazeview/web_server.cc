@@ -3,6 +3,8 @@
 #include <civetweb.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <stdexcept>
@@ -40,8 +42,10 @@ WebServer::WebServer(const WebServerOptions& options, LiveClients* live, CallHan
   std::memset(&callbacks, 0, sizeof(callbacks));
   callbacks.log_message = LogMessage;
   // Each open page holds a worker thread for its WebSocket; calls take one while they run.
+  // TCP_NODELAY: with Nagle's algorithm a frame's last segment waits for the page's delayed
+  // TCP acknowledgement, and the page, waiting for the frame, halved its frame rate.
   const char* config[] = {"listening_ports", options.listen.c_str(), "document_root", options.page_dir.c_str(),
-                          "num_threads", "32", "enable_directory_listing", "no", "websocket_timeout_ms", "3600000",
+                          "num_threads", "32", "enable_directory_listing", "no", "websocket_timeout_ms", "3600000", "tcp_nodelay", "1",
                           nullptr};
   t_start_error.clear();
   context_ = mg_start(&callbacks, this, config);
@@ -93,17 +97,25 @@ void WebServer::OnLiveReady(struct mg_connection* connection, void* self) {
   mg_set_user_connection_data(connection, reinterpret_cast<void*>(static_cast<intptr_t>(id)));
 }
 
-// A page says which frame channels it wants: {"channels": ["left_eye", ...]}.
+// What a page says: which frame channels it wants ({"channels": ["left_eye", ...]}), how
+// many frames of a channel it takes in flight ({"frames_in_flight": 2}), and that it has
+// taken one ({"ack": "left_eye"}).
 int WebServer::OnLiveData(struct mg_connection* connection, int bits, char* data, size_t length, void* self) {
   if ((bits & 0xf) != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // 1: keep it open
   const auto id = static_cast<int>(reinterpret_cast<intptr_t>(mg_get_user_connection_data(connection)));
+  LiveClients* live = static_cast<WebServer*>(self)->live_;
   const nlohmann::json message = nlohmann::json::parse(data, data + length, nullptr, false);
-  if (!message.is_object() || !message.contains("channels") || !message["channels"].is_array()) return 1;
-  std::set<std::string> channels;
-  for (const auto& channel : message["channels"]) {
-    if (channel.is_string()) channels.insert(channel.get<std::string>());
+  if (!message.is_object()) return 1;
+  if (const auto ack = message.find("ack"); ack != message.end() && ack->is_string()) live->Acknowledge(id, ack->get<std::string>());
+  if (const auto window = message.find("frames_in_flight"); window != message.end() && window->is_number_integer())
+    live->SetFramesInFlight(id, static_cast<int>(std::clamp<int64_t>(window->get<int64_t>(), 0, 64)));
+  if (const auto wanted = message.find("channels"); wanted != message.end() && wanted->is_array()) {
+    std::set<std::string> channels;
+    for (const auto& channel : *wanted) {
+      if (channel.is_string()) channels.insert(channel.get<std::string>());
+    }
+    live->SetChannels(id, std::move(channels));
   }
-  static_cast<WebServer*>(self)->live_->SetChannels(id, std::move(channels));
   return 1;
 }
 

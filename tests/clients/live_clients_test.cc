@@ -79,6 +79,35 @@ TEST(LiveClientsTest, ASlowPageSkipsFramesAndDelaysNoOtherPage) {
   live.Remove(slow_id);
 }
 
+TEST(LiveClientsTest, APageThatAcknowledgesIsSentNoMoreFramesInFlightThanItAsked) {
+  LiveClients live;
+  RecordingPage page;
+  const int id = live.Add(page.writer());
+  live.SetFramesInFlight(id, 2);
+  for (int i = 0; i < 5; ++i) {
+    live.PublishFrame("left_eye", "left " + std::to_string(i));
+    page.Await(true, static_cast<size_t>(std::min(i + 1, 2)));
+  }
+  live.PublishFrame("right_eye", "right 0");  // another channel has its own window
+  EXPECT_EQ(page.Await(true, 3), (std::vector<std::string>{"left 0", "left 1", "right 0"}));
+  EXPECT_EQ(page.Await(true, 4, std::chrono::milliseconds(200)).size(), 3u) << "sent beyond the window";
+  live.Acknowledge(id, "left_eye");
+  EXPECT_EQ(page.Await(true, 4).back(), "left 4") << "the newest frame, not the next in line";
+  live.Acknowledge(id, "left_eye");
+  live.Acknowledge(id, "left_eye");  // more than were sent: ignored
+  live.Acknowledge(id, "mask");      // nothing in flight there
+  live.PublishFrame("left_eye", "left 5");
+  ASSERT_EQ(page.Await(true, 5).size(), 5u);
+  live.PublishFrame("left_eye", "left 6");
+  ASSERT_EQ(page.Await(true, 6).size(), 6u);
+  live.PublishFrame("left_eye", "left 7");
+  EXPECT_EQ(page.Await(true, 7, std::chrono::milliseconds(200)).size(), 6u) << "two in flight again";
+  EXPECT_GT(live.frames_skipped(), 0);
+  live.SetFramesInFlight(id, 0);  // no limit: the held frame goes at once
+  EXPECT_EQ(page.Await(true, 7).back(), "left 7");
+  live.Remove(id);
+}
+
 TEST(LiveClientsTest, AHeldPagesTextQueueIsBoundedAndDropsTheOldest) {
   LiveClients live;
   RecordingPage page;

@@ -26,11 +26,17 @@ function namesOf(target) {
 
 let socket = null;
 
+// Frames of a channel on their way to the page at most: a page that falls behind is sent
+// the newest frame, not a queue of old ones.
+const FRAMES_IN_FLIGHT = 2;
+
 // The frames this page draws: the attention map only while it is shown.
 function sendChannels() {
   const channels = ['left_eye', 'right_eye', 'mask', 'contact'];
   if ($('show_attention').checked) channels.push('attention');
-  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ channels }));
+  if (socket && socket.readyState === WebSocket.OPEN) {
+    socket.send(JSON.stringify({ channels, frames_in_flight: FRAMES_IN_FLIGHT }));
+  }
 }
 
 function connect() {
@@ -38,17 +44,24 @@ function connect() {
   socket.binaryType = 'arraybuffer';
   socket.onopen = () => { state.connected = true; sendChannels(); };
   socket.onclose = () => { state.connected = false; setTimeout(connect, 1000); };
+  const from = socket;
   socket.onmessage = (message) => {
     if (typeof message.data === 'string') onText(JSON.parse(message.data));
-    else onFrame(message.data);
+    else onFrame(message.data, from);
   };
 }
 
-async function onFrame(buffer) {
+// Decodes a frame, then acknowledges it on the socket it came by, decoded or not.
+async function onFrame(buffer, from) {
   const length = new DataView(buffer).getUint32(0);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, length)));
   const type = header.channel === 'mask' ? 'image/png' : 'image/jpeg';
-  const bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + length)], { type }));
+  let bitmap;
+  try {
+    bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + length)], { type }));
+  } finally {
+    if (from.readyState === WebSocket.OPEN) from.send(JSON.stringify({ ack: header.channel }));
+  }
   const previous = state.frames[header.channel];
   const behind = previous ? previous.header.sequence - header.sequence : 0;
   if (behind > 0 && behind < 30) { bitmap.close(); return; }  // decoded after a newer one (a restart starts again at 1)

@@ -5,8 +5,11 @@ Exit 0 when every check held; else 1, with the check that failed."""
 import argparse
 import json
 import os
+import struct
 import sys
 import time
+
+import websocket
 
 from cdp import CdpError, Chromium
 
@@ -29,6 +32,41 @@ def frames_arrive_and_advance(page):
                         f"{stats['latencyMs']:.0f} ms from {stats['latencyFrom']}")
     check(page.evaluate("gazeview.status !== null && document.getElementById('status').textContent.startsWith('gazed ')"),
           "the status line shows gazed: " + page.evaluate("document.getElementById('status').textContent"))
+
+
+def a_page_that_falls_behind_is_sent_the_newest_frame(url):
+    """A client of /live that takes one frame in flight and does not acknowledge it is sent
+    no more of that channel; its acknowledgement brings the newest frame, not the next."""
+    live = websocket.create_connection(url.replace("http://", "ws://") + "live", timeout=5)
+    try:
+        live.send(json.dumps({"channels": ["left_eye"], "frames_in_flight": 1}))
+        sequences = []
+        deadline = time.monotonic() + 2
+        while time.monotonic() < deadline:
+            live.settimeout(max(deadline - time.monotonic(), 0.01))
+            try:
+                message = live.recv()
+            except websocket.WebSocketTimeoutException:
+                break
+            if isinstance(message, bytes):
+                sequences.append(frame_header(message))
+        left = [h["sequence"] for h in sequences if h["channel"] == "left_eye"]
+        check(1 <= len(left) <= 3, f"unacknowledged, 2 s of the left eye are {len(left)} frame(s): {left}")
+        live.settimeout(5)
+        live.send(json.dumps({"ack": "left_eye"}))
+        while True:
+            message = live.recv()
+            if isinstance(message, bytes) and frame_header(message)["channel"] == "left_eye":
+                break
+        newest = frame_header(message)["sequence"]
+        check(newest > left[-1] + 5, f"the acknowledgement brings the newest frame: {left[-1]} -> {newest}")
+    finally:
+        live.close()
+
+
+def frame_header(message):
+    (length,) = struct.unpack(">I", message[:4])
+    return json.loads(message[4:4 + length])
 
 
 def a_click_looks_there(page):
@@ -127,6 +165,7 @@ def main():
         try:
             page.navigate(args.url)
             frames_arrive_and_advance(page)
+            a_page_that_falls_behind_is_sent_the_newest_frame(args.url)
             page.evaluate("document.getElementById('show_attention').click()")
             time.sleep(0.5)
             page.screenshot(os.path.join(args.out, "viewer_attention.png"))
