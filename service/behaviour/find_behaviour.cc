@@ -70,7 +70,7 @@ struct FindBehaviour::Job {
   std::chrono::steady_clock::time_point deadline;
 };
 
-FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, const GazeStage& gaze,
+FindBehaviour::FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, GazeStage& gaze,
                              Sight sight, PokedAt poked_at, OnEnd on_end)
     : lexicon_(lexicon), look_(look), arbiter_(arbiter), gaze_(gaze), sight_(std::move(sight)), poked_at_(std::move(poked_at)),
       on_end_(std::move(on_end)), worker_([this] { Work(); }) {}
@@ -267,9 +267,24 @@ std::optional<ObjectSighting> FindBehaviour::Confirm(Job& job, const std::string
     // Tracked, near the tracker's target; a plain object looked at by its pixel is held by
     // its place, so near the fovea.
     const cv::Point2d at = tracking::FollowsTarget(s.tracker_state) ? s.target_px : cv::Point2d(view->left_rgb.cols / 2.0, view->left_rgb.rows / 2.0);
-    if (std::hypot(seen->centre.x - at.x, seen->centre.y - at.y) < kNearTargetPx) return seen;
+    if (std::hypot(seen->centre.x - at.x, seen->centre.y - at.y) >= kNearTargetPx) continue;
+    if (s.target != target) FileSighting(job, target, *view, *seen);
+    return seen;
   }
   return std::nullopt;
+}
+
+// The gaze files what it tracks; a plain object it holds by its place (or tracks under
+// another id) the find files itself, so that the next find looks where it is now.
+void FindBehaviour::FileSighting(const Job& job, const std::string& target, const GazeView& view,
+                                 const ObjectSighting& seen) {
+  const cv::Rect box = seen.box.area() > 0 ? seen.box : cv::Rect(cv::Point(seen.centre) - cv::Point(8, 8), cv::Size(16, 16));
+  try {
+    gaze_.FileSighting(target, Eigen::Vector2d(seen.centre.x, seen.centre.y), tracking::ColourHistogram::Of(view.left_rgb, box));
+  } catch (const tracking::EgomapError& error) {
+    GAZED_LOG(Warn) << "find '" << job.word << "': " << target << " found, but its egomap entry is not refreshed: "
+                    << error.what();
+  }
 }
 
 Found FindBehaviour::FoundAt(const Job& job, const std::string& target, FoundBy by, const ObjectSighting& seen) const {

@@ -71,7 +71,7 @@ class FindBehaviour {
   using OnEnd = std::function<void(const std::string& word, const Result& result)>;
 
   /// All must outlive it.
-  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, const GazeStage& gaze, Sight sight,
+  FindBehaviour(const Lexicon& lexicon, LookBehaviour& look, const Arbiter& arbiter, GazeStage& gaze, Sight sight,
                 PokedAt poked_at, OnEnd on_end = {});
   ~FindBehaviour();
 
@@ -98,12 +98,13 @@ class FindBehaviour {
   std::optional<ObjectSighting> Confirm(Job& job, const std::string& target, bool near_target);
   /// Throws the FindError that stops `job` now, if any.
   void CheckGoing(Job& job) const;
+  void FileSighting(const Job& job, const std::string& target, const GazeView& view, const ObjectSighting& seen);
   Found FoundAt(const Job& job, const std::string& target, FoundBy by, const ObjectSighting& seen) const;
 
   const Lexicon& lexicon_;
   LookBehaviour& look_;
   const Arbiter& arbiter_;
-  const GazeStage& gaze_;
+  GazeStage& gaze_;
   Sight sight_;
   PokedAt poked_at_;
   OnEnd on_end_;

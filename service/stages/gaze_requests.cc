@@ -106,6 +106,15 @@ tracking::GazeDirection GazeStage::DirectionFromEye(const Eigen::Vector3d& p_Tor
   return tracking::DirectionOf(p_Torso - eye);
 }
 
+std::string GazeStage::FileSighting(const std::string& target, const Eigen::Vector2d& uv,
+                                    const tracking::ColourHistogram& histogram) {
+  const GazeSnapshot now = Snapshot();
+  const Eigen::Isometry3d X_TorsoEye = tracking::X_TorsoEye(loop_options_.controller.geometry, now.q, tracking::Side::kLeft);
+  const double distance_m = (now.fixation_Torso - X_TorsoEye.translation()).norm();
+  const tracking::GazeDirection ray = tracking::PixelToDirection(loop_options_.controller.camera, X_TorsoEye, uv);
+  return egomap_->Record(target, X_TorsoEye.translation() + distance_m * tracking::UnitVector(ray), now.time_s, histogram);
+}
+
 LookProgress GazeStage::Progress() const {
   return {ticks_.load(), motions_done_.load(), searches_done_.load(), moving_now_.load() || restart_motion_.load()};
 }

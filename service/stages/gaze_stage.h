@@ -144,6 +144,11 @@ class GazeStage {
   /// Removes an egomap entry (of a forgotten object); false if there is none.
   /// @throws tracking::EgomapError if the write fails.
   bool RemoveEgomapEntry(const std::string& target) { return egomap_->Remove(target); }
+  /// Files a sighting of `target` made outside the loop (a find that saw it where the gaze
+  /// holds a place and tracks nothing): at left-eye pixel `uv` as the head is now, as far
+  /// away as the fixation point; tracking::Egomap::Record. Returns the id it is filed under.
+  /// @throws tracking::EgomapError if the write fails.
+  std::string FileSighting(const std::string& target, const Eigen::Vector2d& uv, const tracking::ColourHistogram& histogram);
   const GazeEvents& events() const { return events_; }
   /// What the control tick spent on the stage's locks (it only ever tries them).
   const LockWaitMeter& control_waits() const { return control_waits_; }

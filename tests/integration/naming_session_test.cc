@@ -5,6 +5,7 @@
 // moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
 // session of the issue (six objects, 50 finds) as a benchmark; GAZED_SESSION_SEED=N draws
 // other head poses and find order than the default seed 7.
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -288,7 +289,11 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     // fixated pixel, and within 60 px (13 cm at 0.65 m, the objects' least spacing).
     std::string nearest;
     double best = 60;  // px
-    const Eigen::Vector2d fixated(found.gaze().target_u(), found.gaze().target_v());
+    // The fixated pixel: the tracker's target while it tracks, else the fovea (a plain
+    // object is held by its place).
+    const bool tracking = found.gaze().tracker_state() == "tracking" || found.gaze().tracker_state() == "slipping";
+    const Eigen::Vector2d fixated = tracking ? Eigen::Vector2d(found.gaze().target_u(), found.gaze().target_v())
+                                             : Eigen::Vector2d(tracking::Pinhole{}.cx, tracking::Pinhole{}.cy);
     for (const auto& [other, xy] : place_) {
       if (other == removed) continue;
       const std::optional<Eigen::Vector2d> uv = PixelOf(other, found.gaze());
@@ -297,11 +302,23 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     }
     found_right += nearest == id;
     wrong += !nearest.empty() && nearest != id;
+    if (nearest == id) {  // its egomap entry is refreshed: the next find looks where it is now
+      gaze::v1::Egomap map;
+      grpc::ClientContext map_context;
+      ASSERT_TRUE(stub_->GetEgomap(Deadline(&map_context), {}, &map).ok());
+      const auto entry = std::find_if(map.entries().begin(), map.entries().end(),
+                                      [&](const gaze::v1::EgomapEntry& e) { return e.target() == found.target(); });
+      ASSERT_NE(entry, map.entries().end()) << found.target() << " has no egomap entry after it was found";
+      EXPECT_TRUE(entry->present());
+      EXPECT_LT(std::hypot(entry->azimuth_deg() - found.azimuth_deg(), entry->elevation_deg() - found.elevation_deg()), 5)
+          << found.target() << "'s entry is at " << entry->azimuth_deg() << ", " << entry->elevation_deg()
+          << " deg; it was found at " << found.azimuth_deg() << ", " << found.elevation_deg();
+    }
     const std::optional<Eigen::Vector2d> truth = PixelOf(id, found.gaze());
     std::printf("  find '%s': %s by %s, %d looks, %.1f s robot, %.0f ms wall; nearest truth %s (%.0f px); sighting %.0f px "
-                "from its truth\n", word_of[id].c_str(), found.target().c_str(), gaze::v1::FoundBy_Name(found.found_by()).c_str(),
+                "from its truth; fixated (%.0f, %.0f) on %s, sighting (%.0f, %.0f), truth (%.0f, %.0f)\n", word_of[id].c_str(), found.target().c_str(), gaze::v1::FoundBy_Name(found.found_by()).c_str(),
                 found.looks(), found.robot_s(), found.wall_ms(), nearest.empty() ? "none" : nearest.c_str(), best,
-                truth ? (*truth - Eigen::Vector2d(found.u(), found.v())).norm() : -1.0);
+                truth ? (*truth - Eigen::Vector2d(found.u(), found.v())).norm() : -1.0, fixated.x(), fixated.y(), found.gaze().target().c_str(), found.u(), found.v(), truth ? truth->x() : -1, truth ? truth->y() : -1);
   }
   std::printf("session: %d finds of objects on the table, %d found (%.0f%%), %d wrong objects; %d of %d 'gone' answers "
               "right for the one taken away; time per find median %.1f s robot / %.0f ms wall, p95 %.1f s / %.0f ms\n",
