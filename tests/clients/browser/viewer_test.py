@@ -40,28 +40,31 @@ def a_page_that_falls_behind_is_sent_the_newest_frame(url):
     live = websocket.create_connection(url.replace("http://", "ws://") + "live", timeout=5)
     try:
         live.send(json.dumps({"channels": ["left_eye"], "frames_in_flight": 1}))
-        sequences = []
-        deadline = time.monotonic() + 2
-        while time.monotonic() < deadline:
-            live.settimeout(max(deadline - time.monotonic(), 0.01))
-            try:
-                message = live.recv()
-            except websocket.WebSocketTimeoutException:
-                break
-            if isinstance(message, bytes):
-                sequences.append(frame_header(message))
-        left = [h["sequence"] for h in sequences if h["channel"] == "left_eye"]
-        check(1 <= len(left) <= 3, f"unacknowledged, 2 s of the left eye are {len(left)} frame(s): {left}")
-        live.settimeout(5)
+        # Frames sent before the bridge read that, then the one in flight.
+        before = left_eye_frames(live, 1)
+        held = left_eye_frames(live, 2)
+        check(before and not held, f"unacknowledged, the left eye sends {len(before)} frame(s) and then none in 2 s "
+                                   f"(got {len(held)}: {held[:5]})")
         live.send(json.dumps({"ack": "left_eye"}))
-        while True:
-            message = live.recv()
-            if isinstance(message, bytes) and frame_header(message)["channel"] == "left_eye":
-                break
-        newest = frame_header(message)["sequence"]
-        check(newest > left[-1] + 5, f"the acknowledgement brings the newest frame: {left[-1]} -> {newest}")
+        newest = left_eye_frames(live, 5, first_only=True)
+        check(newest and newest[0] > before[-1] + 5, f"the acknowledgement brings the newest frame: {before[-1]} -> {newest}")
     finally:
         live.close()
+
+
+def left_eye_frames(live, seconds, first_only=False):
+    """The sequence numbers of the left-eye frames `live` receives within `seconds`."""
+    sequences = []
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and not (first_only and sequences):
+        live.settimeout(max(deadline - time.monotonic(), 0.01))
+        try:
+            message = live.recv()
+        except websocket.WebSocketTimeoutException:
+            break
+        if isinstance(message, bytes) and frame_header(message)["channel"] == "left_eye":
+            sequences.append(frame_header(message)["sequence"])
+    return sequences
 
 
 def frame_header(message):
