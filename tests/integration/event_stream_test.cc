@@ -23,19 +23,6 @@ std::vector<gaze::v1::Event> Read(Gaze::Stub& stub, const gaze::v1::SubscribeReq
   return events;
 }
 
-// Waits (up to 20 s) until the gaze has seen a stereo pair: before it, a find for a
-// person's word is refused (nothing to look for a face in).
-bool SeenAPair(Gaze::Stub& stub) {
-  for (int attempt = 0; attempt < 200; ++attempt) {
-    grpc::ClientContext context;
-    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
-    gaze::v1::Snapshot snapshot;
-    if (stub.GetSnapshot(&context, gaze::v1::GetSnapshotRequest(), &snapshot).ok()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return false;
-}
-
 TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
   GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
                       "pokes.path=:memory:"});
@@ -99,7 +86,8 @@ TEST(EventStreamTest, AFindWhoseClientGoesAwayEndsAsCancelled) {
   gaze::v1::Word word;
   grpc::ClientContext name_context;
   ASSERT_TRUE(stub->Name(&name_context, name, &word).ok());
-  ASSERT_TRUE(SeenAPair(*stub)) << "the gaze saw no stereo pair within 20 s";
+  // Before the first pair a find for a person's word is refused: no image to look for a face in.
+  ASSERT_TRUE(AwaitStereoPair(*stub, std::chrono::seconds(20))) << "the gaze saw no stereo pair within 20 s";
 
   grpc::ClientContext events_context;
   gaze::v1::SubscribeRequest finds;

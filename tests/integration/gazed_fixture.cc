@@ -40,4 +40,18 @@ GazedProcess::~GazedProcess() {
   process_->Wait(std::chrono::seconds(10));
 }
 
+bool AwaitStereoPair(gaze::v1::Gaze::Stub& stub, std::chrono::milliseconds within, gaze::v1::Snapshot* snapshot) {
+  const auto give_up = std::chrono::steady_clock::now() + within;
+  gaze::v1::Snapshot got;
+  for (;;) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    if (stub.GetSnapshot(&context, gaze::v1::GetSnapshotRequest(), &got).ok()) break;
+    if (std::chrono::steady_clock::now() >= give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (snapshot != nullptr) *snapshot = std::move(got);
+  return true;
+}
+
 }  // namespace gazed::testing

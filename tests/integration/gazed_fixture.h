@@ -1,10 +1,13 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
+
+#include "gaze/v1/gaze.grpc.pb.h"
 
 #include "tests/support/subprocess.h"
 
@@ -38,5 +41,11 @@ class GazedProcess {
   std::shared_ptr<grpc::Channel> channel_;
   bool serving_ = false;
 };
+
+/// Waits up to `within` until gazed's gaze has processed a stereo pair (GetSnapshot
+/// answers: before the first pair it refuses); that pair's snapshot in `snapshot` if given.
+/// False if none came in time.
+bool AwaitStereoPair(gaze::v1::Gaze::Stub& stub, std::chrono::milliseconds within,
+                     gaze::v1::Snapshot* snapshot = nullptr);
 
 }  // namespace gazed::testing

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -51,9 +50,7 @@ class SnapshotServiceTest : public ::testing::Test {
     const grpc::Status stepped = stub_->StepSim(&context, step, &clock);
     EXPECT_TRUE(stepped.ok()) << stepped.error_message();
     gaze::v1::Snapshot snapshot;
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-    while (!GetSnapshot(&snapshot).ok() && std::chrono::steady_clock::now() < give_up)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    AwaitStereoPair(*stub_, std::chrono::seconds(15), &snapshot);
     return snapshot;
   }
 

@@ -62,8 +62,9 @@ def left_eye_frames(live, seconds, first_only=False):
             message = live.recv()
         except websocket.WebSocketTimeoutException:
             break
-        if isinstance(message, bytes) and frame_header(message)["channel"] == "left_eye":
-            sequences.append(frame_header(message)["sequence"])
+        header = frame_header(message) if isinstance(message, bytes) else {}
+        if header.get("channel") == "left_eye":
+            sequences.append(header["sequence"])
     return sequences
 
 
