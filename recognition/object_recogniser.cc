@@ -42,6 +42,9 @@ std::vector<Detection> ObjectRecogniser::Recognise(const cv::Mat& rgb) const {
 
 namespace {
 
+// A proposal with more of its segmentation than this on a stronger one's is explained by it.
+constexpr double kExplainedAway = 0.5;
+
 bool OnMask(const OrientedRegion& r, const cv::Mat& mask) {
   const cv::Point at(r.centre);
   return cv::Rect(0, 0, mask.cols, mask.rows).contains(at) && mask.at<uint8_t>(at) != 0;
@@ -101,7 +104,18 @@ std::vector<Detection> ObjectRecogniser::Recognise(const OrientedRegions& region
   }
   std::erase_if(found, [](const Detection& d) { return d.votes <= 0; });
   std::sort(found.begin(), found.end(), [](const Detection& a, const Detection& b) { return a.votes > b.votes; });
-  return found;
+  // Explaining away: a proposal lying mostly on a stronger one's segmentation is that
+  // object, seen through a view that took some of it in (a poke that moved both) or
+  // through a simple shape of its colour.
+  std::vector<Detection> kept;
+  for (Detection& d : found) {
+    const double area = cv::countNonZero(d.mask);
+    const bool explained = std::any_of(kept.begin(), kept.end(), [&](const Detection& stronger) {
+      return cv::countNonZero(d.mask & stronger.mask) > kExplainedAway * area;
+    });
+    if (!explained) kept.push_back(std::move(d));
+  }
+  return kept;
 }
 
 }  // namespace gazed::recognition

@@ -16,7 +16,8 @@ namespace gazed::recognition {
 /// checks then confirm each proposal: the colours inside its mask against the object's
 /// views (Swain and Ballard's intersection, the best view's), the share of the edges on
 /// it its votes came from, and the directions of those edges against the object's views'
-/// (a ball's go every way, a cube's three). Proposals are ranked by votes times the three.
+/// (a ball's go every way, a cube's three). Proposals are ranked by votes times the three,
+/// and one lying mostly on a stronger one's segmentation is explained away by it.
 /// Pair hashing alone is fooled by objects with many edges like the scene's, or a simple
 /// shape of the same colour; the checks are cheap because they look only inside the
 /// proposals. Not thread-safe.

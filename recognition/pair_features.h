@@ -22,9 +22,9 @@ using PairKey = uint32_t;
 /// 0 for a grey too unsaturated or dark to have one. `rgb` CV_8UC3.
 int ColourClass(const cv::Mat& rgb, cv::Point at);
 
-/// A pair's keys: one, or up to four when learning (KeysOf's `near_edges`).
+/// A pair's keys: one, or up to 32 when learning (KeysOf's `near_edges`).
 struct PairKeys {
-  std::array<PairKey, 4> key{};
+  std::array<PairKey, 32> key{};
   int count = 0;
   const PairKey* begin() const { return key.data(); }
   const PairKey* end() const { return key.data() + count; }
@@ -33,9 +33,10 @@ struct PairKeys {
 
 /// The pair (first, second) in `rgb` (CV_8UC3, the image the regions were grown in):
 /// its key, or none if a quarter point is outside the image or the centres coincide.
-/// With `near_edges`, also the keys of the neighbouring angle bins that an angle lies
-/// within a quarter bin of (up to four keys): a view to learn from enters those too, so a
-/// slightly turned view still meets it. No allocation: matching calls it for every pair.
+/// With `near_edges`, also the keys a slightly other view of the pair would have, which a
+/// view to learn from enters too: the neighbouring angle bin of an angle within a quarter
+/// bin of it, and the neighbouring colour of a quarter point whose hue is within 5 degrees
+/// of their boundary (up to 32 keys). No allocation: matching calls it for every pair.
 PairKeys KeysOf(const OrientedRegion& first, const OrientedRegion& second, const cv::Mat& rgb, bool near_edges = false);
 
 /// The quarter points of the line from `first`'s centre to `second`'s, where the pair's

@@ -142,7 +142,8 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   }
   Row pairs, confirmed, colour, orb;
   // The confirmed score a view taught, as the service's sightings threshold it: the right
-  // object's on each held-out view, and the best other object's.
+  // object's on each held-out view it is the answer for, and the best other object's on
+  // each it is not.
   std::vector<double> right_score, other_score;
   const auto per_view = [&](const Detection& d) { return d.votes / std::max(1, views_of[d.object]); };
   gazed::tools::ProgressBar bar(title, static_cast<int>(held_out.size()), "views");
@@ -166,8 +167,8 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     answer(confirmed, found);
     const auto right = std::find_if(found.begin(), found.end(), [&](const Detection& d) { return d.object == truth; });
     const auto other = std::find_if(found.begin(), found.end(), [&](const Detection& d) { return d.object != truth; });
-    right_score.push_back(right == found.end() ? 0.0 : per_view(*right));
-    if (other != found.end()) other_score.push_back(per_view(*other));
+    if (right == found.begin()) right_score.push_back(per_view(*right));
+    if (other != found.end() && other != found.begin()) other_score.push_back(per_view(*other));
     colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v, ids);
     orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v, ids);
     if (i < 6 && !out.empty()) {
@@ -190,9 +191,10 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
   confirmed.PrintConfusions("+ checks");
-  std::printf("    + checks, confirmed score a view taught: the right object's p10 %.1f, median %.1f; the best other "
-              "object's median %.1f, p90 %.1f, max %.1f (%zu views)\n", Quantile(right_score, 0.1),
-              Quantile(right_score, 0.5), Quantile(other_score, 0.5), Quantile(other_score, 0.9), Quantile(other_score, 1.0),
+  std::printf("    + checks, confirmed score a view taught: the right object's where it is the answer min %.1f, p10 "
+              "%.1f, median %.1f (%zu views); the best other object's where it is not median %.1f, p90 %.1f, max %.1f "
+              "(%zu views)\n", Quantile(right_score, 0), Quantile(right_score, 0.1), Quantile(right_score, 0.5),
+              right_score.size(), Quantile(other_score, 0.5), Quantile(other_score, 0.9), Quantile(other_score, 1.0),
               other_score.size());
   colour.PrintConfusions("colour hist.");
   std::fflush(stdout);

@@ -27,9 +27,10 @@ namespace {
 
 // A detection's confirmed score (votes times its checks) per view of its object, for it to
 // be a sighting: votes grow with the views known. On the eleven-object scene's dev views,
-// with one view an object, nine in ten of the right object's detections score 54 or more
-// (recognition-eval's "one view each").
-constexpr double kMinScorePerView = 54;
+// with one view an object, every other object's best detection that recognition did not
+// rank first scores at most 26, the right object's at least 46 where it is ranked first
+// (recognition-eval's "one view each"; proposals explained away by a stronger one are gone).
+constexpr double kMinScorePerView = 30;
 
 double ScorePerView(const recognition::KnownObjects& known, const recognition::Detection& d) {
   return d.votes / std::max(1, known.enrolment().recogniser().views(d.object));

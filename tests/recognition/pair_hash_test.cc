@@ -2,6 +2,7 @@
 #include "recognition/object_enrolment.h"
 #include "recognition/object_recogniser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -79,6 +80,26 @@ TEST_F(PairHashTest, TwoKnownObjectsAreToldApartAndAForgottenOneIsNotFound) {
   EXPECT_THROW(hash_.Match(regions, cv::Mat(120, 160, CV_8UC3)), std::invalid_argument);
 }
 
+// Orange lies on the boundary between the keys' red and yellow: a little shading tips its
+// hue either way. An orange object taught at one hue keeps its votes at the other side.
+TEST_F(PairHashTest, AnOrangeObjectIsFoundWhenShadingTipsItsHueAcrossAColourBoundary) {
+  const cv::Scalar lit(230, 140, 30), shaded(230, 120, 30);  // hue 33 and 27 degrees
+  Teach(0, {{64, lit}, {26, testing::kPurple}});
+  const auto votes = [&](const cv::Scalar& orange) {
+    cv::Mat scene = Mondrian(11);
+    DrawNested(scene, nullptr, {{64, orange}, {26, testing::kPurple}}, {200, 110}, 25, 1.1);
+    scene = Noisy(scene, 5);
+    const std::vector<Detection> found = hash_.Match(RegionsOf(scene, filter_), scene);
+    EXPECT_FALSE(found.empty());
+    if (found.empty()) return 0.0;
+    EXPECT_EQ(found.front().object, 0);
+    EXPECT_LT(cv::norm(found.front().centre - cv::Point2f(200, 110)), 6);
+    return found.front().votes;
+  };
+  const double same = votes(lit);
+  EXPECT_GT(votes(shaded), 0.7 * same) << "taught at 33 degrees, seen at 27";
+}
+
 // The recogniser confirms pair hashing's proposal by the colours inside it: the cube's
 // proposal keeps most of its votes; a forgotten object is not proposed at all.
 TEST_F(PairHashTest, TheRecogniserConfirmsAProposalByItsColours) {
@@ -101,6 +122,32 @@ TEST_F(PairHashTest, TheRecogniserConfirmsAProposalByItsColours) {
   recogniser.Forget(4);
   EXPECT_TRUE(recogniser.Recognise(scene).empty());
   EXPECT_THROW(recogniser.AddView(1, view, cv::Mat::zeros(240, 320, CV_8UC1)), std::invalid_argument) << "an empty mask";
+}
+
+// A poke that moved two things gives a view of both. Where the other one is seen, the
+// view's proposal lies on that object's own stronger one and is explained away by it.
+TEST_F(PairHashTest, AViewThatTookInAnotherObjectIsExplainedAwayWhereThatObjectIs) {
+  ObjectRecogniser recogniser(filter_);
+  const testing::ColourView cube = testing::PokedView(kCube, {160, 120}, 10, 1.0, 3);
+  ASSERT_GT(recogniser.AddView(0, cube.rgb, cube.mask), 20);
+  testing::ColourView both = testing::PokedView(kCube, {110, 120}, 10, 1.0, 4);  // the cube, and a tile beside it
+  DrawNested(both.rgb, &both.mask, kTile, {190, 120}, 0, 1.0);
+  cv::rectangle(both.mask, cv::Rect(110, 90, 80, 60), cv::Scalar(255), cv::FILLED);  // the motion between them
+  ASSERT_GT(recogniser.AddView(1, both.rgb, both.mask), 20);
+  cv::Mat scene = Mondrian(12), truth = cv::Mat::zeros(240, 320, CV_8UC1);
+  DrawNested(scene, &truth, kCube, {200, 100}, 30, 1.1);
+  scene = Noisy(scene, 6);
+  const auto on_cube = [&](const Detection& d) {
+    return d.object == 1 && cv::countNonZero(d.mask & truth) > 0.5 * cv::countNonZero(d.mask);
+  };
+  const OrientedRegions regions = RegionsOf(scene, filter_);
+  const std::vector<Detection> proposed = recogniser.hash().Match(regions, scene);
+  ASSERT_TRUE(std::any_of(proposed.begin(), proposed.end(), on_cube)) << "the view of both is proposed on the cube";
+  const std::vector<Detection> found = recogniser.Recognise(regions, scene);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().object, 0);
+  EXPECT_LT(cv::norm(found.front().centre - cv::Point2f(200, 100)), 6);
+  EXPECT_TRUE(std::none_of(found.begin(), found.end(), on_cube)) << "explained away by the cube";
 }
 
 // Thesis 5.8: views poked one after another, with no labels, form one object per thing.
