@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,6 +20,7 @@ constexpr double kBelowFixationM = 0.015;  // the strike runs this far below the
 constexpr double kStrikeToleranceM = 0.01, kApproachToleranceM = 0.04, kStrikeZoneM = 0.03;
 constexpr double kReadyForwardM = 0.15;  // in front of the shoulder, short of where a table begins
 constexpr auto kRaised = tracking::ReachPosture::kWristRaised;
+constexpr double kShortOfTargetM[] = {0, 0.01, 0.02};  // the strike, nearer the shoulder at the edge of reach
 
 class PathBuilder {
  public:
@@ -141,12 +143,23 @@ ArmPath PlanPokeAs(tracking::ReachPosture above_table, const tracking::ArmGeomet
 
 ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
                  const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right) {
-  try {
-    return PlanPokeAs(kRaised, geometry, target_Torso, action, rest_left, rest_right);
-  } catch (const PokeUnreachable&) {
+  const Eigen::Vector3d shoulder(0, (target_Torso.y() >= 0 ? 1 : -1) * geometry.shoulder_offset_m, target_Torso.z());
+  const Eigen::Vector3d inwards = (shoulder - target_Torso).normalized();  // level: z is the target's
+  std::optional<PokeUnreachable> first;
+  for (const double short_m : kShortOfTargetM) {
+    const Eigen::Vector3d strike = target_Torso + short_m * inwards;
     // At the edge of reach the hanging flipper falls short where the flat one does not.
-    return PlanPokeAs(tracking::ReachPosture::kNearStart, geometry, target_Torso, action, rest_left, rest_right);
+    for (const tracking::ReachPosture posture : {kRaised, tracking::ReachPosture::kNearStart}) {
+      try {
+        ArmPath path = PlanPokeAs(posture, geometry, strike, action, rest_left, rest_right);
+        path.short_of_target_m = short_m;
+        return path;
+      } catch (const PokeUnreachable& error) {
+        if (!first) first = error;
+      }
+    }
   }
+  throw *first;  // what stops the poke at the target itself
 }
 
 ArmPath PlanRetract(const tracking::ArmGeometry& geometry, const ArmPath& path, double along_s,

@@ -25,6 +25,8 @@ struct ArmPath {
   Eigen::Vector3d sweep_from = Eigen::Vector3d::Zero(), sweep_to = Eigen::Vector3d::Zero();  ///< its tip, torso frame
   /// The approach ends here, the tip above where the sweep begins: the way back retraces it.
   double approach_end_s = 0;
+  /// How much nearer the shoulder than the target the sweep runs, m: 0 but at the edge of reach.
+  double short_of_target_m = 0;
 
   /// The references at `t_s` from the start: linear between waypoints, the last after the end.
   tracking::ArmAngles At(double t_s) const;
@@ -37,9 +39,12 @@ struct ArmPath {
 /// there the way it came to `rest` (that arm's angles now). Straight lines of the flipper's
 /// tip, 20 ms waypoints of reaching. Above the table the wrist is raised (the flipper
 /// hangs), so that the forearm does not sweep the table about the target; where that falls
-/// short at the edge of reach, the whole path is planned again without.
+/// short at the edge of reach, the whole path is planned again without. A target still
+/// just beyond reach is struck up to 2 cm nearer the shoulder: the fixated point is on the
+/// object's near surface or, stereo depth being the least sure, past it, and the object
+/// reaches on from it.
 /// @throws PokeUnreachable if a point of the approach or the sweep is out of the arm's
-/// reach (more than 1 cm off): nothing has moved then.
+/// reach (more than 1 cm off near the strike) even so: nothing has moved then.
 ArmPath PlanPoke(const tracking::ArmGeometry& geometry, const Eigen::Vector3d& target_Torso, PokeAction action,
                  const tracking::ArmAngles& rest_left, const tracking::ArmAngles& rest_right);
 

@@ -239,6 +239,9 @@ bool PokeBehaviour::Strike(Running& run) {
     what.precision(3);
     what << std::fixed << "the " << SideName(path.side) << " arm is on its way to (" << target.x() << ", "
          << target.y() << ", " << target.z() << ") m";
+    if (path.short_of_target_m > 0) {
+      what << ", at the edge of its reach: it strikes " << std::lround(path.short_of_target_m * 100) << " cm nearer its shoulder";
+    }
     Update(PokeStage::kReaching, what.str());
   }
   run.arm_moved = true;

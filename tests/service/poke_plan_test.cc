@@ -54,6 +54,23 @@ TEST(PokePlanTest, AtTheEdgeOfReachTheSweepStillPassesThroughTheTarget) {
   }
 }
 
+// Just beyond reach (a bottle lying away from the robot, fixated near its far end), the
+// sweep runs a little nearer the shoulder, through the object's near part.
+TEST(PokePlanTest, ATargetJustBeyondReachIsStruckAFewCentimetresNearerTheShoulder) {
+  const tracking::ArmGeometry geometry;
+  const Eigen::Vector3d target(0.66, 0.12, 0.76);
+  const ArmPath path = PlanPoke(geometry, target, PokeAction::kSideTap, {}, {});
+  EXPECT_GT(path.short_of_target_m, 0) << "the target itself is out of reach";
+  EXPECT_LE(path.short_of_target_m, 0.02);
+  double nearest = 1;
+  for (double t = path.sweep_start_s; t <= path.sweep_end_s; t += 0.01) {
+    nearest = std::min(nearest, (tracking::FlipperTip(geometry, path.side, path.At(t)).head<2>() - target.head<2>()).norm());
+  }
+  EXPECT_LT(nearest, 0.035) << "it passes through the object's near part";
+  EXPECT_EQ(PlanPoke(geometry, Eigen::Vector3d(0.45, 0.15, 0.78), PokeAction::kSideTap, {}, {}).short_of_target_m, 0)
+      << "a target within reach is struck where it is";
+}
+
 TEST(PokePlanTest, ATargetOutOfReachIsRefusedBeforeAnythingMoves) {
   try {
     PlanPoke(tracking::ArmGeometry{}, Eigen::Vector3d(0.95, -0.2, 0.78), PokeAction::kPushAway, {}, {});
