@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -235,6 +237,29 @@ namespace {
 // before it falls far (never below the table's contact plane, which is infinite).
 constexpr double kAwayZ = 50;       // m
 constexpr double kAwayFallM = 10;
+
+// An object's footprint on the table: a rectangle about its centre, turned by its yaw.
+struct Footprint {
+  Eigen::Vector2d centre, half;  // m
+  double yaw_rad;
+};
+
+Eigen::Vector2d HalfFootprint(const ObjectSpec& spec) {
+  return spec.kind == ObjectKind::kBall ? Eigen::Vector2d::Constant(spec.size.x() / 2) : Eigen::Vector2d(spec.size.head<2>() / 2);
+}
+
+// Separating axes: two rectangles are apart if their projections on one of their four
+// edge directions are.
+bool Overlap(const Footprint& a, const Footprint& b) {
+  for (const double edge_rad : {a.yaw_rad, a.yaw_rad + M_PI / 2, b.yaw_rad, b.yaw_rad + M_PI / 2}) {
+    const auto reach = [edge_rad](const Footprint& f) {
+      return std::abs(std::cos(f.yaw_rad - edge_rad)) * f.half.x() + std::abs(std::sin(f.yaw_rad - edge_rad)) * f.half.y();
+    };
+    const Eigen::Vector2d axis(std::cos(edge_rad), std::sin(edge_rad));
+    if (std::abs(axis.dot(b.centre - a.centre)) >= reach(a) + reach(b)) return false;
+  }
+  return true;
+}
 }  // namespace
 
 void SimWorld::Impl::PlaceAt(const ObjectBody& object, SimTK::State& s, const SimTK::Vec3& p_W) const {
@@ -267,6 +292,23 @@ void SimWorld::Place(const std::string& object_id, const std::optional<Eigen::Ve
   const ObjectBody& object = impl_->Object(object_id);
   const size_t index = static_cast<size_t>(&object - impl_->objects.data());
   SimTK::State& s = impl_->integrator->updAdvancedState();
+  if (xy_W) {
+    // Set down inside another, the contact forces would stiffen the step until it never ends.
+    const Footprint placed{*xy_W, HalfFootprint(object.spec), object.spec.yaw_rad};
+    impl_->system.realize(s, SimTK::Stage::Position);
+    for (size_t i = 0; i < impl_->objects.size(); ++i) {
+      const ObjectBody& other = impl_->objects[i];
+      if (i == index || std::find(impl_->away.begin(), impl_->away.end(), i) != impl_->away.end()) continue;
+      const SimTK::Vec3 p = other.body.getBodyOriginLocation(s);
+      const SimTK::UnitVec3 x = other.body.getBodyRotation(s).x();
+      if (!Overlap(placed, {{p[0], p[1]}, HalfFootprint(other.spec), std::atan2(x[1], x[0])})) continue;
+      std::ostringstream why;
+      why.precision(2);
+      why << std::fixed << "'" << object_id << "' would stand in '" << other.spec.id << "', at (" << p[0] << ", " << p[1]
+          << ") m: choose a free place, or move '" << other.spec.id << "' first";
+      throw NotNow(why.str());
+    }
+  }
   const auto at = std::find(impl_->away.begin(), impl_->away.end(), index);
   if (at != impl_->away.end()) impl_->away.erase(at);
   SimTK::State start = impl_->initial_state;  // the height it rests at, the right way up

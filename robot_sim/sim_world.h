@@ -150,7 +150,8 @@ class SimWorld {
   /// Moves object `object_id` by hand, as a person tidying the table does: to `xy_W` on the
   /// table (world x, y; at rest, the right way up and turned as the scene had it), or with none, taken
   /// away, out of every view, until Reset(). @throws NoSuchObject for an unknown id,
-  /// std::invalid_argument for a place off the table or not finite.
+  /// std::invalid_argument for a place off the table or not finite, NotNow for a place
+  /// another object on the table covers part of.
   void Place(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W);
 
   const SceneSpec& scene() const;

@@ -64,7 +64,8 @@ class SimClock {
   virtual SimClockReport PersonPoke(const std::string& object_id, double direction_rad) = 0;
   /// Moves a scene object by hand to `xy_W` on the table, or with none takes it away
   /// (sim::SimWorld::Place). @throws SimNotFound for an unknown object,
-  /// std::invalid_argument for a place off the table.
+  /// std::invalid_argument for a place off the table, SimStateError for one another object
+  /// stands on.
   virtual SimClockReport PlaceObject(const std::string& object_id, const std::optional<Eigen::Vector2d>& xy_W) = 0;
 };
 

@@ -309,6 +309,8 @@ SimClockReport SimRobot::PlaceObject(const std::string& object_id, const std::op
     state_->world->Place(object_id, xy_W);
   } catch (const sim::NoSuchObject& error) {
     throw SimNotFound(error.what());
+  } catch (const sim::NotNow& error) {
+    throw SimStateError(error.what());
   }
   GAZED_LOG(Info) << "sim: '" << object_id << "' is "
                   << (xy_W ? "moved to (" + std::to_string(xy_W->x()) + ", " + std::to_string(xy_W->y()) + ") m" : "taken away");

@@ -49,6 +49,26 @@ TEST(SimWorldTest, APushedBallRollsOffWhereItWasAndABadPushIsRefused) {
   EXPECT_THROW(world.Push(id, {std::nan(""), 0, 0}), std::invalid_argument);
 }
 
+// Set down inside another object, the contact would stiffen the physics until a step never
+// ends: such a place is refused, and a free one beside it (the bottle lies along x) is not.
+TEST(SimWorldTest, AnObjectIsNotSetDownWhereAnotherStands) {
+  SimWorld world(FourObjects());
+  world.Step(300);
+  const Eigen::Vector3d car = Find(world.objects(), "car").X_WorldObject.translation();
+  try {
+    world.Place("cube", Eigen::Vector2d(car.x() + 0.02, car.y()));
+    ADD_FAILURE() << "the cube was set down inside the car";
+  } catch (const NotNow& error) {
+    EXPECT_NE(std::string(error.what()).find("'cube' would stand in 'car'"), std::string::npos) << error.what();
+  }
+  world.Place("cube", Eigen::Vector2d(0.60, 0.18));  // beside the bottle lying at (0.60, 0.10), 0.015 m to spare
+  world.Place("car", std::nullopt);
+  world.Place("ball", Eigen::Vector2d(car.x(), car.y()));  // where the car stood before it was taken away
+  world.Step(300);
+  EXPECT_NEAR(Find(world.objects(), "cube").X_WorldObject.translation().y(), 0.18, 0.005);
+  EXPECT_NEAR(Find(world.objects(), "ball").X_WorldObject.translation().x(), car.x(), 0.01);
+}
+
 }  // namespace
 }  // namespace gazed::sim
 
