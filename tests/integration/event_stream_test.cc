@@ -73,9 +73,10 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
   }
 }
 
-// A client that goes away mid-find cancels its find, and only that: the stream says how it
-// ended, and the next find by another client runs at once.
-TEST(EventStreamTest, AFindWhoseClientGoesAwayEndsAsCancelled) {
+// A find ends for the clients that own it: a client that goes away mid-find cancels it,
+// unless another client waits on the same find; one whose deadline passes hears why. The
+// stream says how each ended.
+TEST(EventStreamTest, AFindEndsWhenEveryClientWaitingOnItHasGoneOrItsDeadlinePasses) {
   GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
                       "pokes.path=:memory:"});
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
@@ -95,26 +96,48 @@ TEST(EventStreamTest, AFindWhoseClientGoesAwayEndsAsCancelled) {
   auto events = stub->Subscribe(&events_context, finds);
   gaze::v1::FindRequest request;
   request.set_word("anna");
-  grpc::ClientContext find_context;
-  gaze::v1::FindResult found;
-  std::thread leaver([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    find_context.TryCancel();
-  });
-  const grpc::Status cancelled = stub->Find(&find_context, request, &found);
-  leaver.join();
-  EXPECT_EQ(cancelled.error_code(), grpc::StatusCode::CANCELLED);
+  const auto find = [&](grpc::ClientContext& context, std::chrono::milliseconds cancel_after) {
+    gaze::v1::FindResult found;
+    std::thread leaver([&] {
+      if (cancel_after.count() == 0) return;
+      std::this_thread::sleep_for(cancel_after);
+      context.TryCancel();
+    });
+    const grpc::Status status = stub->Find(&context, request, &found);
+    leaver.join();
+    return status;
+  };
+  grpc::ClientContext alone;
+  EXPECT_EQ(find(alone, std::chrono::milliseconds(200)).error_code(), grpc::StatusCode::CANCELLED);
   gaze::v1::Event ended;
   ASSERT_TRUE(events->Read(&ended));
   EXPECT_EQ(ended.kind(), "find.ended");
   EXPECT_NE(ended.detail().find("the client cancelled the find"), std::string::npos) << ended.detail();
 
-  grpc::ClientContext again_context;
-  again_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
-  const grpc::Status again = stub->Find(&again_context, request, &found);
-  EXPECT_TRUE(again.ok() || again.error_code() == grpc::StatusCode::NOT_FOUND) << again.error_message();
+  // With the clock paused no find can end but by its deadline or its clients.
+  grpc::ClientContext pause_context;
+  gaze::v1::SimClock clock;
+  ASSERT_TRUE(stub->PauseSim(&pause_context, gaze::v1::PauseSimRequest(), &clock).ok());
+  grpc::ClientContext short_deadline;
+  short_deadline.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(2));
+  const grpc::Status late = find(short_deadline, std::chrono::milliseconds(0));
+  EXPECT_EQ(late.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << late.error_message();
   ASSERT_TRUE(events->Read(&ended));
-  EXPECT_EQ(ended.detail().find("cancelled"), std::string::npos) << "the second find ran to its end: " << ended.detail();
+  EXPECT_NE(ended.detail().find("not found before the deadline"), std::string::npos) << ended.detail();
+
+  grpc::ClientContext stays, leaves;
+  stays.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+  grpc::Status stayed;
+  std::thread staying([&] { stayed = find(stays, std::chrono::milliseconds(0)); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the first client's find is on its way
+  EXPECT_EQ(find(leaves, std::chrono::milliseconds(300)).error_code(), grpc::StatusCode::CANCELLED);
+  grpc::ClientContext resume_context;
+  ASSERT_TRUE(stub->ResumeSim(&resume_context, gaze::v1::ResumeSimRequest(), &clock).ok());
+  staying.join();
+  EXPECT_TRUE(stayed.ok() || stayed.error_code() == grpc::StatusCode::NOT_FOUND)
+      << "the find the other client left ran on: " << stayed.error_message();
+  ASSERT_TRUE(events->Read(&ended));
+  EXPECT_EQ(ended.detail().find("cancelled"), std::string::npos) << "the shared find ran to its end: " << ended.detail();
   events_context.TryCancel();
 }
 
