@@ -6,11 +6,13 @@
 // session of the issue (six objects, 50 finds) as a benchmark; GAZED_SESSION_SEED=N draws
 // other head poses and find order than the default seed 7.
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 #include <unistd.h>
@@ -126,13 +128,40 @@ class NamingSession : public ::testing::Test {
     reader->Finish();
     std::printf("  poke %s: %s %s\n", id.c_str(), op.id().c_str(), op.message().c_str());
     if (op.stage() != gaze::v1::DONE) return "";
+    const double done_s = SimTime();  // the poke's view is enrolled as it ends
     gaze::v1::ListObjectsResponse objects;
     grpc::ClientContext list_context;
     EXPECT_TRUE(stub_->ListObjects(Deadline(&list_context), {}, &objects).ok());
     for (const gaze::v1::Object& o : objects.objects()) {
-      if (std::find(o.views().begin(), o.views().end(), op.id()) != o.views().end()) return o.id();
+      if (std::find(o.views().begin(), o.views().end(), op.id()) == o.views().end()) continue;
+      const std::optional<double> after_s = RecognisedWithin(o.id(), done_s, 5);
+      if (after_s) std::printf("    %s recognised %.2f s of robot time after its poke\n", o.id().c_str(), *after_s);
+      if (!after_s) std::printf("    %s not recognised within 5 s of its poke\n", o.id().c_str());
+      recognised_after_s_.push_back(after_s.value_or(HUGE_VAL));
+      return o.id();
     }
     return "";
+  }
+  double SimTime() {
+    gaze::v1::SimClock clock;
+    grpc::ClientContext context;
+    EXPECT_TRUE(stub_->GetSimClock(Deadline(&context), {}, &clock).ok());
+    return clock.sim_time_s();
+  }
+  // Robot seconds from `since_s` to the first frame searched that shows `object`, if that
+  // is within `limit_s`.
+  std::optional<double> RecognisedWithin(const std::string& object, double since_s, double limit_s) {
+    for (double now_s = SimTime(); now_s - since_s <= limit_s; now_s = SimTime()) {
+      gaze::v1::Recognition seen;
+      grpc::ClientContext context;
+      if (stub_->RecogniseOnce(Deadline(&context), {}, &seen).ok()) {
+        for (const gaze::v1::Sighting& s : seen.sightings()) {
+          if (s.object() == object) return SimTime() - since_s;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return std::nullopt;
   }
   void Place(const std::string& id, std::optional<Eigen::Vector2d> xy) {
     gaze::v1::PlaceSimObjectRequest request;
@@ -159,6 +188,7 @@ class NamingSession : public ::testing::Test {
   SessionSize size_;
   sim::SceneSpec scene_;
   std::map<std::string, Eigen::Vector2d> place_;  // the driver's truth: where each object is
+  std::vector<double> recognised_after_s_;  // of each poke filed: robot s to its first sighting
   std::unique_ptr<GazedProcess> gazed_;
   std::unique_ptr<Gaze::Stub> stub_;
 };
@@ -231,8 +261,13 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
         << done.object();
   }
   ASSERT_GE(named.size(), size_.objects.size() - 1) << "pokes that cut each object out, and names that stick";
+  // A newly poked object is known by sight at once (the issue's aim: within 2 s).
+  std::printf("recognised after its poke: median %.2f s, slowest %.2f s of robot time, of %zu pokes filed\n",
+              Median(recognised_after_s_), Median(recognised_after_s_, 1.0), recognised_after_s_.size());
+  EXPECT_LE(Median(recognised_after_s_, 1.0), 2.0) << "every object poked is recognised within 2 s";
 
   // The driver tidies the table (pokes moved things), moves some objects and takes one away.
+  for (const sim::ObjectSpec& o : scene_.objects) Place(o.id, std::nullopt);  // a poke may have sent one where another stood
   for (const sim::ObjectSpec& o : scene_.objects) Place(o.id, o.position_xy);
   std::vector<std::string> ids;
   for (const auto& [id, word] : word_of) ids.push_back(id);
