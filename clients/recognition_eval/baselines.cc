@@ -66,24 +66,29 @@ Guess ColourHistogramBaseline::Find(const cv::Mat& rgb) const {
 
 // Small patches: the objects are 30 to 60 px across at 320x240, ORB's default 31 px patch
 // leaves few keypoints on them.
-OrbBaseline::OrbBaseline() : orb_(cv::ORB::create(500, 1.2f, 4, 15, 0, 2, cv::ORB::HARRIS_SCORE, 15, 10)) {}
+FeatureBaseline FeatureBaseline::Orb() {
+  return {cv::ORB::create(500, 1.2f, 4, 15, 0, 2, cv::ORB::HARRIS_SCORE, 15, 10), cv::NORM_HAMMING};
+}
 
-void OrbBaseline::AddView(int object, const cv::Mat& rgb, const cv::Mat& mask) {
+// OpenCV's defaults (Lowe's): the first octave doubles the image, which suits small objects.
+FeatureBaseline FeatureBaseline::Sift() { return {cv::SIFT::create(), cv::NORM_L2}; }
+
+void FeatureBaseline::AddView(int object, const cv::Mat& rgb, const cv::Mat& mask) {
   Model m{object, {}, {}, Centroid(mask)};
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  orb_->detectAndCompute(grey, mask, m.keypoints, m.descriptors);
+  features_->detectAndCompute(grey, mask, m.keypoints, m.descriptors);
   if (m.keypoints.size() >= 3) models_.push_back(std::move(m));
 }
 
-Guess OrbBaseline::Find(const cv::Mat& rgb) const {
+Guess FeatureBaseline::Find(const cv::Mat& rgb) const {
   cv::Mat grey, descriptors;
   std::vector<cv::KeyPoint> keypoints;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  orb_->detectAndCompute(grey, cv::Mat(), keypoints, descriptors);
+  features_->detectAndCompute(grey, cv::Mat(), keypoints, descriptors);
   Guess best;
   if (keypoints.size() < 3) return best;
-  const cv::BFMatcher matcher(cv::NORM_HAMMING);
+  const cv::BFMatcher matcher(norm_);
   for (const Model& m : models_) {
     std::vector<std::vector<cv::DMatch>> knn;
     matcher.knnMatch(m.descriptors, descriptors, knn, 2);

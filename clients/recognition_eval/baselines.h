@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -34,24 +35,27 @@ class ColourHistogramBaseline {
   std::vector<Model> models_;
 };
 
-/// ORB features (OpenCV) with RANSAC: each view's keypoints on its mask are kept; an
-/// image's are matched to each view's (Hamming, Lowe's ratio test), a similarity
+/// Local features (OpenCV's ORB or SIFT) with RANSAC: each view's keypoints on its mask
+/// are kept; an image's are matched to each view's (Lowe's ratio test), a similarity
 /// transform is fitted by RANSAC, and the view with the most inliers names the object and
 /// carries its mask's centroid into the image. Not thread-safe.
-class OrbBaseline {
+class FeatureBaseline {
  public:
-  OrbBaseline();
+  static FeatureBaseline Orb();
+  static FeatureBaseline Sift();
   void AddView(int object, const cv::Mat& rgb, const cv::Mat& mask);
   Guess Find(const cv::Mat& rgb) const;
 
  private:
+  FeatureBaseline(cv::Ptr<cv::Feature2D> features, int norm) : features_(std::move(features)), norm_(norm) {}
   struct Model {
     int object;
     std::vector<cv::KeyPoint> keypoints;
     cv::Mat descriptors;
     cv::Point2f centre;
   };
-  cv::Ptr<cv::ORB> orb_;
+  cv::Ptr<cv::Feature2D> features_;
+  int norm_;  // how descriptors are compared: Hamming for ORB's bits, L2 for SIFT's
   std::vector<Model> models_;
 };
 

@@ -1,5 +1,5 @@
 // recognition-eval: objects learned from poked views, found again in views held out
-// (thesis ch. 5), against a colour-histogram and an ORB baseline in the same run.
+// (thesis ch. 5), against colour-histogram, ORB and SIFT baselines in the same run.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,8 +33,8 @@ Learns the objects of poked views (poke-eval --views) and finds them again in th
 held out, as thesis 5.6 does: every other view of each object teaches (the orientation
 catalog, then pair hashing), the rest are searched, whole frames, with nothing said of
 where the object is. The object's name in a view's file labels its training views and
-scores the answers. Swain and Ballard's colour histograms and ORB features with RANSAC
-learn from the same views and search the same frames.
+scores the answers. Swain and Ballard's colour histograms, and ORB and SIFT features
+with RANSAC, learn from the same views and search the same frames.
 
 For each method: recognition error (the best answer names another object or none),
 median localisation error against the held-out mask's centroid (thesis: ~2%, 4.2 px at
@@ -126,7 +126,8 @@ struct Learned {
   explicit Learned(const OrientationFilter& filter) : recogniser(filter) {}
   ObjectRecogniser recogniser;
   gazed::recognition_eval::ColourHistogramBaseline colour;
-  gazed::recognition_eval::OrbBaseline orb;
+  gazed::recognition_eval::FeatureBaseline orb = gazed::recognition_eval::FeatureBaseline::Orb();
+  gazed::recognition_eval::FeatureBaseline sift = gazed::recognition_eval::FeatureBaseline::Sift();
 };
 
 void Evaluate(const char* title, const std::vector<const View*>& taught, const std::vector<const View*>& held_out,
@@ -139,8 +140,9 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     learned.recogniser.AddView(id, v->rgb, v->mask);
     learned.colour.AddView(id, v->rgb, v->mask);
     learned.orb.AddView(id, v->rgb, v->mask);
+    learned.sift.AddView(id, v->rgb, v->mask);
   }
-  Row pairs, confirmed, colour, orb;
+  Row pairs, confirmed, colour, orb, sift;
   // The confirmed score a view taught, as the service's sightings threshold it: the right
   // object's on each held-out view it is the answer for, and the best other object's on
   // each it is not.
@@ -171,6 +173,7 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
     if (other != found.end() && other != found.begin()) other_score.push_back(per_view(*other));
     colour.Score(Timed(colour.seconds, [&] { return learned.colour.Find(rgb); }), truth, v, ids);
     orb.Score(Timed(orb.seconds, [&] { return learned.orb.Find(rgb); }), truth, v, ids);
+    sift.Score(Timed(sift.seconds, [&] { return learned.sift.Find(rgb); }), truth, v, ids);
     if (i < 6 && !out.empty()) {
       cv::Mat bgr;
       cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -190,6 +193,7 @@ void Evaluate(const char* title, const std::vector<const View*>& taught, const s
   confirmed.Print("+ checks");
   colour.Print("colour hist.");
   orb.Print("ORB + RANSAC");
+  sift.Print("SIFT + RANSAC");
   confirmed.PrintConfusions("+ checks");
   std::printf("    + checks, confirmed score a view taught: the right object's where it is the answer min %.1f, p10 "
               "%.1f, median %.1f (%zu views); the best other object's where it is not median %.1f, p90 %.1f, max %.1f "
