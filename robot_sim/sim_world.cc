@@ -238,6 +238,9 @@ namespace {
 constexpr double kAwayZ = 50;       // m
 constexpr double kAwayFallM = 10;
 
+// Each object away has its own place there: two in one would never stop pushing apart.
+SimTK::Vec3 AwayPlace(size_t object) { return {0, static_cast<double>(object), kAwayZ}; }
+
 // An object's footprint on the table: a rectangle about its centre, turned by its yaw.
 struct Footprint {
   Eigen::Vector2d centre, half;  // m
@@ -276,7 +279,7 @@ void SimWorld::Impl::HoldAway(SimTK::State& s) {
   for (const size_t i : away) {
     system.realize(s, SimTK::Stage::Position);
     if (objects[i].body.getBodyOriginLocation(s)[2] > kAwayZ - kAwayFallM) continue;
-    PlaceAt(objects[i], s, SimTK::Vec3(0, 0, kAwayZ));
+    PlaceAt(objects[i], s, AwayPlace(i));
     caught = true;
   }
   if (caught) integrator->reinitialize(SimTK::Stage::Position, false);
@@ -318,7 +321,7 @@ void SimWorld::Place(const std::string& object_id, const std::optional<Eigen::Ve
   if (xy_W) {
     impl_->PlaceAt(object, s, SimTK::Vec3(xy_W->x(), xy_W->y(), z + kLiftM));
   } else {
-    impl_->PlaceAt(object, s, SimTK::Vec3(0, 0, kAwayZ));
+    impl_->PlaceAt(object, s, AwayPlace(index));
     impl_->away.push_back(index);
   }
   impl_->integrator->reinitialize(SimTK::Stage::Position, false);

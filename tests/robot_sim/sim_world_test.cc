@@ -51,6 +51,7 @@ TEST(SimWorldTest, APushedBallRollsOffWhereItWasAndABadPushIsRefused) {
 
 // Set down inside another object, the contact would stiffen the physics until a step never
 // ends: such a place is refused, and a free one beside it (the bottle lies along x) is not.
+// Objects taken away are kept apart there too.
 TEST(SimWorldTest, AnObjectIsNotSetDownWhereAnotherStands) {
   SimWorld world(FourObjects());
   world.Step(300);
@@ -63,8 +64,10 @@ TEST(SimWorldTest, AnObjectIsNotSetDownWhereAnotherStands) {
   }
   world.Place("cube", Eigen::Vector2d(0.60, 0.18));  // beside the bottle lying at (0.60, 0.10), 0.015 m to spare
   world.Place("car", std::nullopt);
+  world.Place("bottle", std::nullopt);
   world.Place("ball", Eigen::Vector2d(car.x(), car.y()));  // where the car stood before it was taken away
   world.Step(300);
+  EXPECT_NEAR(world.time_s(), 0.6, 1e-9);
   EXPECT_NEAR(Find(world.objects(), "cube").X_WorldObject.translation().y(), 0.18, 0.005);
   EXPECT_NEAR(Find(world.objects(), "ball").X_WorldObject.translation().x(), car.x(), 0.01);
 }
