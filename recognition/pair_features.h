@@ -24,7 +24,7 @@ int ColourClass(const cv::Mat& rgb, cv::Point at);
 
 /// A pair's keys: one, or up to 32 when learning (KeysOf's `near_edges`).
 struct PairKeys {
-  std::array<PairKey, 32> key{};
+  std::array<PairKey, 32> key;  // only the first `count` are set
   int count = 0;
   const PairKey* begin() const { return key.data(); }
   const PairKey* end() const { return key.data() + count; }
