@@ -30,9 +30,9 @@ class KnownObjects {
   size_t size() const { return enrolment_.recogniser().objects(); }
   /// The known objects in `rgb` (CV_8UC3), best first (ObjectRecogniser::Recognise).
   std::vector<Detection> Recognise(const cv::Mat& rgb) const { return enrolment_.recogniser().Recognise(rgb); }
-  /// Of `found` (in `rgb`'s pixels), the best whose segmentation comes within `within_px`
-  /// of `px`: the object seen there (a fixation on an object's edge may fall just outside
-  /// its filled regions). None if no detection's mask does.
+  /// Of `found` (in `rgb`'s pixels), the one whose segmentation comes nearest `px`, within
+  /// `within_px` (a fixation on an object's edge may fall just outside its filled regions);
+  /// the best of equally near. None if no detection's mask comes that near.
   static std::optional<Detection> At(const std::vector<Detection>& found, cv::Point px, int within_px = 4);
 
  private:

@@ -98,7 +98,7 @@ target_compile_definitions(head_pose_truth_test PRIVATE
 add_dependencies(head_pose_truth_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
-  LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base LOCK dds)
+  LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base gazed_behaviour LOCK dds)
 target_compile_definitions(poke_service_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
 add_dependencies(poke_service_test gazed)
 gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support LOCK dds)
@@ -109,7 +109,7 @@ target_compile_definitions(python_client_test PRIVATE GAZED_PYTHON3="${GAZED_PYT
   GAZED_PYTHON_EXAMPLE="${PROJECT_SOURCE_DIR}/clients/python/example_session.py")
 add_dependencies(python_client_test gazed python_client)
 gazed_test(naming_session_test SOURCES integration/naming_session_test.cc
-  LIBS gazed_test_support gazed_tracking gazed_robot_sim LOCK dds)
+  LIBS gazed_test_support gazectl_lib gazed_tracking gazed_robot_sim LOCK dds)
 target_compile_definitions(naming_session_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
 add_dependencies(naming_session_test gazed)
 gazed_test(snapshot_service_test SOURCES integration/snapshot_service_test.cc

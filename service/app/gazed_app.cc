@@ -122,6 +122,18 @@ void GazedApp::MakePoke(const Config& config) {
             GAZED_LOG(Warn) << ObjectId(gone) << " is gone, but its egomap entry or words are not: " << error.what();
           }
         });
+    // A kill between an object going and its words and egomap entry following it left them
+    // naming it: they follow it now.
+    std::vector<int> held;
+    for (const WordEntry& w : lexicon_->Words()) {
+      if (const std::optional<int> id = ParseObjectId(w.holder)) held.push_back(*id);
+    }
+    for (const tracking::EgomapEntry& e : gaze_->egomap().entries()) {
+      if (const std::optional<int> id = ParseObjectId(e.target)) held.push_back(*id);
+    }
+    std::sort(held.begin(), held.end());
+    held.erase(std::unique(held.begin(), held.end()), held.end());
+    objects_->Reconcile(held);
   } catch (const PokeStoreError& error) {
     throw ConfigError(std::string("pokes.path: ") + error.what());
   }

@@ -63,7 +63,7 @@ void ObjectMemory::Publish(std::shared_ptr<recognition::KnownObjects> known) {
 std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
   if (record.mask.empty() || record.contact_rgb.empty()) return std::nullopt;
   const std::lock_guard lock(mutex_);
-  std::vector<std::pair<int, std::optional<int>>> retired;  // and where most of its views went
+  std::vector<PokeStore::Retirement> retired;
   int object = -1;
   try {
     Built built = Build();
@@ -79,16 +79,10 @@ std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
     for (size_t i = 0; i + 1 < ids.size(); ++i) {
       if (ids[i] != enrolled[i]) filed.emplace_back(built.views[i].first, ids[i]);
     }
-    store_.SaveObjectViews(filed);
-    const std::vector<PokeStore::StoredObject> before = objects_;
+    retired = store_.SaveObjectViews(filed);
     objects_ = Load();
     // Unless clustering left every view where enrolment put it, enter them under their ids.
     Publish(filed.size() == 1 && object == enrolled_as ? std::move(built.known) : Build().known);
-    for (const PokeStore::StoredObject& o : before) {
-      if (std::none_of(objects_.begin(), objects_.end(), [&](const auto& now) { return now.id == o.id; })) {
-        retired.emplace_back(o.id, Holder(o.views));
-      }
-    }
     GAZED_LOG(Info) << record.id() << " is a view of " << ObjectId(object) << " (" << build_ms_ << " ms to rebuild; "
                     << filed.size() - 1 << " other views moved by clustering them all again)";
   } catch (const std::exception& error) {  // a store that fails, a view the recogniser refuses
@@ -102,16 +96,6 @@ std::optional<int> ObjectMemory::Enrol(const PokeRecord& record) {
   return object;
 }
 
-std::optional<int> ObjectMemory::Holder(const std::vector<uint64_t>& views) const {
-  std::map<int, int> count;
-  for (const PokeStore::StoredObject& o : objects_) {
-    for (const uint64_t v : o.views) count[o.id] += std::count(views.begin(), views.end(), v) > 0 ? 1 : 0;
-  }
-  const auto most = std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  if (most == count.end() || most->second == 0) return std::nullopt;
-  return most->first;
-}
-
 bool ObjectMemory::Forget(int object) {
   {
     const std::lock_guard lock(mutex_);
@@ -121,6 +105,28 @@ bool ObjectMemory::Forget(int object) {
   }
   if (on_retired_) on_retired_(object, std::nullopt);
   return true;
+}
+
+void ObjectMemory::Reconcile(const std::vector<int>& held) {
+  std::vector<PokeStore::Retirement> gone;
+  {
+    const std::lock_guard lock(mutex_);
+    const std::map<int, std::optional<int>> fates = store_.Fates();
+    const auto alive = [&](int id) { return std::any_of(objects_.begin(), objects_.end(), [&](const auto& o) { return o.id == id; }); };
+    for (const int id : held) {
+      if (alive(id)) continue;
+      std::optional<int> now = id;  // follow its successors to one alive: none if one was forgotten
+      for (size_t hops = 0; now && !alive(*now) && hops <= fates.size(); ++hops) {
+        const auto fate = fates.find(*now);
+        now = fate == fates.end() ? std::nullopt : fate->second;
+      }
+      gone.emplace_back(id, now && alive(*now) ? now : std::nullopt);
+    }
+  }
+  for (const auto& [id, into] : gone) {
+    GAZED_LOG(Info) << ObjectId(id) << " is gone; what names it follows it: " << (into ? "to " + ObjectId(*into) : "it was forgotten");
+    if (on_retired_) on_retired_(id, into);
+  }
 }
 
 std::vector<PokeStore::StoredObject> ObjectMemory::Objects() const {

@@ -47,6 +47,12 @@ class ObjectMemory {
   /// False if it is not known. @throws PokeStoreError.
   bool Forget(int object);
 
+  /// Of ids that something else holds (words, egomap entries), each that is gone is handed
+  /// to `on_retired` with the object its views are now (following retirements), as it
+  /// would have been when it went: a process killed between a retirement, stored, and
+  /// that call loses nothing. @throws PokeStoreError.
+  void Reconcile(const std::vector<int>& held);
+
   std::vector<PokeStore::StoredObject> Objects() const;
   std::optional<PokeStore::StoredObject> Find(int object) const;
   /// `object`'s views as stored, images and all; one whose poke has none is left out.
@@ -65,8 +71,6 @@ class ObjectMemory {
   };
   /// What is known, built from the stored objects through the catalog as it is now.
   Built Build();
-  /// The object now holding most of `views`, if any does. Call with mutex_ held.
-  std::optional<int> Holder(const std::vector<uint64_t>& views) const;
   /// The stored objects that have views.
   std::vector<PokeStore::StoredObject> Load() const;
   void Publish(std::shared_ptr<recognition::KnownObjects> known);

@@ -1,8 +1,10 @@
 #include "service/behaviour/poke_store.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <functional>
+#include <map>
 
 #include <sqlite3.h>
 
@@ -83,6 +85,9 @@ PokeStore::PokeStore(const std::string& path) : file_(path, "poke store"), db_(f
   Execute("CREATE TABLE IF NOT EXISTS objects (id INTEGER PRIMARY KEY, created_unix_ms INTEGER NOT NULL,"
           " forgotten INTEGER NOT NULL DEFAULT 0)");
   Execute("CREATE TABLE IF NOT EXISTS object_views (poke INTEGER PRIMARY KEY, object INTEGER NOT NULL)");
+  // What became of each object gone (successor NULL: forgotten), kept with the change that
+  // made it go, so whatever else names the object (words, egomap entries) can follow it.
+  Execute("CREATE TABLE IF NOT EXISTS object_fates (id INTEGER PRIMARY KEY, successor INTEGER)");
 }
 
 uint64_t PokeStore::NextNumber() {
@@ -209,21 +214,32 @@ std::optional<std::string> PokeStore::LoadLearned(const std::string& name) const
   return std::string(data ? data : "", static_cast<size_t>(sqlite3_column_bytes(st.s, 0)));
 }
 
-void PokeStore::SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views) {
+std::vector<PokeStore::Retirement> PokeStore::SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views) {
   const std::lock_guard lock(mutex_);
+  std::vector<Retirement> retired;
   InTransaction([&] {
-    Statement make, file;
-    if (sqlite3_prepare_v2(db_, "INSERT OR IGNORE INTO objects (id, created_unix_ms) VALUES (?, ?)", -1, &make.s,
+    Statement was, make, file, left, fate;
+    if (sqlite3_prepare_v2(db_, "SELECT object FROM object_views WHERE poke = ?", -1, &was.s, nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "INSERT OR IGNORE INTO objects (id, created_unix_ms) VALUES (?, ?)", -1, &make.s,
                            nullptr) != SQLITE_OK ||
         sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO object_views (poke, object) VALUES (?, ?)", -1, &file.s,
+                           nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM object_views WHERE object = ?", -1, &left.s, nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO object_fates (id, successor) VALUES (?, ?)", -1, &fate.s,
                            nullptr) != SQLITE_OK) {
       Fail("cannot prepare an object view's insert");
     }
     const int64_t now_ms =
         std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+    std::map<int, std::map<int, int>> moved;  // from object -> (to object -> views)
     for (const auto& [poke, object] : views) {
+      sqlite3_reset(was.s);
       sqlite3_reset(make.s);
       sqlite3_reset(file.s);
+      sqlite3_bind_int64(was.s, 1, static_cast<sqlite3_int64>(poke));
+      const int rc = sqlite3_step(was.s);
+      if (rc == SQLITE_ROW && sqlite3_column_int(was.s, 0) != object) ++moved[sqlite3_column_int(was.s, 0)][object];
+      if (rc != SQLITE_ROW && rc != SQLITE_DONE) Fail("cannot read where pokes/" + std::to_string(poke) + " is filed");
       sqlite3_bind_int(make.s, 1, object);
       sqlite3_bind_int64(make.s, 2, now_ms);
       sqlite3_bind_int64(file.s, 1, static_cast<sqlite3_int64>(poke));
@@ -232,7 +248,37 @@ void PokeStore::SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& vie
         Fail("cannot file pokes/" + std::to_string(poke) + " under object " + std::to_string(object));
       }
     }
+    for (const auto& [from, to] : moved) {
+      sqlite3_reset(left.s);
+      sqlite3_bind_int(left.s, 1, from);
+      if (sqlite3_step(left.s) != SQLITE_ROW) Fail("cannot count object " + std::to_string(from) + "'s views");
+      if (sqlite3_column_int(left.s, 0) > 0) continue;
+      const int successor =
+          std::max_element(to.begin(), to.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+      sqlite3_reset(fate.s);
+      sqlite3_bind_int(fate.s, 1, from);
+      sqlite3_bind_int(fate.s, 2, successor);
+      if (sqlite3_step(fate.s) != SQLITE_DONE) Fail("cannot retire object " + std::to_string(from));
+      retired.emplace_back(from, successor);
+    }
   });
+  return retired;
+}
+
+std::map<int, std::optional<int>> PokeStore::Fates() const {
+  const std::lock_guard lock(mutex_);
+  Statement st;
+  if (sqlite3_prepare_v2(db_, "SELECT id, successor FROM object_fates", -1, &st.s, nullptr) != SQLITE_OK) {
+    Fail("cannot read the objects' fates");
+  }
+  std::map<int, std::optional<int>> fates;
+  int rc;
+  while ((rc = sqlite3_step(st.s)) == SQLITE_ROW) {
+    fates[sqlite3_column_int(st.s, 0)] =
+        sqlite3_column_type(st.s, 1) == SQLITE_NULL ? std::nullopt : std::optional<int>(sqlite3_column_int(st.s, 1));
+  }
+  if (rc != SQLITE_DONE) Fail("cannot read the objects' fates");
+  return fates;
 }
 
 std::vector<PokeStore::StoredObject> PokeStore::Objects() const {
@@ -270,17 +316,21 @@ bool PokeStore::ForgetObject(int object) {
   const std::lock_guard lock(mutex_);
   bool known = false;
   InTransaction([&] {
-    Statement mark, drop;
+    Statement mark, drop, fate;
     if (sqlite3_prepare_v2(db_, "UPDATE objects SET forgotten = 1 WHERE id = ? AND forgotten = 0", -1, &mark.s,
                            nullptr) != SQLITE_OK ||
-        sqlite3_prepare_v2(db_, "DELETE FROM object_views WHERE object = ?", -1, &drop.s, nullptr) != SQLITE_OK) {
+        sqlite3_prepare_v2(db_, "DELETE FROM object_views WHERE object = ?", -1, &drop.s, nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO object_fates (id, successor) VALUES (?, NULL)", -1, &fate.s,
+                           nullptr) != SQLITE_OK) {
       Fail("cannot prepare forgetting an object");
     }
     sqlite3_bind_int(mark.s, 1, object);
     sqlite3_bind_int(drop.s, 1, object);
+    sqlite3_bind_int(fate.s, 1, object);
     if (sqlite3_step(mark.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object));
     known = sqlite3_changes(db_) > 0;
     if (sqlite3_step(drop.s) != SQLITE_DONE) Fail("cannot forget object " + std::to_string(object) + "'s views");
+    if (known && sqlite3_step(fate.s) != SQLITE_DONE) Fail("cannot keep object " + std::to_string(object) + "'s fate");
   });
   return known;
 }

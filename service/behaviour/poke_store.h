@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -48,16 +49,21 @@ class PokeStore {
     int64_t created_unix_ms = 0;  ///< when its first view was enrolled
     std::vector<uint64_t> views;  ///< poke numbers, in the order they were filed
   };
+  /// An object left with no views by a move retires into the one most of them went to.
+  using Retirement = std::pair<int, std::optional<int>>;
   /// Files each poke's view under its object (poke, object), in place of where it was
-  /// filed before, making the objects that are new, in one transaction.
-  /// @throws PokeStoreError.
-  void SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views);
+  /// filed before, making the objects that are new, and records each object the moves
+  /// leave with no views as retired, in one transaction; returns those. @throws PokeStoreError.
+  std::vector<Retirement> SaveObjectViews(const std::vector<std::pair<uint64_t, int>>& views);
+  /// What became of each object gone: retired into another (which may have gone since), or
+  /// forgotten (none). @throws PokeStoreError.
+  std::map<int, std::optional<int>> Fates() const;
   /// The objects not forgotten, by id. @throws PokeStoreError.
   std::vector<StoredObject> Objects() const;
   /// One more than the highest object id ever given, forgotten ones included.
   int NextObjectId() const;
-  /// Forgets `object`: its views are no longer its (the pokes stay) and its id is not given
-  /// again. False if there is no such object. @throws PokeStoreError.
+  /// Forgets `object`: its views are no longer its (the pokes stay), its id is not given
+  /// again and its fate is kept. False if there is no such object. @throws PokeStoreError.
   bool ForgetObject(int object);
 
   const std::string& path() const { return file_.path(); }

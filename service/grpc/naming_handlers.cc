@@ -75,22 +75,30 @@ grpc::Status NamingHandlers::HolderOf(const gaze::v1::NameRequest& request, std:
     *holder = entry->target;
     return KnownHolder(*holder, "egomap_target");
   }
+  // What the robot fixates: the tracker's target while it follows one, else what lies on the
+  // left eye's optical axis (after a look at a direction or a place).
   const GazeSnapshot now = gaze_->Snapshot();
-  if (now.target.empty() || !tracking::FollowsTarget(now.tracker_state)) {
-    return Failure(grpc::StatusCode::FAILED_PRECONDITION,
-                   "the robot fixates nothing now: look at the thing first (gazectl look), or name an object by its id "
-                   "(gazectl name WORD --object objects/<n>)",
-                   "NOTHING_FIXATED");
-  }
-  *holder = now.target;
-  if (tracking::Egomap::IsAnonymous(now.target)) {
+  const bool follows = !now.target.empty() && tracking::FollowsTarget(now.tracker_state);
+  *holder = follows ? now.target : "";
+  if (holder->empty() || tracking::Egomap::IsAnonymous(*holder)) {
     const std::optional<GazeView> view = gaze_->LatestView();
-    *holder = view ? recognition_->ObjectAt(view->left_rgb, cv::Point(now.target_px)) : "";
-    if (holder->empty()) {
+    if (view) {
+      // The fixation is a region, not a pixel: a click or a look at a direction leaves the
+      // object near it, and its recognised regions need not cover its middle.
+      const cv::Point fovea(view->left_rgb.cols / 2, view->left_rgb.rows / 2);
+      *holder = recognition_->ObjectAt(view->left_rgb, follows ? cv::Point(now.target_px) : fovea, view->left_rgb.cols / 20);
+    }
+    if (holder->empty() && follows) {
       return Failure(grpc::StatusCode::FAILED_PRECONDITION,
                      "the robot fixates " + now.target + ", which is not an object it knows: poke it (gazectl poke --egomap " +
                          now.target + ") so it can learn it, then name it",
                      "NOT_AN_OBJECT");
+    }
+    if (holder->empty()) {
+      return Failure(grpc::StatusCode::FAILED_PRECONDITION,
+                     "the robot fixates nothing it knows as an object: look at the thing first (gazectl look), poke it if "
+                     "it is new (gazectl poke), or name an object by its id (gazectl name WORD --object objects/<n>)",
+                     "NOTHING_FIXATED");
     }
   }
   return KnownHolder(*holder, "");

@@ -84,10 +84,10 @@ RecognitionResult RecognitionStage::Recognise(const Frame& frame) const {
   return result;
 }
 
-std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px) const {
+std::string RecognitionStage::ObjectAt(const cv::Mat& rgb, cv::Point px, int within_px) const {
   const std::shared_ptr<const recognition::KnownObjects> known = this->known();
   if (known == nullptr || known->size() == 0) return "";
-  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(Confirmed(*known, rgb), px);
+  const std::optional<recognition::Detection> seen = recognition::KnownObjects::At(Confirmed(*known, rgb), px, within_px);
   return seen ? ObjectId(seen->object) : "";
 }
 

@@ -61,9 +61,10 @@ class RecognitionStage {
 
   /// Searches `frame` now, on the caller's thread.
   RecognitionResult Recognise(const Frame& frame) const;
-  /// The object whose segmentation in `rgb` covers `px`, searched now on the caller's
-  /// thread: "objects/<n>", or "" if no known one is there.
-  std::string ObjectAt(const cv::Mat& rgb, cv::Point px) const;
+  /// The object whose segmentation in `rgb` comes nearest `px`, within `within_px`
+  /// (KnownObjects::At), searched now on the caller's thread: "objects/<n>", or "" if no
+  /// known one is there.
+  std::string ObjectAt(const cv::Mat& rgb, cv::Point px, int within_px = 4) const;
   /// Where object `id` ("objects/<n>") is seen in `rgb`, searched now on the caller's
   /// thread: its best sighting; none if it is not seen or not known.
   std::optional<ObjectSighting> Locate(const cv::Mat& rgb, const std::string& id) const;

@@ -1,5 +1,6 @@
 // A naming session as a user runs it (thesis 10.2), through gazed's real gRPC API on the
-// simulated robot: poke each object, name each three times, tidy the table, move some
+// simulated robot: poke each object, name each three times, tidy the table, look at each
+// and name it a fourth time as what the robot fixates, move some
 // objects and take one away, then find each by name from random head poses, with a
 // kill -9 and restart halfway. The sim's truth (the scene file and the driver's own
 // moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
@@ -19,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include "clients/grpc_call.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "robot_sim/scene.h"
 #include "tests/integration/gazed_fixture.h"
@@ -211,6 +213,7 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   // Poke each; name what each poke filed, three times (thesis 10.2).
   std::map<std::string, std::string> word_of;  // scene id -> word
   std::map<std::string, std::string> named;    // word -> scene id
+  std::map<std::string, std::string> named_object;  // scene id -> the object memory's id its word names
   for (const std::string& id : size_.objects) {
     std::string object = PokeAndFile(id);
     if (object.empty()) object = PokeAndFile(id);  // a second try: the first may strike nothing
@@ -230,6 +233,7 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     if (!kept.firm()) continue;
     word_of[id] = word;
     named[word] = id;
+    named_object[id] = object;
   }
   std::fflush(stdout);
   std::printf("named %zu of %zu objects: ", named.size(), size_.objects.size());
@@ -271,6 +275,44 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   // The driver tidies the table (pokes moved things), moves some objects and takes one away.
   for (const sim::ObjectSpec& o : scene_.objects) Place(o.id, std::nullopt);  // a poke may have sent one where another stood
   for (const sim::ObjectSpec& o : scene_.objects) Place(o.id, o.position_xy);
+  // A user looks at each named object and names what the robot fixates: the fourth naming.
+  // A glance at its direction leaves it off the middle of the view; the user then centres it
+  // (a look along the ray through it: the fovea names it) or clicks it (a look at its pixel:
+  // the tracker follows it), in turn.
+  int fixated_right = 0, fixated_wrong = 0, turn = 0;
+  for (const auto& [id, word] : word_of) {
+    const tracking::GazeDirection d = tracking::DirectionOf(TruePoint(id) - Eigen::Vector3d(0.1, 0, 1.4));
+    gaze::v1::GazeState state;
+    ASSERT_TRUE(Look(d.azimuth_rad * 180 / M_PI, d.elevation_rad * 180 / M_PI, &state).ok());
+    const std::optional<Eigen::Vector2d> uv = PixelOf(id, state);
+    ASSERT_TRUE(uv.has_value()) << id << " in view";
+    gaze::v1::LookAtRequest look;
+    if (turn++ % 2 == 0) {
+      const Eigen::Vector3d ray = tracking::X_TorsoEye({}, Joints(state), tracking::Side::kLeft).linear() * tracking::Pinhole{}.Ray(*uv);
+      const tracking::GazeDirection centred = tracking::DirectionOf(ray);
+      look.mutable_direction()->set_azimuth_deg(centred.azimuth_rad * 180 / M_PI);
+      look.mutable_direction()->set_elevation_deg(centred.elevation_rad * 180 / M_PI);
+    } else {
+      look.mutable_pixel()->set_u(uv->x());
+      look.mutable_pixel()->set_v(uv->y());
+    }
+    grpc::ClientContext look_context;
+    ASSERT_TRUE(stub_->LookAt(Deadline(&look_context), look, &state).ok());
+    gaze::v1::NameRequest name;
+    name.set_word(word);
+    gaze::v1::Word kept;
+    grpc::ClientContext context;
+    const grpc::Status status = stub_->Name(Deadline(&context), name, &kept);
+    std::printf("  '%s' named while fixating %s: %s%s\n", word.c_str(), id.c_str(), status.ok() ? kept.change().c_str() : "",
+                status.error_message().c_str());
+    ASSERT_TRUE(status.ok() || status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) << status.error_message();
+    const bool right = status.ok() && kept.target() == named_object[id] && kept.namings() == 4;
+    fixated_right += right ? 1 : 0;
+    fixated_wrong += (status.ok() && !right) || gazectl::ReasonOf(status).reason == "WORD_TAKEN" ? 1 : 0;
+  }
+  std::printf("named while fixating: %d of %zu right, %d another object\n", fixated_right, word_of.size(), fixated_wrong);
+  EXPECT_EQ(fixated_wrong, 0) << "a word heard while fixating one object is not given to another";
+  EXPECT_GE(fixated_right + 1, static_cast<int>(word_of.size())) << "looking at an object and naming it names it";
   std::vector<std::string> ids;
   for (const auto& [id, word] : word_of) ids.push_back(id);
   const std::string removed = ids.back();

@@ -17,6 +17,8 @@
 #include "gaze_msgs/msg/SegmentationPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
 #include "service/base/png.h"
+#include "service/behaviour/poke_store.h"
+#include "service/behaviour/word_store.h"
 #include "service/dds/dds_endpoint.h"
 #include "service/dds/topics.h"
 #include "tests/integration/gazed_fixture.h"
@@ -383,6 +385,35 @@ TEST_F(PokeServiceTest, OneAtATimeCancelledKilledAndBadRequests) {
   grpc::ClientContext c6;
   ASSERT_TRUE(stub->Poke(Deadline(&c6), request, &next).ok());
   EXPECT_GT(ParseNumber(next.id()), ParseNumber(killed)) << "a killed poke's id is not handed out again";
+}
+
+// gazed killed after re-clustering retired an object into another, before the word on it
+// followed: as the store is then, with the retirement committed and the word not moved. At
+// the restart the word names what its views are now, and a word on a forgotten object goes.
+TEST_F(PokeServiceTest, WordsOnObjectsGoneBeforeAKillFollowThemAtRestart) {
+  {
+    PokeStore store(store_.string());
+    for (int i = 0; i < 3; ++i) {
+      PokeRecord r;
+      r.number = store.NextNumber();
+      r.stage = PokeStage::kDone;
+      store.Save(r);
+    }
+    store.SaveObjectViews({{1, 0}, {2, 1}, {3, 2}});
+    ASSERT_EQ(store.SaveObjectViews({{2, 0}}), (std::vector<PokeStore::Retirement>{{1, 0}}));
+    ASSERT_TRUE(store.ForgetObject(2));
+    WordStore words(store_.string());
+    words.Save({{"tile", "objects/1", 3, 3, 1, 1}, {"cube", "objects/0", 3, 3, 1, 1}, {"ghost", "objects/2", 1, 3, 1, 1}});
+  }
+  auto gazed = Start();
+  auto stub = Gaze::NewStub(gazed->channel());
+  gaze::v1::ListWordsResponse list;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub->ListWords(Deadline(&context), {}, &list).ok());
+  std::vector<std::string> words;
+  for (const gaze::v1::Word& w : list.words()) words.push_back(w.word() + "=" + w.target() + (w.firm() ? "" : "?"));
+  EXPECT_EQ(words, (std::vector<std::string>{"cube=objects/0", "tile=objects/0"}))
+      << "the tile's word moved to objects/0 with its namings; the word on the forgotten object is gone";
 }
 
 // Thesis 6.4: the robot fixates the car and holds still; the simulated person's hand

@@ -42,6 +42,27 @@ TEST(KnownObjectsTest, RestoredViewsKeepTheirIdsAndForgottenIdsAreNotGivenAgain)
   for (const Detection& d : known.Recognise(scene)) EXPECT_NE(d.object, 5) << "forgotten";
 }
 
+// A fixation on one object that stands beside a better-recognised one is on the one under it.
+TEST(KnownObjectsTest, TheObjectAtAPixelIsTheOneWhoseMaskIsNearest) {
+  const auto Seen = [](int object, const cv::Rect& where) {
+    Detection d;
+    d.object = object;
+    d.mask = cv::Mat::zeros(240, 320, CV_8UC1);
+    cv::rectangle(d.mask, where, cv::Scalar(255), cv::FILLED);
+    return d;
+  };
+  const std::vector<Detection> found = {Seen(1, {100, 100, 40, 40}), Seen(2, {141, 100, 40, 40})};  // best first
+  const auto ObjectAt = [&](cv::Point px) {
+    const std::optional<Detection> at = KnownObjects::At(found, px);
+    return at ? at->object : -1;
+  };
+  EXPECT_EQ(ObjectAt({143, 120}), 2) << "inside the second, 4 px from the first";
+  EXPECT_EQ(ObjectAt({139, 120}), 1) << "on the first's last column";
+  EXPECT_EQ(ObjectAt({140, 120}), 1) << "between them, as near both: the better detection";
+  EXPECT_EQ(ObjectAt({184, 120}), 2) << "4 px past the second's edge";
+  EXPECT_EQ(ObjectAt({185, 120}), -1) << "5 px past it";
+}
+
 // Thesis 5.9: views turned, flipped and scaled come into line; the one that is not the
 // object's (a bad segmentation that took in the table) is not its prototype.
 TEST(ObjectPrototypeTest, ViewsAreAlignedAndTheViewNearestTheirAverageIsThePrototype) {

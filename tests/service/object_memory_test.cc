@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -100,7 +101,8 @@ TEST_F(ObjectMemoryTest, AForgottenObjectIsNotRecognisedAndItsIdIsNotGivenAgain)
 
 // Enrolled apart, the cube and the tile; then a clustering that takes every view for one
 // object (no floor, every view a neighbour) moves the tile's view under the cube's id, which
-// has more views: the tile's id is retired and never given again, and the move is stored.
+// has more views: the tile's id is retired and never given again, and the move is stored
+// with the tile's fate, which whatever still names the tile follows after a restart.
 TEST_F(ObjectMemoryTest, ViewsMovedByClusteringAgainAreStoredAndAnIdLeftWithoutViewsIsRetired) {
   {
     PokeStore store(path_);
@@ -133,10 +135,28 @@ TEST_F(ObjectMemoryTest, ViewsMovedByClusteringAgainAreStoredAndAnIdLeftWithoutV
   }
   PokeStore store(path_);
   CatalogLearning catalog(store);
-  ObjectMemory memory(store, catalog, on_known_);
+  retired.clear();
+  into.clear();
+  ObjectMemory memory(store, catalog, on_known_, [&](int id, std::optional<int> to) {
+    retired.push_back(id);
+    into.push_back(to);
+  });
   ASSERT_EQ(memory.Objects().size(), 1u) << "the move was stored";
   EXPECT_EQ(memory.Objects()[0].views.size(), 3u);
   EXPECT_EQ(store.NextObjectId(), 2) << "the retired id is not given again";
+  EXPECT_EQ(store.Fates(), (std::map<int, std::optional<int>>{{1, 0}})) << "its fate is stored with the move";
+  // A process killed after the move, before the words on objects/1 followed it: they follow
+  // it after the restart. Ids alive are left be; one never made is gone, into nothing.
+  memory.Reconcile({0, 1, 7});
+  EXPECT_EQ(retired, (std::vector<int>{1, 7}));
+  EXPECT_EQ(into, (std::vector<std::optional<int>>{0, std::nullopt}));
+  // objects/0 forgotten: what still names objects/1 is dropped too, not sent to a ghost.
+  ASSERT_TRUE(memory.Forget(0));
+  EXPECT_EQ(store.Fates(), (std::map<int, std::optional<int>>{{0, std::nullopt}, {1, 0}}));
+  retired.clear();
+  into.clear();
+  memory.Reconcile({1});
+  EXPECT_EQ(into, std::vector<std::optional<int>>{std::nullopt});
   EXPECT_THROW(ObjectMemory(store, catalog, on_known_, {}, recognition::ViewClusterOptions{0, 0.5}), std::invalid_argument);
 }
 
