@@ -10,9 +10,10 @@ function(gazed_test name)
   target_compile_definitions(${name} PRIVATE
     GAZED_BINARY="$<TARGET_FILE:gazed>" GAZECTL_BINARY="$<TARGET_FILE:gazectl>"
     GAZED_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/service/app/gazed.conf.example")
-  set(properties)
+  # A test never writes the user's state directory (~/.local/state/gazed).
+  set(properties PROPERTIES ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/test-state")
   if(ARG_LOCK)
-    set(properties PROPERTIES RESOURCE_LOCK ${ARG_LOCK})
+    list(APPEND properties RESOURCE_LOCK ${ARG_LOCK})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 ${properties})
 endfunction()
@@ -101,7 +102,7 @@ gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
   LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base gazed_behaviour LOCK dds)
 target_compile_definitions(poke_service_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
 add_dependencies(poke_service_test gazed)
-gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support LOCK dds)
+gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support gazectl_lib LOCK dds)
 add_dependencies(event_stream_test gazed)
 gazed_test(python_client_test SOURCES integration/python_client_test.cc LIBS gazed_test_support LOCK dds)
 target_compile_definitions(python_client_test PRIVATE GAZED_PYTHON3="${GAZED_PYTHON3}"

@@ -184,6 +184,9 @@ const std::vector<KeySpec>& Keys() {
          c.poke_idle_every_s = v == "0" ? 0 : ParsePositive("pokes.idle_every_s", v, 3600, "seconds (0 for never)");
        },
        [](const Config& c) { return FormatDouble(c.poke_idle_every_s); }},
+      {"events.replay", "events the result stream keeps for a client that resumes after a reconnect (Subscribe's after_sequence), 100..1000000",
+       [](Config& c, std::string_view v) { c.events_replay = static_cast<size_t>(ParseInt("events.replay", v, 100, 1000000)); },
+       [](const Config& c) { return std::to_string(c.events_replay); }},
       {"status.rate_hz", "heartbeat rate on rt/gazed/status, Hz, (0, 100]",
        [](Config& c, std::string_view v) { c.status_rate_hz = ParsePositive("status.rate_hz", v, 100, "a rate in Hz"); },
        [](const Config& c) { return FormatDouble(c.status_rate_hz); }},

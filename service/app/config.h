@@ -27,6 +27,7 @@ struct Config {
   std::string egomap_path;      ///< "" for the XDG state directory's egomap.sqlite
   std::string pokes_path;       ///< "" for the XDG state directory's pokes.sqlite
   double poke_idle_every_s = 0; ///< idle poking's period, robot s; 0 off
+  size_t events_replay = 20000; ///< events the result stream keeps for resuming clients
   double status_rate_hz = 1.0;
   LogLevel log_level = LogLevel::kInfo;
 };

@@ -148,13 +148,18 @@ void GazedApp::MakePoke(const Config& config) {
         if (!poke) return std::nullopt;
         return poke->target_Torso;
       },
-      [events = events_.get()](const std::string& word, const FindBehaviour::Result& result) {
+      [events = events_.get(), lexicon = lexicon_.get()](const std::string& word, const FindBehaviour::Result& result) {
         if (const auto* found = std::get_if<Found>(&result)) {
           events->Post({0, 0, found->gaze.time_s, "find.found", found->target, "'" + word + "' " + FoundByName(found->by),
                         {{"looks", found->looks}, {"robot_s", found->robot_s}, {"confidence", found->confidence}}});
-        } else {
-          events->Post({0, 0, 0, "find.ended", "", "'" + word + "': " + std::get<FindError>(result).what(), {}});
+          return;
         }
+        std::string holder;  // what the word names, so a client watching one object sees its finds end
+        try {
+          if (const std::optional<WordEntry> named = lexicon->Find(word)) holder = named->holder;
+        } catch (const NamingError&) {  // a malformed word: the find ended naming nothing
+        }
+        events->Post({0, 0, 0, "find.ended", holder, "'" + word + "': " + std::get<FindError>(result).what(), {}});
       });
   const auto recognition_line = [this] {
     return objects_->Summary() + "; orientation catalog learned from the pokes: " + catalog_->Summary();
@@ -184,7 +189,7 @@ void GazedApp::MakePoke(const Config& config) {
 }
 
 GazedApp::GazedApp(const Config& config) {
-  events_ = std::make_unique<EventLog>();
+  events_ = std::make_unique<EventLog>(config.events_replay);
   dds_ = std::make_unique<DdsParticipant>(config.dds);
   GAZED_LOG(Info) << "DDS: " << dds_->transport_summary();
   std::vector<Camera> cameras = MakeCameras(config);

@@ -1,10 +1,13 @@
 // The one result stream (Subscribe) through gazed's real gRPC API on the simulated robot:
-// numbered events of every kind, filtered, resumed after a reconnect, and refused with
-// OUT_OF_RANGE when what a client asks to resume from is not held.
+// numbered events of every kind, filtered by kind and by object, resumed after a
+// reconnect, and refused with OUT_OF_RANGE when what a client asks to resume from is not
+// held.
+#include <algorithm>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "clients/grpc_call.h"
 #include "gaze/v1/gaze.grpc.pb.h"
 #include "tests/integration/gazed_fixture.h"
 
@@ -61,6 +64,21 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
   for (const auto& e : Read(*stub, gaze_only, &status)) EXPECT_EQ(e.kind().rfind("gaze.", 0), 0u) << e.kind();
   EXPECT_TRUE(status.ok()) << status.error_message();
 
+  // Filtered by object: resumed from the first, only the events about one thing there is.
+  const auto about = std::find_if(all.begin(), all.end(), [](const gaze::v1::Event& e) { return !e.object().empty(); });
+  ASSERT_NE(about, all.end()) << "an event about something";
+  gaze::v1::SubscribeRequest one_object;
+  one_object.set_object(about->object());
+  one_object.set_after_sequence(all[0].sequence());
+  one_object.set_incarnation(all[0].incarnation());
+  one_object.set_max_events(static_cast<uint32_t>(
+      std::count_if(all.begin() + 1, all.end(), [&](const gaze::v1::Event& e) { return e.object() == about->object(); })));
+  const std::vector<gaze::v1::Event> its = Read(*stub, one_object, &status);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ASSERT_EQ(its.size(), one_object.max_events());
+  for (const auto& e : its) EXPECT_EQ(e.object(), about->object()) << e.kind();
+  EXPECT_LT(its.size(), all.size() - 1) << "events about other things were left out";
+
   // What cannot be resumed is said so, with what to do.
   for (const auto& [after, incarnation] : {std::pair<uint64_t, std::string>{all.back().sequence() + 1000000, all[0].incarnation()},
                                            {all[5].sequence(), "12345"}}) {
@@ -71,6 +89,30 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
     EXPECT_EQ(status.error_code(), grpc::StatusCode::OUT_OF_RANGE) << status.error_message();
     EXPECT_NE(status.error_message().find("resync"), std::string::npos) << status.error_message();
   }
+}
+
+// The buffer keeps the last events.replay events: a client that was away longer is told,
+// and what to do.
+TEST(EventStreamTest, AClientAwayLongerThanTheBufferHoldsIsToldToResync) {
+  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
+                      "pokes.path=:memory:", "--set", "events.replay=100"});
+  ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
+  auto stub = Gaze::NewStub(gazed.channel());
+  gaze::v1::SubscribeRequest request;
+  request.set_max_events(150);
+  grpc::Status status;
+  const std::vector<gaze::v1::Event> all = Read(*stub, request, &status);
+  ASSERT_EQ(all.size(), 150u) << status.error_message();
+  request.set_after_sequence(all[0].sequence());
+  request.set_incarnation(all[0].incarnation());
+  request.set_max_events(1);
+  Read(*stub, request, &status);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::OUT_OF_RANGE) << status.error_message();
+  EXPECT_EQ(gazectl::ReasonOf(status).reason, "EVICTED") << status.error_message();
+  EXPECT_NE(status.error_message().find("the buffer keeps the last 100"), std::string::npos) << status.error_message();
+  EXPECT_NE(status.error_message().find("resync"), std::string::npos) << status.error_message();
+  request.set_after_sequence(all.back().sequence());  // one still held resumes
+  EXPECT_EQ(Read(*stub, request, &status).size(), 1u) << status.error_message();
 }
 
 // A find ends for the clients that own it: a client that goes away mid-find cancels it,
@@ -112,6 +154,7 @@ TEST(EventStreamTest, AFindEndsWhenEveryClientWaitingOnItHasGoneOrItsDeadlinePas
   gaze::v1::Event ended;
   ASSERT_TRUE(events->Read(&ended));
   EXPECT_EQ(ended.kind(), "find.ended");
+  EXPECT_EQ(ended.object(), "person") << "what the word names";
   EXPECT_NE(ended.detail().find("the client cancelled the find"), std::string::npos) << ended.detail();
 
   // With the clock paused no find can end but by its deadline or its clients.

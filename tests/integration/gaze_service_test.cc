@@ -239,6 +239,47 @@ TEST_F(GazeServiceTest, ALookForThePersonTurnsToTheFaceAcrossTheTableAndTracksIt
   EXPECT_EQ(Look(not_person, &state).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
 }
 
+// The person's name, found with gazectl from a glance at the table (thesis 10.2, "find
+// <name>" looks for the face it was given to); the find is on the result stream, which
+// gazectl resumes from where a client left it.
+TEST_F(GazeServiceTest, APersonNamedIsFoundByNameWithGazectlAndTheFindIsOnTheStream) {
+  const auto gazectl = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {GAZECTL_BINARY, "--address", gazed_->address()});
+    return testing::Run(args);
+  };
+  gaze::v1::SubscribeRequest first;  // where the stream is now
+  first.set_max_events(1);
+  grpc::ClientContext first_context;
+  first_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
+  gaze::v1::Event now;
+  ASSERT_TRUE(stub_->Subscribe(&first_context, first)->Read(&now));
+  const Completed named = gazectl({"name", "anna", "--object", "person"});
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_NE(named.out.find("associated"), std::string::npos) << named.out;
+  gaze::v1::GazeState down;
+  ASSERT_TRUE(Look(Direction(35, -30), &down).ok());  // at the table, the person out of view
+
+  const Completed found = gazectl({"--timeout", "60", "find", "anna"});
+  ASSERT_EQ(found.exit_code, 0) << found.err;
+  EXPECT_NE(found.out.find("'anna' is person"), std::string::npos) << found.out;
+  gaze::v1::GazeState state;
+  grpc::ClientContext state_context;
+  ASSERT_TRUE(stub_->GetGazeState(&state_context, {}, &state).ok());
+  EXPECT_EQ(state.target(), "person") << "the find fixates the face";
+  EXPECT_NEAR(state.gaze_azimuth_deg(), 0, 10);
+  const Completed never = gazectl({"find", "unicorn"});
+  EXPECT_EQ(never.exit_code, 1);
+  EXPECT_NE(never.err.find("NOT_FOUND (NEVER_NAMED"), std::string::npos) << never.err;
+  EXPECT_NE(never.err.find("has never been named"), std::string::npos) << never.err;
+
+  const Completed events = gazectl({"events", "--kind", "find", "--after", std::to_string(now.sequence()), "--incarnation",
+                                    now.incarnation(), "--count", "1"});
+  ASSERT_EQ(events.exit_code, 0) << events.err;
+  EXPECT_NE(events.out.find("find.found"), std::string::npos) << events.out;
+  EXPECT_NE(events.out.find("person"), std::string::npos) << events.out;
+  EXPECT_NE(events.out.find("'anna'"), std::string::npos) << events.out;
+}
+
 TEST_F(GazeServiceTest, GazeStateAndAttentionMapStreamOverDds) {
   DdsOptions options;
   options.domain = gazed_->domain();

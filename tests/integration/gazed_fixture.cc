@@ -15,9 +15,11 @@ GazedProcess::GazedProcess(std::vector<std::string> extra_args)
 
 GazedProcess::GazedProcess(std::string address, int domain, std::vector<std::string> extra_args)
     : address_(std::move(address)), domain_(domain) {
-  // The generated test scene unless the test asks for the simulated robot.
-  std::vector<std::string> argv = {GAZED_BINARY, "--grpc-address", address_, "--dds-domain",
-                                   std::to_string(domain_), "--set", "camera.source=test_scene"};
+  // The generated test scene unless the test asks for the simulated robot; nothing kept in
+  // the user's state directory unless the test names a file.
+  std::vector<std::string> argv = {GAZED_BINARY, "--grpc-address", address_, "--dds-domain", std::to_string(domain_),
+                                   "--set", "camera.source=test_scene", "--set", "egomap.path=:memory:",
+                                   "--set", "pokes.path=:memory:"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   process_ = std::make_unique<Subprocess>(argv);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);

@@ -20,7 +20,7 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(ConfigTest, EveryKeyIsDocumentedWithItsDefault) {
   const auto docs = ConfigKeyDocs();
-  ASSERT_EQ(docs.size(), 24u);
+  ASSERT_EQ(docs.size(), 25u);
   EXPECT_TRUE(std::any_of(docs.begin(), docs.end(), [](const auto& d) { return d.key == "pokes.path"; }));
   EXPECT_TRUE(std::any_of(docs.begin(), docs.end(), [](const auto& d) { return d.key == "headpose.tracker"; }));
   EXPECT_EQ(docs[0].key, "grpc.address");
