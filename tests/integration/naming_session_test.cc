@@ -2,7 +2,7 @@
 // simulated robot: poke each object, name each three times, tidy the table, look at each
 // and name it a fourth time as what the robot fixates, move some
 // objects and take one away, then find each by name from random head poses, with a
-// kill -9 and restart halfway. The sim's truth (the scene file and the driver's own
+// kill -9 and restart halfway; then name by egomap entry, correct a word and forget one. The sim's truth (the scene file and the driver's own
 // moves) scores each find; perception never sees it. GAZED_SESSION=full runs the whole
 // session of the issue (six objects, 50 finds) as a benchmark; GAZED_SESSION_SEED=N draws
 // other head poses and find order than the default seed 7.
@@ -184,6 +184,64 @@ class NamingSession : public ::testing::Test {
     std::vector<std::string> kept;
     for (const gaze::v1::Word& w : words.words()) kept.push_back(w.word() + "=" + w.target() + (w.firm() ? "" : "?"));
     return kept;
+  }
+
+  grpc::Status Name(const std::string& word, const std::string& object, gaze::v1::NamingMode mode, gaze::v1::Word* kept,
+                    bool as_egomap_target = false) {
+    gaze::v1::NameRequest name;
+    name.set_word(word);
+    if (as_egomap_target) name.set_egomap_target(object);
+    if (!as_egomap_target) name.set_object(object);
+    name.set_mode(mode);
+    grpc::ClientContext context;
+    return stub_->Name(Deadline(&context), name, kept);
+  }
+  // The session's end, as users of such robots go on: a word for what an egomap entry
+  // holds; "no, this is the X" for a word given to the wrong thing; a word forgotten.
+  void NameByEgomapCorrectAndForget(const std::map<std::string, std::string>& word_of,
+                                    const std::map<std::string, std::string>& named_object) {
+    gaze::v1::Egomap map;
+    grpc::ClientContext map_context;
+    ASSERT_TRUE(stub_->GetEgomap(Deadline(&map_context), {}, &map).ok());
+    std::string id;  // a named object the egomap holds
+    for (const auto& [scene_id, object] : named_object) {
+      const bool held = std::any_of(map.entries().begin(), map.entries().end(), [&](const auto& e) { return e.target() == object; });
+      if (held && word_of.count(scene_id)) id = scene_id;
+    }
+    ASSERT_FALSE(id.empty()) << "the egomap holds a named object after the finds";
+    gaze::v1::Word kept;
+    const grpc::Status by_entry = Name(word_of.at(id), named_object.at(id), gaze::v1::HEAR, &kept, true);
+    ASSERT_TRUE(by_entry.ok()) << by_entry.error_message();
+    EXPECT_EQ(kept.target(), named_object.at(id));
+    EXPECT_EQ(kept.change(), "confirmed");
+
+    const std::string& word = word_of.at(id);  // heard for the person: refused, then corrected
+    const grpc::Status taken = Name(word, "person", gaze::v1::HEAR, &kept);
+    EXPECT_EQ(taken.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << taken.error_message();
+    EXPECT_EQ(gazectl::ReasonOf(taken).reason, "WORD_TAKEN");
+    EXPECT_NE(taken.error_message().find("'" + word + "' names " + named_object.at(id)), std::string::npos) << taken.error_message();
+    const grpc::Status corrected = Name(word, "person", gaze::v1::CORRECT, &kept);
+    ASSERT_TRUE(corrected.ok()) << corrected.error_message();
+    EXPECT_EQ(kept.change(), "corrected");
+    EXPECT_EQ(kept.previous_target(), named_object.at(id));
+    EXPECT_TRUE(kept.firm()) << "a correction is the user's word: firm at once";
+    const std::vector<std::string> words = Words();
+    EXPECT_NE(std::find(words.begin(), words.end(), word + "=person"), words.end()) << "ListWords has it on the person";
+
+    gaze::v1::ForgetWordRequest forget;
+    forget.set_word(word);
+    grpc::ClientContext forget_context;
+    ASSERT_TRUE(stub_->ForgetWord(Deadline(&forget_context), forget, &kept).ok());
+    EXPECT_EQ(kept.target(), "person") << "as it was";
+    gaze::v1::FindRequest find;
+    find.set_word(word);
+    gaze::v1::FindResult found;
+    grpc::ClientContext find_context;
+    const grpc::Status never = stub_->Find(Deadline(&find_context), find, &found);
+    EXPECT_EQ(gazectl::ReasonOf(never).reason, "NEVER_NAMED") << never.error_message();
+    grpc::ClientContext again_context;
+    const grpc::Status again = stub_->ForgetWord(Deadline(&again_context), forget, &kept);
+    EXPECT_EQ(again.error_code(), grpc::StatusCode::NOT_FOUND) << again.error_message();
   }
 
   fs::path dir_;
@@ -406,6 +464,7 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
   EXPECT_GE(found_right, present * 8 / 10) << "found objects still on the table";
   EXPECT_EQ(wrong, 0) << "fixated another object";
   EXPECT_EQ(gone_right, gone_asked) << "the removed one is answered as gone";
+  NameByEgomapCorrectAndForget(word_of, named_object);
 }
 
 }  // namespace

@@ -131,6 +131,19 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
     EXPECT_FALSE(op.done());
     id = op.id();
     EXPECT_EQ(id, "pokes/1");
+    {  // a watcher that goes away mid-poke leaves it running: only CancelPoke stops a poke
+      gaze::v1::WatchPokeRequest watch;
+      watch.set_id(id);
+      grpc::ClientContext leaving;
+      auto reader = stub->WatchPoke(Deadline(&leaving), watch);
+      gaze::v1::PokeOperation seen;
+      ASSERT_TRUE(reader->Read(&seen));
+      EXPECT_FALSE(seen.done());
+      leaving.TryCancel();
+      while (reader->Read(&seen)) {
+      }
+      EXPECT_EQ(reader->Finish().error_code(), grpc::StatusCode::CANCELLED);
+    }
     const std::vector<gaze::v1::PokeStage> stages = Watch(*stub, id, &op);
     ASSERT_EQ(op.stage(), gaze::v1::DONE) << op.message() << "\n" << gazed->process().Stderr();
     EXPECT_TRUE(std::is_sorted(stages.begin(), stages.end())) << "stages only go forward";
