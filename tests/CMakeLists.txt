@@ -99,9 +99,9 @@ target_compile_definitions(head_pose_truth_test PRIVATE
 add_dependencies(head_pose_truth_test gazed)
 gazed_test(gaze_service_test SOURCES integration/gaze_service_test.cc LIBS gazed_test_support LOCK dds)
 gazed_test(poke_service_test SOURCES integration/poke_service_test.cc
-  LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base gazed_behaviour LOCK dds)
+  LIBS gazed_test_support gazectl_lib gazed_tracking gazed_base gazed_behaviour opencv_imgcodecs LOCK dds)
 target_compile_definitions(poke_service_test PRIVATE GAZED_SCENES="${PROJECT_SOURCE_DIR}/robot_sim/scenes")
-add_dependencies(poke_service_test gazed)
+add_dependencies(poke_service_test gazed gazectl)
 gazed_test(event_stream_test SOURCES integration/event_stream_test.cc LIBS gazed_test_support gazectl_lib LOCK dds)
 add_dependencies(event_stream_test gazed)
 gazed_test(python_client_test SOURCES integration/python_client_test.cc LIBS gazed_test_support LOCK dds)

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "clients/grpc_call.h"
@@ -271,6 +272,18 @@ TEST_F(PokeServiceTest, APokeCutsTheCarOutAndItsRecordOutlivesARestart) {
   const cv::Mat view = DecodePng(object.view_images(0).mask_png().data(), object.view_images(0).mask_png().size());
   EXPECT_EQ(cv::countNonZero(view), area) << "the view is the poke's mask, cut to its box";
   EXPECT_FALSE(object.average_png().empty());
+  // gazectl writes them out as PNG for a person to look at.
+  const fs::path out = store_.string() + "_object";
+  const Completed written = testing::Run({GAZECTL_BINARY, "--address", gazed->address(), "object", "0", "--out", out.string()});
+  ASSERT_EQ(written.exit_code, 0) << written.err;
+  EXPECT_NE(written.out.find("prototype: " + id), std::string::npos) << written.out;
+  std::string stem = id;  // "pokes/1": pokes_1_prototype_mask.png
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  const fs::path mask_png = out / (stem + "_prototype_mask.png");
+  for (const fs::path& png : {out / "average.png", mask_png}) EXPECT_TRUE(fs::is_regular_file(png)) << png << "\n" << written.out;
+  const cv::Mat written_mask = cv::imread(mask_png.string(), cv::IMREAD_GRAYSCALE);
+  EXPECT_EQ(written_mask.empty() ? -1 : cv::countNonZero(written_mask), area) << "the prototype's mask, as GetObject gave it";
+  fs::remove_all(out);
   for (const auto& [bad, code] : {std::pair{"objects/7", grpc::StatusCode::NOT_FOUND}, {"car", grpc::StatusCode::INVALID_ARGUMENT}}) {
     get_object.set_id(bad);
     grpc::ClientContext bad_context;

@@ -3,6 +3,8 @@
 #include "recognition/known_objects.h"
 #include "recognition/object_prototype.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/recognition/synthetic_views.h"
@@ -40,6 +42,31 @@ TEST(KnownObjectsTest, RestoredViewsKeepTheirIdsAndForgottenIdsAreNotGivenAgain)
 
   known.enrolment().Forget(5);
   for (const Detection& d : known.Recognise(scene)) EXPECT_NE(d.object, 5) << "forgotten";
+}
+
+// Thesis 5.7: several known objects in one image, each found where it is, each pixel of
+// theirs named for the right one.
+TEST(KnownObjectsTest, TwoKnownObjectsInOneFrameAreEachFoundWhereTheyAre) {
+  const OrientationCatalog catalog = testing::TaughtCatalog(300);
+  KnownObjects known(catalog);
+  const testing::ColourView cube = PokedView(kCube, {160, 120}, 10, 1.0, 1);
+  const testing::ColourView tile = PokedView(kTile, {150, 110}, 30, 1.1, 2);
+  ASSERT_EQ(known.enrolment().Enrol(cube.rgb, cube.mask), 0);
+  ASSERT_EQ(known.enrolment().Enrol(tile.rgb, tile.mask), 1);
+  cv::Mat scene = testing::Mondrian(13);
+  const cv::Point2f cube_at(90, 160), tile_at(235, 85);
+  testing::DrawNested(scene, nullptr, kCube, cube_at, -20, 1.1);
+  testing::DrawNested(scene, nullptr, kTile, tile_at, 55, 0.9);
+  scene = testing::Noisy(scene, 5);
+  const std::vector<Detection> found = known.Recognise(scene);
+  for (const auto& [object, at] : {std::pair<int, cv::Point2f>{0, cube_at}, {1, tile_at}}) {
+    const auto seen = std::find_if(found.begin(), found.end(), [&](const Detection& d) { return d.object == object; });
+    ASSERT_NE(seen, found.end()) << "object " << object << " in the frame";
+    EXPECT_LT(cv::norm(seen->centre - at), 8) << "object " << object << " at " << seen->centre;
+    const std::optional<Detection> here = KnownObjects::At(found, cv::Point(at));
+    ASSERT_TRUE(here.has_value()) << "object " << object;
+    EXPECT_EQ(here->object, object);
+  }
 }
 
 // A fixation on one object that stands beside a better-recognised one is on the one under it.
