@@ -24,14 +24,21 @@ using nlohmann::json;
 constexpr int kJpegQuality = 80;
 constexpr int64_t kContactSpanNs = 20'000'000'000;  // a poke's record comes a few seconds after its contact
 
-// The image as JPEG (colour) or PNG (a mono8 mask, which must stay exact); "" if it is not rgb8/mono8.
-std::string Encode(const sensor_msgs::msg::Image& image) {
+// The image as JPEG (colour) or PNG (a mono8 mask, which must stay exact); "" if it is not
+// rgb8/mono8. A colour image wider than `width` (> 0) is shrunk to it first: a page draws
+// it no wider, and a quarter of the pixels is a quarter of the encoding and the decoding.
+std::string Encode(const sensor_msgs::msg::Image& image, int width = 0) {
   const bool mono = image.encoding() == "mono8";
   if (!mono && image.encoding() != "rgb8") return "";
   const cv::Mat wrapped(static_cast<int>(image.height()), static_cast<int>(image.width()), mono ? CV_8UC1 : CV_8UC3,
                         const_cast<unsigned char*>(image.data().data()), image.step());
   cv::Mat bgr = wrapped;
-  if (!mono) cv::cvtColor(wrapped, bgr, cv::COLOR_RGB2BGR);
+  if (!mono && width > 0 && width < wrapped.cols) {
+    cv::resize(wrapped, bgr, cv::Size(width, std::max(1, wrapped.rows * width / wrapped.cols)), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(bgr, bgr, cv::COLOR_RGB2BGR);
+  } else if (!mono) {
+    cv::cvtColor(wrapped, bgr, cv::COLOR_RGB2BGR);
+  }
   std::vector<unsigned char> bytes;
   if (mono) {
     cv::imencode(".png", bgr, bytes);
@@ -166,7 +173,7 @@ void DdsFeeds::FollowCamera(const std::string& camera) {
                                                                                                  int64_t seq) {
     if (live_->count() == 0) return;
     const int64_t stamp_ns = gazed::FromStamp(m.header().stamp());
-    std::string image = Encode(m);
+    std::string image = Encode(m, live_->FrameWidth());  // the header keeps the camera's size: overlays are in its pixels
     if (image.empty()) return;
     if (left) contact_frames_.Add(stamp_ns, image);
     live_->PublishFrame(camera, FramePacket(Header(camera, m, stamp_ns, seq).dump(), image));

@@ -12,6 +12,7 @@ struct LiveClients::Page {
   std::set<std::string> channels;             // wanted; empty: all
   std::deque<std::string> texts;
   int window = 0;                          // frames of a channel in flight at most; 0: no limit
+  int frame_width = 0;                     // camera frames drawn at most this wide; 0: as they come
   std::map<std::string, int> in_flight;    // channel -> sent and not acknowledged
   bool stopping = false;
   std::condition_variable wake;
@@ -74,6 +75,22 @@ void LiveClients::SetFramesInFlight(int id, int frames) {
   if (found == pages_.end()) return;
   found->second->window = std::max(frames, 0);
   found->second->wake.notify_one();
+}
+
+void LiveClients::SetFrameWidth(int id, int width) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = pages_.find(id);
+  if (found != pages_.end()) found->second->frame_width = std::max(width, 0);
+}
+
+int LiveClients::FrameWidth() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  int widest = 0;
+  for (const auto& [id, page] : pages_) {
+    if (page->frame_width == 0) return 0;
+    widest = std::max(widest, page->frame_width);
+  }
+  return widest;
 }
 
 void LiveClients::Acknowledge(int id, const std::string& channel) {

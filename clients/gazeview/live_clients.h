@@ -43,6 +43,13 @@ class LiveClients {
   /// The frame channels page `id` wants; none set: all of them.
   void SetChannels(int id, std::set<std::string> channels);
 
+  /// Page `id` draws camera frames at most `width` px wide (its canvas on the screen); 0,
+  /// the default, takes them as they come.
+  void SetFrameWidth(int id, int width);
+  /// The width camera frames are encoded at: the widest any page draws them, 0 for as they
+  /// come (a page that has not said, or none connected).
+  int FrameWidth() const;
+
   /// Page `id` acknowledges its frames: at most `frames` (> 0) of a channel are sent to it
   /// and not yet acknowledged; 0 (the default) sends as fast as the socket takes them.
   void SetFramesInFlight(int id, int frames);

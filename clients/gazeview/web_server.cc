@@ -98,8 +98,8 @@ void WebServer::OnLiveReady(struct mg_connection* connection, void* self) {
 }
 
 // What a page says: which frame channels it wants ({"channels": ["left_eye", ...]}), how
-// many frames of a channel it takes in flight ({"frames_in_flight": 2}), and that it has
-// taken one ({"ack": "left_eye"}).
+// many frames of a channel it takes in flight ({"frames_in_flight": 2}), how wide it draws
+// camera frames ({"frame_width": 300}), and that it has taken one ({"ack": "left_eye"}).
 int WebServer::OnLiveData(struct mg_connection* connection, int bits, char* data, size_t length, void* self) {
   if ((bits & 0xf) != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // 1: keep it open
   const auto id = static_cast<int>(reinterpret_cast<intptr_t>(mg_get_user_connection_data(connection)));
@@ -109,6 +109,8 @@ int WebServer::OnLiveData(struct mg_connection* connection, int bits, char* data
   if (const auto ack = message.find("ack"); ack != message.end() && ack->is_string()) live->Acknowledge(id, ack->get<std::string>());
   if (const auto window = message.find("frames_in_flight"); window != message.end() && window->is_number_integer())
     live->SetFramesInFlight(id, static_cast<int>(std::clamp<int64_t>(window->get<int64_t>(), 0, 64)));
+  if (const auto width = message.find("frame_width"); width != message.end() && width->is_number_integer())
+    live->SetFrameWidth(id, static_cast<int>(std::clamp<int64_t>(width->get<int64_t>(), 0, 8192)));
   if (const auto wanted = message.find("channels"); wanted != message.end() && wanted->is_array()) {
     std::set<std::string> channels;
     for (const auto& channel : *wanted) {

@@ -108,6 +108,25 @@ TEST(LiveClientsTest, APageThatAcknowledgesIsSentNoMoreFramesInFlightThanItAsked
   live.Remove(id);
 }
 
+// Camera frames are encoded as wide as the widest page draws them, and as they come while
+// any page has not said how wide it draws.
+TEST(LiveClientsTest, FramesAreAsWideAsTheWidestPageDrawsThem) {
+  LiveClients live;
+  EXPECT_EQ(live.FrameWidth(), 0) << "no page";
+  RecordingPage narrow, wide;
+  const int a = live.Add(narrow.writer()), b = live.Add(wide.writer());
+  EXPECT_EQ(live.FrameWidth(), 0) << "pages that have not said";
+  live.SetFrameWidth(a, 200);
+  EXPECT_EQ(live.FrameWidth(), 0) << "one page has not said";
+  live.SetFrameWidth(b, 300);
+  EXPECT_EQ(live.FrameWidth(), 300);
+  live.Remove(b);
+  EXPECT_EQ(live.FrameWidth(), 200) << "the wide page has gone";
+  live.SetFrameWidth(a, -5);
+  EXPECT_EQ(live.FrameWidth(), 0) << "a page that asks for nothing gets frames as they come";
+  live.Remove(a);
+}
+
 TEST(LiveClientsTest, AHeldPagesTextQueueIsBoundedAndDropsTheOldest) {
   LiveClients live;
   RecordingPage page;

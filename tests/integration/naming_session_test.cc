@@ -293,6 +293,12 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     named[word] = id;
     named_object[id] = object;
   }
+  gaze::v1::Status memory;
+  grpc::ClientContext status_context;
+  ASSERT_TRUE(stub_->GetStatus(Deadline(&status_context), {}, &memory).ok());
+  for (const auto& module : memory.modules()) {
+    if (module.name() == "recognition") std::printf("object memory: %s\n", module.detail().c_str());
+  }
   std::fflush(stdout);
   std::printf("named %zu of %zu objects: ", named.size(), size_.objects.size());
   for (const std::string& w : Words()) std::printf("%s  ", w.c_str());

@@ -35,8 +35,13 @@ function sendChannels() {
   const channels = ['left_eye', 'right_eye', 'mask', 'contact'];
   if ($('show_attention').checked) channels.push('attention');
   if (socket && socket.readyState === WebSocket.OPEN) {
-    socket.send(JSON.stringify({ channels, frames_in_flight: FRAMES_IN_FLIGHT }));
+    socket.send(JSON.stringify({ channels, frames_in_flight: FRAMES_IN_FLIGHT, frame_width: drawnWidth() }));
   }
+}
+
+// How wide the eyes are drawn on the screen, in device pixels: the bridge sends no wider.
+function drawnWidth() {
+  return Math.ceil($('left_eye').getBoundingClientRect().width * (window.devicePixelRatio || 1));
 }
 
 function connect() {
@@ -127,25 +132,30 @@ function drawEye(channel) {
   const frame = state.frames[channel];
   if (!frame) return;
   const g = canvas.getContext('2d');
-  if (canvas.width !== frame.header.width) { canvas.width = frame.header.width; canvas.height = frame.header.height; }
+  // The frame may come smaller than the camera's (the bridge sends it as wide as it is
+  // drawn); overlays are in the camera's pixels, the header's size.
+  const { width, height } = frame.header;
+  if (canvas.width !== frame.bitmap.width) { canvas.width = frame.bitmap.width; canvas.height = frame.bitmap.height; }
+  g.setTransform(1, 0, 0, 1, 0, 0);
   g.drawImage(frame.bitmap, 0, 0);
   if (channel !== 'left_eye') return;
-  const size = canvas.width / 320;  // marks and labels keep their size on the page at any image size
+  g.setTransform(canvas.width / width, 0, 0, canvas.height / height, 0, 0);
+  const size = width / 320;  // marks and labels keep their size on the page at any image size
   const attention = state.frames.attention;
   if ($('show_attention').checked && attention) {
     g.globalAlpha = 0.55;
-    g.drawImage(attention.bitmap, 0, 0, canvas.width, canvas.height);
+    g.drawImage(attention.bitmap, 0, 0, width, height);
     g.globalAlpha = 1;
   }
-  drawFixation(g, canvas, size);
+  drawFixation(g, width, height, size);
   if ($('show_tracker').checked && state.gaze && state.gaze.target) drawTracker(g, size);
   if ($('show_recognition').checked && state.recognition) drawSightings(g, size);
   if ($('show_head_pose').checked && state.headPose && state.headPose.tracked) drawHeadPose(g, size, state.headPose);
 }
 
 // The fixation point: the left eye's optical axis, the image centre.
-function drawFixation(g, canvas, size) {
-  const x = canvas.width / 2, y = canvas.height / 2, a = 2 * size, b = 6 * size;
+function drawFixation(g, width, height, size) {
+  const x = width / 2, y = height / 2, a = 2 * size, b = 6 * size;
   g.strokeStyle = 'rgba(255,255,255,0.7)';
   g.lineWidth = size / 2;
   g.beginPath();
@@ -310,4 +320,5 @@ function wireControls() {
 
 wireControls();
 connect();
+window.addEventListener('resize', sendChannels);  // a wider window is sent wider frames
 requestAnimationFrame(render);
