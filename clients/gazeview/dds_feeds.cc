@@ -171,7 +171,7 @@ void DdsFeeds::FollowCamera(const std::string& camera) {
   const bool left = camera == "left_eye";
   Follow<sensor_msgs::msg::ImagePubSubType>(gazed::ImageTopic(camera), true, [this, camera, left](const auto& m,
                                                                                                  int64_t seq) {
-    if (live_->count() == 0) return;
+    if (!live_->Wanted(camera) && !(left && live_->Wanted("contact"))) return;  // the left eye's frames are the contact frames
     const int64_t stamp_ns = gazed::FromStamp(m.header().stamp());
     std::string image = Encode(m, live_->FrameWidth());  // the header keeps the camera's size: overlays are in its pixels
     if (image.empty()) return;

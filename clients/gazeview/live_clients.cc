@@ -83,6 +83,12 @@ void LiveClients::SetFrameWidth(int id, int width) {
   if (found != pages_.end()) found->second->frame_width = std::max(width, 0);
 }
 
+bool LiveClients::Wanted(const std::string& channel) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::any_of(pages_.begin(), pages_.end(),
+                     [&](const auto& p) { return p.second->channels.empty() || p.second->channels.count(channel) != 0; });
+}
+
 int LiveClients::FrameWidth() const {
   std::lock_guard<std::mutex> lock(mutex_);
   int widest = 0;

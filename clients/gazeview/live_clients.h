@@ -64,6 +64,8 @@ class LiveClients {
 
   /// Pages connected now.
   size_t count() const;
+  /// Whether any page wants frames of `channel` (so they are worth encoding).
+  bool Wanted(const std::string& channel) const;
   /// Frames replaced before they were sent, and text messages dropped, over all pages.
   long frames_skipped() const;
   long texts_dropped() const;

@@ -108,13 +108,19 @@ TEST(LiveClientsTest, APageThatAcknowledgesIsSentNoMoreFramesInFlightThanItAsked
   live.Remove(id);
 }
 
-// Camera frames are encoded as wide as the widest page draws them, and as they come while
-// any page has not said how wide it draws.
-TEST(LiveClientsTest, FramesAreAsWideAsTheWidestPageDrawsThem) {
+// Camera frames are encoded for the channels some page wants, as wide as the widest page
+// draws them, and as they come while any page has not said how wide it draws.
+TEST(LiveClientsTest, FramesAreEncodedOnlyIfWantedAndAsWideAsTheWidestPageDrawsThem) {
   LiveClients live;
   EXPECT_EQ(live.FrameWidth(), 0) << "no page";
+  EXPECT_FALSE(live.Wanted("left_eye")) << "no page: nothing is worth encoding";
   RecordingPage narrow, wide;
   const int a = live.Add(narrow.writer()), b = live.Add(wide.writer());
+  EXPECT_TRUE(live.Wanted("attention")) << "a page that has not said takes every channel";
+  live.SetChannels(a, {"left_eye"});
+  live.SetChannels(b, {"left_eye", "right_eye"});
+  EXPECT_FALSE(live.Wanted("attention")) << "no page shows the attention map";
+  EXPECT_TRUE(live.Wanted("right_eye"));
   EXPECT_EQ(live.FrameWidth(), 0) << "pages that have not said";
   live.SetFrameWidth(a, 200);
   EXPECT_EQ(live.FrameWidth(), 0) << "one page has not said";
