@@ -186,12 +186,13 @@ class NamingSession : public ::testing::Test {
     return kept;
   }
 
-  grpc::Status Name(const std::string& word, const std::string& object, gaze::v1::NamingMode mode, gaze::v1::Word* kept,
-                    bool as_egomap_target = false) {
+  // Names `object` (an egomap entry's target if `as_egomap_target`; "": what the robot fixates).
+  grpc::Status Name(const std::string& word, gaze::v1::Word* kept, const std::string& object = "",
+                    gaze::v1::NamingMode mode = gaze::v1::HEAR, bool as_egomap_target = false) {
     gaze::v1::NameRequest name;
     name.set_word(word);
     if (as_egomap_target) name.set_egomap_target(object);
-    if (!as_egomap_target) name.set_object(object);
+    if (!as_egomap_target && !object.empty()) name.set_object(object);
     name.set_mode(mode);
     grpc::ClientContext context;
     return stub_->Name(Deadline(&context), name, kept);
@@ -210,17 +211,17 @@ class NamingSession : public ::testing::Test {
     }
     ASSERT_FALSE(id.empty()) << "the egomap holds a named object after the finds";
     gaze::v1::Word kept;
-    const grpc::Status by_entry = Name(word_of.at(id), named_object.at(id), gaze::v1::HEAR, &kept, true);
+    const grpc::Status by_entry = Name(word_of.at(id), &kept, named_object.at(id), gaze::v1::HEAR, true);
     ASSERT_TRUE(by_entry.ok()) << by_entry.error_message();
     EXPECT_EQ(kept.target(), named_object.at(id));
     EXPECT_EQ(kept.change(), "confirmed");
 
     const std::string& word = word_of.at(id);  // heard for the person: refused, then corrected
-    const grpc::Status taken = Name(word, "person", gaze::v1::HEAR, &kept);
+    const grpc::Status taken = Name(word, &kept, "person");
     EXPECT_EQ(taken.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << taken.error_message();
     EXPECT_EQ(gazectl::ReasonOf(taken).reason, "WORD_TAKEN");
     EXPECT_NE(taken.error_message().find("'" + word + "' names " + named_object.at(id)), std::string::npos) << taken.error_message();
-    const grpc::Status corrected = Name(word, "person", gaze::v1::CORRECT, &kept);
+    const grpc::Status corrected = Name(word, &kept, "person", gaze::v1::CORRECT);
     ASSERT_TRUE(corrected.ok()) << corrected.error_message();
     EXPECT_EQ(kept.change(), "corrected");
     EXPECT_EQ(kept.previous_target(), named_object.at(id));
@@ -278,13 +279,9 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     if (object.empty()) continue;
     std::string word = id;
     std::replace(word.begin(), word.end(), '_', ' ');
-    gaze::v1::NameRequest name;
-    name.set_word(word);
-    name.set_object(object);
     gaze::v1::Word kept;
     for (int i = 0; i < 3; ++i) {
-      grpc::ClientContext context;
-      const grpc::Status status = stub_->Name(Deadline(&context), name, &kept);
+      const grpc::Status status = Name(word, &kept, object);
       ASSERT_TRUE(status.ok() || status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) << status.error_message();
       if (!status.ok()) break;  // recognition filed it with an object already named: not this word's
     }
@@ -362,11 +359,8 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     }
     grpc::ClientContext look_context;
     ASSERT_TRUE(stub_->LookAt(Deadline(&look_context), look, &state).ok());
-    gaze::v1::NameRequest name;
-    name.set_word(word);
     gaze::v1::Word kept;
-    grpc::ClientContext context;
-    const grpc::Status status = stub_->Name(Deadline(&context), name, &kept);
+    const grpc::Status status = Name(word, &kept);
     std::printf("  '%s' named while fixating %s: %s%s\n", word.c_str(), id.c_str(), status.ok() ? kept.change().c_str() : "",
                 status.error_message().c_str());
     ASSERT_TRUE(status.ok() || status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) << status.error_message();

@@ -100,6 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValueCase{"sim.mode", "slow", "sim.mode: 'slow' is not realtime, fast or paused"},
         BadValueCase{"sim.push_every_s", "-5", "sim.push_every_s: '-5' is not seconds (0 for never) in (0, 3600]"},
         BadValueCase{"camera.fov_deg", "180", "camera.fov_deg: '180' is not an angle in degrees in (0, 170]"},
+        BadValueCase{"events.replay", "50", "events.replay: '50' is not an integer in [100, 1000000]"},
         BadValueCase{"log.level", "verbose", "log.level: 'verbose' is not debug, info, warn or error"}),
     [](const ::testing::TestParamInfo<BadValueCase>& param_info) {
       std::string name = std::string(param_info.param.key) + "_" + std::to_string(param_info.index);
