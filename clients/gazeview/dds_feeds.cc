@@ -35,10 +35,8 @@ std::string Encode(const sensor_msgs::msg::Image& image, int width = 0) {
   cv::Mat bgr = wrapped;
   if (!mono && width > 0 && width < wrapped.cols) {
     cv::resize(wrapped, bgr, cv::Size(width, std::max(1, wrapped.rows * width / wrapped.cols)), 0, 0, cv::INTER_AREA);
-    cv::cvtColor(bgr, bgr, cv::COLOR_RGB2BGR);
-  } else if (!mono) {
-    cv::cvtColor(wrapped, bgr, cv::COLOR_RGB2BGR);
   }
+  if (!mono) cv::cvtColor(bgr, bgr, cv::COLOR_RGB2BGR);
   std::vector<unsigned char> bytes;
   if (mono) {
     cv::imencode(".png", bgr, bytes);

@@ -10,6 +10,7 @@ struct LiveClients::Page {
   Writer writer;
   std::map<std::string, std::string> frames;  // channel -> the newest frame not yet sent
   std::set<std::string> channels;             // wanted; empty: all
+  bool Wants(const std::string& channel) const { return channels.empty() || channels.count(channel) != 0; }
   std::deque<std::string> texts;
   int window = 0;                          // frames of a channel in flight at most; 0: no limit
   int frame_width = 0;                     // camera frames drawn at most this wide; 0: as they come
@@ -85,8 +86,7 @@ void LiveClients::SetFrameWidth(int id, int width) {
 
 bool LiveClients::Wanted(const std::string& channel) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return std::any_of(pages_.begin(), pages_.end(),
-                     [&](const auto& p) { return p.second->channels.empty() || p.second->channels.count(channel) != 0; });
+  return std::any_of(pages_.begin(), pages_.end(), [&](const auto& p) { return p.second->Wants(channel); });
 }
 
 int LiveClients::FrameWidth() const {
@@ -112,7 +112,7 @@ void LiveClients::Acknowledge(int id, const std::string& channel) {
 void LiveClients::PublishFrame(const std::string& channel, std::string bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& [id, page] : pages_) {
-    if (!page->channels.empty() && page->channels.count(channel) == 0) continue;
+    if (!page->Wants(channel)) continue;
     auto [slot, added] = page->frames.try_emplace(channel, bytes);
     if (!added) {
       slot->second = bytes;

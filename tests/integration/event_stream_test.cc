@@ -16,6 +16,8 @@ namespace {
 
 using gaze::v1::Gaze;
 
+const std::vector<std::string> kFastSim = {"--set", "camera.source=sim", "--set", "sim.mode=fast"};
+
 std::vector<gaze::v1::Event> Read(Gaze::Stub& stub, const gaze::v1::SubscribeRequest& request, grpc::Status* status) {
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
@@ -27,8 +29,7 @@ std::vector<gaze::v1::Event> Read(Gaze::Stub& stub, const gaze::v1::SubscribeReq
 }
 
 TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
-  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
-                      "pokes.path=:memory:"});
+  GazedProcess gazed(kFastSim);
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
   auto stub = Gaze::NewStub(gazed.channel());
   gaze::v1::SubscribeRequest request;
@@ -94,8 +95,9 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
 // The buffer keeps the last events.replay events: a client that was away longer is told,
 // and what to do.
 TEST(EventStreamTest, AClientAwayLongerThanTheBufferHoldsIsToldToResync) {
-  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
-                      "pokes.path=:memory:", "--set", "events.replay=100"});
+  std::vector<std::string> args = kFastSim;
+  args.insert(args.end(), {"--set", "events.replay=100"});
+  GazedProcess gazed(args);
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
   auto stub = Gaze::NewStub(gazed.channel());
   gaze::v1::SubscribeRequest request;
@@ -119,8 +121,7 @@ TEST(EventStreamTest, AClientAwayLongerThanTheBufferHoldsIsToldToResync) {
 // unless another client waits on the same find; one whose deadline passes hears why. The
 // stream says how each ended.
 TEST(EventStreamTest, AFindEndsWhenEveryClientWaitingOnItHasGoneOrItsDeadlinePasses) {
-  GazedProcess gazed({"--set", "camera.source=sim", "--set", "sim.mode=fast", "--set", "egomap.path=:memory:", "--set",
-                      "pokes.path=:memory:"});
+  GazedProcess gazed(kFastSim);
   ASSERT_TRUE(gazed.serving()) << gazed.process().Stderr();
   auto stub = Gaze::NewStub(gazed.channel());
   gaze::v1::NameRequest name;  // the person's name: its find looks for a face, and takes a while
