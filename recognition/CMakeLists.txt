@@ -14,6 +14,7 @@ add_library(gazed_recognition STATIC
   pair_hash.cc
   patch_code.cc
   steerable_filter.cc
+  steered_samples.cc
   view_regions.cc
   view_clusters.cc
   view_signature.cc)

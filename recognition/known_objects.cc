@@ -4,8 +4,9 @@
 
 namespace gazed::recognition {
 
-KnownObjects::KnownObjects(const OrientationCatalog& catalog, const EnrolmentOptions& options)
-    : filter_(catalog), enrolment_(filter_, options) {}
+KnownObjects::KnownObjects(const OrientationCatalog& catalog, const OrientationCatalog& steered,
+                           const EnrolmentOptions& options)
+    : filter_(catalog, steered), enrolment_(filter_, options) {}
 
 std::optional<Detection> KnownObjects::At(const std::vector<Detection>& found, cv::Point px, int within_px) {
   // The nearest mask wins, not the best detection near: a fixation on one object beside another

@@ -19,7 +19,10 @@ namespace gazed::recognition {
 class KnownObjects {
  public:
   /// @throws std::invalid_argument for bad options.
-  explicit KnownObjects(const OrientationCatalog& catalog, const EnrolmentOptions& options = {});
+  /// `steered`: the steerable filter's teaching for what `catalog` has not seen
+  /// (LearnSteered, OrientationFilter); empty for none.
+  explicit KnownObjects(const OrientationCatalog& catalog, const OrientationCatalog& steered = {},
+                        const EnrolmentOptions& options = {});
   KnownObjects(const KnownObjects&) = delete;
   KnownObjects& operator=(const KnownObjects&) = delete;
 

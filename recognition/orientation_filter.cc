@@ -16,8 +16,28 @@ bool OrientationFilterOptions::IsValid(std::string* error) const {
   return check.Done(error);
 }
 
+namespace {
+
+std::vector<OrientationEntry> Merged(const OrientationCatalog& catalog, const OrientationCatalog& steered) {
+  std::vector<OrientationEntry> table = catalog.Table();
+  if (steered.samples() == 0) return table;
+  const std::vector<OrientationEntry> second = steered.Table();
+  for (int code = 0; code < kAppearances; ++code) {
+    const auto at = static_cast<size_t>(code);
+    if (catalog.count(static_cast<PatchCode>(code)) > 0) continue;
+    if (steered.count(static_cast<PatchCode>(code)) > 0 || table[at].confidence == 0) table[at] = second[at];
+  }
+  return table;
+}
+
+}  // namespace
+
 OrientationFilter::OrientationFilter(const OrientationCatalog& catalog, const OrientationFilterOptions& options)
-    : options_(options), table_(catalog.Table()) {
+    : OrientationFilter(catalog, OrientationCatalog(), options) {}
+
+OrientationFilter::OrientationFilter(const OrientationCatalog& catalog, const OrientationCatalog& steered,
+                                     const OrientationFilterOptions& options)
+    : options_(options), table_(Merged(catalog, steered)) {
   if (std::string why; !options.IsValid(&why)) throw std::invalid_argument("OrientationFilterOptions: " + why);
   for (OrientationEntry& entry : table_) {
     if (entry.confidence < options_.min_confidence) entry.confidence = 0;

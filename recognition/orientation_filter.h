@@ -29,6 +29,11 @@ class OrientationFilter {
  public:
   /// @throws std::invalid_argument for bad options.
   explicit OrientationFilter(const OrientationCatalog& catalog, const OrientationFilterOptions& options = {});
+  /// The catalog poking taught, with `steered` (LearnSteered) for what it has not: an
+  /// appearance takes what poking saw, else what the steerable filter saw, else the
+  /// nearest of each one bit away (OrientationCatalog::Table()).
+  OrientationFilter(const OrientationCatalog& catalog, const OrientationCatalog& steered,
+                    const OrientationFilterOptions& options = {});
 
   /// The orientation map of `grey` (CV_8UC1, at least 4x4); strength is the table's
   /// confidence, in [min_confidence, 1] where there is one.

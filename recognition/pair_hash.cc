@@ -30,20 +30,28 @@ std::pair<cv::Point2f, cv::Point2f> Frame(cv::Point2f a, cv::Point2f b) {
   return {along, cv::Point2f(-along.y, along.x)};
 }
 
-// The strongest place and scale that the votes agree on, and the votes that agree.
-std::vector<const Vote*> Consensus(const std::vector<Vote>& votes, cv::Size image, const PairHashOptions& options) {
+struct Peak {
+  std::vector<const Vote*> agreed;  // near the peak and at its scale
+  std::vector<const Vote*> rest;    // away from the peak
+};
+
+// The strongest place and scale that the votes agree on: the votes that agree, and those
+// away from it, which may agree on another place.
+Peak Consensus(const std::vector<const Vote*>& votes, cv::Size image, const PairHashOptions& options) {
   const int cell = options.cell_px;
   cv::Mat grid = cv::Mat::zeros((image.height + cell - 1) / cell, (image.width + cell - 1) / cell, CV_32FC1);
-  for (const Vote& v : votes) grid.at<float>(static_cast<int>(v.at.y) / cell, static_cast<int>(v.at.x) / cell) += 1;
+  for (const Vote* v : votes) grid.at<float>(static_cast<int>(v->at.y) / cell, static_cast<int>(v->at.x) / cell) += 1;
   const int side = 2 * options.peak_radius_cells + 1;
   cv::boxFilter(grid, grid, -1, {side, side}, {-1, -1}, false, cv::BORDER_CONSTANT);
   cv::Point peak;
   cv::minMaxLoc(grid, nullptr, nullptr, nullptr, &peak);
   const float reach = static_cast<float>((options.peak_radius_cells + 0.5) * cell);
   const cv::Point2f centre((peak.x + 0.5f) * cell, (peak.y + 0.5f) * cell);
+  Peak peak_votes;
   std::vector<const Vote*> near;
-  for (const Vote& v : votes) {
-    if (std::abs(v.at.x - centre.x) <= reach && std::abs(v.at.y - centre.y) <= reach) near.push_back(&v);
+  for (const Vote* v : votes) {
+    const bool at_peak = std::abs(v->at.x - centre.x) <= reach && std::abs(v->at.y - centre.y) <= reach;
+    (at_peak ? near : peak_votes.rest).push_back(v);
   }
   // The consensus scale: the densest window of scales among them (thesis 5.3).
   std::vector<float> scales;
@@ -55,25 +63,59 @@ std::vector<const Vote*> Consensus(const std::vector<Vote>& votes, cv::Size imag
     while (scales[i] - scales[j] > 2 * options.scale_tolerance) ++j;
     if (i - j + 1 > most) most = i - j + 1, best = 0.5f * (scales[i] + scales[j]);
   }
-  std::vector<const Vote*> agreed;
   for (const Vote* v : near) {
-    if (std::abs(v->log_scale - best) <= options.scale_tolerance) agreed.push_back(v);
+    if (std::abs(v->log_scale - best) <= options.scale_tolerance) peak_votes.agreed.push_back(v);
   }
-  return agreed;
+  return peak_votes;
 }
 
 // The convex hull of the regions' pixels, filled (thesis 5.6: the regions that located the
 // object, grouped and filled in).
 cv::Mat Filled(const cv::Mat& labels, const std::vector<int>& regions) {
-  cv::Mat on = cv::Mat::zeros(labels.size(), CV_8UC1);
-  for (const int i : regions) on.setTo(255, labels == i + 1);
+  std::vector<bool> wanted;  // by label: region i is label i + 1
+  for (const int i : regions) {
+    if (static_cast<size_t>(i) + 1 >= wanted.size()) wanted.resize(static_cast<size_t>(i) + 2, false);
+    wanted[static_cast<size_t>(i) + 1] = true;
+  }
   std::vector<cv::Point> pixels, hull;
-  cv::findNonZero(on, pixels);
+  for (int y = 0; y < labels.rows; ++y) {  // one pass, not one per region: every proposal is filled
+    const int* label = labels.ptr<int>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      if (label[x] > 0 && static_cast<size_t>(label[x]) < wanted.size() && wanted[static_cast<size_t>(label[x])]) pixels.emplace_back(x, y);
+    }
+  }
   cv::Mat mask = cv::Mat::zeros(labels.size(), CV_8UC1);
   if (pixels.empty()) return mask;
   cv::convexHull(pixels, hull);
   cv::fillConvexPoly(mask, hull, cv::Scalar(255));
   return mask;
+}
+
+// One peak's votes as a detection: where they put the object, at what scale, and the regions
+// behind them.
+Detection Proposal(int object, const std::vector<const Vote*>& agreed, const cv::Mat& labels) {
+  Detection d;
+  d.object = object;
+  d.votes = static_cast<double>(agreed.size());
+  cv::Point2f sum(0, 0);
+  double log_scale = 0;
+  std::map<int, int> implicated;  // region -> agreeing votes it took part in
+  for (const Vote* v : agreed) {
+    sum += v->at;
+    log_scale += v->log_scale;
+    ++implicated[v->first];
+    ++implicated[v->second];
+  }
+  d.centre = sum / static_cast<float>(agreed.size());
+  d.scale = std::exp2(log_scale / static_cast<double>(agreed.size()));
+  // A region that agreed by chance takes part in one or two votes; the object's in many.
+  int most = 0;
+  for (const auto& [region, count] : implicated) most = std::max(most, count);
+  for (const auto& [region, count] : implicated) {
+    if (count >= std::max(2.0, kImplicatedShare * most)) d.implicated.push_back(region);
+  }
+  d.mask = Filled(labels, d.implicated);
+  return d;
 }
 
 }  // namespace
@@ -85,6 +127,7 @@ bool PairHashOptions::IsValid(std::string* error) const {
   check.InRange("peak_radius_cells", peak_radius_cells, 0, 8);
   check.InRange("scale_tolerance", scale_tolerance, 1e-6, 2.0);
   check.InRange("min_votes", min_votes, 1e-9, 1e9);
+  check.InRange("proposals_per_object", proposals_per_object, 1, 16);
   return check.Done(error);
 }
 
@@ -164,30 +207,14 @@ std::vector<Detection> PairHash::Match(const OrientedRegions& regions, const cv:
   }
   std::vector<Detection> detections;
   for (const auto& [object, cast] : votes) {
-    const std::vector<const Vote*> agreed = Consensus(cast, rgb.size(), options_);
-    if (static_cast<double>(agreed.size()) < options_.min_votes) continue;
-    Detection d;
-    d.object = object;
-    d.votes = static_cast<double>(agreed.size());
-    cv::Point2f sum(0, 0);
-    double log_scale = 0;
-    std::map<int, int> implicated;  // region -> agreeing votes it took part in
-    for (const Vote* v : agreed) {
-      sum += v->at;
-      log_scale += v->log_scale;
-      ++implicated[v->first];
-      ++implicated[v->second];
+    std::vector<const Vote*> left;
+    for (const Vote& v : cast) left.push_back(&v);
+    for (int k = 0; k < options_.proposals_per_object; ++k) {
+      Peak peak = Consensus(left, rgb.size(), options_);
+      if (static_cast<double>(peak.agreed.size()) < options_.min_votes) break;
+      detections.push_back(Proposal(object, peak.agreed, regions.labels));
+      left = std::move(peak.rest);
     }
-    d.centre = sum / static_cast<float>(agreed.size());
-    d.scale = std::exp2(log_scale / static_cast<double>(agreed.size()));
-    // A region that agreed by chance takes part in one or two votes; the object's in many.
-    int most = 0;
-    for (const auto& [region, count] : implicated) most = std::max(most, count);
-    for (const auto& [region, count] : implicated) {
-      if (count >= std::max(2.0, kImplicatedShare * most)) d.implicated.push_back(region);
-    }
-    d.mask = Filled(regions.labels, d.implicated);
-    detections.push_back(std::move(d));
   }
   std::sort(detections.begin(), detections.end(), [](const Detection& a, const Detection& b) { return a.votes > b.votes; });
   return detections;

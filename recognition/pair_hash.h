@@ -22,6 +22,10 @@ struct PairHashOptions {
   /// Votes whose scale is within this of the peak's consensus scale count, log2 units, (0, 2].
   double scale_tolerance = 0.3;
   double min_votes = 6;  ///< a detection needs at least this many coherent votes, > 0
+  /// Peaks of each object's votes proposed, strongest first, [1, 16]: the strongest is
+  /// often a chance agreement (the arm, the table's edge) that the recogniser's checks then
+  /// refuse, and the object itself the next one.
+  int proposals_per_object = 3;
 
   /// True if every field is in range; else false naming each offending field.
   bool IsValid(std::string* error) const;
@@ -55,8 +59,9 @@ class PairHash {
   int AddView(int object, const OrientedRegions& regions, const cv::Mat& rgb, const cv::Mat& mask);
   void Forget(int object);
 
-  /// The best detection of each known object in an image with `regions` grown on `rgb`,
-  /// strongest first, those with at least min_votes.
+  /// The proposals (up to proposals_per_object, each a peak of the object's votes) of each
+  /// known object in an image with `regions` grown on `rgb`, strongest first, those with at
+  /// least min_votes.
   std::vector<Detection> Match(const OrientedRegions& regions, const cv::Mat& rgb) const;
 
   size_t entries() const { return entries_; }

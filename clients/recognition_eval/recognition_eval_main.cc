@@ -20,6 +20,7 @@
 #include "clients/tools/progress_bar.h"
 #include "recognition/boundary_samples.h"
 #include "recognition/object_enrolment.h"
+#include "recognition/steered_samples.h"
 #include "recognition/view_clusters.h"
 #include "recognition/object_recogniser.h"
 #include "recognition/view_regions.h"
@@ -300,6 +301,11 @@ int Run(const gazed::tools::Flags& flags) {
       if (kept[v->object]++ < views_each) few.push_back(v);
     }
     Evaluate(views_each == 5 ? "five views each" : "one view each", few, held_out, false, filter, ids, "");
+    OrientationCatalog own, steered;
+    for (const View* v : few) LearnBoundary(v->rgb, v->mask, own), LearnSteered(v->rgb, steered);
+    const std::string name = views_each == 5 ? "five views each" : "one view each";
+    Evaluate((name + ", own catalog").c_str(), few, held_out, false, OrientationFilter(own), ids, "");
+    Evaluate((name + ", own catalog + steered").c_str(), few, held_out, false, OrientationFilter(own, steered), ids, "");
   }
   std::printf("recognition-eval: detection PNGs in %s\n", out.c_str());
   return 0;

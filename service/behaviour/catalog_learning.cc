@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "recognition/boundary_samples.h"
+#include "recognition/steered_samples.h"
 #include "service/base/log.h"
 
 namespace gazed {
@@ -21,26 +22,33 @@ std::string SummaryOf(const recognition::OrientationCatalog& catalog) {
 }  // namespace
 
 CatalogLearning::CatalogLearning(PokeStore& store) : store_(store) {
-  if (const std::optional<std::string> bytes = store_.LoadLearned(kName)) {
-    try {
-      catalog_ = recognition::OrientationCatalog::Deserialise(*bytes);
-    } catch (const std::runtime_error& error) {
-      GAZED_LOG(Warn) << "poke store '" << store_.path() << "': " << error.what()
-                      << ": starting a new orientation catalog, which replaces it at the next poke";
-    }
-  }
+  Load(kName, catalog_);
+  Load(kSteeredName, steered_);
   summary_ = SummaryOf(catalog_);
+}
+
+void CatalogLearning::Load(const char* name, recognition::OrientationCatalog& catalog) {
+  const std::optional<std::string> bytes = store_.LoadLearned(name);
+  if (!bytes) return;
+  try {
+    catalog = recognition::OrientationCatalog::Deserialise(*bytes);
+  } catch (const std::runtime_error& error) {
+    GAZED_LOG(Warn) << "poke store '" << store_.path() << "': " << name << ": " << error.what()
+                    << ": starting a new one, which replaces it at the next poke";
+  }
 }
 
 void CatalogLearning::Learn(const PokeRecord& record) {
   if (record.mask.empty() || record.contact_rgb.empty()) return;
   const std::lock_guard lock(mutex_);
   recognition::LearnBoundary(record.contact_rgb, record.mask, catalog_);
+  recognition::LearnSteered(record.contact_rgb, steered_);
   summary_ = SummaryOf(catalog_);
   try {
     store_.SaveLearned(kName, catalog_.Serialise());
+    store_.SaveLearned(kSteeredName, steered_.Serialise());
   } catch (const PokeStoreError& error) {
-    GAZED_LOG(Warn) << record.id() << ": the orientation catalog was not stored: " << error.what();
+    GAZED_LOG(Warn) << record.id() << ": the orientation catalogs were not stored: " << error.what();
   }
 }
 
@@ -57,6 +65,11 @@ int64_t CatalogLearning::samples() const {
 recognition::OrientationCatalog CatalogLearning::catalog() const {
   const std::lock_guard lock(mutex_);
   return catalog_;
+}
+
+recognition::OrientationCatalog CatalogLearning::steered() const {
+  const std::lock_guard lock(mutex_);
+  return steered_;
 }
 
 }  // namespace gazed

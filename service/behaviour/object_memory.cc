@@ -42,7 +42,7 @@ std::vector<PokeRecord> ObjectMemory::Views(const PokeStore::StoredObject& objec
 
 ObjectMemory::Built ObjectMemory::Build() {
   const auto start = std::chrono::steady_clock::now();
-  Built built{std::make_shared<recognition::KnownObjects>(catalog_.catalog()), {}, {}};
+  Built built{std::make_shared<recognition::KnownObjects>(catalog_.catalog(), catalog_.steered()), {}, {}};
   for (const PokeStore::StoredObject& object : objects_) {
     for (const PokeRecord& view : Views(object)) {
       built.known->enrolment().Restore(object.id, view.contact_rgb, view.mask);

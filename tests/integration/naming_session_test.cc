@@ -165,6 +165,20 @@ class NamingSession : public ::testing::Test {
     }
     return std::nullopt;
   }
+  // What recognition sees in the latest frame: each sighting's object, centre and box.
+  std::string Seen() {
+    gaze::v1::Recognition seen;
+    grpc::ClientContext context;
+    if (!stub_->RecogniseOnce(Deadline(&context), {}, &seen).ok()) return "(no answer)";
+    std::string text;
+    for (const gaze::v1::Sighting& s : seen.sightings()) {
+      char one[160];
+      std::snprintf(one, sizeof(one), "%s at (%.0f, %.0f) box (%d, %d) %dx%d; ", s.object().c_str(), s.centre_u(), s.centre_v(),
+                    s.box_x(), s.box_y(), s.box_width(), s.box_height());
+      text += one;
+    }
+    return text.empty() ? "nothing" : text;
+  }
   void Place(const std::string& id, std::optional<Eigen::Vector2d> xy) {
     gaze::v1::PlaceSimObjectRequest request;
     request.set_object(id);
@@ -363,6 +377,7 @@ TEST_F(NamingSession, ObjectsNamedThreeTimesAreFoundByNameAfterMovesARemovalAndA
     const grpc::Status status = Name(word, &kept);
     std::printf("  '%s' named while fixating %s: %s%s\n", word.c_str(), id.c_str(), status.ok() ? kept.change().c_str() : "",
                 status.error_message().c_str());
+    if (!status.ok()) std::printf("    %s at (%.0f, %.0f) px; recognition sees %s\n", id.c_str(), uv->x(), uv->y(), Seen().c_str());
     ASSERT_TRUE(status.ok() || status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) << status.error_message();
     const bool right = status.ok() && kept.target() == named_object[id] && kept.namings() == 4;
     fixated_right += right ? 1 : 0;

@@ -5,8 +5,10 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "recognition/steerable_filter.h"
+#include "recognition/steered_samples.h"
 #include "tests/recognition/synthetic_views.h"
 
 namespace gazed::recognition {
@@ -80,6 +82,47 @@ TEST(OrientationFilterTest, AFlatOrNoisyGroundHasNoOrientation) {
   OrientationFilterOptions bad;
   bad.min_confidence = 2;
   EXPECT_THROW(OrientationFilter(OrientationCatalog(), bad), std::invalid_argument);
+}
+
+// A robot that has poked nothing yet reads the disc's and the square's outlines with what
+// the steerable filter taught it from a frame.
+TEST(OrientationFilterTest, TheSteerableFiltersTeachingReadsWhatPokingHasNotShown) {
+  const cv::Mat image = testing::DiscAndSquare();
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
+  OrientationCatalog steered;
+  EXPECT_GT(LearnSteered(rgb, steered), 200);
+  EXPECT_EQ(Scored(OrientationFilter(OrientationCatalog()).Apply(image), true).found, 0) << "nothing poked, nothing read";
+  const OrientationMap map = OrientationFilter(OrientationCatalog(), steered).Apply(image);
+  for (const bool disc : {true, false}) {
+    SCOPED_TRACE(disc ? "disc" : "square");
+    const Score read = Scored(map, disc);
+    EXPECT_LT(read.median_deg, 10);
+    EXPECT_GT(read.found, 0.8);
+  }
+  OrientationCatalog flat;
+  EXPECT_EQ(LearnSteered(cv::Mat(40, 40, CV_8UC3, cv::Scalar(90, 90, 90)), flat), 0);
+  EXPECT_THROW(LearnSteered(image, flat), std::invalid_argument) << "grey, not RGB";
+}
+
+// What poking saw wins over what the steerable filter saw, appearance by appearance.
+TEST(OrientationFilterTest, PokingsAngleWinsOverTheSteerableFilters) {
+  cv::Mat image(20, 20, CV_8UC1, cv::Scalar(60));
+  image.colRange(10, 20).setTo(200);  // a vertical edge: pi / 2
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
+  OrientationCatalog steered, poked;
+  LearnSteered(rgb, steered);
+  for (int x = 0; x + kPatchSide <= image.cols; ++x) {
+    const Appearance seen = AppearanceOf(image.ptr<uint8_t>(5) + x, image.step);
+    if (seen.contrast > 0) poked.Add(seen.code, 0);  // a wrong lesson (its mirror image agrees), to tell the two apart
+  }
+  const OrientationMap by_steered = OrientationFilter(OrientationCatalog(), steered).Apply(image);
+  const OrientationMap by_poking = OrientationFilter(poked, steered).Apply(image);
+  ASSERT_GT(by_steered.strength.at<float>(10, 10), 0);
+  EXPECT_NEAR(by_steered.angle.at<float>(10, 10), std::numbers::pi / 2, 0.1);
+  ASSERT_GT(by_poking.strength.at<float>(10, 10), 0);
+  EXPECT_LT(OrientationDifference(by_poking.angle.at<float>(10, 10), 0), 1e-3);
 }
 
 }  // namespace

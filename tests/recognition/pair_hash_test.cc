@@ -57,6 +57,33 @@ TEST_F(PairHashTest, APokedObjectIsFoundTurnedAndScaledAmongDistractors) {
   EXPECT_LT(spill, 0.3);
 }
 
+// Each object's votes can peak in more than one place: the weaker peak is still proposed,
+// so a stronger chance agreement elsewhere does not hide the object.
+TEST_F(PairHashTest, EveryPeakOfAnObjectsVotesIsProposed) {
+  Teach(0, kCube);
+  cv::Mat scene(240, 320, CV_8UC3, kTable);
+  DrawNested(scene, nullptr, kCube, {80, 120}, 20, 1.0);
+  DrawNested(scene, nullptr, kCube, {230, 110}, -15, 0.8);
+  scene = Noisy(scene, 9);
+  const OrientedRegions regions = RegionsOf(scene, filter_);
+  const std::vector<Detection> found = hash_.Match(regions, scene);
+  const auto near = [&](cv::Point2f at) {
+    return std::any_of(found.begin(), found.end(), [&](const Detection& d) { return d.object == 0 && cv::norm(d.centre - at) < 8; });
+  };
+  EXPECT_TRUE(near({80, 120}));
+  EXPECT_TRUE(near({230, 110}));
+  PairHashOptions one;
+  one.proposals_per_object = 1;
+  PairHash single(one);
+  cv::Mat rgb(240, 320, CV_8UC3, kTable), mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  DrawNested(rgb, &mask, kCube, {160, 120}, 10, 1.0);
+  rgb = Noisy(rgb, 3);
+  single.AddView(0, RegionsOf(rgb, filter_), rgb, mask);
+  EXPECT_EQ(single.Match(regions, scene).size(), 1u) << "one proposal an object when asked for one";
+  one.proposals_per_object = 0;
+  EXPECT_THROW(PairHash{one}, std::invalid_argument);
+}
+
 TEST_F(PairHashTest, TwoKnownObjectsAreToldApartAndAForgottenOneIsNotFound) {
   Teach(0, kCube);
   Teach(1, kTile);

@@ -1,5 +1,5 @@
-// The orientation catalog the service's pokes teach: learned from a finished poke's mask,
-// kept in a real SQLite poke store across a restart, and a corrupt one replaced.
+// The orientation catalogs the service's pokes teach: learned from a finished poke's mask
+// and contact frame, kept in a real SQLite poke store across a restart, corrupt ones replaced.
 #include "service/behaviour/catalog_learning.h"
 
 #include <filesystem>
@@ -50,18 +50,26 @@ TEST_F(CatalogLearningTest, APokesBoundaryTeachesTheCatalogAndItIsKeptAcrossARes
   }
   PokeStore reopened(path_);
   EXPECT_EQ(CatalogLearning(reopened).samples(), learned);
+  // The steerable filter's reading of the contact frame is kept beside it: the square's
+  // edges, and nothing of the flat table.
+  const int64_t steered = CatalogLearning(reopened).steered().samples();
+  EXPECT_GT(steered, 100);
+  EXPECT_LT(steered, 2000);
 }
 
 TEST_F(CatalogLearningTest, ACorruptCatalogIsReplacedNotFatal) {
   {
     PokeStore store(path_);
     store.SaveLearned(CatalogLearning::kName, "not a catalog at all");
+    store.SaveLearned(CatalogLearning::kSteeredName, "nor this");
   }
   PokeStore store(path_);
   CatalogLearning catalog(store);
   EXPECT_EQ(catalog.samples(), 0);
+  EXPECT_EQ(catalog.steered().samples(), 0);
   catalog.Learn(Poked());
   EXPECT_GT(CatalogLearning(store).samples(), 0) << "the bad one was replaced";
+  EXPECT_GT(CatalogLearning(store).steered().samples(), 0) << "the bad one was replaced";
   EXPECT_FALSE(store.LoadLearned("nothing by this name").has_value());
 }
 
