@@ -131,6 +131,7 @@ class NamingSession : public ::testing::Test {
     std::printf("  poke %s: %s %s\n", id.c_str(), op.id().c_str(), op.message().c_str());
     if (op.stage() != gaze::v1::DONE) return "";
     const double done_s = SimTime();  // the poke's view is enrolled as it ends
+    const gaze::v1::GazeState done_gaze = Gaze();
     gaze::v1::ListObjectsResponse objects;
     grpc::ClientContext list_context;
     EXPECT_TRUE(stub_->ListObjects(Deadline(&list_context), {}, &objects).ok());
@@ -138,11 +139,21 @@ class NamingSession : public ::testing::Test {
       if (std::find(o.views().begin(), o.views().end(), op.id()) == o.views().end()) continue;
       const std::optional<double> after_s = RecognisedWithin(o.id(), done_s, 5);
       if (after_s) std::printf("    %s recognised %.2f s of robot time after its poke\n", o.id().c_str(), *after_s);
-      if (!after_s) std::printf("    %s not recognised within 5 s of its poke\n", o.id().c_str());
+      if (!after_s) {
+        const gaze::v1::GazeState now = Gaze();  // a gaze turned away is attention's doing, not recognition's
+        std::printf("    %s not recognised within 5 s of its poke; gaze (%.0f, %.0f) deg then, (%.0f, %.0f) now\n", o.id().c_str(),
+                    done_gaze.gaze_azimuth_deg(), done_gaze.gaze_elevation_deg(), now.gaze_azimuth_deg(), now.gaze_elevation_deg());
+      }
       recognised_after_s_.push_back(after_s.value_or(HUGE_VAL));
       return o.id();
     }
     return "";
+  }
+  gaze::v1::GazeState Gaze() {
+    gaze::v1::GazeState state;
+    grpc::ClientContext context;
+    EXPECT_TRUE(stub_->GetGazeState(Deadline(&context), {}, &state).ok());
+    return state;
   }
   double SimTime() {
     gaze::v1::SimClock clock;
