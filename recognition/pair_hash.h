@@ -22,12 +22,13 @@ struct PairHashOptions {
   /// Votes whose scale is within this of the peak's consensus scale count, log2 units, (0, 2].
   double scale_tolerance = 0.3;
   double min_votes = 6;  ///< a detection needs at least this many coherent votes, > 0
-  /// Peaks of each object's votes proposed, strongest first, [1, 16]: the strongest can be
-  /// a chance agreement (on the arm, at twice the object's scale) that the recogniser's
-  /// checks then refuse, with the object itself a close second. On the dev views, three
-  /// against one: four objects half occluded, error 13.3% -> 0%; eleven objects, the best
-  /// other object's confirmed score 27.6 -> 37.6 at most (p90 21.3 -> 24.9), errors as they
-  /// were.
+  /// Peaks of each object's votes proposed, strongest first, [1, 16]. The strongest can be a
+  /// chance agreement (on the arm, at twice the object's scale) that the recogniser's checks
+  /// refuse, with the object itself a close second. Three took the four objects'
+  /// half-occluded dev error from 13.3% to 0%, and the naming session's finds of the bottle
+  /// from one in seven to all (with the steered catalog, which gives more regions and so
+  /// more chance agreements); held out on eleven objects they raise the best other object's
+  /// confirmed score (p90 26.6 -> 31.4, past the service's sighting threshold).
   int proposals_per_object = 3;
 
   /// True if every field is in range; else false naming each offending field.

@@ -57,28 +57,31 @@ TEST_F(PairHashTest, APokedObjectIsFoundTurnedAndScaledAmongDistractors) {
   EXPECT_LT(spill, 0.3);
 }
 
-// Each object's votes can peak in more than one place: the weaker peak is still proposed,
-// so a stronger chance agreement elsewhere does not hide the object.
+// Each object's votes can peak in more than one place: each peak is proposed, the weaker
+// too, so a stronger chance agreement does not hide the object.
 TEST_F(PairHashTest, EveryPeakOfAnObjectsVotesIsProposed) {
-  Teach(0, kCube);
   cv::Mat scene(240, 320, CV_8UC3, kTable);
   DrawNested(scene, nullptr, kCube, {80, 120}, 20, 1.0);
   DrawNested(scene, nullptr, kCube, {230, 110}, -15, 0.8);
   scene = Noisy(scene, 9);
   const OrientedRegions regions = RegionsOf(scene, filter_);
-  const std::vector<Detection> found = hash_.Match(regions, scene);
-  const auto near = [&](cv::Point2f at) {
-    return std::any_of(found.begin(), found.end(), [&](const Detection& d) { return d.object == 0 && cv::norm(d.centre - at) < 8; });
+  const auto proposed = [&](const PairHash& hash) {
+    const std::vector<Detection> found = hash.Match(regions, scene);
+    const auto near = [&](cv::Point2f at) {
+      return std::any_of(found.begin(), found.end(), [&](const Detection& d) { return d.object == 0 && cv::norm(d.centre - at) < 8; });
+    };
+    return std::make_pair(near({80, 120}), near({230, 110}));
   };
-  EXPECT_TRUE(near({80, 120}));
-  EXPECT_TRUE(near({230, 110}));
   PairHashOptions one;
   one.proposals_per_object = 1;
   PairHash single(one);
   cv::Mat rgb(240, 320, CV_8UC3, kTable), mask = cv::Mat::zeros(240, 320, CV_8UC1);
   DrawNested(rgb, &mask, kCube, {160, 120}, 10, 1.0);
   rgb = Noisy(rgb, 3);
-  single.AddView(0, RegionsOf(rgb, filter_), rgb, mask);
+  const OrientedRegions taught = RegionsOf(rgb, filter_);
+  single.AddView(0, taught, rgb, mask);
+  hash_.AddView(0, taught, rgb, mask);
+  EXPECT_EQ(proposed(hash_), std::make_pair(true, true));
   EXPECT_EQ(single.Match(regions, scene).size(), 1u) << "one proposal an object when asked for one";
   one.proposals_per_object = 0;
   EXPECT_THROW(PairHash{one}, std::invalid_argument);
