@@ -65,20 +65,35 @@ TEST(EventStreamTest, EventsAreNumberedFilteredAndResumedAfterAReconnect) {
   for (const auto& e : Read(*stub, gaze_only, &status)) EXPECT_EQ(e.kind().rfind("gaze.", 0), 0u) << e.kind();
   EXPECT_TRUE(status.ok()) << status.error_message();
 
-  // Filtered by object: resumed from the first, only the events about one thing there is.
-  const auto about = std::find_if(all.begin(), all.end(), [](const gaze::v1::Event& e) { return !e.object().empty(); });
-  ASSERT_NE(about, all.end()) << "an event about something";
+  // Filtered by object: resumed before one, only the events about the thing it is about.
+  // Flat-track's poses can fill the first 40: read on until an event is about something,
+  // and 100 more.
+  std::vector<gaze::v1::Event> seen = all;
+  const auto about_something = [](const gaze::v1::Event& e) { return !e.object().empty(); };
+  const auto read_more = [&] {
+    gaze::v1::SubscribeRequest more;
+    more.set_after_sequence(seen.back().sequence());
+    more.set_incarnation(seen.back().incarnation());
+    more.set_max_events(100);
+    const std::vector<gaze::v1::Event> next = Read(*stub, more, &status);
+    EXPECT_TRUE(status.ok()) << status.error_message();
+    seen.insert(seen.end(), next.begin(), next.end());
+  };
+  while (status.ok() && std::none_of(seen.begin(), seen.end(), about_something) && seen.size() < 4000) read_more();
+  read_more();
+  const auto about = std::find_if(seen.begin(), seen.end(), about_something);
+  ASSERT_NE(about, seen.end()) << "an event about something in the first " << seen.size();
   gaze::v1::SubscribeRequest one_object;
   one_object.set_object(about->object());
-  one_object.set_after_sequence(all[0].sequence());
-  one_object.set_incarnation(all[0].incarnation());
+  one_object.set_after_sequence(about->sequence() - 1);  // unfiltered, the sequence has no gaps
+  one_object.set_incarnation(about->incarnation());
   one_object.set_max_events(static_cast<uint32_t>(
-      std::count_if(all.begin() + 1, all.end(), [&](const gaze::v1::Event& e) { return e.object() == about->object(); })));
+      std::count_if(about, seen.end(), [&](const gaze::v1::Event& e) { return e.object() == about->object(); })));
   const std::vector<gaze::v1::Event> its = Read(*stub, one_object, &status);
   ASSERT_TRUE(status.ok()) << status.error_message();
   ASSERT_EQ(its.size(), one_object.max_events());
   for (const auto& e : its) EXPECT_EQ(e.object(), about->object()) << e.kind();
-  EXPECT_LT(its.size(), all.size() - 1) << "events about other things were left out";
+  EXPECT_LT(its.size(), static_cast<size_t>(seen.end() - about)) << "events about other things were left out";
 
   // What cannot be resumed is said so, with what to do.
   for (const auto& [after, incarnation] : {std::pair<uint64_t, std::string>{all.back().sequence() + 1000000, all[0].incarnation()},
